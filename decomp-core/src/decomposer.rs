@@ -1,0 +1,221 @@
+//! The solver's entry points: [`Decomposer`] and [`decompose`].
+
+use serde::{Deserialize, Serialize};
+
+use crate::fit::Fitter;
+use crate::{
+    Acceptance, Alignment, Brush, Decomposition, Error, PreparedSet, PrimitiveSource, Result,
+    Segment, StopRule, Strategy, Trajectory, paper,
+};
+
+/// Options of a decomposition. `Default` is the paper's loop with time alignment, the crossing
+/// stop test and the automatic brush.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[serde(default)]
+#[non_exhaustive]
+pub struct Options {
+    /// The search strategy.
+    pub strategy: Strategy,
+    /// How samples are paired with primitive points.
+    pub alignment: Alignment,
+    /// The built-in stop test (replaced by [`Decomposer::with_acceptance`]).
+    pub stop_rule: StopRule,
+    /// How the brush width is obtained.
+    pub brush: Brush,
+    /// Overrides the set's precision (fraction of the drawing area).
+    pub precision: Option<f64>,
+    /// Caps the main loop's iterations; default 4 n + 100 for n samples.
+    pub max_iterations: Option<usize>,
+}
+
+/// Decomposes trajectories with one primitive set; reuses the set's tables across calls.
+///
+/// Generic over any [`PrimitiveSource`], including `dyn PrimitiveSource`.
+///
+/// ```
+/// use decomp_core::{Decomposer, PrimitiveSource, Strategy, Trajectory, Vec3};
+///
+/// struct Line;
+/// impl PrimitiveSource for Line {
+///     fn name(&self) -> &str { "line" }
+///     fn precision(&self) -> f64 { 0.05 }
+///     fn len(&self) -> usize { 1 }
+///     fn primitive_name(&self, _: usize) -> &str { "straight" }
+///     fn eval_into(&self, _: usize, s: &[f64], out: &mut [Vec3]) {
+///         for (o, &s) in out.iter_mut().zip(s) { *o = Vec3::new(s, 0.0, 0.0); }
+///     }
+/// }
+///
+/// // An L: two straight strokes at a right angle.
+/// let pts: Vec<[f64; 2]> = (0..=20).map(|k| if k <= 10 { [0.0, 1.0 - k as f64 / 10.0] }
+///                                             else { [(k - 10) as f64 / 10.0, 0.0] }).collect();
+/// let traj = Trajectory::from_xy(&pts)?;
+/// let set: &dyn PrimitiveSource = &Line;
+/// let result = Decomposer::new(set)?.strategy(Strategy::Paper).decompose(&traj)?;
+/// assert_eq!(result.decomposition_points(), vec![0, 10, 20]);
+/// assert!(result.max_error < 1e-12);
+/// # Ok::<(), decomp_core::Error>(())
+/// ```
+pub struct Decomposer<'s, S: ?Sized> {
+    source: &'s S,
+    prepared: PreparedSet,
+    options: Options,
+    acceptance: Option<Box<dyn Acceptance + Send + Sync + 's>>,
+}
+
+impl<'s, S: PrimitiveSource + ?Sized> Decomposer<'s, S> {
+    /// Validates and tabulates `source`; default [`Options`].
+    pub fn new(source: &'s S) -> Result<Self> {
+        Ok(Decomposer {
+            prepared: PreparedSet::new(source)?,
+            source,
+            options: Options::default(),
+            acceptance: None,
+        })
+    }
+
+    /// Replaces all options.
+    pub fn options(mut self, options: Options) -> Self {
+        self.options = options;
+        self
+    }
+
+    /// Sets the strategy.
+    pub fn strategy(mut self, strategy: Strategy) -> Self {
+        self.options.strategy = strategy;
+        self
+    }
+
+    /// Sets the alignment.
+    pub fn alignment(mut self, alignment: Alignment) -> Self {
+        self.options.alignment = alignment;
+        self
+    }
+
+    /// Sets the built-in stop test.
+    pub fn stop_rule(mut self, rule: StopRule) -> Self {
+        self.options.stop_rule = rule;
+        self.acceptance = None;
+        self
+    }
+
+    /// Sets how the brush width is obtained.
+    pub fn brush(mut self, brush: Brush) -> Self {
+        self.options.brush = brush;
+        self
+    }
+
+    /// Overrides the set's precision.
+    pub fn precision(mut self, precision: f64) -> Self {
+        self.options.precision = Some(precision);
+        self
+    }
+
+    /// Uses a custom stop test instead of the built-in [`StopRule`].
+    pub fn with_acceptance(mut self, acceptance: impl Acceptance + Send + Sync + 's) -> Self {
+        self.acceptance = Some(Box::new(acceptance));
+        self
+    }
+
+    /// The current options.
+    pub fn current_options(&self) -> &Options {
+        &self.options
+    }
+
+    /// The primitive set.
+    pub fn source(&self) -> &'s S {
+        self.source
+    }
+
+    /// Decomposes `trajectory` into a sequence of the set's primitives.
+    pub fn decompose(&self, trajectory: &Trajectory) -> Result<Decomposition> {
+        let source = self.source;
+        if source.dim() > trajectory.dim() {
+            return Err(Error::DimensionMismatch {
+                set: source.name().to_string(),
+                set_dim: source.dim(),
+                trajectory_dim: trajectory.dim(),
+            });
+        }
+        let o = &self.options;
+        let precision = o.precision.unwrap_or(source.precision());
+        let brush = o.brush.width(precision, trajectory)?;
+        let acceptance: &dyn Acceptance = match &self.acceptance {
+            Some(a) => a,
+            None => &o.stop_rule,
+        };
+        let mut fitter = Fitter::new(source, &self.prepared, trajectory, o.alignment, acceptance, brush);
+        let cap = o.max_iterations.unwrap_or(4 * trajectory.len() + 100);
+        let run = match o.strategy {
+            Strategy::Paper => paper::run(&mut fitter, cap),
+        };
+
+        let mut reproduction = Vec::with_capacity(trajectory.len());
+        let mut segments = Vec::with_capacity(run.partition.fits.len());
+        let (mut sse, mut max_error) = (0.0, 0.0f64);
+        for f in &run.partition.fits {
+            fitter.reproduce(f, &mut reproduction);
+            sse += f.sse;
+            max_error = max_error.max(f.max_distance);
+            segments.push(Segment {
+                start: f.start,
+                end: f.end,
+                primitive: f.primitive,
+                primitive_name: source.primitive_name(f.primitive).to_string(),
+                frame: f.frame,
+                mse: f.mse,
+                me: f.me,
+                max_error: f.max_distance,
+                out_of_focus: f.out_of_focus,
+                accepted: !f.needs_work,
+            });
+        }
+        reproduction.push(trajectory.point(trajectory.len() - 1));
+        // Shared decomposition points have zero error, so summing segment errors counts each
+        // sample's error once.
+        let rmse = (sse / trajectory.len() as f64).sqrt();
+        Ok(Decomposition {
+            set: source.name().to_string(),
+            strategy: o.strategy,
+            alignment: o.alignment,
+            stop_rule: acceptance.name().to_string(),
+            precision,
+            brush,
+            dim: trajectory.dim(),
+            segments,
+            reproduction,
+            history: run.history,
+            iterations: run.iterations,
+            termination: run.termination,
+            max_error,
+            rmse,
+        })
+    }
+}
+
+/// Decomposes `trajectory` with `source` under `options`: [`Decomposer`] in one call.
+///
+/// ```
+/// # use decomp_core::{decompose, Options, PrimitiveSource, Trajectory, Vec3};
+/// # struct Line;
+/// # impl PrimitiveSource for Line {
+/// #     fn name(&self) -> &str { "line" }
+/// #     fn precision(&self) -> f64 { 0.05 }
+/// #     fn len(&self) -> usize { 1 }
+/// #     fn primitive_name(&self, _: usize) -> &str { "straight" }
+/// #     fn eval_into(&self, _: usize, s: &[f64], out: &mut [Vec3]) {
+/// #         for (o, &s) in out.iter_mut().zip(s) { *o = Vec3::new(s, 0.0, 0.0); }
+/// #     }
+/// # }
+/// let traj = Trajectory::from_xy(&[[0.0, 0.0], [1.0, 1.0], [2.0, 2.0]])?;
+/// let result = decompose(&Line, &traj, &Options::default())?;
+/// assert_eq!(result.segments.len(), 1);
+/// # Ok::<(), decomp_core::Error>(())
+/// ```
+pub fn decompose<S: PrimitiveSource + ?Sized>(
+    source: &S,
+    trajectory: &Trajectory,
+    options: &Options,
+) -> Result<Decomposition> {
+    Decomposer::new(source)?.options(*options).decompose(trajectory)
+}

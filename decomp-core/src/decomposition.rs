@@ -1,0 +1,106 @@
+//! The result of a decomposition: segments, the reproduction, and how the solver got there.
+
+use serde::{Deserialize, Serialize};
+
+use crate::{Alignment, ChordFrame, Strategy, Vec3};
+
+/// One segment of a decomposition: the samples start..=end drawn by one primitive.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Segment {
+    /// First sample index (a decomposition point, or 0).
+    pub start: usize,
+    /// Last sample index (a decomposition point, or n - 1).
+    pub end: usize,
+    /// Index of the primitive in its set.
+    pub primitive: usize,
+    /// Name of the primitive.
+    pub primitive_name: String,
+    /// The primitive's placement; `None` for a dwell (a zero-length chord drawn as one point).
+    pub frame: Option<ChordFrame>,
+    /// Mean squared error (Eq. 1), input units squared.
+    pub mse: f64,
+    /// Maximum error (Eq. 2), input units squared.
+    pub me: f64,
+    /// Largest Euclidean distance between a sample and its reproduction, input units.
+    pub max_error: f64,
+    /// The paper's boxFlag on this segment's final fit.
+    pub out_of_focus: bool,
+    /// Whether the stop test accepted this segment (false when the solver stopped on a cap,
+    /// a cycle, or a split that did not improve).
+    pub accepted: bool,
+}
+
+/// Why the solver stopped.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+#[non_exhaustive]
+pub enum Termination {
+    /// No segment is left that needs work and can be improved.
+    Converged,
+    /// A configuration of decomposition points repeated (Algorithm 2 undid Algorithm 1's split).
+    Cycle,
+    /// The iteration cap was reached.
+    IterationCap,
+}
+
+impl Termination {
+    /// The name in results: `converged`, `cycle` or `iteration-cap`.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Termination::Converged => "converged",
+            Termination::Cycle => "cycle",
+            Termination::IterationCap => "iteration-cap",
+        }
+    }
+}
+
+/// A demonstration read as a sequence of primitives.
+///
+/// Invariants: `segments` are contiguous (`segments[i].end == segments[i + 1].start`), the first
+/// starts at 0 and the last ends at n - 1; `reproduction` has one point per input sample and equals
+/// the input exactly at every decomposition point.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Decomposition {
+    /// Name of the primitive set.
+    pub set: String,
+    /// The strategy that produced it.
+    pub strategy: Strategy,
+    /// How samples were paired with primitive points.
+    pub alignment: Alignment,
+    /// Name of the stop test.
+    pub stop_rule: String,
+    /// The set's precision (fraction of the drawing area), after any override.
+    pub precision: f64,
+    /// Brush width w in input units.
+    pub brush: f64,
+    /// Dimension of the input.
+    pub dim: usize,
+    /// The segments, in order.
+    pub segments: Vec<Segment>,
+    /// The reproduction: one point per input sample.
+    pub reproduction: Vec<Vec3>,
+    /// Decomposition points (including 0 and n - 1) after the start and after each accepted step.
+    pub history: Vec<Vec<usize>>,
+    /// Iterations of the solver's main loop.
+    pub iterations: usize,
+    /// Why the solver stopped.
+    pub termination: Termination,
+    /// Largest Euclidean distance between a sample and its reproduction, input units.
+    pub max_error: f64,
+    /// Root mean squared Euclidean distance over all samples, input units.
+    pub rmse: f64,
+}
+
+impl Decomposition {
+    /// The decomposition points: 0, every segment boundary, and n - 1.
+    pub fn decomposition_points(&self) -> Vec<usize> {
+        let mut p: Vec<usize> = self.segments.iter().map(|s| s.start).collect();
+        p.extend(self.segments.last().map(|s| s.end));
+        p
+    }
+
+    /// Number of samples of the input.
+    pub fn samples(&self) -> usize {
+        self.reproduction.len()
+    }
+}

@@ -1,0 +1,90 @@
+//! The error type of `decomp-core`.
+
+use thiserror::Error;
+
+/// Everything that can go wrong in `decomp-core`.
+#[derive(Debug, Clone, PartialEq, Error)]
+#[non_exhaustive]
+pub enum Error {
+    /// A trajectory has fewer than two samples.
+    #[error("a trajectory needs at least 2 samples, found {0}")]
+    TooFewSamples(usize),
+    /// A coordinate or time stamp is NaN or infinite.
+    #[error("sample {index}: {what} is not a finite number")]
+    NonFinite {
+        /// Zero-based sample index.
+        index: usize,
+        /// Which value: `x`, `y`, `z` or `t`.
+        what: &'static str,
+    },
+    /// Samples must have 2 or 3 coordinates.
+    #[error("samples must have 2 or 3 coordinates, found {0}")]
+    Dimension(usize),
+    /// One sample has a different number of coordinates than the first.
+    #[error("sample {index} has {found} coordinates, the first has {expected}")]
+    RaggedSample {
+        /// Zero-based sample index.
+        index: usize,
+        /// Coordinates of the first sample.
+        expected: usize,
+        /// Coordinates of this sample.
+        found: usize,
+    },
+    /// The number of time stamps differs from the number of samples.
+    #[error("{times} time stamps for {samples} samples")]
+    TimeCount {
+        /// Number of time stamps.
+        times: usize,
+        /// Number of samples.
+        samples: usize,
+    },
+    /// Time stamps are not strictly increasing.
+    #[error("time stamps must increase strictly: t[{index}] = {value} follows {previous}")]
+    TimeNotIncreasing {
+        /// Zero-based index of the offending stamp.
+        index: usize,
+        /// The stamp before it.
+        previous: f64,
+        /// The offending stamp.
+        value: f64,
+    },
+    /// Text input could not be read; line and column are 1-based.
+    #[error("line {line}, column {column}: {message}")]
+    Parse {
+        /// 1-based line number.
+        line: usize,
+        /// 1-based column number (0 when the whole line is at fault).
+        column: usize,
+        /// What is wrong.
+        message: String,
+    },
+    /// A primitive set breaks the contract of [`PrimitiveSource`](crate::PrimitiveSource).
+    #[error("primitive set `{set}`: {message}")]
+    InvalidSet {
+        /// The set's name.
+        set: String,
+        /// What is wrong.
+        message: String,
+    },
+    /// A 3D primitive set cannot draw a 2D trajectory.
+    #[error("primitive set `{set}` is {set_dim}D but the trajectory is {trajectory_dim}D")]
+    DimensionMismatch {
+        /// The set's name.
+        set: String,
+        /// Dimension of the set's primitives.
+        set_dim: usize,
+        /// Dimension of the trajectory.
+        trajectory_dim: usize,
+    },
+    /// An option of the solver is out of range.
+    #[error("option `{name}`: {message}")]
+    InvalidOption {
+        /// The option.
+        name: &'static str,
+        /// What is wrong.
+        message: String,
+    },
+}
+
+/// `Result` with [`Error`].
+pub type Result<T, E = Error> = std::result::Result<T, E>;

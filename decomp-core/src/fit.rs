@@ -1,0 +1,294 @@
+//! Fitting the best primitive of a set to one segment [a, b] of a demonstration.
+
+use std::collections::HashMap;
+
+use crate::alignment::normalised;
+use crate::{
+    Acceptance, Alignment, ChordFrame, Lateral, PreparedSet, PrimitiveSource, SegmentEvidence,
+    Trajectory, Vec3,
+};
+
+/// The best primitive of a set on the segment [start, end] and how well it does.
+///
+/// Errors are time-aligned (or arc-length aligned) point-wise comparisons between the samples
+/// p_start..=p_end and the fitted primitive x_hat, with M the dimension and N = end - start + 1:
+///
+/// - `mse` = (1 / MN) sum_k |p_k - x_hat_k|^2 (Eq. 1), which chooses the best primitive;
+/// - `me` = max_k (1 / M) |p_k - x_hat_k|^2 (Eq. 2), attained at sample `pme`;
+/// - `max_distance` = max_k |p_k - x_hat_k| in input units.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SegmentFit {
+    /// First sample index.
+    pub start: usize,
+    /// Last sample index.
+    pub end: usize,
+    /// Index of the best primitive in the set.
+    pub primitive: usize,
+    /// The placement of the primitive; `None` when the chord has (nearly) zero length and the
+    /// segment is drawn as a dwell at p_start.
+    pub frame: Option<ChordFrame>,
+    /// Mean squared error (Eq. 1), input units squared.
+    pub mse: f64,
+    /// Maximum error (Eq. 2), input units squared.
+    pub me: f64,
+    /// Sample index of the maximum error (the paper's PME); for a dwell, the sample farthest from
+    /// p_start.
+    pub pme: usize,
+    /// Largest Euclidean distance between a sample and its reproduction, input units.
+    pub max_distance: f64,
+    /// Sum of squared Euclidean errors over the segment's samples.
+    pub sse: f64,
+    /// The paper's boxFlag: the demonstration leaves the area of focus.
+    pub out_of_focus: bool,
+    /// The stop test rejected the fit: the segment still shows a feature.
+    pub needs_work: bool,
+}
+
+impl SegmentFit {
+    /// Whether the segment can be split at `pme` (it lies strictly inside).
+    pub fn splittable(&self) -> bool {
+        self.pme > self.start && self.pme < self.end
+    }
+}
+
+/// Per-trajectory fitting context: the set, its tables, the options and a cache of fits.
+pub(crate) struct Fitter<'a, S: ?Sized> {
+    source: &'a S,
+    prepared: &'a PreparedSet,
+    traj: &'a Trajectory,
+    alignment: Alignment,
+    acceptance: &'a dyn Acceptance,
+    pub(crate) brush: f64,
+    arc: Vec<f64>,
+    tiny: f64,
+    cache: HashMap<(usize, usize), SegmentFit>,
+    u: Vec<f64>,
+    s: Vec<f64>,
+    q: Vec<Vec3>,
+    c: Vec<Vec3>,
+    lateral: Vec<Lateral>,
+    errors: Vec<f64>,
+}
+
+impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
+    pub(crate) fn new(
+        source: &'a S,
+        prepared: &'a PreparedSet,
+        traj: &'a Trajectory,
+        alignment: Alignment,
+        acceptance: &'a dyn Acceptance,
+        brush: f64,
+    ) -> Self {
+        let extent = traj.bounding_box().diagonal();
+        Fitter {
+            source,
+            prepared,
+            traj,
+            alignment,
+            acceptance,
+            brush,
+            arc: traj.cumulative_arc_length(),
+            tiny: 1e-9 * extent,
+            cache: HashMap::new(),
+            u: Vec::new(),
+            s: Vec::new(),
+            q: Vec::new(),
+            c: Vec::new(),
+            lateral: Vec::new(),
+            errors: Vec::new(),
+        }
+    }
+
+    pub(crate) fn trajectory(&self) -> &'a Trajectory {
+        self.traj
+    }
+
+    /// The chord frame of [a, b], or `None` when the chord is (nearly) zero.
+    fn base_frame(&self, a: usize, b: usize) -> Option<ChordFrame> {
+        let (pa, pb) = (self.traj.point(a), self.traj.point(b));
+        ChordFrame::between(self.traj.dim(), pa, pb).filter(|f| f.scale > self.tiny)
+    }
+
+    /// Normalised alignment parameters u_k of the segment into `self.u`.
+    fn align(&mut self, a: usize, b: usize) {
+        match self.alignment {
+            Alignment::ArcLength if self.arc[b] > self.arc[a] => {
+                let arc = &self.arc;
+                normalised(|k| arc[k], a, b, &mut self.u)
+            }
+            _ => {
+                let t = self.traj;
+                normalised(|k| t.time(k), a, b, &mut self.u)
+            }
+        }
+    }
+
+    /// Primitive parameters s_k for primitive `i` into `self.s`, from `self.u`.
+    fn params(&mut self, i: usize) {
+        self.s.clear();
+        match self.alignment {
+            Alignment::ArcLength => {
+                let p = self.prepared;
+                self.s.extend(self.u.iter().map(|&u| p.param_at_arc(i, u)));
+            }
+            _ => self.s.extend_from_slice(&self.u),
+        }
+    }
+
+    /// Evaluates primitive `i` at `self.s` into `self.c`.
+    fn eval(&mut self, i: usize) {
+        self.c.resize(self.s.len(), Vec3::zeros());
+        self.source.eval_into(i, &self.s, &mut self.c);
+    }
+
+    /// The best primitive on [a, b] (a < b), cached.
+    pub(crate) fn fit(&mut self, a: usize, b: usize) -> SegmentFit {
+        if let Some(f) = self.cache.get(&(a, b)) {
+            return *f;
+        }
+        let f = match self.base_frame(a, b) {
+            Some(frame) => self.fit_chord(a, b, frame),
+            None => self.fit_dwell(a, b),
+        };
+        self.cache.insert((a, b), f);
+        f
+    }
+
+    fn fit_dwell(&mut self, a: usize, b: usize) -> SegmentFit {
+        let pa = self.traj.point(a);
+        let (mut sse, mut worst, mut pme) = (0.0, 0.0, a);
+        for k in a..=b {
+            let e = (self.traj.point(k) - pa).norm_squared();
+            sse += e;
+            if e > worst {
+                worst = e;
+                pme = k;
+            }
+        }
+        let dim = self.traj.dim() as f64;
+        let n = (b - a + 1) as f64;
+        let max_distance = worst.sqrt();
+        SegmentFit {
+            start: a,
+            end: b,
+            primitive: 0,
+            frame: None,
+            mse: sse / (dim * n),
+            me: worst / dim,
+            pme,
+            max_distance,
+            sse,
+            out_of_focus: max_distance > self.brush / 2.0,
+            needs_work: max_distance > self.brush / 2.0,
+        }
+    }
+
+    fn fit_chord(&mut self, a: usize, b: usize, frame: ChordFrame) -> SegmentFit {
+        let planar = self.traj.dim() == 2;
+        self.q.clear();
+        self.q.extend((a..=b).map(|k| frame.to_chord(self.traj.point(k))));
+        self.align(a, b);
+        // Choose the primitive (and mirror or roll) of least squared error in the chord frame.
+        let mut best = (f64::INFINITY, 0usize, false, 0.0f64);
+        for i in 0..self.source.len() {
+            self.params(i);
+            self.eval(i);
+            let (mut sx, mut syz, mut dot, mut cross) = (0.0, 0.0, 0.0, 0.0);
+            for (q, c) in self.q.iter().zip(&self.c) {
+                sx += (q.x - c.x).powi(2);
+                syz += q.y * q.y + q.z * q.z + c.y * c.y + c.z * c.z;
+                dot += q.y * c.y + q.z * c.z;
+                cross += q.z * c.y - q.y * c.z;
+            }
+            let mut consider = |err: f64, mirrored: bool, roll: f64| {
+                if err < best.0 {
+                    best = (err, i, mirrored, roll);
+                }
+            };
+            if planar {
+                consider(sx + syz - 2.0 * dot, false, 0.0);
+                if self.prepared.mirror {
+                    consider(sx + syz + 2.0 * dot, true, 0.0);
+                }
+            } else {
+                // argmin over the roll phi of sum |q - R_x(phi) c|^2: phi = atan2(cross, dot).
+                consider(sx + syz - 2.0 * dot.hypot(cross), false, cross.atan2(dot));
+            }
+        }
+        let (_, i, mirrored, roll) = best;
+        let frame = frame.rolled(roll).mirror(mirrored);
+        self.params(i);
+        self.eval(i);
+        self.evaluate(a, b, i, frame, planar)
+    }
+
+    /// Errors, focus and stop test of primitive `i` placed by `frame` on [a, b]; expects
+    /// `self.c` to hold the primitive at the segment's parameters.
+    fn evaluate(&mut self, a: usize, b: usize, i: usize, frame: ChordFrame, planar: bool) -> SegmentFit {
+        let focus = self.prepared.focus(self.traj.dim());
+        let margin = self.brush / 2.0 / frame.scale;
+        let (mut sse, mut worst, mut pme) = (0.0, 0.0, a);
+        let mut out_of_focus = false;
+        self.lateral.clear();
+        self.errors.clear();
+        for (j, k) in (a..=b).enumerate() {
+            let p = self.traj.point(k);
+            let x_hat = if k == a || k == b { p } else { frame.to_world(self.c[j]) };
+            let e = (p - x_hat).norm_squared();
+            sse += e;
+            if e > worst {
+                worst = e;
+                pme = k;
+            }
+            self.errors.push(e.sqrt());
+            // In the primitive's own frame (roll and mirror undone).
+            let q = frame.to_chord(p);
+            let (offset, side) = self.prepared.lateral(i, q);
+            self.lateral.push(Lateral {
+                distance: offset.norm() * frame.scale,
+                side,
+                offset: offset * frame.scale,
+            });
+            out_of_focus |= !focus.contains(q, margin);
+        }
+        let dim = self.traj.dim() as f64;
+        let n = (b - a + 1) as f64;
+        let evidence = SegmentEvidence {
+            brush: self.brush,
+            chord: frame.scale,
+            lateral: &self.lateral,
+            errors: &self.errors,
+            out_of_focus,
+            planar,
+        };
+        let needs_work = !self.acceptance.accepts(&evidence);
+        SegmentFit {
+            start: a,
+            end: b,
+            primitive: i,
+            frame: Some(frame),
+            mse: sse / (dim * n),
+            me: worst / dim,
+            pme,
+            max_distance: worst.sqrt(),
+            sse,
+            out_of_focus,
+            needs_work,
+        }
+    }
+
+    /// Appends the reproduction of `fit` for samples start..end (the last sample excluded) to
+    /// `out`; the first point is exactly p_start.
+    pub(crate) fn reproduce(&mut self, fit: &SegmentFit, out: &mut Vec<Vec3>) {
+        let (a, b) = (fit.start, fit.end);
+        let Some(frame) = fit.frame else {
+            out.extend(std::iter::repeat_n(self.traj.point(a), b - a));
+            return;
+        };
+        self.align(a, b);
+        self.params(fit.primitive);
+        self.eval(fit.primitive);
+        out.push(self.traj.point(a));
+        out.extend(self.c[1..b - a].iter().map(|&c| frame.to_world(c)));
+    }
+}

@@ -1,0 +1,142 @@
+//! The area of focus (Section II-B): where any primitive of the set can go between two endpoints.
+
+use crate::Vec3;
+
+/// The region of the chord frame covered by all primitives of a set (and their mirror images when
+/// the set allows them), as the convex hull of densely sampled primitive points.
+///
+/// In 2D a chord-frame point (x, y) is tested against the hull directly. In 3D the fitted roll
+/// can turn a primitive to any angle about its chord, so the region is a solid of revolution: the
+/// point is tested as (x, sqrt(y^2 + z^2)) against the hull of the primitives' (x, +-r) profile.
+///
+/// The paper's boxFlag is raised when a sample of the segment lies outside this region widened by
+/// half the brush width.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FocusArea {
+    /// Hull vertices in counter-clockwise order.
+    hull: Vec<[f64; 2]>,
+    radial: bool,
+}
+
+impl FocusArea {
+    /// The hull of chord-frame `points`: of (x, y) in the plane, reflected about the chord too when
+    /// `mirror`; of the profile (x, +-sqrt(y^2 + z^2)) when `radial` (3D trajectories, fitted roll).
+    pub fn new(points: impl IntoIterator<Item = Vec3>, mirror: bool, radial: bool) -> Self {
+        let mut pts: Vec<[f64; 2]> = Vec::new();
+        for p in points {
+            let y = if radial {
+                (p.y * p.y + p.z * p.z).sqrt()
+            } else {
+                p.y
+            };
+            pts.push([p.x, y]);
+            if mirror || radial {
+                pts.push([p.x, -y]);
+            }
+        }
+        FocusArea {
+            hull: convex_hull(pts),
+            radial,
+        }
+    }
+
+    /// Hull vertices, counter-clockwise.
+    pub fn hull(&self) -> &[[f64; 2]] {
+        &self.hull
+    }
+
+    /// Whether the chord-frame point `q` lies within `margin` (chord-frame units) of the area.
+    pub fn contains(&self, q: Vec3, margin: f64) -> bool {
+        let p = if self.radial {
+            [q.x, (q.y * q.y + q.z * q.z).sqrt()]
+        } else {
+            [q.x, q.y]
+        };
+        let n = self.hull.len();
+        if n < 3 {
+            return self.hull.iter().any(|h| dist2(*h, p) <= margin * margin)
+                || (n == 2 && seg_dist2(self.hull[0], self.hull[1], p) <= margin * margin);
+        }
+        let mut inside = true;
+        for i in 0..n {
+            let (a, b) = (self.hull[i], self.hull[(i + 1) % n]);
+            if cross(a, b, p) < 0.0 {
+                inside = false;
+                break;
+            }
+        }
+        if inside {
+            return true;
+        }
+        (0..n).any(|i| seg_dist2(self.hull[i], self.hull[(i + 1) % n], p) <= margin * margin)
+    }
+}
+
+fn cross(o: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
+    (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
+}
+
+fn dist2(a: [f64; 2], b: [f64; 2]) -> f64 {
+    (a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)
+}
+
+fn seg_dist2(a: [f64; 2], b: [f64; 2], p: [f64; 2]) -> f64 {
+    let d = [b[0] - a[0], b[1] - a[1]];
+    let len2 = d[0] * d[0] + d[1] * d[1];
+    let t = if len2 > 0.0 {
+        (((p[0] - a[0]) * d[0] + (p[1] - a[1]) * d[1]) / len2).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    dist2([a[0] + t * d[0], a[1] + t * d[1]], p)
+}
+
+/// Andrew's monotone chain; counter-clockwise, without collinear points.
+fn convex_hull(mut pts: Vec<[f64; 2]>) -> Vec<[f64; 2]> {
+    pts.sort_by(|a, b| a[0].total_cmp(&b[0]).then(a[1].total_cmp(&b[1])));
+    pts.dedup();
+    if pts.len() < 3 {
+        return pts;
+    }
+    let mut hull: Vec<[f64; 2]> = Vec::with_capacity(2 * pts.len());
+    for pass in 0..2 {
+        let start = hull.len();
+        let iter: Box<dyn Iterator<Item = &[f64; 2]>> = if pass == 0 {
+            Box::new(pts.iter())
+        } else {
+            Box::new(pts.iter().rev())
+        };
+        for &p in iter {
+            while hull.len() >= start + 2 && cross(hull[hull.len() - 2], hull[hull.len() - 1], p) <= 0.0 {
+                hull.pop();
+            }
+            hull.push(p);
+        }
+        hull.pop();
+    }
+    hull
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn square_hull_and_margin() {
+        let pts = [(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0), (0.5, 0.5)]
+            .map(|(x, y)| Vec3::new(x, y, 0.0));
+        let f = FocusArea::new(pts, false, false);
+        assert_eq!(f.hull().len(), 4);
+        assert!(f.contains(Vec3::new(0.5, 0.5, 0.0), 0.0));
+        assert!(!f.contains(Vec3::new(1.2, 0.5, 0.0), 0.1));
+        assert!(f.contains(Vec3::new(1.2, 0.5, 0.0), 0.21));
+    }
+
+    #[test]
+    fn radial_area_is_symmetric() {
+        let pts = [(0.0, 0.0), (0.5, 0.4), (1.0, 0.0)].map(|(x, y)| Vec3::new(x, y, 0.0));
+        let f = FocusArea::new(pts, false, true);
+        assert!(f.contains(Vec3::new(0.5, 0.0, -0.3), 0.0));
+        assert!(!f.contains(Vec3::new(0.5, 0.0, -0.5), 0.05));
+    }
+}

@@ -1,0 +1,81 @@
+//! # decomp-core
+//!
+//! Reads a demonstrated trajectory (2D or 3D) as a sequence of movement primitives, after
+//! Soltoggio and Lemme, "Movement primitives as a robotic tool to interpret trajectories through
+//! learning-by-doing": start from one primitive fitted between the first and last sample, split at
+//! the point of maximum error, refit both sides, drop decomposition points that stop paying off,
+//! and stop when the primitive's brush says no feature is left.
+//!
+//! - [`PrimitiveSource`]: the trait a primitive set implements (five required methods).
+//! - [`Trajectory`]: validated input samples; [`Trajectory::from_csv_str`] reads CSV.
+//! - [`Decomposer`] / [`decompose`]: the solver, generic over the set, with [`Options`]
+//!   ([`Strategy`], [`Alignment`], [`StopRule`], [`Brush`]).
+//! - [`Decomposition`]: segments, reproduction and history; [`DecompositionRecord`] is its JSON form.
+//!
+//! ```
+//! use decomp_core::{decompose, Options, PrimitiveSource, Trajectory, Vec3};
+//!
+//! /// A set with only the straight line.
+//! struct Line;
+//! impl PrimitiveSource for Line {
+//!     fn name(&self) -> &str { "line" }
+//!     fn precision(&self) -> f64 { 0.05 }
+//!     fn len(&self) -> usize { 1 }
+//!     fn primitive_name(&self, _: usize) -> &str { "straight" }
+//!     fn eval_into(&self, _: usize, s: &[f64], out: &mut [Vec3]) {
+//!         for (o, &s) in out.iter_mut().zip(s) { *o = Vec3::new(s, 0.0, 0.0); }
+//!     }
+//! }
+//!
+//! // A triangle's three sides, ten samples each.
+//! let corners = [[0.0, 0.0], [4.0, 0.0], [2.0, 3.0], [0.0, 0.0]];
+//! let mut pts = vec![];
+//! for w in corners.windows(2) {
+//!     for k in 0..10 {
+//!         let f = k as f64 / 10.0;
+//!         pts.push([w[0][0] + f * (w[1][0] - w[0][0]), w[0][1] + f * (w[1][1] - w[0][1])]);
+//!     }
+//! }
+//! pts.push([0.0, 0.0]);
+//! let result = decompose(&Line, &Trajectory::from_xy(&pts)?, &Options::default())?;
+//! assert_eq!(result.decomposition_points(), vec![0, 10, 20, 30]);
+//! # Ok::<(), decomp_core::Error>(())
+//! ```
+
+mod acceptance;
+mod alignment;
+mod brush;
+pub mod csv;
+mod decomposer;
+mod decomposition;
+mod error;
+mod fit;
+mod focus;
+mod frame;
+mod paper;
+mod partition;
+mod prepared;
+mod primitive;
+mod record;
+mod strategy;
+mod trajectory;
+
+pub use acceptance::{Acceptance, Lateral, SegmentEvidence, StopRule};
+pub use alignment::Alignment;
+pub use brush::{Brush, SHORT_SIDE_FLOOR};
+pub use decomposer::{Decomposer, Options, decompose};
+pub use decomposition::{Decomposition, Segment, Termination};
+pub use error::{Error, Result};
+pub use fit::SegmentFit;
+pub use focus::FocusArea;
+pub use frame::ChordFrame;
+pub use prepared::PreparedSet;
+pub use primitive::PrimitiveSource;
+pub use record::{DecompositionRecord, SegmentRecord, TransformRecord};
+pub use strategy::Strategy;
+pub use trajectory::{BoundingBox, Trajectory};
+
+/// A point or vector in 3D; 2D data has z = 0.
+pub type Vec3 = nalgebra::Vector3<f64>;
+/// A 3x3 matrix.
+pub type Mat3 = nalgebra::Matrix3<f64>;

@@ -1,0 +1,126 @@
+//! Tables computed once per primitive set: dense samples, arc-length parametrisation, area of focus.
+
+use crate::{FocusArea, PrimitiveSource, Result, Vec3};
+
+/// Number of uniform parameters at which each primitive is tabulated.
+pub(crate) const DENSE: usize = 257;
+
+/// A primitive set's derived tables, computed once and shared by every fit.
+///
+/// For each primitive: `DENSE` points at uniform s (the polyline used for geometric distances
+/// to the brush) and their normalised cumulative arc length (to evaluate a primitive at a given
+/// fraction of its length, for [`Alignment::ArcLength`](crate::Alignment::ArcLength)). For the set:
+/// its [`FocusArea`] in the plane and about the chord (3D).
+#[derive(Debug, Clone)]
+pub struct PreparedSet {
+    pub(crate) dense: Vec<Vec<Vec3>>,
+    arc: Vec<Vec<f64>>,
+    planar: FocusArea,
+    radial: FocusArea,
+    pub(crate) mirror: bool,
+}
+
+impl PreparedSet {
+    /// Validates `source` and tabulates it.
+    pub fn new<S: PrimitiveSource + ?Sized>(source: &S) -> Result<Self> {
+        source.validate()?;
+        let dense: Vec<Vec<Vec3>> = (0..source.len()).map(|i| source.sample(i, DENSE)).collect();
+        let arc = dense
+            .iter()
+            .map(|pts| {
+                let mut acc = 0.0;
+                let mut s = vec![0.0];
+                for w in pts.windows(2) {
+                    acc += (w[1] - w[0]).norm();
+                    s.push(acc);
+                }
+                // A primitive spans a unit chord, so its length is at least 1.
+                s.iter_mut().for_each(|v| *v /= acc);
+                s
+            })
+            .collect();
+        let all = || dense.iter().flatten().copied();
+        let mirror = source.allows_mirror();
+        Ok(PreparedSet {
+            planar: FocusArea::new(all(), mirror, false),
+            radial: FocusArea::new(all(), mirror, true),
+            dense,
+            arc,
+            mirror,
+        })
+    }
+
+    /// The area of focus for trajectories of dimension `dim`.
+    pub fn focus(&self, dim: usize) -> &FocusArea {
+        if dim == 3 { &self.radial } else { &self.planar }
+    }
+
+    /// The parameter s at which primitive `i` has covered the fraction `u` of its arc length.
+    pub fn param_at_arc(&self, i: usize, u: f64) -> f64 {
+        let arc = &self.arc[i];
+        let j = arc.partition_point(|&v| v < u).clamp(1, DENSE - 1);
+        let (a0, a1) = (arc[j - 1], arc[j]);
+        let f = if a1 > a0 { ((u - a0) / (a1 - a0)).clamp(0.0, 1.0) } else { 0.0 };
+        ((j - 1) as f64 + f) / (DENSE - 1) as f64
+    }
+
+    /// Nearest point of primitive `i`'s dense polyline to the chord-frame point `q`: returns the
+    /// offset q - nearest and, for a planar curve, the side (+1 left of the direction of travel,
+    /// -1 right, 0 on the curve).
+    pub(crate) fn lateral(&self, i: usize, q: Vec3) -> (Vec3, f64) {
+        let pts = &self.dense[i];
+        let mut best = (f64::INFINITY, Vec3::zeros(), Vec3::x());
+        for w in pts.windows(2) {
+            let d = w[1] - w[0];
+            let len2 = d.norm_squared();
+            let t = if len2 > 0.0 { ((q - w[0]).dot(&d) / len2).clamp(0.0, 1.0) } else { 0.0 };
+            let o = q - (w[0] + d * t);
+            let n2 = o.norm_squared();
+            if n2 < best.0 {
+                best = (n2, o, d);
+            }
+        }
+        let (_, o, d) = best;
+        let side = (d.x * o.y - d.y * o.x).signum();
+        (o, if o.norm_squared() > 0.0 { side } else { 0.0 })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    struct Arc2;
+    impl PrimitiveSource for Arc2 {
+        fn name(&self) -> &str {
+            "arc"
+        }
+        fn precision(&self) -> f64 {
+            0.1
+        }
+        fn len(&self) -> usize {
+            1
+        }
+        fn primitive_name(&self, _: usize) -> &str {
+            "quadratic speed line"
+        }
+        fn eval_into(&self, _: usize, s: &[f64], out: &mut [Vec3]) {
+            for (o, &s) in out.iter_mut().zip(s) {
+                *o = Vec3::new(s * s, 0.0, 0.0);
+            }
+        }
+    }
+
+    #[test]
+    fn arc_parameter_inverts_speed() {
+        let p = PreparedSet::new(&Arc2).unwrap();
+        // x = s^2 and arc length = x, so u = s^2.
+        for u in [0.0, 0.09, 0.25, 0.64, 1.0] {
+            let s = p.param_at_arc(0, u);
+            assert!((s - f64::sqrt(u)).abs() < 2e-3, "u {u} s {s}");
+        }
+        let (o, side) = p.lateral(0, Vec3::new(0.5, -0.2, 0.0));
+        assert!((o - Vec3::new(0.0, -0.2, 0.0)).norm() < 1e-12);
+        assert_eq!(side, -1.0);
+    }
+}

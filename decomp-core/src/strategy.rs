@@ -1,0 +1,33 @@
+//! The decomposition strategies.
+
+use serde::{Deserialize, Serialize};
+
+/// How the solver searches for decomposition points.
+///
+/// All strategies share one fitting path ([`SegmentFit`](crate::SegmentFit)) and one stop test
+/// ([`Acceptance`](crate::Acceptance)); they differ in how they choose where to split.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+#[non_exhaustive]
+pub enum Strategy {
+    /// The paper's greedy loop: Algorithms 1-3 (Section II and Appendix B).
+    #[default]
+    Paper,
+}
+
+impl Strategy {
+    /// All strategies.
+    pub const ALL: [Strategy; 1] = [Strategy::Paper];
+
+    /// The strategy's name: `paper`.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Strategy::Paper => "paper",
+        }
+    }
+
+    /// Parses [`Strategy::as_str`].
+    pub fn from_name(name: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|s| s.as_str() == name)
+    }
+}
