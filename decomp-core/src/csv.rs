@@ -91,8 +91,20 @@ impl Trajectory {
                     let numeric = f.iter().all(|(_, s)| s.parse::<f64>().is_ok());
                     let c = if numeric {
                         match f.len() {
-                            2 => Columns { x: 0, y: 1, z: None, t: None, width: 2 },
-                            3 => Columns { x: 0, y: 1, z: Some(2), t: None, width: 3 },
+                            2 => Columns {
+                                x: 0,
+                                y: 1,
+                                z: None,
+                                t: None,
+                                width: 2,
+                            },
+                            3 => Columns {
+                                x: 0,
+                                y: 1,
+                                z: Some(2),
+                                t: None,
+                                width: 3,
+                            },
                             n => {
                                 return Err(Error::Parse {
                                     line: line_no,
@@ -209,9 +221,29 @@ mod tests {
         let e = Trajectory::from_csv_str("").unwrap_err();
         assert!(e.to_string().contains("empty"), "{e}");
         let e = Trajectory::from_csv_str("x,y,t\n0,0,1\n1,1,1\n").unwrap_err();
-        assert!(matches!(e, Error::Parse { line: 3, column: 5, .. }), "{e}");
+        assert!(
+            matches!(
+                e,
+                Error::Parse {
+                    line: 3,
+                    column: 5,
+                    ..
+                }
+            ),
+            "{e}"
+        );
         let e = Trajectory::from_csv_str("x,y\n0,inf\n1,1\n").unwrap_err();
-        assert!(matches!(e, Error::Parse { line: 2, column: 3, .. }), "{e}");
+        assert!(
+            matches!(
+                e,
+                Error::Parse {
+                    line: 2,
+                    column: 3,
+                    ..
+                }
+            ),
+            "{e}"
+        );
         let e = Trajectory::from_csv_str("1,2,3,4\n").unwrap_err();
         assert!(e.to_string().contains("4 columns"), "{e}");
     }

@@ -144,7 +144,14 @@ impl<'s, S: PrimitiveSource + ?Sized> Decomposer<'s, S> {
             Some(a) => a,
             None => &o.stop_rule,
         };
-        let mut fitter = Fitter::new(source, &self.prepared, trajectory, o.alignment, acceptance, brush);
+        let mut fitter = Fitter::new(
+            source,
+            &self.prepared,
+            trajectory,
+            o.alignment,
+            acceptance,
+            brush,
+        );
         let cap = o.max_iterations.unwrap_or(4 * trajectory.len() + 100);
         let run = match o.strategy {
             Strategy::Paper => paper::run(&mut fitter, cap),
@@ -217,5 +224,7 @@ pub fn decompose<S: PrimitiveSource + ?Sized>(
     trajectory: &Trajectory,
     options: &Options,
 ) -> Result<Decomposition> {
-    Decomposer::new(source)?.options(*options).decompose(trajectory)
+    Decomposer::new(source)?
+        .options(*options)
+        .decompose(trajectory)
 }

@@ -186,7 +186,8 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
     fn fit_chord(&mut self, a: usize, b: usize, frame: ChordFrame) -> SegmentFit {
         let planar = self.traj.dim() == 2;
         self.q.clear();
-        self.q.extend((a..=b).map(|k| frame.to_chord(self.traj.point(k))));
+        self.q
+            .extend((a..=b).map(|k| frame.to_chord(self.traj.point(k))));
         self.align(a, b);
         // Choose the primitive (and mirror or roll) of least squared error in the chord frame.
         let mut best = (f64::INFINITY, 0usize, false, 0.0f64);
@@ -224,7 +225,14 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
 
     /// Errors, focus and stop test of primitive `i` placed by `frame` on [a, b]; expects
     /// `self.c` to hold the primitive at the segment's parameters.
-    fn evaluate(&mut self, a: usize, b: usize, i: usize, frame: ChordFrame, planar: bool) -> SegmentFit {
+    fn evaluate(
+        &mut self,
+        a: usize,
+        b: usize,
+        i: usize,
+        frame: ChordFrame,
+        planar: bool,
+    ) -> SegmentFit {
         let focus = self.prepared.focus(self.traj.dim());
         let margin = self.brush / 2.0 / frame.scale;
         let (mut sse, mut worst, mut pme) = (0.0, 0.0, a);
@@ -233,7 +241,11 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
         self.errors.clear();
         for (j, k) in (a..=b).enumerate() {
             let p = self.traj.point(k);
-            let x_hat = if k == a || k == b { p } else { frame.to_world(self.c[j]) };
+            let x_hat = if k == a || k == b {
+                p
+            } else {
+                frame.to_world(self.c[j])
+            };
             let e = (p - x_hat).norm_squared();
             sse += e;
             if e > worst {

@@ -110,7 +110,10 @@ mod tests {
     fn round_trip_3d_with_roll_and_mirror() {
         let a = Vec3::new(1.0, -2.0, 0.5);
         let b = Vec3::new(-0.3, 4.0, 2.0);
-        let f = ChordFrame::between(3, a, b).unwrap().rolled(0.7).mirror(true);
+        let f = ChordFrame::between(3, a, b)
+            .unwrap()
+            .rolled(0.7)
+            .mirror(true);
         assert!((f.to_world(Vec3::zeros()) - a).norm() < 1e-12);
         assert!((f.to_world(Vec3::x()) - b).norm() < 1e-12);
         let p = Vec3::new(0.2, 0.3, -0.4);

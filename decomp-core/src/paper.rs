@@ -67,10 +67,12 @@ pub(crate) fn run<S: PrimitiveSource + ?Sized>(fitter: &mut Fitter<'_, S>, cap: 
 fn find_segment_to_improve(p: &Partition, settled: &HashSet<(usize, usize)>) -> Option<usize> {
     let mut best: Option<(usize, f64)> = None;
     for (i, f) in p.fits.iter().enumerate() {
-        if f.needs_work && f.splittable() && !settled.contains(&(f.start, f.end)) {
-            if best.is_none_or(|(_, me)| f.me > me) {
-                best = Some((i, f.me));
-            }
+        if f.needs_work
+            && f.splittable()
+            && !settled.contains(&(f.start, f.end))
+            && best.is_none_or(|(_, me)| f.me > me)
+        {
+            best = Some((i, f.me));
         }
     }
     best.map(|(i, _)| i)

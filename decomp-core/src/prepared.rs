@@ -60,7 +60,11 @@ impl PreparedSet {
         let arc = &self.arc[i];
         let j = arc.partition_point(|&v| v < u).clamp(1, DENSE - 1);
         let (a0, a1) = (arc[j - 1], arc[j]);
-        let f = if a1 > a0 { ((u - a0) / (a1 - a0)).clamp(0.0, 1.0) } else { 0.0 };
+        let f = if a1 > a0 {
+            ((u - a0) / (a1 - a0)).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
         ((j - 1) as f64 + f) / (DENSE - 1) as f64
     }
 
@@ -73,7 +77,11 @@ impl PreparedSet {
         for w in pts.windows(2) {
             let d = w[1] - w[0];
             let len2 = d.norm_squared();
-            let t = if len2 > 0.0 { ((q - w[0]).dot(&d) / len2).clamp(0.0, 1.0) } else { 0.0 };
+            let t = if len2 > 0.0 {
+                ((q - w[0]).dot(&d) / len2).clamp(0.0, 1.0)
+            } else {
+                0.0
+            };
             let o = q - (w[0] + d * t);
             let n2 = o.norm_squared();
             if n2 < best.0 {

@@ -99,12 +99,18 @@ impl Trajectory {
 
     /// A 2D trajectory from `[x, y]` pairs.
     pub fn from_xy(points: &[[f64; 2]]) -> Result<Self> {
-        Self::new(2, points.iter().map(|p| Vec3::new(p[0], p[1], 0.0)).collect())
+        Self::new(
+            2,
+            points.iter().map(|p| Vec3::new(p[0], p[1], 0.0)).collect(),
+        )
     }
 
     /// A 3D trajectory from `[x, y, z]` triples.
     pub fn from_xyz(points: &[[f64; 3]]) -> Result<Self> {
-        Self::new(3, points.iter().map(|p| Vec3::new(p[0], p[1], p[2])).collect())
+        Self::new(
+            3,
+            points.iter().map(|p| Vec3::new(p[0], p[1], p[2])).collect(),
+        )
     }
 
     /// A trajectory from rows of 2 or 3 coordinates each; all rows must have the same length.

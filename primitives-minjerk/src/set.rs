@@ -1,0 +1,240 @@
+//! Minimum-jerk primitive sets: the paper's 7 and 51, and user-defined ones from RON.
+
+use std::path::Path;
+
+use serde::{Deserialize, Serialize};
+
+use crate::{Error, MinJerkCurve, Result};
+use decomp_core::{PrimitiveSource, Vec3};
+
+fn default_time() -> f64 {
+    0.5
+}
+
+fn default_true() -> bool {
+    true
+}
+
+/// One via-point of a set description: the primitive through (x, y[, z]) at time t.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ViaPoint {
+    /// Chord-frame x of the via-point (the chord runs from 0 to 1).
+    pub x: f64,
+    /// Chord-frame y of the via-point.
+    pub y: f64,
+    /// Chord-frame z of the via-point (3D sets).
+    #[serde(default)]
+    pub z: f64,
+    /// Via time in (0, 1); the paper's sets use 0.5.
+    #[serde(default = "default_time")]
+    pub t: f64,
+}
+
+/// A grid of via-points: every combination of `x` and `y`, all at time `t`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ViaGrid {
+    /// Via-point x values.
+    pub x: Vec<f64>,
+    /// Via-point y values.
+    pub y: Vec<f64>,
+    /// Via time in (0, 1).
+    #[serde(default = "default_time")]
+    pub t: f64,
+}
+
+/// A minimum-jerk set as written in a RON file.
+///
+/// ```ron
+/// MinJerkSpec(
+///     name: "my-set",
+///     precision: 0.04,
+///     straight: true,            // include the straight line (default true)
+///     mirror: false,             // also allow reflections about the chord (default false)
+///     via_points: [(x: 0.5, y: 0.3), (x: 0.4, y: -0.2, t: 0.45)],
+///     grid: Some((x: [0.3, 0.7], y: [0.15])),
+/// )
+/// ```
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MinJerkSpec {
+    /// The set's name.
+    pub name: String,
+    /// Brush width as a fraction of the drawing area (Section II-B).
+    pub precision: f64,
+    /// Whether the straight line (via-point (0.5, 0) at t = 0.5) is the first primitive.
+    #[serde(default = "default_true")]
+    pub straight: bool,
+    /// Whether mirror images about the chord are members too.
+    #[serde(default)]
+    pub mirror: bool,
+    /// Explicit via-points.
+    #[serde(default)]
+    pub via_points: Vec<ViaPoint>,
+    /// A grid of via-points, added after the explicit ones.
+    #[serde(default)]
+    pub grid: Option<ViaGrid>,
+}
+
+/// A set of minimum-jerk via-point primitives (the paper's Appendix A).
+///
+/// ```
+/// use decomp_core::PrimitiveSource;
+/// let set = primitives_minjerk::builtin("minjerk-7")?;
+/// assert_eq!((set.len(), set.precision()), (7, 0.05));
+/// assert_eq!(set.primitive_name(0), "straight");
+/// let custom = primitives_minjerk::MinJerkSet::from_ron_str(
+///     r#"(name: "two", precision: 0.1, via_points: [(x: 0.5, y: 0.2)])"#)?;
+/// assert_eq!(custom.primitive_name(1), "via(0.50,+0.20)");
+/// # Ok::<(), primitives_minjerk::Error>(())
+/// ```
+#[derive(Debug, Clone, PartialEq)]
+pub struct MinJerkSet {
+    name: String,
+    precision: f64,
+    mirror: bool,
+    dim: usize,
+    curves: Vec<MinJerkCurve>,
+    names: Vec<String>,
+}
+
+fn via_name(v: &ViaPoint) -> String {
+    let mut s = format!("via({:.2},{:+.2}", v.x, v.y);
+    if v.z != 0.0 {
+        s += &format!(",{:+.2}", v.z);
+    }
+    s.push(')');
+    if v.t != 0.5 {
+        s += &format!("@{:.2}", v.t);
+    }
+    s
+}
+
+impl MinJerkSet {
+    /// Builds the set a description asks for.
+    pub fn from_spec(spec: &MinJerkSpec) -> Result<Self> {
+        let invalid = |message: String| Error::InvalidSpec {
+            set: spec.name.clone(),
+            message,
+        };
+        let mut vias = Vec::new();
+        if spec.straight {
+            vias.push(ViaPoint {
+                x: 0.5,
+                y: 0.0,
+                z: 0.0,
+                t: 0.5,
+            });
+        }
+        vias.extend(spec.via_points.iter().copied());
+        if let Some(g) = &spec.grid {
+            for &x in &g.x {
+                for &y in &g.y {
+                    vias.push(ViaPoint {
+                        x,
+                        y,
+                        z: 0.0,
+                        t: g.t,
+                    });
+                }
+            }
+        }
+        if vias.is_empty() {
+            return Err(invalid(
+                "no primitives: give via_points, a grid or straight: true".into(),
+            ));
+        }
+        let mut curves = Vec::with_capacity(vias.len());
+        let mut names: Vec<String> = Vec::with_capacity(vias.len());
+        for (i, v) in vias.iter().enumerate() {
+            let curve = MinJerkCurve::new(Vec3::new(v.x, v.y, v.z), v.t).map_err(|e| match e {
+                Error::InvalidSpec { message, .. } => invalid(format!("via-point {i}: {message}")),
+                other => other,
+            })?;
+            let name = if spec.straight && i == 0 {
+                "straight".to_string()
+            } else {
+                via_name(v)
+            };
+            if names.contains(&name) {
+                return Err(invalid(format!("via-point {i} repeats `{name}`")));
+            }
+            names.push(name);
+            curves.push(curve);
+        }
+        let dim = if vias.iter().any(|v| v.z != 0.0) {
+            3
+        } else {
+            2
+        };
+        let set = MinJerkSet {
+            name: spec.name.clone(),
+            precision: spec.precision,
+            mirror: spec.mirror,
+            dim,
+            curves,
+            names,
+        };
+        set.validate()?;
+        Ok(set)
+    }
+
+    /// Parses a RON description ([`MinJerkSpec`]) and builds the set.
+    pub fn from_ron_str(text: &str) -> Result<Self> {
+        let spec: MinJerkSpec = ron::from_str(text).map_err(|e| Error::Ron {
+            line: e.span.start.line,
+            column: e.span.start.col,
+            message: e.code.to_string(),
+        })?;
+        Self::from_spec(&spec)
+    }
+
+    /// Reads and builds the set described in a RON file.
+    pub fn from_ron_file(path: impl AsRef<Path>) -> Result<Self> {
+        let path = path.as_ref();
+        let text = std::fs::read_to_string(path).map_err(|e| Error::Io {
+            path: path.display().to_string(),
+            message: e.to_string(),
+        })?;
+        Self::from_ron_str(&text)
+    }
+
+    /// The curves, in order.
+    pub fn curves(&self) -> &[MinJerkCurve] {
+        &self.curves
+    }
+}
+
+impl PrimitiveSource for MinJerkSet {
+    fn name(&self) -> &str {
+        &self.name
+    }
+
+    fn precision(&self) -> f64 {
+        self.precision
+    }
+
+    fn len(&self) -> usize {
+        self.curves.len()
+    }
+
+    fn primitive_name(&self, index: usize) -> &str {
+        &self.names[index]
+    }
+
+    fn eval_into(&self, index: usize, s: &[f64], out: &mut [Vec3]) {
+        let c = &self.curves[index];
+        for (o, &t) in out.iter_mut().zip(s) {
+            *o = c.position_fast(t);
+        }
+    }
+
+    fn dim(&self) -> usize {
+        self.dim
+    }
+
+    fn allows_mirror(&self) -> bool {
+        self.mirror
+    }
+}
