@@ -1,0 +1,178 @@
+//! `decomp decompose`: one trajectory, one set, one strategy.
+
+use std::path::PathBuf;
+
+use clap::{Args, ValueEnum};
+use decomp_core::{
+    Alignment, Brush, Decomposer, Decomposition, Options, StopRule, Strategy, Trajectory,
+};
+
+use crate::error::{CliError, CliResult, display};
+use crate::io::{read_trajectory, write_atomic};
+use crate::render::{Panel, svg};
+use crate::sets::{BoxedSet, resolve};
+use crate::summary::summary;
+
+/// Search strategy.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum StrategyArg {
+    /// The paper's greedy loop (Algorithms 1-3).
+    Paper,
+}
+
+/// Sample-to-primitive pairing.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum AlignArg {
+    /// Equal normalised time (the paper's Appendix A).
+    Time,
+    /// Equal normalised arc length.
+    Arclength,
+}
+
+/// Stop test.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum StopArg {
+    /// Needs work while the demonstration crosses the brush band from one side to the other.
+    Crossing,
+    /// Needs work while any sample lies outside the brush band.
+    Band,
+}
+
+/// Options shared by every command that decomposes.
+#[derive(Debug, Clone, Args)]
+pub struct SolveArgs {
+    /// Primitive set: a built-in name (minjerk-51, minjerk-7) or the path of a RON file.
+    #[arg(long, default_value = "minjerk-51", value_name = "NAME|PATH")]
+    pub set: String,
+    /// Search strategy.
+    #[arg(long, value_enum, default_value_t = StrategyArg::Paper)]
+    pub strategy: StrategyArg,
+    /// How samples are paired with primitive points.
+    #[arg(long, value_enum, default_value_t = AlignArg::Time)]
+    pub align: AlignArg,
+    /// The stop test.
+    #[arg(long, value_enum, default_value_t = StopArg::Crossing)]
+    pub stop_rule: StopArg,
+    /// Overrides the set's precision (brush width as a fraction of the drawing area).
+    #[arg(long, value_name = "F")]
+    pub precision: Option<f64>,
+    /// Shortest side of the drawing area, input units (default: from the bounding box).
+    #[arg(long, value_name = "LEN", conflicts_with = "brush")]
+    pub drawing_area: Option<f64>,
+    /// Brush width in input units (overrides precision and drawing area).
+    #[arg(long, value_name = "W")]
+    pub brush: Option<f64>,
+}
+
+impl SolveArgs {
+    /// The solver options these flags ask for.
+    pub fn options(&self) -> Options {
+        let mut o = Options::default();
+        o.strategy = match self.strategy {
+            StrategyArg::Paper => Strategy::Paper,
+        };
+        o.alignment = match self.align {
+            AlignArg::Time => Alignment::Time,
+            AlignArg::Arclength => Alignment::ArcLength,
+        };
+        o.stop_rule = match self.stop_rule {
+            StopArg::Crossing => StopRule::Crossing,
+            StopArg::Band => StopRule::Band,
+        };
+        o.precision = self.precision;
+        o.brush = match (self.brush, self.drawing_area) {
+            (Some(w), _) => Brush::Width(w),
+            (None, Some(side)) => Brush::DrawingArea(side),
+            (None, None) => Brush::Auto,
+        };
+        o
+    }
+
+    /// The chosen set.
+    pub fn set(&self) -> CliResult<BoxedSet> {
+        resolve(&self.set)
+    }
+}
+
+/// Runs the solver, turning its errors into messages about `label`.
+pub fn solve(
+    set: &BoxedSet,
+    options: Options,
+    traj: &Trajectory,
+    label: &str,
+) -> CliResult<Decomposition> {
+    let d =
+        Decomposer::new(set).map_err(|e| CliError::input(format!("set {}: {e}", set.name())))?;
+    d.options(options)
+        .decompose(traj)
+        .map_err(|e| CliError::input(format!("{label}: {e}")))
+}
+
+/// `decomp decompose` arguments.
+#[derive(Debug, Clone, Args)]
+#[command(after_help = "Examples:
+  decomp decompose letter.csv
+  decomp decompose letter.csv --set minjerk-7 --json result.json --svg result.svg
+  cat letter.csv | decomp decompose - --json - > result.json")]
+pub struct DecomposeArgs {
+    /// Input CSV (header x,y or x,y,z, optional t; or 2-3 numbers per line); `-` reads stdin.
+    pub input: PathBuf,
+    #[command(flatten)]
+    pub solve: SolveArgs,
+    /// Writes the result as JSON to this path (`-` for stdout; the summary then goes to stderr).
+    #[arg(long, value_name = "PATH")]
+    pub json: Option<PathBuf>,
+    /// Writes a picture of the decomposition as SVG.
+    #[arg(long, value_name = "PATH")]
+    pub svg: Option<PathBuf>,
+}
+
+/// The result as pretty JSON (the schema in the README).
+pub fn to_json(r: &Decomposition) -> CliResult<String> {
+    serde_json::to_string_pretty(&r.to_record())
+        .map(|s| s + "\n")
+        .map_err(|e| CliError::runtime(e.to_string()))
+}
+
+/// Runs `decomp decompose`.
+pub fn run(args: &DecomposeArgs) -> CliResult {
+    let traj = read_trajectory(&args.input)?;
+    let set = args.solve.set()?;
+    let label = display(&args.input);
+    let result = solve(&set, args.solve.options(), &traj, &label)?;
+    // Render everything before writing anything, so an error leaves no file behind.
+    let json = args.json.as_ref().map(|_| to_json(&result)).transpose()?;
+    let picture = match &args.svg {
+        Some(_) => Some(svg(
+            &[Panel {
+                title: format!(
+                    "{label} | {} | {} segments",
+                    result.set,
+                    result.segments.len()
+                ),
+                demonstration: traj.points(),
+                result: &result,
+            }],
+            1,
+            (640, 480),
+        )?),
+        None => None,
+    };
+    let text = summary(&label, &result);
+    let json_to_stdout = args.json.as_deref() == Some(std::path::Path::new("-"));
+    if json_to_stdout {
+        eprint!("{text}");
+    } else {
+        print!("{text}");
+    }
+    if let (Some(path), Some(j)) = (&args.json, json) {
+        write_atomic(path, j.as_bytes())?;
+    }
+    if let (Some(path), Some(p)) = (&args.svg, picture) {
+        write_atomic(path, p.as_bytes())?;
+        if !json_to_stdout {
+            println!("picture: {}", display(path));
+        }
+    }
+    Ok(())
+}

@@ -1,0 +1,67 @@
+//! `decomp demo`: the paper's method on real handwriting, with both of the paper's sets.
+
+use std::path::PathBuf;
+
+use clap::Args;
+use decomp_core::{Options, Trajectory};
+
+use crate::decompose::solve;
+use crate::error::{CliError, CliResult, display};
+use crate::io::write_atomic;
+use crate::render::{Panel, svg};
+use crate::sets::resolve;
+use crate::summary::summary;
+
+/// The built-in samples: (label, CSV text). Sources and licenses: `cli/demo/NOTICE.md`.
+pub const SAMPLES: [(&str, &str); 2] = [
+    (
+        "UCI character 'a' (a_01)",
+        include_str!("../demo/uci_a_01.csv"),
+    ),
+    (
+        "pbdlib letter 'S' (S_demo01)",
+        include_str!("../demo/pbdlib_S_demo01.csv"),
+    ),
+];
+
+/// `decomp demo` arguments.
+#[derive(Debug, Clone, Args)]
+#[command(after_help = "Examples:
+  decomp demo
+  decomp demo --out /tmp/demo.svg")]
+pub struct DemoArgs {
+    /// Where to write the picture.
+    #[arg(long, default_value = "decomp-demo.svg", value_name = "PATH")]
+    pub out: PathBuf,
+}
+
+/// Runs the demo: every sample with minjerk-7 and minjerk-51, the paper's loop.
+pub fn run(args: &DemoArgs) -> CliResult {
+    let mut trajectories = Vec::new();
+    for (label, text) in SAMPLES {
+        let t = Trajectory::from_csv_str(text)
+            .map_err(|e| CliError::runtime(format!("built-in sample {label}: {e}")))?;
+        trajectories.push((label, t));
+    }
+    let sets = [resolve("minjerk-7")?, resolve("minjerk-51")?];
+    let mut results = Vec::new();
+    for (label, traj) in &trajectories {
+        for set in &sets {
+            let r = solve(set, Options::default(), traj, label)?;
+            print!("{}", summary(label, &r));
+            results.push((label, traj, r));
+        }
+    }
+    let panels: Vec<Panel<'_>> = results
+        .iter()
+        .map(|(label, traj, r)| Panel {
+            title: format!("{label} | {} | {} segments", r.set, r.segments.len()),
+            demonstration: traj.points(),
+            result: r,
+        })
+        .collect();
+    let picture = svg(&panels, sets.len(), (480, 400))?;
+    write_atomic(&args.out, picture.as_bytes())?;
+    println!("picture: {}", display(&args.out));
+    Ok(())
+}

@@ -1,0 +1,54 @@
+//! The short human summary of a decomposition.
+
+use decomp_core::{Decomposition, Termination};
+
+/// A few lines: input, set and brush, then totals, then one line per segment.
+pub fn summary(label: &str, r: &Decomposition) -> String {
+    let mut s = format!(
+        "{label}: {} samples, {}D | set {} (precision {}, brush {:.4}) | strategy {}, {} alignment, {} stop test\n",
+        r.samples(),
+        r.dim,
+        r.set,
+        r.precision,
+        r.brush,
+        r.strategy.as_str(),
+        r.alignment.name(),
+        r.stop_rule,
+    );
+    let ratio = if r.brush > 0.0 {
+        r.max_error / r.brush
+    } else {
+        0.0
+    };
+    s += &format!(
+        "  {} segments, max error {:.4} ({:.2} brush), rmse {:.4}, {} iterations, {}\n",
+        r.segments.len(),
+        r.max_error,
+        ratio,
+        r.rmse,
+        r.iterations,
+        r.termination.as_str()
+    );
+    if r.termination != Termination::Converged {
+        s += "  warning: the solver stopped before converging; the result is its last state\n";
+    }
+    s += &format!(
+        "  {:>3}  {:>11}  {:<22} {:>10}\n",
+        "#", "samples", "primitive", "max error"
+    );
+    for (i, seg) in r.segments.iter().enumerate() {
+        s += &format!(
+            "  {:>3}  {:>11}  {:<22} {:>10.4}{}\n",
+            i + 1,
+            format!("{}..{}", seg.start, seg.end),
+            seg.primitive_name,
+            seg.max_error,
+            if seg.accepted {
+                ""
+            } else {
+                "  (not accepted by the stop test)"
+            }
+        );
+    }
+    s
+}
