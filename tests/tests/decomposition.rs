@@ -1,0 +1,190 @@
+//! End-to-end behaviour of the solver with the paper's minimum-jerk sets.
+
+use decomp_core::{
+    Decomposer, Options, PrimitiveSource, StopRule, Strategy, Termination, Trajectory, Vec3,
+    decompose,
+};
+use decomp_tests::{assert_well_formed, chain};
+use primitives_minjerk::builtin;
+
+fn s51() -> primitives_minjerk::MinJerkSet {
+    builtin("minjerk-51").unwrap()
+}
+
+#[test]
+fn three_known_primitives_give_a_well_formed_result() {
+    let set = s51();
+    let parts = [(7, [1.0, 0.2]), (33, [0.3, -1.1]), (0, [-0.9, -0.4])];
+    let (traj, truth) = chain(&set, [0.0, 0.0], &parts, 100);
+    assert_eq!(traj.len(), 301);
+    assert_eq!(truth, vec![0, 100, 200, 300]);
+    for rule in StopRule::ALL {
+        let r = Decomposer::new(&set)
+            .unwrap()
+            .stop_rule(rule)
+            .decompose(&traj)
+            .unwrap();
+        assert_well_formed(&traj, &r);
+        assert_eq!(r.set, "minjerk-51");
+        assert_eq!(r.strategy, Strategy::Paper);
+        assert!(
+            r.segments.len() >= 2,
+            "{rule:?}: one primitive cannot draw three"
+        );
+    }
+}
+
+#[test]
+fn a_single_primitive_is_recovered_exactly_in_any_pose() {
+    let set = s51();
+    for i in [0, 5, 17, 42, 50] {
+        for (angle, scale) in [(0.0, 1.0), (2.5, 0.01), (-1.0, 80.0)] {
+            let (s, c) = f64::sin_cos(angle);
+            let chord = [scale * c, scale * s];
+            let (traj, _) = chain(&set, [3.0, -2.0], &[(i, chord)], 150);
+            let r = decompose(&set, &traj, &Options::default()).unwrap();
+            assert_well_formed(&traj, &r);
+            assert_eq!(
+                r.segments.len(),
+                1,
+                "primitive {i} angle {angle} scale {scale}"
+            );
+            assert_eq!(r.segments[0].primitive, i);
+            assert!(r.max_error < 1e-9 * scale);
+            assert_eq!(r.termination, Termination::Converged);
+        }
+    }
+}
+
+#[test]
+fn three_d_input_fits_the_roll_about_the_chord() {
+    // A 2D primitive tilted out of the plane: rotate the chord frame about the chord by 0.8 rad.
+    let set = s51();
+    let a = Vec3::new(1.0, 2.0, 3.0);
+    let b = Vec3::new(2.0, 1.5, 4.5);
+    let frame = decomp_core::ChordFrame::between(3, a, b)
+        .unwrap()
+        .rolled(0.8);
+    let pts: Vec<Vec3> = set
+        .sample(23, 120)
+        .iter()
+        .map(|p| frame.to_world(*p))
+        .collect();
+    let traj = Trajectory::new(3, pts).unwrap();
+    let r = decompose(&set, &traj, &Options::default()).unwrap();
+    assert_well_formed(&traj, &r);
+    assert_eq!(r.dim, 3);
+    assert_eq!(r.segments.len(), 1);
+    assert_eq!(r.segments[0].primitive, 23);
+    assert!(r.max_error < 1e-9, "max error {}", r.max_error);
+    let f = r.segments[0].frame.unwrap();
+    assert!((f.rotation - frame.rotation).norm() < 1e-9);
+}
+
+#[test]
+fn closed_loop_is_split_not_divided_by_zero() {
+    // A circle whose first and last samples coincide: the whole chord is zero.
+    let pts: Vec<[f64; 2]> = (0..=200)
+        .map(|k| {
+            let a = std::f64::consts::TAU * k as f64 / 200.0;
+            [a.cos(), a.sin()]
+        })
+        .collect();
+    let mut pts = pts;
+    pts[200] = pts[0];
+    let traj = Trajectory::from_xy(&pts).unwrap();
+    for set in [builtin("minjerk-7").unwrap(), s51()] {
+        for rule in StopRule::ALL {
+            let r = Decomposer::new(&set)
+                .unwrap()
+                .stop_rule(rule)
+                .decompose(&traj)
+                .unwrap();
+            assert_well_formed(&traj, &r);
+            assert!(r.segments.len() >= 2);
+            assert!(r.segments.iter().all(|s| s.frame.is_some()));
+            // A circle is drawn by a few arcs: no segment is far from the demonstration.
+            assert!(
+                r.max_error < 0.5,
+                "{} {rule:?}: {}",
+                set.name(),
+                r.max_error
+            );
+        }
+    }
+}
+
+#[test]
+fn repeated_samples_are_legal() {
+    // Duplicates at the start (as in pbdlib files), in the middle, and a dwell at the end.
+    let mut pts = vec![[0.0, 0.0], [0.0, 0.0], [0.0, 0.0]];
+    for k in 1..=50 {
+        let x = k as f64 / 50.0;
+        pts.push([x, 0.3 * (std::f64::consts::PI * x).sin()]);
+        if k == 25 {
+            pts.push(pts[pts.len() - 1]);
+        }
+    }
+    for _ in 0..5 {
+        pts.push([1.0, 0.0]);
+    }
+    let traj = Trajectory::from_xy(&pts).unwrap();
+    for align in [
+        decomp_core::Alignment::Time,
+        decomp_core::Alignment::ArcLength,
+    ] {
+        let r = Decomposer::new(&s51())
+            .unwrap()
+            .alignment(align)
+            .decompose(&traj)
+            .unwrap();
+        assert_well_formed(&traj, &r);
+    }
+    // Every sample the same point: one dwell, exact.
+    let still = Trajectory::from_xy(&[[2.0, 1.0]; 10]).unwrap();
+    let r = decompose(&s51(), &still, &Options::default()).unwrap();
+    assert_well_formed(&still, &r);
+    assert_eq!(r.max_error, 0.0);
+}
+
+#[test]
+fn boxed_dyn_sets_give_identical_results() {
+    let set = s51();
+    let parts = [(12, [1.0, 0.5]), (40, [0.7, -1.0])];
+    let (traj, _) = chain(&set, [0.0, 0.0], &parts, 80);
+    let concrete = decompose(&set, &traj, &Options::default()).unwrap();
+    let boxed: Box<dyn PrimitiveSource> = Box::new(s51());
+    let dynamic = decompose(&boxed, &traj, &Options::default()).unwrap();
+    let by_ref: &dyn PrimitiveSource = &set;
+    let unsized_ = decompose(by_ref, &traj, &Options::default()).unwrap();
+    assert_eq!(concrete, dynamic);
+    assert_eq!(concrete, unsized_);
+}
+
+#[test]
+fn iteration_cap_is_reported() {
+    let set = s51();
+    let parts = [(12, [1.0, 0.5]), (40, [0.7, -1.0]), (3, [-1.0, 0.2])];
+    let (traj, _) = chain(&set, [0.0, 0.0], &parts, 80);
+    let mut o = Options::default();
+    o.max_iterations = Some(1);
+    o.stop_rule = StopRule::Band;
+    let r = decompose(&set, &traj, &o).unwrap();
+    assert_eq!(r.termination, Termination::IterationCap);
+    assert_eq!(r.iterations, 1);
+    assert_well_formed(&traj, &r);
+}
+
+#[test]
+fn a_3d_set_refuses_a_2d_trajectory() {
+    let set = primitives_minjerk::MinJerkSet::from_ron_str(
+        "(name: \"tilted\", precision: 0.05, via_points: [(x: 0.5, y: 0.1, z: 0.2)])",
+    )
+    .unwrap();
+    let traj = Trajectory::from_xy(&[[0.0, 0.0], [1.0, 1.0]]).unwrap();
+    let e = decompose(&set, &traj, &Options::default()).unwrap_err();
+    assert!(
+        matches!(e, decomp_core::Error::DimensionMismatch { .. }),
+        "{e}"
+    );
+}
