@@ -54,13 +54,13 @@ pub struct SolveArgs {
     #[arg(long, value_enum, default_value_t = StopArg::Crossing)]
     pub stop_rule: StopArg,
     /// Overrides the set's precision (brush width as a fraction of the drawing area).
-    #[arg(long, value_name = "F")]
+    #[arg(long, value_name = "F", allow_negative_numbers = true)]
     pub precision: Option<f64>,
     /// Shortest side of the drawing area, input units (default: from the bounding box).
-    #[arg(long, value_name = "LEN", conflicts_with = "brush")]
+    #[arg(long, value_name = "LEN", conflicts_with = "brush", allow_negative_numbers = true)]
     pub drawing_area: Option<f64>,
     /// Brush width in input units (overrides precision and drawing area).
-    #[arg(long, value_name = "W")]
+    #[arg(long, value_name = "W", allow_negative_numbers = true)]
     pub brush: Option<f64>,
 }
 

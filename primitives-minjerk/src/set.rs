@@ -226,7 +226,14 @@ impl PrimitiveSource for MinJerkSet {
     fn eval_into(&self, index: usize, s: &[f64], out: &mut [Vec3]) {
         let c = &self.curves[index];
         for (o, &t) in out.iter_mut().zip(s) {
-            *o = c.position_fast(t);
+            // The ends are exact by construction; snap them so rounding never shows.
+            *o = if t <= 0.0 {
+                Vec3::zeros()
+            } else if t >= 1.0 {
+                Vec3::x()
+            } else {
+                c.position_fast(t)
+            };
         }
     }
 

@@ -1,0 +1,186 @@
+//! The `decomp` binary end to end: commands, outputs, errors and exit codes.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn decomp(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_decomp"))
+        .args(args)
+        .output()
+        .expect("the binary runs")
+}
+
+fn stdout(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+/// A fresh empty folder for one test.
+fn scratch(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("decomp-cli-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn fixture(name: &str) -> String {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../tests/fixtures")
+        .join(name)
+        .display()
+        .to_string()
+}
+
+#[test]
+fn demo_prints_summaries_and_writes_a_picture() {
+    let dir = scratch("demo");
+    let out = dir.join("demo.svg");
+    let o = decomp(&["demo", "--out", out.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = stdout(&o);
+    assert_eq!(text.matches("set minjerk-7").count(), 2);
+    assert_eq!(text.matches("set minjerk-51").count(), 2);
+    assert!(text.contains(&format!("picture: {}", out.display())));
+    let svg = std::fs::read_to_string(&out).unwrap();
+    assert!(svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"));
+    assert!(svg.matches("<polyline").count() >= 4 * 2, "a demonstration and segments per panel");
+}
+
+#[test]
+fn decompose_writes_reproducible_json_with_the_documented_fields() {
+    let dir = scratch("json");
+    let input = fixture("uci/g_01.csv");
+    let mut outputs = Vec::new();
+    for k in 0..2 {
+        let path = dir.join(format!("r{k}.json"));
+        let o = decomp(&["decompose", &input, "--set", "minjerk-7", "--json", path.to_str().unwrap()]);
+        assert!(o.status.success(), "{}", stderr(&o));
+        assert!(stdout(&o).contains("segments, max error"));
+        outputs.push(std::fs::read(&path).unwrap());
+    }
+    assert_eq!(outputs[0], outputs[1], "results must be byte-reproducible");
+    let v: serde_json::Value = serde_json::from_slice(&outputs[0]).unwrap();
+    for key in [
+        "segments", "reproduction", "max_error", "rmse", "precision", "brush", "set", "strategy",
+        "iterations",
+    ] {
+        assert!(v.get(key).is_some(), "missing `{key}`");
+    }
+    assert_eq!(v["set"], "minjerk-7");
+    assert_eq!(v["strategy"], "paper");
+    let n = v["reproduction"].as_array().unwrap().len();
+    assert_eq!(n, 176, "one point per sample of g_01.csv");
+    let segs = v["segments"].as_array().unwrap();
+    for key in ["start", "end", "primitive", "mse", "max_error", "transform"] {
+        assert!(segs[0].get(key).is_some(), "segment lacks `{key}`");
+    }
+    assert_eq!(segs[0]["start"], 0);
+    assert_eq!(segs.last().unwrap()["end"], n as u64 - 1);
+}
+
+#[test]
+fn json_to_stdout_keeps_stdout_clean() {
+    let o = decomp(&["decompose", &fixture("pbdlib/N_demo01.csv"), "--json", "-"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).expect("stdout is only JSON");
+    assert_eq!(v["set"], "minjerk-51");
+    assert!(stderr(&o).contains("segments"));
+}
+
+#[test]
+fn stdin_input_and_svg_output() {
+    let dir = scratch("stdin");
+    let svg = dir.join("r.svg");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_decomp"))
+        .args(["decompose", "-", "--svg", svg.to_str().unwrap()])
+        .stdin(std::process::Stdio::piped())
+        .stdout(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    use std::io::Write;
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(b"0 0\n1 1\n2 1.5\n3 1\n4 0\n")
+        .unwrap();
+    let o = child.wait_with_output().unwrap();
+    assert!(o.status.success());
+    assert!(stdout(&o).contains("<stdin>: 5 samples"));
+    assert!(std::fs::read_to_string(&svg).unwrap().contains("<polyline"));
+}
+
+#[test]
+fn bad_input_names_file_and_line_exits_2_and_writes_nothing() {
+    let dir = scratch("bad");
+    let input = dir.join("broken.csv");
+    std::fs::write(&input, "x,y\n0,0\n1,1\n2,oops\n").unwrap();
+    let json = dir.join("out.json");
+    let o = decomp(&["decompose", input.to_str().unwrap(), "--json", json.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2));
+    let e = stderr(&o);
+    assert!(e.contains("broken.csv") && e.contains("line 4, column 3") && e.contains("oops"), "{e}");
+    assert!(!json.exists(), "no result file on error");
+    assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 1, "no temporary file left");
+
+    let o = decomp(&["decompose", dir.join("missing.csv").to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("missing.csv"));
+
+    let o = decomp(&["decompose", &fixture("uci/a_01.csv"), "--set", "no-such-set"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("hint: built-in sets"), "{}", stderr(&o));
+
+    let o = decomp(&["decompose", &fixture("uci/a_01.csv"), "--precision", "-1"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("precision"), "{}", stderr(&o));
+
+    let o = decomp(&["decompose"]);
+    assert_eq!(o.status.code(), Some(2), "usage errors exit 2");
+}
+
+#[test]
+fn bad_set_file_is_reported_with_its_line() {
+    let dir = scratch("badset");
+    let set = dir.join("set.ron");
+    std::fs::write(&set, "(name: \"s\",\n precision: 0.1,\n via_points: [(x: 0.5, y: )])\n").unwrap();
+    let o = decomp(&["sets", "sample", set.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2));
+    let e = stderr(&o);
+    assert!(e.contains("set.ron") && e.contains("line 3"), "{e}");
+}
+
+#[test]
+fn sets_list_and_sample() {
+    let o = decomp(&["sets", "list"]);
+    assert!(o.status.success());
+    let t = stdout(&o);
+    assert!(t.contains("minjerk-7") && t.contains("minjerk-51"));
+
+    let o = decomp(&["sets", "sample", "minjerk-7", "--samples", "5"]);
+    assert!(o.status.success());
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["name"], "minjerk-7");
+    assert_eq!(v["precision"], 0.05);
+    let prims = v["primitives"].as_array().unwrap();
+    assert_eq!(prims.len(), 7);
+    assert_eq!(prims[0]["name"], "straight");
+    let pts = prims[3]["points"].as_array().unwrap();
+    assert_eq!(pts.len(), 5);
+    assert_eq!(pts[0], serde_json::json!([0.0, 0.0]));
+    assert_eq!(pts[4], serde_json::json!([1.0, 0.0]));
+
+    let dir = scratch("ron");
+    let set = dir.join("mine.ron");
+    std::fs::write(&set, "(name: \"mine\", precision: 0.04, grid: Some((x: [0.3, 0.7], y: [0.2])))").unwrap();
+    let o = decomp(&["sets", "sample", set.to_str().unwrap(), "--samples", "3"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(v["primitives"].as_array().unwrap().len(), 3);
+    let o = decomp(&["decompose", &fixture("uci/c_01.csv"), "--set", set.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stdout(&o).contains("set mine"));
+}

@@ -1,0 +1,50 @@
+//! Every real handwriting fixture decomposes into a well-formed result, with each paper set,
+//! each stop test and each alignment.
+
+use std::path::Path;
+
+use decomp_core::{Alignment, Decomposer, StopRule, Trajectory};
+use decomp_tests::assert_well_formed;
+
+fn fixtures(dir: &str) -> Vec<(String, Trajectory)> {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("fixtures").join(dir);
+    let mut files: Vec<_> = std::fs::read_dir(&root)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "csv"))
+        .collect();
+    files.sort();
+    files
+        .into_iter()
+        .map(|p| {
+            let text = std::fs::read_to_string(&p).unwrap();
+            let t = Trajectory::from_csv_str(&text).unwrap();
+            (p.file_name().unwrap().to_string_lossy().into_owned(), t)
+        })
+        .collect()
+}
+
+#[test]
+fn all_fixtures_decompose_well_formed() {
+    let all: Vec<_> = fixtures("uci").into_iter().chain(fixtures("pbdlib")).collect();
+    assert_eq!(all.len(), 46);
+    for name in ["minjerk-7", "minjerk-51"] {
+        let set = primitives_minjerk::builtin(name).unwrap();
+        for rule in StopRule::ALL {
+            for align in [Alignment::Time, Alignment::ArcLength] {
+                let d = Decomposer::new(&set).unwrap().stop_rule(rule).alignment(align);
+                for (file, t) in &all {
+                    let r = d.decompose(t).unwrap_or_else(|e| panic!("{file}: {e}"));
+                    assert_well_formed(t, &r);
+                    if rule == StopRule::Band {
+                        // Under the band rule, an accepted segment keeps every sample within
+                        // half a brush of the primitive's curve.
+                        for s in r.segments.iter().filter(|s| s.accepted) {
+                            assert!(!s.out_of_focus, "{file}: accepted segment out of focus");
+                        }
+                    }
+                }
+            }
+        }
+    }
+}
