@@ -57,7 +57,12 @@ pub struct SolveArgs {
     #[arg(long, value_name = "F", allow_negative_numbers = true)]
     pub precision: Option<f64>,
     /// Shortest side of the drawing area, input units (default: from the bounding box).
-    #[arg(long, value_name = "LEN", conflicts_with = "brush", allow_negative_numbers = true)]
+    #[arg(
+        long,
+        value_name = "LEN",
+        conflicts_with = "brush",
+        allow_negative_numbers = true
+    )]
     pub drawing_area: Option<f64>,
     /// Brush width in input units (overrides precision and drawing area).
     #[arg(long, value_name = "W", allow_negative_numbers = true)]

@@ -46,7 +46,10 @@ fn demo_prints_summaries_and_writes_a_picture() {
     assert!(text.contains(&format!("picture: {}", out.display())));
     let svg = std::fs::read_to_string(&out).unwrap();
     assert!(svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"));
-    assert!(svg.matches("<polyline").count() >= 4 * 2, "a demonstration and segments per panel");
+    assert!(
+        svg.matches("<polyline").count() >= 4 * 2,
+        "a demonstration and segments per panel"
+    );
 }
 
 #[test]
@@ -56,7 +59,14 @@ fn decompose_writes_reproducible_json_with_the_documented_fields() {
     let mut outputs = Vec::new();
     for k in 0..2 {
         let path = dir.join(format!("r{k}.json"));
-        let o = decomp(&["decompose", &input, "--set", "minjerk-7", "--json", path.to_str().unwrap()]);
+        let o = decomp(&[
+            "decompose",
+            &input,
+            "--set",
+            "minjerk-7",
+            "--json",
+            path.to_str().unwrap(),
+        ]);
         assert!(o.status.success(), "{}", stderr(&o));
         assert!(stdout(&o).contains("segments, max error"));
         outputs.push(std::fs::read(&path).unwrap());
@@ -64,7 +74,14 @@ fn decompose_writes_reproducible_json_with_the_documented_fields() {
     assert_eq!(outputs[0], outputs[1], "results must be byte-reproducible");
     let v: serde_json::Value = serde_json::from_slice(&outputs[0]).unwrap();
     for key in [
-        "segments", "reproduction", "max_error", "rmse", "precision", "brush", "set", "strategy",
+        "segments",
+        "reproduction",
+        "max_error",
+        "rmse",
+        "precision",
+        "brush",
+        "set",
+        "strategy",
         "iterations",
     ] {
         assert!(v.get(key).is_some(), "missing `{key}`");
@@ -119,18 +136,35 @@ fn bad_input_names_file_and_line_exits_2_and_writes_nothing() {
     let input = dir.join("broken.csv");
     std::fs::write(&input, "x,y\n0,0\n1,1\n2,oops\n").unwrap();
     let json = dir.join("out.json");
-    let o = decomp(&["decompose", input.to_str().unwrap(), "--json", json.to_str().unwrap()]);
+    let o = decomp(&[
+        "decompose",
+        input.to_str().unwrap(),
+        "--json",
+        json.to_str().unwrap(),
+    ]);
     assert_eq!(o.status.code(), Some(2));
     let e = stderr(&o);
-    assert!(e.contains("broken.csv") && e.contains("line 4, column 3") && e.contains("oops"), "{e}");
+    assert!(
+        e.contains("broken.csv") && e.contains("line 4, column 3") && e.contains("oops"),
+        "{e}"
+    );
     assert!(!json.exists(), "no result file on error");
-    assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 1, "no temporary file left");
+    assert_eq!(
+        std::fs::read_dir(&dir).unwrap().count(),
+        1,
+        "no temporary file left"
+    );
 
     let o = decomp(&["decompose", dir.join("missing.csv").to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("missing.csv"));
 
-    let o = decomp(&["decompose", &fixture("uci/a_01.csv"), "--set", "no-such-set"]);
+    let o = decomp(&[
+        "decompose",
+        &fixture("uci/a_01.csv"),
+        "--set",
+        "no-such-set",
+    ]);
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("hint: built-in sets"), "{}", stderr(&o));
 
@@ -146,7 +180,11 @@ fn bad_input_names_file_and_line_exits_2_and_writes_nothing() {
 fn bad_set_file_is_reported_with_its_line() {
     let dir = scratch("badset");
     let set = dir.join("set.ron");
-    std::fs::write(&set, "(name: \"s\",\n precision: 0.1,\n via_points: [(x: 0.5, y: )])\n").unwrap();
+    std::fs::write(
+        &set,
+        "(name: \"s\",\n precision: 0.1,\n via_points: [(x: 0.5, y: )])\n",
+    )
+    .unwrap();
     let o = decomp(&["sets", "sample", set.to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(2));
     let e = stderr(&o);
@@ -175,12 +213,21 @@ fn sets_list_and_sample() {
 
     let dir = scratch("ron");
     let set = dir.join("mine.ron");
-    std::fs::write(&set, "(name: \"mine\", precision: 0.04, grid: Some((x: [0.3, 0.7], y: [0.2])))").unwrap();
+    std::fs::write(
+        &set,
+        "(name: \"mine\", precision: 0.04, grid: Some((x: [0.3, 0.7], y: [0.2])))",
+    )
+    .unwrap();
     let o = decomp(&["sets", "sample", set.to_str().unwrap(), "--samples", "3"]);
     assert!(o.status.success(), "{}", stderr(&o));
     let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     assert_eq!(v["primitives"].as_array().unwrap().len(), 3);
-    let o = decomp(&["decompose", &fixture("uci/c_01.csv"), "--set", set.to_str().unwrap()]);
+    let o = decomp(&[
+        "decompose",
+        &fixture("uci/c_01.csv"),
+        "--set",
+        set.to_str().unwrap(),
+    ]);
     assert!(o.status.success(), "{}", stderr(&o));
     assert!(stdout(&o).contains("set mine"));
 }

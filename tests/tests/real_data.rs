@@ -7,7 +7,9 @@ use decomp_core::{Alignment, Decomposer, StopRule, Trajectory};
 use decomp_tests::assert_well_formed;
 
 fn fixtures(dir: &str) -> Vec<(String, Trajectory)> {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("fixtures").join(dir);
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("fixtures")
+        .join(dir);
     let mut files: Vec<_> = std::fs::read_dir(&root)
         .unwrap()
         .map(|e| e.unwrap().path())
@@ -26,13 +28,19 @@ fn fixtures(dir: &str) -> Vec<(String, Trajectory)> {
 
 #[test]
 fn all_fixtures_decompose_well_formed() {
-    let all: Vec<_> = fixtures("uci").into_iter().chain(fixtures("pbdlib")).collect();
+    let all: Vec<_> = fixtures("uci")
+        .into_iter()
+        .chain(fixtures("pbdlib"))
+        .collect();
     assert_eq!(all.len(), 46);
     for name in ["minjerk-7", "minjerk-51"] {
         let set = primitives_minjerk::builtin(name).unwrap();
         for rule in StopRule::ALL {
             for align in [Alignment::Time, Alignment::ArcLength] {
-                let d = Decomposer::new(&set).unwrap().stop_rule(rule).alignment(align);
+                let d = Decomposer::new(&set)
+                    .unwrap()
+                    .stop_rule(rule)
+                    .alignment(align);
                 for (file, t) in &all {
                     let r = d.decompose(t).unwrap_or_else(|e| panic!("{file}: {e}"));
                     assert_well_formed(t, &r);
