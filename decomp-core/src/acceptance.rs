@@ -4,15 +4,17 @@ use serde::{Deserialize, Serialize};
 
 use crate::Vec3;
 
-/// Where one demonstration sample lies relative to the fitted primitive's curve.
+/// A demonstration sample that lies outside the brush band of the fitted primitive.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct Lateral {
-    /// Euclidean distance from the sample to the nearest point of the curve, in input units.
+pub struct Outside {
+    /// Position of the sample within the segment (0 is the segment's first sample).
+    pub offset_index: usize,
+    /// Euclidean distance from the sample to the nearest point of the curve, input units (> w/2).
     pub distance: f64,
-    /// Side of the curve in 2D: +1 left of the direction of travel, -1 right, 0 on it or in 3D.
+    /// Side of the curve in 2D: +1 left of the direction of travel, -1 right; 0 in 3D.
     pub side: f64,
     /// Offset from the nearest curve point to the sample, in the primitive's own chord frame
-    /// scaled to input units (so its length is `distance`).
+    /// scaled to input units (its length is `distance`).
     pub offset: Vec3,
 }
 
@@ -23,10 +25,11 @@ pub struct SegmentEvidence<'a> {
     pub brush: f64,
     /// Chord length of the segment in input units.
     pub chord: f64,
-    /// Each sample's position relative to the fitted curve, first to last.
-    pub lateral: &'a [Lateral],
-    /// Each sample's time-aligned Euclidean error, in input units.
+    /// Each sample's time-aligned (or arc-length aligned) Euclidean error, input units.
     pub errors: &'a [f64],
+    /// The samples outside the brush band, in order. The geometric distance never exceeds the
+    /// aligned error, so only samples with `errors[k] > w / 2` can appear here.
+    pub outside: &'a [Outside],
     /// The paper's boxFlag: some sample lies outside the area of focus widened by w / 2.
     pub out_of_focus: bool,
     /// Whether the comparison is planar (2D), where "side" is defined.
@@ -36,38 +39,31 @@ pub struct SegmentEvidence<'a> {
 impl SegmentEvidence<'_> {
     /// Whether some sample lies outside the brush band (distance > w / 2).
     pub fn leaves_band(&self) -> bool {
-        let h = self.brush / 2.0;
-        self.lateral.iter().any(|l| l.distance > h)
+        !self.outside.is_empty()
     }
 
     /// Whether the demonstration passes from one side of the brush band to the other: samples
     /// beyond w / 2 on both sides (2D), or two samples beyond w / 2 whose offsets point in opposite
     /// directions (3D, offset dot product < 0).
     pub fn crosses(&self) -> bool {
-        let h = self.brush / 2.0;
-        let outside = self.lateral.iter().filter(|l| l.distance > h);
         if self.planar {
-            let (mut left, mut right) = (false, false);
-            for l in outside {
-                left |= l.side > 0.0;
-                right |= l.side < 0.0;
-                if left && right {
-                    return true;
-                }
-            }
-            false
+            self.outside.iter().any(|o| o.side > 0.0) && self.outside.iter().any(|o| o.side < 0.0)
         } else {
-            let offsets: Vec<Vec3> = outside.map(|l| l.offset).collect();
-            offsets
-                .iter()
+            let o = self.outside;
+            o.iter()
                 .enumerate()
-                .any(|(i, a)| offsets[i + 1..].iter().any(|b| a.dot(b) < 0.0))
+                .any(|(i, a)| o[i + 1..].iter().any(|b| a.offset.dot(&b.offset) < 0.0))
         }
     }
 
-    /// Largest distance from a sample to the curve, in input units.
-    pub fn max_lateral(&self) -> f64 {
-        self.lateral.iter().map(|l| l.distance).fold(0.0, f64::max)
+    /// Largest geometric distance from a sample outside the band to the curve (0 when none is).
+    pub fn max_outside(&self) -> f64 {
+        self.outside.iter().map(|o| o.distance).fold(0.0, f64::max)
+    }
+
+    /// Largest aligned error, input units.
+    pub fn max_error(&self) -> f64 {
+        self.errors.iter().copied().fold(0.0, f64::max)
     }
 }
 
@@ -76,11 +72,11 @@ impl SegmentEvidence<'_> {
 /// feature that further decomposition should capture.
 ///
 /// ```
-/// use decomp_core::{Acceptance, Lateral, SegmentEvidence, StopRule};
-/// let lateral = [Lateral { distance: 0.3, side: 1.0, ..Default::default() },
-///                Lateral { distance: 0.3, side: -1.0, ..Default::default() }];
-/// let e = SegmentEvidence { brush: 0.4, chord: 1.0, lateral: &lateral, errors: &[0.3, 0.3],
-///                           out_of_focus: false, planar: true };
+/// use decomp_core::{Acceptance, Outside, SegmentEvidence, StopRule};
+/// let outside = [Outside { offset_index: 1, distance: 0.3, side: 1.0, ..Default::default() },
+///                Outside { offset_index: 2, distance: 0.3, side: -1.0, ..Default::default() }];
+/// let e = SegmentEvidence { brush: 0.4, chord: 1.0, errors: &[0.0, 0.3, 0.3, 0.0],
+///                           outside: &outside, out_of_focus: false, planar: true };
 /// assert!(!StopRule::Crossing.accepts(&e)); // beyond w/2 = 0.2 on both sides
 /// assert!(!StopRule::Band.accepts(&e));
 /// ```
@@ -90,6 +86,14 @@ pub trait Acceptance {
 
     /// `true` when the segment needs no further decomposition.
     fn accepts(&self, evidence: &SegmentEvidence<'_>) -> bool;
+
+    /// A verdict from partial evidence, to save work: called after each sample found outside the
+    /// band, with `outside` holding those found so far (`errors` and `out_of_focus` are complete).
+    /// `Some(v)` ends the search and `v` is the verdict; `None` (the default) asks for the rest.
+    fn early_verdict(&self, partial: &SegmentEvidence<'_>) -> Option<bool> {
+        let _ = partial;
+        None
+    }
 }
 
 impl<T: Acceptance + ?Sized> Acceptance for &T {
@@ -99,6 +103,9 @@ impl<T: Acceptance + ?Sized> Acceptance for &T {
     fn accepts(&self, evidence: &SegmentEvidence<'_>) -> bool {
         (**self).accepts(evidence)
     }
+    fn early_verdict(&self, partial: &SegmentEvidence<'_>) -> Option<bool> {
+        (**self).early_verdict(partial)
+    }
 }
 
 impl<T: Acceptance + ?Sized> Acceptance for Box<T> {
@@ -107,6 +114,9 @@ impl<T: Acceptance + ?Sized> Acceptance for Box<T> {
     }
     fn accepts(&self, evidence: &SegmentEvidence<'_>) -> bool {
         (**self).accepts(evidence)
+    }
+    fn early_verdict(&self, partial: &SegmentEvidence<'_>) -> Option<bool> {
+        (**self).early_verdict(partial)
     }
 }
 
@@ -156,5 +166,10 @@ impl Acceptance for StopRule {
             StopRule::Crossing => !e.crosses(),
             StopRule::Band => !e.leaves_band(),
         }
+    }
+
+    fn early_verdict(&self, partial: &SegmentEvidence<'_>) -> Option<bool> {
+        // More samples outside the band never turn a rejection into an acceptance.
+        (!self.accepts(partial)).then_some(false)
     }
 }

@@ -4,7 +4,7 @@ use std::collections::HashMap;
 
 use crate::alignment::normalised;
 use crate::{
-    Acceptance, Alignment, ChordFrame, Lateral, PreparedSet, PrimitiveSource, SegmentEvidence,
+    Acceptance, Alignment, ChordFrame, Outside, PreparedSet, PrimitiveSource, SegmentEvidence,
     Trajectory, Vec3,
 };
 
@@ -51,6 +51,13 @@ impl SegmentFit {
     }
 }
 
+/// Samples scored per primitive when screening a long segment.
+const SCREEN: usize = 24;
+/// Fewest primitives kept after screening.
+const SHORTLIST_MIN: usize = 3;
+/// Most primitives kept after screening.
+const SHORTLIST_MAX: usize = 8;
+
 /// Per-trajectory fitting context: the set, its tables, the options and a cache of fits.
 pub(crate) struct Fitter<'a, S: ?Sized> {
     source: &'a S,
@@ -66,7 +73,7 @@ pub(crate) struct Fitter<'a, S: ?Sized> {
     s: Vec<f64>,
     q: Vec<Vec3>,
     c: Vec<Vec3>,
-    lateral: Vec<Lateral>,
+    outside: Vec<Outside>,
     errors: Vec<f64>,
 }
 
@@ -94,7 +101,7 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
             s: Vec::new(),
             q: Vec::new(),
             c: Vec::new(),
-            lateral: Vec::new(),
+            outside: Vec::new(),
             errors: Vec::new(),
         }
     }
@@ -123,15 +130,15 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
         }
     }
 
-    /// Primitive parameters s_k for primitive `i` into `self.s`, from `self.u`.
-    fn params(&mut self, i: usize) {
+    /// Primitive parameters s_k for primitive `i` into `self.s`, from alignment parameters `u`.
+    fn params(&mut self, i: usize, u: &[f64]) {
         self.s.clear();
         match self.alignment {
             Alignment::ArcLength => {
                 let p = self.prepared;
-                self.s.extend(self.u.iter().map(|&u| p.param_at_arc(i, u)));
+                self.s.extend(u.iter().map(|&u| p.param_at_arc(i, u)));
             }
-            _ => self.s.extend_from_slice(&self.u),
+            _ => self.s.extend_from_slice(u),
         }
     }
 
@@ -189,38 +196,85 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
         self.q
             .extend((a..=b).map(|k| frame.to_chord(self.traj.point(k))));
         self.align(a, b);
-        // Choose the primitive (and mirror or roll) of least squared error in the chord frame.
-        let mut best = (f64::INFINITY, 0usize, false, 0.0f64);
-        for i in 0..self.source.len() {
-            self.params(i);
-            self.eval(i);
-            let (mut sx, mut syz, mut dot, mut cross) = (0.0, 0.0, 0.0, 0.0);
-            for (q, c) in self.q.iter().zip(&self.c) {
-                sx += (q.x - c.x).powi(2);
-                syz += q.y * q.y + q.z * q.z + c.y * c.y + c.z * c.z;
-                dot += q.y * c.y + q.z * c.z;
-                cross += q.z * c.y - q.y * c.z;
-            }
-            let mut consider = |err: f64, mirrored: bool, roll: f64| {
-                if err < best.0 {
-                    best = (err, i, mirrored, roll);
-                }
-            };
-            if planar {
-                consider(sx + syz - 2.0 * dot, false, 0.0);
-                if self.prepared.mirror {
-                    consider(sx + syz + 2.0 * dot, true, 0.0);
-                }
-            } else {
-                // argmin over the roll phi of sum |q - R_x(phi) c|^2: phi = atan2(cross, dot).
-                consider(sx + syz - 2.0 * dot.hypot(cross), false, cross.atan2(dot));
-            }
-        }
-        let (_, i, mirrored, roll) = best;
+        let (i, mirrored, roll) = self.choose(planar);
         let frame = frame.rolled(roll).mirror(mirrored);
-        self.params(i);
+        let u = std::mem::take(&mut self.u);
+        self.params(i, &u);
+        self.u = u;
         self.eval(i);
         self.evaluate(a, b, i, frame, planar)
+    }
+
+    /// The primitive (with mirror flag and roll) of least squared error on the chord-frame
+    /// samples `self.q` at `self.u` (Eq. 1).
+    ///
+    /// Long segments are screened first: every primitive is scored on `SCREEN + 1` evenly spread
+    /// samples, and only a shortlist (those within twice the best screening score, at least
+    /// `SHORTLIST_MIN` and at most `SHORTLIST_MAX`) is scored on all samples.
+    fn choose(&mut self, planar: bool) -> (usize, bool, f64) {
+        let m = self.q.len();
+        let all = self.source.len();
+        let q = std::mem::take(&mut self.q);
+        let u = std::mem::take(&mut self.u);
+        let mut best = (f64::INFINITY, 0, false, 0.0);
+        if m > 2 * SCREEN && all > SHORTLIST_MAX {
+            let idx = (0..=SCREEN).map(|j| j * (m - 1) / SCREEN);
+            let (qs, us): (Vec<Vec3>, Vec<f64>) = idx.map(|k| (q[k], u[k])).unzip();
+            let mut scores: Vec<(f64, usize)> = (0..all)
+                .map(|i| (self.score(i, &qs, &us, planar).0, i))
+                .collect();
+            scores.sort_unstable_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
+            let bound = 2.0 * scores[0].0;
+            let keep = scores
+                .iter()
+                .enumerate()
+                .take_while(|(rank, (e, _))| {
+                    *rank < SHORTLIST_MIN || (*e <= bound && *rank < SHORTLIST_MAX)
+                })
+                .count();
+            for &(_, i) in &scores[..keep] {
+                let (e, mirrored, roll) = self.score(i, &q, &u, planar);
+                if e < best.0 || (e == best.0 && i < best.1) {
+                    best = (e, i, mirrored, roll);
+                }
+            }
+        } else {
+            for i in 0..all {
+                let (e, mirrored, roll) = self.score(i, &q, &u, planar);
+                if e < best.0 {
+                    best = (e, i, mirrored, roll);
+                }
+            }
+        }
+        self.q = q;
+        self.u = u;
+        (best.1, best.2, best.3)
+    }
+
+    /// Least squared error of primitive `i` against chord-frame samples `q` at alignment
+    /// parameters `u`, over the mirror image (2D, when allowed) or the roll about the chord (3D).
+    fn score(&mut self, i: usize, q: &[Vec3], u: &[f64], planar: bool) -> (f64, bool, f64) {
+        self.params(i, u);
+        self.eval(i);
+        let (mut sx, mut syz, mut dot, mut cross) = (0.0, 0.0, 0.0, 0.0);
+        for (q, c) in q.iter().zip(&self.c) {
+            sx += (q.x - c.x).powi(2);
+            syz += q.y * q.y + q.z * q.z + c.y * c.y + c.z * c.z;
+            dot += q.y * c.y + q.z * c.z;
+            cross += q.z * c.y - q.y * c.z;
+        }
+        if planar {
+            let plain = sx + syz - 2.0 * dot;
+            let mirrored = sx + syz + 2.0 * dot;
+            if self.prepared.mirror && mirrored < plain {
+                (mirrored, true, 0.0)
+            } else {
+                (plain, false, 0.0)
+            }
+        } else {
+            // argmin over the roll phi of sum |q - R_x(phi) c|^2: phi = atan2(cross, dot).
+            (sx + syz - 2.0 * dot.hypot(cross), false, cross.atan2(dot))
+        }
     }
 
     /// Errors, focus and stop test of primitive `i` placed by `frame` on [a, b]; expects
@@ -233,11 +287,8 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
         frame: ChordFrame,
         planar: bool,
     ) -> SegmentFit {
-        let focus = self.prepared.focus(self.traj.dim());
-        let margin = self.brush / 2.0 / frame.scale;
+        let half = self.brush / 2.0;
         let (mut sse, mut worst, mut pme) = (0.0, 0.0, a);
-        let mut out_of_focus = false;
-        self.lateral.clear();
         self.errors.clear();
         for (j, k) in (a..=b).enumerate() {
             let p = self.traj.point(k);
@@ -253,27 +304,64 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
                 pme = k;
             }
             self.errors.push(e.sqrt());
-            // In the primitive's own frame (roll and mirror undone).
-            let q = frame.to_chord(p);
+        }
+        // The distance to the curve is at most the aligned error, so only a sample whose aligned
+        // error exceeds w/2 can leave the band; only a sample outside the band can leave the area
+        // of focus, which contains the curve. Both checks run on those samples alone, in the
+        // primitive's own frame (roll and mirror undone).
+        let focus = self.prepared.focus(self.traj.dim());
+        let margin = half / frame.scale;
+        let candidates = || {
+            self.errors
+                .iter()
+                .enumerate()
+                .filter(|(_, e)| **e > half)
+                .map(|(j, _)| j)
+        };
+        let out_of_focus =
+            candidates().any(|j| !focus.contains(frame.to_chord(self.traj.point(a + j)), margin));
+        self.outside.clear();
+        let mut verdict = None;
+        let picked: Vec<usize> = candidates().collect();
+        for j in picked {
+            let q = frame.to_chord(self.traj.point(a + j));
             let (offset, side) = self.prepared.lateral(i, q);
-            self.lateral.push(Lateral {
-                distance: offset.norm() * frame.scale,
+            let distance = offset.norm() * frame.scale;
+            if distance <= half {
+                continue;
+            }
+            self.outside.push(Outside {
+                offset_index: j,
+                distance,
                 side,
                 offset: offset * frame.scale,
             });
-            out_of_focus |= !focus.contains(q, margin);
+            let partial = SegmentEvidence {
+                brush: self.brush,
+                chord: frame.scale,
+                errors: &self.errors,
+                outside: &self.outside,
+                out_of_focus,
+                planar,
+            };
+            verdict = self.acceptance.early_verdict(&partial);
+            if verdict.is_some() {
+                break;
+            }
         }
         let dim = self.traj.dim() as f64;
         let n = (b - a + 1) as f64;
-        let evidence = SegmentEvidence {
-            brush: self.brush,
-            chord: frame.scale,
-            lateral: &self.lateral,
-            errors: &self.errors,
-            out_of_focus,
-            planar,
-        };
-        let needs_work = !self.acceptance.accepts(&evidence);
+        let accepted = verdict.unwrap_or_else(|| {
+            self.acceptance.accepts(&SegmentEvidence {
+                brush: self.brush,
+                chord: frame.scale,
+                errors: &self.errors,
+                outside: &self.outside,
+                out_of_focus,
+                planar,
+            })
+        });
+        let needs_work = !accepted;
         SegmentFit {
             start: a,
             end: b,
@@ -298,7 +386,9 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
             return;
         };
         self.align(a, b);
-        self.params(fit.primitive);
+        let u = std::mem::take(&mut self.u);
+        self.params(fit.primitive, &u);
+        self.u = u;
         self.eval(fit.primitive);
         out.push(self.traj.point(a));
         out.extend(self.c[1..b - a].iter().map(|&c| frame.to_world(c)));

@@ -15,6 +15,9 @@ use crate::Vec3;
 pub struct FocusArea {
     /// Hull vertices in counter-clockwise order.
     hull: Vec<[f64; 2]>,
+    /// The hull's lower and upper boundary as functions of x: vertices sorted by x.
+    lower: Vec<[f64; 2]>,
+    upper: Vec<[f64; 2]>,
     radial: bool,
 }
 
@@ -34,8 +37,12 @@ impl FocusArea {
                 pts.push([p.x, -y]);
             }
         }
+        let hull = convex_hull(pts);
+        let (lower, upper) = envelopes(&hull);
         FocusArea {
-            hull: convex_hull(pts),
+            hull,
+            lower,
+            upper,
             radial,
         }
     }
@@ -57,19 +64,55 @@ impl FocusArea {
             return self.hull.iter().any(|h| dist2(*h, p) <= margin * margin)
                 || (n == 2 && seg_dist2(self.hull[0], self.hull[1], p) <= margin * margin);
         }
-        let mut inside = true;
-        for i in 0..n {
-            let (a, b) = (self.hull[i], self.hull[(i + 1) % n]);
-            if cross(a, b, p) < 0.0 {
-                inside = false;
-                break;
-            }
-        }
-        if inside {
+        // Inside the hull: between its lower and upper boundary at x (O(log n)).
+        if let (Some(lo), Some(hi)) = (
+            envelope_at(&self.lower, p[0]),
+            envelope_at(&self.upper, p[0]),
+        ) && lo <= p[1]
+            && p[1] <= hi
+        {
             return true;
         }
         (0..n).any(|i| seg_dist2(self.hull[i], self.hull[(i + 1) % n], p) <= margin * margin)
     }
+}
+
+/// The lower and upper chains of a counter-clockwise convex polygon, each sorted by x.
+fn envelopes(hull: &[[f64; 2]]) -> (Vec<[f64; 2]>, Vec<[f64; 2]>) {
+    if hull.len() < 3 {
+        return (Vec::new(), Vec::new());
+    }
+    // Monotone chain output starts at the leftmost point and runs along the lower chain to the
+    // rightmost point, then back along the upper chain.
+    let right = (0..hull.len())
+        .max_by(|&a, &b| {
+            hull[a][0]
+                .total_cmp(&hull[b][0])
+                .then(hull[b][1].total_cmp(&hull[a][1]))
+        })
+        .unwrap_or(0);
+    let lower = hull[..=right].to_vec();
+    let mut upper: Vec<[f64; 2]> = hull[right..].to_vec();
+    upper.push(hull[0]);
+    upper.reverse();
+    (lower, upper)
+}
+
+/// The chain's y at x by linear interpolation; `None` outside its x range.
+fn envelope_at(chain: &[[f64; 2]], x: f64) -> Option<f64> {
+    let (first, last) = (chain.first()?, chain.last()?);
+    if x < first[0] || x > last[0] {
+        return None;
+    }
+    let j = chain
+        .partition_point(|v| v[0] < x)
+        .clamp(1, chain.len() - 1);
+    let (a, b) = (chain[j - 1], chain[j]);
+    Some(if b[0] > a[0] {
+        a[1] + (b[1] - a[1]) * (x - a[0]) / (b[0] - a[0])
+    } else {
+        a[1].max(b[1])
+    })
 }
 
 fn cross(o: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
@@ -132,6 +175,28 @@ mod tests {
         assert!(f.contains(Vec3::new(0.5, 0.5, 0.0), 0.0));
         assert!(!f.contains(Vec3::new(1.2, 0.5, 0.0), 0.1));
         assert!(f.contains(Vec3::new(1.2, 0.5, 0.0), 0.21));
+    }
+
+    #[test]
+    fn envelope_test_agrees_with_edge_test() {
+        let pts = (0..200).map(|k| {
+            let a = k as f64 * 0.1;
+            Vec3::new(
+                0.5 + 0.6 * a.cos() * (1.0 + 0.3 * (3.0 * a).sin()),
+                0.4 * a.sin(),
+                0.0,
+            )
+        });
+        let f = FocusArea::new(pts, false, false);
+        let h = f.hull();
+        for k in 0..2000 {
+            let p = [
+                -0.3 + 1.6 * ((k * 37) % 1000) as f64 / 1000.0,
+                -0.6 + 1.2 * ((k * 91) % 1000) as f64 / 1000.0,
+            ];
+            let inside = (0..h.len()).all(|i| cross(h[i], h[(i + 1) % h.len()], p) >= 0.0);
+            assert_eq!(f.contains(Vec3::new(p[0], p[1], 0.0), 0.0), inside, "{p:?}");
+        }
     }
 
     #[test]

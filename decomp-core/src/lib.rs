@@ -52,15 +52,17 @@ mod error;
 mod fit;
 mod focus;
 mod frame;
+mod optimal;
 mod paper;
 mod partition;
 mod prepared;
 mod primitive;
 mod record;
+mod refine;
 mod strategy;
 mod trajectory;
 
-pub use acceptance::{Acceptance, Lateral, SegmentEvidence, StopRule};
+pub use acceptance::{Acceptance, Outside, SegmentEvidence, StopRule};
 pub use alignment::Alignment;
 pub use brush::{Brush, SHORT_SIDE_FLOOR};
 pub use decomposer::{Decomposer, Options, decompose};

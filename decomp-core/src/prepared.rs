@@ -4,6 +4,8 @@ use crate::{FocusArea, PrimitiveSource, Result, Vec3};
 
 /// Number of uniform parameters at which each primitive is tabulated.
 pub(crate) const DENSE: usize = 257;
+/// Stride of the coarse polyline used to bound nearest-point searches.
+const COARSE: usize = 8;
 
 /// A primitive set's derived tables, computed once and shared by every fit.
 ///
@@ -18,6 +20,8 @@ pub struct PreparedSet {
     planar: FocusArea,
     radial: FocusArea,
     pub(crate) mirror: bool,
+    /// Per primitive: the largest distance of a dense point from the coarse polyline.
+    sagitta: Vec<f64>,
 }
 
 impl PreparedSet {
@@ -39,6 +43,20 @@ impl PreparedSet {
                 s
             })
             .collect();
+        let sagitta = dense
+            .iter()
+            .map(|pts| {
+                (0..DENSE - 1)
+                    .map(|k| {
+                        let j = k / COARSE;
+                        seg_dist2(pts[j * COARSE], pts[(j + 1) * COARSE], pts[k])
+                            .0
+                            .sqrt()
+                    })
+                    .fold(0.0, f64::max)
+                    * (1.0 + 1e-9)
+            })
+            .collect();
         let all = || dense.iter().flatten().copied();
         let mirror = source.allows_mirror();
         Ok(PreparedSet {
@@ -46,6 +64,7 @@ impl PreparedSet {
             radial: FocusArea::new(all(), mirror, true),
             dense,
             arc,
+            sagitta,
             mirror,
         })
     }
@@ -71,27 +90,51 @@ impl PreparedSet {
     /// Nearest point of primitive `i`'s dense polyline to the chord-frame point `q`: returns the
     /// offset q - nearest and, for a planar curve, the side (+1 left of the direction of travel,
     /// -1 right, 0 on the curve).
+    ///
+    /// Exact for the dense polyline, in two passes: distances to a coarse polyline (every
+    /// `COARSE`-th point), whose points all lie within `sagitta[i]` of the dense one, bound which
+    /// coarse spans can hold the nearest dense point; only those spans are searched densely.
     pub(crate) fn lateral(&self, i: usize, q: Vec3) -> (Vec3, f64) {
         let pts = &self.dense[i];
+        let spans = (DENSE - 1) / COARSE;
+        let mut coarse = [0.0f64; (DENSE - 1) / COARSE];
+        for (j, c) in coarse.iter_mut().enumerate() {
+            let d2 = seg_dist2(pts[j * COARSE], pts[(j + 1) * COARSE], q).0;
+            *c = d2.sqrt();
+        }
+        let slack = self.sagitta[i];
         let mut best = (f64::INFINITY, Vec3::zeros(), Vec3::x());
-        for w in pts.windows(2) {
-            let d = w[1] - w[0];
-            let len2 = d.norm_squared();
-            let t = if len2 > 0.0 {
-                ((q - w[0]).dot(&d) / len2).clamp(0.0, 1.0)
-            } else {
-                0.0
-            };
-            let o = q - (w[0] + d * t);
-            let n2 = o.norm_squared();
-            if n2 < best.0 {
-                best = (n2, o, d);
+        // Search spans in order of their coarse distance bound; stop when no span can win.
+        let mut order: [usize; (DENSE - 1) / COARSE] = std::array::from_fn(|j| j);
+        order.sort_by(|&x, &y| coarse[x].total_cmp(&coarse[y]));
+        for &j in &order[..spans] {
+            if coarse[j] - slack > best.0.sqrt() {
+                break;
+            }
+            for k in j * COARSE..(j + 1) * COARSE {
+                let (d2, o, d) = seg_dist2(pts[k], pts[k + 1], q);
+                if d2 < best.0 {
+                    best = (d2, o, d);
+                }
             }
         }
         let (_, o, d) = best;
         let side = (d.x * o.y - d.y * o.x).signum();
         (o, if o.norm_squared() > 0.0 { side } else { 0.0 })
     }
+}
+
+/// Squared distance from `q` to the segment [a, b], the offset q - nearest, and b - a.
+fn seg_dist2(a: Vec3, b: Vec3, q: Vec3) -> (f64, Vec3, Vec3) {
+    let d = b - a;
+    let len2 = d.norm_squared();
+    let t = if len2 > 0.0 {
+        ((q - a).dot(&d) / len2).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    let o = q - (a + d * t);
+    (o.norm_squared(), o, d)
 }
 
 #[cfg(test)]
@@ -130,5 +173,55 @@ mod tests {
         let (o, side) = p.lateral(0, Vec3::new(0.5, -0.2, 0.0));
         assert!((o - Vec3::new(0.0, -0.2, 0.0)).norm() < 1e-12);
         assert_eq!(side, -1.0);
+    }
+
+    #[test]
+    fn coarse_to_fine_search_is_exact() {
+        let set = Bump;
+        let p = PreparedSet::new(&set).unwrap();
+        let dense = &p.dense[0];
+        for k in 0..400 {
+            let a = k as f64 * 0.37;
+            let r = 0.02 + 0.6 * ((k * 7919) % 100) as f64 / 100.0;
+            let q = Vec3::new(0.5 + r * a.cos() * 1.3, r * a.sin(), 0.0);
+            let brute = dense
+                .windows(2)
+                .map(|w| seg_dist2(w[0], w[1], q).0)
+                .fold(f64::INFINITY, f64::min)
+                .sqrt();
+            let (o, _) = p.lateral(0, q);
+            assert!(
+                (o.norm() - brute).abs() < 1e-12,
+                "q {q:?}: {} vs {brute}",
+                o.norm()
+            );
+        }
+    }
+
+    /// A tall, sharply curved primitive, the hard case for a coarse polyline.
+    struct Bump;
+    impl PrimitiveSource for Bump {
+        fn name(&self) -> &str {
+            "bump"
+        }
+        fn precision(&self) -> f64 {
+            0.1
+        }
+        fn len(&self) -> usize {
+            1
+        }
+        fn primitive_name(&self, _: usize) -> &str {
+            "loop"
+        }
+        fn eval_into(&self, _: usize, s: &[f64], out: &mut [Vec3]) {
+            for (o, &s) in out.iter_mut().zip(s) {
+                let a = std::f64::consts::PI * s;
+                *o = Vec3::new(
+                    0.5 - 0.5 * a.cos() + 0.3 * (2.0 * a).sin(),
+                    0.8 * a.sin(),
+                    0.0,
+                );
+            }
+        }
     }
 }

@@ -13,16 +13,20 @@ pub enum Strategy {
     /// The paper's greedy loop: Algorithms 1-3 (Section II and Appendix B).
     #[default]
     Paper,
+    /// The fewest segments that all pass the stop test, smallest maximum error among those
+    /// (dynamic programming); the reference bound for the others.
+    Optimal,
 }
 
 impl Strategy {
     /// All strategies.
-    pub const ALL: [Strategy; 1] = [Strategy::Paper];
+    pub const ALL: [Strategy; 2] = [Strategy::Paper, Strategy::Optimal];
 
-    /// The strategy's name: `paper`.
+    /// The strategy's name: `paper`, `optimal`.
     pub fn as_str(self) -> &'static str {
         match self {
             Strategy::Paper => "paper",
+            Strategy::Optimal => "optimal",
         }
     }
 

@@ -1,0 +1,116 @@
+//! Synthetic trajectories drawn by known primitives: the paper's Section III-B test.
+
+use rand::{RngExt, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use serde::{Deserialize, Serialize};
+
+use decomp_core::{ChordFrame, PrimitiveSource, Trajectory, Vec3};
+
+/// How synthetic trajectories are drawn. `Default` is the paper's Section III-B test: three
+/// primitives per trajectory, chord lengths uniform in [0.5, 1.5], heading changes uniform in
+/// [-2, 2] rad, 100 samples per unit of chord length, no noise.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct SyntheticSpec {
+    /// Primitives per trajectory (K).
+    pub parts: usize,
+    /// Chord lengths are uniform in this range.
+    pub chord: (f64, f64),
+    /// Heading changes between consecutive chords are uniform in [-turn, turn] radians.
+    pub turn: f64,
+    /// Samples per unit of chord length.
+    pub samples_per_unit: f64,
+    /// Uniform noise of +-noise x (the bounding box's longest side) per coordinate; 0.01 is the
+    /// paper's +-1 %.
+    pub noise: f64,
+}
+
+impl Default for SyntheticSpec {
+    fn default() -> Self {
+        SyntheticSpec {
+            parts: 3,
+            chord: (0.5, 1.5),
+            turn: 2.0,
+            samples_per_unit: 100.0,
+            noise: 0.0,
+        }
+    }
+}
+
+/// One synthetic trajectory and the truth it was drawn from.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SyntheticCase {
+    /// The trajectory (noisy when the spec asks for noise).
+    pub trajectory: Trajectory,
+    /// The trajectory before noise.
+    pub clean: Trajectory,
+    /// True decomposition points, 0 and n - 1 included.
+    pub breakpoints: Vec<usize>,
+    /// Index of each part's primitive in the set.
+    pub primitives: Vec<usize>,
+}
+
+/// Draws case `index` of the series `seed`: every case has its own ChaCha8 stream, so a case
+/// does not depend on how many others are drawn, and a seed gives the same data on every machine.
+///
+/// ```
+/// use decomp_eval::{SyntheticSpec, synthetic_case};
+/// let set = primitives_minjerk::builtin("minjerk-51")?;
+/// let a = synthetic_case(&set, &SyntheticSpec::default(), 7, 3);
+/// assert_eq!(a, synthetic_case(&set, &SyntheticSpec::default(), 7, 3));
+/// assert_eq!(a.breakpoints.len(), 4);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+pub fn synthetic_case<S: PrimitiveSource + ?Sized>(
+    set: &S,
+    spec: &SyntheticSpec,
+    seed: u64,
+    index: u64,
+) -> SyntheticCase {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    rng.set_stream(index);
+    let mut heading = rng.random_range(0.0..std::f64::consts::TAU);
+    let mut pts = vec![Vec3::zeros()];
+    let mut breakpoints = vec![0];
+    let mut primitives = Vec::with_capacity(spec.parts);
+    let (lo, hi) = spec.chord;
+    for part in 0..spec.parts.max(1) {
+        if part > 0 {
+            heading += rng.random_range(-spec.turn..=spec.turn);
+        }
+        let len = if hi > lo {
+            rng.random_range(lo..hi)
+        } else {
+            lo
+        };
+        let i = rng.random_range(0..set.len());
+        let a = *pts.last().unwrap_or(&Vec3::zeros());
+        let b = a + Vec3::new(heading.cos(), heading.sin(), 0.0) * len;
+        let steps = ((spec.samples_per_unit * len).round() as usize).max(2);
+        if let Some(frame) = ChordFrame::between(2, a, b) {
+            let curve = set.sample(i, steps + 1);
+            pts.extend(curve[1..steps].iter().map(|c| frame.to_world(*c)));
+        }
+        pts.push(b);
+        breakpoints.push(pts.len() - 1);
+        primitives.push(i);
+    }
+    let clean =
+        Trajectory::new(2, pts.clone()).unwrap_or_else(|_| unreachable!("finite, >= 2 samples"));
+    let trajectory = if spec.noise > 0.0 {
+        let amp = spec.noise * clean.bounding_box().longest_side(2);
+        for p in &mut pts {
+            p.x += rng.random_range(-amp..=amp);
+            p.y += rng.random_range(-amp..=amp);
+        }
+        Trajectory::new(2, pts).unwrap_or_else(|_| unreachable!("finite, >= 2 samples"))
+    } else {
+        clean.clone()
+    };
+    SyntheticCase {
+        trajectory,
+        clean,
+        breakpoints,
+        primitives,
+    }
+}
