@@ -5,7 +5,7 @@ use serde::{Deserialize, Serialize};
 use crate::fit::Fitter;
 use crate::{
     Acceptance, Alignment, Brush, Decomposition, Error, PreparedSet, PrimitiveSource, Result,
-    Segment, StopRule, Strategy, Trajectory, optimal, paper,
+    Segment, StopRule, Strategy, Trajectory, optimal, paper, refined,
 };
 
 /// Options of a decomposition. `Default` is the paper's loop with time alignment, the crossing
@@ -155,6 +155,7 @@ impl<'s, S: PrimitiveSource + ?Sized> Decomposer<'s, S> {
         let cap = o.max_iterations.unwrap_or(4 * trajectory.len() + 100);
         let run = match o.strategy {
             Strategy::Paper => paper::run(&mut fitter, cap),
+            Strategy::Refined => refined::run(&mut fitter, cap),
             Strategy::Optimal => optimal::run(&mut fitter),
         };
 

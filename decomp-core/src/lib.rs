@@ -59,6 +59,7 @@ mod prepared;
 mod primitive;
 mod record;
 mod refine;
+mod refined;
 mod strategy;
 mod trajectory;
 

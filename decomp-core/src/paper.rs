@@ -64,7 +64,10 @@ pub(crate) fn run<S: PrimitiveSource + ?Sized>(fitter: &mut Fitter<'_, S>, cap: 
 }
 
 /// Algorithm 3: the segment of largest ME among those that fail the stop test and can be split.
-fn find_segment_to_improve(p: &Partition, settled: &HashSet<(usize, usize)>) -> Option<usize> {
+pub(crate) fn find_segment_to_improve(
+    p: &Partition,
+    settled: &HashSet<(usize, usize)>,
+) -> Option<usize> {
     let mut best: Option<(usize, f64)> = None;
     for (i, f) in p.fits.iter().enumerate() {
         if f.needs_work

@@ -14,9 +14,11 @@ fn pair_key(left: &SegmentFit, right: &SegmentFit) -> (u8, f64) {
     )
 }
 
-/// Moves each inner decomposition point within +-`window` samples (staying strictly between its
-/// neighbours) to the position whose two segments rank best by [`pair_key`]; sweeps until no
-/// point moves (at most `4 + 2 * window` sweeps). Returns the number of fits tried.
+/// Moves each inner decomposition point to the position, within +-`window` samples and strictly
+/// between its neighbours, whose two segments rank best by [`pair_key`]. Positions are searched
+/// coarse to fine: every `step`-th position of the window first (step = window / 6, at least 1),
+/// then every position within +-step of the best. Sweeps until no point moves (at most 8
+/// sweeps). Returns the number of fits tried.
 ///
 /// A move never raises the number of failing segments of the pair, and never raises their summed
 /// squared error, so sweeps terminate.
@@ -26,22 +28,32 @@ pub(crate) fn shift_points<S: PrimitiveSource + ?Sized>(
     window: usize,
 ) -> usize {
     let mut tried = 0;
-    for _ in 0..4 + 2 * window {
+    for _ in 0..8 {
         let mut moved = false;
         for j in 1..part.points.len() - 1 {
             let (lo, p, hi) = (part.points[j - 1], part.points[j], part.points[j + 1]);
-            let mut best = (pair_key(&part.fits[j - 1], &part.fits[j]), p);
             let from = p.saturating_sub(window).max(lo + 1);
             let to = (p + window).min(hi - 1);
-            for q in from..=to {
-                if q == p {
-                    continue;
+            let step = (window / 6).max(1);
+            let mut best = (pair_key(&part.fits[j - 1], &part.fits[j]), p);
+            let mut try_at = |q: usize, best: &mut ((u8, f64), usize)| {
+                if q == best.1 || q < from || q > to {
+                    return;
                 }
                 let (l, r) = (fitter.fit(lo, q), fitter.fit(q, hi));
                 tried += 2;
                 let key = pair_key(&l, &r);
                 if key.0 < best.0.0 || (key.0 == best.0.0 && key.1 < best.0.1) {
-                    best = (key, q);
+                    *best = (key, q);
+                }
+            };
+            for q in (from..=to).step_by(step) {
+                try_at(q, &mut best);
+            }
+            if step > 1 {
+                let centre = best.1;
+                for q in centre.saturating_sub(step - 1)..=centre + step - 1 {
+                    try_at(q, &mut best);
                 }
             }
             if best.1 != p {
@@ -117,4 +129,43 @@ pub(crate) fn shift_pairs<S: PrimitiveSource + ?Sized>(
         }
     }
     tried
+}
+
+/// The split point of [a, b] whose two segments rank best by [`pair_key`]: every `step`-th
+/// inner sample (step = (b - a) / 16, at least 1) and `hint` first, then every sample within
+/// +-step of the best. Returns the point and the number of fits tried; `None` when b - a < 2.
+pub(crate) fn best_split<S: PrimitiveSource + ?Sized>(
+    fitter: &mut Fitter<'_, S>,
+    a: usize,
+    b: usize,
+    hint: usize,
+) -> Option<(usize, usize)> {
+    if b < a + 2 {
+        return None;
+    }
+    let step = ((b - a) / 16).max(1);
+    let mut tried = 0;
+    let mut best: Option<((u8, f64), usize)> = None;
+    let mut try_at = |q: usize, best: &mut Option<((u8, f64), usize)>| {
+        if q <= a || q >= b || best.is_some_and(|(_, p)| p == q) {
+            return;
+        }
+        let key = pair_key(&fitter.fit(a, q), &fitter.fit(q, b));
+        tried += 2;
+        if best.is_none_or(|(k, _)| key.0 < k.0 || (key.0 == k.0 && key.1 < k.1)) {
+            *best = Some((key, q));
+        }
+    };
+    try_at(hint, &mut best);
+    for q in (a + step..b).step_by(step) {
+        try_at(q, &mut best);
+    }
+    if step > 1
+        && let Some((_, centre)) = best
+    {
+        for q in centre.saturating_sub(step - 1)..=centre + step - 1 {
+            try_at(q, &mut best);
+        }
+    }
+    best.map(|(_, q)| (q, tried))
 }

@@ -13,6 +13,9 @@ pub enum Strategy {
     /// The paper's greedy loop: Algorithms 1-3 (Section II and Appendix B).
     #[default]
     Paper,
+    /// The paper's loop, then moving, merging and re-splitting decomposition points until
+    /// nothing changes.
+    Refined,
     /// The fewest segments that all pass the stop test, smallest maximum error among those
     /// (dynamic programming); the reference bound for the others.
     Optimal,
@@ -20,12 +23,13 @@ pub enum Strategy {
 
 impl Strategy {
     /// All strategies.
-    pub const ALL: [Strategy; 2] = [Strategy::Paper, Strategy::Optimal];
+    pub const ALL: [Strategy; 3] = [Strategy::Paper, Strategy::Refined, Strategy::Optimal];
 
-    /// The strategy's name: `paper`, `optimal`.
+    /// The strategy's name: `paper`, `refined`, `optimal`.
     pub fn as_str(self) -> &'static str {
         match self {
             Strategy::Paper => "paper",
+            Strategy::Refined => "refined",
             Strategy::Optimal => "optimal",
         }
     }

@@ -10,3 +10,7 @@ pub use synthetic::{SyntheticCase, SyntheticSpec, synthetic_case};
 mod metrics;
 
 pub use metrics::{exact_recovery, relative_rmse, rmse_between};
+
+mod retention;
+
+pub use retention::{DESCRIPTOR_POINTS, descriptor, nearest_neighbour_accuracy, retention};

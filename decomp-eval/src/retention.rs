@@ -1,0 +1,91 @@
+//! Retention: how recognisable reproductions stay, by nearest-neighbour classification.
+
+use decomp_core::Vec3;
+
+/// Points per shape descriptor.
+pub const DESCRIPTOR_POINTS: usize = 64;
+
+/// A shape descriptor: the curve resampled to `DESCRIPTOR_POINTS` points uniformly in arc
+/// length, centred on its mean and scaled to unit RMS distance from it.
+pub fn descriptor(points: &[Vec3]) -> Vec<Vec3> {
+    let n = DESCRIPTOR_POINTS;
+    if points.is_empty() {
+        return vec![Vec3::zeros(); n];
+    }
+    let mut cum = Vec::with_capacity(points.len());
+    let mut acc = 0.0;
+    cum.push(0.0);
+    for w in points.windows(2) {
+        acc += (w[1] - w[0]).norm();
+        cum.push(acc);
+    }
+    let mut out = Vec::with_capacity(n);
+    let mut j = 0;
+    for k in 0..n {
+        let target = acc * k as f64 / (n - 1) as f64;
+        while j + 1 < cum.len() - 1 && cum[j + 1] < target {
+            j += 1;
+        }
+        let p = if acc == 0.0 || j + 1 >= points.len() {
+            points[j.min(points.len() - 1)]
+        } else {
+            let span = cum[j + 1] - cum[j];
+            let f = if span > 0.0 {
+                ((target - cum[j]) / span).clamp(0.0, 1.0)
+            } else {
+                0.0
+            };
+            points[j] + (points[j + 1] - points[j]) * f
+        };
+        out.push(p);
+    }
+    let mean = out.iter().sum::<Vec3>() / n as f64;
+    let rms = (out.iter().map(|p| (p - mean).norm_squared()).sum::<f64>() / n as f64).sqrt();
+    let scale = if rms > 0.0 { 1.0 / rms } else { 1.0 };
+    out.iter().map(|p| (p - mean) * scale).collect()
+}
+
+fn distance2(a: &[Vec3], b: &[Vec3]) -> f64 {
+    a.iter().zip(b).map(|(p, q)| (p - q).norm_squared()).sum()
+}
+
+/// Leave-one-out nearest-neighbour accuracy: each `queries[i]` is labelled by its nearest
+/// `references[j]`, j != i (descriptor distance), and compared with `labels[i]`.
+pub fn nearest_neighbour_accuracy(
+    queries: &[Vec<Vec3>],
+    references: &[Vec<Vec3>],
+    labels: &[String],
+) -> f64 {
+    if queries.is_empty() {
+        return 0.0;
+    }
+    let mut right = 0;
+    for (i, q) in queries.iter().enumerate() {
+        let nearest = references
+            .iter()
+            .enumerate()
+            .filter(|(j, _)| *j != i)
+            .map(|(j, r)| (distance2(q, r), j))
+            .min_by(|a, b| a.0.total_cmp(&b.0));
+        if let Some((_, j)) = nearest
+            && labels[j] == labels[i]
+        {
+            right += 1;
+        }
+    }
+    right as f64 / queries.len() as f64
+}
+
+/// Accuracy of the originals, accuracy of the reproductions (each classified among the *other*
+/// originals), and retention = the second divided by the first.
+pub fn retention(
+    originals: &[Vec<Vec3>],
+    reproductions: &[Vec<Vec3>],
+    labels: &[String],
+) -> (f64, f64, f64) {
+    let base: Vec<Vec<Vec3>> = originals.iter().map(|o| descriptor(o)).collect();
+    let rep: Vec<Vec<Vec3>> = reproductions.iter().map(|r| descriptor(r)).collect();
+    let a0 = nearest_neighbour_accuracy(&base, &base, labels);
+    let a1 = nearest_neighbour_accuracy(&rep, &base, labels);
+    (a0, a1, if a0 > 0.0 { a1 / a0 } else { 0.0 })
+}
