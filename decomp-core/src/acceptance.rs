@@ -23,12 +23,15 @@ pub struct Outside {
 pub struct SegmentEvidence<'a> {
     /// Brush width w in input units; the band is the set of points within w / 2 of the curve.
     pub brush: f64,
+    /// `outside` lists the samples farther than this from the curve (input units): the stop
+    /// test's [`Acceptance::reach`] times w.
+    pub reach: f64,
     /// Chord length of the segment in input units.
     pub chord: f64,
     /// Each sample's time-aligned (or arc-length aligned) Euclidean error, input units.
     pub errors: &'a [f64],
-    /// The samples outside the brush band, in order. The geometric distance never exceeds the
-    /// aligned error, so only samples with `errors[k] > w / 2` can appear here.
+    /// The samples farther than `reach` from the curve, in order. The geometric distance never
+    /// exceeds the aligned error, so only samples with `errors[k] > reach` can appear here.
     pub outside: &'a [Outside],
     /// The paper's boxFlag: some sample lies outside the area of focus widened by w / 2.
     pub out_of_focus: bool,
@@ -37,19 +40,30 @@ pub struct SegmentEvidence<'a> {
 }
 
 impl SegmentEvidence<'_> {
-    /// Whether some sample lies outside the brush band (distance > w / 2).
-    pub fn leaves_band(&self) -> bool {
-        !self.outside.is_empty()
+    /// The samples farther than `d` from the curve; complete for `d >= reach`.
+    pub fn beyond(&self, d: f64) -> impl Iterator<Item = &Outside> + '_ {
+        self.outside.iter().filter(move |o| o.distance > d)
     }
 
-    /// Whether the demonstration passes from one side of the brush band to the other: samples
-    /// beyond w / 2 on both sides (2D), or two samples beyond w / 2 whose offsets point in opposite
-    /// directions (3D, offset dot product < 0).
+    /// Whether some sample lies farther than `d` from the curve (`d >= reach`).
+    pub fn leaves(&self, d: f64) -> bool {
+        self.beyond(d).next().is_some()
+    }
+
+    /// Whether some sample lies outside the brush band (distance > w / 2; needs reach <= w / 2).
+    pub fn leaves_band(&self) -> bool {
+        self.leaves(self.brush / 2.0)
+    }
+
+    /// Whether the demonstration passes from one side of the brush band to the other (needs
+    /// reach <= w / 2): samples beyond w / 2 on both sides (2D), or two samples beyond w / 2 whose
+    /// offsets point in opposite directions (3D, offset dot product < 0).
     pub fn crosses(&self) -> bool {
+        let h = self.brush / 2.0;
         if self.planar {
-            self.outside.iter().any(|o| o.side > 0.0) && self.outside.iter().any(|o| o.side < 0.0)
+            self.beyond(h).any(|o| o.side > 0.0) && self.beyond(h).any(|o| o.side < 0.0)
         } else {
-            let o = self.outside;
+            let o: Vec<&Outside> = self.beyond(h).collect();
             o.iter()
                 .enumerate()
                 .any(|(i, a)| o[i + 1..].iter().any(|b| a.offset.dot(&b.offset) < 0.0))
@@ -75,7 +89,7 @@ impl SegmentEvidence<'_> {
 /// use decomp_core::{Acceptance, Outside, SegmentEvidence, StopRule};
 /// let outside = [Outside { offset_index: 1, distance: 0.3, side: 1.0, ..Default::default() },
 ///                Outside { offset_index: 2, distance: 0.3, side: -1.0, ..Default::default() }];
-/// let e = SegmentEvidence { brush: 0.4, chord: 1.0, errors: &[0.0, 0.3, 0.3, 0.0],
+/// let e = SegmentEvidence { brush: 0.4, reach: 0.2, chord: 1.0, errors: &[0.0, 0.3, 0.3, 0.0],
 ///                           outside: &outside, out_of_focus: false, planar: true };
 /// assert!(!StopRule::Crossing.accepts(&e)); // beyond w/2 = 0.2 on both sides
 /// assert!(!StopRule::Band.accepts(&e));
@@ -86,6 +100,12 @@ pub trait Acceptance {
 
     /// `true` when the segment needs no further decomposition.
     fn accepts(&self, evidence: &SegmentEvidence<'_>) -> bool;
+
+    /// How far from the curve, in brush widths, samples must lie to be listed in
+    /// [`SegmentEvidence::outside`]; default 0.5 (the band's edge). A larger reach saves work.
+    fn reach(&self) -> f64 {
+        0.5
+    }
 
     /// A verdict from partial evidence, to save work: called after each sample found outside the
     /// band, with `outside` holding those found so far (`errors` and `out_of_focus` are complete).
@@ -106,6 +126,9 @@ impl<T: Acceptance + ?Sized> Acceptance for &T {
     fn early_verdict(&self, partial: &SegmentEvidence<'_>) -> Option<bool> {
         (**self).early_verdict(partial)
     }
+    fn reach(&self) -> f64 {
+        (**self).reach()
+    }
 }
 
 impl<T: Acceptance + ?Sized> Acceptance for Box<T> {
@@ -117,6 +140,9 @@ impl<T: Acceptance + ?Sized> Acceptance for Box<T> {
     }
     fn early_verdict(&self, partial: &SegmentEvidence<'_>) -> Option<bool> {
         (**self).early_verdict(partial)
+    }
+    fn reach(&self) -> f64 {
+        (**self).reach()
     }
 }
 
@@ -133,17 +159,21 @@ pub enum StopRule {
     Crossing,
     /// Needs work while any sample lies outside the brush band.
     Band,
+    /// Needs work while any sample lies farther than w from the curve: drawn with a brush of
+    /// width w itself, the demonstration no longer touches the primitive's stroke.
+    Overlap,
 }
 
 impl StopRule {
     /// All built-in rules.
-    pub const ALL: [StopRule; 2] = [StopRule::Crossing, StopRule::Band];
+    pub const ALL: [StopRule; 3] = [StopRule::Crossing, StopRule::Band, StopRule::Overlap];
 
-    /// The rule's name: `crossing` or `band`.
+    /// The rule's name: `crossing`, `band` or `overlap`.
     pub fn as_str(self) -> &'static str {
         match self {
             StopRule::Crossing => "crossing",
             StopRule::Band => "band",
+            StopRule::Overlap => "overlap",
         }
     }
 
@@ -165,6 +195,14 @@ impl Acceptance for StopRule {
         match self {
             StopRule::Crossing => !e.crosses(),
             StopRule::Band => !e.leaves_band(),
+            StopRule::Overlap => !e.leaves(e.brush),
+        }
+    }
+
+    fn reach(&self) -> f64 {
+        match self {
+            StopRule::Overlap => 1.0,
+            _ => 0.5,
         }
     }
 

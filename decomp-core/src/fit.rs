@@ -306,28 +306,29 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
             self.errors.push(e.sqrt());
         }
         // The distance to the curve is at most the aligned error, so only a sample whose aligned
-        // error exceeds w/2 can leave the band; only a sample outside the band can leave the area
-        // of focus, which contains the curve. Both checks run on those samples alone, in the
-        // primitive's own frame (roll and mirror undone).
+        // error exceeds the stop test's reach can lie beyond it; only a sample outside the band
+        // can leave the area of focus, which contains the curve. Both checks run on those samples
+        // alone, in the primitive's own frame (roll and mirror undone).
+        let reach = self.acceptance.reach() * self.brush;
         let focus = self.prepared.focus(self.traj.dim());
         let margin = half / frame.scale;
-        let candidates = || {
-            self.errors
-                .iter()
-                .enumerate()
-                .filter(|(_, e)| **e > half)
-                .map(|(j, _)| j)
-        };
-        let out_of_focus =
-            candidates().any(|j| !focus.contains(frame.to_chord(self.traj.point(a + j)), margin));
+        let mut out_of_focus = false;
+        for (j, &e) in self.errors.iter().enumerate() {
+            if e > half && !focus.contains(frame.to_chord(self.traj.point(a + j)), margin) {
+                out_of_focus = true;
+                break;
+            }
+        }
         self.outside.clear();
         let mut verdict = None;
-        let picked: Vec<usize> = candidates().collect();
-        for j in picked {
+        for j in 0..self.errors.len() {
+            if self.errors[j] <= reach {
+                continue;
+            }
             let q = frame.to_chord(self.traj.point(a + j));
             let (offset, side) = self.prepared.lateral(i, q);
             let distance = offset.norm() * frame.scale;
-            if distance <= half {
+            if distance <= reach {
                 continue;
             }
             self.outside.push(Outside {
@@ -338,6 +339,7 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
             });
             let partial = SegmentEvidence {
                 brush: self.brush,
+                reach,
                 chord: frame.scale,
                 errors: &self.errors,
                 outside: &self.outside,
@@ -354,6 +356,7 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
         let accepted = verdict.unwrap_or_else(|| {
             self.acceptance.accepts(&SegmentEvidence {
                 brush: self.brush,
+                reach,
                 chord: frame.scale,
                 errors: &self.errors,
                 outside: &self.outside,

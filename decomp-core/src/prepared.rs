@@ -4,6 +4,8 @@ use crate::{FocusArea, PrimitiveSource, Result, Vec3};
 
 /// Number of uniform parameters at which each primitive is tabulated.
 pub(crate) const DENSE: usize = 257;
+/// Entries of each primitive's arc-length-to-parameter table.
+const INVERSE: usize = 4097;
 /// Stride of the coarse polyline used to bound nearest-point searches.
 const COARSE: usize = 8;
 
@@ -16,7 +18,8 @@ const COARSE: usize = 8;
 #[derive(Debug, Clone)]
 pub struct PreparedSet {
     pub(crate) dense: Vec<Vec<Vec3>>,
-    arc: Vec<Vec<f64>>,
+    /// Per primitive: s at `INVERSE` uniform fractions of arc length.
+    inverse: Vec<Vec<f64>>,
     planar: FocusArea,
     radial: FocusArea,
     pub(crate) mirror: bool,
@@ -29,7 +32,7 @@ impl PreparedSet {
     pub fn new<S: PrimitiveSource + ?Sized>(source: &S) -> Result<Self> {
         source.validate()?;
         let dense: Vec<Vec<Vec3>> = (0..source.len()).map(|i| source.sample(i, DENSE)).collect();
-        let arc = dense
+        let arc: Vec<Vec<f64>> = dense
             .iter()
             .map(|pts| {
                 let mut acc = 0.0;
@@ -57,13 +60,21 @@ impl PreparedSet {
                     * (1.0 + 1e-9)
             })
             .collect();
+        let inverse = arc
+            .iter()
+            .map(|a| {
+                (0..INVERSE)
+                    .map(|k| invert(a, k as f64 / (INVERSE - 1) as f64))
+                    .collect()
+            })
+            .collect();
         let all = || dense.iter().flatten().copied();
         let mirror = source.allows_mirror();
         Ok(PreparedSet {
             planar: FocusArea::new(all(), mirror, false),
             radial: FocusArea::new(all(), mirror, true),
             dense,
-            arc,
+            inverse,
             sagitta,
             mirror,
         })
@@ -74,17 +85,15 @@ impl PreparedSet {
         if dim == 3 { &self.radial } else { &self.planar }
     }
 
-    /// The parameter s at which primitive `i` has covered the fraction `u` of its arc length.
+    /// The parameter s at which primitive `i` has covered the fraction `u` of its arc length
+    /// (linear interpolation in a table of `INVERSE` uniform fractions).
+    #[inline]
     pub fn param_at_arc(&self, i: usize, u: f64) -> f64 {
-        let arc = &self.arc[i];
-        let j = arc.partition_point(|&v| v < u).clamp(1, DENSE - 1);
-        let (a0, a1) = (arc[j - 1], arc[j]);
-        let f = if a1 > a0 {
-            ((u - a0) / (a1 - a0)).clamp(0.0, 1.0)
-        } else {
-            0.0
-        };
-        ((j - 1) as f64 + f) / (DENSE - 1) as f64
+        let t = &self.inverse[i];
+        let x = u.clamp(0.0, 1.0) * (INVERSE - 1) as f64;
+        let j = (x as usize).min(INVERSE - 2);
+        let f = x - j as f64;
+        t[j] + (t[j + 1] - t[j]) * f
     }
 
     /// Nearest point of primitive `i`'s dense polyline to the chord-frame point `q`: returns the
@@ -103,25 +112,42 @@ impl PreparedSet {
             *c = d2.sqrt();
         }
         let slack = self.sagitta[i];
-        let mut best = (f64::INFINITY, Vec3::zeros(), Vec3::x());
-        // Search spans in order of their coarse distance bound; stop when no span can win.
-        let mut order: [usize; (DENSE - 1) / COARSE] = std::array::from_fn(|j| j);
-        order.sort_by(|&x, &y| coarse[x].total_cmp(&coarse[y]));
-        for &j in &order[..spans] {
-            if coarse[j] - slack > best.0.sqrt() {
-                break;
-            }
+        let search = |j: usize, best: &mut (f64, Vec3, Vec3)| {
             for k in j * COARSE..(j + 1) * COARSE {
                 let (d2, o, d) = seg_dist2(pts[k], pts[k + 1], q);
                 if d2 < best.0 {
-                    best = (d2, o, d);
+                    *best = (d2, o, d);
                 }
+            }
+        };
+        // The nearest coarse span first gives a bound; then only spans that can beat it.
+        let first = (0..spans)
+            .min_by(|&x, &y| coarse[x].total_cmp(&coarse[y]))
+            .unwrap_or(0);
+        let mut best = (f64::INFINITY, Vec3::zeros(), Vec3::x());
+        search(first, &mut best);
+        for j in 0..spans {
+            if j != first && coarse[j] - slack <= best.0.sqrt() {
+                search(j, &mut best);
             }
         }
         let (_, o, d) = best;
         let side = (d.x * o.y - d.y * o.x).signum();
         (o, if o.norm_squared() > 0.0 { side } else { 0.0 })
     }
+}
+
+/// The parameter at which the normalised cumulative arc length `arc` (at `DENSE` uniform
+/// parameters) reaches `u`, by linear interpolation.
+fn invert(arc: &[f64], u: f64) -> f64 {
+    let j = arc.partition_point(|&v| v < u).clamp(1, DENSE - 1);
+    let (a0, a1) = (arc[j - 1], arc[j]);
+    let f = if a1 > a0 {
+        ((u - a0) / (a1 - a0)).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    ((j - 1) as f64 + f) / (DENSE - 1) as f64
 }
 
 /// Squared distance from `q` to the segment [a, b], the offset q - nearest, and b - a.

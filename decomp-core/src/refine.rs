@@ -14,8 +14,8 @@ fn pair_key(left: &SegmentFit, right: &SegmentFit) -> (u8, f64) {
     )
 }
 
-/// Moves each inner decomposition point to the position, within +-`window` samples and strictly
-/// between its neighbours, whose two segments rank best by [`pair_key`]. Positions are searched
+/// Moves each inner decomposition point to the position, within +-`window` samples (or half the
+/// shorter of its two segments, if more) and strictly between its neighbours, whose two segments rank best by [`pair_key`]. Positions are searched
 /// coarse to fine: every `step`-th position of the window first (step = window / 6, at least 1),
 /// then every position within +-step of the best. Sweeps until no point moves (at most 8
 /// sweeps). Returns the number of fits tried.
@@ -32,6 +32,8 @@ pub(crate) fn shift_points<S: PrimitiveSource + ?Sized>(
         let mut moved = false;
         for j in 1..part.points.len() - 1 {
             let (lo, p, hi) = (part.points[j - 1], part.points[j], part.points[j + 1]);
+            // The window reaches at least half-way into the shorter neighbouring segment.
+            let window = window.max((p - lo).min(hi - p) / 2);
             let from = p.saturating_sub(window).max(lo + 1);
             let to = (p + window).min(hi - 1);
             let step = (window / 6).max(1);
