@@ -126,8 +126,8 @@ impl PreparedSet {
             .unwrap_or(0);
         let mut best = (f64::INFINITY, Vec3::zeros(), Vec3::x());
         search(first, &mut best);
-        for j in 0..spans {
-            if j != first && coarse[j] - slack <= best.0.sqrt() {
+        for (j, &c) in coarse.iter().enumerate() {
+            if j != first && c - slack <= best.0.sqrt() {
                 search(j, &mut best);
             }
         }
