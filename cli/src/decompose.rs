@@ -18,6 +18,10 @@ use crate::summary::summary;
 pub enum StrategyArg {
     /// The paper's greedy loop (Algorithms 1-3).
     Paper,
+    /// The paper's process with better split points, then moves, merges and re-splits.
+    Refined,
+    /// The fewest segments that pass the stop test (dynamic programming; slower).
+    Optimal,
 }
 
 /// Sample-to-primitive pairing.
@@ -36,6 +40,8 @@ pub enum StopArg {
     Crossing,
     /// Needs work while any sample lies outside the brush band.
     Band,
+    /// Needs work while any sample lies farther than --tolerance brush widths from the primitive.
+    Within,
 }
 
 /// Options shared by every command that decomposes.
@@ -45,18 +51,21 @@ pub struct SolveArgs {
     #[arg(long, default_value = "minjerk-51", value_name = "NAME|PATH")]
     pub set: String,
     /// Search strategy.
-    #[arg(long, value_enum, default_value_t = StrategyArg::Paper)]
+    #[arg(long, value_enum, default_value_t = StrategyArg::Refined)]
     pub strategy: StrategyArg,
-    /// How samples are paired with primitive points.
-    #[arg(long, value_enum, default_value_t = AlignArg::Time)]
-    pub align: AlignArg,
-    /// The stop test.
-    #[arg(long, value_enum, default_value_t = StopArg::Crossing)]
-    pub stop_rule: StopArg,
+    /// How samples are paired with primitive points [default: arclength].
+    #[arg(long, value_enum)]
+    pub align: Option<AlignArg>,
+    /// The stop test [default: crossing for paper, within for refined and optimal].
+    #[arg(long, value_enum)]
+    pub stop_rule: Option<StopArg>,
+    /// Tolerance of `--stop-rule within`, in brush widths.
+    #[arg(long, value_name = "F", default_value_t = StopRule::DEFAULT_TOLERANCE, allow_negative_numbers = true)]
+    pub tolerance: f64,
     /// Overrides the set's precision (brush width as a fraction of the drawing area).
     #[arg(long, value_name = "F", allow_negative_numbers = true)]
     pub precision: Option<f64>,
-    /// Shortest side of the drawing area, input units (default: from the bounding box).
+    /// Shortest side of the drawing area, input units (default: from the demonstration).
     #[arg(
         long,
         value_name = "LEN",
@@ -71,26 +80,35 @@ pub struct SolveArgs {
 
 impl SolveArgs {
     /// The solver options these flags ask for.
-    pub fn options(&self) -> Options {
+    pub fn options(&self) -> CliResult<Options> {
         let mut o = Options::default();
         o.strategy = match self.strategy {
             StrategyArg::Paper => Strategy::Paper,
+            StrategyArg::Refined => Strategy::Refined,
+            StrategyArg::Optimal => Strategy::Optimal,
         };
-        o.alignment = match self.align {
+        o.alignment = self.align.map(|a| match a {
             AlignArg::Time => Alignment::Time,
             AlignArg::Arclength => Alignment::ArcLength,
-        };
-        o.stop_rule = match self.stop_rule {
+        });
+        if !(self.tolerance.is_finite() && self.tolerance > 0.0) {
+            return Err(CliError::input(format!(
+                "--tolerance must be finite and > 0, got {}",
+                self.tolerance
+            )));
+        }
+        o.stop_rule = self.stop_rule.map(|r| match r {
             StopArg::Crossing => StopRule::Crossing,
             StopArg::Band => StopRule::Band,
-        };
+            StopArg::Within => StopRule::Within(self.tolerance),
+        });
         o.precision = self.precision;
         o.brush = match (self.brush, self.drawing_area) {
             (Some(w), _) => Brush::Width(w),
             (None, Some(side)) => Brush::DrawingArea(side),
             (None, None) => Brush::Auto,
         };
-        o
+        Ok(o)
     }
 
     /// The chosen set.
@@ -144,7 +162,7 @@ pub fn run(args: &DecomposeArgs) -> CliResult {
     let traj = read_trajectory(&args.input)?;
     let set = args.solve.set()?;
     let label = display(&args.input);
-    let result = solve(&set, args.solve.options(), &traj, &label)?;
+    let result = solve(&set, args.solve.options()?, &traj, &label)?;
     // Render everything before writing anything, so an error leaves no file behind.
     let json = args.json.as_ref().map(|_| to_json(&result)).transpose()?;
     let picture = match &args.svg {

@@ -87,7 +87,7 @@ fn decompose_writes_reproducible_json_with_the_documented_fields() {
         assert!(v.get(key).is_some(), "missing `{key}`");
     }
     assert_eq!(v["set"], "minjerk-7");
-    assert_eq!(v["strategy"], "paper");
+    assert_eq!(v["strategy"], "refined");
     let n = v["reproduction"].as_array().unwrap().len();
     assert_eq!(n, 176, "one point per sample of g_01.csv");
     let segs = v["segments"].as_array().unwrap();

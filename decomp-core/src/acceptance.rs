@@ -95,8 +95,13 @@ impl SegmentEvidence<'_> {
 /// assert!(!StopRule::Band.accepts(&e));
 /// ```
 pub trait Acceptance {
-    /// Short name, as shown in results.
+    /// Short name.
     fn name(&self) -> &str;
+
+    /// The name with its parameters, as shown in results; default [`Acceptance::name`].
+    fn label(&self) -> String {
+        self.name().to_string()
+    }
 
     /// `true` when the segment needs no further decomposition.
     fn accepts(&self, evidence: &SegmentEvidence<'_>) -> bool;
@@ -129,6 +134,9 @@ impl<T: Acceptance + ?Sized> Acceptance for &T {
     fn reach(&self) -> f64 {
         (**self).reach()
     }
+    fn label(&self) -> String {
+        (**self).label()
+    }
 }
 
 impl<T: Acceptance + ?Sized> Acceptance for Box<T> {
@@ -144,13 +152,16 @@ impl<T: Acceptance + ?Sized> Acceptance for Box<T> {
     fn reach(&self) -> f64 {
         (**self).reach()
     }
+    fn label(&self) -> String {
+        (**self).label()
+    }
 }
 
 /// The built-in readings of the paper's "intersection" between primitive and demonstration.
 ///
 /// Both also reject a segment whose demonstration leaves the area of focus (the paper's
 /// boxFlag). See `docs/algorithm.md` for the measurements behind each.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 #[non_exhaustive]
 pub enum StopRule {
@@ -159,33 +170,60 @@ pub enum StopRule {
     Crossing,
     /// Needs work while any sample lies outside the brush band.
     Band,
-    /// Needs work while any sample lies farther than w from the curve: drawn with a brush of
-    /// width w itself, the demonstration no longer touches the primitive's stroke.
-    Overlap,
+    /// Needs work while any sample lies farther than `tolerance x w` from the curve; `Within(0.5)`
+    /// is `Band`. The default of the refined and optimal strategies is [`StopRule::WITHIN`].
+    Within(f64),
 }
 
 impl StopRule {
-    /// All built-in rules.
-    pub const ALL: [StopRule; 3] = [StopRule::Crossing, StopRule::Band, StopRule::Overlap];
+    /// The tolerance of the refined and optimal strategies' default rule, in brush widths, chosen
+    /// by measurement (`docs/quality.md`).
+    pub const DEFAULT_TOLERANCE: f64 = 2.0;
 
-    /// The rule's name: `crossing`, `band` or `overlap`.
+    /// The refined and optimal strategies' default rule.
+    pub const WITHIN: StopRule = StopRule::Within(Self::DEFAULT_TOLERANCE);
+
+    /// The built-in rules, with the default tolerance.
+    pub const ALL: [StopRule; 3] = [StopRule::Crossing, StopRule::Band, StopRule::WITHIN];
+
+    /// The rule's kind: `crossing`, `band` or `within`.
     pub fn as_str(self) -> &'static str {
         match self {
             StopRule::Crossing => "crossing",
             StopRule::Band => "band",
-            StopRule::Overlap => "overlap",
+            StopRule::Within(_) => "within",
         }
     }
 
-    /// Parses [`StopRule::as_str`].
+    /// Parses `crossing`, `band`, `within` (default tolerance) or `within:F`.
     pub fn from_name(name: &str) -> Option<Self> {
-        Self::ALL.into_iter().find(|r| r.as_str() == name)
+        match name.split_once(':') {
+            Some(("within", f)) => f
+                .parse::<f64>()
+                .ok()
+                .filter(|f| f.is_finite() && *f > 0.0)
+                .map(StopRule::Within),
+            Some(_) => None,
+            None => Self::ALL.into_iter().find(|r| r.as_str() == name),
+        }
+    }
+
+    /// The rule as shown in results: `crossing`, `band` or `within:F`.
+    pub fn label(self) -> String {
+        match self {
+            StopRule::Within(f) => format!("within:{f}"),
+            other => other.as_str().to_string(),
+        }
     }
 }
 
 impl Acceptance for StopRule {
     fn name(&self) -> &str {
         self.as_str()
+    }
+
+    fn label(&self) -> String {
+        StopRule::label(*self)
     }
 
     fn accepts(&self, e: &SegmentEvidence<'_>) -> bool {
@@ -195,13 +233,13 @@ impl Acceptance for StopRule {
         match self {
             StopRule::Crossing => !e.crosses(),
             StopRule::Band => !e.leaves_band(),
-            StopRule::Overlap => !e.leaves(e.brush),
+            StopRule::Within(f) => !e.leaves(f * e.brush),
         }
     }
 
     fn reach(&self) -> f64 {
         match self {
-            StopRule::Overlap => 1.0,
+            StopRule::Within(f) => *f,
             _ => 0.5,
         }
     }

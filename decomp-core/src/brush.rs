@@ -2,23 +2,23 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::{Error, Result, Trajectory};
+use crate::{Error, Mat3, Result, Trajectory, Vec3};
 
-/// Floor of the reference length, as a fraction of the bounding box's longest side.
+/// Floor of the reference length, as a fraction of the drawing area's longest side.
 ///
 /// The paper's brush is `precision x shortest side of the drawing area` (Section II-B). Taking the
-/// demonstration's bounding box as the drawing area, a nearly straight stroke has a shortest side
-/// near zero and so a brush near zero, which would make every wiggle a feature. The reference
-/// length is therefore at least this fraction of the longest side. See `docs/algorithm.md`.
+/// demonstration's extent as the drawing area, a nearly straight stroke has a shortest side near
+/// zero and so a brush near zero, which would make every wiggle a feature. The reference length
+/// is therefore at least this fraction of the longest side. See `docs/algorithm.md`.
 pub const SHORT_SIDE_FLOOR: f64 = 0.1;
 
 /// How the brush width w (input units) is obtained.
 ///
 /// ```
 /// use decomp_core::{Brush, Trajectory};
-/// let t = Trajectory::from_xy(&[[0.0, 0.0], [4.0, 2.0], [8.0, 0.0]])?;
-/// // Shortest side 2, longest 8: reference max(2, 0.1 * 8) = 2.
-/// assert_eq!(Brush::Auto.width(0.05, &t)?, 0.1);
+/// let t = Trajectory::from_xy(&[[0.0, 0.0], [4.0, 2.0], [8.0, 0.0], [4.0, -2.0]])?;
+/// // Principal axes x and y: sides 8 and 4, reference max(4, 0.1 * 8) = 4.
+/// assert!((Brush::Auto.width(0.05, &t)? - 0.2).abs() < 1e-12);
 /// assert_eq!(Brush::DrawingArea(10.0).width(0.05, &t)?, 0.5);
 /// assert_eq!(Brush::Width(0.3).width(0.05, &t)?, 0.3);
 /// # Ok::<(), decomp_core::Error>(())
@@ -27,7 +27,8 @@ pub const SHORT_SIDE_FLOOR: f64 = 0.1;
 #[serde(rename_all = "kebab-case")]
 #[non_exhaustive]
 pub enum Brush {
-    /// w = precision x max(shortest side, [`SHORT_SIDE_FLOOR`] x longest side) of the bounding box.
+    /// w = precision x max(shortest side, [`SHORT_SIDE_FLOOR`] x longest side) of the drawing
+    /// area, the demonstration's box along its principal axes ([`Brush::drawing_area`]).
     #[default]
     Auto,
     /// w = precision x the given shortest side of the drawing area (input units).
@@ -37,11 +38,41 @@ pub enum Brush {
 }
 
 impl Brush {
-    /// The reference length ("drawing area") of `trajectory` under the automatic rule.
+    /// The sides of the drawing area of `trajectory`, longest first: the extents of its samples
+    /// along their two principal axes (the eigenvectors of their covariance with the largest
+    /// eigenvalues; for 3D input the plane of the two largest). Unlike the axis-aligned bounding
+    /// box, this does not change when the demonstration is rotated.
+    pub fn drawing_area(trajectory: &Trajectory) -> (f64, f64) {
+        let pts = trajectory.points();
+        let n = pts.len() as f64;
+        let mean = pts.iter().sum::<Vec3>() / n;
+        let mut cov = Mat3::zeros();
+        for p in pts {
+            let d = p - mean;
+            cov += d * d.transpose();
+        }
+        let eig = nalgebra::SymmetricEigen::new(cov / n);
+        let mut order = [0usize, 1, 2];
+        order.sort_by(|&a, &b| eig.eigenvalues[b].total_cmp(&eig.eigenvalues[a]));
+        let extent = |k: usize| {
+            let axis = eig.eigenvectors.column(order[k]);
+            let (lo, hi) = pts
+                .iter()
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| {
+                    let v = axis.dot(&(p - mean));
+                    (lo.min(v), hi.max(v))
+                });
+            (hi - lo).max(0.0)
+        };
+        let (a, b) = (extent(0), extent(1));
+        (a.max(b), a.min(b))
+    }
+
+    /// The reference length of `trajectory` under the automatic rule: the drawing area's shortest
+    /// side, at least [`SHORT_SIDE_FLOOR`] times its longest.
     pub fn reference_length(trajectory: &Trajectory) -> f64 {
-        let b = trajectory.bounding_box();
-        let d = trajectory.dim();
-        b.shortest_side(d).max(SHORT_SIDE_FLOOR * b.longest_side(d))
+        let (long, short) = Self::drawing_area(trajectory);
+        short.max(SHORT_SIDE_FLOOR * long)
     }
 
     /// The brush width w in input units for a set of the given precision.

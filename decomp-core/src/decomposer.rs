@@ -8,18 +8,20 @@ use crate::{
     Segment, StopRule, Strategy, Trajectory, optimal, paper, refined,
 };
 
-/// Options of a decomposition. `Default` is the paper's loop with time alignment, the crossing
-/// stop test and the automatic brush.
+/// Options of a decomposition. `Default` is the refined strategy with its own stop test and
+/// alignment ([`Strategy::default_stop_rule`], [`Strategy::default_alignment`]) and the
+/// automatic brush.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 #[serde(default)]
 #[non_exhaustive]
 pub struct Options {
     /// The search strategy.
     pub strategy: Strategy,
-    /// How samples are paired with primitive points.
-    pub alignment: Alignment,
-    /// The built-in stop test (replaced by [`Decomposer::with_acceptance`]).
-    pub stop_rule: StopRule,
+    /// How samples are paired with primitive points; `None`: the strategy's default.
+    pub alignment: Option<Alignment>,
+    /// The built-in stop test (replaced by [`Decomposer::with_acceptance`]); `None`: the
+    /// strategy's default.
+    pub stop_rule: Option<StopRule>,
     /// How the brush width is obtained.
     pub brush: Brush,
     /// Overrides the set's precision (fraction of the drawing area).
@@ -88,13 +90,13 @@ impl<'s, S: PrimitiveSource + ?Sized> Decomposer<'s, S> {
 
     /// Sets the alignment.
     pub fn alignment(mut self, alignment: Alignment) -> Self {
-        self.options.alignment = alignment;
+        self.options.alignment = Some(alignment);
         self
     }
 
     /// Sets the built-in stop test.
     pub fn stop_rule(mut self, rule: StopRule) -> Self {
-        self.options.stop_rule = rule;
+        self.options.stop_rule = Some(rule);
         self.acceptance = None;
         self
     }
@@ -142,13 +144,17 @@ impl<'s, S: PrimitiveSource + ?Sized> Decomposer<'s, S> {
         let brush = o.brush.width(precision, trajectory)?;
         let acceptance: &dyn Acceptance = match &self.acceptance {
             Some(a) => a,
-            None => &o.stop_rule,
+            None => o
+                .stop_rule
+                .as_ref()
+                .unwrap_or(o.strategy.default_stop_rule()),
         };
+        let alignment = o.alignment.unwrap_or(o.strategy.default_alignment());
         let mut fitter = Fitter::new(
             source,
             &self.prepared,
             trajectory,
-            o.alignment,
+            alignment,
             acceptance,
             brush,
         );
@@ -186,8 +192,8 @@ impl<'s, S: PrimitiveSource + ?Sized> Decomposer<'s, S> {
         Ok(Decomposition {
             set: source.name().to_string(),
             strategy: o.strategy,
-            alignment: o.alignment,
-            stop_rule: acceptance.name().to_string(),
+            alignment,
+            stop_rule: acceptance.label(),
             precision,
             brush,
             dim: trajectory.dim(),

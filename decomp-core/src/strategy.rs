@@ -2,6 +2,8 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::{Alignment, StopRule};
+
 /// How the solver searches for decomposition points.
 ///
 /// All strategies share one fitting path ([`SegmentFit`](crate::SegmentFit)) and one stop test
@@ -11,10 +13,10 @@ use serde::{Deserialize, Serialize};
 #[non_exhaustive]
 pub enum Strategy {
     /// The paper's greedy loop: Algorithms 1-3 (Section II and Appendix B).
-    #[default]
     Paper,
-    /// The paper's loop, then moving, merging and re-splitting decomposition points until
-    /// nothing changes.
+    /// The paper's process with a better split point, then moving, merging and re-splitting
+    /// decomposition points until nothing changes. The default.
+    #[default]
     Refined,
     /// The fewest segments that all pass the stop test, smallest maximum error among those
     /// (dynamic programming); the reference bound for the others.
@@ -32,6 +34,21 @@ impl Strategy {
             Strategy::Refined => "refined",
             Strategy::Optimal => "optimal",
         }
+    }
+
+    /// The stop test used unless one is given: the paper's literal "intersection" (crossing) for
+    /// `paper`, [`StopRule::WITHIN`] for `refined` and `optimal` (measured in `docs/quality.md`).
+    pub fn default_stop_rule(self) -> &'static StopRule {
+        match self {
+            Strategy::Paper => &StopRule::Crossing,
+            Strategy::Refined | Strategy::Optimal => &StopRule::WITHIN,
+        }
+    }
+
+    /// The alignment used unless one is given: arc length, for every strategy (measured in
+    /// `docs/quality.md`).
+    pub fn default_alignment(self) -> Alignment {
+        Alignment::ArcLength
     }
 
     /// Parses [`Strategy::as_str`].

@@ -1,8 +1,8 @@
 //! End-to-end behaviour of the solver with the paper's minimum-jerk sets.
 
 use decomp_core::{
-    Decomposer, Options, PrimitiveSource, StopRule, Strategy, Termination, Trajectory, Vec3,
-    decompose,
+    Alignment, Decomposer, Options, PrimitiveSource, StopRule, Strategy, Termination, Trajectory,
+    Vec3, decompose,
 };
 use decomp_tests::{assert_well_formed, chain};
 use primitives_minjerk::builtin;
@@ -18,19 +18,39 @@ fn three_known_primitives_give_a_well_formed_result() {
     let (traj, truth) = chain(&set, [0.0, 0.0], &parts, 100);
     assert_eq!(traj.len(), 301);
     assert_eq!(truth, vec![0, 100, 200, 300]);
-    for rule in StopRule::ALL {
+    for strategy in Strategy::ALL {
+        for rule in StopRule::ALL {
+            let r = Decomposer::new(&set)
+                .unwrap()
+                .strategy(strategy)
+                .stop_rule(rule)
+                .decompose(&traj)
+                .unwrap();
+            assert_well_formed(&traj, &r);
+            assert_eq!(r.set, "minjerk-51");
+            assert_eq!(r.strategy, strategy);
+            assert!(
+                r.segments.len() >= 2,
+                "{rule:?}: one primitive cannot draw three"
+            );
+        }
+    }
+    // With the strict band, the strategies that search for it find the generating
+    // decomposition (the default tolerance of 2 brushes also accepts a 2-segment reading here).
+    for strategy in [Strategy::Refined, Strategy::Optimal] {
         let r = Decomposer::new(&set)
             .unwrap()
-            .stop_rule(rule)
+            .strategy(strategy)
+            .stop_rule(StopRule::Band)
             .decompose(&traj)
             .unwrap();
-        assert_well_formed(&traj, &r);
-        assert_eq!(r.set, "minjerk-51");
-        assert_eq!(r.strategy, Strategy::Paper);
         assert!(
-            r.segments.len() >= 2,
-            "{rule:?}: one primitive cannot draw three"
+            decomp_eval::exact_recovery(&r, &truth),
+            "{strategy:?}: {:?}",
+            r.decomposition_points()
         );
+        let prims: Vec<usize> = r.segments.iter().map(|s| s.primitive).collect();
+        assert_eq!(prims, vec![7, 33, 0], "{strategy:?}");
     }
 }
 
@@ -42,16 +62,28 @@ fn a_single_primitive_is_recovered_exactly_in_any_pose() {
             let (s, c) = f64::sin_cos(angle);
             let chord = [scale * c, scale * s];
             let (traj, _) = chain(&set, [3.0, -2.0], &[(i, chord)], 150);
-            let r = decompose(&set, &traj, &Options::default()).unwrap();
-            assert_well_formed(&traj, &r);
-            assert_eq!(
-                r.segments.len(),
-                1,
-                "primitive {i} angle {angle} scale {scale}"
-            );
-            assert_eq!(r.segments[0].primitive, i);
-            assert!(r.max_error < 1e-9 * scale);
-            assert_eq!(r.termination, Termination::Converged);
+            for align in [Alignment::Time, Alignment::ArcLength] {
+                let r = Decomposer::new(&set)
+                    .unwrap()
+                    .alignment(align)
+                    .decompose(&traj)
+                    .unwrap();
+                assert_well_formed(&traj, &r);
+                assert_eq!(
+                    r.segments.len(),
+                    1,
+                    "primitive {i} angle {angle} scale {scale}"
+                );
+                assert_eq!(r.segments[0].primitive, i);
+                // Time alignment is exact on data sampled in the primitive's own time; arc length
+                // compares polylines of different resolution, exact to a small fraction of a brush.
+                let tol = match align {
+                    Alignment::Time => 1e-9 * scale,
+                    _ => 0.1 * r.brush,
+                };
+                assert!(r.max_error < tol, "{align:?}: {} >= {tol}", r.max_error);
+                assert_eq!(r.termination, Termination::Converged);
+            }
         }
     }
 }
@@ -71,7 +103,11 @@ fn three_d_input_fits_the_roll_about_the_chord() {
         .map(|p| frame.to_world(*p))
         .collect();
     let traj = Trajectory::new(3, pts).unwrap();
-    let r = decompose(&set, &traj, &Options::default()).unwrap();
+    let r = Decomposer::new(&set)
+        .unwrap()
+        .alignment(Alignment::Time)
+        .decompose(&traj)
+        .unwrap();
     assert_well_formed(&traj, &r);
     assert_eq!(r.dim, 3);
     assert_eq!(r.segments.len(), 1);
@@ -167,8 +203,9 @@ fn iteration_cap_is_reported() {
     let parts = [(12, [1.0, 0.5]), (40, [0.7, -1.0]), (3, [-1.0, 0.2])];
     let (traj, _) = chain(&set, [0.0, 0.0], &parts, 80);
     let mut o = Options::default();
+    o.strategy = Strategy::Paper;
     o.max_iterations = Some(1);
-    o.stop_rule = StopRule::Band;
+    o.stop_rule = Some(StopRule::Band);
     let r = decompose(&set, &traj, &o).unwrap();
     assert_eq!(r.termination, Termination::IterationCap);
     assert_eq!(r.iterations, 1);

@@ -44,7 +44,7 @@ fn all_fixtures_decompose_well_formed() {
                 for (file, t) in &all {
                     let r = d.decompose(t).unwrap_or_else(|e| panic!("{file}: {e}"));
                     assert_well_formed(t, &r);
-                    if rule == StopRule::Band {
+                    if matches!(rule, StopRule::Band | StopRule::Within(_)) {
                         // Under the band rule, an accepted segment keeps every sample within
                         // half a brush of the primitive's curve.
                         for s in r.segments.iter().filter(|s| s.accepted) {
