@@ -44,7 +44,7 @@ pub enum StopArg {
     Within,
 }
 
-/// Options shared by every command that decomposes.
+/// The set and strategy of a decomposition, plus its [`TuneArgs`].
 #[derive(Debug, Clone, Args)]
 pub struct SolveArgs {
     /// Primitive set: a built-in name (minjerk-51, minjerk-7) or the path of a RON file.
@@ -53,6 +53,13 @@ pub struct SolveArgs {
     /// Search strategy.
     #[arg(long, value_enum, default_value_t = StrategyArg::Refined)]
     pub strategy: StrategyArg,
+    #[command(flatten)]
+    pub tune: TuneArgs,
+}
+
+/// Solver options shared by every command that decomposes.
+#[derive(Debug, Clone, Args)]
+pub struct TuneArgs {
     /// How samples are paired with primitive points [default: arclength].
     #[arg(long, value_enum)]
     pub align: Option<AlignArg>,
@@ -81,12 +88,25 @@ pub struct SolveArgs {
 impl SolveArgs {
     /// The solver options these flags ask for.
     pub fn options(&self) -> CliResult<Options> {
-        let mut o = Options::default();
+        let mut o = self.tune.options()?;
         o.strategy = match self.strategy {
             StrategyArg::Paper => Strategy::Paper,
             StrategyArg::Refined => Strategy::Refined,
             StrategyArg::Optimal => Strategy::Optimal,
         };
+        Ok(o)
+    }
+
+    /// The chosen set.
+    pub fn set(&self) -> CliResult<BoxedSet> {
+        resolve(&self.set)
+    }
+}
+
+impl TuneArgs {
+    /// The solver options these flags ask for (default strategy).
+    pub fn options(&self) -> CliResult<Options> {
+        let mut o = Options::default();
         o.alignment = self.align.map(|a| match a {
             AlignArg::Time => Alignment::Time,
             AlignArg::Arclength => Alignment::ArcLength,
@@ -109,11 +129,6 @@ impl SolveArgs {
             (None, None) => Brush::Auto,
         };
         Ok(o)
-    }
-
-    /// The chosen set.
-    pub fn set(&self) -> CliResult<BoxedSet> {
-        resolve(&self.set)
     }
 }
 

@@ -3,6 +3,8 @@
 mod decompose;
 mod demo;
 mod error;
+mod eval;
+mod generate;
 mod io;
 mod render;
 mod sets;
@@ -41,6 +43,10 @@ enum Command {
     Sets(SetsCommand),
     /// Decomposes built-in handwriting samples with both paper sets and draws the result.
     Demo(demo::DemoArgs),
+    /// Writes synthetic trajectories drawn by known primitives (the paper's Section III-B test).
+    Generate(generate::GenerateArgs),
+    /// Evaluates sets x strategies over datasets: segments, errors, recovery, retention, time.
+    Eval(eval::EvalArgs),
 }
 
 #[derive(Debug, Subcommand)]
@@ -65,6 +71,8 @@ fn run(cli: Cli) -> CliResult {
     match cli.command {
         Command::Decompose(args) => decompose::run(&args),
         Command::Demo(args) => demo::run(&args),
+        Command::Generate(args) => generate::run(&args),
+        Command::Eval(args) => eval::run(&args),
         Command::Sets(SetsCommand::List) => {
             print!("{}", sets::list()?);
             Ok(())

@@ -3,14 +3,16 @@
 //! Measuring decompositions: synthetic trajectories with known truth (the paper's Section III-B),
 //! datasets on disk, and the quality measures that `decomp eval` reports.
 
+mod dataset;
+mod error;
+mod evaluate;
+mod metrics;
+mod retention;
 mod synthetic;
 
-pub use synthetic::{SyntheticCase, SyntheticSpec, synthetic_case};
-
-mod metrics;
-
+pub use dataset::{Dataset, INDEX_FILE, Item, TRUTH_FILE, TruthEntry, TruthFile};
+pub use error::{Error, Result};
+pub use evaluate::{Report, Row, evaluate};
 pub use metrics::{exact_recovery, relative_rmse, rmse_between};
-
-mod retention;
-
 pub use retention::{DESCRIPTOR_POINTS, descriptor, nearest_neighbour_accuracy, retention};
+pub use synthetic::{SyntheticCase, SyntheticSpec, synthetic_case};

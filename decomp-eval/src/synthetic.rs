@@ -6,6 +6,8 @@ use serde::{Deserialize, Serialize};
 
 use decomp_core::{ChordFrame, PrimitiveSource, Trajectory, Vec3};
 
+use crate::{Error, Result};
+
 /// How synthetic trajectories are drawn. `Default` is the paper's Section III-B test: three
 /// primitives per trajectory, chord lengths uniform in [0.5, 1.5], heading changes uniform in
 /// [-2, 2] rad, 100 samples per unit of chord length, no noise.
@@ -56,8 +58,8 @@ pub struct SyntheticCase {
 /// ```
 /// use decomp_eval::{SyntheticSpec, synthetic_case};
 /// let set = primitives_minjerk::builtin("minjerk-51")?;
-/// let a = synthetic_case(&set, &SyntheticSpec::default(), 7, 3);
-/// assert_eq!(a, synthetic_case(&set, &SyntheticSpec::default(), 7, 3));
+/// let a = synthetic_case(&set, &SyntheticSpec::default(), 7, 3)?;
+/// assert_eq!(a, synthetic_case(&set, &SyntheticSpec::default(), 7, 3)?);
 /// assert_eq!(a.breakpoints.len(), 4);
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
@@ -66,7 +68,14 @@ pub fn synthetic_case<S: PrimitiveSource + ?Sized>(
     spec: &SyntheticSpec,
     seed: u64,
     index: u64,
-) -> SyntheticCase {
+) -> Result<SyntheticCase> {
+    spec.check()?;
+    if set.dim() != 2 || set.is_empty() {
+        return Err(Error::Spec(format!(
+            "set `{}` must be a non-empty 2D set",
+            set.name()
+        )));
+    }
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     rng.set_stream(index);
     let mut heading = rng.random_range(0.0..std::f64::consts::TAU);
@@ -103,14 +112,43 @@ pub fn synthetic_case<S: PrimitiveSource + ?Sized>(
             p.x += rng.random_range(-amp..=amp);
             p.y += rng.random_range(-amp..=amp);
         }
-        Trajectory::new(2, pts).unwrap_or_else(|_| unreachable!("finite, >= 2 samples"))
+        Trajectory::new(2, pts)?
     } else {
         clean.clone()
     };
-    SyntheticCase {
+    Ok(SyntheticCase {
         trajectory,
         clean,
         breakpoints,
         primitives,
+    })
+}
+
+impl SyntheticSpec {
+    /// Checks that the settings can be drawn from.
+    pub fn check(&self) -> Result<()> {
+        let bad = |m: String| Err(Error::Spec(m));
+        let (lo, hi) = self.chord;
+        if self.parts == 0 {
+            return bad("parts must be at least 1".into());
+        }
+        if !(lo.is_finite() && hi.is_finite() && lo > 0.0 && hi >= lo) {
+            return bad(format!(
+                "chord range must satisfy 0 < lo <= hi, got ({lo}, {hi})"
+            ));
+        }
+        if !(self.turn.is_finite() && self.turn >= 0.0) {
+            return bad(format!("turn must be finite and >= 0, got {}", self.turn));
+        }
+        if !(self.samples_per_unit.is_finite() && self.samples_per_unit > 0.0) {
+            return bad(format!(
+                "samples per unit must be > 0, got {}",
+                self.samples_per_unit
+            ));
+        }
+        if !(self.noise.is_finite() && self.noise >= 0.0) {
+            return bad(format!("noise must be finite and >= 0, got {}", self.noise));
+        }
+        Ok(())
     }
 }

@@ -1,0 +1,135 @@
+//! `decomp eval`: sets x strategies over datasets, as a table and JSON.
+
+use std::path::{Path, PathBuf};
+
+use clap::Args;
+use decomp_core::{Options, PrimitiveSource, Strategy};
+use decomp_eval::{Dataset, Report, SyntheticSpec, evaluate};
+
+use crate::decompose::TuneArgs;
+use crate::error::{CliError, CliResult};
+use crate::io::write_atomic;
+use crate::sets::{BoxedSet, resolve};
+
+/// `decomp eval` arguments.
+#[derive(Debug, Clone, Args)]
+#[command(after_help = "Examples:
+  decomp eval synthetic:100:1 --strategy paper,refined,optimal
+  decomp eval synthetic:100:1:0.01 --strategy refined         # +-1 % noise
+  decomp eval ../shared/data/uci_chartraj --sets minjerk-7,minjerk-51 --json uci.json")]
+pub struct EvalArgs {
+    /// Datasets: folders of CSV files (with truth.json or _index.csv when present), or
+    /// synthetic:N:SEED[:NOISE] (N trajectories of the paper's test drawn from minjerk-51).
+    #[arg(required = true, value_name = "DATASET")]
+    pub datasets: Vec<String>,
+    /// Comma-separated primitive sets.
+    #[arg(
+        long,
+        default_value = "minjerk-51",
+        value_delimiter = ',',
+        value_name = "NAME|PATH,..."
+    )]
+    pub sets: Vec<String>,
+    /// Comma-separated strategies.
+    #[arg(
+        long = "strategies",
+        alias = "strategy",
+        default_value = "refined",
+        value_delimiter = ',',
+        value_name = "NAME,..."
+    )]
+    pub strategies: Vec<String>,
+    #[command(flatten)]
+    pub tune: TuneArgs,
+    /// Writes the report as JSON.
+    #[arg(long, value_name = "PATH")]
+    pub json: Option<PathBuf>,
+    /// Writes the markdown table to a file as well.
+    #[arg(long, value_name = "PATH")]
+    pub markdown: Option<PathBuf>,
+    /// Worker threads (default: one per core).
+    #[arg(long, value_name = "N")]
+    pub jobs: Option<usize>,
+}
+
+/// Parses `synthetic:N:SEED[:NOISE]`.
+fn synthetic(spec: &str) -> CliResult<Option<(usize, u64, f64)>> {
+    let Some(rest) = spec.strip_prefix("synthetic:") else {
+        return Ok(None);
+    };
+    let bad = || {
+        CliError::input(format!(
+            "`{spec}`: expected synthetic:N:SEED or synthetic:N:SEED:NOISE"
+        ))
+    };
+    let parts: Vec<&str> = rest.split(':').collect();
+    if parts.len() < 2 || parts.len() > 3 {
+        return Err(bad());
+    }
+    let n = parts[0].parse().map_err(|_| bad())?;
+    let seed = parts[1].parse().map_err(|_| bad())?;
+    let noise = parts
+        .get(2)
+        .map_or(Ok(0.0), |s| s.parse())
+        .map_err(|_| bad())?;
+    Ok(Some((n, seed, noise)))
+}
+
+/// Loads one dataset argument.
+pub fn load(spec: &str) -> CliResult<Dataset> {
+    if let Some((n, seed, noise)) = synthetic(spec)? {
+        let set = resolve("minjerk-51")?;
+        let s = SyntheticSpec {
+            noise,
+            ..SyntheticSpec::default()
+        };
+        return Dataset::synthetic(&set, &s, n, seed).map_err(|e| CliError::input(e.to_string()));
+    }
+    Dataset::load(Path::new(spec)).map_err(|e| CliError::input(e.to_string()))
+}
+
+/// Runs `decomp eval`.
+pub fn run(args: &EvalArgs) -> CliResult {
+    if let Some(j) = args.jobs {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(j.max(1))
+            .build_global()
+            .map_err(|e| CliError::runtime(e.to_string()))?;
+    }
+    let strategies = args
+        .strategies
+        .iter()
+        .map(|s| {
+            Strategy::from_name(s).ok_or_else(|| {
+                CliError::input(format!("unknown strategy `{s}`"))
+                    .hint("strategies: paper, refined, optimal")
+            })
+        })
+        .collect::<CliResult<Vec<_>>>()?;
+    let sets: Vec<BoxedSet> = args
+        .sets
+        .iter()
+        .map(|s| resolve(s))
+        .collect::<CliResult<_>>()?;
+    let refs: Vec<&(dyn PrimitiveSource + Send + Sync)> = sets.iter().map(|s| s.as_ref()).collect();
+    let base: Options = args.tune.options()?;
+    let mut rows = Vec::new();
+    for spec in &args.datasets {
+        let data = load(spec)?;
+        let report = evaluate(&data, &refs, &strategies, &base)
+            .map_err(|e| CliError::input(format!("{spec}: {e}")))?;
+        rows.extend(report.rows);
+    }
+    let report = Report { rows };
+    let table = report.markdown();
+    print!("{table}");
+    if let Some(path) = &args.markdown {
+        write_atomic(path, table.as_bytes())?;
+    }
+    if let Some(path) = &args.json {
+        let json =
+            serde_json::to_string_pretty(&report).map_err(|e| CliError::runtime(e.to_string()))?;
+        write_atomic(path, (json + "\n").as_bytes())?;
+    }
+    Ok(())
+}

@@ -1,0 +1,204 @@
+//! Datasets to evaluate on: folders of CSV files (with truth or labels when present) and
+//! synthetic series drawn on the fly.
+
+use std::path::{Path, PathBuf};
+
+use serde::{Deserialize, Serialize};
+
+use decomp_core::{PrimitiveSource, Trajectory};
+
+use crate::{Error, Result, SyntheticSpec, synthetic_case};
+
+/// One trajectory of a dataset, with what is known about it.
+#[derive(Debug, Clone)]
+pub struct Item {
+    /// File name (or `synthetic-NNNN`).
+    pub name: String,
+    /// The demonstration.
+    pub trajectory: Trajectory,
+    /// The generating decomposition points, when known.
+    pub truth: Option<Vec<usize>>,
+    /// The trajectory before noise was added, when known.
+    pub clean: Option<Trajectory>,
+    /// A class label (e.g. the character), when known.
+    pub label: Option<String>,
+}
+
+/// A named list of items.
+#[derive(Debug, Clone)]
+pub struct Dataset {
+    /// Shown in reports.
+    pub name: String,
+    /// The items, in a fixed order.
+    pub items: Vec<Item>,
+}
+
+/// The truth file that `decomp generate` writes next to the CSV files.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct TruthFile {
+    /// How the data was drawn.
+    pub spec: SyntheticSpec,
+    /// The series seed.
+    pub seed: u64,
+    /// The set the primitives were taken from.
+    pub set: String,
+    /// One entry per trajectory file.
+    pub trajectories: Vec<TruthEntry>,
+}
+
+/// The truth about one generated trajectory.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct TruthEntry {
+    /// The CSV file, relative to the truth file.
+    pub file: String,
+    /// Decomposition points, 0 and n - 1 included.
+    pub breakpoints: Vec<usize>,
+    /// Primitive names, one per segment.
+    pub primitives: Vec<String>,
+    /// The clean curve, when noise was added.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub clean: Option<Vec<[f64; 2]>>,
+}
+
+/// Name of the truth file in a generated folder.
+pub const TRUTH_FILE: &str = "truth.json";
+/// Name of the label index in a labelled folder (columns `file` and `char` or `label`).
+pub const INDEX_FILE: &str = "_index.csv";
+
+fn io_err(path: &Path, e: impl std::fmt::Display) -> Error {
+    Error::Input {
+        path: path.display().to_string(),
+        message: e.to_string(),
+    }
+}
+
+impl Dataset {
+    /// `count` synthetic trajectories of series `seed` drawn from `set`.
+    pub fn synthetic<S: PrimitiveSource + ?Sized>(
+        set: &S,
+        spec: &SyntheticSpec,
+        count: usize,
+        seed: u64,
+    ) -> Result<Self> {
+        let mut items = Vec::with_capacity(count);
+        for i in 0..count {
+            let c = synthetic_case(set, spec, seed, i as u64)?;
+            items.push(Item {
+                name: format!("synthetic-{i:04}"),
+                trajectory: c.trajectory,
+                truth: Some(c.breakpoints),
+                clean: (spec.noise > 0.0).then_some(c.clean),
+                label: None,
+            });
+        }
+        Ok(Dataset {
+            name: format!(
+                "synthetic:{count}:{seed}{}",
+                if spec.noise > 0.0 {
+                    format!(":{}", spec.noise)
+                } else {
+                    String::new()
+                }
+            ),
+            items,
+        })
+    }
+
+    /// Every `*.csv` file of `dir` (sorted by name), with `truth.json` and `_index.csv` when
+    /// present. Any unreadable file is an error naming it.
+    pub fn load(dir: &Path) -> Result<Self> {
+        let mut files: Vec<PathBuf> = std::fs::read_dir(dir)
+            .map_err(|e| io_err(dir, e))?
+            .filter_map(|e| e.ok().map(|e| e.path()))
+            .filter(|p| {
+                p.extension().is_some_and(|e| e == "csv")
+                    && p.file_name().is_some_and(|n| n != INDEX_FILE)
+            })
+            .collect();
+        files.sort();
+        let truth: Option<TruthFile> = {
+            let p = dir.join(TRUTH_FILE);
+            if p.exists() {
+                let text = std::fs::read_to_string(&p).map_err(|e| io_err(&p, e))?;
+                Some(serde_json::from_str(&text).map_err(|e| {
+                    io_err(&p, format!("line {}, column {}: {e}", e.line(), e.column()))
+                })?)
+            } else {
+                None
+            }
+        };
+        let labels = read_labels(&dir.join(INDEX_FILE))?;
+        let mut items = Vec::with_capacity(files.len());
+        for path in files {
+            let name = path
+                .file_name()
+                .map(|n| n.to_string_lossy().into_owned())
+                .unwrap_or_default();
+            let text = std::fs::read_to_string(&path).map_err(|e| io_err(&path, e))?;
+            let trajectory = Trajectory::from_csv_str(&text).map_err(|e| io_err(&path, e))?;
+            let entry = truth
+                .as_ref()
+                .and_then(|t| t.trajectories.iter().find(|e| e.file == name));
+            let clean = match entry.and_then(|e| e.clean.as_ref()) {
+                Some(c) => Some(
+                    Trajectory::from_xy(c)
+                        .map_err(|e| io_err(&path, format!("clean curve in {TRUTH_FILE}: {e}")))?,
+                ),
+                None => None,
+            };
+            items.push(Item {
+                label: labels
+                    .iter()
+                    .find(|(f, _)| *f == name)
+                    .map(|(_, l)| l.clone()),
+                truth: entry.map(|e| e.breakpoints.clone()),
+                clean,
+                name,
+                trajectory,
+            });
+        }
+        if items.is_empty() {
+            return Err(io_err(dir, "no .csv files"));
+        }
+        Ok(Dataset {
+            name: dir.display().to_string(),
+            items,
+        })
+    }
+}
+
+/// (file, label) pairs from an index CSV with a header naming `file` and `char` or `label`.
+fn read_labels(path: &Path) -> Result<Vec<(String, String)>> {
+    if !path.exists() {
+        return Ok(Vec::new());
+    }
+    let text = std::fs::read_to_string(path).map_err(|e| io_err(path, e))?;
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines
+        .next()
+        .unwrap_or("")
+        .split(',')
+        .map(str::trim)
+        .collect();
+    let col = |name: &str| header.iter().position(|h| *h == name);
+    let (Some(f), Some(l)) = (col("file"), col("char").or(col("label"))) else {
+        return Ok(Vec::new());
+    };
+    let mut out = Vec::new();
+    for (i, line) in lines.enumerate() {
+        let fields: Vec<&str> = line.split(',').map(str::trim).collect();
+        if line.trim().is_empty() {
+            continue;
+        }
+        match (fields.get(f), fields.get(l)) {
+            (Some(file), Some(label)) => out.push((file.to_string(), label.to_string())),
+            _ => {
+                return Err(io_err(
+                    path,
+                    format!("line {}: expected at least {} fields", i + 2, f.max(l) + 1),
+                ));
+            }
+        }
+    }
+    Ok(out)
+}
