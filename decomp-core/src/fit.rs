@@ -54,9 +54,9 @@ impl SegmentFit {
 /// Samples scored per primitive when screening a long segment.
 const SCREEN: usize = 24;
 /// Fewest primitives kept after screening.
-const SHORTLIST_MIN: usize = 3;
+const SHORTLIST_MIN: usize = 1;
 /// Most primitives kept after screening.
-const SHORTLIST_MAX: usize = 8;
+const SHORTLIST_MAX: usize = 4;
 
 /// Per-trajectory fitting context: the set, its tables, the options and a cache of fits.
 pub(crate) struct Fitter<'a, S: ?Sized> {
@@ -108,6 +108,21 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
 
     pub(crate) fn trajectory(&self) -> &'a Trajectory {
         self.traj
+    }
+
+    /// A fitting context for another trajectory with the same set, options and brush.
+    pub(crate) fn for_trajectory<'b>(&self, traj: &'b Trajectory) -> Fitter<'b, S>
+    where
+        'a: 'b,
+    {
+        Fitter::new(
+            self.source,
+            self.prepared,
+            traj,
+            self.alignment,
+            self.acceptance,
+            self.brush,
+        )
     }
 
     /// The chord frame of [a, b], or `None` when the chord is (nearly) zero.
@@ -209,7 +224,7 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
     /// samples `self.q` at `self.u` (Eq. 1).
     ///
     /// Long segments are screened first: every primitive is scored on `SCREEN + 1` evenly spread
-    /// samples, and only a shortlist (those within twice the best screening score, at least
+    /// samples, and only a shortlist (those within 1.5 times the best screening score, at least
     /// `SHORTLIST_MIN` and at most `SHORTLIST_MAX`) is scored on all samples.
     fn choose(&mut self, planar: bool) -> (usize, bool, f64) {
         let m = self.q.len();
@@ -224,7 +239,7 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
                 .map(|i| (self.score(i, &qs, &us, planar).0, i))
                 .collect();
             scores.sort_unstable_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
-            let bound = 2.0 * scores[0].0;
+            let bound = 1.5 * scores[0].0;
             let keep = scores
                 .iter()
                 .enumerate()

@@ -14,11 +14,55 @@ fn pair_key(left: &SegmentFit, right: &SegmentFit) -> (u8, f64) {
     )
 }
 
+type Key = (u8, f64);
+
+fn less(a: Key, b: Key) -> bool {
+    a.0 < b.0 || (a.0 == b.0 && a.1 < b.1)
+}
+
+/// Coarse-to-fine search of the integer range [from, to] for the position of smallest key,
+/// starting from `best`: a grid of about 8 steps, then grids four times finer around the best
+/// so far, down to single samples (about 8 + 8 log4(range / 8) evaluations instead of `range`).
+fn descend(
+    from: usize,
+    to: usize,
+    mut best: (Key, usize),
+    mut key: impl FnMut(usize) -> Key,
+) -> (Key, usize) {
+    if from > to {
+        return best;
+    }
+    let mut consider = |q: usize, best: &mut (Key, usize)| {
+        if q != best.1 && q >= from && q <= to {
+            let k = key(q);
+            if less(k, best.0) {
+                *best = (k, q);
+            }
+        }
+    };
+    let mut step = ((to - from) / 8).max(1);
+    for q in (from..=to).step_by(step) {
+        consider(q, &mut best);
+    }
+    consider(to, &mut best);
+    while step > 1 {
+        let next = (step / 4).max(1);
+        let centre = best.1;
+        let lo = centre.saturating_sub(step - 1).max(from);
+        let hi = (centre + step - 1).min(to);
+        for q in (lo..=hi).step_by(next) {
+            consider(q, &mut best);
+        }
+        step = next;
+    }
+    best
+}
+
 /// Moves each inner decomposition point to the position, within +-`window` samples (or half the
-/// shorter of its two segments, if more) and strictly between its neighbours, whose two segments rank best by [`pair_key`]. Positions are searched
-/// coarse to fine: every `step`-th position of the window first (step = window / 6, at least 1),
-/// then every position within +-step of the best. Sweeps until no point moves (at most 8
-/// sweeps). Returns the number of fits tried.
+/// shorter of its two segments, if more) and strictly between its neighbours, whose two segments
+/// rank best by [`pair_key`], searched coarse to fine ([`descend`]). Sweeps until no point moves
+/// (at most 8 sweeps), revisiting only points whose neighbourhood changed. Returns the number
+/// of fits tried.
 ///
 /// A move never raises the number of failing segments of the pair, and never raises their summed
 /// squared error, so sweeps terminate.
@@ -28,47 +72,38 @@ pub(crate) fn shift_points<S: PrimitiveSource + ?Sized>(
     window: usize,
 ) -> usize {
     let mut tried = 0;
+    let mut dirty = vec![true; part.points.len()];
     for _ in 0..8 {
         let mut moved = false;
+        let mut next = vec![false; part.points.len()];
         for j in 1..part.points.len() - 1 {
+            if !dirty[j] {
+                continue;
+            }
             let (lo, p, hi) = (part.points[j - 1], part.points[j], part.points[j + 1]);
             // The window reaches at least half-way into the shorter neighbouring segment.
             let window = window.max((p - lo).min(hi - p) / 2);
             let from = p.saturating_sub(window).max(lo + 1);
             let to = (p + window).min(hi - 1);
-            let step = (window / 6).max(1);
-            let mut best = (pair_key(&part.fits[j - 1], &part.fits[j]), p);
-            let mut try_at = |q: usize, best: &mut ((u8, f64), usize)| {
-                if q == best.1 || q < from || q > to {
-                    return;
-                }
-                let (l, r) = (fitter.fit(lo, q), fitter.fit(q, hi));
+            let start = (pair_key(&part.fits[j - 1], &part.fits[j]), p);
+            let (_, q) = descend(from, to, start, |q| {
                 tried += 2;
-                let key = pair_key(&l, &r);
-                if key.0 < best.0.0 || (key.0 == best.0.0 && key.1 < best.0.1) {
-                    *best = (key, q);
-                }
-            };
-            for q in (from..=to).step_by(step) {
-                try_at(q, &mut best);
-            }
-            if step > 1 {
-                let centre = best.1;
-                for q in centre.saturating_sub(step - 1)..=centre + step - 1 {
-                    try_at(q, &mut best);
-                }
-            }
-            if best.1 != p {
-                let q = best.1;
+                pair_key(&fitter.fit(lo, q), &fitter.fit(q, hi))
+            });
+            if q != p {
                 part.points[j] = q;
                 part.fits[j - 1] = fitter.fit(lo, q);
                 part.fits[j] = fitter.fit(q, hi);
                 moved = true;
+                next[j - 1] = true;
+                next[j] = true;
+                next[j + 1] = true;
             }
         }
         if !moved {
             break;
         }
+        dirty = next;
     }
     tried
 }
@@ -133,9 +168,9 @@ pub(crate) fn shift_pairs<S: PrimitiveSource + ?Sized>(
     tried
 }
 
-/// The split point of [a, b] whose two segments rank best by [`pair_key`]: every `step`-th
-/// inner sample (step = (b - a) / 16, at least 1) and `hint` first, then every sample within
-/// +-step of the best. Returns the point and the number of fits tried; `None` when b - a < 2.
+/// The split point of [a, b] whose two segments rank best by [`pair_key`], searched coarse to
+/// fine over the whole segment ([`descend`]) after trying `hint`. Returns the point and the
+/// number of fits tried; `None` when b - a < 2.
 pub(crate) fn best_split<S: PrimitiveSource + ?Sized>(
     fitter: &mut Fitter<'_, S>,
     a: usize,
@@ -145,29 +180,12 @@ pub(crate) fn best_split<S: PrimitiveSource + ?Sized>(
     if b < a + 2 {
         return None;
     }
-    let step = ((b - a) / 16).max(1);
-    let mut tried = 0;
-    let mut best: Option<((u8, f64), usize)> = None;
-    let mut try_at = |q: usize, best: &mut Option<((u8, f64), usize)>| {
-        if q <= a || q >= b || best.is_some_and(|(_, p)| p == q) {
-            return;
-        }
-        let key = pair_key(&fitter.fit(a, q), &fitter.fit(q, b));
+    let hint = hint.clamp(a + 1, b - 1);
+    let mut tried = 2;
+    let start = (pair_key(&fitter.fit(a, hint), &fitter.fit(hint, b)), hint);
+    let (_, q) = descend(a + 1, b - 1, start, |q| {
         tried += 2;
-        if best.is_none_or(|(k, _)| key.0 < k.0 || (key.0 == k.0 && key.1 < k.1)) {
-            *best = Some((key, q));
-        }
-    };
-    try_at(hint, &mut best);
-    for q in (a + step..b).step_by(step) {
-        try_at(q, &mut best);
-    }
-    if step > 1
-        && let Some((_, centre)) = best
-    {
-        for q in centre.saturating_sub(step - 1)..=centre + step - 1 {
-            try_at(q, &mut best);
-        }
-    }
-    best.map(|(_, q)| (q, tried))
+        pair_key(&fitter.fit(a, q), &fitter.fit(q, b))
+    });
+    Some((q, tried))
 }

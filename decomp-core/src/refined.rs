@@ -29,6 +29,50 @@ const ROUNDS: usize = 8;
 /// repeating 2-4 until a round changes nothing (at most `ROUNDS`), then moving neighbouring
 /// pairs of points together (+-2 samples) where single moves are stuck, and merging again.
 pub(crate) fn run<S: PrimitiveSource + ?Sized>(fitter: &mut Fitter<'_, S>, cap: usize) -> Run {
+    let traj = fitter.trajectory();
+    let n = traj.len();
+    let step = n.div_ceil(COARSE_SAMPLES);
+    if step < 2 {
+        return solve(fitter, cap);
+    }
+    // Long input: solve on every `step`-th sample, then place the points at full resolution.
+    let coarse = traj.decimate(step);
+    let mut coarse_run = {
+        let mut cf = fitter.for_trajectory(&coarse);
+        solve(&mut cf, cap)
+    };
+    let to_full = |p: usize| (p * step).min(n - 1);
+    let points: Vec<usize> = coarse_run
+        .partition
+        .points
+        .iter()
+        .map(|&p| to_full(p))
+        .collect();
+    let fits = points.windows(2).map(|w| fitter.fit(w[0], w[1])).collect();
+    let mut part = Partition { points, fits };
+    shift_points(fitter, &mut part, step);
+    merge(fitter, &mut part);
+    split_failing(fitter, &mut part);
+    shift_pairs(fitter, &mut part, 2);
+    merge(fitter, &mut part);
+    let mut history: Vec<Vec<usize>> = coarse_run
+        .history
+        .iter()
+        .map(|h| h.iter().map(|&p| to_full(p)).collect())
+        .collect();
+    if history.last() != Some(&part.points) {
+        history.push(part.points.clone());
+    }
+    coarse_run.partition = part;
+    coarse_run.history = history;
+    coarse_run
+}
+
+/// Longer input is solved on a decimated copy of about this many samples first.
+const COARSE_SAMPLES: usize = 100;
+
+/// The refined process on one resolution.
+fn solve<S: PrimitiveSource + ?Sized>(fitter: &mut Fitter<'_, S>, cap: usize) -> Run {
     let n = fitter.trajectory().len();
     let mut part = Partition::whole(fitter.fit(0, n - 1));
     let mut history = vec![part.points.clone()];

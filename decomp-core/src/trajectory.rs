@@ -210,6 +210,25 @@ impl Trajectory {
         s
     }
 
+    /// Every `step`-th sample (the first and the last always), with their time stamps; the
+    /// indices kept are `k * step` and n - 1.
+    pub fn decimate(&self, step: usize) -> Trajectory {
+        let step = step.max(1);
+        let n = self.points.len();
+        let mut idx: Vec<usize> = (0..n).step_by(step).collect();
+        if idx.last() != Some(&(n - 1)) {
+            idx.push(n - 1);
+        }
+        Trajectory {
+            dim: self.dim,
+            points: idx.iter().map(|&k| self.points[k]).collect(),
+            times: self
+                .times
+                .as_ref()
+                .map(|t| idx.iter().map(|&k| t[k]).collect()),
+        }
+    }
+
     /// Sample `k` as a vector of `dim` coordinates.
     pub fn coords(&self, k: usize) -> Vec<f64> {
         self.points[k].as_slice()[..self.dim].to_vec()
