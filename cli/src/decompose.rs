@@ -40,7 +40,7 @@ pub enum StopArg {
     Crossing,
     /// Needs work while any sample lies outside the brush band.
     Band,
-    /// Needs work while any sample lies farther than --tolerance brush widths from the primitive.
+    /// Needs work while a sample is farther than --tolerance brush widths from its paired primitive point.
     Within,
 }
 
@@ -66,7 +66,7 @@ pub struct TuneArgs {
     /// The stop test [default: crossing for paper, within for refined and optimal].
     #[arg(long, value_enum)]
     pub stop_rule: Option<StopArg>,
-    /// Tolerance of `--stop-rule within`, in brush widths.
+    /// Tolerance of `--stop-rule within`: the largest aligned error accepted, in brush widths.
     #[arg(long, value_name = "F", default_value_t = StopRule::DEFAULT_TOLERANCE, allow_negative_numbers = true)]
     pub tolerance: f64,
     /// Overrides the set's precision (brush width as a fraction of the drawing area).

@@ -231,3 +231,114 @@ fn sets_list_and_sample() {
     assert!(o.status.success(), "{}", stderr(&o));
     assert!(stdout(&o).contains("set mine"));
 }
+
+#[test]
+fn generate_then_eval_recovers_the_truth() {
+    let dir = scratch("generate");
+    let data = dir.join("synth");
+    let o = decomp(&[
+        "generate",
+        "--out",
+        data.to_str().unwrap(),
+        "--count",
+        "4",
+        "--seed",
+        "5",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let files: Vec<_> = std::fs::read_dir(&data)
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
+    assert_eq!(files.len(), 5, "4 trajectories and truth.json: {files:?}");
+    let truth: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(data.join("truth.json")).unwrap()).unwrap();
+    assert_eq!(truth["seed"], 5);
+    assert_eq!(truth["trajectories"].as_array().unwrap().len(), 4);
+    assert_eq!(
+        truth["trajectories"][0]["breakpoints"]
+            .as_array()
+            .unwrap()
+            .len(),
+        4
+    );
+
+    // Same seed, same files.
+    let again = dir.join("again");
+    let o = decomp(&[
+        "generate",
+        "--out",
+        again.to_str().unwrap(),
+        "--count",
+        "4",
+        "--seed",
+        "5",
+    ]);
+    assert!(o.status.success());
+    for f in ["synthetic-0002.csv", "truth.json"] {
+        assert_eq!(
+            std::fs::read(data.join(f)).unwrap(),
+            std::fs::read(again.join(f)).unwrap()
+        );
+    }
+
+    let json = dir.join("report.json");
+    let o = decomp(&[
+        "eval",
+        data.to_str().unwrap(),
+        "--strategies",
+        "refined,optimal",
+        "--json",
+        json.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stdout(&o).contains("| exact recovery |") || stdout(&o).contains("exact recovery"));
+    let report: serde_json::Value = serde_json::from_slice(&std::fs::read(&json).unwrap()).unwrap();
+    let rows = report["rows"].as_array().unwrap();
+    assert_eq!(rows.len(), 2);
+    for row in rows {
+        assert_eq!(row["trajectories"], 4);
+        assert_eq!(row["failures"], 0);
+        assert!(row["exact_recovery"].as_f64().unwrap() >= 0.75, "{row}");
+    }
+}
+
+#[test]
+fn eval_reports_retention_on_labelled_data_and_noise_on_synthetic() {
+    let o = decomp(&[
+        "eval",
+        &fixture("uci"),
+        "--sets",
+        "minjerk-7",
+        "--json",
+        "-",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = stdout(&o);
+    let json_start = text.find('{').expect("JSON follows the table");
+    let report: serde_json::Value = serde_json::from_str(&text[json_start..]).unwrap();
+    let row = &report["rows"][0];
+    assert_eq!(row["trajectories"], 40);
+    let retention = row["retention"].as_f64().expect("labels give retention");
+    assert!(retention > 0.0);
+
+    let o = decomp(&["eval", "synthetic:3:1:0.01", "--json", "-"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = stdout(&o);
+    let report: serde_json::Value = serde_json::from_str(&text[text.find('{').unwrap()..]).unwrap();
+    assert!(report["rows"][0]["closer_to_clean"].is_number());
+    assert!(report["rows"][0]["segments_near_clean"].is_number());
+}
+
+#[test]
+fn eval_rejects_bad_datasets() {
+    let o = decomp(&["eval", "synthetic:ten:1"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("synthetic:N:SEED"), "{}", stderr(&o));
+    let o = decomp(&["eval", "/no/such/folder"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("/no/such/folder"));
+    let o = decomp(&["eval", "synthetic:2:1", "--strategies", "greedy"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("unknown strategy"));
+}

@@ -170,15 +170,16 @@ pub enum StopRule {
     Crossing,
     /// Needs work while any sample lies outside the brush band.
     Band,
-    /// Needs work while any sample lies farther than `tolerance x w` from the curve; `Within(0.5)`
-    /// is `Band`. The default of the refined and optimal strategies is [`StopRule::WITHIN`].
+    /// Needs work while any sample's aligned error (its distance to the primitive point it is
+    /// paired with, see [`Alignment`](crate::Alignment)) exceeds `tolerance x w`. The default of
+    /// the refined and optimal strategies is [`StopRule::WITHIN`].
     Within(f64),
 }
 
 impl StopRule {
     /// The tolerance of the refined and optimal strategies' default rule, in brush widths, chosen
     /// by measurement (`docs/quality.md`).
-    pub const DEFAULT_TOLERANCE: f64 = 2.0;
+    pub const DEFAULT_TOLERANCE: f64 = 1.25;
 
     /// The refined and optimal strategies' default rule.
     pub const WITHIN: StopRule = StopRule::Within(Self::DEFAULT_TOLERANCE);
@@ -233,13 +234,14 @@ impl Acceptance for StopRule {
         match self {
             StopRule::Crossing => !e.crosses(),
             StopRule::Band => !e.leaves_band(),
-            StopRule::Within(f) => !e.leaves(f * e.brush),
+            StopRule::Within(f) => e.max_error() <= f * e.brush,
         }
     }
 
     fn reach(&self) -> f64 {
         match self {
-            StopRule::Within(f) => *f,
+            // Needs no geometric evidence: the aligned errors decide.
+            StopRule::Within(_) => f64::INFINITY,
             _ => 0.5,
         }
     }

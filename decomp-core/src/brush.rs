@@ -9,15 +9,16 @@ use crate::{Error, Mat3, Result, Trajectory, Vec3};
 /// The paper's brush is `precision x shortest side of the drawing area` (Section II-B). Taking the
 /// demonstration's extent as the drawing area, a nearly straight stroke has a shortest side near
 /// zero and so a brush near zero, which would make every wiggle a feature. The reference length
-/// is therefore at least this fraction of the longest side. See `docs/algorithm.md`.
-pub const SHORT_SIDE_FLOOR: f64 = 0.1;
+/// is therefore at least this fraction of the longest side: the drawing area is taken to be at
+/// most twice as long as it is wide. Chosen by measurement, see `docs/algorithm.md`.
+pub const SHORT_SIDE_FLOOR: f64 = 0.5;
 
 /// How the brush width w (input units) is obtained.
 ///
 /// ```
 /// use decomp_core::{Brush, Trajectory};
 /// let t = Trajectory::from_xy(&[[0.0, 0.0], [4.0, 2.0], [8.0, 0.0], [4.0, -2.0]])?;
-/// // Principal axes x and y: sides 8 and 4, reference max(4, 0.1 * 8) = 4.
+/// // Principal axes x and y: sides 8 and 4, reference max(4, 0.5 * 8) = 4.
 /// assert!((Brush::Auto.width(0.05, &t)? - 0.2).abs() < 1e-12);
 /// assert_eq!(Brush::DrawingArea(10.0).width(0.05, &t)?, 0.5);
 /// assert_eq!(Brush::Width(0.3).width(0.05, &t)?, 0.3);

@@ -13,7 +13,7 @@ fn fixtures(dir: &str) -> Vec<(String, Trajectory)> {
     let mut files: Vec<_> = std::fs::read_dir(&root)
         .unwrap()
         .map(|e| e.unwrap().path())
-        .filter(|p| p.extension().is_some_and(|e| e == "csv"))
+        .filter(|p| p.extension().is_some_and(|e| e == "csv") && !p.ends_with("_index.csv"))
         .collect();
     files.sort();
     files
@@ -32,7 +32,7 @@ fn all_fixtures_decompose_well_formed() {
         .into_iter()
         .chain(fixtures("pbdlib"))
         .collect();
-    assert_eq!(all.len(), 46);
+    assert_eq!(all.len(), 66);
     for name in ["minjerk-7", "minjerk-51"] {
         let set = primitives_minjerk::builtin(name).unwrap();
         for rule in StopRule::ALL {
