@@ -83,6 +83,9 @@ pub struct TuneArgs {
     /// Brush width in input units (overrides precision and drawing area).
     #[arg(long, value_name = "W", allow_negative_numbers = true)]
     pub brush: Option<f64>,
+    /// The automatic drawing area is at least F times as wide as long [default: 0.5].
+    #[arg(long, value_name = "F", conflicts_with_all = ["brush", "drawing_area"], allow_negative_numbers = true)]
+    pub area_floor: Option<f64>,
 }
 
 impl SolveArgs {
@@ -123,10 +126,11 @@ impl TuneArgs {
             StopArg::Within => StopRule::Within(self.tolerance),
         });
         o.precision = self.precision;
-        o.brush = match (self.brush, self.drawing_area) {
-            (Some(w), _) => Brush::Width(w),
-            (None, Some(side)) => Brush::DrawingArea(side),
-            (None, None) => Brush::Auto,
+        o.brush = match (self.brush, self.drawing_area, self.area_floor) {
+            (Some(w), _, _) => Brush::Width(w),
+            (None, Some(side), _) => Brush::DrawingArea(side),
+            (None, None, Some(f)) => Brush::Floored(f),
+            (None, None, None) => Brush::Auto,
         };
         Ok(o)
     }

@@ -32,6 +32,8 @@ pub enum Brush {
     /// area, the demonstration's box along its principal axes ([`Brush::drawing_area`]).
     #[default]
     Auto,
+    /// As `Auto` with another floor: w = precision x max(shortest side, f x longest side).
+    Floored(f64),
     /// w = precision x the given shortest side of the drawing area (input units).
     DrawingArea(f64),
     /// The given width w (input units).
@@ -91,6 +93,18 @@ impl Brush {
         positive("precision", precision)?;
         Ok(match *self {
             Brush::Auto => precision * Self::reference_length(trajectory),
+            Brush::Floored(f) => {
+                let f = if f.is_finite() && (0.0..=1.0).contains(&f) {
+                    f
+                } else {
+                    return Err(Error::InvalidOption {
+                        name: "area-floor",
+                        message: format!("must lie in [0, 1], got {f}"),
+                    });
+                };
+                let (long, short) = Self::drawing_area(trajectory);
+                precision * short.max(f * long)
+            }
             Brush::DrawingArea(side) => precision * positive("drawing-area", side)?,
             Brush::Width(w) => positive("brush", w)?,
         })

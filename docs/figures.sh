@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Regenerates the pictures in docs/images with the decomp command (run from the repository root).
+# Needs only the Rust toolchain; the real letters come from tests/fixtures.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+cargo build --release -q -p decomp-cli
+D=./target/release/decomp
+OUT=docs/images
+TMP=$(mktemp -d)
+trap 'rm -rf "$TMP"' EXIT
+mkdir -p "$OUT"
+
+# The README picture: the built-in demo.
+$D demo --out "$OUT/demo.svg" > /dev/null
+
+# Fig. 5 in spirit: one synthetic trajectory of three minjerk-51 primitives, read by both sets.
+$D generate --out "$TMP/clean" --count 1 --seed 1 > /dev/null
+$D generate --out "$TMP/noisy" --count 1 --seed 1 --noise 0.01 > /dev/null
+for set in minjerk-7 minjerk-51; do
+  $D decompose "$TMP/clean/synthetic-0000.csv" --set "$set" --svg "$OUT/synthetic-$set.svg" > /dev/null
+done
+# Fig. 7 in spirit: the same trajectory with +-1 % noise, read by the 51-set.
+$D decompose "$TMP/noisy/synthetic-0000.csv" --svg "$OUT/synthetic-noisy-minjerk-51.svg" > /dev/null
+# Fig. 4 and 6 in spirit: real letters with both sets, the paper's loop and the refined one.
+for letter in uci/h_01 pbdlib/W_demo01; do
+  name=$(basename "$letter")
+  for set in minjerk-7 minjerk-51; do
+    for strategy in paper refined; do
+      $D decompose "tests/fixtures/$letter.csv" --set "$set" --strategy "$strategy" \
+        --svg "$OUT/$name-$set-$strategy.svg" > /dev/null
+    done
+  done
+done
+echo "figures written to $OUT"
