@@ -30,9 +30,6 @@ pub struct SegmentEvidence<'a> {
     pub chord: f64,
     /// Each sample's time-aligned (or arc-length aligned) Euclidean error, input units.
     pub errors: &'a [f64],
-    /// Each sample's residual at the brush's resolution: the length of the mean aligned residual
-    /// over the samples within one brush width of it along the reproduction, input units.
-    pub smoothed: &'a [f64],
     /// The samples farther than `reach` from the curve, in order. The geometric distance never
     /// exceeds the aligned error, so only samples with `errors[k] > reach` can appear here.
     pub outside: &'a [Outside],
@@ -82,11 +79,6 @@ impl SegmentEvidence<'_> {
     pub fn max_error(&self) -> f64 {
         self.errors.iter().copied().fold(0.0, f64::max)
     }
-
-    /// Largest residual at the brush's resolution (see `smoothed`), input units.
-    pub fn max_smoothed(&self) -> f64 {
-        self.smoothed.iter().copied().fold(0.0, f64::max)
-    }
 }
 
 /// The stop test of the decomposition (Section II-B): whether a segment's best primitive is
@@ -98,7 +90,6 @@ impl SegmentEvidence<'_> {
 /// let outside = [Outside { offset_index: 1, distance: 0.3, side: 1.0, ..Default::default() },
 ///                Outside { offset_index: 2, distance: 0.3, side: -1.0, ..Default::default() }];
 /// let e = SegmentEvidence { brush: 0.4, reach: 0.2, chord: 1.0, errors: &[0.0, 0.3, 0.3, 0.0],
-///                           smoothed: &[0.0, 0.3, 0.3, 0.0],
 ///                           outside: &outside, out_of_focus: false, planar: true };
 /// assert!(!StopRule::Crossing.accepts(&e)); // beyond w/2 = 0.2 on both sides
 /// assert!(!StopRule::Band.accepts(&e));
@@ -243,7 +234,7 @@ impl Acceptance for StopRule {
         match self {
             StopRule::Crossing => !e.crosses(),
             StopRule::Band => !e.leaves_band(),
-            StopRule::Within(f) => e.max_smoothed() <= f * e.brush,
+            StopRule::Within(f) => e.max_error() <= f * e.brush,
         }
     }
 

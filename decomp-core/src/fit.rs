@@ -75,9 +75,6 @@ pub(crate) struct Fitter<'a, S: ?Sized> {
     c: Vec<Vec3>,
     outside: Vec<Outside>,
     errors: Vec<f64>,
-    resid: Vec<Vec3>,
-    rarc: Vec<f64>,
-    smoothed: Vec<f64>,
 }
 
 impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
@@ -106,9 +103,6 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
             c: Vec::new(),
             outside: Vec::new(),
             errors: Vec::new(),
-            resid: Vec::new(),
-            rarc: Vec::new(),
-            smoothed: Vec::new(),
         }
     }
 
@@ -311,10 +305,6 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
         let half = self.brush / 2.0;
         let (mut sse, mut worst, mut pme) = (0.0, 0.0, a);
         self.errors.clear();
-        self.resid.clear();
-        self.rarc.clear();
-        let mut prev = self.traj.point(a);
-        let mut along = 0.0;
         for (j, k) in (a..=b).enumerate() {
             let p = self.traj.point(k);
             let x_hat = if k == a || k == b {
@@ -322,20 +312,14 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
             } else {
                 frame.to_world(self.c[j])
             };
-            let r = p - x_hat;
-            let e = r.norm_squared();
+            let e = (p - x_hat).norm_squared();
             sse += e;
             if e > worst {
                 worst = e;
                 pme = k;
             }
             self.errors.push(e.sqrt());
-            self.resid.push(r);
-            along += (x_hat - prev).norm();
-            prev = x_hat;
-            self.rarc.push(along);
         }
-        smooth_residuals(&self.resid, &self.rarc, self.brush, &mut self.smoothed);
         // The distance to the curve is at most the aligned error, so only a sample whose aligned
         // error exceeds the stop test's reach can lie beyond it; only a sample outside the band
         // can leave the area of focus, which contains the curve. Both checks run on those samples
@@ -373,7 +357,6 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
                 reach,
                 chord: frame.scale,
                 errors: &self.errors,
-                smoothed: &self.smoothed,
                 outside: &self.outside,
                 out_of_focus,
                 planar,
@@ -391,7 +374,6 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
                 reach,
                 chord: frame.scale,
                 errors: &self.errors,
-                smoothed: &self.smoothed,
                 outside: &self.outside,
                 out_of_focus,
                 planar,
@@ -428,26 +410,5 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
         self.eval(fit.primitive);
         out.push(self.traj.point(a));
         out.extend(self.c[1..b - a].iter().map(|&c| frame.to_world(c)));
-    }
-}
-
-/// The residual at the brush's resolution: for each sample k, the length of the mean residual
-/// p_j - x_hat_j over the samples j whose reproduction points lie within one brush width w of
-/// x_hat_k along the reproduction (`along` is its cumulative length). Sample noise averages out;
-/// a feature, a deviation sustained over more than the brush, does not.
-fn smooth_residuals(resid: &[Vec3], along: &[f64], w: f64, out: &mut Vec<f64>) {
-    out.clear();
-    let (mut lo, mut hi) = (0usize, 0usize);
-    let mut sum = Vec3::zeros();
-    for k in 0..resid.len() {
-        while hi < resid.len() && along[hi] <= along[k] + w {
-            sum += resid[hi];
-            hi += 1;
-        }
-        while along[lo] < along[k] - w {
-            sum -= resid[lo];
-            lo += 1;
-        }
-        out.push((sum / (hi - lo) as f64).norm());
     }
 }
