@@ -4,8 +4,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cargo build --release -q -p decomp-cli
-D=./target/release/decomp
-OUT=docs/images
+ROOT=$(pwd)
+D=$ROOT/target/release/decomp
+OUT=$ROOT/docs/images
 TMP=$(mktemp -d)
 trap 'rm -rf "$TMP"' EXIT
 mkdir -p "$OUT"
@@ -16,11 +17,12 @@ $D demo --out "$OUT/demo.svg" > /dev/null
 # Fig. 5 in spirit: one synthetic trajectory of three minjerk-51 primitives, read by both sets.
 $D generate --out "$TMP/clean" --count 1 --seed 1 > /dev/null
 $D generate --out "$TMP/noisy" --count 1 --seed 1 --noise 0.01 > /dev/null
+# (Run from the generated folders so that the pictures' titles do not name a temporary path.)
 for set in minjerk-7 minjerk-51; do
-  $D decompose "$TMP/clean/synthetic-0000.csv" --set "$set" --svg "$OUT/synthetic-$set.svg" > /dev/null
+  (cd "$TMP/clean" && $D decompose synthetic-0000.csv --set "$set" --svg "$OUT/synthetic-$set.svg" > /dev/null)
 done
 # Fig. 7 in spirit: the same trajectory with +-1 % noise, read by the 51-set.
-$D decompose "$TMP/noisy/synthetic-0000.csv" --svg "$OUT/synthetic-noisy-minjerk-51.svg" > /dev/null
+(cd "$TMP/noisy" && $D decompose synthetic-0000.csv --svg "$OUT/synthetic-noisy-minjerk-51.svg" > /dev/null)
 # Fig. 4 and 6 in spirit: real letters with both sets, the paper's loop and the refined one.
 for letter in uci/h_01 pbdlib/W_demo01; do
   name=$(basename "$letter")
