@@ -1,6 +1,7 @@
 //! Fitting the best primitive of a set to one segment [a, b] of a demonstration.
 
 use std::collections::HashMap;
+use std::hash::{BuildHasherDefault, Hasher};
 
 use crate::alignment::normalised;
 use crate::{
@@ -52,7 +53,7 @@ impl SegmentFit {
 }
 
 /// Samples scored per primitive when screening a long segment.
-const SCREEN: usize = 24;
+const SCREEN: usize = 16;
 /// Fewest primitives kept after screening.
 const SHORTLIST_MIN: usize = 1;
 /// Most primitives kept after screening.
@@ -68,7 +69,7 @@ pub(crate) struct Fitter<'a, S: ?Sized> {
     pub(crate) brush: f64,
     arc: Vec<f64>,
     tiny: f64,
-    cache: HashMap<(usize, usize), SegmentFit>,
+    cache: HashMap<(usize, usize), SegmentFit, BuildHasherDefault<PairHasher>>,
     u: Vec<f64>,
     s: Vec<f64>,
     q: Vec<Vec3>,
@@ -96,7 +97,7 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
             brush,
             arc: traj.cumulative_arc_length(),
             tiny: 1e-9 * extent,
-            cache: HashMap::new(),
+            cache: HashMap::default(),
             u: Vec::new(),
             s: Vec::new(),
             q: Vec::new(),
@@ -410,5 +411,30 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
         self.eval(fit.primitive);
         out.push(self.traj.point(a));
         out.extend(self.c[1..b - a].iter().map(|&c| frame.to_world(c)));
+    }
+}
+
+/// A fast hasher for the fit cache's (start, end) keys (multiplicative mixing; the keys are
+/// sample indices, not attacker-controlled).
+#[derive(Default)]
+struct PairHasher(u64);
+
+impl Hasher for PairHasher {
+    fn finish(&self) -> u64 {
+        self.0
+    }
+
+    fn write(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.write_u64(u64::from(b));
+        }
+    }
+
+    fn write_usize(&mut self, v: usize) {
+        self.write_u64(v as u64);
+    }
+
+    fn write_u64(&mut self, v: u64) {
+        self.0 = (self.0.rotate_left(5) ^ v).wrapping_mul(0x9E37_79B9_7F4A_7C15);
     }
 }
