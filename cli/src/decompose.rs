@@ -24,6 +24,17 @@ pub enum StrategyArg {
     Optimal,
 }
 
+impl StrategyArg {
+    /// The solver's strategy.
+    pub fn strategy(self) -> Strategy {
+        match self {
+            StrategyArg::Paper => Strategy::Paper,
+            StrategyArg::Refined => Strategy::Refined,
+            StrategyArg::Optimal => Strategy::Optimal,
+        }
+    }
+}
+
 /// Sample-to-primitive pairing.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum AlignArg {
@@ -92,11 +103,7 @@ impl SolveArgs {
     /// The solver options these flags ask for.
     pub fn options(&self) -> CliResult<Options> {
         let mut o = self.tune.options()?;
-        o.strategy = match self.strategy {
-            StrategyArg::Paper => Strategy::Paper,
-            StrategyArg::Refined => Strategy::Refined,
-            StrategyArg::Optimal => Strategy::Optimal,
-        };
+        o.strategy = self.strategy.strategy();
         Ok(o)
     }
 

@@ -5,7 +5,7 @@ use std::path::PathBuf;
 use clap::Args;
 use decomp_core::{Options, Trajectory};
 
-use crate::decompose::solve;
+use crate::decompose::{StrategyArg, solve};
 use crate::error::{CliError, CliResult, display};
 use crate::io::write_atomic;
 use crate::render::{Panel, svg};
@@ -28,15 +28,21 @@ pub const SAMPLES: [(&str, &str); 2] = [
 #[derive(Debug, Clone, Args)]
 #[command(after_help = "Examples:
   decomp demo
-  decomp demo --out /tmp/demo.svg")]
+  decomp demo --out /tmp/demo.svg
+  decomp demo --strategy paper")]
 pub struct DemoArgs {
     /// Where to write the picture.
     #[arg(long, default_value = "decomp-demo.svg", value_name = "PATH")]
     pub out: PathBuf,
+    /// Search strategy: `paper` shows the paper's Algorithms 1-3 as written.
+    #[arg(long, value_enum, default_value_t = StrategyArg::Refined)]
+    pub strategy: StrategyArg,
 }
 
-/// Runs the demo: every sample with minjerk-7 and minjerk-51, the paper's loop.
+/// Runs the demo: every sample with minjerk-7 and minjerk-51.
 pub fn run(args: &DemoArgs) -> CliResult {
+    let mut options = Options::default();
+    options.strategy = args.strategy.strategy();
     let mut trajectories = Vec::new();
     for (label, text) in SAMPLES {
         let t = Trajectory::from_csv_str(text)
@@ -47,7 +53,7 @@ pub fn run(args: &DemoArgs) -> CliResult {
     let mut results = Vec::new();
     for (label, traj) in &trajectories {
         for set in &sets {
-            let r = solve(set, Options::default(), traj, label)?;
+            let r = solve(set, options, traj, label)?;
             print!("{}", summary(label, &r));
             results.push((label, traj, r));
         }
@@ -55,7 +61,12 @@ pub fn run(args: &DemoArgs) -> CliResult {
     let panels: Vec<Panel<'_>> = results
         .iter()
         .map(|(label, traj, r)| Panel {
-            title: format!("{label} | {} | {} segments", r.set, r.segments.len()),
+            title: format!(
+                "{label} | {} | {} | {} segments",
+                r.set,
+                r.strategy.as_str(),
+                r.segments.len()
+            ),
             demonstration: traj.points(),
             result: r,
         })
