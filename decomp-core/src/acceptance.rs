@@ -121,41 +121,21 @@ pub trait Acceptance {
     }
 }
 
-impl<T: Acceptance + ?Sized> Acceptance for &T {
-    fn name(&self) -> &str {
-        (**self).name()
-    }
-    fn accepts(&self, evidence: &SegmentEvidence<'_>) -> bool {
-        (**self).accepts(evidence)
-    }
-    fn early_verdict(&self, partial: &SegmentEvidence<'_>) -> Option<bool> {
-        (**self).early_verdict(partial)
-    }
-    fn reach(&self) -> f64 {
-        (**self).reach()
-    }
-    fn label(&self) -> String {
-        (**self).label()
-    }
+macro_rules! forward_acceptance {
+    ($($ty:ty),*) => {$(
+        impl<T: Acceptance + ?Sized> Acceptance for $ty {
+            fn name(&self) -> &str { (**self).name() }
+            fn accepts(&self, evidence: &SegmentEvidence<'_>) -> bool { (**self).accepts(evidence) }
+            fn early_verdict(&self, partial: &SegmentEvidence<'_>) -> Option<bool> {
+                (**self).early_verdict(partial)
+            }
+            fn reach(&self) -> f64 { (**self).reach() }
+            fn label(&self) -> String { (**self).label() }
+        }
+    )*};
 }
 
-impl<T: Acceptance + ?Sized> Acceptance for Box<T> {
-    fn name(&self) -> &str {
-        (**self).name()
-    }
-    fn accepts(&self, evidence: &SegmentEvidence<'_>) -> bool {
-        (**self).accepts(evidence)
-    }
-    fn early_verdict(&self, partial: &SegmentEvidence<'_>) -> Option<bool> {
-        (**self).early_verdict(partial)
-    }
-    fn reach(&self) -> f64 {
-        (**self).reach()
-    }
-    fn label(&self) -> String {
-        (**self).label()
-    }
-}
+forward_acceptance!(&T, Box<T>);
 
 /// The built-in readings of the paper's "intersection" between primitive and demonstration.
 ///

@@ -336,9 +336,19 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
             }
         }
         self.outside.clear();
+        let errors = std::mem::take(&mut self.errors);
+        let template = SegmentEvidence {
+            brush: self.brush,
+            reach,
+            chord: frame.scale,
+            errors: &errors,
+            outside: &[],
+            out_of_focus,
+            planar,
+        };
         let mut verdict = None;
-        for j in 0..self.errors.len() {
-            if self.errors[j] <= reach {
+        for (j, &e) in errors.iter().enumerate() {
+            if e <= reach {
                 continue;
             }
             let q = frame.to_chord(self.traj.point(a + j));
@@ -354,13 +364,8 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
                 offset: offset * frame.scale,
             });
             let partial = SegmentEvidence {
-                brush: self.brush,
-                reach,
-                chord: frame.scale,
-                errors: &self.errors,
                 outside: &self.outside,
-                out_of_focus,
-                planar,
+                ..template
             };
             verdict = self.acceptance.early_verdict(&partial);
             if verdict.is_some() {
@@ -371,15 +376,11 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
         let n = (b - a + 1) as f64;
         let accepted = verdict.unwrap_or_else(|| {
             self.acceptance.accepts(&SegmentEvidence {
-                brush: self.brush,
-                reach,
-                chord: frame.scale,
-                errors: &self.errors,
                 outside: &self.outside,
-                out_of_focus,
-                planar,
+                ..template
             })
         });
+        self.errors = errors;
         let needs_work = !accepted;
         SegmentFit {
             start: a,
