@@ -48,8 +48,8 @@ pub enum Error {
         /// The offending stamp.
         value: f64,
     },
-    /// Text input could not be read; line and column are 1-based.
-    #[error("line {line}, column {column}: {message}")]
+    /// Text input could not be read; line and column are 1-based (column 0: the whole line).
+    #[error("{}", located(*line, *column, message))]
     Parse {
         /// 1-based line number.
         line: usize,
@@ -84,6 +84,14 @@ pub enum Error {
         /// What is wrong.
         message: String,
     },
+}
+
+fn located(line: usize, column: usize, message: &str) -> String {
+    if column == 0 {
+        format!("line {line}: {message}")
+    } else {
+        format!("line {line}, column {column}: {message}")
+    }
 }
 
 /// `Result` with [`Error`].
