@@ -1,5 +1,11 @@
 //! Helpers shared by the integration tests: building trajectories from known primitives and
 //! checking the invariants every decomposition must hold.
+//!
+//! The README's Rust example is compiled as a doc test of this crate.
+
+#[doc = include_str!("../../README.md")]
+#[cfg(doctest)]
+pub struct ReadmeDoctests;
 
 use decomp_core::{ChordFrame, Decomposition, PrimitiveSource, Trajectory, Vec3};
 
