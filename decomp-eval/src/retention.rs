@@ -89,3 +89,53 @@ pub fn retention(
     let a1 = nearest_neighbour_accuracy(&rep, &base, labels);
     (a0, a1, if a0 > 0.0 { a1 / a0 } else { 0.0 })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn circle(r: f64, n: usize, phase: f64) -> Vec<Vec3> {
+        (0..n)
+            .map(|k| {
+                let a = phase + std::f64::consts::TAU * k as f64 / n as f64;
+                Vec3::new(r * a.cos() + 3.0, r * a.sin(), 0.0)
+            })
+            .collect()
+    }
+
+    fn line(len: f64, n: usize) -> Vec<Vec3> {
+        (0..n)
+            .map(|k| Vec3::new(len * k as f64 / n as f64, 0.5, 0.0))
+            .collect()
+    }
+
+    #[test]
+    fn descriptor_is_centred_unit_rms_and_scale_free() {
+        let d = descriptor(&circle(5.0, 50, 0.0));
+        assert_eq!(d.len(), DESCRIPTOR_POINTS);
+        let mean = d.iter().sum::<Vec3>() / d.len() as f64;
+        assert!(mean.norm() < 1e-9);
+        let rms = (d.iter().map(|p| p.norm_squared()).sum::<f64>() / d.len() as f64).sqrt();
+        assert!((rms - 1.0).abs() < 1e-9);
+        let small = descriptor(&circle(0.1, 50, 0.0));
+        assert!(d.iter().zip(&small).all(|(a, b)| (a - b).norm() < 1e-9));
+    }
+
+    #[test]
+    fn classification_and_retention() {
+        let originals = vec![
+            circle(1.0, 40, 0.0),
+            circle(2.0, 60, 0.0),
+            line(1.0, 30),
+            line(3.0, 20),
+        ];
+        let labels: Vec<String> = ["o", "o", "l", "l"].iter().map(|s| s.to_string()).collect();
+        // Reproductions that keep the shapes are classified as well as the originals.
+        let (a0, a1, r) = retention(&originals, &originals, &labels);
+        assert_eq!((a0, a1, r), (1.0, 1.0, 1.0));
+        // Reproductions that turn every circle into a line lose the circles.
+        let bad = vec![line(1.0, 40), line(2.0, 60), line(1.0, 30), line(3.0, 20)];
+        let (_, a1, r) = retention(&originals, &bad, &labels);
+        assert_eq!((a1, r), (0.5, 0.5));
+    }
+}

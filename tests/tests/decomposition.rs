@@ -225,3 +225,38 @@ fn a_3d_set_refuses_a_2d_trajectory() {
         "{e}"
     );
 }
+
+#[test]
+fn optimal_is_a_bound_for_the_other_strategies() {
+    // Below 122 samples every sample is a candidate, so the dynamic programme is exact: no
+    // strategy whose segments all pass the same stop test can use fewer segments.
+    let set = s51();
+    let spec = decomp_eval::SyntheticSpec {
+        samples_per_unit: 30.0,
+        ..Default::default()
+    };
+    for i in 0..12 {
+        let c = decomp_eval::synthetic_case(&set, &spec, 9, i).unwrap();
+        assert!(c.trajectory.len() <= 121);
+        let count = |strategy| {
+            let r = Decomposer::new(&set)
+                .unwrap()
+                .strategy(strategy)
+                .decompose(&c.trajectory)
+                .unwrap();
+            let all_pass = r.segments.iter().all(|s| s.accepted);
+            (r.segments.len(), all_pass)
+        };
+        let (best, ok) = count(Strategy::Optimal);
+        assert!(ok, "case {i}: optimal returned a failing segment");
+        for strategy in [Strategy::Paper, Strategy::Refined] {
+            let (n, all_pass) = count(strategy);
+            if all_pass {
+                assert!(
+                    n >= best,
+                    "case {i}: {strategy:?} found {n} < optimal {best}"
+                );
+            }
+        }
+    }
+}
