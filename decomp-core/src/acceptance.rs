@@ -106,6 +106,12 @@ pub trait Acceptance {
     /// `true` when the segment needs no further decomposition.
     fn accepts(&self, evidence: &SegmentEvidence<'_>) -> bool;
 
+    /// How far outside the area of focus, in brush widths, a sample may lie before the segment
+    /// counts as leaving it (the paper's boxFlag); default 0.5 (half the brush).
+    fn focus_margin(&self) -> f64 {
+        0.5
+    }
+
     /// How far from the curve, in brush widths, samples must lie to be listed in
     /// [`SegmentEvidence::outside`]; default 0.5 (the band's edge). A larger reach saves work.
     fn reach(&self) -> f64 {
@@ -130,6 +136,7 @@ macro_rules! forward_acceptance {
                 (**self).early_verdict(partial)
             }
             fn reach(&self) -> f64 { (**self).reach() }
+            fn focus_margin(&self) -> f64 { (**self).focus_margin() }
             fn label(&self) -> String { (**self).label() }
         }
     )*};
@@ -215,6 +222,14 @@ impl Acceptance for StopRule {
             StopRule::Crossing => !e.crosses(),
             StopRule::Band => !e.leaves_band(),
             StopRule::Within(f) => e.max_error() <= f * e.brush,
+        }
+    }
+
+    fn focus_margin(&self) -> f64 {
+        match self {
+            // A sample the tolerance accepts does not leave the area of focus either.
+            StopRule::Within(f) => f.max(0.5),
+            _ => 0.5,
         }
     }
 

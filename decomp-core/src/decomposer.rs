@@ -5,7 +5,7 @@ use serde::{Deserialize, Serialize};
 use crate::fit::Fitter;
 use crate::{
     Acceptance, Alignment, Brush, Decomposition, Error, PreparedSet, PrimitiveSource, Result,
-    Segment, StopRule, Strategy, Trajectory, optimal, paper, refined,
+    Segment, StopRule, Strategy, Termination, Trajectory, optimal, paper, refined,
 };
 
 /// Options of a decomposition. `Default` is the refined strategy with its own stop test and
@@ -131,6 +131,51 @@ impl<'s, S: PrimitiveSource + ?Sized> Decomposer<'s, S> {
 
     /// Decomposes `trajectory` into a sequence of the set's primitives.
     pub fn decompose(&self, trajectory: &Trajectory) -> Result<Decomposition> {
+        self.solve(trajectory, None)
+    }
+
+    /// The reading of `trajectory` with the given decomposition points (strictly increasing,
+    /// from 0 to n - 1): the best primitive of each segment, its errors and the stop test's
+    /// verdict. Scores a segmentation from elsewhere (a ground truth, a hand labelling).
+    ///
+    /// ```
+    /// # use decomp_core::{Decomposer, PrimitiveSource, Trajectory, Vec3};
+    /// # struct Line;
+    /// # impl PrimitiveSource for Line {
+    /// #     fn name(&self) -> &str { "line" }
+    /// #     fn precision(&self) -> f64 { 0.05 }
+    /// #     fn len(&self) -> usize { 1 }
+    /// #     fn primitive_name(&self, _: usize) -> &str { "straight" }
+    /// #     fn eval_into(&self, _: usize, s: &[f64], out: &mut [Vec3]) {
+    /// #         for (o, &s) in out.iter_mut().zip(s) { *o = Vec3::new(s, 0.0, 0.0); }
+    /// #     }
+    /// # }
+    /// let t = Trajectory::from_xy(&[[0.0, 0.0], [1.0, 0.0], [2.0, 0.0], [2.0, 1.0], [2.0, 2.0]])?;
+    /// let r = Decomposer::new(&Line)?.decompose_at(&t, &[0, 2, 4])?;
+    /// assert_eq!(r.segments.len(), 2);
+    /// assert!(r.max_error < 1e-12 && r.segments.iter().all(|s| s.accepted));
+    /// assert!(Decomposer::new(&Line)?.decompose_at(&t, &[0, 3, 2, 4]).is_err());
+    /// # Ok::<(), decomp_core::Error>(())
+    /// ```
+    pub fn decompose_at(&self, trajectory: &Trajectory, points: &[usize]) -> Result<Decomposition> {
+        let n = trajectory.len();
+        let valid = points.len() >= 2
+            && points[0] == 0
+            && points[points.len() - 1] == n - 1
+            && points.windows(2).all(|w| w[0] < w[1]);
+        if !valid {
+            return Err(Error::InvalidOption {
+                name: "points",
+                message: format!(
+                    "decomposition points must increase strictly from 0 to {}",
+                    n - 1
+                ),
+            });
+        }
+        self.solve(trajectory, Some(points))
+    }
+
+    fn solve(&self, trajectory: &Trajectory, given: Option<&[usize]>) -> Result<Decomposition> {
         let source = self.source;
         if source.dim() > trajectory.dim() {
             return Err(Error::DimensionMismatch {
@@ -159,10 +204,26 @@ impl<'s, S: PrimitiveSource + ?Sized> Decomposer<'s, S> {
             brush,
         );
         let cap = o.max_iterations.unwrap_or(4 * trajectory.len() + 100);
-        let run = match o.strategy {
-            Strategy::Paper => paper::run(&mut fitter, cap),
-            Strategy::Refined => refined::run(&mut fitter, cap),
-            Strategy::Optimal => optimal::run(&mut fitter),
+        let run = match (given, o.strategy) {
+            (Some(points), _) => {
+                let fits = points.windows(2).map(|w| fitter.fit(w[0], w[1])).collect();
+                paper::Run {
+                    partition: crate::partition::Partition {
+                        points: points.to_vec(),
+                        fits,
+                    },
+                    history: if points.len() == 2 {
+                        vec![points.to_vec()]
+                    } else {
+                        vec![vec![0, trajectory.len() - 1], points.to_vec()]
+                    },
+                    iterations: 0,
+                    termination: Termination::Converged,
+                }
+            }
+            (None, Strategy::Paper) => paper::run(&mut fitter, cap),
+            (None, Strategy::Refined) => refined::run(&mut fitter, cap),
+            (None, Strategy::Optimal) => optimal::run(&mut fitter),
         };
 
         let mut reproduction = Vec::with_capacity(trajectory.len());

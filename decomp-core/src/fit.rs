@@ -303,7 +303,6 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
         frame: ChordFrame,
         planar: bool,
     ) -> SegmentFit {
-        let half = self.brush / 2.0;
         let (mut sse, mut worst, mut pme) = (0.0, 0.0, a);
         self.errors.clear();
         for (j, k) in (a..=b).enumerate() {
@@ -327,10 +326,12 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
         // alone, in the primitive's own frame (roll and mirror undone).
         let reach = self.acceptance.reach() * self.brush;
         let focus = self.prepared.focus(self.traj.dim());
-        let margin = half / frame.scale;
+        let margin = self.acceptance.focus_margin() * self.brush / frame.scale;
         let mut out_of_focus = false;
         for (j, &e) in self.errors.iter().enumerate() {
-            if e > half && !focus.contains(frame.to_chord(self.traj.point(a + j)), margin) {
+            if e > margin * frame.scale
+                && !focus.contains(frame.to_chord(self.traj.point(a + j)), margin)
+            {
                 out_of_focus = true;
                 break;
             }

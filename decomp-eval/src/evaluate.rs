@@ -32,6 +32,11 @@ pub struct Row {
     pub median_segments: f64,
     /// Share recovering the generating decomposition (see [`exact_recovery`]), with truth only.
     pub exact_recovery: Option<f64>,
+    /// With truth: mean of max_error / brush of the generating decomposition itself, each true
+    /// segment fitted by its best primitive (what the stop test has to accept).
+    pub truth_error_per_brush: Option<f64>,
+    /// With truth: share whose generating decomposition passes the stop test in every segment.
+    pub truth_accepted: Option<f64>,
     /// Share whose maximum error is within the brush width.
     pub within_brush: f64,
     /// Mean of max_error / brush.
@@ -69,6 +74,8 @@ struct Outcome {
     ms: f64,
     closer: Option<bool>,
     near_clean: Option<bool>,
+    truth_error: Option<f64>,
+    truth_ok: Option<bool>,
     reproduction: Vec<decomp_core::Vec3>,
     labels: (String, String),
 }
@@ -105,6 +112,10 @@ pub fn evaluate<S: PrimitiveSource + Sync + ?Sized>(
                     let r = d.decompose(&item.trajectory).ok()?;
                     let ms = t0.elapsed().as_secs_f64() * 1e3;
                     let clean_run = item.clean.as_ref().and_then(|c| d.decompose(c).ok());
+                    let truth_run = item
+                        .truth
+                        .as_ref()
+                        .and_then(|t| d.decompose_at(&item.trajectory, t).ok());
                     Some(Outcome {
                         segments: r.segments.len(),
                         exact: item.truth.as_ref().map(|t| exact_recovery(&r, t)),
@@ -121,6 +132,16 @@ pub fn evaluate<S: PrimitiveSource + Sync + ?Sized>(
                         }),
                         near_clean: clean_run
                             .map(|c| c.segments.len().abs_diff(r.segments.len()) <= 1),
+                        truth_error: truth_run.as_ref().map(|t| {
+                            if t.brush > 0.0 {
+                                t.max_error / t.brush
+                            } else {
+                                0.0
+                            }
+                        }),
+                        truth_ok: truth_run
+                            .as_ref()
+                            .map(|t| t.segments.iter().all(|s| s.accepted)),
                         labels: (r.stop_rule.clone(), r.alignment.name().to_string()),
                         reproduction: r.reproduction,
                     })
@@ -169,6 +190,11 @@ pub fn evaluate<S: PrimitiveSource + Sync + ?Sized>(
                 mean_segments: mean(segs.iter().map(|&s| s as f64)),
                 median_segments: median,
                 exact_recovery: opt_share(&|o| o.exact),
+                truth_error_per_brush: {
+                    let v: Vec<f64> = ok.iter().filter_map(|o| o.truth_error).collect();
+                    (!v.is_empty()).then(|| mean(v.into_iter()))
+                },
+                truth_accepted: opt_share(&|o| o.truth_ok),
                 within_brush: share(
                     &ok.iter()
                         .map(|o| o.error_per_brush <= 1.0)
@@ -205,6 +231,10 @@ impl Report {
             }),
             ("exact recovery", |r| {
                 r.exact_recovery.map(|v| format!("{:.1} %", 100.0 * v))
+            }),
+            ("truth: error / brush, accepted", |r| {
+                r.truth_error_per_brush
+                    .map(|e| format!("{e:.2}, {:.0} %", 100.0 * r.truth_accepted.unwrap_or(0.0)))
             }),
             ("within brush", |r| {
                 Some(format!("{:.1} %", 100.0 * r.within_brush))
