@@ -19,7 +19,7 @@ use crate::sets::{BoxedSet, resolve};
   decomp eval ../shared/data/uci_chartraj --sets minjerk-7,minjerk-51 --json uci.json")]
 pub struct EvalArgs {
     /// Datasets: folders of CSV files (with truth.json or _index.csv when present), or
-    /// synthetic:N:SEED[:NOISE] (N trajectories of the paper's test drawn from minjerk-51).
+    /// `synthetic:N:SEED[:NOISE]` (N trajectories of the paper's test drawn from minjerk-51).
     #[arg(required = true, value_name = "DATASET")]
     pub datasets: Vec<String>,
     /// Comma-separated primitive sets.

@@ -94,5 +94,5 @@ fn located(line: usize, column: usize, message: &str) -> String {
     }
 }
 
-/// `Result` with [`Error`].
+/// `Result` with [`enum@Error`].
 pub type Result<T, E = Error> = std::result::Result<T, E>;

@@ -22,5 +22,5 @@ pub enum Error {
     Core(#[from] decomp_core::Error),
 }
 
-/// `Result` with [`Error`].
+/// `Result` with [`enum@Error`].
 pub type Result<T, E = Error> = std::result::Result<T, E>;
