@@ -42,6 +42,8 @@ pub enum AlignArg {
     Time,
     /// Equal normalised arc length.
     Arclength,
+    /// Per segment, time or arc length, whichever fits the best primitive better.
+    Best,
 }
 
 /// Stop test.
@@ -120,6 +122,7 @@ impl TuneArgs {
         o.alignment = self.align.map(|a| match a {
             AlignArg::Time => Alignment::Time,
             AlignArg::Arclength => Alignment::ArcLength,
+            AlignArg::Best => Alignment::Best,
         });
         if !(self.tolerance.is_finite() && self.tolerance > 0.0) {
             return Err(CliError::input(format!(

@@ -18,14 +18,19 @@ pub enum Alignment {
     Time,
     /// Equal normalised arc length.
     ArcLength,
+    /// Per segment, whichever of `Time` and `ArcLength` lets the best primitive fit with the
+    /// smaller squared error (chosen like the roll and the mirror image: the reading that
+    /// explains the segment best).
+    Best,
 }
 
 impl Alignment {
-    /// The name used on the command line and in results: `time` or `arclength`.
+    /// The name used on the command line and in results: `time`, `arclength` or `best`.
     pub fn name(self) -> &'static str {
         match self {
             Alignment::Time => "time",
             Alignment::ArcLength => "arclength",
+            Alignment::Best => "best",
         }
     }
 
@@ -34,6 +39,7 @@ impl Alignment {
         match name {
             "time" => Some(Alignment::Time),
             "arclength" | "arc-length" => Some(Alignment::ArcLength),
+            "best" => Some(Alignment::Best),
             _ => None,
         }
     }

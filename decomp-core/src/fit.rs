@@ -43,6 +43,8 @@ pub struct SegmentFit {
     pub out_of_focus: bool,
     /// The stop test rejected the fit: the segment still shows a feature.
     pub needs_work: bool,
+    /// How the samples were paired with the primitive: `Time` or `ArcLength`.
+    pub pairing: Alignment,
 }
 
 impl SegmentFit {
@@ -65,6 +67,10 @@ pub(crate) struct Fitter<'a, S: ?Sized> {
     prepared: &'a PreparedSet,
     traj: &'a Trajectory,
     alignment: Alignment,
+    /// The pairing in use for the current fit: `Time` or `ArcLength`.
+    pairing: Alignment,
+    /// Chord length of the segment being fitted.
+    chord: f64,
     acceptance: &'a dyn Acceptance,
     pub(crate) brush: f64,
     arc: Vec<f64>,
@@ -93,6 +99,12 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
             prepared,
             traj,
             alignment,
+            pairing: if alignment == Alignment::Time {
+                Alignment::Time
+            } else {
+                Alignment::ArcLength
+            },
+            chord: 1.0,
             acceptance,
             brush,
             arc: traj.cumulative_arc_length(),
@@ -134,7 +146,7 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
 
     /// Normalised alignment parameters u_k of the segment into `self.u`.
     fn align(&mut self, a: usize, b: usize) {
-        match self.alignment {
+        match self.pairing {
             Alignment::ArcLength if self.arc[b] > self.arc[a] => {
                 let arc = &self.arc;
                 normalised(|k| arc[k], a, b, &mut self.u)
@@ -149,7 +161,7 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
     /// Primitive parameters s_k for primitive `i` into `self.s`, from alignment parameters `u`.
     fn params(&mut self, i: usize, u: &[f64]) {
         self.s.clear();
-        match self.alignment {
+        match self.pairing {
             Alignment::ArcLength => {
                 let p = self.prepared;
                 self.s.extend(u.iter().map(|&u| p.param_at_arc(i, u)));
@@ -203,6 +215,7 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
             sse,
             out_of_focus: max_distance > self.brush / 2.0,
             needs_work: max_distance > self.brush / 2.0,
+            pairing: self.pairing,
         }
     }
 
@@ -211,8 +224,21 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
         self.q.clear();
         self.q
             .extend((a..=b).map(|k| frame.to_chord(self.traj.point(k))));
-        self.align(a, b);
-        let (i, mirrored, roll) = self.choose(planar);
+        self.chord = frame.scale;
+        let (i, mirrored, roll) = if self.alignment == Alignment::Best {
+            self.pairing = Alignment::Time;
+            self.align(a, b);
+            let time_u = self.u.clone();
+            self.pairing = Alignment::ArcLength;
+            self.align(a, b);
+            self.choose(planar, Some(&time_u))
+        } else {
+            self.align(a, b);
+            self.choose(planar, None)
+        };
+        if self.pairing == Alignment::Time && self.alignment == Alignment::Best {
+            self.align(a, b);
+        }
         let frame = frame.rolled(roll).mirror(mirrored);
         let u = std::mem::take(&mut self.u);
         self.params(i, &u);
@@ -227,12 +253,16 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
     /// Long segments are screened first: every primitive is scored on `SCREEN + 1` evenly spread
     /// samples, and only a shortlist (those within 1.5 times the best screening score, at least
     /// `SHORTLIST_MIN` and at most `SHORTLIST_MAX`) is scored on all samples.
-    fn choose(&mut self, planar: bool) -> (usize, bool, f64) {
+    ///
+    /// With `time_u` (alignment `Best`), each shortlisted primitive is also scored under time
+    /// pairing, and `self.pairing` is left at the pairing of the winner.
+    fn choose(&mut self, planar: bool, time_u: Option<&[f64]>) -> (usize, bool, f64) {
         let m = self.q.len();
         let all = self.source.len();
         let q = std::mem::take(&mut self.q);
         let u = std::mem::take(&mut self.u);
         let mut best = (f64::INFINITY, 0, false, 0.0);
+        let mut shortlist: Vec<usize> = Vec::new();
         if m > 2 * SCREEN && all > SHORTLIST_MAX {
             let idx = (0..=SCREEN).map(|j| j * (m - 1) / SCREEN);
             let (qs, us): (Vec<Vec3>, Vec<f64>) = idx.map(|k| (q[k], u[k])).unzip();
@@ -248,6 +278,7 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
                     *rank < SHORTLIST_MIN || (*e <= bound && *rank < SHORTLIST_MAX)
                 })
                 .count();
+            shortlist.extend(scores[..keep].iter().map(|&(_, i)| i));
             for &(_, i) in &scores[..keep] {
                 let (e, mirrored, roll) = self.score(i, &q, &u, planar);
                 if e < best.0 || (e == best.0 && i < best.1) {
@@ -255,13 +286,38 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
                 }
             }
         } else {
+            let mut scores = Vec::with_capacity(all);
             for i in 0..all {
                 let (e, mirrored, roll) = self.score(i, &q, &u, planar);
+                scores.push((e, i));
                 if e < best.0 {
                     best = (e, i, mirrored, roll);
                 }
             }
+            if time_u.is_some() {
+                scores.sort_unstable_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
+                shortlist.extend(scores.iter().take(SHORTLIST_MAX).map(|&(_, i)| i));
+            }
         }
+        let mut pairing = self.pairing;
+        // Time pairing can only matter where arc length leaves a visible residual: skip it when
+        // the winner's RMS error (chord-frame units, `self.q` being scaled by the chord) is
+        // below a quarter of the brush.
+        let good = best.0 / m as f64 <= (0.25 * self.brush / self.chord).powi(2);
+        if let Some(tu) = time_u.filter(|_| !good) {
+            // The best few under arc-length pairing, once more under time pairing.
+            let configured = self.pairing;
+            self.pairing = Alignment::Time;
+            for i in shortlist {
+                let (e, mirrored, roll) = self.score(i, &q, tu, planar);
+                if e < best.0 {
+                    best = (e, i, mirrored, roll);
+                    pairing = Alignment::Time;
+                }
+            }
+            self.pairing = configured;
+        }
+        self.pairing = pairing;
         self.q = q;
         self.u = u;
         (best.1, best.2, best.3)
@@ -395,6 +451,7 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
             sse,
             out_of_focus,
             needs_work,
+            pairing: self.pairing,
         }
     }
 
@@ -406,6 +463,7 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
             out.extend(std::iter::repeat_n(self.traj.point(a), b - a));
             return;
         };
+        self.pairing = fit.pairing;
         self.align(a, b);
         let u = std::mem::take(&mut self.u);
         self.params(fit.primitive, &u);

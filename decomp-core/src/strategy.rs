@@ -45,10 +45,14 @@ impl Strategy {
         }
     }
 
-    /// The alignment used unless one is given: arc length, for every strategy (measured in
+    /// The alignment used unless one is given: arc length for `paper`, the better of time and
+    /// arc length per segment ([`Alignment::Best`]) for `refined` and `optimal` (measured in
     /// `docs/quality.md`).
     pub fn default_alignment(self) -> Alignment {
-        Alignment::ArcLength
+        match self {
+            Strategy::Paper => Alignment::ArcLength,
+            Strategy::Refined | Strategy::Optimal => Alignment::Best,
+        }
     }
 
     /// Parses [`Strategy::as_str`].
