@@ -23,8 +23,8 @@ for f in 0.1 0.25 0.5; do
 done
 
 echo "## Alignment"
-for a in time arclength; do
-  run synthetic:100:1 $UCI --sets minjerk-7,minjerk-51 --strategies paper,refined --align $a
+for a in time arclength best; do
+  run synthetic:100:1 synthetic:100:1:0.01 $UCI --sets minjerk-7,minjerk-51 --strategies paper,refined --align $a
 done
 
 echo "## The paper's loop: readings of the open points"
