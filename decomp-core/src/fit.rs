@@ -82,6 +82,7 @@ pub(crate) struct Fitter<'a, S: ?Sized> {
     c: Vec<Vec3>,
     outside: Vec<Outside>,
     errors: Vec<f64>,
+    time_u: Vec<f64>,
 }
 
 impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
@@ -116,6 +117,7 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
             c: Vec::new(),
             outside: Vec::new(),
             errors: Vec::new(),
+            time_u: Vec::new(),
         }
     }
 
@@ -226,19 +228,23 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
             .extend((a..=b).map(|k| frame.to_chord(self.traj.point(k))));
         self.chord = frame.scale;
         let (i, mirrored, roll) = if self.alignment == Alignment::Best {
+            // Time parameters into `time_u`, arc-length ones into `u`, both buffers reused.
             self.pairing = Alignment::Time;
             self.align(a, b);
-            let time_u = self.u.clone();
+            std::mem::swap(&mut self.u, &mut self.time_u);
             self.pairing = Alignment::ArcLength;
             self.align(a, b);
-            self.choose(planar, Some(&time_u))
+            let time_u = std::mem::take(&mut self.time_u);
+            let chosen = self.choose(planar, Some(&time_u));
+            self.time_u = time_u;
+            if self.pairing == Alignment::Time {
+                std::mem::swap(&mut self.u, &mut self.time_u);
+            }
+            chosen
         } else {
             self.align(a, b);
             self.choose(planar, None)
         };
-        if self.pairing == Alignment::Time && self.alignment == Alignment::Best {
-            self.align(a, b);
-        }
         let frame = frame.rolled(roll).mirror(mirrored);
         let u = std::mem::take(&mut self.u);
         self.params(i, &u);

@@ -146,7 +146,7 @@ pub(crate) fn shift_pairs<S: PrimitiveSource + ?Sized>(
                     let (a, b, c) = (fitter.fit(lo, q1), fitter.fit(q1, q2), fitter.fit(q2, hi));
                     tried += 3;
                     let key = key3(&a, &b, &c);
-                    if key.0 < best.0.0 || (key.0 == best.0.0 && key.1 < best.0.1) {
+                    if less(key, best.0) {
                         best = (key, q1, q2);
                     }
                 }
