@@ -33,3 +33,6 @@ for rule in crossing band within; do
     run synthetic:100:1 $UCI --sets minjerk-7,minjerk-51 --strategies paper --stop-rule $rule --align $a
   done
 done
+
+echo "## Noise allowance and anchors (refined, noisy synthetic seeds 1 and 2)"
+cargo run --release -q -p decomp-eval --example noise_allowance -- 0,2,3,4,5

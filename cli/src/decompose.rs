@@ -4,12 +4,16 @@ use std::path::PathBuf;
 
 use clap::{Args, ValueEnum};
 use decomp_core::{
-    Alignment, Brush, Decomposer, Decomposition, Options, StopRule, Strategy, Trajectory,
+    Alignment, Anchors, Brush, Decomposer, Decomposition, Options, StopRule, Strategy, Trajectory,
 };
 
 use crate::error::{CliError, CliResult, display};
-use crate::io::{read_trajectory, write_atomic};
-use crate::render::{Panel, svg};
+use crate::input::{ReadArgs, read_demonstration};
+use crate::io::write_atomic;
+use crate::io::{out, outln};
+use crate::picture::PictureArgs;
+use crate::render::Panel;
+use crate::result::{ResultFile, decomposer, solve_demonstration};
 use crate::sets::{BoxedSet, resolve};
 use crate::summary::summary;
 
@@ -57,6 +61,15 @@ pub enum StopArg {
     Within,
 }
 
+/// Where the primitives' ends lie.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum AnchorsArg {
+    /// On the decomposition points' samples (the paper's placement).
+    Samples,
+    /// Where they explain all samples best (least squares; 2D).
+    LeastSquares,
+}
+
 /// The set and strategy of a decomposition, plus its [`TuneArgs`].
 #[derive(Debug, Clone, Args)]
 pub struct SolveArgs {
@@ -73,7 +86,8 @@ pub struct SolveArgs {
 /// Solver options shared by every command that decomposes.
 #[derive(Debug, Clone, Args)]
 pub struct TuneArgs {
-    /// How samples are paired with primitive points [default: arclength].
+    /// How samples are paired with primitive points [default: arclength for paper, best for
+    /// refined and optimal].
     #[arg(long, value_enum)]
     pub align: Option<AlignArg>,
     /// The stop test [default: crossing for paper, within for refined and optimal].
@@ -99,6 +113,19 @@ pub struct TuneArgs {
     /// The automatic drawing area is at least F times as wide as long [default: 0.5].
     #[arg(long, value_name = "F", conflicts_with_all = ["brush", "drawing_area"], allow_negative_numbers = true)]
     pub area_floor: Option<f64>,
+    /// Measurement noise sigma in input units that the within test allows 3 sigma for; `auto`
+    /// estimates it from the demonstration, 0 treats the data as exact.
+    #[arg(
+        long,
+        value_name = "auto|SIGMA",
+        default_value = "auto",
+        allow_negative_numbers = true
+    )]
+    pub noise: String,
+    /// Where the primitives' ends lie [default: samples for paper, least-squares for refined and
+    /// optimal].
+    #[arg(long, value_enum)]
+    pub anchors: Option<AnchorsArg>,
 }
 
 impl SolveArgs {
@@ -142,6 +169,21 @@ impl TuneArgs {
             (None, None, Some(f)) => Brush::Floored(f),
             (None, None, None) => Brush::Auto,
         };
+        o.noise = match self.noise.as_str() {
+            "auto" => None,
+            v => match v.parse::<f64>() {
+                Ok(sigma) if sigma.is_finite() && sigma >= 0.0 => Some(sigma),
+                _ => {
+                    return Err(CliError::input(format!(
+                        "--noise must be `auto` or a finite number >= 0, got `{v}`"
+                    )));
+                }
+            },
+        };
+        o.anchors = self.anchors.map(|a| match a {
+            AnchorsArg::Samples => Anchors::Samples,
+            AnchorsArg::LeastSquares => Anchors::LeastSquares,
+        });
         Ok(o)
     }
 }
@@ -160,70 +202,143 @@ pub fn solve(
         .map_err(|e| CliError::input(format!("{label}: {e}")))
 }
 
+/// What `decompose` prints on standard output.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum OutputFormat {
+    /// A summary for people.
+    Text,
+    /// The result file (the schema in the README).
+    Json,
+    /// One row per segment.
+    Csv,
+}
+
 /// `decomp decompose` arguments.
 #[derive(Debug, Clone, Args)]
 #[command(after_help = "Examples:
   decomp decompose letter.csv
-  decomp decompose letter.csv --set minjerk-7 --json result.json --svg result.svg
-  cat letter.csv | decomp decompose - --json - > result.json")]
+  decomp decompose letter.csv --set minjerk-7 --json result.json --svg result.svg --names
+  decomp decompose word.csv --columns x=px,y=py,stroke=id --png word.png
+  cat letter.csv | decomp decompose - --format json > result.json
+  decomp decompose letter.csv --format csv | column -s, -t")]
 pub struct DecomposeArgs {
-    /// Input CSV (header x,y or x,y,z, optional t; or 2-3 numbers per line); `-` reads stdin.
+    /// Input: CSV (header x,y or x,y,z, optional t and stroke; or 2-3 numbers per line) or JSON
+    /// points; blank lines or a stroke column separate strokes; `-` reads stdin.
     pub input: PathBuf,
     #[command(flatten)]
+    pub read: ReadArgs,
+    #[command(flatten)]
     pub solve: SolveArgs,
+    /// What to print on standard output.
+    #[arg(long, value_enum, default_value_t = OutputFormat::Text)]
+    pub format: OutputFormat,
     /// Writes the result as JSON to this path (`-` for stdout; the summary then goes to stderr).
     #[arg(long, value_name = "PATH")]
     pub json: Option<PathBuf>,
-    /// Writes a picture of the decomposition as SVG.
-    #[arg(long, value_name = "PATH")]
-    pub svg: Option<PathBuf>,
+    #[command(flatten)]
+    pub picture: PictureArgs,
 }
 
-/// The result as pretty JSON (the schema in the README).
-pub fn to_json(r: &Decomposition) -> CliResult<String> {
-    serde_json::to_string_pretty(&r.to_record())
-        .map(|s| s + "\n")
-        .map_err(|e| CliError::runtime(e.to_string()))
+/// Quotes a CSV field when it holds a comma, a quote or a line break.
+pub fn csv_field(s: &str) -> String {
+    if s.contains([',', '"', '\n', '\r']) {
+        format!("\"{}\"", s.replace('"', "\"\""))
+    } else {
+        s.to_string()
+    }
+}
+
+/// The segments of every stroke as CSV, one row per segment.
+pub fn segments_csv(file: &ResultFile) -> String {
+    let mut out = String::from(
+        "stroke,segment,start,end,primitive,primitive_index,origin_x,origin_y,origin_z,scale,angle,mirrored,max_error,mse,accepted\n",
+    );
+    for (k, r) in file.strokes().iter().enumerate() {
+        for (i, s) in r.segments.iter().enumerate() {
+            let o = &s.transform.origin;
+            let c = |j: usize| o.get(j).copied().unwrap_or(0.0);
+            out += &format!(
+                "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
+                k + 1,
+                i + 1,
+                s.start,
+                s.end,
+                csv_field(&s.primitive),
+                s.primitive_index,
+                c(0),
+                c(1),
+                c(2),
+                s.transform.scale,
+                s.transform.angle,
+                s.transform.mirrored,
+                s.max_error,
+                s.mse,
+                s.accepted
+            );
+        }
+    }
+    out
+}
+
+/// The panel title of a result.
+pub fn title(label: &str, strokes: &[decomp_core::DecompositionRecord]) -> String {
+    let segments: usize = strokes.iter().map(|r| r.segments.len()).sum();
+    let set = strokes.first().map_or("", |r| r.set.as_str());
+    let strategy = strokes.first().map_or("", |r| r.strategy.as_str());
+    let s = if strokes.len() > 1 {
+        format!(" | {} strokes", strokes.len())
+    } else {
+        String::new()
+    };
+    format!("{label} | {set} | {strategy} | {segments} segments{s}")
 }
 
 /// Runs `decomp decompose`.
 pub fn run(args: &DecomposeArgs) -> CliResult {
-    let traj = read_trajectory(&args.input)?;
+    let demo = read_demonstration(&args.input, &args.read.options()?)?;
     let set = args.solve.set()?;
-    let label = display(&args.input);
-    let result = solve(&set, args.solve.options()?, &traj, &label)?;
+    let results = solve_demonstration(&decomposer(&set)?, args.solve.options()?, &demo)?;
+    let file = ResultFile::new(&demo, &results);
     // Render everything before writing anything, so an error leaves no file behind.
-    let json = args.json.as_ref().map(|_| to_json(&result)).transpose()?;
-    let picture = match &args.svg {
-        Some(_) => Some(svg(
-            &[Panel {
-                title: format!(
-                    "{label} | {} | {} segments",
-                    result.set,
-                    result.segments.len()
-                ),
-                demonstration: traj.points(),
-                result: &result,
-            }],
-            1,
-            (640, 480),
-        )?),
-        None => None,
-    };
-    let text = summary(&label, &result);
+    let json = file.to_json()?;
+    let pictures = args.picture.render(
+        &[Panel {
+            title: title(&demo.label, file.strokes()),
+            strokes: file.strokes(),
+            style: args.picture.style(),
+        }][..],
+        1,
+    )?;
     let json_to_stdout = args.json.as_deref() == Some(std::path::Path::new("-"));
-    if json_to_stdout {
-        eprint!("{text}");
-    } else {
-        print!("{text}");
+    if json_to_stdout && args.format != OutputFormat::Text {
+        return Err(CliError::input(
+            "--json - and --format json|csv both write to standard output; choose one",
+        ));
     }
-    if let (Some(path), Some(j)) = (&args.json, json) {
-        write_atomic(path, j.as_bytes())?;
+    let text: String = results
+        .iter()
+        .enumerate()
+        .map(|(k, r)| {
+            let label = if results.len() > 1 {
+                format!("{} stroke {}", demo.label, k + 1)
+            } else {
+                demo.label.clone()
+            };
+            summary(&label, r)
+        })
+        .collect();
+    match args.format {
+        OutputFormat::Text if json_to_stdout => eprint!("{text}"),
+        OutputFormat::Text => out!("{text}"),
+        OutputFormat::Json => out!("{json}"),
+        OutputFormat::Csv => out!("{}", segments_csv(&file)),
     }
-    if let (Some(path), Some(p)) = (&args.svg, picture) {
-        write_atomic(path, p.as_bytes())?;
-        if !json_to_stdout {
-            println!("picture: {}", display(path));
+    if let Some(path) = &args.json {
+        write_atomic(path, json.as_bytes())?;
+    }
+    for path in pictures.write()? {
+        if args.format == OutputFormat::Text && !json_to_stdout {
+            outln!("picture: {}", display(&path));
         }
     }
     Ok(())

@@ -3,12 +3,13 @@
 use std::path::PathBuf;
 
 use clap::Args;
-use decomp_core::{Options, Trajectory};
+use decomp_core::{DecompositionRecord, Options, Trajectory};
 
 use crate::decompose::{StrategyArg, solve};
 use crate::error::{CliError, CliResult, display};
 use crate::io::write_atomic;
-use crate::render::{Panel, svg};
+use crate::io::{out, outln};
+use crate::render::{Panel, Style, svg};
 use crate::sets::resolve;
 use crate::summary::summary;
 
@@ -54,25 +55,32 @@ pub fn run(args: &DemoArgs) -> CliResult {
     for (label, traj) in &trajectories {
         for set in &sets {
             let r = solve(set, options, traj, label)?;
-            print!("{}", summary(label, &r));
+            out!("{}", summary(label, &r));
             results.push((label, traj, r));
         }
     }
-    let panels: Vec<Panel<'_>> = results
+    let records: Vec<(String, [DecompositionRecord; 1])> = results
         .iter()
-        .map(|(label, traj, r)| Panel {
-            title: format!(
+        .map(|(label, traj, r)| {
+            let title = format!(
                 "{label} | {} | {} | {} segments",
                 r.set,
                 r.strategy.as_str(),
                 r.segments.len()
-            ),
-            demonstration: traj.points(),
-            result: r,
+            );
+            (title, [r.to_record().with_demonstration(traj)])
         })
         .collect();
-    let picture = svg(&panels, sets.len(), (480, 400))?;
+    let panels: Vec<Panel<'_>> = records
+        .iter()
+        .map(|(title, strokes)| Panel {
+            title: title.clone(),
+            strokes,
+            style: Style::default(),
+        })
+        .collect();
+    let picture = svg(&panels[..], sets.len(), (480, 400))?;
     write_atomic(&args.out, picture.as_bytes())?;
-    println!("picture: {}", display(&args.out));
+    outln!("picture: {}", display(&args.out));
     Ok(())
 }

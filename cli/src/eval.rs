@@ -8,6 +8,7 @@ use decomp_eval::{Dataset, Report, SyntheticSpec, evaluate};
 
 use crate::decompose::TuneArgs;
 use crate::error::{CliError, CliResult};
+use crate::io::out;
 use crate::io::write_atomic;
 use crate::sets::{BoxedSet, resolve};
 
@@ -122,7 +123,7 @@ pub fn run(args: &EvalArgs) -> CliResult {
     }
     let report = Report { rows };
     let table = report.markdown();
-    print!("{table}");
+    out!("{table}");
     if let Some(path) = &args.markdown {
         write_atomic(path, table.as_bytes())?;
     }

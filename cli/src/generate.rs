@@ -7,6 +7,7 @@ use decomp_core::PrimitiveSource;
 use decomp_eval::{SyntheticSpec, TRUTH_FILE, TruthEntry, TruthFile, synthetic_case};
 
 use crate::error::{CliError, CliResult, display};
+use crate::io::outln;
 use crate::io::write_atomic;
 use crate::sets::resolve;
 
@@ -98,7 +99,7 @@ pub fn run(args: &GenerateArgs) -> CliResult {
     let json =
         serde_json::to_string_pretty(&truth).map_err(|e| CliError::runtime(e.to_string()))?;
     write_atomic(&args.out.join(TRUTH_FILE), (json + "\n").as_bytes())?;
-    println!(
+    outln!(
         "wrote {} trajectories of {} primitives from {} (seed {}) and {} to {}",
         cases.len(),
         spec.parts,

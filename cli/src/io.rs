@@ -3,8 +3,6 @@
 use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
 
-use decomp_core::Trajectory;
-
 use crate::error::{CliError, CliResult, display};
 
 /// Reads the whole of `path` (`-` for standard input) as text.
@@ -19,25 +17,13 @@ pub fn read_text(path: &Path) -> CliResult<String> {
     Ok(text)
 }
 
-/// Reads a trajectory from a CSV file (`-` for standard input).
-pub fn read_trajectory(path: &Path) -> CliResult<Trajectory> {
-    let text = read_text(path)?;
-    Trajectory::from_csv_str(&text).map_err(|e| {
-        CliError::in_file(path, e)
-            .hint("expected CSV with a header x,y (or x,y,z; optional t) or 2-3 numbers per line")
-    })
-}
-
 /// Writes `bytes` to `path` through a temporary file in the same folder and a rename, so that
 /// an interrupted run leaves either the old file or the new one, never half of it. `-` writes
 /// to standard output.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> CliResult {
     if path == Path::new("-") {
-        let mut out = std::io::stdout().lock();
-        return out
-            .write_all(bytes)
-            .and_then(|_| out.flush())
-            .map_err(|e| CliError::runtime(format!("<stdout>: {e}")));
+        stdout_bytes(bytes);
+        return Ok(());
     }
     let name = path
         .file_name()
@@ -56,3 +42,33 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> CliResult {
     }
     Ok(())
 }
+
+/// Writes `text` to standard output. A closed pipe (`decomp ... | head`) ends the process
+/// quietly with success, as other command-line tools do; any other failure exits with 1.
+pub fn stdout(text: &str) {
+    stdout_bytes(text.as_bytes());
+}
+
+/// Writes `bytes` to standard output, like [`stdout`].
+pub fn stdout_bytes(bytes: &[u8]) {
+    let mut out = std::io::stdout().lock();
+    if let Err(e) = out.write_all(bytes).and_then(|_| out.flush()) {
+        if e.kind() == std::io::ErrorKind::BrokenPipe {
+            std::process::exit(0);
+        }
+        eprintln!("decomp: <stdout>: {e}");
+        std::process::exit(i32::from(crate::error::EXIT_RUNTIME));
+    }
+}
+
+/// `print!` through [`stdout`].
+macro_rules! out {
+    ($($t:tt)*) => { $crate::io::stdout(&format!($($t)*)) };
+}
+
+/// `println!` through [`stdout`].
+macro_rules! outln {
+    ($($t:tt)*) => { $crate::io::stdout(&format!("{}\n", format_args!($($t)*))) };
+}
+
+pub(crate) use {out, outln};

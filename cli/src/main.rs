@@ -1,12 +1,19 @@
 //! `decomp`: reads demonstrated trajectories as sequences of movement primitives.
 
+mod animate;
+mod batch;
 mod decompose;
 mod demo;
 mod error;
 mod eval;
+mod gallery;
 mod generate;
+mod input;
 mod io;
+mod picture;
+mod plot;
 mod render;
+mod result;
 mod sets;
 mod summary;
 
@@ -15,6 +22,7 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand};
 
 use error::CliResult;
+use io::{out, outln};
 
 /// Reads a demonstrated trajectory (handwriting, a drawing, a robot demonstration; 2D or 3D) as a
 /// sequence of movement primitives.
@@ -24,8 +32,11 @@ use error::CliResult;
     version,
     after_help = "Examples:
   decomp demo
-  decomp decompose letter.csv --set minjerk-7 --json result.json
-  decomp sets list
+  decomp decompose letter.csv --set minjerk-7 --json result.json --svg result.svg
+  decomp batch letters/ --out results/
+  decomp plot results/a_01.json --png a_01.png
+  decomp animate letter.csv --out steps.gif
+  decomp sets show minjerk-7 --svg minjerk-7.svg
 
 Exit codes: 0 success, 1 runtime failure, 2 bad input or usage."
 )]
@@ -36,8 +47,14 @@ struct Cli {
 
 #[derive(Debug, Subcommand)]
 enum Command {
-    /// Decomposes one trajectory into primitives.
+    /// Decomposes one trajectory (one or more strokes) into primitives.
     Decompose(decompose::DecomposeArgs),
+    /// Decomposes many inputs in parallel: one result per input and a summary table.
+    Batch(batch::BatchArgs),
+    /// Draws a saved result as SVG or PNG.
+    Plot(plot::PlotArgs),
+    /// Animates the decomposition step by step (SVG or GIF).
+    Animate(animate::AnimateArgs),
     /// Lists, samples and shows primitive sets.
     #[command(subcommand)]
     Sets(SetsCommand),
@@ -53,6 +70,18 @@ enum Command {
 enum SetsCommand {
     /// Lists the built-in sets.
     List,
+    /// Describes a set: its primitives as a table, optionally a gallery picture (the paper's Fig. 2).
+    #[command(after_help = "Examples:
+  decomp sets show minjerk-7
+  decomp sets show minjerk-51 --svg minjerk-51.svg
+  decomp sets show my-set.ron --png my-set.png --size 160x120")]
+    Show {
+        /// A built-in name or the path of a RON file.
+        #[arg(value_name = "NAME|PATH")]
+        set: String,
+        #[command(flatten)]
+        picture: GalleryArgs,
+    },
     /// Prints every primitive of a set at N uniform parameters, as JSON.
     #[command(after_help = "Examples:
   decomp sets sample minjerk-7 --samples 50
@@ -67,19 +96,60 @@ enum SetsCommand {
     },
 }
 
+/// Picture flags of `sets show`.
+#[derive(Debug, Clone, clap::Args)]
+struct GalleryArgs {
+    /// Writes the gallery as SVG.
+    #[arg(long, value_name = "PATH")]
+    svg: Option<std::path::PathBuf>,
+    /// Writes the gallery as PNG.
+    #[arg(long, value_name = "PATH")]
+    png: Option<std::path::PathBuf>,
+    /// Size of one primitive's panel, pixels.
+    #[arg(long, value_name = "WxH", default_value = "160x120", value_parser = picture::parse_size)]
+    size: (u32, u32),
+}
+
+impl GalleryArgs {
+    fn render(&self, g: &gallery::Gallery, cols: usize) -> CliResult<picture::Rendered> {
+        picture::PictureArgs {
+            svg: self.svg.clone(),
+            png: self.png.clone(),
+            size: self.size,
+            names: false,
+            draw_brush: false,
+        }
+        .render(g, cols)
+    }
+}
+
 fn run(cli: Cli) -> CliResult {
     match cli.command {
         Command::Decompose(args) => decompose::run(&args),
+        Command::Batch(args) => batch::run(&args),
+        Command::Plot(args) => plot::run(&args),
+        Command::Animate(args) => animate::run(&args),
+        Command::Sets(SetsCommand::Show { set, picture }) => {
+            let s = sets::resolve(&set)?;
+            out!("{}", sets::describe(&s));
+            let gallery = gallery::Gallery::new(&s);
+            out!("{}", gallery.table());
+            let cols = (gallery.len() as f64).sqrt().ceil() as usize;
+            for path in picture.render(&gallery, cols.max(1))?.write()? {
+                outln!("picture: {}", error::display(&path));
+            }
+            Ok(())
+        }
         Command::Demo(args) => demo::run(&args),
         Command::Generate(args) => generate::run(&args),
         Command::Eval(args) => eval::run(&args),
         Command::Sets(SetsCommand::List) => {
-            print!("{}", sets::list()?);
+            out!("{}", sets::list()?);
             Ok(())
         }
         Command::Sets(SetsCommand::Sample { set, samples }) => {
             let s = sets::resolve(&set)?;
-            print!("{}", sets::sample(&s, samples)?);
+            out!("{}", sets::sample(&s, samples)?);
             Ok(())
         }
     }

@@ -1,10 +1,11 @@
 //! Pictures of decompositions: the demonstration in grey, the reproduction coloured by segment,
-//! the decomposition points as dots. Drawn with plotters; text uses the font shipped in
-//! `cli/assets`, so no system font library is needed.
+//! the decomposition points as dots, optionally the primitives' names and the brush. Drawn with
+//! plotters into SVG, PNG or GIF; text uses the font shipped in `cli/assets`, so no system font
+//! library is needed.
 
 use std::sync::Once;
 
-use decomp_core::{Decomposition, Vec3};
+use decomp_core::DecompositionRecord;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::FontStyle;
@@ -14,7 +15,8 @@ use crate::error::{CliError, CliResult};
 static FONT: &[u8] = include_bytes!("../assets/DejaVuSansMono.ttf");
 static REGISTER: Once = Once::new();
 
-fn register_font() {
+/// Makes the shipped font the "sans-serif" family of plotters (once per process).
+pub fn register_font() {
     REGISTER.call_once(|| {
         // The font is compiled in; it parses, or the test suite fails.
         let _ = plotters::style::register_font("sans-serif", FontStyle::Normal, FONT);
@@ -35,18 +37,36 @@ pub const PALETTE: [RGBColor; 10] = [
     RGBColor(23, 190, 207),
 ];
 
-/// One picture: a demonstration and its decomposition, with a title.
+/// Stroke width of a segment's reproduction, pixels. Tests find segments by it.
+pub const SEGMENT_WIDTH: u32 = 2;
+/// Stroke width of the demonstration, pixels.
+const DEMONSTRATION_WIDTH: u32 = 6;
+
+/// What to draw besides the demonstration, the reproduction and the decomposition points.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Style {
+    /// Writes each segment's primitive name at its middle.
+    pub names: bool,
+    /// Shades the brush band (width w) around the reproduction.
+    pub brush: bool,
+}
+
+/// One picture: the strokes of a demonstration and their decompositions, with a title. Each
+/// record must carry its demonstration samples.
 pub struct Panel<'a> {
     /// Shown above the drawing.
     pub title: String,
-    /// The input samples.
-    pub demonstration: &'a [Vec3],
-    /// The result to draw over them.
-    pub result: &'a Decomposition,
+    /// One record per stroke.
+    pub strokes: &'a [DecompositionRecord],
+    /// Extras.
+    pub style: Style,
 }
 
+/// Output picture size limits, pixels.
+pub const MAX_SIDE: u32 = 8192;
+
 /// Maps input coordinates (x, y) into a pixel box, keeping the aspect ratio, y upwards.
-struct View {
+pub struct View {
     min: (f64, f64),
     scale: f64,
     offset: (f64, f64),
@@ -54,8 +74,9 @@ struct View {
 }
 
 impl View {
-    fn fit(
-        points: impl Iterator<Item = Vec3> + Clone,
+    /// The view that fits `points` into `size` below a title band of `top` pixels.
+    pub fn fit<'p>(
+        points: impl Iterator<Item = &'p [f64]>,
         size: (u32, u32),
         top: u32,
         margin: u32,
@@ -67,15 +88,16 @@ impl View {
             f64::NEG_INFINITY,
         );
         for p in points {
-            x0 = x0.min(p.x);
-            y0 = y0.min(p.y);
-            x1 = x1.max(p.x);
-            y1 = y1.max(p.y);
+            x0 = x0.min(p[0]);
+            y0 = y0.min(p[1]);
+            x1 = x1.max(p[0]);
+            y1 = y1.max(p[1]);
         }
-        let (w, h) = (
-            (size.0 - 2 * margin) as f64,
-            (size.1 - top - 2 * margin) as f64,
-        );
+        if !(x0.is_finite() && y0.is_finite() && x1.is_finite() && y1.is_finite()) {
+            (x0, y0, x1, y1) = (0.0, 0.0, 1.0, 1.0);
+        }
+        let w = size.0.saturating_sub(2 * margin).max(1) as f64;
+        let h = size.1.saturating_sub(top + 2 * margin).max(1) as f64;
         let (dx, dy) = ((x1 - x0).max(1e-12), (y1 - y0).max(1e-12));
         let scale = (w / dx).min(h / dy);
         View {
@@ -89,47 +111,88 @@ impl View {
         }
     }
 
-    fn px(&self, p: &Vec3) -> (i32, i32) {
-        let x = self.offset.0 + (p.x - self.min.0) * self.scale;
-        let y = self.offset.1 + self.height - (p.y - self.min.1) * self.scale;
+    /// Pixels per input unit.
+    pub fn scale(&self) -> f64 {
+        self.scale
+    }
+
+    /// The pixel of an input point.
+    pub fn px(&self, p: &[f64]) -> (i32, i32) {
+        let x = self.offset.0 + (p[0] - self.min.0) * self.scale;
+        let y = self.offset.1 + self.height - (p[1] - self.min.1) * self.scale;
         (x.round() as i32, y.round() as i32)
     }
 }
 
-fn draw_panel<DB: DrawingBackend>(
-    area: &DrawingArea<DB, Shift>,
-    panel: &Panel<'_>,
-) -> Result<(), String> {
+type DrawResult = Result<(), String>;
+
+fn draw_panel<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, panel: &Panel<'_>) -> DrawResult {
     let size = area.dim_in_pixel();
-    let r = panel.result;
-    let all = panel.demonstration.iter().chain(&r.reproduction).copied();
+    let all = panel.strokes.iter().flat_map(|r| {
+        r.demonstration
+            .iter()
+            .chain(&r.reproduction)
+            .map(Vec::as_slice)
+    });
     let view = View::fit(all, size, 28, 16);
     let e = |e: DrawingAreaErrorKind<DB::ErrorType>| e.to_string();
-    area.draw(&PathElement::new(
-        panel
-            .demonstration
-            .iter()
-            .map(|p| view.px(p))
-            .collect::<Vec<_>>(),
-        RGBColor(200, 200, 200).stroke_width(6),
-    ))
-    .map_err(e)?;
-    for (i, s) in r.segments.iter().enumerate() {
-        let pts: Vec<(i32, i32)> = r.reproduction[s.start..=s.end]
-            .iter()
-            .map(|p| view.px(p))
-            .collect();
+    let line = |pts: &[Vec<f64>]| pts.iter().map(|p| view.px(p)).collect::<Vec<_>>();
+    for r in panel.strokes {
         area.draw(&PathElement::new(
-            pts,
-            PALETTE[i % PALETTE.len()].stroke_width(2),
+            line(&r.demonstration),
+            RGBColor(200, 200, 200).stroke_width(DEMONSTRATION_WIDTH),
         ))
         .map_err(e)?;
     }
-    for &k in &r.decomposition_points() {
-        let c = view.px(&r.reproduction[k]);
-        area.draw(&Circle::new(c, 3, WHITE.filled())).map_err(e)?;
-        area.draw(&Circle::new(c, 3, BLACK.stroke_width(1)))
+    if panel.style.brush {
+        for r in panel.strokes {
+            let width = ((r.brush * view.scale()).round() as u32).clamp(1, 400);
+            area.draw(&PathElement::new(
+                line(&r.reproduction),
+                RGBColor(255, 221, 120).mix(0.5).stroke_width(width),
+            ))
             .map_err(e)?;
+        }
+    }
+    let mut colour = 0;
+    for r in panel.strokes {
+        for s in &r.segments {
+            let end = s.end.min(r.reproduction.len().saturating_sub(1));
+            let pts = line(&r.reproduction[s.start.min(end)..=end]);
+            area.draw(&PathElement::new(
+                pts,
+                PALETTE[colour % PALETTE.len()].stroke_width(SEGMENT_WIDTH),
+            ))
+            .map_err(e)?;
+            colour += 1;
+        }
+    }
+    for r in panel.strokes {
+        for &k in &r.decomposition_points {
+            let Some(p) = r.reproduction.get(k) else {
+                continue;
+            };
+            let c = view.px(p);
+            area.draw(&Circle::new(c, 3, WHITE.filled())).map_err(e)?;
+            area.draw(&Circle::new(c, 3, BLACK.stroke_width(1)))
+                .map_err(e)?;
+        }
+    }
+    if panel.style.names {
+        let font = ("sans-serif", 11).into_font().color(&RGBColor(60, 60, 60));
+        for r in panel.strokes {
+            for s in &r.segments {
+                if let Some(p) = r.reproduction.get((s.start + s.end) / 2) {
+                    let (x, y) = view.px(p);
+                    area.draw(&Text::new(
+                        s.primitive.clone(),
+                        (x + 4, y - 12),
+                        font.clone(),
+                    ))
+                    .map_err(e)?;
+                }
+            }
+        }
     }
     area.draw(&Text::new(
         panel.title.clone(),
@@ -140,22 +203,147 @@ fn draw_panel<DB: DrawingBackend>(
     Ok(())
 }
 
-/// Draws `panels` in a grid of `cols` columns, each `panel_size` pixels, into an SVG document.
-pub fn svg(panels: &[Panel<'_>], cols: usize, panel_size: (u32, u32)) -> CliResult<String> {
+/// The size of a grid of `count` panels in `cols` columns, checked against [`MAX_SIDE`].
+fn grid(
+    count: usize,
+    cols: usize,
+    panel_size: (u32, u32),
+) -> CliResult<(usize, usize, (u32, u32))> {
+    let cols = cols.clamp(1, count.max(1));
+    let rows = count.div_ceil(cols).max(1);
+    let w = u64::from(panel_size.0) * cols as u64;
+    let h = u64::from(panel_size.1) * rows as u64;
+    if panel_size.0 < 64 || panel_size.1 < 64 || w > u64::from(MAX_SIDE) || h > u64::from(MAX_SIDE)
+    {
+        return Err(CliError::input(format!(
+            "picture size {w}x{h} pixels: each side must lie in 64..={MAX_SIDE}"
+        )));
+    }
+    Ok((rows, cols, (w as u32, h as u32)))
+}
+
+fn draw_all<DB: DrawingBackend>(
+    root: DrawingArea<DB, Shift>,
+    rows: usize,
+    cols: usize,
+    draw: &dyn Fn(usize, &DrawingArea<DB, Shift>) -> DrawResult,
+    count: usize,
+) -> CliResult {
+    let fail = |m: String| CliError::runtime(format!("drawing failed: {m}"));
+    root.fill(&WHITE).map_err(|e| fail(e.to_string()))?;
+    let areas = root.split_evenly((rows, cols));
+    for (k, area) in areas.iter().enumerate().take(count) {
+        draw(k, area).map_err(fail)?;
+    }
+    root.present().map_err(|e| fail(e.to_string()))
+}
+
+/// Something drawn as a grid of panels.
+pub trait Picture {
+    /// Number of panels.
+    fn panels(&self) -> usize;
+    /// Draws panel `k`.
+    fn draw<DB: DrawingBackend>(&self, k: usize, area: &DrawingArea<DB, Shift>) -> DrawResult;
+}
+
+impl Picture for [Panel<'_>] {
+    fn panels(&self) -> usize {
+        self.len()
+    }
+
+    fn draw<DB: DrawingBackend>(&self, k: usize, area: &DrawingArea<DB, Shift>) -> DrawResult {
+        draw_panel(area, &self[k])
+    }
+}
+
+/// Draws `picture` in a grid of `cols` columns, each `panel_size` pixels, as an SVG document.
+pub fn svg<P: Picture + ?Sized>(
+    picture: &P,
+    cols: usize,
+    panel_size: (u32, u32),
+) -> CliResult<String> {
     register_font();
-    let cols = cols.clamp(1, panels.len().max(1));
-    let rows = panels.len().div_ceil(cols).max(1);
-    let size = (panel_size.0 * cols as u32, panel_size.1 * rows as u32);
+    let (rows, cols, size) = grid(picture.panels(), cols, panel_size)?;
     let mut out = String::new();
     {
         let root = SVGBackend::with_string(&mut out, size).into_drawing_area();
-        let fail = |m: String| CliError::runtime(format!("drawing failed: {m}"));
-        root.fill(&WHITE).map_err(|e| fail(e.to_string()))?;
-        let areas = root.split_evenly((rows, cols));
-        for (area, panel) in areas.iter().zip(panels) {
-            draw_panel(area, panel).map_err(fail)?;
+        draw_all(
+            root,
+            rows,
+            cols,
+            &|k, a| picture.draw(k, a),
+            picture.panels(),
+        )?;
+    }
+    Ok(out)
+}
+
+/// Draws `picture` like [`svg`] into an RGB buffer; returns it with its size.
+pub fn rgb<P: Picture + ?Sized>(
+    picture: &P,
+    cols: usize,
+    panel_size: (u32, u32),
+) -> CliResult<(Vec<u8>, (u32, u32))> {
+    register_font();
+    let (rows, cols, size) = grid(picture.panels(), cols, panel_size)?;
+    let mut buf = vec![0u8; size.0 as usize * size.1 as usize * 3];
+    {
+        let root = BitMapBackend::with_buffer(&mut buf, size).into_drawing_area();
+        draw_all(
+            root,
+            rows,
+            cols,
+            &|k, a| picture.draw(k, a),
+            picture.panels(),
+        )?;
+    }
+    Ok((buf, size))
+}
+
+/// Draws `picture` like [`svg`] as a PNG file's bytes.
+pub fn png<P: Picture + ?Sized>(
+    picture: &P,
+    cols: usize,
+    panel_size: (u32, u32),
+) -> CliResult<Vec<u8>> {
+    let (buf, size) = rgb(picture, cols, panel_size)?;
+    encode_png(&buf, size)
+}
+
+/// Encodes an RGB buffer as PNG.
+pub fn encode_png(rgb: &[u8], size: (u32, u32)) -> CliResult<Vec<u8>> {
+    let fail = |e: png::EncodingError| CliError::runtime(format!("PNG encoding failed: {e}"));
+    let mut out = Vec::new();
+    {
+        let mut enc = png::Encoder::new(&mut out, size.0, size.1);
+        enc.set_color(png::ColorType::Rgb);
+        enc.set_depth(png::BitDepth::Eight);
+        let mut w = enc.write_header().map_err(fail)?;
+        w.write_image_data(rgb).map_err(fail)?;
+        w.finish().map_err(fail)?;
+    }
+    Ok(out)
+}
+
+/// Encodes RGB frames of one size as an endlessly looping GIF, `delay_ms` per frame.
+pub fn encode_gif(frames: &[Vec<u8>], size: (u32, u32), delay_ms: u32) -> CliResult<Vec<u8>> {
+    let fail = |e: gif::EncodingError| CliError::runtime(format!("GIF encoding failed: {e}"));
+    let (w, h) = (
+        u16::try_from(size.0)
+            .map_err(|_| CliError::input("GIF frames are at most 65535 pixels wide"))?,
+        u16::try_from(size.1)
+            .map_err(|_| CliError::input("GIF frames are at most 65535 pixels high"))?,
+    );
+    let mut out = Vec::new();
+    {
+        let mut enc = gif::Encoder::new(&mut out, w, h, &[]).map_err(fail)?;
+        enc.set_repeat(gif::Repeat::Infinite).map_err(fail)?;
+        for rgb in frames {
+            // Speed 10: a coarse palette is plenty for a few flat colours.
+            let mut frame = gif::Frame::from_rgb_speed(w, h, rgb, 10);
+            frame.delay = u16::try_from(delay_ms / 10).unwrap_or(u16::MAX);
+            enc.write_frame(&frame).map_err(fail)?;
         }
-        root.present().map_err(|e| fail(e.to_string()))?;
     }
     Ok(out)
 }

@@ -48,6 +48,22 @@ pub fn list() -> CliResult<String> {
     Ok(out)
 }
 
+/// The head of `decomp sets show`: name, size, precision, dimension, mirror images.
+pub fn describe(set: &dyn PrimitiveSource) -> String {
+    format!(
+        "{}: {} primitives, precision {} (brush = precision x shortest side of the drawing area), {}D, mirror images {}\n",
+        set.name(),
+        set.len(),
+        set.precision(),
+        set.dim(),
+        if set.allows_mirror() {
+            "allowed"
+        } else {
+            "not allowed"
+        }
+    )
+}
+
 #[derive(Serialize)]
 struct SampledPrimitive {
     name: String,

@@ -5,15 +5,21 @@ use decomp_core::{Decomposition, Termination};
 /// A few lines: input, set and brush, then totals, then one line per segment.
 pub fn summary(label: &str, r: &Decomposition) -> String {
     let mut s = format!(
-        "{label}: {} samples, {}D | set {} (precision {}, brush {:.4}) | strategy {}, {} alignment, {} stop test\n",
+        "{label}: {} samples, {}D | set {} (precision {}, brush {:.4}, noise {:.2} brush) | strategy {}, {} alignment, {} stop test, anchors on {}\n",
         r.samples(),
         r.dim,
         r.set,
         r.precision,
         r.brush,
+        if r.brush > 0.0 {
+            r.noise / r.brush
+        } else {
+            0.0
+        },
         r.strategy.as_str(),
         r.alignment.name(),
         r.stop_rule,
+        r.anchors.name(),
     );
     let ratio = if r.brush > 0.0 {
         r.max_error / r.brush

@@ -2,7 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::Vec3;
+use crate::{NOISE_ALLOWANCE, Vec3};
 
 /// A demonstration sample that lies outside the brush band of the fitted primitive.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -37,6 +37,9 @@ pub struct SegmentEvidence<'a> {
     pub out_of_focus: bool,
     /// Whether the comparison is planar (2D), where "side" is defined.
     pub planar: bool,
+    /// Measurement noise of the demonstration, sigma per coordinate in input units
+    /// ([`crate::Trajectory::noise_sigma`], or as given in the options; 0 for exact data).
+    pub noise: f64,
 }
 
 impl SegmentEvidence<'_> {
@@ -90,7 +93,8 @@ impl SegmentEvidence<'_> {
 /// let outside = [Outside { offset_index: 1, distance: 0.3, side: 1.0, ..Default::default() },
 ///                Outside { offset_index: 2, distance: 0.3, side: -1.0, ..Default::default() }];
 /// let e = SegmentEvidence { brush: 0.4, reach: 0.2, chord: 1.0, errors: &[0.0, 0.3, 0.3, 0.0],
-///                           outside: &outside, out_of_focus: false, planar: true };
+///                           outside: &outside, out_of_focus: false, planar: true,
+///                           noise: 0.0 };
 /// assert!(!StopRule::Crossing.accepts(&e)); // beyond w/2 = 0.2 on both sides
 /// assert!(!StopRule::Band.accepts(&e));
 /// ```
@@ -158,8 +162,11 @@ pub enum StopRule {
     /// Needs work while any sample lies outside the brush band.
     Band,
     /// Needs work while any sample's aligned error (its distance to the primitive point it is
-    /// paired with, see [`Alignment`](crate::Alignment)) exceeds `tolerance x w`. The default of
-    /// the refined and optimal strategies is [`StopRule::WITHIN`].
+    /// paired with, see [`Alignment`](crate::Alignment)) exceeds `tolerance x w + 3 sigma`, where
+    /// sigma is the demonstration's measurement noise ([`SegmentEvidence::noise`],
+    /// [`NOISE_ALLOWANCE`]): the brush bounds what the primitive set cannot draw, the noise term
+    /// what the recording cannot show. The default of the refined and optimal strategies is
+    /// [`StopRule::WITHIN`].
     Within(f64),
 }
 
@@ -221,7 +228,7 @@ impl Acceptance for StopRule {
         match self {
             StopRule::Crossing => !e.crosses(),
             StopRule::Band => !e.leaves_band(),
-            StopRule::Within(f) => e.max_error() <= f * e.brush,
+            StopRule::Within(f) => e.max_error() <= f * e.brush + NOISE_ALLOWANCE * e.noise,
         }
     }
 

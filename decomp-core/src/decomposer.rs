@@ -2,10 +2,11 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::anchors::fit_anchors;
 use crate::fit::Fitter;
 use crate::{
-    Acceptance, Alignment, Brush, Decomposition, Error, PreparedSet, PrimitiveSource, Result,
-    Segment, StopRule, Strategy, Termination, Trajectory, optimal, paper, refined,
+    Acceptance, Alignment, Anchors, Brush, Decomposition, Error, PreparedSet, PrimitiveSource,
+    Result, Segment, StopRule, Strategy, Termination, Trajectory, optimal, paper, refined,
 };
 
 /// Options of a decomposition. `Default` is the refined strategy with its own stop test and
@@ -28,6 +29,12 @@ pub struct Options {
     pub precision: Option<f64>,
     /// Caps the main loop's iterations; default 4 n + 100 for n samples.
     pub max_iterations: Option<usize>,
+    /// Measurement noise sigma per coordinate, input units; `None`: estimated from the
+    /// trajectory ([`Trajectory::noise_sigma`]). `Some(0.0)` treats the data as exact.
+    pub noise: Option<f64>,
+    /// Where the primitives' ends are placed; `None`: the strategy's default
+    /// ([`Strategy::default_anchors`]).
+    pub anchors: Option<Anchors>,
 }
 
 /// Decomposes trajectories with one primitive set; reuses the set's tables across calls.
@@ -107,6 +114,18 @@ impl<'s, S: PrimitiveSource + ?Sized> Decomposer<'s, S> {
         self
     }
 
+    /// Sets the measurement noise sigma (input units) instead of estimating it.
+    pub fn noise(mut self, sigma: f64) -> Self {
+        self.options.noise = Some(sigma);
+        self
+    }
+
+    /// Sets where the primitives' ends are placed.
+    pub fn anchors(mut self, anchors: Anchors) -> Self {
+        self.options.anchors = Some(anchors);
+        self
+    }
+
     /// Overrides the set's precision.
     pub fn precision(mut self, precision: f64) -> Self {
         self.options.precision = Some(precision);
@@ -131,7 +150,7 @@ impl<'s, S: PrimitiveSource + ?Sized> Decomposer<'s, S> {
 
     /// Decomposes `trajectory` into a sequence of the set's primitives.
     pub fn decompose(&self, trajectory: &Trajectory) -> Result<Decomposition> {
-        self.solve(trajectory, None)
+        self.solve(trajectory, None, &self.options)
     }
 
     /// The reading of `trajectory` with the given decomposition points (strictly increasing,
@@ -158,6 +177,27 @@ impl<'s, S: PrimitiveSource + ?Sized> Decomposer<'s, S> {
     /// # Ok::<(), decomp_core::Error>(())
     /// ```
     pub fn decompose_at(&self, trajectory: &Trajectory, points: &[usize]) -> Result<Decomposition> {
+        self.decompose_at_with(trajectory, points, &self.options)
+    }
+
+    /// Decomposes `trajectory` under other options than this decomposer's (the set's tables and
+    /// any custom stop test are reused): for callers that share one decomposer between
+    /// threads and vary, say, the brush per input.
+    pub fn decompose_with(
+        &self,
+        trajectory: &Trajectory,
+        options: &Options,
+    ) -> Result<Decomposition> {
+        self.solve(trajectory, None, options)
+    }
+
+    /// [`Decomposer::decompose_at`] under other options than this decomposer's.
+    pub fn decompose_at_with(
+        &self,
+        trajectory: &Trajectory,
+        points: &[usize],
+        options: &Options,
+    ) -> Result<Decomposition> {
         let n = trajectory.len();
         let valid = points.len() >= 2
             && points[0] == 0
@@ -172,10 +212,15 @@ impl<'s, S: PrimitiveSource + ?Sized> Decomposer<'s, S> {
                 ),
             });
         }
-        self.solve(trajectory, Some(points))
+        self.solve(trajectory, Some(points), options)
     }
 
-    fn solve(&self, trajectory: &Trajectory, given: Option<&[usize]>) -> Result<Decomposition> {
+    fn solve(
+        &self,
+        trajectory: &Trajectory,
+        given: Option<&[usize]>,
+        o: &Options,
+    ) -> Result<Decomposition> {
         let source = self.source;
         if source.dim() > trajectory.dim() {
             return Err(Error::DimensionMismatch {
@@ -184,7 +229,6 @@ impl<'s, S: PrimitiveSource + ?Sized> Decomposer<'s, S> {
                 trajectory_dim: trajectory.dim(),
             });
         }
-        let o = &self.options;
         let precision = o.precision.unwrap_or(source.precision());
         let brush = o.brush.width(precision, trajectory)?;
         let acceptance: &dyn Acceptance = match &self.acceptance {
@@ -195,6 +239,16 @@ impl<'s, S: PrimitiveSource + ?Sized> Decomposer<'s, S> {
                 .unwrap_or(o.strategy.default_stop_rule()),
         };
         let alignment = o.alignment.unwrap_or(o.strategy.default_alignment());
+        let noise = match o.noise {
+            Some(sigma) if sigma.is_finite() && sigma >= 0.0 => sigma,
+            Some(sigma) => {
+                return Err(Error::InvalidOption {
+                    name: "noise",
+                    message: format!("must be finite and >= 0, got {sigma}"),
+                });
+            }
+            None => trajectory.noise_sigma(),
+        };
         let mut fitter = Fitter::new(
             source,
             &self.prepared,
@@ -202,6 +256,7 @@ impl<'s, S: PrimitiveSource + ?Sized> Decomposer<'s, S> {
             alignment,
             acceptance,
             brush,
+            noise,
         );
         let cap = o.max_iterations.unwrap_or(4 * trajectory.len() + 100);
         let run = match (given, o.strategy) {
@@ -247,8 +302,21 @@ impl<'s, S: PrimitiveSource + ?Sized> Decomposer<'s, S> {
             });
         }
         reproduction.push(trajectory.point(trajectory.len() - 1));
-        // Shared decomposition points have zero error, so summing segment errors counts each
-        // sample's error once.
+        let anchors = match o.anchors.unwrap_or(o.strategy.default_anchors()) {
+            Anchors::LeastSquares if fit_anchors(trajectory, &mut segments, &mut reproduction) => {
+                max_error = segments.iter().map(|s| s.max_error).fold(0.0, f64::max);
+                sse = trajectory
+                    .points()
+                    .iter()
+                    .zip(&reproduction)
+                    .map(|(p, q)| (p - q).norm_squared())
+                    .sum();
+                Anchors::LeastSquares
+            }
+            _ => Anchors::Samples,
+        };
+        // With anchors on the samples, shared decomposition points have zero error, so summing
+        // segment errors counts each sample's error once.
         let rmse = (sse / trajectory.len() as f64).sqrt();
         Ok(Decomposition {
             set: source.name().to_string(),
@@ -257,6 +325,8 @@ impl<'s, S: PrimitiveSource + ?Sized> Decomposer<'s, S> {
             stop_rule: acceptance.label(),
             precision,
             brush,
+            noise,
+            anchors,
             dim: trajectory.dim(),
             segments,
             reproduction,

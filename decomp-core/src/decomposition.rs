@@ -2,7 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::{Alignment, ChordFrame, Strategy, Vec3};
+use crate::{Alignment, Anchors, ChordFrame, Strategy, Vec3};
 
 /// One segment of a decomposition: the samples start..=end drawn by one primitive.
 #[derive(Debug, Clone, PartialEq)]
@@ -57,8 +57,9 @@ impl Termination {
 /// A demonstration read as a sequence of primitives.
 ///
 /// Invariants: `segments` are contiguous (`segments[i].end == segments[i + 1].start`), the first
-/// starts at 0 and the last ends at n - 1; `reproduction` has one point per input sample and equals
-/// the input exactly at every decomposition point.
+/// starts at 0 and the last ends at n - 1; `reproduction` has one point per input sample, is
+/// continuous across decomposition points, and with `anchors == Anchors::Samples` equals the input
+/// exactly at every decomposition point.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Decomposition {
     /// Name of the primitive set.
@@ -73,6 +74,10 @@ pub struct Decomposition {
     pub precision: f64,
     /// Brush width w in input units.
     pub brush: f64,
+    /// Measurement noise sigma per coordinate the stop test allowed for, input units.
+    pub noise: f64,
+    /// Where the primitives' ends were placed.
+    pub anchors: Anchors,
     /// Dimension of the input.
     pub dim: usize,
     /// The segments, in order.

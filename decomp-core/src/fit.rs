@@ -73,6 +73,8 @@ pub(crate) struct Fitter<'a, S: ?Sized> {
     chord: f64,
     acceptance: &'a dyn Acceptance,
     pub(crate) brush: f64,
+    /// Measurement noise sigma, input units.
+    noise: f64,
     arc: Vec<f64>,
     tiny: f64,
     cache: HashMap<(usize, usize), SegmentFit, BuildHasherDefault<PairHasher>>,
@@ -93,6 +95,7 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
         alignment: Alignment,
         acceptance: &'a dyn Acceptance,
         brush: f64,
+        noise: f64,
     ) -> Self {
         let extent = traj.bounding_box().diagonal();
         Fitter {
@@ -108,6 +111,7 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
             chord: 1.0,
             acceptance,
             brush,
+            noise,
             arc: traj.cumulative_arc_length(),
             tiny: 1e-9 * extent,
             cache: HashMap::default(),
@@ -137,6 +141,7 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
             self.alignment,
             self.acceptance,
             self.brush,
+            self.noise,
         )
     }
 
@@ -408,6 +413,7 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
             outside: &[],
             out_of_focus,
             planar,
+            noise: self.noise,
         };
         let mut verdict = None;
         for (j, &e) in errors.iter().enumerate() {

@@ -44,6 +44,7 @@
 
 mod acceptance;
 mod alignment;
+mod anchors;
 mod brush;
 pub mod csv;
 mod decomposer;
@@ -52,6 +53,7 @@ mod error;
 mod fit;
 mod focus;
 mod frame;
+mod noise;
 mod optimal;
 mod paper;
 mod partition;
@@ -65,6 +67,7 @@ mod trajectory;
 
 pub use acceptance::{Acceptance, Outside, SegmentEvidence, StopRule};
 pub use alignment::Alignment;
+pub use anchors::Anchors;
 pub use brush::{Brush, SHORT_SIDE_FLOOR};
 pub use decomposer::{Decomposer, Options, decompose};
 pub use decomposition::{Decomposition, Segment, Termination};
@@ -72,6 +75,7 @@ pub use error::{Error, Result};
 pub use fit::SegmentFit;
 pub use focus::FocusArea;
 pub use frame::ChordFrame;
+pub use noise::NOISE_ALLOWANCE;
 pub use prepared::PreparedSet;
 pub use primitive::PrimitiveSource;
 pub use record::{DecompositionRecord, SegmentRecord, TransformRecord};

@@ -58,6 +58,12 @@ pub struct DecompositionRecord {
     pub precision: f64,
     /// Brush width, input units.
     pub brush: f64,
+    /// Measurement noise sigma the stop test allowed for, input units (0 in older records).
+    #[serde(default)]
+    pub noise: f64,
+    /// Where the primitives' ends lie: `samples` or `least-squares` (`samples` in older records).
+    #[serde(default = "samples")]
+    pub anchors: String,
     /// Dimension of the input.
     pub dim: usize,
     /// Number of input samples.
@@ -78,6 +84,23 @@ pub struct DecompositionRecord {
     pub reproduction: Vec<Vec<f64>>,
     /// Decomposition points after each accepted step.
     pub history: Vec<Vec<usize>>,
+    /// The input samples, when the writer included them
+    /// ([`DecompositionRecord::with_demonstration`]); empty otherwise.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub demonstration: Vec<Vec<f64>>,
+}
+
+impl DecompositionRecord {
+    /// This record with the input samples included, so that it can be drawn on its own.
+    pub fn with_demonstration(mut self, trajectory: &crate::Trajectory) -> Self {
+        let dim = trajectory.dim();
+        self.demonstration = trajectory.points().iter().map(|p| coords(p, dim)).collect();
+        self
+    }
+}
+
+fn samples() -> String {
+    crate::Anchors::Samples.name().to_string()
 }
 
 fn coords(p: &Vec3, dim: usize) -> Vec<f64> {
@@ -118,6 +141,8 @@ impl Decomposition {
             stop_rule: self.stop_rule.clone(),
             precision: self.precision,
             brush: self.brush,
+            noise: self.noise,
+            anchors: self.anchors.name().to_string(),
             dim,
             samples: self.samples(),
             max_error: self.max_error,
@@ -142,6 +167,7 @@ impl Decomposition {
                 .collect(),
             reproduction: self.reproduction.iter().map(|p| coords(p, dim)).collect(),
             history: self.history.clone(),
+            demonstration: Vec::new(),
         }
     }
 }

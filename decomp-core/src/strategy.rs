@@ -2,7 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::{Alignment, StopRule};
+use crate::{Alignment, Anchors, StopRule};
 
 /// How the solver searches for decomposition points.
 ///
@@ -52,6 +52,16 @@ impl Strategy {
         match self {
             Strategy::Paper => Alignment::ArcLength,
             Strategy::Refined | Strategy::Optimal => Alignment::Best,
+        }
+    }
+
+    /// Where the primitives' ends are placed unless told: on the samples for `paper` (as in the
+    /// paper), at their least-squares positions for `refined` and `optimal` (measured in
+    /// `docs/quality.md`).
+    pub fn default_anchors(self) -> Anchors {
+        match self {
+            Strategy::Paper => Anchors::Samples,
+            Strategy::Refined | Strategy::Optimal => Anchors::LeastSquares,
         }
     }
 

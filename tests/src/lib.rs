@@ -7,7 +7,7 @@
 #[cfg(doctest)]
 pub struct ReadmeDoctests;
 
-use decomp_core::{ChordFrame, Decomposition, PrimitiveSource, Trajectory, Vec3};
+use decomp_core::{Anchors, ChordFrame, Decomposition, PrimitiveSource, Trajectory, Vec3};
 
 /// A 2D trajectory drawn by `parts` = (primitive index, chord vector) of `set`, one after the
 /// other, each sampled at `per_part + 1` uniform times, the junction sample shared.
@@ -35,8 +35,9 @@ pub fn chain<S: PrimitiveSource + ?Sized>(
 }
 
 /// Asserts the structural invariants of a result on `traj`: contiguous segments from 0 to
-/// n - 1, one reproduction point per sample, exact at every decomposition point, finite
-/// errors consistent with the reproduction.
+/// n - 1, one reproduction point per sample, each segment's frame drawing its stretch of the
+/// reproduction end to end (so the reproduction is continuous), exact at every decomposition
+/// point when the anchors are the samples, finite errors consistent with the reproduction.
 pub fn assert_well_formed(traj: &Trajectory, r: &Decomposition) {
     let n = traj.len();
     assert!(!r.segments.is_empty());
@@ -49,12 +50,22 @@ pub fn assert_well_formed(traj: &Trajectory, r: &Decomposition) {
         assert!(s.start < s.end, "empty segment {}..{}", s.start, s.end);
     }
     assert_eq!(r.reproduction.len(), n);
-    for &k in &r.decomposition_points() {
-        assert_eq!(
-            r.reproduction[k],
-            traj.point(k),
-            "reproduction must pass exactly through decomposition point {k}"
-        );
+    let scale = traj.bounding_box().diagonal().max(1e-300);
+    for s in &r.segments {
+        if let Some(f) = s.frame {
+            let (a, b) = (f.to_world(Vec3::zeros()), f.to_world(Vec3::x()));
+            assert!((a - r.reproduction[s.start]).norm() <= 1e-9 * scale);
+            assert!((b - r.reproduction[s.end]).norm() <= 1e-9 * scale);
+        }
+    }
+    if r.anchors == Anchors::Samples {
+        for &k in &r.decomposition_points() {
+            assert_eq!(
+                r.reproduction[k],
+                traj.point(k),
+                "reproduction must pass exactly through decomposition point {k}"
+            );
+        }
     }
     let worst = traj
         .points()

@@ -1,0 +1,312 @@
+//! `decomp batch`: many inputs in parallel, one result per input and a summary table.
+
+use std::collections::HashMap;
+use std::io::IsTerminal;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use clap::Args;
+use indicatif::{ProgressBar, ProgressStyle};
+use rayon::prelude::*;
+
+use crate::decompose::{SolveArgs, csv_field};
+use crate::error::{CliError, CliResult, EXIT_INPUT, EXIT_RUNTIME, display};
+use crate::input::{ReadArgs, read_demonstration};
+use crate::io::write_atomic;
+use crate::plot::read_result;
+use crate::result::{ResultFile, decomposer, solve_demonstration};
+
+/// Name of the summary table in the output folder.
+pub const SUMMARY_FILE: &str = "summary.csv";
+
+/// `decomp batch` arguments.
+#[derive(Debug, Clone, Args)]
+#[command(
+    after_help = "Inputs are files, folders (every .csv and .json file in them, recursively;
+names starting with `_` or `.` and truth.json are skipped) and glob patterns (quote them).
+
+Examples:
+  decomp batch letters/ --out results/
+  decomp batch 'data/**/*.csv' --out results/ --jobs 4 --set minjerk-7
+  decomp batch letters/ --out results/ --resume"
+)]
+pub struct BatchArgs {
+    /// Files, folders and glob patterns.
+    #[arg(required = true, value_name = "INPUTS")]
+    pub inputs: Vec<String>,
+    /// Folder for the results (created if missing): NAME.json per input and summary.csv.
+    #[arg(long, value_name = "DIR")]
+    pub out: PathBuf,
+    /// Worker threads [default: one per core].
+    #[arg(long, value_name = "N")]
+    pub jobs: Option<usize>,
+    /// Skips inputs whose result already exists in the output folder.
+    #[arg(long)]
+    pub resume: bool,
+    #[command(flatten)]
+    pub read: ReadArgs,
+    #[command(flatten)]
+    pub solve: SolveArgs,
+}
+
+fn is_data_file(p: &Path) -> bool {
+    let name = p.file_name().and_then(|n| n.to_str()).unwrap_or("");
+    let ext = p
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(str::to_ascii_lowercase);
+    !name.starts_with(['_', '.'])
+        && name != "truth.json"
+        && matches!(ext.as_deref(), Some("csv") | Some("json"))
+}
+
+fn walk(dir: &Path, out: &mut Vec<PathBuf>) -> CliResult {
+    let entries = std::fs::read_dir(dir).map_err(|e| CliError::in_file(dir, e))?;
+    let mut paths: Vec<PathBuf> = entries.filter_map(|e| e.ok().map(|e| e.path())).collect();
+    paths.sort();
+    for p in paths {
+        if p.is_dir() {
+            if !p
+                .file_name()
+                .and_then(|n| n.to_str())
+                .unwrap_or("")
+                .starts_with('.')
+            {
+                walk(&p, out)?;
+            }
+        } else if is_data_file(&p) {
+            out.push(p);
+        }
+    }
+    Ok(())
+}
+
+/// The input files named by `inputs`: files as given, folders walked, globs expanded; sorted
+/// within each argument, duplicates removed.
+pub fn expand(inputs: &[String]) -> CliResult<Vec<PathBuf>> {
+    let mut out = Vec::new();
+    for arg in inputs {
+        let path = Path::new(arg);
+        if path.is_dir() {
+            walk(path, &mut out)?;
+        } else if path.exists() {
+            out.push(path.to_path_buf());
+        } else if arg.contains(['*', '?', '[']) {
+            let paths = glob::glob(arg)
+                .map_err(|e| CliError::input(format!("bad pattern `{arg}`: {e}")))?;
+            let mut found: Vec<PathBuf> = paths
+                .filter_map(Result::ok)
+                .filter(|p| p.is_file() && is_data_file(p))
+                .collect();
+            if found.is_empty() {
+                return Err(CliError::input(format!(
+                    "`{arg}` matches no .csv or .json file"
+                )));
+            }
+            found.sort();
+            out.append(&mut found);
+        } else {
+            return Err(CliError::input(format!("{arg}: no such file or folder")));
+        }
+    }
+    let mut seen = std::collections::HashSet::new();
+    out.retain(|p| seen.insert(p.clone()));
+    if out.is_empty() {
+        return Err(CliError::input("no input files found (.csv or .json)"));
+    }
+    Ok(out)
+}
+
+/// Result file names: the input's stem, or, where stems collide, its path with separators
+/// turned into `__`.
+pub fn result_names(inputs: &[PathBuf]) -> Vec<String> {
+    let stem = |p: &Path| {
+        p.file_stem()
+            .map(|s| s.to_string_lossy().into_owned())
+            .unwrap_or_else(|| "input".into())
+    };
+    let mut count: HashMap<String, usize> = HashMap::new();
+    for p in inputs {
+        *count.entry(stem(p)).or_default() += 1;
+    }
+    inputs
+        .iter()
+        .map(|p| {
+            let s = stem(p);
+            if count[&s] == 1 {
+                s
+            } else {
+                let parts: Vec<String> = p
+                    .with_extension("")
+                    .components()
+                    .filter_map(|c| match c {
+                        std::path::Component::Normal(n) => Some(n.to_string_lossy().into_owned()),
+                        _ => None,
+                    })
+                    .collect();
+                parts.join("__")
+            }
+        })
+        .collect()
+}
+
+/// One row of the summary.
+struct Row {
+    file: String,
+    outcome: Result<ResultFile, CliError>,
+}
+
+impl Row {
+    fn csv(&self) -> String {
+        match &self.outcome {
+            Ok(f) => {
+                let s = f.strokes();
+                let segments: usize = s.iter().map(|r| r.segments.len()).sum();
+                let samples: usize = s.iter().map(|r| r.samples).sum();
+                let max_error = s.iter().map(|r| r.max_error).fold(0.0, f64::max);
+                let per_brush = s
+                    .iter()
+                    .map(|r| {
+                        if r.brush > 0.0 {
+                            r.max_error / r.brush
+                        } else {
+                            0.0
+                        }
+                    })
+                    .fold(0.0, f64::max);
+                let sse: f64 = s.iter().map(|r| r.rmse * r.rmse * r.samples as f64).sum();
+                let rmse = (sse / samples.max(1) as f64).sqrt();
+                let brush = s.first().map_or(0.0, |r| r.brush);
+                format!(
+                    "{},ok,{},{samples},{segments},{max_error},{per_brush},{rmse},{brush},\n",
+                    csv_field(&self.file),
+                    s.len()
+                )
+            }
+            Err(e) => format!(
+                "{},failed,,,,,,,,{}\n",
+                csv_field(&self.file),
+                csv_field(&e.message)
+            ),
+        }
+    }
+}
+
+fn process(
+    args: &BatchArgs,
+    input: &Path,
+    out: &Path,
+    d: &crate::result::Shared<'_>,
+) -> Result<ResultFile, CliError> {
+    if args.resume && out.exists() {
+        return read_result(out);
+    }
+    let demo = read_demonstration(input, &d.read)?;
+    let results = solve_demonstration(&d.decomposer, d.options, &demo)?;
+    let file = ResultFile::new(&demo, &results);
+    write_atomic(out, file.to_json()?.as_bytes())?;
+    Ok(file)
+}
+
+/// Runs `decomp batch`.
+pub fn run(args: &BatchArgs) -> CliResult {
+    let inputs = expand(&args.inputs)?;
+    let names = result_names(&inputs);
+    let set = args.solve.set()?;
+    let shared = crate::result::Shared {
+        decomposer: decomposer(&set)?,
+        options: args.solve.options()?,
+        read: args.read.options()?,
+    };
+    if args.jobs == Some(0) {
+        return Err(CliError::input("--jobs must be at least 1"));
+    }
+    std::fs::create_dir_all(&args.out).map_err(|e| {
+        CliError::runtime(format!(
+            "{}: cannot create the folder: {e}",
+            display(&args.out)
+        ))
+    })?;
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(args.jobs.unwrap_or(0))
+        .build()
+        .map_err(|e| CliError::runtime(format!("cannot start worker threads: {e}")))?;
+    let bar = if std::io::stderr().is_terminal() {
+        let b = ProgressBar::new(inputs.len() as u64);
+        if let Ok(style) = ProgressStyle::with_template("{bar:40} {pos}/{len} {elapsed} {msg}") {
+            b.set_style(style);
+        }
+        Some(b)
+    } else {
+        None
+    };
+    let started = Instant::now();
+    let rows: Vec<Row> = pool.install(|| {
+        inputs
+            .par_iter()
+            .zip(&names)
+            .map(|(input, name)| {
+                let out = args.out.join(format!("{name}.json"));
+                let outcome = process(args, input, &out, &shared);
+                let file = display(input);
+                let line = match &outcome {
+                    Ok(f) => format!(
+                        "ok {file}: {} segments",
+                        f.strokes().iter().map(|r| r.segments.len()).sum::<usize>()
+                    ),
+                    Err(e) => format!("FAILED {}", e.message),
+                };
+                match &bar {
+                    Some(b) => {
+                        if outcome.is_err() {
+                            b.println(&line);
+                        }
+                        b.inc(1);
+                    }
+                    None => eprintln!("{line}"),
+                }
+                Row { file, outcome }
+            })
+            .collect()
+    });
+    if let Some(b) = &bar {
+        b.finish_and_clear();
+    }
+    let mut table = String::from(
+        "file,status,strokes,samples,segments,max_error,max_error_per_brush,rmse,brush,error\n",
+    );
+    for r in &rows {
+        table += &r.csv();
+    }
+    let summary = args.out.join(SUMMARY_FILE);
+    write_atomic(&summary, table.as_bytes())?;
+    let failed: Vec<&CliError> = rows
+        .iter()
+        .filter_map(|r| r.outcome.as_ref().err())
+        .collect();
+    eprintln!(
+        "{} of {} inputs decomposed in {:.1} s; summary: {}",
+        rows.len() - failed.len(),
+        rows.len(),
+        started.elapsed().as_secs_f64(),
+        display(&summary)
+    );
+    if failed.is_empty() {
+        return Ok(());
+    }
+    let code = if failed.iter().all(|e| e.code == EXIT_INPUT) {
+        EXIT_INPUT
+    } else {
+        EXIT_RUNTIME
+    };
+    Err(CliError {
+        message: format!(
+            "{} of {} inputs failed (listed in {})",
+            failed.len(),
+            rows.len(),
+            display(&summary)
+        ),
+        hint: None,
+        code,
+    })
+}

@@ -1,0 +1,85 @@
+//! The picture flags shared by commands that draw: `--svg`, `--png`, `--size`, `--names`,
+//! `--draw-brush`.
+
+use std::path::PathBuf;
+
+use clap::Args;
+
+use crate::error::{CliError, CliResult};
+use crate::io::write_atomic;
+use crate::render::{Picture, Style, png, svg};
+
+/// Where and how to draw.
+#[derive(Debug, Clone, Args)]
+pub struct PictureArgs {
+    /// Writes a picture as SVG.
+    #[arg(long, value_name = "PATH")]
+    pub svg: Option<PathBuf>,
+    /// Writes a picture as PNG.
+    #[arg(long, value_name = "PATH")]
+    pub png: Option<PathBuf>,
+    /// Size of one panel of the picture, pixels.
+    #[arg(long, value_name = "WxH", default_value = "640x480", value_parser = parse_size)]
+    pub size: (u32, u32),
+    /// Writes each segment's primitive name beside it.
+    #[arg(long)]
+    pub names: bool,
+    /// Shades the brush band around the reproduction.
+    #[arg(long)]
+    pub draw_brush: bool,
+}
+
+/// Parses `WxH`.
+pub fn parse_size(s: &str) -> Result<(u32, u32), String> {
+    let (w, h) = s
+        .split_once(['x', 'X'])
+        .ok_or_else(|| format!("`{s}` is not WIDTHxHEIGHT (e.g. 640x480)"))?;
+    let n = |v: &str| {
+        v.trim()
+            .parse::<u32>()
+            .map_err(|_| format!("`{v}` is not a whole number of pixels"))
+    };
+    Ok((n(w)?, n(h)?))
+}
+
+/// Rendered pictures waiting to be written.
+pub struct Rendered(Vec<(PathBuf, Vec<u8>)>);
+
+impl PictureArgs {
+    /// The extras to draw.
+    pub fn style(&self) -> Style {
+        Style {
+            names: self.names,
+            brush: self.draw_brush,
+        }
+    }
+
+    /// Renders every asked picture of `picture` (in `cols` columns) without writing anything.
+    pub fn render<P: Picture + ?Sized>(&self, picture: &P, cols: usize) -> CliResult<Rendered> {
+        let mut out = Vec::new();
+        if let Some(path) = &self.svg {
+            out.push((path.clone(), svg(picture, cols, self.size)?.into_bytes()));
+        }
+        if let Some(path) = &self.png {
+            out.push((path.clone(), png(picture, cols, self.size)?));
+        }
+        Ok(Rendered(out))
+    }
+}
+
+impl Rendered {
+    /// Writes the pictures atomically; returns their paths.
+    pub fn write(self) -> CliResult<Vec<PathBuf>> {
+        let mut paths = Vec::new();
+        for (path, bytes) in self.0 {
+            if path.as_os_str() == "-" && paths.iter().any(|p: &PathBuf| p.as_os_str() == "-") {
+                return Err(CliError::input(
+                    "only one picture can go to standard output",
+                ));
+            }
+            write_atomic(&path, &bytes)?;
+            paths.push(path);
+        }
+        Ok(paths)
+    }
+}

@@ -1,0 +1,87 @@
+//! `decomp plot`: draws a saved result.
+
+use std::path::PathBuf;
+
+use clap::Args;
+
+use crate::decompose::title;
+use crate::error::{CliError, CliResult, display};
+use crate::io::outln;
+use crate::io::read_text;
+use crate::picture::PictureArgs;
+use crate::render::Panel;
+use crate::result::ResultFile;
+
+/// `decomp plot` arguments.
+#[derive(Debug, Clone, Args)]
+#[command(after_help = "Examples:
+  decomp decompose letter.csv --json result.json
+  decomp plot result.json --svg result.svg --names --draw-brush
+  decomp plot result.json --png result.png --size 1024x768")]
+pub struct PlotArgs {
+    /// A result written by `decompose --json` or `batch`; `-` reads stdin.
+    pub result: PathBuf,
+    #[command(flatten)]
+    pub picture: PictureArgs,
+}
+
+/// Reads a result file, checking that it can be drawn.
+pub fn read_result(path: &std::path::Path) -> CliResult<ResultFile> {
+    let text = read_text(path)?;
+    let file: ResultFile = serde_json::from_str(&text).map_err(|e| {
+        CliError::in_file(
+            path,
+            format!(
+                "line {}, column {}: not a decomp result: {e}",
+                e.line(),
+                e.column()
+            ),
+        )
+        .hint("expected the JSON that `decomp decompose --json` or `decomp batch` writes")
+    })?;
+    for (k, r) in file.strokes().iter().enumerate() {
+        let n = r.reproduction.len();
+        let fail = |what: String| CliError::in_file(path, format!("stroke {}: {what}", k + 1));
+        if r.demonstration.len() != n {
+            return Err(fail(format!(
+                "{} demonstration samples for {n} reproduction points (results written before \
+                 decomp 0.1 lack the demonstration; decompose again)",
+                r.demonstration.len()
+            )));
+        }
+        let short = |p: &Vec<f64>| p.len() < 2 || p.iter().any(|v| !v.is_finite());
+        if r.demonstration.iter().chain(&r.reproduction).any(short) {
+            return Err(fail("a point has fewer than 2 finite coordinates".into()));
+        }
+        if let Some(s) = r.segments.iter().find(|s| s.start >= s.end || s.end >= n) {
+            return Err(fail(format!(
+                "segment {}..{} lies outside the {n} samples",
+                s.start, s.end
+            )));
+        }
+    }
+    Ok(file)
+}
+
+/// Runs `decomp plot`.
+pub fn run(args: &PlotArgs) -> CliResult {
+    if args.picture.svg.is_none() && args.picture.png.is_none() {
+        return Err(CliError::input(
+            "nothing to draw: give --svg PATH and/or --png PATH",
+        ));
+    }
+    let file = read_result(&args.result)?;
+    let label = match &file {
+        ResultFile::Strokes(s) => s.input.clone(),
+        ResultFile::Single(_) => display(&args.result),
+    };
+    let panels = [Panel {
+        title: title(&label, file.strokes()),
+        strokes: file.strokes(),
+        style: args.picture.style(),
+    }];
+    for path in args.picture.render(&panels[..], 1)?.write()? {
+        outln!("picture: {}", display(&path));
+    }
+    Ok(())
+}

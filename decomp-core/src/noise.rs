@@ -1,0 +1,106 @@
+//! Measurement noise: how far a demonstration's samples scatter about the movement they record.
+
+use crate::Trajectory;
+
+/// How many noise standard deviations the built-in tolerance test adds to its brush bound
+/// ([`crate::StopRule::Within`]): a segment is accepted when its largest aligned error is at
+/// most t w + `NOISE_ALLOWANCE` sigma. Chosen by measurement, see `docs/algorithm.md`.
+pub const NOISE_ALLOWANCE: f64 = 3.0;
+
+/// Scale factor from the median absolute value to the standard deviation of a normal variable.
+const MAD_TO_SIGMA: f64 = 1.482_602_218_505_602;
+
+impl Trajectory {
+    /// A robust estimate of the measurement noise, sigma per coordinate in input units.
+    ///
+    /// For samples x_k = c(t_k) + n_k of a smooth movement c with independent noise n_k of
+    /// standard deviation sigma, the second difference at lag h,
+    /// d_k = x_{k-h} - 2 x_k + x_{k+h}, is h^2 c'' dt^2 plus noise of variance 6 sigma^2. With
+    /// m_h the median absolute d over all samples and coordinates, scaled to a standard deviation
+    /// (x 1.4826), m_h^2 = h^4 s^2 + 6 sigma^2 where s is the typical c'' dt^2; lags 1 and 2
+    /// give sigma^2 = (16 m_1^2 - m_2^2) / 90, clamped at 0. The second lag removes the
+    /// curvature of sparsely sampled strokes, which lag 1 alone would count as noise; the
+    /// medians ignore the few large differences at corners and pen jumps. The estimate is 0 for
+    /// fewer than five samples.
+    ///
+    /// ```
+    /// use decomp_core::Trajectory;
+    /// // A parabola sampled sparsely: second differences are all equal, and no noise is left.
+    /// let parabola: Vec<[f64; 2]> = (0..20).map(|k| [k as f64, (k * k) as f64]).collect();
+    /// assert!(Trajectory::from_xy(&parabola)?.noise_sigma() < 1e-12);
+    /// // A line jittered by +-0.5 in turn: noise is found.
+    /// let jitter: Vec<[f64; 2]> = (0..20)
+    ///     .map(|k| { let j = if k % 2 == 0 { 0.5 } else { -0.5 }; [k as f64 + j, 2.0 * k as f64 - j] })
+    ///     .collect();
+    /// assert!(Trajectory::from_xy(&jitter)?.noise_sigma() > 0.3);
+    /// # Ok::<(), decomp_core::Error>(())
+    /// ```
+    pub fn noise_sigma(&self) -> f64 {
+        let p = self.points();
+        if p.len() < 5 {
+            return 0.0;
+        }
+        let dim = self.dim();
+        let median_abs = |lag: usize| {
+            let mut d: Vec<f64> = (lag..p.len() - lag)
+                .flat_map(|k| {
+                    let s = p[k - lag] - 2.0 * p[k] + p[k + lag];
+                    (0..dim).map(move |c| s[c].abs())
+                })
+                .collect();
+            let mid = d.len() / 2;
+            let (_, median, _) = d.select_nth_unstable_by(mid, f64::total_cmp);
+            *median * MAD_TO_SIGMA
+        };
+        let (m1, m2) = (median_abs(1), median_abs(2));
+        // m_h^2 = h^4 s^2 + 6 sigma^2 for a locally constant c'' dt^2 = s.
+        ((16.0 * m1 * m1 - m2 * m2) / 90.0).max(0.0).sqrt()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::Trajectory;
+
+    /// A deterministic uniform sequence in [-1, 1] (a linear congruential generator).
+    fn uniform(n: usize, mut state: u64) -> Vec<f64> {
+        (0..n)
+            .map(|_| {
+                state = state
+                    .wrapping_mul(6_364_136_223_846_793_005)
+                    .wrapping_add(1_442_695_040_888_963_407);
+                (state >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+            })
+            .collect()
+    }
+
+    #[test]
+    fn estimates_uniform_noise_on_a_circle() {
+        let n = 2000;
+        let a = 0.02;
+        let (nx, ny) = (uniform(n, 1), uniform(n, 2));
+        let pts: Vec<[f64; 2]> = (0..n)
+            .map(|k| {
+                let t = k as f64 / n as f64 * std::f64::consts::TAU;
+                [t.cos() + a * nx[k], t.sin() + a * ny[k]]
+            })
+            .collect();
+        let sigma = a / 3f64.sqrt();
+        let est = Trajectory::from_xy(&pts).unwrap().noise_sigma();
+        assert!(
+            (est / sigma - 1.0).abs() < 0.15,
+            "estimate {est}, true {sigma}"
+        );
+    }
+
+    #[test]
+    fn smooth_dense_curve_has_almost_no_noise() {
+        let pts: Vec<[f64; 2]> = (0..500)
+            .map(|k| {
+                let t = k as f64 / 500.0 * std::f64::consts::TAU;
+                [t.cos(), (2.0 * t).sin()]
+            })
+            .collect();
+        assert!(Trajectory::from_xy(&pts).unwrap().noise_sigma() < 1e-3);
+    }
+}
