@@ -1,0 +1,121 @@
+//! `decomp batch` end to end: folders and globs, failures, summary, `--jobs`, `--resume`.
+
+mod common;
+
+use std::path::Path;
+
+use common::{decomp, fixture, scratch, stderr};
+
+fn copy_fixtures(to: &Path, names: &[&str]) {
+    std::fs::create_dir_all(to).unwrap();
+    for n in names {
+        let src = fixture(n);
+        let file = Path::new(n).file_name().unwrap();
+        std::fs::copy(src, to.join(file)).unwrap();
+    }
+}
+
+fn outputs(dir: &Path) -> Vec<(String, Vec<u8>)> {
+    let mut v: Vec<(String, Vec<u8>)> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| {
+            let p = e.unwrap().path();
+            (
+                p.file_name().unwrap().to_string_lossy().into_owned(),
+                std::fs::read(&p).unwrap(),
+            )
+        })
+        .collect();
+    v.sort();
+    v
+}
+
+#[test]
+fn batch_reports_a_bad_file_finishes_the_rest_and_is_independent_of_jobs() {
+    let dir = scratch("batch");
+    let input = dir.join("in");
+    copy_fixtures(
+        &input,
+        &[
+            "pbdlib/A_demo01.csv",
+            "pbdlib/B_demo01.csv",
+            "uci/c_01.csv",
+            "uci/d_01.csv",
+        ],
+    );
+    std::fs::write(input.join("broken.csv"), "x,y\n0,0\n1,oops\n").unwrap();
+    std::fs::write(input.join("_index.csv"), "file,char\n").unwrap();
+
+    let mut runs = Vec::new();
+    for jobs in ["1", "2"] {
+        let out = dir.join(format!("out{jobs}"));
+        let o = decomp(&[
+            "batch",
+            input.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+            "--jobs",
+            jobs,
+        ]);
+        assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+        let e = stderr(&o);
+        assert!(e.contains("1 of 5 inputs failed"), "{e}");
+        assert!(e.contains("broken.csv: line 3, column 3"), "{e}");
+        runs.push(outputs(&out));
+    }
+    assert_eq!(runs[0], runs[1], "results do not depend on --jobs");
+    let names: Vec<&str> = runs[0].iter().map(|(n, _)| n.as_str()).collect();
+    assert_eq!(
+        names,
+        [
+            "A_demo01.json",
+            "B_demo01.json",
+            "c_01.json",
+            "d_01.json",
+            "summary.csv"
+        ]
+    );
+    let summary = String::from_utf8(runs[0][4].1.clone()).unwrap();
+    let lines: Vec<&str> = summary.lines().collect();
+    assert_eq!(lines.len(), 6);
+    assert!(lines[0].starts_with("file,status,strokes,samples,segments"));
+    assert_eq!(lines.iter().filter(|l| l.contains(",ok,")).count(), 4);
+    let failed = lines.iter().find(|l| l.contains(",failed,")).unwrap();
+    assert!(failed.contains("broken.csv"));
+    // No temporary file is left behind.
+    assert!(!runs[0].iter().any(|(n, _)| n.starts_with('.')));
+}
+
+#[test]
+fn resume_skips_inputs_with_results_and_globs_select_files() {
+    let dir = scratch("resume");
+    let input = dir.join("in");
+    copy_fixtures(&input, &["uci/e_01.csv", "uci/e_02.csv", "uci/g_01.csv"]);
+    let out = dir.join("out");
+    let pattern = format!("{}/e_*.csv", input.display());
+    let o = decomp(&["batch", &pattern, "--out", out.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(outputs(&out).len(), 3, "two results and the summary");
+    let before = std::fs::read(out.join("e_01.json")).unwrap();
+
+    // With --resume and another set, the existing results stay; the new input is decomposed.
+    let o = decomp(&[
+        "batch",
+        input.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+        "--resume",
+        "--set",
+        "minjerk-7",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(std::fs::read(out.join("e_01.json")).unwrap(), before);
+    let f: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(out.join("g_01.json")).unwrap()).unwrap();
+    assert_eq!(f["set"], "minjerk-7");
+    let summary = std::fs::read_to_string(out.join("summary.csv")).unwrap();
+    assert_eq!(summary.lines().count(), 4);
+
+    let o = decomp(&["batch", "no/such/*.csv", "--out", out.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2));
+}

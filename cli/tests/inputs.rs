@@ -1,0 +1,136 @@
+//! Input formats end to end: headers, chosen columns, JSON, several strokes, output formats.
+
+mod common;
+
+use common::{decomp, fixture, result_json, scratch, stderr, stdout};
+
+/// The samples of a fixture CSV (header x,y).
+fn samples(name: &str) -> Vec<(String, String)> {
+    std::fs::read_to_string(fixture(name))
+        .unwrap()
+        .lines()
+        .skip(1)
+        .map(|l| {
+            let (x, y) = l.split_once(',').unwrap();
+            (x.to_string(), y.to_string())
+        })
+        .collect()
+}
+
+fn points(v: &serde_json::Value) -> Vec<usize> {
+    v["decomposition_points"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|p| p.as_u64().unwrap() as usize)
+        .collect()
+}
+
+#[test]
+fn the_same_samples_read_the_same_in_every_format() {
+    let dir = scratch("formats");
+    let s = samples("pbdlib/S_demo01.csv");
+    let reference = points(&result_json(&fixture("pbdlib/S_demo01.csv"), &[]));
+
+    // No header.
+    let bare = dir.join("bare.csv");
+    let text: String = s.iter().map(|(x, y)| format!("{x} {y}\n")).collect();
+    std::fs::write(&bare, text).unwrap();
+    // Other columns, named on the command line.
+    let named = dir.join("named.csv");
+    let text: String = std::iter::once("id,py,px\n".to_string())
+        .chain(s.iter().map(|(x, y)| format!("7,{y},{x}\n")))
+        .collect();
+    std::fs::write(&named, text).unwrap();
+    // JSON points.
+    let json = dir.join("points.json");
+    let pts: Vec<String> = s.iter().map(|(x, y)| format!("[{x},{y}]")).collect();
+    std::fs::write(&json, format!("[{}]", pts.join(","))).unwrap();
+
+    assert_eq!(points(&result_json(bare.to_str().unwrap(), &[])), reference);
+    assert_eq!(
+        points(&result_json(
+            named.to_str().unwrap(),
+            &["--columns", "x=px,y=py"]
+        )),
+        reference
+    );
+    assert_eq!(
+        points(&result_json(
+            named.to_str().unwrap(),
+            &["--columns", "x=3,y=2"]
+        )),
+        reference
+    );
+    assert_eq!(points(&result_json(json.to_str().unwrap(), &[])), reference);
+
+    let o = decomp(&[
+        "decompose",
+        named.to_str().unwrap(),
+        "--columns",
+        "x=px,y=nope",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("no `nope` column"), "{}", stderr(&o));
+}
+
+#[test]
+fn strokes_split_by_blank_lines_or_a_stroke_column_give_one_result() {
+    let dir = scratch("strokes");
+    let (a, b) = (samples("uci/a_01.csv"), samples("uci/b_01.csv"));
+    let blank = dir.join("blank.csv");
+    let mut text = String::from("x,y\n");
+    for (x, y) in &a {
+        text += &format!("{x},{y}\n");
+    }
+    text += "\n";
+    for (x, y) in &b {
+        text += &format!("{x},{y}\n");
+    }
+    std::fs::write(&blank, text).unwrap();
+    let column = dir.join("column.csv");
+    let mut text = String::from("stroke,x,y\n");
+    for (x, y) in &a {
+        text += &format!("1,{x},{y}\n");
+    }
+    for (x, y) in &b {
+        text += &format!("2,{x},{y}\n");
+    }
+    std::fs::write(&column, text).unwrap();
+
+    let r1 = result_json(blank.to_str().unwrap(), &[]);
+    let r2 = result_json(column.to_str().unwrap(), &[]);
+    let strokes = r1["strokes"].as_array().unwrap();
+    assert_eq!(strokes.len(), 2);
+    assert_eq!(strokes[0]["samples"], a.len());
+    assert_eq!(strokes[1]["samples"], b.len());
+    assert_eq!(r1["strokes"], r2["strokes"]);
+    // The strokes share one drawing area, hence one brush.
+    assert_eq!(strokes[0]["brush"], strokes[1]["brush"]);
+
+    let o = decomp(&["decompose", blank.to_str().unwrap(), "--format", "csv"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let segments: usize = strokes
+        .iter()
+        .map(|s| s["segments"].as_array().unwrap().len())
+        .sum();
+    let text = stdout(&o);
+    assert_eq!(text.lines().count(), segments + 1);
+    assert!(text.starts_with("stroke,segment,start,end,primitive,"));
+    assert!(text.lines().last().unwrap().starts_with("2,"));
+
+    let o = decomp(&["decompose", blank.to_str().unwrap()]);
+    assert!(stdout(&o).contains("stroke 2: "), "{}", stdout(&o));
+}
+
+#[test]
+fn bad_json_names_the_line_and_column() {
+    let dir = scratch("badjson");
+    let bad = dir.join("bad.json");
+    std::fs::write(&bad, "[[0, 0],\n [1, 1],\n [2, ]]\n").unwrap();
+    let o = decomp(&["decompose", bad.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2));
+    let e = stderr(&o);
+    assert!(e.contains("bad.json: line 3, column"), "{e}");
+    assert!(e.contains("hint:"), "{e}");
+}

@@ -1,0 +1,127 @@
+//! Pictures end to end: SVG parsed and rasterised (resvg), PNG decoded, animations counted.
+
+mod common;
+
+use common::{
+    SEGMENT_WIDTH, decomp, fixture, gif_frames, inspect_png, inspect_svg, result_json, scratch,
+    stderr, stdout,
+};
+
+#[test]
+fn decompose_draws_one_path_per_segment_in_svg_and_a_sized_png() {
+    let dir = scratch("pictures");
+    let input = fixture("uci/h_01.csv");
+    let segments = result_json(&input, &[])["segments"]
+        .as_array()
+        .unwrap()
+        .len();
+    let (svg, png) = (dir.join("h.svg"), dir.join("h.png"));
+    let o = decomp(&[
+        "decompose",
+        &input,
+        "--svg",
+        svg.to_str().unwrap(),
+        "--png",
+        png.to_str().unwrap(),
+        "--size",
+        "320x240",
+        "--names",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let (paths, inked) = inspect_svg(&std::fs::read_to_string(&svg).unwrap(), SEGMENT_WIDTH);
+    assert_eq!(paths, segments, "one path per segment");
+    assert!(inked > 500, "the drawing shows: {inked} pixels");
+    let (size, inked) = inspect_png(&std::fs::read(&png).unwrap());
+    assert_eq!(size, (320, 240));
+    assert!(inked > 500, "{inked} pixels drawn");
+}
+
+#[test]
+fn plot_redraws_a_saved_result() {
+    let dir = scratch("plot");
+    let json = dir.join("w.json");
+    let input = fixture("pbdlib/W_demo01.csv");
+    let o = decomp(&["decompose", &input, "--json", json.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let result: serde_json::Value = serde_json::from_slice(&std::fs::read(&json).unwrap()).unwrap();
+    let segments = result["segments"].as_array().unwrap().len();
+    let (svg, png) = (dir.join("w.svg"), dir.join("w.png"));
+    let o = decomp(&[
+        "plot",
+        json.to_str().unwrap(),
+        "--svg",
+        svg.to_str().unwrap(),
+        "--png",
+        png.to_str().unwrap(),
+        "--draw-brush",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let (paths, _) = inspect_svg(&std::fs::read_to_string(&svg).unwrap(), SEGMENT_WIDTH);
+    assert_eq!(paths, segments);
+    assert_eq!(inspect_png(&std::fs::read(&png).unwrap()).0, (640, 480));
+
+    // A file that is not a result, and a result without its demonstration.
+    let bad = dir.join("bad.json");
+    std::fs::write(&bad, "{\"set\": 3}").unwrap();
+    let o = decomp(&["plot", bad.to_str().unwrap(), "--svg", "x.svg"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("not a decomp result"), "{}", stderr(&o));
+    let mut stripped = result.clone();
+    stripped.as_object_mut().unwrap().remove("demonstration");
+    std::fs::write(&bad, stripped.to_string()).unwrap();
+    let o = decomp(&["plot", bad.to_str().unwrap(), "--svg", "x.svg"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("demonstration"), "{}", stderr(&o));
+    assert!(!std::path::Path::new("x.svg").exists());
+}
+
+#[test]
+fn animation_has_one_frame_per_step_of_the_history() {
+    let dir = scratch("animate");
+    for strategy in ["paper", "refined"] {
+        let input = fixture("uci/s_01.csv");
+        let history = result_json(&input, &["--strategy", strategy])["history"]
+            .as_array()
+            .unwrap()
+            .len();
+        let (gif, svg) = (dir.join("s.gif"), dir.join("s.svg"));
+        for out in [&gif, &svg] {
+            let o = decomp(&[
+                "animate",
+                &input,
+                "--out",
+                out.to_str().unwrap(),
+                "--strategy",
+                strategy,
+                "--size",
+                "240x180",
+            ]);
+            assert!(o.status.success(), "{}", stderr(&o));
+            assert!(stdout(&o).contains(&format!("{history} steps")));
+        }
+        assert_eq!(gif_frames(&std::fs::read(&gif).unwrap()), history);
+        let text = std::fs::read_to_string(&svg).unwrap();
+        assert_eq!(text.matches("<g class=\"frame\"").count(), history);
+        let (_, inked) = inspect_svg(&text, SEGMENT_WIDTH);
+        assert!(inked > 100);
+    }
+    let o = decomp(&["animate", &fixture("uci/s_01.csv"), "--out", "x.mp4"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains(".svg or .gif"));
+}
+
+#[test]
+fn sets_show_lists_every_primitive_and_draws_a_gallery() {
+    let dir = scratch("gallery");
+    let svg = dir.join("g.svg");
+    let o = decomp(&["sets", "show", "minjerk-7", "--svg", svg.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = stdout(&o);
+    assert!(text.starts_with("minjerk-7: 7 primitives, precision 0.05"));
+    assert!(text.contains("straight") && text.contains("via(0.50,+0.10)"));
+    let (paths, inked) = inspect_svg(&std::fs::read_to_string(&svg).unwrap(), SEGMENT_WIDTH);
+    assert_eq!(paths, 7, "one curve per primitive");
+    assert!(inked > 200);
+    let o = decomp(&["sets", "show", "no-such-set"]);
+    assert_eq!(o.status.code(), Some(2));
+}
