@@ -45,12 +45,11 @@ fn count_paths(group: &resvg::usvg::Group, width: f32, out: &mut usize) {
     for node in group.children() {
         match node {
             resvg::usvg::Node::Group(g) => count_paths(g, width, out),
-            resvg::usvg::Node::Path(p) => {
+            resvg::usvg::Node::Path(p)
                 if p.stroke()
-                    .is_some_and(|s| (s.width().get() - width).abs() < 1e-3)
-                {
-                    *out += 1;
-                }
+                    .is_some_and(|s| (s.width().get() - width).abs() < 1e-3) =>
+            {
+                *out += 1;
             }
             _ => {}
         }
