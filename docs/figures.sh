@@ -33,4 +33,14 @@ for letter in uci/h_01 pbdlib/W_demo01; do
     done
   done
 done
+# Fig. 2 in spirit: the two paper sets, every primitive in its chord frame.
+for set in minjerk-7 minjerk-51; do
+  $D sets show "$set" --svg "$OUT/set-$set.svg" > /dev/null
+done
+# The support video in spirit: the paper's loop on a UCI "h", step by step.
+$D animate tests/fixtures/uci/h_01.csv --strategy paper --size 480x360 --delay 800 \
+  --out "$OUT/h_01-steps.gif" > /dev/null
+# Primitive names and the brush band, as PNG.
+$D decompose tests/fixtures/pbdlib/W_demo01.csv --names --draw-brush \
+  --png "$OUT/W_demo01-names.png" > /dev/null
 echo "figures written to $OUT"
