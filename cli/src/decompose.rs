@@ -309,12 +309,21 @@ pub fn run(args: &DecomposeArgs) -> CliResult {
         }][..],
         1,
     )?;
-    let json_to_stdout = args.json.as_deref() == Some(std::path::Path::new("-"));
-    if json_to_stdout && args.format != OutputFormat::Text {
+    // Standard output carries at most one file: the JSON result, a picture, or the
+    // --format json|csv table; the text summary then moves to standard error.
+    let dash = |p: &Option<PathBuf>| p.as_deref() == Some(std::path::Path::new("-"));
+    let to_stdout = [
+        dash(&args.json),
+        dash(&args.picture.svg),
+        dash(&args.picture.png),
+        args.format != OutputFormat::Text,
+    ];
+    if to_stdout.iter().filter(|&&b| b).count() > 1 {
         return Err(CliError::input(
-            "--json - and --format json|csv both write to standard output; choose one",
+            "more than one output goes to standard output (`-` paths, --format json|csv); choose one",
         ));
     }
+    let file_to_stdout = to_stdout[..3].iter().any(|&b| b);
     let text: String = results
         .iter()
         .enumerate()
@@ -328,7 +337,7 @@ pub fn run(args: &DecomposeArgs) -> CliResult {
         })
         .collect();
     match args.format {
-        OutputFormat::Text if json_to_stdout => eprint!("{text}"),
+        OutputFormat::Text if file_to_stdout => eprint!("{text}"),
         OutputFormat::Text => out!("{text}"),
         OutputFormat::Json => out!("{json}"),
         OutputFormat::Csv => out!("{}", segments_csv(&file)),
@@ -337,7 +346,7 @@ pub fn run(args: &DecomposeArgs) -> CliResult {
         write_atomic(path, json.as_bytes())?;
     }
     for path in pictures.write()? {
-        if args.format == OutputFormat::Text && !json_to_stdout {
+        if args.format == OutputFormat::Text && !file_to_stdout {
             outln!("picture: {}", display(&path));
         }
     }

@@ -69,6 +69,9 @@ enum Command {
 #[derive(Debug, Subcommand)]
 enum SetsCommand {
     /// Lists the built-in sets.
+    #[command(after_help = "Examples:
+  decomp sets list
+  decomp sets show minjerk-51")]
     List,
     /// Describes a set: its primitives as a table, optionally a gallery picture (the paper's Fig. 2).
     #[command(after_help = "Examples:
