@@ -60,7 +60,12 @@ fn is_data_file(p: &Path) -> bool {
         && matches!(ext.as_deref(), Some("csv") | Some("json"))
 }
 
-fn walk(dir: &Path, out: &mut Vec<PathBuf>) -> CliResult {
+fn walk(dir: &Path, skip: Option<&Path>, out: &mut Vec<PathBuf>) -> CliResult {
+    if let (Some(skip), Ok(here)) = (skip, dir.canonicalize())
+        && here.starts_with(skip)
+    {
+        return Ok(());
+    }
     let entries = std::fs::read_dir(dir).map_err(|e| CliError::in_file(dir, e))?;
     let mut paths: Vec<PathBuf> = entries.filter_map(|e| e.ok().map(|e| e.path())).collect();
     paths.sort();
@@ -72,7 +77,7 @@ fn walk(dir: &Path, out: &mut Vec<PathBuf>) -> CliResult {
                 .unwrap_or("")
                 .starts_with('.')
             {
-                walk(&p, out)?;
+                walk(&p, skip, out)?;
             }
         } else if is_data_file(&p) {
             out.push(p);
@@ -81,14 +86,14 @@ fn walk(dir: &Path, out: &mut Vec<PathBuf>) -> CliResult {
     Ok(())
 }
 
-/// The input files named by `inputs`: files as given, folders walked, globs expanded; sorted
-/// within each argument, duplicates removed.
-pub fn expand(inputs: &[String]) -> CliResult<Vec<PathBuf>> {
+/// The input files named by `inputs`: files as given, folders walked (except `skip`, the output
+/// folder), globs expanded; sorted within each argument, duplicates removed.
+pub fn expand(inputs: &[String], skip: Option<&Path>) -> CliResult<Vec<PathBuf>> {
     let mut out = Vec::new();
     for arg in inputs {
         let path = Path::new(arg);
         if path.is_dir() {
-            walk(path, &mut out)?;
+            walk(path, skip, &mut out)?;
         } else if path.exists() {
             out.push(path.to_path_buf());
         } else if arg.contains(['*', '?', '[']) {
@@ -97,6 +102,12 @@ pub fn expand(inputs: &[String]) -> CliResult<Vec<PathBuf>> {
             let mut found: Vec<PathBuf> = paths
                 .filter_map(Result::ok)
                 .filter(|p| p.is_file() && is_data_file(p))
+                .filter(|p| {
+                    let inside = skip
+                        .zip(p.canonicalize().ok())
+                        .is_some_and(|(s, c)| c.starts_with(s));
+                    !inside
+                })
                 .collect();
             if found.is_empty() {
                 return Err(CliError::input(format!(
@@ -210,7 +221,9 @@ fn process(
 
 /// Runs `decomp batch`.
 pub fn run(args: &BatchArgs) -> CliResult {
-    let inputs = expand(&args.inputs)?;
+    // The output folder may lie inside an input folder: its results are not inputs.
+    let skip = args.out.canonicalize().ok();
+    let inputs = expand(&args.inputs, skip.as_deref())?;
     let names = result_names(&inputs);
     let set = args.solve.set()?;
     let shared = crate::result::Shared {

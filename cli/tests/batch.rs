@@ -119,3 +119,20 @@ fn resume_skips_inputs_with_results_and_globs_select_files() {
     let o = decomp(&["batch", "no/such/*.csv", "--out", out.to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(2));
 }
+
+#[test]
+fn an_output_folder_inside_the_input_folder_is_not_read_back() {
+    let dir = scratch("nested");
+    copy_fixtures(&dir, &["uci/o_01.csv", "uci/p_01.csv"]);
+    let out = dir.join("results");
+    for _ in 0..2 {
+        let o = decomp(&[
+            "batch",
+            dir.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        assert!(o.status.success(), "{}", stderr(&o));
+        assert!(stderr(&o).contains("2 of 2 inputs"), "{}", stderr(&o));
+    }
+}
