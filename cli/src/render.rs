@@ -222,18 +222,16 @@ fn grid(
     Ok((rows, cols, (w as u32, h as u32)))
 }
 
-fn draw_all<DB: DrawingBackend>(
+fn draw_all<DB: DrawingBackend, P: Picture + ?Sized>(
     root: DrawingArea<DB, Shift>,
-    rows: usize,
-    cols: usize,
-    draw: &dyn Fn(usize, &DrawingArea<DB, Shift>) -> DrawResult,
-    count: usize,
+    (rows, cols): (usize, usize),
+    picture: &P,
 ) -> CliResult {
     let fail = |m: String| CliError::runtime(format!("drawing failed: {m}"));
     root.fill(&WHITE).map_err(|e| fail(e.to_string()))?;
     let areas = root.split_evenly((rows, cols));
-    for (k, area) in areas.iter().enumerate().take(count) {
-        draw(k, area).map_err(fail)?;
+    for (k, area) in areas.iter().enumerate().take(picture.panels()) {
+        picture.draw(k, area).map_err(fail)?;
     }
     root.present().map_err(|e| fail(e.to_string()))
 }
@@ -267,13 +265,7 @@ pub fn svg<P: Picture + ?Sized>(
     let mut out = String::new();
     {
         let root = SVGBackend::with_string(&mut out, size).into_drawing_area();
-        draw_all(
-            root,
-            rows,
-            cols,
-            &|k, a| picture.draw(k, a),
-            picture.panels(),
-        )?;
+        draw_all(root, (rows, cols), picture)?;
     }
     Ok(out)
 }
@@ -289,13 +281,7 @@ pub fn rgb<P: Picture + ?Sized>(
     let mut buf = vec![0u8; size.0 as usize * size.1 as usize * 3];
     {
         let root = BitMapBackend::with_buffer(&mut buf, size).into_drawing_area();
-        draw_all(
-            root,
-            rows,
-            cols,
-            &|k, a| picture.draw(k, a),
-            picture.panels(),
-        )?;
+        draw_all(root, (rows, cols), picture)?;
     }
     Ok((buf, size))
 }
