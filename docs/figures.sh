@@ -41,6 +41,6 @@ done
 $D animate tests/fixtures/uci/h_01.csv --strategy paper --size 480x360 --delay 800 \
   --out "$OUT/h_01-steps.gif" > /dev/null
 # Primitive names and the brush band, as PNG.
-$D decompose tests/fixtures/pbdlib/W_demo01.csv --names --draw-brush \
+$D decompose tests/fixtures/pbdlib/W_demo01.csv --draw-brush \
   --png "$OUT/W_demo01-names.png" > /dev/null
 echo "figures written to $OUT"

@@ -32,9 +32,9 @@ pub struct AnimateArgs {
     /// Size of the picture, pixels.
     #[arg(long, value_name = "WxH", default_value = "640x480", value_parser = parse_size)]
     pub size: (u32, u32),
-    /// Writes each segment's primitive name beside it.
+    /// Leaves out the primitives' names (drawn beside each segment by default).
     #[arg(long)]
-    pub names: bool,
+    pub no_names: bool,
     #[command(flatten)]
     pub read: ReadArgs,
     #[command(flatten)]
@@ -133,7 +133,7 @@ pub fn run(args: &AnimateArgs) -> CliResult {
             },
         }]
     }
-    let panel = |k: usize, strokes| panel(&demo.label, args.names, k, steps, strokes);
+    let panel = |k: usize, strokes| panel(&demo.label, !args.no_names, k, steps, strokes);
     let bytes = if gif {
         let mut images = Vec::with_capacity(frames.len());
         let mut size = args.size;

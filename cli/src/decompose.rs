@@ -217,7 +217,7 @@ pub enum OutputFormat {
 #[derive(Debug, Clone, Args)]
 #[command(after_help = "Examples:
   decomp decompose letter.csv
-  decomp decompose letter.csv --set minjerk-7 --json result.json --svg result.svg --names
+  decomp decompose letter.csv --set minjerk-7 --json result.json --svg result.svg
   decomp decompose word.csv --columns x=px,y=py,stroke=id --png word.png
   cat letter.csv | decomp decompose - --format json > result.json
   decomp decompose letter.csv --format csv | column -s, -t")]

@@ -119,7 +119,7 @@ impl GalleryArgs {
             svg: self.svg.clone(),
             png: self.png.clone(),
             size: self.size,
-            names: false,
+            no_names: true,
             draw_brush: false,
         }
         .render(g, cols)

@@ -1,4 +1,4 @@
-//! The picture flags shared by commands that draw: `--svg`, `--png`, `--size`, `--names`,
+//! The picture flags shared by commands that draw: `--svg`, `--png`, `--size`, `--no-names`,
 //! `--draw-brush`.
 
 use std::path::PathBuf;
@@ -21,9 +21,9 @@ pub struct PictureArgs {
     /// Size of one panel of the picture, pixels.
     #[arg(long, value_name = "WxH", default_value = "640x480", value_parser = parse_size)]
     pub size: (u32, u32),
-    /// Writes each segment's primitive name beside it.
+    /// Leaves out the primitives' names (drawn beside each segment by default).
     #[arg(long)]
-    pub names: bool,
+    pub no_names: bool,
     /// Shades the brush band around the reproduction.
     #[arg(long)]
     pub draw_brush: bool,
@@ -49,7 +49,7 @@ impl PictureArgs {
     /// The extras to draw.
     pub fn style(&self) -> Style {
         Style {
-            names: self.names,
+            names: !self.no_names,
             brush: self.draw_brush,
         }
     }

@@ -16,7 +16,7 @@ use crate::result::ResultFile;
 #[derive(Debug, Clone, Args)]
 #[command(after_help = "Examples:
   decomp decompose letter.csv --json result.json
-  decomp plot result.json --svg result.svg --names --draw-brush
+  decomp plot result.json --svg result.svg --draw-brush
   decomp plot result.json --png result.png --size 1024x768")]
 pub struct PlotArgs {
     /// A result written by `decompose --json` or `batch`; `-` reads stdin.

@@ -25,7 +25,7 @@ fn decompose_draws_one_path_per_segment_in_svg_and_a_sized_png() {
         png.to_str().unwrap(),
         "--size",
         "320x240",
-        "--names",
+        "--no-names",
     ]);
     assert!(o.status.success(), "{}", stderr(&o));
     let (paths, inked) = inspect_svg(&std::fs::read_to_string(&svg).unwrap(), SEGMENT_WIDTH);
