@@ -335,10 +335,19 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
     }
 
     /// Least squared error of primitive `i` against chord-frame samples `q` at alignment
-    /// parameters `u`, over the mirror image (2D, when allowed) or the roll about the chord (3D).
+    /// parameters `u`, over the mirror image (2D, when allowed) or the roll about the chord (3D),
+    /// on the set's tables (linear interpolation between 257 points, about 1e-4 chord lengths
+    /// off): it ranks the primitives; the winner is then evaluated exactly.
     fn score(&mut self, i: usize, q: &[Vec3], u: &[f64], planar: bool) -> (f64, bool, f64) {
-        self.params(i, u);
-        self.eval(i);
+        let by_arc = self.pairing == Alignment::ArcLength;
+        let p = self.prepared;
+        self.c.clear();
+        self.c.extend(u.iter().map(|&u| p.tabulated(i, u, by_arc)));
+        self.fit_error(q, planar)
+    }
+
+    /// The least squared error of `self.c` against `q` over the mirror image or the roll.
+    fn fit_error(&self, q: &[Vec3], planar: bool) -> (f64, bool, f64) {
         let (mut sx, mut syz, mut dot, mut cross) = (0.0, 0.0, 0.0, 0.0);
         for (q, c) in q.iter().zip(&self.c) {
             sx += (q.x - c.x).powi(2);

@@ -18,6 +18,8 @@ const COARSE: usize = 8;
 #[derive(Debug, Clone)]
 pub struct PreparedSet {
     pub(crate) dense: Vec<Vec<Vec3>>,
+    /// Per primitive: `DENSE` points at uniform fractions of its arc length.
+    by_arc: Vec<Vec<Vec3>>,
     /// Per primitive: s at `INVERSE` uniform fractions of arc length.
     inverse: Vec<Vec<f64>>,
     planar: FocusArea,
@@ -60,12 +62,24 @@ impl PreparedSet {
                     * (1.0 + 1e-9)
             })
             .collect();
-        let inverse = arc
+        let inverse: Vec<Vec<f64>> = arc
             .iter()
             .map(|a| {
                 (0..INVERSE)
                     .map(|k| invert(a, k as f64 / (INVERSE - 1) as f64))
                     .collect()
+            })
+            .collect();
+        let by_arc = inverse
+            .iter()
+            .enumerate()
+            .map(|(i, inv)| {
+                let s: Vec<f64> = (0..DENSE)
+                    .map(|k| inv[k * (INVERSE - 1) / (DENSE - 1)])
+                    .collect();
+                let mut out = vec![Vec3::zeros(); DENSE];
+                source.eval_into(i, &s, &mut out);
+                out
             })
             .collect();
         let all = || dense.iter().flatten().copied();
@@ -74,6 +88,7 @@ impl PreparedSet {
             planar: FocusArea::new(all(), mirror, false),
             radial: FocusArea::new(all(), mirror, true),
             dense,
+            by_arc,
             inverse,
             sagitta,
             mirror,
@@ -83,6 +98,22 @@ impl PreparedSet {
     /// The area of focus for trajectories of dimension `dim`.
     pub fn focus(&self, dim: usize) -> &FocusArea {
         if dim == 3 { &self.radial } else { &self.planar }
+    }
+
+    /// Primitive `i` at parameter `u` by linear interpolation in its tables: `u` is s (uniform
+    /// time) or, with `by_arc`, the fraction of its arc length. Off by at most the chord of the
+    /// table's spacing times its curvature, about 1e-4 chord lengths for smooth primitives.
+    #[inline]
+    pub(crate) fn tabulated(&self, i: usize, u: f64, by_arc: bool) -> Vec3 {
+        let t = if by_arc {
+            &self.by_arc[i]
+        } else {
+            &self.dense[i]
+        };
+        let x = u.clamp(0.0, 1.0) * (DENSE - 1) as f64;
+        let j = (x as usize).min(DENSE - 2);
+        let f = x - j as f64;
+        t[j] + (t[j + 1] - t[j]) * f
     }
 
     /// The parameter s at which primitive `i` has covered the fraction `u` of its arc length
