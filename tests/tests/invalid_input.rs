@@ -82,3 +82,67 @@ fn invalid_options_are_errors() {
         })
     ));
 }
+
+#[test]
+fn a_negative_noise_level_is_an_error() {
+    let set = primitives_minjerk::builtin("minjerk-7").unwrap();
+    let t = Trajectory::from_xy(&[[0.0, 0.0], [1.0, 0.0], [2.0, 1.0]]).unwrap();
+    for noise in [-1.0, f64::NAN, f64::INFINITY] {
+        let mut o = Options::default();
+        o.noise = Some(noise);
+        assert!(matches!(
+            decompose(&set, &t, &o),
+            Err(Error::InvalidOption { name: "noise", .. })
+        ));
+    }
+}
+
+mod fuzz {
+    use decomp_core::csv::{ColumnSpec, read_strokes};
+    use decomp_core::{Decomposer, Error};
+    use proptest::prelude::*;
+
+    /// Lines made of the characters that matter to the reader: digits, signs, separators,
+    /// letters of header names and of `inf`/`NaN`, comment marks and blank lines.
+    fn line() -> impl Strategy<Value = String> {
+        proptest::string::string_regex("[0-9xyztsrokeinfaN.,+# -]{0,24}").unwrap()
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 256, ..ProptestConfig::default() })]
+
+        /// Any text either reads as strokes of at least two finite samples or is a parse
+        /// error naming a line; it never panics.
+        #[test]
+        fn csv_reader_never_panics(lines in proptest::collection::vec(line(), 0..12),
+                                   spec in proptest::option::of(
+                                       proptest::string::string_regex("[xyzts]=[0-9a-z]{1,2}(,[xyzts]=[0-9a-z]{1,2}){0,3}").unwrap())) {
+            let text = lines.join("\n");
+            let spec = spec.and_then(|s| ColumnSpec::parse(&s).ok());
+            match read_strokes(&text, spec.as_ref()) {
+                Ok(strokes) => {
+                    prop_assert!(!strokes.is_empty());
+                    for s in &strokes {
+                        prop_assert!(s.len() >= 2);
+                        prop_assert!(s.points().iter().all(|p| p.iter().all(|v| v.is_finite())));
+                    }
+                }
+                Err(Error::Parse { line, .. }) => prop_assert!(line <= lines.len().max(1)),
+                Err(other) => prop_assert!(false, "unexpected error kind: {other}"),
+            }
+        }
+
+        /// Whatever reads also decomposes, to a well-formed result or an error.
+        #[test]
+        fn whatever_reads_decomposes(pts in proptest::collection::vec((-1e3f64..1e3, -1e3f64..1e3), 2..40)) {
+            let text: String = pts.iter().map(|(x, y)| format!("{x},{y}\n")).collect();
+            let set = primitives_minjerk::builtin("minjerk-7").unwrap();
+            let d = Decomposer::new(&set).unwrap();
+            for s in read_strokes(&text, None).unwrap() {
+                if let Ok(r) = d.decompose(&s) {
+                    decomp_tests::assert_well_formed(&s, &r);
+                }
+            }
+        }
+    }
+}
