@@ -6,7 +6,7 @@ use std::path::PathBuf;
 use clap::Args;
 use decomp_core::{Brush, DecompositionRecord};
 
-use crate::decompose::{SolveArgs, title};
+use crate::decompose::title;
 use crate::error::{CliError, CliResult, display};
 use crate::input::{ReadArgs, read_demonstration};
 use crate::io::outln;
@@ -14,6 +14,7 @@ use crate::io::write_atomic;
 use crate::picture::parse_size;
 use crate::render::{Panel, Style, encode_gif, rgb, svg};
 use crate::result::{decomposer, solve_demonstration};
+use crate::solve_args::SolveArgs;
 
 /// `decomp animate` arguments.
 #[derive(Debug, Clone, Args)]

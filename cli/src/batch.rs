@@ -9,12 +9,13 @@ use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
 
-use crate::decompose::{SolveArgs, csv_field};
+use crate::decompose::csv_field;
 use crate::error::{CliError, CliResult, EXIT_INPUT, EXIT_RUNTIME, display};
 use crate::input::{ReadArgs, read_demonstration};
 use crate::io::write_atomic;
 use crate::plot::read_result;
 use crate::result::{ResultFile, decomposer, solve_demonstration};
+use crate::solve_args::SolveArgs;
 
 /// Name of the summary table in the output folder.
 pub const SUMMARY_FILE: &str = "summary.csv";

@@ -5,12 +5,12 @@ use std::path::PathBuf;
 use clap::Args;
 use decomp_core::{DecompositionRecord, Options, Trajectory};
 
-use crate::decompose::{StrategyArg, solve};
 use crate::error::{CliError, CliResult, display};
 use crate::io::write_atomic;
 use crate::io::{out, outln};
 use crate::render::{Panel, Style, svg};
 use crate::sets::resolve;
+use crate::solve_args::{StrategyArg, solve};
 use crate::summary::summary;
 
 /// The built-in samples: (label, CSV text). Sources and licenses: `cli/demo/NOTICE.md`.

@@ -6,11 +6,11 @@ use clap::Args;
 use decomp_core::{Options, PrimitiveSource, Strategy};
 use decomp_eval::{Dataset, Report, SyntheticSpec, evaluate};
 
-use crate::decompose::TuneArgs;
 use crate::error::{CliError, CliResult};
 use crate::io::out;
 use crate::io::write_atomic;
 use crate::sets::{BoxedSet, resolve};
+use crate::solve_args::TuneArgs;
 
 /// `decomp eval` arguments.
 #[derive(Debug, Clone, Args)]

@@ -15,6 +15,7 @@ mod plot;
 mod render;
 mod result;
 mod sets;
+mod solve_args;
 mod summary;
 
 use std::process::ExitCode;
