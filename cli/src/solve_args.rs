@@ -58,7 +58,7 @@ pub enum StopArg {
 pub enum AnchorsArg {
     /// On the decomposition points' samples (the paper's placement).
     Samples,
-    /// Where they explain all samples best (least squares; 2D).
+    /// Where they explain all samples best (least squares).
     LeastSquares,
 }
 

@@ -18,8 +18,9 @@ use crate::{ChordFrame, Segment, Trajectory, Vec3};
 /// and its reproduction is x_hat_i = (1 - z_i) P_k + z_i P_{k+1}: linear in the anchors, so the
 /// optimum solves a tridiagonal Hermitian system. A dwell (zero chord) ties its two anchors.
 ///
-/// On exact data the samples already are the optimum, so nothing changes; in 3D (where the roll
-/// makes the placement non-linear in the anchors) the anchors stay on the samples.
+/// In 3D the chord's rotation (keeping the fitted roll) makes the placement non-linear in the
+/// anchors; Gauss-Newton steps from the samples find the optimum there. On exact data the
+/// samples already are the optimum, so nothing changes.
 ///
 /// ```
 /// use decomp_core::Anchors;
@@ -33,7 +34,7 @@ pub enum Anchors {
     /// On the decomposition points' samples (the paper's placement).
     #[default]
     Samples,
-    /// Where they minimise the squared error of all samples (2D; 3D keeps `Samples`).
+    /// Where they minimise the squared error of all samples.
     LeastSquares,
 }
 
@@ -60,15 +61,15 @@ fn complex(p: Vec3) -> Complex<f64> {
     Complex::new(p.x, p.y)
 }
 
-/// Moves the anchors of a planar decomposition to their least-squares positions, updating the
-/// segments' frames and errors and the reproduction. Returns `false` (and changes nothing) when
-/// the input is 3D, a chord would collapse, or the system is singular.
+/// Moves the anchors of a decomposition to their least-squares positions, updating the
+/// segments' frames and errors and the reproduction (3D: [`crate::anchors3d`]). Returns `false`
+/// (and changes nothing) when a chord would collapse or the system is singular.
 pub(crate) fn fit_anchors(
     trajectory: &Trajectory,
     segments: &mut [Segment],
     reproduction: &mut [Vec3],
 ) -> bool {
-    if trajectory.dim() != 2 || segments.is_empty() {
+    if segments.is_empty() {
         return false;
     }
     // unknown[k]: the unknown that anchor k maps to (a dwell ties its end to its start).
@@ -77,6 +78,9 @@ pub(crate) fn fit_anchors(
     for s in segments.iter() {
         let last = *unknown.last().unwrap_or(&0);
         unknown.push(if s.frame.is_some() { last + 1 } else { last });
+    }
+    if trajectory.dim() == 3 {
+        return crate::anchors3d::fit_anchors_3d(trajectory, segments, reproduction, &unknown);
     }
     let m = unknown[segments.len()] + 1;
     // Chord-frame coordinate z of every sample (as a complex number), from the current fit.

@@ -45,6 +45,7 @@
 mod acceptance;
 mod alignment;
 mod anchors;
+mod anchors3d;
 mod brush;
 pub mod csv;
 mod decomposer;

@@ -103,3 +103,66 @@ fn zero_noise_option_restores_the_exact_data_test() {
     // Without the allowance the noise itself reads as features.
     assert!(exact.segments.len() > auto.segments.len());
 }
+
+/// A planar synthetic case turned into a tilted plane in 3D, with +-`noise` x its longest side
+/// added to every coordinate (a fixed sequence, so the test is deterministic).
+fn tilted(
+    case: &decomp_eval::SyntheticCase,
+    noise: f64,
+) -> (decomp_core::Trajectory, decomp_core::Trajectory) {
+    use decomp_core::{Trajectory, Vec3};
+    let r = nalgebra::Rotation3::from_euler_angles(0.4, -0.7, 1.1);
+    let b = case.clean.bounding_box();
+    let side = (b.max - b.min).max();
+    let mut state = 99u64;
+    let mut rnd = || {
+        state = state
+            .wrapping_mul(6_364_136_223_846_793_005)
+            .wrapping_add(1_442_695_040_888_963_407);
+        (state >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+    };
+    let lift = |p: &Vec3| r * Vec3::new(p.x, p.y, 0.0);
+    let clean: Vec<Vec3> = case.clean.points().iter().map(lift).collect();
+    let noisy: Vec<Vec3> = clean
+        .iter()
+        .map(|p| p + Vec3::new(rnd(), rnd(), rnd()) * noise * side)
+        .collect();
+    (
+        Trajectory::new(3, clean).unwrap(),
+        Trajectory::new(3, noisy).unwrap(),
+    )
+}
+
+#[test]
+fn least_squares_anchors_in_3d_fit_better_and_leave_exact_data_alone() {
+    let set = primitives_minjerk::builtin("minjerk-51").unwrap();
+    let samples = Decomposer::new(&set).unwrap().anchors(Anchors::Samples);
+    let lsq = Decomposer::new(&set)
+        .unwrap()
+        .anchors(Anchors::LeastSquares);
+    let mut closer = (0, 0);
+    for i in 0..8 {
+        let case = synthetic_case(&set, &SyntheticSpec::default(), 11, i).unwrap();
+        let (clean, noisy) = tilted(&case, 0.01);
+        let a = samples.decompose_at(&noisy, &case.breakpoints).unwrap();
+        let b = lsq.decompose_at(&noisy, &case.breakpoints).unwrap();
+        assert_eq!(b.anchors, Anchors::LeastSquares, "case {i}");
+        assert_well_formed(&noisy, &b);
+        assert!(b.rmse < a.rmse, "case {i}: {} >= {}", b.rmse, a.rmse);
+        let to_clean = |p: &[decomp_core::Vec3]| rmse_between(p, clean.points());
+        closer.0 += usize::from(to_clean(&a.reproduction) < to_clean(noisy.points()));
+        closer.1 += usize::from(to_clean(&b.reproduction) < to_clean(noisy.points()));
+        let e = lsq.decompose_at(&clean, &case.breakpoints).unwrap();
+        assert_well_formed(&clean, &e);
+        for &k in &case.breakpoints {
+            let moved = (e.reproduction[k] - clean.point(k)).norm();
+            assert!(moved < 1e-3 * e.brush, "case {i}: anchor {k} moved {moved}");
+        }
+    }
+    assert!(
+        closer.1 >= closer.0,
+        "least squares {} vs samples {}",
+        closer.1,
+        closer.0
+    );
+}
