@@ -47,6 +47,8 @@ pub struct Row {
     pub mean_relative_rmse: f64,
     /// Mean wall time per trajectory, milliseconds (one thread per trajectory).
     pub ms_per_trajectory: f64,
+    /// Mean measurement noise the stop test allowed for, in brush widths.
+    pub mean_noise_per_brush: f64,
     /// Noisy data: share whose reproduction is closer (RMSE) to the clean curve than the input is.
     pub closer_to_clean: Option<f64>,
     /// Noisy data: share whose segment count is within 1 of the clean curve's.
@@ -72,6 +74,7 @@ struct Outcome {
     error_per_brush: f64,
     relative_rmse: f64,
     ms: f64,
+    noise_per_brush: f64,
     closer: Option<bool>,
     near_clean: Option<bool>,
     truth_error: Option<f64>,
@@ -126,6 +129,11 @@ pub fn evaluate<S: PrimitiveSource + Sync + ?Sized>(
                         },
                         relative_rmse: relative_rmse(&r, &item.trajectory),
                         ms,
+                        noise_per_brush: if r.brush > 0.0 {
+                            r.noise / r.brush
+                        } else {
+                            0.0
+                        },
                         closer: item.clean.as_ref().map(|c| {
                             rmse_between(&r.reproduction, c.points())
                                 < rmse_between(item.trajectory.points(), c.points())
@@ -204,6 +212,7 @@ pub fn evaluate<S: PrimitiveSource + Sync + ?Sized>(
                 max_error_per_brush: ok.iter().map(|o| o.error_per_brush).fold(0.0, f64::max),
                 mean_relative_rmse: mean(ok.iter().map(|o| o.relative_rmse)),
                 ms_per_trajectory: mean(ok.iter().map(|o| o.ms)),
+                mean_noise_per_brush: mean(ok.iter().map(|o| o.noise_per_brush)),
                 closer_to_clean: opt_share(&|o| o.closer),
                 segments_near_clean: opt_share(&|o| o.near_clean),
                 accuracy_original: a0,
@@ -262,6 +271,9 @@ impl Report {
                         100.0 * r.accuracy_original.unwrap_or(0.0)
                     )
                 })
+            }),
+            ("noise / brush", |r| {
+                Some(format!("{:.2}", r.mean_noise_per_brush))
             }),
             ("ms / trajectory", |r| {
                 Some(format!("{:.2}", r.ms_per_trajectory))
