@@ -11,11 +11,13 @@ use rayon::prelude::*;
 
 use crate::decompose::csv_field;
 use crate::error::{CliError, CliResult, EXIT_INPUT, EXIT_RUNTIME, display};
-use crate::input::{ReadArgs, read_demonstration};
+use crate::input::{ReadArgs, ReadOptions, read_demonstration};
 use crate::io::write_atomic;
 use crate::plot::read_result;
 use crate::result::{ResultFile, decomposer, solve_demonstration};
+use crate::sets::BoxedSet;
 use crate::solve_args::SolveArgs;
+use decomp_core::{Decomposer, Options};
 
 /// Name of the summary table in the output folder.
 pub const SUMMARY_FILE: &str = "summary.csv";
@@ -162,6 +164,16 @@ pub fn result_names(inputs: &[PathBuf]) -> Vec<String> {
         .collect()
 }
 
+/// What every input of a batch shares: the decomposer, the options and how to read inputs.
+struct Shared<'s> {
+    /// The set's decomposer.
+    decomposer: Decomposer<'s, BoxedSet>,
+    /// Solver options.
+    options: Options,
+    /// Input reading options.
+    read: ReadOptions,
+}
+
 /// One row of the summary.
 struct Row {
     file: String,
@@ -208,7 +220,7 @@ fn process(
     args: &BatchArgs,
     input: &Path,
     out: &Path,
-    d: &crate::result::Shared<'_>,
+    d: &Shared<'_>,
 ) -> Result<ResultFile, CliError> {
     if args.resume && out.exists() {
         return read_result(out);
@@ -227,7 +239,7 @@ pub fn run(args: &BatchArgs) -> CliResult {
     let inputs = expand(&args.inputs, skip.as_deref())?;
     let names = result_names(&inputs);
     let set = args.solve.set()?;
-    let shared = crate::result::Shared {
+    let shared = Shared {
         decomposer: decomposer(&set)?,
         options: args.solve.options()?,
         read: args.read.options()?,

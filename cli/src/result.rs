@@ -107,13 +107,3 @@ pub fn solve_demonstration(
         })
         .collect()
 }
-
-/// What every input of a batch shares: the decomposer, the options and how to read inputs.
-pub struct Shared<'s> {
-    /// The set's decomposer.
-    pub decomposer: Decomposer<'s, BoxedSet>,
-    /// Solver options.
-    pub options: Options,
-    /// Input reading options.
-    pub read: crate::input::ReadOptions,
-}
