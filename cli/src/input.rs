@@ -156,28 +156,6 @@ fn json_stroke(points: &[Value]) -> Result<Trajectory, String> {
     Trajectory::new(dim.unwrap_or(2), out).map_err(|e| e.to_string())
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn json_points_strokes_and_errors() {
-        assert_eq!(json_strokes("[[0,0],[1,1],[2,0]]").unwrap().len(), 1);
-        let s = json_strokes(r#"{"strokes": [[[0,0,0],[1,1,1]], [[5,5,5],[6,6,6]]]}"#).unwrap();
-        assert_eq!((s.len(), s[1].dim()), (2, 3));
-        let e = json_strokes("[[0,0],\n[1,\"a\"]]").unwrap_err();
-        assert!(e.contains("point 1"), "{e}");
-        let e = json_strokes("[[0,0],\n[1,").unwrap_err();
-        assert!(e.starts_with("line 2"), "{e}");
-        assert!(json_strokes("[[0,0]]").unwrap_err().contains("at least 2"));
-        assert!(
-            json_strokes("[[0,0],[1,1,1]]")
-                .unwrap_err()
-                .contains("the first has 2")
-        );
-    }
-}
-
 /// Input flags shared by the commands that read demonstrations.
 #[derive(Debug, Clone, clap::Args)]
 pub struct ReadArgs {
@@ -220,5 +198,52 @@ impl ReadArgs {
             }),
             columns,
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn json_points_strokes_and_errors() {
+        assert_eq!(json_strokes("[[0,0],[1,1],[2,0]]").unwrap().len(), 1);
+        let s = json_strokes(r#"{"strokes": [[[0,0,0],[1,1,1]], [[5,5,5],[6,6,6]]]}"#).unwrap();
+        assert_eq!((s.len(), s[1].dim()), (2, 3));
+        let e = json_strokes("[[0,0],\n[1,\"a\"]]").unwrap_err();
+        assert!(e.contains("point 1"), "{e}");
+        let e = json_strokes("[[0,0],\n[1,").unwrap_err();
+        assert!(e.starts_with("line 2"), "{e}");
+        assert!(json_strokes("[[0,0]]").unwrap_err().contains("at least 2"));
+        assert!(
+            json_strokes("[[0,0],[1,1,1]]")
+                .unwrap_err()
+                .contains("the first has 2")
+        );
+    }
+
+    proptest::proptest! {
+        /// Any text of JSON-ish characters reads as strokes or gives a message; no panic.
+        #[test]
+        fn json_reader_never_panics(text in "[\\[\\]{}0-9.,:e\" -]{0,40}") {
+            if let Ok(strokes) = json_strokes(&text) {
+                proptest::prop_assert!(strokes.iter().all(|s| s.len() >= 2));
+            }
+        }
+
+        /// Arrays of points of any length and size, as strokes or not.
+        #[test]
+        fn json_points_of_any_shape(points in proptest::collection::vec(
+                proptest::collection::vec(-1e300f64..1e300, 0..5), 0..6),
+                strokes in proptest::bool::ANY) {
+            let one = serde_json::to_string(&points).unwrap();
+            let text = if strokes { format!("{{\"strokes\": [{one}, {one}]}}") } else { one };
+            if let Ok(read) = json_strokes(&text) {
+                for s in &read {
+                    proptest::prop_assert!(s.len() >= 2);
+                    proptest::prop_assert!(s.points().iter().all(|p| p.iter().all(|v| v.is_finite())));
+                }
+            }
+        }
     }
 }

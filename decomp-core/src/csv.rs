@@ -305,14 +305,20 @@ fn read_located(text: &str, columns: Option<&ColumnSpec>) -> Result<Vec<(Traject
                 column,
                 message: format!("`{s}` is not a number"),
             })?;
-            if v.is_finite() {
-                Ok(v)
-            } else {
+            if !v.is_finite() {
                 Err(Error::Parse {
                     line: line_no,
                     column,
                     message: format!("`{s}` is not a finite number"),
                 })
+            } else if v.abs() > crate::MAX_COORDINATE {
+                Err(Error::Parse {
+                    line: line_no,
+                    column,
+                    message: format!("`{s}` is beyond +-1e150; rescale the input"),
+                })
+            } else {
+                Ok(v)
             }
         };
         let new_stroke = match c.stroke {

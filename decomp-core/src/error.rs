@@ -17,6 +17,16 @@ pub enum Error {
         /// Which value: `x`, `y`, `z` or `t`.
         what: &'static str,
     },
+    /// A coordinate is so large that squared distances would overflow.
+    #[error("sample {index}: {what} = {value:e} is beyond +-1e150; rescale the input")]
+    OutOfRange {
+        /// Zero-based sample index.
+        index: usize,
+        /// Which coordinate: `x`, `y` or `z`.
+        what: &'static str,
+        /// The offending value.
+        value: f64,
+    },
     /// Samples must have 2 or 3 coordinates.
     #[error("samples must have 2 or 3 coordinates, found {0}")]
     Dimension(usize),

@@ -81,7 +81,7 @@ pub use prepared::PreparedSet;
 pub use primitive::PrimitiveSource;
 pub use record::{DecompositionRecord, SegmentRecord, TransformRecord};
 pub use strategy::Strategy;
-pub use trajectory::{BoundingBox, Trajectory};
+pub use trajectory::{BoundingBox, MAX_COORDINATE, Trajectory};
 
 /// A point or vector in 3D; 2D data has z = 0.
 pub type Vec3 = nalgebra::Vector3<f64>;

@@ -68,8 +68,12 @@ pub struct Trajectory {
     times: Option<Vec<f64>>,
 }
 
+/// Largest coordinate magnitude accepted: squares of larger values approach f64's range.
+pub const MAX_COORDINATE: f64 = 1e150;
+
 impl Trajectory {
-    /// A trajectory of dimension `dim` (2 or 3) from points; a 2D trajectory must have z = 0.
+    /// A trajectory of dimension `dim` (2 or 3) from points; a 2D trajectory must have z = 0 and
+    /// every coordinate must be finite and at most [`MAX_COORDINATE`] in magnitude.
     pub fn new(dim: usize, points: Vec<Vec3>) -> Result<Self> {
         if dim != 2 && dim != 3 {
             return Err(Error::Dimension(dim));
@@ -81,6 +85,13 @@ impl Trajectory {
             for (k, what) in ["x", "y", "z"].into_iter().enumerate() {
                 if !p[k].is_finite() {
                     return Err(Error::NonFinite { index, what });
+                }
+                if p[k].abs() > MAX_COORDINATE {
+                    return Err(Error::OutOfRange {
+                        index,
+                        what,
+                        value: p[k],
+                    });
                 }
             }
             if dim == 2 && p.z != 0.0 {

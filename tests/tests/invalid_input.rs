@@ -146,3 +146,32 @@ mod fuzz {
         }
     }
 }
+
+#[test]
+fn coordinates_beyond_the_safe_range_are_rejected_with_their_place() {
+    let e = Trajectory::from_xy(&[[0.0, 0.0], [1e200, 0.0]]).unwrap_err();
+    assert!(
+        matches!(
+            e,
+            Error::OutOfRange {
+                index: 1,
+                what: "x",
+                ..
+            }
+        ),
+        "{e}"
+    );
+    let e = Trajectory::from_csv_str("x,y\n0,0\n1,-1e151\n").unwrap_err();
+    assert!(
+        matches!(
+            e,
+            Error::Parse {
+                line: 3,
+                column: 3,
+                ..
+            }
+        ),
+        "{e}"
+    );
+    assert!(Trajectory::from_xy(&[[0.0, 0.0], [1e150, -1e150]]).is_ok());
+}
