@@ -9,11 +9,13 @@ use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
 
-use crate::decompose::csv_field;
+use crate::decompose::{csv_field, title};
 use crate::error::{CliError, CliResult, EXIT_INPUT, EXIT_RUNTIME, display};
 use crate::input::{ReadArgs, ReadOptions, read_demonstration};
 use crate::io::write_atomic;
+use crate::picture::PictureArgs;
 use crate::plot::read_result;
+use crate::render::Panel;
 use crate::result::{ResultFile, decomposer, solve_demonstration};
 use crate::sets::BoxedSet;
 use crate::solve_args::SolveArgs;
@@ -46,6 +48,15 @@ pub struct BatchArgs {
     /// Skips inputs whose result already exists in the output folder.
     #[arg(long)]
     pub resume: bool,
+    /// Also draws each result as NAME.svg.
+    #[arg(long)]
+    pub svg: bool,
+    /// Also draws each result as NAME.png.
+    #[arg(long)]
+    pub png: bool,
+    /// Size of the pictures, pixels.
+    #[arg(long, value_name = "WxH", default_value = "640x480", value_parser = crate::picture::parse_size)]
+    pub size: (u32, u32),
     #[command(flatten)]
     pub read: ReadArgs,
     #[command(flatten)]
@@ -228,6 +239,20 @@ fn process(
     let demo = read_demonstration(input, &d.read)?;
     let results = solve_demonstration(&d.decomposer, d.options, &demo)?;
     let file = ResultFile::new(&demo, &results);
+    // Pictures first: the result's existence marks the input as done for --resume.
+    let pictures = PictureArgs {
+        svg: args.svg.then(|| out.with_extension("svg")),
+        png: args.png.then(|| out.with_extension("png")),
+        size: args.size,
+        no_names: false,
+        draw_brush: false,
+    };
+    let panel = [Panel {
+        title: title(&demo.label, file.strokes()),
+        strokes: file.strokes(),
+        style: pictures.style(),
+    }];
+    pictures.render(&panel[..], 1)?.write()?;
     write_atomic(out, file.to_json()?.as_bytes())?;
     Ok(file)
 }

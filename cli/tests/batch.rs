@@ -136,3 +136,32 @@ fn an_output_folder_inside_the_input_folder_is_not_read_back() {
         assert!(stderr(&o).contains("2 of 2 inputs"), "{}", stderr(&o));
     }
 }
+
+#[test]
+fn batch_draws_each_result_when_asked() {
+    let dir = scratch("batch-pictures");
+    let input = dir.join("in");
+    copy_fixtures(&input, &["uci/u_01.csv", "pbdlib/M_demo01.csv"]);
+    let out = dir.join("out");
+    let o = decomp(&[
+        "batch",
+        input.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+        "--svg",
+        "--png",
+        "--size",
+        "200x150",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    for name in ["u_01", "M_demo01"] {
+        let result: serde_json::Value =
+            serde_json::from_slice(&std::fs::read(out.join(format!("{name}.json"))).unwrap())
+                .unwrap();
+        let segments = result["segments"].as_array().unwrap().len();
+        let svg = std::fs::read_to_string(out.join(format!("{name}.svg"))).unwrap();
+        assert_eq!(common::inspect_svg(&svg, common::SEGMENT_WIDTH).0, segments);
+        let png = std::fs::read(out.join(format!("{name}.png"))).unwrap();
+        assert_eq!(common::inspect_png(&png).0, (200, 150));
+    }
+}
