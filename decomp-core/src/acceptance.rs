@@ -122,6 +122,13 @@ pub trait Acceptance {
         0.5
     }
 
+    /// Whether this test rejects every segment that leaves the area of focus
+    /// ([`SegmentEvidence::out_of_focus`]); default `false`. When `true`, the solver may skip
+    /// fitting a segment whose samples leave the area (a check far cheaper than a fit).
+    fn rejects_out_of_focus(&self) -> bool {
+        false
+    }
+
     /// A verdict from partial evidence, to save work: called after each sample found outside the
     /// band, with `outside` holding those found so far (`errors` and `out_of_focus` are complete).
     /// `Some(v)` ends the search and `v` is the verdict; `None` (the default) asks for the rest.
@@ -141,6 +148,7 @@ macro_rules! forward_acceptance {
             }
             fn reach(&self) -> f64 { (**self).reach() }
             fn focus_margin(&self) -> f64 { (**self).focus_margin() }
+            fn rejects_out_of_focus(&self) -> bool { (**self).rejects_out_of_focus() }
             fn label(&self) -> String { (**self).label() }
         }
     )*};
@@ -246,6 +254,10 @@ impl Acceptance for StopRule {
             StopRule::Within(_) => f64::INFINITY,
             _ => 0.5,
         }
+    }
+
+    fn rejects_out_of_focus(&self) -> bool {
+        true
     }
 
     fn early_verdict(&self, partial: &SegmentEvidence<'_>) -> Option<bool> {

@@ -183,6 +183,28 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
         self.source.eval_into(i, &self.s, &mut self.c);
     }
 
+    /// Whether [a, b] certainly fails the stop test, known without a fit: the test rejects
+    /// segments that leave the area of focus, and a sample of [a, b] mapped into the chord frame
+    /// of (a, b) lies beyond the area's bounding box widened by the test's margin. A fit would
+    /// raise the boxFlag for that sample (the area holds every primitive, and mirror images when
+    /// the set allows them), so skipping such segments changes no result. The bounding box keeps
+    /// the check to a few operations per sample; segments that leave the area only between box
+    /// and hull are left to the fit.
+    pub(crate) fn surely_fails(&self, a: usize, b: usize) -> bool {
+        if let Some(f) = self.cache.get(&(a, b)) {
+            return f.needs_work;
+        }
+        if !self.acceptance.rejects_out_of_focus() {
+            return false;
+        }
+        let Some(frame) = self.base_frame(a, b) else {
+            return false;
+        };
+        let focus = self.prepared.focus(self.traj.dim());
+        let margin = self.acceptance.focus_margin() * self.brush / frame.scale;
+        (a..=b).any(|k| focus.clearly_outside(frame.to_chord(self.traj.point(k)), margin))
+    }
+
     /// The best primitive on [a, b] (a < b), cached.
     pub(crate) fn fit(&mut self, a: usize, b: usize) -> SegmentFit {
         if let Some(f) = self.cache.get(&(a, b)) {
@@ -517,5 +539,66 @@ impl Hasher for PairHasher {
 
     fn write_u64(&mut self, v: u64) {
         self.0 = (self.0.rotate_left(5) ^ v).wrapping_mul(0x9E37_79B9_7F4A_7C15);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{PreparedSet, StopRule, Trajectory};
+
+    /// The line and two sine bumps of height 0.2, up and down.
+    struct Bumps;
+    impl PrimitiveSource for Bumps {
+        fn name(&self) -> &str {
+            "bumps"
+        }
+        fn precision(&self) -> f64 {
+            0.05
+        }
+        fn len(&self) -> usize {
+            3
+        }
+        fn primitive_name(&self, index: usize) -> &str {
+            ["line", "up", "down"][index]
+        }
+        fn eval_into(&self, index: usize, s: &[f64], out: &mut [Vec3]) {
+            let h = [0.0, 0.2, -0.2][index];
+            for (o, &s) in out.iter_mut().zip(s) {
+                *o = Vec3::new(s, h * (std::f64::consts::PI * s).sin(), 0.0);
+            }
+        }
+    }
+
+    #[test]
+    fn the_focus_precheck_never_rejects_what_a_fit_accepts() {
+        // A wandering curve: loops and straight runs, 120 samples.
+        let pts: Vec<[f64; 2]> = (0..120)
+            .map(|k| {
+                let t = k as f64 / 20.0;
+                [t + 0.8 * (1.3 * t).sin(), 0.6 * (0.9 * t).cos() * t]
+            })
+            .collect();
+        let traj = Trajectory::from_xy(&pts).unwrap();
+        let prepared = PreparedSet::new(&Bumps).unwrap();
+        let (mut pruned, mut total) = (0, 0);
+        for rule in [StopRule::WITHIN, StopRule::Crossing, StopRule::Band] {
+            let mut fitter =
+                Fitter::new(&Bumps, &prepared, &traj, Alignment::Best, &rule, 0.3, 0.0);
+            for a in (0..118).step_by(3) {
+                for b in (a + 2..120).step_by(5) {
+                    total += 1;
+                    if fitter.surely_fails(a, b) {
+                        pruned += 1;
+                        assert!(
+                            fitter.fit(a, b).needs_work,
+                            "{rule:?}: [{a}, {b}] pruned but accepted"
+                        );
+                    }
+                }
+            }
+        }
+        // The check must prune something to be worth having.
+        assert!(pruned > total / 10, "{pruned} of {total} pruned");
     }
 }

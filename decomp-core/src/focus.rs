@@ -19,6 +19,8 @@ pub struct FocusArea {
     lower: Vec<[f64; 2]>,
     upper: Vec<[f64; 2]>,
     radial: bool,
+    /// The hull's bounding box: [x_min, y_min], [x_max, y_max].
+    bounds: [[f64; 2]; 2],
 }
 
 impl FocusArea {
@@ -39,17 +41,39 @@ impl FocusArea {
         }
         let hull = convex_hull(pts);
         let (lower, upper) = envelopes(&hull);
+        let mut bounds = [[f64::INFINITY; 2], [f64::NEG_INFINITY; 2]];
+        for h in &hull {
+            for k in 0..2 {
+                bounds[0][k] = bounds[0][k].min(h[k]);
+                bounds[1][k] = bounds[1][k].max(h[k]);
+            }
+        }
         FocusArea {
             hull,
             lower,
             upper,
             radial,
+            bounds,
         }
     }
 
     /// Hull vertices, counter-clockwise.
     pub fn hull(&self) -> &[[f64; 2]] {
         &self.hull
+    }
+
+    /// A quick, conservative test: `true` only if `q` lies farther than `margin` outside the
+    /// area's bounding box, hence outside the area widened by `margin` (`!contains`); `false`
+    /// says nothing. A few comparisons, for skipping work before an exact test.
+    #[inline]
+    pub fn clearly_outside(&self, q: Vec3, margin: f64) -> bool {
+        let y = if self.radial {
+            (q.y * q.y + q.z * q.z).sqrt()
+        } else {
+            q.y
+        };
+        let [lo, hi] = self.bounds;
+        q.x < lo[0] - margin || q.x > hi[0] + margin || y < lo[1] - margin || y > hi[1] + margin
     }
 
     /// Whether the chord-frame point `q` lies within `margin` (chord-frame units) of the area.

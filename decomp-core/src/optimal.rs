@@ -45,6 +45,9 @@ pub(crate) fn run<S: PrimitiveSource + ?Sized>(fitter: &mut Fitter<'_, S>) -> Ru
             continue;
         }
         for j in i + 1..k {
+            if cand[j] > cand[i] + 1 && fitter.surely_fails(cand[i], cand[j]) {
+                continue;
+            }
             let f = fitter.fit(cand[i], cand[j]);
             iterations += 1;
             if !f.needs_work || cand[j] == cand[i] + 1 {

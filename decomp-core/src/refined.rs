@@ -152,6 +152,9 @@ fn merge<S: PrimitiveSource + ?Sized>(fitter: &mut Fitter<'_, S>, part: &mut Par
         let mut best: Option<(usize, f64, usize, usize)> = None;
         for i in 0..k {
             for j in i + 2..k {
+                if fitter.surely_fails(part.points[i], part.points[j]) {
+                    continue;
+                }
                 let f = fitter.fit(part.points[i], part.points[j]);
                 let better = best.is_none_or(|(span, e, _, _)| {
                     j - i > span || (j - i == span && f.max_distance < e)
