@@ -4,7 +4,7 @@ use crate::fit::Fitter;
 use crate::paper::Run;
 use crate::partition::Partition;
 use crate::refine::{shift_pairs, shift_points};
-use crate::{PrimitiveSource, Termination};
+use crate::{PrimitiveSource, Termination, refined};
 
 /// Candidate decomposition points the dynamic programme considers, at most.
 pub(crate) const CANDIDATES: usize = 120;
@@ -26,14 +26,27 @@ fn better(a: Cost, b: Cost) -> bool {
 ///
 /// lexicographically, from cost(0) = (0, 0): the fewest segments, and among those the smallest
 /// maximum error. A segment of two samples (a straight line through both) is always accepted,
-/// so a solution exists. With stride > 1, each decomposition point of the solution is then
-/// moved within +-stride samples to lower the error of its two segments
-/// ([`shift_points`](crate::refine)) without failing the stop test.
+/// so a solution exists. With stride > 1 the refined strategy's decomposition points are
+/// candidates too (when all its segments pass), so the result never has more segments than
+/// the refined one; each decomposition point of the solution is then moved within +-stride
+/// samples to lower the error of its two segments ([`shift_points`](crate::refine)) without
+/// failing the stop test.
 pub(crate) fn run<S: PrimitiveSource + ?Sized>(fitter: &mut Fitter<'_, S>) -> Run {
     let n = fitter.trajectory().len();
     let stride = (n - 1).div_ceil(CANDIDATES).max(1);
     let mut cand: Vec<usize> = (0..n - 1).step_by(stride).collect();
     cand.push(n - 1);
+    if stride > 1 {
+        // The refined strategy's points join the candidates: when all its segments pass, the
+        // programme can do no worse than it (its reading is one of the paths), whatever the
+        // grid misses between candidates.
+        let seed = refined::run(fitter, 4 * n + 100);
+        if seed.partition.fits.iter().all(|f| !f.needs_work) {
+            cand.extend_from_slice(&seed.partition.points);
+            cand.sort_unstable();
+            cand.dedup();
+        }
+    }
     let k = cand.len();
     let mut cost: Vec<Cost> = vec![(usize::MAX, f64::INFINITY); k];
     let mut prev = vec![0usize; k];
