@@ -56,3 +56,28 @@ fn all_fixtures_decompose_well_formed() {
         }
     }
 }
+
+#[test]
+fn optimal_never_needs_more_segments_than_refined() {
+    let set = primitives_minjerk::builtin("minjerk-51").unwrap();
+    let refined = Decomposer::new(&set).unwrap();
+    let optimal = Decomposer::new(&set)
+        .unwrap()
+        .strategy(decomp_core::Strategy::Optimal);
+    // Every fourth fixture keeps the test quick; most are longer than the 121 samples at which
+    // the optimal strategy starts to thin its candidates (below, it tries every sample).
+    for (file, t) in fixtures("uci").iter().chain(&fixtures("pbdlib")).step_by(4) {
+        let r = refined.decompose(t).unwrap();
+        let o = optimal.decompose(t).unwrap();
+        assert_well_formed(t, &o);
+        if r.segments.iter().all(|s| s.accepted) {
+            assert!(
+                o.segments.len() <= r.segments.len(),
+                "{file}: optimal {} > refined {}",
+                o.segments.len(),
+                r.segments.len()
+            );
+            assert!(o.segments.iter().all(|s| s.accepted), "{file}");
+        }
+    }
+}
