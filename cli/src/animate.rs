@@ -9,8 +9,7 @@ use decomp_core::{Brush, DecompositionRecord};
 use crate::decompose::title;
 use crate::error::{CliError, CliResult, display};
 use crate::input::{ReadArgs, read_demonstration};
-use crate::io::outln;
-use crate::io::write_atomic;
+use crate::io::{check_writable, outln, write_atomic};
 use crate::picture::parse_size;
 use crate::render::{Panel, Style, encode_gif, rgb, svg};
 use crate::result::{decomposer, solve_demonstration};
@@ -95,6 +94,7 @@ pub fn run(args: &AnimateArgs) -> CliResult {
             )));
         }
     };
+    check_writable(&args.out)?;
     let demo = read_demonstration(&args.input, &args.read.options()?)?;
     let set = args.solve.set()?;
     let options = args.solve.options()?;

@@ -6,7 +6,7 @@ use clap::{Args, ValueEnum};
 
 use crate::error::{CliError, CliResult, display};
 use crate::input::{ReadArgs, read_demonstration};
-use crate::io::{out, outln, write_atomic};
+use crate::io::{check_writable, out, outln, write_atomic};
 use crate::picture::PictureArgs;
 use crate::render::Panel;
 use crate::result::{ResultFile, decomposer, solve_demonstration};
@@ -106,6 +106,10 @@ pub fn title(label: &str, strokes: &[decomp_core::DecompositionRecord]) -> Strin
 
 /// Runs `decomp decompose`.
 pub fn run(args: &DecomposeArgs) -> CliResult {
+    if let Some(p) = &args.json {
+        check_writable(p)?;
+    }
+    args.picture.check()?;
     let demo = read_demonstration(&args.input, &args.read.options()?)?;
     let set = args.solve.set()?;
     let results = solve_demonstration(&decomposer(&set)?, args.solve.options()?, &demo)?;

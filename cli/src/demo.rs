@@ -6,8 +6,7 @@ use clap::Args;
 use decomp_core::{DecompositionRecord, Options, Trajectory};
 
 use crate::error::{CliError, CliResult, display};
-use crate::io::write_atomic;
-use crate::io::{out, outln};
+use crate::io::{check_writable, out, outln, write_atomic};
 use crate::render::{Panel, Style, svg};
 use crate::sets::resolve;
 use crate::solve_args::{StrategyArg, solve};
@@ -42,6 +41,7 @@ pub struct DemoArgs {
 
 /// Runs the demo: every sample with minjerk-7 and minjerk-51.
 pub fn run(args: &DemoArgs) -> CliResult {
+    check_writable(&args.out)?;
     let mut options = Options::default();
     options.strategy = args.strategy.strategy();
     let mut trajectories = Vec::new();

@@ -7,8 +7,7 @@ use decomp_core::{Options, PrimitiveSource, Strategy};
 use decomp_eval::{Dataset, Report, SyntheticSpec, evaluate};
 
 use crate::error::{CliError, CliResult};
-use crate::io::out;
-use crate::io::write_atomic;
+use crate::io::{check_writable, out, write_atomic};
 use crate::sets::{BoxedSet, resolve};
 use crate::solve_args::TuneArgs;
 
@@ -91,6 +90,9 @@ pub fn load(spec: &str) -> CliResult<Dataset> {
 
 /// Runs `decomp eval`.
 pub fn run(args: &EvalArgs) -> CliResult {
+    for p in [&args.json, &args.markdown].into_iter().flatten() {
+        check_writable(p)?;
+    }
     if let Some(j) = args.jobs {
         rayon::ThreadPoolBuilder::new()
             .num_threads(j.max(1))

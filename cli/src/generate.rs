@@ -7,8 +7,7 @@ use decomp_core::PrimitiveSource;
 use decomp_eval::{SyntheticSpec, TRUTH_FILE, TruthEntry, TruthFile, synthetic_case};
 
 use crate::error::{CliError, CliResult, display};
-use crate::io::outln;
-use crate::io::write_atomic;
+use crate::io::{outln, write_atomic};
 use crate::sets::resolve;
 
 /// `decomp generate` arguments.

@@ -17,6 +17,32 @@ pub fn read_text(path: &Path) -> CliResult<String> {
     Ok(text)
 }
 
+/// Checks, before any work, that `path` can be written: its folder exists (`-`, standard
+/// output, always can). Catches a mistyped folder before a long run rather than after it.
+pub fn check_writable(path: &Path) -> CliResult {
+    if path == Path::new("-") {
+        return Ok(());
+    }
+    let folder = match path.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p,
+        _ => Path::new("."),
+    };
+    if !folder.is_dir() {
+        return Err(CliError::input(format!(
+            "{}: cannot write there: the folder {} does not exist",
+            display(path),
+            display(folder)
+        )));
+    }
+    if path.is_dir() {
+        return Err(CliError::input(format!(
+            "{}: is a folder, not a file",
+            display(path)
+        )));
+    }
+    Ok(())
+}
+
 /// Writes `bytes` to `path` through a temporary file in the same folder and a rename, so that
 /// an interrupted run leaves either the old file or the new one, never half of it. `-` writes
 /// to standard output.

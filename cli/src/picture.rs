@@ -6,7 +6,7 @@ use std::path::PathBuf;
 use clap::Args;
 
 use crate::error::{CliError, CliResult};
-use crate::io::write_atomic;
+use crate::io::{check_writable, write_atomic};
 use crate::render::{Picture, Style, png, svg};
 
 /// Where and how to draw.
@@ -52,6 +52,14 @@ impl PictureArgs {
             names: !self.no_names,
             brush: self.draw_brush,
         }
+    }
+
+    /// Checks that every asked picture can be written (see [`check_writable`]).
+    pub fn check(&self) -> CliResult {
+        for p in [&self.svg, &self.png].into_iter().flatten() {
+            check_writable(p)?;
+        }
+        Ok(())
     }
 
     /// Renders every asked picture of `picture` (in `cols` columns) without writing anything.

@@ -6,8 +6,7 @@ use clap::Args;
 
 use crate::decompose::title;
 use crate::error::{CliError, CliResult, display};
-use crate::io::outln;
-use crate::io::read_text;
+use crate::io::{outln, read_text};
 use crate::picture::PictureArgs;
 use crate::render::Panel;
 use crate::result::ResultFile;
@@ -70,6 +69,7 @@ pub fn run(args: &PlotArgs) -> CliResult {
             "nothing to draw: give --svg PATH and/or --png PATH",
         ));
     }
+    args.picture.check()?;
     let file = read_result(&args.result)?;
     let label = match &file {
         ResultFile::Strokes(s) => s.input.clone(),

@@ -314,3 +314,21 @@ fn eval_rejects_bad_datasets() {
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("unknown strategy"));
 }
+
+#[test]
+fn an_output_in_a_missing_folder_fails_before_any_work() {
+    let dir = scratch("missing-folder");
+    let bad = dir.join("no/such/folder/r.png");
+    let o = decomp(&[
+        "decompose",
+        &fixture("uci/a_01.csv"),
+        "--json",
+        dir.join("r.json").to_str().unwrap(),
+        "--png",
+        bad.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stdout(&o).is_empty(), "nothing printed: {}", stdout(&o));
+    assert!(stderr(&o).contains("does not exist"), "{}", stderr(&o));
+    assert!(!dir.join("r.json").exists(), "nothing written");
+}
