@@ -145,7 +145,6 @@ pub(crate) fn fit_anchors(
     }
     for (k, (s, frame)) in segments.iter_mut().zip(frames).enumerate() {
         let (a, b) = (p[unknown[k]], p[unknown[k + 1]]);
-        let (mut sse, mut worst) = (0.0, 0.0f64);
         for i in s.start..=s.end {
             // z[end] belongs to the next segment (where it is 0); here the end is z = 1.
             let zi = if i == s.end {
@@ -158,18 +157,27 @@ pub(crate) fn fit_anchors(
             } else {
                 a
             };
-            let e = (complex(trajectory.point(i)) - x_hat).norm_sqr();
-            sse += e;
-            worst = worst.max(e);
             reproduction[i] = Vec3::new(x_hat.re, x_hat.im, 0.0);
         }
-        let count = (s.end - s.start + 1) as f64;
         s.frame = frame;
-        s.mse = sse / (2.0 * count);
-        s.me = worst / 2.0;
-        s.max_error = worst.sqrt();
+        update_errors(s, trajectory, reproduction);
     }
     true
+}
+
+/// Recomputes a segment's MSE (Eq. 1), ME (Eq. 2) and largest distance from its stretch of the
+/// reproduction.
+pub(crate) fn update_errors(s: &mut Segment, trajectory: &Trajectory, reproduction: &[Vec3]) {
+    let (mut sse, mut worst) = (0.0, 0.0f64);
+    for (k, x) in (s.start..=s.end).zip(&reproduction[s.start..=s.end]) {
+        let e = (trajectory.point(k) - x).norm_squared();
+        sse += e;
+        worst = worst.max(e);
+    }
+    let dim = trajectory.dim() as f64;
+    s.mse = sse / (dim * (s.end - s.start + 1) as f64);
+    s.me = worst / dim;
+    s.max_error = worst.sqrt();
 }
 
 /// Solves A x = r for a Hermitian positive definite tridiagonal A (real diagonal `diag`,

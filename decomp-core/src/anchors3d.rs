@@ -219,16 +219,11 @@ pub(crate) fn fit_anchors_3d(
     }
     for (k, (s, qs)) in segments.iter_mut().zip(frames).enumerate() {
         let a = p[unknown[k]];
-        let (mut sse, mut worst) = (0.0, 0.0f64);
         for (j, out) in reproduction[s.start..=s.end].iter_mut().enumerate() {
-            let x = match (&placements[k], qs) {
+            *out = match (&placements[k], qs) {
                 (Some(pl), Some((q, len))) => a + q * pl.v[j] * len,
                 _ => a,
             };
-            let e = (trajectory.point(s.start + j) - x).norm_squared();
-            sse += e;
-            worst = worst.max(e);
-            *out = x;
         }
         if let (Some(old), Some((q, len))) = (s.frame, qs) {
             s.frame = Some(crate::ChordFrame {
@@ -238,10 +233,7 @@ pub(crate) fn fit_anchors_3d(
                 mirrored: old.mirrored,
             });
         }
-        let count = (s.end - s.start + 1) as f64;
-        s.mse = sse / (3.0 * count);
-        s.me = worst / 3.0;
-        s.max_error = worst.sqrt();
+        crate::anchors::update_errors(s, trajectory, reproduction);
     }
     true
 }
