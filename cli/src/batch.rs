@@ -233,8 +233,12 @@ fn process(
     out: &Path,
     d: &Shared<'_>,
 ) -> Result<ResultFile, CliError> {
-    if args.resume && out.exists() {
-        return read_result(out);
+    // A result that cannot be read back (an older version's, say) is made again.
+    if args.resume
+        && out.exists()
+        && let Ok(done) = read_result(out)
+    {
+        return Ok(done);
     }
     let demo = read_demonstration(input, &d.read)?;
     let results = solve_demonstration(&d.decomposer, d.options, &demo)?;

@@ -116,6 +116,20 @@ fn resume_skips_inputs_with_results_and_globs_select_files() {
     let summary = std::fs::read_to_string(out.join("summary.csv")).unwrap();
     assert_eq!(summary.lines().count(), 4);
 
+    // A result that cannot be read back is made again rather than reported.
+    std::fs::write(out.join("e_02.json"), "{}").unwrap();
+    let o = decomp(&[
+        "batch",
+        input.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+        "--resume",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let e: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(out.join("e_02.json")).unwrap()).unwrap();
+    assert_eq!(e["set"], "minjerk-51");
+
     let o = decomp(&["batch", "no/such/*.csv", "--out", out.to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(2));
 }
