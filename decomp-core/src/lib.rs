@@ -76,7 +76,7 @@ pub use error::{Error, Result};
 pub use fit::SegmentFit;
 pub use focus::FocusArea;
 pub use frame::ChordFrame;
-pub use noise::NOISE_ALLOWANCE;
+pub use noise::{MIN_NOISE_SAMPLES, NOISE_ALLOWANCE};
 pub use prepared::PreparedSet;
 pub use primitive::PrimitiveSource;
 pub use record::{DecompositionRecord, SegmentRecord, TransformRecord};

@@ -7,6 +7,11 @@ use crate::Trajectory;
 /// most t w + `NOISE_ALLOWANCE` sigma. Chosen by measurement, see `docs/algorithm.md`.
 pub const NOISE_ALLOWANCE: f64 = 3.0;
 
+/// Fewest samples from which the noise is estimated; shorter trajectories are taken as exact.
+/// The medians behind the estimate need a few dozen differences to mean anything: on a handful
+/// of samples the stroke's own shape would pass for noise.
+pub const MIN_NOISE_SAMPLES: usize = 16;
+
 /// Scale factor from the median absolute value to the standard deviation of a normal variable.
 const MAD_TO_SIGMA: f64 = 1.482_602_218_505_602;
 
@@ -21,7 +26,7 @@ impl Trajectory {
     /// give sigma^2 = (16 m_1^2 - m_2^2) / 90, clamped at 0. The second lag removes the
     /// curvature of sparsely sampled strokes, which lag 1 alone would count as noise; the
     /// medians ignore the few large differences at corners and pen jumps. The estimate is 0 for
-    /// fewer than five samples.
+    /// fewer than [`MIN_NOISE_SAMPLES`] samples.
     ///
     /// ```
     /// use decomp_core::Trajectory;
@@ -37,7 +42,7 @@ impl Trajectory {
     /// ```
     pub fn noise_sigma(&self) -> f64 {
         let p = self.points();
-        if p.len() < 5 {
+        if p.len() < MIN_NOISE_SAMPLES {
             return 0.0;
         }
         let dim = self.dim();
