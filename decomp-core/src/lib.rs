@@ -9,7 +9,9 @@
 //! - [`PrimitiveSource`]: the trait a primitive set implements (five required methods).
 //! - [`Trajectory`]: validated input samples; [`Trajectory::from_csv_str`] reads CSV.
 //! - [`Decomposer`] / [`decompose`]: the solver, generic over the set, with [`Options`]
-//!   ([`Strategy`], [`Alignment`], [`StopRule`], [`Brush`]).
+//!   ([`Strategy`], [`Alignment`], [`StopRule`], [`Brush`], [`Anchors`], the measurement noise
+//!   of [`Trajectory::noise_sigma`]).
+//! - [`csv::read_strokes`]: demonstrations of several strokes, with chosen columns.
 //! - [`Decomposition`]: segments, reproduction and history; [`DecompositionRecord`] is its JSON form.
 //!
 //! ```
