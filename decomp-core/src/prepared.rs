@@ -110,21 +110,14 @@ impl PreparedSet {
         } else {
             &self.dense[i]
         };
-        let x = u.clamp(0.0, 1.0) * (DENSE - 1) as f64;
-        let j = (x as usize).min(DENSE - 2);
-        let f = x - j as f64;
-        t[j] + (t[j + 1] - t[j]) * f
+        lerp(t, u)
     }
 
     /// The parameter s at which primitive `i` has covered the fraction `u` of its arc length
     /// (linear interpolation in a table of `INVERSE` uniform fractions).
     #[inline]
     pub fn param_at_arc(&self, i: usize, u: f64) -> f64 {
-        let t = &self.inverse[i];
-        let x = u.clamp(0.0, 1.0) * (INVERSE - 1) as f64;
-        let j = (x as usize).min(INVERSE - 2);
-        let f = x - j as f64;
-        t[j] + (t[j + 1] - t[j]) * f
+        lerp(&self.inverse[i], u)
     }
 
     /// Nearest point of primitive `i`'s dense polyline to the chord-frame point `q`: returns the
@@ -192,6 +185,20 @@ fn seg_dist2(a: Vec3, b: Vec3, q: Vec3) -> (f64, Vec3, Vec3) {
     };
     let o = q - (a + d * t);
     (o.norm_squared(), o, d)
+}
+
+/// Linear interpolation at u in [0, 1] (clamped) in a table of values at uniform u (>= 2 entries).
+#[inline]
+fn lerp<T>(t: &[T], u: f64) -> T
+where
+    T: Copy
+        + std::ops::Add<Output = T>
+        + std::ops::Sub<Output = T>
+        + std::ops::Mul<f64, Output = T>,
+{
+    let x = u.clamp(0.0, 1.0) * (t.len() - 1) as f64;
+    let j = (x as usize).min(t.len() - 2);
+    t[j] + (t[j + 1] - t[j]) * (x - j as f64)
 }
 
 #[cfg(test)]
