@@ -12,6 +12,7 @@
 //!   ([`Strategy`], [`Alignment`], [`StopRule`], [`Brush`], [`Anchors`], the measurement noise
 //!   of [`Trajectory::noise_sigma`]).
 //! - [`csv::read_strokes`]: demonstrations of several strokes, with chosen columns.
+//! - [`CubicSpline`]: the not-a-knot C2 cubic through samples (resampling demonstrations).
 //! - [`Decomposition`]: segments, reproduction and history; [`DecompositionRecord`] is its JSON form.
 //!
 //! ```
@@ -65,6 +66,7 @@ mod primitive;
 mod record;
 mod refine;
 mod refined;
+mod spline;
 mod strategy;
 mod trajectory;
 
@@ -82,6 +84,7 @@ pub use noise::{MIN_NOISE_SAMPLES, NOISE_ALLOWANCE};
 pub use prepared::PreparedSet;
 pub use primitive::PrimitiveSource;
 pub use record::{DecompositionRecord, SegmentRecord, TransformRecord};
+pub use spline::{CubicSpline, hermite};
 pub use strategy::Strategy;
 pub use trajectory::{BoundingBox, MAX_COORDINATE, Trajectory};
 

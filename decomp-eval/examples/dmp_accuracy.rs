@@ -1,0 +1,112 @@
+//! How well DMPs learned by each method reproduce real demonstrations and the minjerk-51 set, for
+//! several basis counts. Prints two markdown tables: on demonstrations, the median, 90th
+//! percentile and largest max error in % of the chord (demonstrations without a chord are
+//! counted and left out) and the mean time to learn one; on minjerk-51, the largest max error
+//! over its 51 primitives.
+//!
+//! ```text
+//! cargo run --release -p decomp-eval --example dmp_accuracy -- 10,20,30,50 \
+//!     ../shared/data/pbdlib_2dletters ../shared/data/uci_chartraj
+//! ```
+
+use std::path::Path;
+use std::time::Instant;
+
+use decomp_core::PrimitiveSource;
+use primitives_dmp::{DmpConfig, DmpSet, Error, Learner, Method, read_demonstration};
+
+fn percentile(sorted: &[f64], p: f64) -> f64 {
+    let k = ((sorted.len() - 1) as f64 * p).round() as usize;
+    sorted[k]
+}
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let mut args = std::env::args().skip(1);
+    let bases: Vec<usize> = args
+        .next()
+        .unwrap_or_else(|| "10,20,30,50".into())
+        .split(',')
+        .map(str::parse)
+        .collect::<Result<_, _>>()?;
+    let mut dirs: Vec<String> = args.collect();
+    if dirs.is_empty() {
+        dirs = vec![
+            "../shared/data/pbdlib_2dletters".into(),
+            "../shared/data/uci_chartraj".into(),
+        ];
+    }
+    let mut demos = Vec::new();
+    for dir in &dirs {
+        let Ok(entries) = std::fs::read_dir(dir) else {
+            eprintln!("skipping {dir}: not readable");
+            continue;
+        };
+        let mut files: Vec<_> = entries
+            .filter_map(|e| e.ok().map(|e| e.path()))
+            .filter(|p| {
+                p.extension().is_some_and(|e| e == "csv")
+                    && !p
+                        .file_name()
+                        .is_some_and(|n| n.to_string_lossy().starts_with('_'))
+            })
+            .collect();
+        files.sort();
+        for f in files {
+            demos.push(read_demonstration(Path::new(&f))?.1);
+        }
+    }
+    println!("{} demonstrations from {}\n", demos.len(), dirs.join(", "));
+    println!(
+        "| method | basis | learned | no chord | median max error | 90th pct | largest | learn time |"
+    );
+    println!("|---|---|---|---|---|---|---|---|");
+    for method in Method::ALL {
+        for &basis in &bases {
+            let learner = Learner::new(DmpConfig::with_basis(basis), method)?;
+            let mut errors = Vec::new();
+            let mut no_chord = 0;
+            let start = Instant::now();
+            for d in &demos {
+                match learner.learn(d) {
+                    Ok(l) => errors.push(100.0 * l.fit.max),
+                    Err(Error::NoChord { .. }) => no_chord += 1,
+                    Err(e) => return Err(e.into()),
+                }
+            }
+            let per = start.elapsed().as_secs_f64() / demos.len().max(1) as f64;
+            errors.sort_by(f64::total_cmp);
+            if errors.is_empty() {
+                continue;
+            }
+            println!(
+                "| {method} | {basis} | {} | {no_chord} | {:.3} % | {:.3} % | {:.2} % | {:.3} ms |",
+                errors.len(),
+                percentile(&errors, 0.5),
+                percentile(&errors, 0.9),
+                errors[errors.len() - 1],
+                1e3 * per
+            );
+        }
+    }
+    let set = primitives_minjerk::builtin("minjerk-51")?;
+    println!("\n| method | basis | minjerk-51: largest max error over the primitives |");
+    println!("|---|---|---|");
+    let n = 2001;
+    for method in Method::ALL {
+        for &basis in &bases {
+            let learner = Learner::new(DmpConfig::with_basis(basis), method)?;
+            let dmps = DmpSet::imitate(&set, &learner)?;
+            let worst = (0..set.len())
+                .map(|i| {
+                    set.sample(i, n)
+                        .iter()
+                        .zip(dmps.sample(i, n))
+                        .map(|(a, b)| (a - b).norm())
+                        .fold(0.0, f64::max)
+                })
+                .fold(0.0, f64::max);
+            println!("| {method} | {basis} | {:.4} % |", 100.0 * worst);
+        }
+    }
+    Ok(())
+}

@@ -1,0 +1,466 @@
+//! DMP sets as RON: [`DmpSetSpec`] and its three sources - weights, demonstrations, another set.
+
+use std::path::Path;
+
+use decomp_core::{PrimitiveSource, Trajectory, Vec3};
+use serde::{Deserialize, Deserializer, Serialize};
+
+use crate::{DEFAULT_BASIS, DmpConfig, DmpSet, Error, LearnOptions, Learner, Method, Result};
+
+/// Precision of a set learned from demonstrations or given by weights when the description
+/// names none: the paper's finer brush (its 51-set).
+pub const DEFAULT_PRECISION: f64 = 0.025;
+
+/// Finds the set an [`DmpSource::Imitate`] names: called with the name or path as written and the
+/// folder of the description, it returns the set or a message.
+pub type Resolve<'a> =
+    &'a dyn Fn(&str, &Path) -> std::result::Result<Box<dyn PrimitiveSource + Send + Sync>, String>;
+
+/// A DMP set as written in a RON file. The top-level name `DmpSet` tells it from other set files.
+///
+/// ```ron
+/// DmpSet(
+///     name: "letters",           // default "dmp", or "dmp-<set>" when imitating
+///     precision: 0.025,          // default 0.025, or the imitated set's
+///     mirror: false,             // default false, or the imitated set's
+///     source: Demonstrations(files: ["a.csv", "b.csv"], basis: 30, learn: (method: Positions)),
+/// )
+/// ```
+///
+/// `source` is one of:
+/// - `Weights(dynamics: (...), primitives: [(name: "a", weights: [[...], [...]])])`: learned
+///   weights, one row per dimension (what [`DmpSet::to_ron`] writes; reloads bit for bit);
+/// - `Demonstrations(files: [...], basis: 30, dynamics: (...), learn: (method: Positions))`: one
+///   DMP per CSV file (paths relative to the description's folder), named after the file;
+/// - `Imitate(set: "minjerk-51", basis: 30, ...)`: a DMP version of another set.
+///
+/// `dynamics: (alpha_z: 25.0, beta_z: 6.25, alpha_x: 4.605, overlap: 0.7788, steps: 1000)` and
+/// `learn: (method: Positions, regularization: 1e-9, start_velocity: true)` are optional, every
+/// field with its default ([`DmpConfig`], [`LearnOptions`]). Unknown fields, wrong types and bad values are errors with
+/// line and column.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(rename = "DmpSet", deny_unknown_fields)]
+pub struct DmpSetSpec {
+    /// The set's name.
+    #[serde(default, with = "plain", skip_serializing_if = "Option::is_none")]
+    pub name: Option<String>,
+    /// Brush width as a fraction of the drawing area's shortest side (Section II-B of the paper).
+    #[serde(
+        default,
+        deserialize_with = "positive_opt",
+        serialize_with = "plain::serialize",
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub precision: Option<f64>,
+    /// Whether mirror images about the chord are members too.
+    #[serde(default, with = "plain", skip_serializing_if = "Option::is_none")]
+    pub mirror: Option<bool>,
+    /// Where the DMPs come from.
+    pub source: DmpSource,
+}
+
+/// Where the DMPs of a [`DmpSetSpec`] come from.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub enum DmpSource {
+    /// Learned weights.
+    Weights {
+        /// Gains and integration grid.
+        #[serde(default)]
+        dynamics: Dynamics,
+        /// The DMPs, each with its name.
+        primitives: Vec<WeightsSpec>,
+    },
+    /// Demonstrations to learn from, one DMP each.
+    Demonstrations {
+        /// CSV files, relative to the description's folder.
+        files: Vec<String>,
+        /// Basis functions per dimension.
+        #[serde(default = "default_basis", deserialize_with = "basis_count")]
+        basis: usize,
+        /// Gains and integration grid.
+        #[serde(default)]
+        dynamics: Dynamics,
+        /// How weights are learned.
+        #[serde(default)]
+        learn: LearnSpec,
+    },
+    /// Another set, imitated primitive by primitive.
+    Imitate {
+        /// A set name or a set file (relative to the description's folder).
+        set: String,
+        /// Basis functions per dimension.
+        #[serde(default = "default_basis", deserialize_with = "basis_count")]
+        basis: usize,
+        /// Gains and integration grid.
+        #[serde(default)]
+        dynamics: Dynamics,
+        /// How weights are learned.
+        #[serde(default)]
+        learn: LearnSpec,
+    },
+}
+
+/// How the DMPs of a set description are learned ([`LearnOptions`]).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LearnSpec {
+    /// The method.
+    #[serde(default)]
+    pub method: Method,
+    /// Regularisation, relative to the normal matrix's mean diagonal (default per method).
+    #[serde(
+        default,
+        deserialize_with = "non_negative_opt",
+        serialize_with = "plain::serialize",
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub regularization: Option<f64>,
+    /// Whether the DMPs start at the demonstrations' velocity (default true) or at rest.
+    #[serde(default = "default_true")]
+    pub start_velocity: bool,
+}
+
+impl Default for LearnSpec {
+    fn default() -> Self {
+        LearnSpec {
+            method: Method::default(),
+            regularization: None,
+            start_velocity: true,
+        }
+    }
+}
+
+fn default_true() -> bool {
+    true
+}
+
+/// One DMP's weights: one row of basis weights per dimension.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct WeightsSpec {
+    /// The primitive's name.
+    pub name: String,
+    /// One row per dimension (2 or 3), each with one weight per basis function.
+    #[serde(deserialize_with = "finite_rows")]
+    pub weights: Vec<Vec<f64>>,
+    /// Start velocity dy/ds at s = 0 in the chord frame, one value per dimension (default rest).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub start_velocity: Vec<f64>,
+}
+
+/// Gains and integration grid of a [`DmpConfig`], without the basis count.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Dynamics {
+    /// Spring gain alpha_z.
+    #[serde(default = "default_alpha_z", deserialize_with = "positive")]
+    pub alpha_z: f64,
+    /// Damper gain beta_z (default alpha_z / 4).
+    #[serde(
+        default,
+        deserialize_with = "positive_opt",
+        serialize_with = "plain::serialize",
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub beta_z: Option<f64>,
+    /// Phase decay alpha_x.
+    #[serde(default = "default_alpha_x", deserialize_with = "positive")]
+    pub alpha_x: f64,
+    /// Height at which neighbouring basis functions cross, in (0, 1).
+    #[serde(default = "default_overlap")]
+    pub overlap: f64,
+    /// Integration steps over the movement.
+    #[serde(default = "default_steps")]
+    pub steps: usize,
+}
+
+impl Default for Dynamics {
+    fn default() -> Self {
+        Dynamics::of(&DmpConfig::default())
+    }
+}
+
+impl Dynamics {
+    /// The dynamics of a configuration.
+    pub fn of(config: &DmpConfig) -> Self {
+        Dynamics {
+            alpha_z: config.alpha_z,
+            beta_z: config.beta,
+            alpha_x: config.alpha_x,
+            overlap: config.overlap,
+            steps: config.steps,
+        }
+    }
+
+    /// The configuration with `basis` basis functions.
+    pub fn config(&self, basis: usize) -> DmpConfig {
+        DmpConfig {
+            basis,
+            alpha_z: self.alpha_z,
+            beta: self.beta_z,
+            alpha_x: self.alpha_x,
+            overlap: self.overlap,
+            steps: self.steps,
+        }
+    }
+}
+
+fn default_basis() -> usize {
+    DEFAULT_BASIS
+}
+fn default_alpha_z() -> f64 {
+    crate::DEFAULT_ALPHA_Z
+}
+fn default_alpha_x() -> f64 {
+    crate::DEFAULT_ALPHA_X
+}
+fn default_steps() -> usize {
+    crate::DEFAULT_STEPS
+}
+fn default_overlap() -> f64 {
+    crate::DEFAULT_OVERLAP
+}
+
+/// Optional values written as the bare value (`precision: 0.025`, not `Some(0.025)`).
+mod plain {
+    use serde::{Deserialize, Deserializer, Serialize, Serializer};
+
+    pub(super) fn serialize<T: Serialize, S: Serializer>(
+        value: &Option<T>,
+        s: S,
+    ) -> Result<S::Ok, S::Error> {
+        match value {
+            Some(v) => v.serialize(s),
+            None => s.serialize_none(),
+        }
+    }
+
+    pub(super) fn deserialize<'de, T: Deserialize<'de>, D: Deserializer<'de>>(
+        d: D,
+    ) -> Result<Option<T>, D::Error> {
+        T::deserialize(d).map(Some)
+    }
+}
+
+fn positive<'de, D: Deserializer<'de>>(d: D) -> std::result::Result<f64, D::Error> {
+    let v = f64::deserialize(d)?;
+    if v.is_finite() && v > 0.0 {
+        Ok(v)
+    } else {
+        Err(serde::de::Error::custom(format!(
+            "must be a finite number > 0, got {v}"
+        )))
+    }
+}
+
+fn positive_opt<'de, D: Deserializer<'de>>(d: D) -> std::result::Result<Option<f64>, D::Error> {
+    positive(d).map(Some)
+}
+
+fn non_negative_opt<'de, D: Deserializer<'de>>(d: D) -> std::result::Result<Option<f64>, D::Error> {
+    let v = f64::deserialize(d)?;
+    if v.is_finite() && v >= 0.0 {
+        Ok(Some(v))
+    } else {
+        Err(serde::de::Error::custom(format!(
+            "must be a finite number >= 0, got {v}"
+        )))
+    }
+}
+
+fn basis_count<'de, D: Deserializer<'de>>(d: D) -> std::result::Result<usize, D::Error> {
+    let v = usize::deserialize(d)?;
+    DmpConfig::with_basis(v)
+        .validate()
+        .map(|_| v)
+        .map_err(serde::de::Error::custom)
+}
+
+fn finite_rows<'de, D: Deserializer<'de>>(d: D) -> std::result::Result<Vec<Vec<f64>>, D::Error> {
+    let rows = Vec::<Vec<f64>>::deserialize(d)?;
+    for (r, row) in rows.iter().enumerate() {
+        if let Some(i) = row.iter().position(|w| !w.is_finite()) {
+            return Err(serde::de::Error::custom(format!(
+                "weight {i} of row {r} is not finite"
+            )));
+        }
+    }
+    Ok(rows)
+}
+
+impl DmpSetSpec {
+    /// Parses a RON description.
+    pub fn from_ron_str(text: &str) -> Result<Self> {
+        ron::from_str(text.strip_prefix('\u{feff}').unwrap_or(text)).map_err(|e| Error::Ron {
+            line: e.span.start.line,
+            column: e.span.start.col,
+            message: e.code.to_string(),
+        })
+    }
+
+    /// The description as RON, with the top-level name `DmpSet`.
+    pub fn to_ron(&self) -> String {
+        let config = ron::ser::PrettyConfig::new().depth_limit(5);
+        // Serialising plain data with finite numbers cannot fail.
+        let body = ron::ser::to_string_pretty(self, config).unwrap_or_default();
+        format!("DmpSet{body}\n")
+    }
+
+    /// Builds the set. Demonstration files and imitated set files are found relative to `base`
+    /// (the description's folder); `resolve` finds imitated sets (without it `Imitate` fails).
+    pub fn build(&self, base: &Path, resolve: Option<Resolve<'_>>) -> Result<DmpSet> {
+        let set_name = self.name.clone().unwrap_or_else(|| "dmp".into());
+        let precision = self.precision.unwrap_or(DEFAULT_PRECISION);
+        let set = match &self.source {
+            DmpSource::Weights {
+                dynamics,
+                primitives,
+            } => {
+                let basis = primitives
+                    .first()
+                    .and_then(|p| p.weights.first())
+                    .map_or(0, Vec::len);
+                if primitives.is_empty() {
+                    return Err(Error::InvalidSpec {
+                        set: set_name,
+                        message: "no primitives".into(),
+                    });
+                }
+                DmpSet::from_weights(set_name, precision, dynamics.config(basis), primitives)?
+            }
+            DmpSource::Demonstrations {
+                files,
+                basis,
+                dynamics,
+                learn,
+            } => {
+                if files.is_empty() {
+                    return Err(Error::InvalidSpec {
+                        set: set_name,
+                        message: "no demonstration files".into(),
+                    });
+                }
+                let learner = learner(dynamics.config(*basis), learn)?;
+                let demos = files
+                    .iter()
+                    .map(|f| read_demonstration(&base.join(f)))
+                    .collect::<Result<Vec<_>>>()?;
+                DmpSet::from_demonstrations(set_name, precision, &demos, &learner)?.0
+            }
+            DmpSource::Imitate {
+                set,
+                basis,
+                dynamics,
+                learn,
+            } => {
+                let imitate_error = |message: String| Error::Imitate {
+                    set: set.clone(),
+                    message,
+                };
+                let resolve = resolve
+                    .ok_or_else(|| imitate_error("this loader cannot resolve other sets".into()))?;
+                let source = resolve(set, base).map_err(imitate_error)?;
+                let learner = learner(dynamics.config(*basis), learn)?;
+                let mut out = DmpSet::imitate(&source, &learner)?;
+                if let Some(name) = &self.name {
+                    out = out.with_name(name.clone());
+                }
+                if let Some(p) = self.precision {
+                    out = out.with_precision(p)?;
+                }
+                out
+            }
+        };
+        Ok(match self.mirror {
+            Some(m) => set.with_mirror(m),
+            None => set,
+        })
+    }
+}
+
+fn learner(config: DmpConfig, options: &LearnSpec) -> Result<Learner> {
+    Learner::with_options(
+        config,
+        LearnOptions {
+            method: options.method,
+            regularization: options.regularization,
+            start_velocity: options.start_velocity,
+            ..LearnOptions::default()
+        },
+    )
+}
+
+/// Reads one single-stroke demonstration from a CSV file (decomp's CSV reader), named after the
+/// file's stem.
+pub fn read_demonstration(path: &Path) -> Result<(String, Trajectory)> {
+    let shown = path.display().to_string();
+    let bad = |message: String| Error::Demonstration {
+        path: shown.clone(),
+        message,
+    };
+    let text = std::fs::read_to_string(path).map_err(|e| bad(e.to_string()))?;
+    let mut strokes =
+        decomp_core::csv::read_strokes(&text, None).map_err(|e| bad(e.to_string()))?;
+    if strokes.len() != 1 {
+        return Err(bad(format!(
+            "has {} strokes; a DMP is learned from one",
+            strokes.len()
+        )));
+    }
+    let name = path
+        .file_stem()
+        .map_or_else(|| shown.clone(), |s| s.to_string_lossy().into_owned());
+    Ok((name, strokes.remove(0)))
+}
+
+impl DmpSet {
+    /// The set as a description with its weights (reloads bit for bit).
+    pub fn to_spec(&self) -> DmpSetSpec {
+        let config = self.dmps().first().map(|d| *d.config()).unwrap_or_default();
+        DmpSetSpec {
+            name: Some(self.name().to_string()),
+            precision: Some(self.precision()),
+            mirror: Some(self.allows_mirror()),
+            source: DmpSource::Weights {
+                dynamics: Dynamics::of(&config),
+                primitives: (0..self.len())
+                    .map(|i| {
+                        let dmp = self.dmp(i);
+                        let v0 = dmp.start_velocity();
+                        WeightsSpec {
+                            name: self.primitive_name(i).to_string(),
+                            weights: dmp.weights().to_vec(),
+                            start_velocity: if v0 == Vec3::zeros() {
+                                vec![]
+                            } else {
+                                v0.as_slice()[..dmp.dim()].to_vec()
+                            },
+                        }
+                    })
+                    .collect(),
+            },
+        }
+    }
+
+    /// The set as RON ([`DmpSetSpec`], `Weights` source).
+    pub fn to_ron(&self) -> String {
+        self.to_spec().to_ron()
+    }
+
+    /// Parses and builds a description; files are found relative to `base`. `Imitate` needs
+    /// [`DmpSetSpec::build`] with a resolver.
+    pub fn from_ron_str(text: &str, base: &Path) -> Result<Self> {
+        DmpSetSpec::from_ron_str(text)?.build(base, None)
+    }
+
+    /// Reads, parses and builds the description in `path`, resolving `Imitate` with `resolve`.
+    pub fn from_ron_file(path: &Path, resolve: Option<Resolve<'_>>) -> Result<Self> {
+        let text = std::fs::read_to_string(path).map_err(|e| Error::Io {
+            path: path.display().to_string(),
+            message: e.to_string(),
+        })?;
+        let base = path.parent().unwrap_or(Path::new("."));
+        DmpSetSpec::from_ron_str(&text)?.build(base, resolve)
+    }
+}
