@@ -4,6 +4,7 @@ mod animate;
 mod batch;
 mod decompose;
 mod demo;
+mod dmp;
 mod error;
 mod eval;
 mod gallery;
@@ -38,6 +39,7 @@ use io::{out, outln};
   decomp plot results/a_01.json --png a_01.png
   decomp animate letter.csv --out steps.gif
   decomp sets show minjerk-7 --svg minjerk-7.svg
+  decomp dmp learn a.csv b.csv --out mine.ron && decomp decompose word.csv --set mine.ron
 
 Exit codes: 0 success, 1 runtime failure, 2 bad input or usage."
 )]
@@ -65,6 +67,9 @@ enum Command {
     Generate(generate::GenerateArgs),
     /// Evaluates sets x strategies over datasets: segments, errors, recovery, retention, time.
     Eval(eval::EvalArgs),
+    /// Dynamic Movement Primitives: learns DMP sets from demonstrations.
+    #[command(subcommand)]
+    Dmp(dmp::DmpCommand),
 }
 
 #[derive(Debug, Subcommand)]
@@ -147,6 +152,7 @@ fn run(cli: Cli) -> CliResult {
         Command::Demo(args) => demo::run(&args),
         Command::Generate(args) => generate::run(&args),
         Command::Eval(args) => eval::run(&args),
+        Command::Dmp(command) => dmp::run(&command),
         Command::Sets(SetsCommand::List) => {
             out!("{}", sets::list()?);
             Ok(())

@@ -22,7 +22,8 @@ pub const MIN_CHORD_FRACTION: f64 = 0.05;
 ///
 /// - `Positions` (default): the rollout y(s) = g b(s) + sum_i w_i r_i(s) is affine in the weights
 ///   (b: the response to the goal alone, r_i: to basis i alone, both computed exactly on the grid),
-///   so the weights minimising sum_k |y(s_k) - y_d(s_k)|^2 + lambda |w|^2 with y(1) = g are one
+///   so the weights minimising sum_k |y(s_k) - y_d(s_k)|^2 + lambda sum_i G_ii w_i^2 with y(1) = g
+///   (G: the normal matrix) are one
 ///   regularised, constrained least-squares solve per dimension. No derivative of the data is
 ///   needed.
 /// - `Ridge`: the classical target f_d = y_d'' - alpha_z (beta_z (g - y_d) - y_d') from smoothed
@@ -56,7 +57,9 @@ impl Method {
         }
     }
 
-    /// The default regularisation lambda, relative to the mean diagonal of the normal matrix.
+    /// The default regularisation lambda: the normal matrix G becomes G + lambda diag(G), each
+    /// weight penalised relative to its own column (late basis functions act through a small
+    /// phase and need large weights; a penalty shared by all would bend the movement's end).
     pub fn default_regularization(&self) -> f64 {
         match self {
             Method::Positions => 1e-9,
@@ -156,7 +159,7 @@ pub struct Learned {
 pub struct LearnOptions {
     /// The method.
     pub method: Method,
-    /// Regularisation lambda >= 0, relative to the mean diagonal of the normal matrix; `None`:
+    /// Regularisation lambda >= 0 (G + lambda diag(G)); `None`:
     /// [`Method::default_regularization`]. `Lwr` has none.
     pub regularization: Option<f64>,
     /// Whether the DMP starts at the demonstration's velocity (fitted by `Positions`, measured on
@@ -183,14 +186,14 @@ impl Default for LearnOptions {
 #[derive(Debug)]
 enum Solver {
     /// Unit responses D = [r_1 .. r_N (v)] ((steps + 1) x unknowns), the Cholesky factor of
-    /// G = D^T D + lambda I, and for the end constraint G^-1 c and c^T G^-1 c.
+    /// G = D^T D + lambda diag(D^T D), and for the end constraint G^-1 c and c^T G^-1 c.
     Positions {
         design: Mat<f64>,
         llt: faer::linalg::solvers::Llt<f64>,
         gc: Vec<f64>,
         cgc: f64,
     },
-    /// Cholesky factor of A^T A + lambda I over the regressor table A.
+    /// Cholesky factor of A^T A + lambda diag(A^T A) over the regressor table A.
     Ridge {
         llt: faer::linalg::solvers::Llt<f64>,
     },
@@ -496,14 +499,11 @@ fn dot(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).map(|(a, b)| a * b).sum()
 }
 
-/// Cholesky factor of A^T A + lambda (tr / N) I.
+/// Cholesky factor of G + lambda diag(G), G = A^T A.
 fn factor(a: &Mat<f64>, lambda: f64) -> Result<faer::linalg::solvers::Llt<f64>> {
     let mut g = a.transpose() * a;
-    let n = g.nrows();
-    let trace: f64 = (0..n).map(|i| g[(i, i)]).sum();
-    let ridge = lambda * trace / n as f64;
-    for i in 0..n {
-        g[(i, i)] += ridge;
+    for i in 0..g.nrows() {
+        g[(i, i)] *= 1.0 + lambda;
     }
     g.llt(Side::Lower)
         .map_err(|e| Error::Singular(format!("{e:?}; raise the regularization")))

@@ -108,7 +108,7 @@ pub struct LearnSpec {
     /// The method.
     #[serde(default)]
     pub method: Method,
-    /// Regularisation, relative to the normal matrix's mean diagonal (default per method).
+    /// Regularisation lambda: G + lambda diag(G) (default per method).
     #[serde(
         default,
         deserialize_with = "non_negative_opt",

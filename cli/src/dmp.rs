@@ -1,0 +1,144 @@
+//! `decomp dmp learn`: a DMP set learned from demonstrations, one DMP per file.
+
+use std::path::PathBuf;
+
+use clap::{Args, Subcommand};
+use decomp_core::PrimitiveSource;
+use primitives_dmp::{DmpConfig, DmpSet, LearnOptions, Learner, Method};
+
+use crate::error::{CliError, CliResult, display};
+use crate::input::{ReadArgs, read_demonstration};
+use crate::io::{check_writable, out, outln, write_atomic};
+
+/// `decomp dmp` subcommands.
+#[derive(Debug, Subcommand)]
+pub enum DmpCommand {
+    /// Learns one DMP per demonstration and writes them as a set (RON).
+    #[command(after_help = "Examples:
+  decomp dmp learn a.csv b.csv c.csv --out letters.ron
+  decomp dmp learn demos/*.csv --basis 50 --method ridge --precision 0.05 --out mine.ron
+  decomp decompose word.csv --set letters.ron
+  decomp sets show letters.ron --svg letters.svg
+
+Each file holds one stroke; its DMP is named after the file. The set reloads bit for bit.")]
+    Learn(LearnArgs),
+}
+
+/// `decomp dmp learn` arguments.
+#[derive(Debug, Clone, Args)]
+pub struct LearnArgs {
+    /// Demonstrations, one stroke each (CSV or JSON, as `decompose` reads them).
+    #[arg(required = true, value_name = "DEMO")]
+    pub inputs: Vec<PathBuf>,
+    /// Where to write the set (RON).
+    #[arg(long, value_name = "SET.ron")]
+    pub out: PathBuf,
+    /// Gaussian basis functions per dimension.
+    #[arg(long, default_value_t = primitives_dmp::DEFAULT_BASIS)]
+    pub basis: usize,
+    /// How weights are learned: positions (least squares on the rolled-out positions), ridge or
+    /// lwr (regression on the forcing term).
+    #[arg(long, default_value = "positions", value_name = "METHOD")]
+    pub method: Method,
+    /// Regularisation lambda: the normal matrix G becomes G + lambda diag(G) [default: 1e-9 for
+    /// positions, 1e-6 for ridge].
+    #[arg(long, value_name = "LAMBDA")]
+    pub regularization: Option<f64>,
+    /// Start every DMP at rest instead of at its demonstration's velocity.
+    #[arg(long)]
+    pub from_rest: bool,
+    /// The set's precision (brush width as a fraction of the drawing area).
+    #[arg(long, default_value_t = primitives_dmp::DEFAULT_PRECISION, value_name = "P")]
+    pub precision: f64,
+    /// The set's name [default: the output file's stem].
+    #[arg(long)]
+    pub name: Option<String>,
+    #[command(flatten)]
+    pub read: ReadArgs,
+}
+
+/// Runs `decomp dmp`.
+pub fn run(command: &DmpCommand) -> CliResult {
+    match command {
+        DmpCommand::Learn(args) => learn(args),
+    }
+}
+
+fn learn(args: &LearnArgs) -> CliResult {
+    check_writable(&args.out)?;
+    if !(args.precision.is_finite() && args.precision > 0.0) {
+        return Err(CliError::input(format!(
+            "--precision must be a finite number > 0, got {}",
+            args.precision
+        )));
+    }
+    let learner = Learner::with_options(
+        DmpConfig::with_basis(args.basis),
+        LearnOptions {
+            method: args.method,
+            regularization: args.regularization,
+            start_velocity: !args.from_rest,
+            ..LearnOptions::default()
+        },
+    )
+    .map_err(|e| CliError::input(format!("--{e}")))?;
+    let options = args.read.options()?;
+    let mut dmps = Vec::with_capacity(args.inputs.len());
+    let mut rows = Vec::with_capacity(args.inputs.len());
+    for path in &args.inputs {
+        let demo = read_demonstration(path, &options)?;
+        let [stroke] = demo.strokes.as_slice() else {
+            return Err(CliError::in_file(
+                path,
+                format!(
+                    "has {} strokes; a DMP is learned from one movement, so give one stroke per file",
+                    demo.strokes.len()
+                ),
+            ));
+        };
+        let name = path
+            .file_stem()
+            .map_or_else(|| demo.label.clone(), |s| s.to_string_lossy().into_owned());
+        if dmps.iter().any(|(n, _)| *n == name) {
+            return Err(CliError::in_file(
+                path,
+                format!("a second demonstration named `{name}`; DMPs are named after their files"),
+            ));
+        }
+        let learned = learner
+            .learn(stroke)
+            .map_err(|e| CliError::in_file(path, e))?;
+        rows.push((name.clone(), stroke.len(), learned.fit));
+        dmps.push((name, learned.dmp));
+    }
+    let name = args.name.clone().unwrap_or_else(|| {
+        args.out
+            .file_stem()
+            .map_or_else(|| "dmp".into(), |s| s.to_string_lossy().into_owned())
+    });
+    let set =
+        DmpSet::new(name, args.precision, dmps).map_err(|e| CliError::input(e.to_string()))?;
+    write_atomic(&args.out, set.to_ron().as_bytes())?;
+    let width = rows.iter().map(|r| r.0.len()).max().unwrap_or(4).max(4);
+    outln!(
+        "{:<width$}  samples  max error  rms error  (% of the chord)",
+        "name"
+    );
+    for (name, samples, fit) in &rows {
+        outln!(
+            "{name:<width$}  {samples:>7}  {:>8.3} %  {:>7.3} %",
+            100.0 * fit.max,
+            100.0 * fit.rms
+        );
+    }
+    out!(
+        "set `{}`: {} DMPs, {} basis functions, method {}, precision {} -> {}\n",
+        set.name(),
+        set.len(),
+        args.basis,
+        args.method,
+        args.precision,
+        display(&args.out)
+    );
+    Ok(())
+}
