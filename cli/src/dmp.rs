@@ -50,6 +50,10 @@ pub struct LearnArgs {
     /// The set's precision (brush width as a fraction of the drawing area).
     #[arg(long, default_value_t = primitives_dmp::DEFAULT_PRECISION, value_name = "P")]
     pub precision: f64,
+    /// Leaves out (with a warning) demonstrations whose start and end nearly coincide, instead of
+    /// stopping at the first.
+    #[arg(long)]
+    pub skip_closed: bool,
     /// The set's name [default: the output file's stem].
     #[arg(long)]
     pub name: Option<String>,
@@ -105,11 +109,18 @@ fn learn(args: &LearnArgs) -> CliResult {
                 format!("a second demonstration named `{name}`; DMPs are named after their files"),
             ));
         }
-        let learned = learner
-            .learn(stroke)
-            .map_err(|e| CliError::in_file(path, e))?;
+        let learned = match learner.learn(stroke) {
+            Err(e @ primitives_dmp::Error::NoChord { .. }) if args.skip_closed => {
+                eprintln!("decomp: skipping {}: {e}", display(path));
+                continue;
+            }
+            other => other.map_err(|e| CliError::in_file(path, e))?,
+        };
         rows.push((name.clone(), stroke.len(), learned.fit));
         dmps.push((name, learned.dmp));
+    }
+    if dmps.is_empty() {
+        return Err(CliError::input("no demonstration could be learned"));
     }
     let name = args.name.clone().unwrap_or_else(|| {
         args.out

@@ -169,6 +169,9 @@ pub struct LearnOptions {
     /// Standard deviation, normalised time, of the Gaussian smoothing applied before
     /// differentiating for `Ridge` and `Lwr`; default 0.002 (two grid steps of the default grid).
     pub smoothing: f64,
+    /// Whether identical samples at the start and end (the demonstrator at rest) are part of the
+    /// movement; default false: the DMP learns the movement between them.
+    pub keep_rest: bool,
 }
 
 impl Default for LearnOptions {
@@ -178,6 +181,7 @@ impl Default for LearnOptions {
             regularization: None,
             start_velocity: true,
             smoothing: 0.002,
+            keep_rest: false,
         }
     }
 }
@@ -210,7 +214,8 @@ enum Solver {
 ///
 /// A demonstration is mapped to its chord frame ([`demonstration_frame`]); identical samples at
 /// its start and end (the demonstrator at rest) are not part of the movement, which runs from the
-/// last repeat of the first sample to the first repeat of the last. That movement is put in
+/// last repeat of the first sample to the first repeat of the last (unless
+/// [`LearnOptions::keep_rest`]). That movement is put in
 /// normalised time s in [0, 1] (by its time stamps, else uniformly) and resampled on the grid
 /// s_k = k / steps by a not-a-knot cubic spline ([`CubicSpline`]).
 ///
@@ -349,8 +354,14 @@ impl Learner {
         let n = pts.len();
         // The movement runs from the last repeat of the first sample to the first repeat of the
         // last: identical samples at the ends are the demonstrator at rest, not moving.
-        let first = pts.iter().take_while(|p| **p == pts[0]).count() - 1;
-        let last = n - pts.iter().rev().take_while(|p| **p == pts[n - 1]).count();
+        let (first, last) = if self.options.keep_rest {
+            (0, n - 1)
+        } else {
+            (
+                pts.iter().take_while(|p| **p == pts[0]).count() - 1,
+                n - pts.iter().rev().take_while(|p| **p == pts[n - 1]).count(),
+            )
+        };
         let (t0, t1) = (demonstration.time(first), demonstration.time(last));
         let s: Vec<f64> = (0..n)
             .map(|k| ((demonstration.time(k) - t0) / (t1 - t0)).clamp(0.0, 1.0))

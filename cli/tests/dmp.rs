@@ -1,0 +1,148 @@
+//! `decomp dmp learn` and DMP set files wherever a set is accepted.
+
+mod common;
+
+use common::{decomp, fixture, scratch, stderr, stdout};
+
+#[test]
+fn learned_set_decomposes_its_own_letter() {
+    let dir = scratch("dmp-learn");
+    let out = dir.join("letters.ron");
+    let letters: Vec<String> = ["S", "C", "N", "W"]
+        .iter()
+        .map(|l| fixture(&format!("pbdlib/{l}_demo01.csv")))
+        .collect();
+    let mut args = vec!["dmp", "learn"];
+    args.extend(letters.iter().map(String::as_str));
+    args.extend(["--out", out.to_str().unwrap(), "--basis", "30"]);
+    let o = decomp(&args);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let table = stdout(&o);
+    for name in ["S_demo01", "C_demo01", "N_demo01", "W_demo01"] {
+        assert!(table.contains(name), "{table}");
+    }
+    assert!(table.contains("4 DMPs"), "{table}");
+    let text = std::fs::read_to_string(&out).unwrap();
+    assert!(text.starts_with("DmpSet("), "{text}");
+
+    // The set loads wherever a set is accepted: a letter it learned reads as that one DMP.
+    let o = decomp(&[
+        "decompose",
+        &letters[1],
+        "--set",
+        out.to_str().unwrap(),
+        "--format",
+        "json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let r: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    assert_eq!(r["set"], "letters");
+    let segments = r["segments"].as_array().unwrap();
+    assert_eq!(segments.len(), 1, "{r}");
+    assert_eq!(segments[0]["primitive"], "C_demo01");
+
+    // `sets sample` prints it in the chord frame; `sets show` describes and draws it.
+    let o = decomp(&["sets", "sample", out.to_str().unwrap(), "--samples", "5"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let sampled: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let points = sampled["primitives"][0]["points"].as_array().unwrap();
+    assert_eq!(points.len(), 5);
+    assert_eq!(points[0], serde_json::json!([0.0, 0.0]));
+    assert_eq!(points[4], serde_json::json!([1.0, 0.0]));
+    let svg = dir.join("letters.svg");
+    let o = decomp(&[
+        "sets",
+        "show",
+        out.to_str().unwrap(),
+        "--svg",
+        svg.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let (paths, inked) = common::inspect_svg(
+        &std::fs::read_to_string(&svg).unwrap(),
+        common::SEGMENT_WIDTH,
+    );
+    assert_eq!(paths, 4);
+    assert!(inked > 100);
+}
+
+#[test]
+fn an_imitating_set_file_resolves_the_set_it_names() {
+    let dir = scratch("dmp-imitate");
+    let file = dir.join("seven.ron");
+    std::fs::write(
+        &file,
+        "// the 7-set as DMPs\nDmpSet(name: \"seven\", source: Imitate(set: \"minjerk-7\", basis: 20))\n",
+    )
+    .unwrap();
+    let o = decomp(&["sets", "show", file.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(
+        stdout(&o).starts_with("seven: 7 primitives, precision 0.05"),
+        "{}",
+        stdout(&o)
+    );
+    // A file that imitates itself is stopped, with the file named.
+    std::fs::write(&file, "DmpSet(source: Imitate(set: \"seven.ron\"))").unwrap();
+    let o = decomp(&["sets", "show", file.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("more than 8 files deep"),
+        "{}",
+        stderr(&o)
+    );
+}
+
+#[test]
+fn bad_demonstrations_and_files_exit_2_and_write_nothing() {
+    let dir = scratch("dmp-bad");
+    let out = dir.join("set.ron");
+    let out_s = out.to_str().unwrap();
+    // A closed stroke (the UCI "o" nearly closes; a circle closes exactly).
+    let circle = dir.join("circle.csv");
+    let mut text = String::from("x,y\n");
+    for k in 0..=64 {
+        let a = std::f64::consts::TAU * k as f64 / 64.0;
+        text += &format!("{},{}\n", a.cos(), a.sin());
+    }
+    std::fs::write(&circle, &text).unwrap();
+    let two = dir.join("two.csv");
+    std::fs::write(&two, "x,y\n0,0\n1,1\n2,0\n\n5,5\n6,6\n").unwrap();
+    let letter = fixture("pbdlib/S_demo01.csv");
+    for (args, needle) in [
+        (vec![circle.to_str().unwrap()], "circle.csv: start and end"),
+        (vec![two.to_str().unwrap()], "two.csv: has 2 strokes"),
+        (
+            vec![letter.as_str(), letter.as_str()],
+            "a second demonstration named `S_demo01`",
+        ),
+        (
+            vec![letter.as_str(), "--basis", "1"],
+            "--basis must be 2 to 500",
+        ),
+        (vec![letter.as_str(), "--precision", "0"], "--precision"),
+        (vec!["missing.csv"], "missing.csv"),
+    ] {
+        let mut all = vec!["dmp", "learn"];
+        all.extend(args);
+        all.extend(["--out", out_s]);
+        let o = decomp(&all);
+        assert_eq!(o.status.code(), Some(2), "{all:?}: {}", stderr(&o));
+        assert!(stderr(&o).contains(needle), "{all:?}: {}", stderr(&o));
+        assert!(!out.exists(), "{all:?} wrote {out_s}");
+    }
+    // A broken set file is reported with its line and column.
+    let bad = dir.join("bad.ron");
+    std::fs::write(
+        &bad,
+        "DmpSet(\n  precision: 0.02,\n  source: Weights(primitives: 3),\n)",
+    )
+    .unwrap();
+    let o = decomp(&["decompose", &letter, "--set", bad.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("bad.ron: line 3, column"),
+        "{}",
+        stderr(&o)
+    );
+}
