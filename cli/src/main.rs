@@ -44,6 +44,9 @@ use io::{out, outln};
 Exit codes: 0 success, 1 runtime failure, 2 bad input or usage."
 )]
 struct Cli {
+    /// Lets set files load plugin libraries, which run code of their own (docs/sets.md).
+    #[arg(long, global = true)]
+    allow_plugins: bool,
     #[command(subcommand)]
     command: Command,
 }
@@ -133,6 +136,9 @@ impl GalleryArgs {
 }
 
 fn run(cli: Cli) -> CliResult {
+    if cli.allow_plugins {
+        sets::allow_plugins();
+    }
     match cli.command {
         Command::Decompose(args) => decompose::run(&args),
         Command::Batch(args) => batch::run(&args),

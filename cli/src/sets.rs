@@ -1,102 +1,67 @@
 //! Choosing primitive sets by name or file, and the `sets` commands.
 
-use std::path::Path;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 use decomp_core::PrimitiveSource;
-use primitives_dmp::DmpSetSpec;
-use primitives_minjerk::{BUILTIN, MinJerkSet};
+use primitives_learned::{BUILTIN_NAMES, Error, Registry};
 use serde::Serialize;
 
 use crate::error::{CliError, CliResult};
-use crate::io::read_text;
 
 /// A primitive set chosen on the command line.
-pub type BoxedSet = Box<dyn PrimitiveSource + Send + Sync>;
+pub type BoxedSet = primitives_learned::BoxedSet;
 
-/// How deep set files may imitate each other (a file imitating itself would never end).
-const MAX_NESTING: usize = 8;
+/// Whether the user passed `--allow-plugins`.
+static ALLOW_PLUGINS: AtomicBool = AtomicBool::new(false);
 
-/// A built-in set by name, or a set described in a RON file: a minimum-jerk description
-/// (`MinJerkSpec(...)` or unnamed) or a DMP set (`DmpSet(...)`), told apart by the top-level name.
+/// Lets set files load plugins from now on (the `--allow-plugins` flag).
+pub fn allow_plugins() {
+    ALLOW_PLUGINS.store(true, Ordering::Relaxed);
+}
+
+/// A built-in set by name, or a set described in a RON file of any kind (the one format of
+/// `docs/sets.md`, or `MinJerkSpec(...)` and `DmpSet(...)` files), through the registry of
+/// `primitives-learned`.
 pub fn resolve(name_or_path: &str) -> CliResult<BoxedSet> {
-    resolve_at(name_or_path, Path::new(""), 0)
-}
-
-/// [`resolve`] for a name written in a set file in `base`, `depth` files deep.
-fn resolve_at(name_or_path: &str, base: &Path, depth: usize) -> CliResult<BoxedSet> {
-    if let Ok(set) = primitives_minjerk::builtin(name_or_path) {
-        return Ok(Box::new(set));
-    }
-    let path = base.join(name_or_path);
-    if !path.exists() {
-        let names: Vec<&str> = BUILTIN.iter().map(|(n, _)| *n).collect();
-        return Err(CliError::input(format!(
-            "no primitive set `{name_or_path}`: neither a built-in set nor a file"
-        ))
-        .hint(format!(
-            "built-in sets: {}; or give the path of a .ron file",
-            names.join(", ")
-        )));
-    }
-    let text = read_text(&path)?;
-    if top_level_name(&text) == Some("DmpSet") {
-        if depth >= MAX_NESTING {
-            return Err(CliError::in_file(
-                &path,
-                format!("sets imitate each other more than {MAX_NESTING} files deep (a cycle?)"),
-            ));
-        }
-        let dir = path.parent().unwrap_or(Path::new("")).to_path_buf();
-        let imitate = |name: &str, folder: &Path| {
-            resolve_at(name, folder, depth + 1).map_err(|e| e.to_string())
-        };
-        let set = DmpSetSpec::from_ron_str(&text)
-            .and_then(|spec| spec.build(&dir, Some(&imitate)))
-            .map_err(|e| CliError::in_file(&path, e))?;
-        return Ok(Box::new(set));
-    }
-    let set = MinJerkSet::from_ron_str(&text).map_err(|e| CliError::in_file(&path, e))?;
-    Ok(Box::new(set))
-}
-
-/// The name before the first `(` of a RON text (`MinJerkSpec`, `DmpSet`), after a byte-order
-/// mark, white space, comments and `#![...]` attributes; `None` for an unnamed struct.
-pub fn top_level_name(text: &str) -> Option<&str> {
-    let mut rest = text.strip_prefix('\u{feff}').unwrap_or(text);
-    loop {
-        rest = rest.trim_start();
-        if let Some(r) = rest.strip_prefix("//") {
-            rest = r.split_once('\n').map_or("", |(_, r)| r);
-        } else if let Some(r) = rest.strip_prefix("/*") {
-            rest = r.split_once("*/").map_or("", |(_, r)| r);
-        } else if let Some(r) = rest.strip_prefix("#!") {
-            rest = r.split_once(']').map_or("", |(_, r)| r);
-        } else {
-            break;
-        }
-    }
-    let end = rest
-        .find(|c: char| !(c.is_ascii_alphanumeric() || c == '_'))
-        .unwrap_or(rest.len());
-    let (name, after) = rest.split_at(end);
-    (!name.is_empty() && after.trim_start().starts_with('(')).then_some(name)
+    Registry::new()
+        .allow_plugins(ALLOW_PLUGINS.load(Ordering::Relaxed))
+        .resolve(name_or_path)
+        .map_err(|e| {
+            let hint = match &e {
+                Error::UnknownSet { builtins, .. } => Some(format!(
+                    "built-in sets: {builtins}; or give the path of a .ron file"
+                )),
+                Error::InFile { source, .. } if matches!(**source, Error::Plugin { .. }) => Some(
+                    "plugins run code of their own: pass --allow-plugins only for libraries you \
+                     trust"
+                        .to_string(),
+                ),
+                _ => None,
+            };
+            let error = CliError::input(e.to_string());
+            match hint {
+                Some(h) => error.hint(h),
+                None => error,
+            }
+        })
 }
 
 /// `decomp sets list`: one line per built-in set.
 pub fn list() -> CliResult<String> {
     let mut out = String::new();
-    for (name, _) in BUILTIN {
+    for name in BUILTIN_NAMES {
         let set = resolve(name)?;
         out += &format!(
-            "{:<12} {:>3} primitives  precision {:<6} {}D\n",
+            "{:<14} {:>3} primitives  precision {:<6} {}D\n",
             name,
             set.len(),
             set.precision(),
             set.dim()
         );
     }
-    out += "Any other set: give the path of a RON file - a minimum-jerk set (see \
-            primitives-minjerk/sets/*.ron) or a DMP set (DmpSet(...), e.g. from `decomp dmp learn`).\n";
+    out += "Any other set: give the path of a RON file (docs/sets.md; examples in sets/): \
+            minimum-jerk, DMP (e.g. from `decomp dmp learn`), sampled from data, or a plugin \
+            (with --allow-plugins).\n";
     Ok(out)
 }
 
@@ -154,24 +119,4 @@ pub fn sample(set: &dyn PrimitiveSource, samples: usize) -> CliResult<String> {
     serde_json::to_string_pretty(&out)
         .map(|s| s + "\n")
         .map_err(|e| CliError::runtime(e.to_string()))
-}
-
-#[cfg(test)]
-mod tests {
-    use super::top_level_name;
-
-    #[test]
-    fn top_level_names() {
-        assert_eq!(top_level_name("DmpSet(name: \"x\")"), Some("DmpSet"));
-        assert_eq!(
-            top_level_name(
-                "\u{feff}// a set\n/* more */\n#![enable(implicit_some)]\n MinJerkSpec ("
-            ),
-            Some("MinJerkSpec")
-        );
-        assert_eq!(top_level_name("(name: \"x\")"), None);
-        assert_eq!(top_level_name("DmpSet"), None);
-        assert_eq!(top_level_name(""), None);
-        assert_eq!(top_level_name("/* never closed"), None);
-    }
 }

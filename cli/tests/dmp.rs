@@ -86,11 +86,7 @@ fn an_imitating_set_file_resolves_the_set_it_names() {
     std::fs::write(&file, "DmpSet(source: Imitate(set: \"seven.ron\"))").unwrap();
     let o = decomp(&["sets", "show", file.to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(2));
-    assert!(
-        stderr(&o).contains("more than 8 files deep"),
-        "{}",
-        stderr(&o)
-    );
+    assert!(stderr(&o).contains("more than 8 deep"), "{}", stderr(&o));
 }
 
 #[test]

@@ -61,6 +61,38 @@ impl ChordFrame {
         })
     }
 
+    /// The chord frame of a curve given by points: from its first point to its last, `None` when
+    /// they coincide. In 3D the roll turns e_y towards the point farthest from the chord line, so
+    /// that the curve's chord-frame shape does not depend on how the curve was turned (a straight
+    /// curve keeps [`ChordFrame::between`]'s roll).
+    ///
+    /// ```
+    /// use decomp_core::{ChordFrame, Vec3};
+    /// let pts = [Vec3::zeros(), Vec3::new(1.0, 0.0, 2.0), Vec3::new(2.0, 0.0, 0.0)];
+    /// let f = ChordFrame::of_curve(3, &pts).unwrap();
+    /// assert!((f.to_chord(pts[1]) - Vec3::new(0.5, 1.0, 0.0)).norm() < 1e-12);
+    /// ```
+    pub fn of_curve(dim: usize, points: &[Vec3]) -> Option<Self> {
+        let (a, b) = (*points.first()?, *points.last()?);
+        let frame = Self::between(dim, a, b)?;
+        if dim == 2 {
+            return Some(frame);
+        }
+        let e1 = frame.rotation.column(0).into_owned();
+        let far = points
+            .iter()
+            .map(|p| {
+                let d = p - a;
+                d - e1 * e1.dot(&d)
+            })
+            .max_by(|u, v| u.norm_squared().total_cmp(&v.norm_squared()))?;
+        if far.norm() <= 1e-9 * frame.scale {
+            return Some(frame);
+        }
+        let (e2, e3) = (frame.rotation.column(1), frame.rotation.column(2));
+        Some(frame.rolled(far.dot(&e3).atan2(far.dot(&e2))))
+    }
+
     /// This frame turned by `angle` radians about its chord (3D roll; right-handed about e_x).
     pub fn rolled(mut self, angle: f64) -> Self {
         let (s, c) = angle.sin_cos();

@@ -86,9 +86,9 @@ impl FromStr for Method {
 }
 
 /// The chord frame of a demonstration: the similarity sending its first sample to 0 and its last
-/// to e_x. In 3D the roll about the chord turns e_y towards the sample farthest from the chord
-/// line (a straight demonstration keeps [`ChordFrame::between`]'s roll), so that the learned
-/// shape does not depend on how the demonstration was turned.
+/// to e_x ([`ChordFrame::of_curve`]: in 3D the roll about the chord turns e_y towards the sample
+/// farthest from the chord line, so that the learned shape does not depend on how the
+/// demonstration was turned).
 ///
 /// Fails with [`Error::NoChord`] when the chord is shorter than [`MIN_CHORD_FRACTION`] of the
 /// extent.
@@ -111,25 +111,7 @@ pub fn demonstration_frame(trajectory: &Trajectory) -> Result<ChordFrame> {
     if chord < MIN_CHORD_FRACTION * extent || chord == 0.0 {
         return Err(no_chord);
     }
-    let frame = ChordFrame::between(trajectory.dim(), a, b).ok_or(no_chord)?;
-    if trajectory.dim() == 2 {
-        return Ok(frame);
-    }
-    let e1 = (b - a) / chord;
-    let off = |p: &Vec3| {
-        let d = p - a;
-        d - e1 * e1.dot(&d)
-    };
-    let far = pts
-        .iter()
-        .map(off)
-        .max_by(|u, v| u.norm_squared().total_cmp(&v.norm_squared()))
-        .unwrap_or_else(Vec3::zeros);
-    if far.norm() <= 1e-9 * chord {
-        return Ok(frame);
-    }
-    let (e2, e3) = (frame.rotation.column(1), frame.rotation.column(2));
-    Ok(frame.rolled(far.dot(&e3).atan2(far.dot(&e2))))
+    ChordFrame::of_curve(trajectory.dim(), pts).ok_or(no_chord)
 }
 
 /// How well a learned DMP reproduces its demonstration: distances between the demonstration's
