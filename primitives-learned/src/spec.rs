@@ -134,7 +134,8 @@ impl<'de> Deserialize<'de> for Point {
 
 impl<'de> Deserialize<'de> for Points {
     fn deserialize<D: Deserializer<'de>>(d: D) -> std::result::Result<Self, D::Error> {
-        let raw = Vec::<Point>::deserialize(d)?;
+        let raw =
+            Vec::<Point>::deserialize(d).map_err(|e| de::Error::custom(format!("points: {e}")))?;
         let dim = raw.first().map_or(2, |p| p.0.len());
         if dim != 2 && dim != 3 {
             return Err(de::Error::custom(format!(
@@ -172,7 +173,7 @@ fn plain<'de, D: Deserializer<'de>, T: Deserialize<'de>>(
 }
 
 fn positive<'de, D: Deserializer<'de>>(d: D) -> std::result::Result<Option<f64>, D::Error> {
-    let v = f64::deserialize(d)?;
+    let v = f64::deserialize(d).map_err(|e| de::Error::custom(format!("precision: {e}")))?;
     if v.is_finite() && v > 0.0 {
         Ok(Some(v))
     } else {

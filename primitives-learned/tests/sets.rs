@@ -1,0 +1,188 @@
+//! The one RON format: every source kind, the issue's literal sampled form, every error with its
+//! line and column, and every file of the repository's `sets/` folder.
+
+use std::path::Path;
+
+use decomp_core::{PrimitiveSource, Vec3};
+use primitives_learned::{Error, Registry, SetSpec, load};
+
+fn build(text: &str) -> primitives_learned::Result<primitives_learned::BoxedSet> {
+    Registry::new().from_ron_str(text, Path::new("."))
+}
+
+#[test]
+fn the_literal_sampled_form_loads() {
+    let set = build(
+        r#"(
+    name: "arcs",
+    precision: 0.025,
+    source: Sampled(
+        primitives: [
+            (name: "arc-a", points: [(0.0, 0.0), (0.25, 0.1), (0.5, 0.13), (0.75, 0.1), (1.0, 0.0)]),
+        ],
+    ),
+)"#,
+    )
+    .unwrap();
+    assert_eq!((set.name(), set.precision(), set.len()), ("arcs", 0.025, 1));
+    // The spline passes through the points (here already from (0, 0) to (1, 0)).
+    assert!((set.eval(0, 0.5) - Vec3::new(0.5, 0.13, 0.0)).norm() < 1e-12);
+    assert!((set.eval(0, 0.25) - Vec3::new(0.25, 0.1, 0.0)).norm() < 1e-12);
+    set.validate().unwrap();
+}
+
+#[test]
+fn every_source_kind_builds() {
+    let minjerk = build(
+        "(name: \"m\", precision: 0.04, mirror: true, source: MinJerk(via_points: [(x: 0.5, y: 0.2)], grid: (x: [0.3], y: [0.1, -0.1])))",
+    )
+    .unwrap();
+    assert_eq!(
+        (minjerk.len(), minjerk.allows_mirror(), minjerk.precision()),
+        (4, true, 0.04)
+    );
+    // A minimum-jerk set in the new format is the same set as in the old one.
+    let old = primitives_minjerk::MinJerkSet::from_ron_str(
+        "MinJerkSpec(name: \"m\", precision: 0.04, mirror: true, via_points: [(x: 0.5, y: 0.2)], grid: Some((x: [0.3], y: [0.1, -0.1])))",
+    )
+    .unwrap();
+    assert_eq!(minjerk.sample(2, 50), old.sample(2, 50));
+    let dmp = build("(source: Dmp(Imitate(set: \"minjerk-7\", basis: 20)))").unwrap();
+    assert_eq!(
+        (dmp.name(), dmp.len(), dmp.precision()),
+        ("dmp-minjerk-7", 7, 0.05)
+    );
+    assert!((dmp.eval(3, 0.5) - load("minjerk-7").unwrap().eval(3, 0.5)).norm() < 1e-3);
+    // Integers are numbers too.
+    let ints = build(
+        "(name: \"i\", source: Sampled(primitives: [(name: \"h\", points: [(0, 0), (1, 1), (2, 1), (3, 0)])]))",
+    )
+    .unwrap();
+    assert!((ints.eval(0, 1.0 / 3.0) - Vec3::new(1.0 / 3.0, 1.0 / 3.0, 0.0)).norm() < 1e-12);
+    let three_d = build(
+        "(name: \"s3\", source: Sampled(primitives: [(name: \"h\", points: [(0.0, 0.0, 0.0), (1.0, 1.0, 1.0), (2.0, 1.0, 0.5), (3.0, 0.0, 0.0)])]))",
+    )
+    .unwrap();
+    assert_eq!(three_d.dim(), 3);
+    three_d.validate().unwrap();
+    // Old files keep loading: unnamed and named minimum-jerk descriptions, DMP sets.
+    assert_eq!(
+        build("(name: \"o\", precision: 0.1, via_points: [(x: 0.5, y: 0.2)])")
+            .unwrap()
+            .len(),
+        2
+    );
+    assert_eq!(
+        build("DmpSet(source: Imitate(set: \"minjerk-7\", basis: 10))")
+            .unwrap()
+            .len(),
+        7
+    );
+}
+
+#[test]
+fn bad_values_name_line_column_and_field() {
+    let pts = "[(0.0, 0.0), (0.3, 0.2), (0.6, 0.2), (1.0, 0.0)]";
+    let cases = [
+        (format!("(name: \"x\",\n precision: -0.5,\n source: Sampled(primitives: []))"), 2, "precision"),
+        (format!("(name: \"x\",\n colour: 3,\n source: Sampled(primitives: []))"), 2, "colour"),
+        (format!("(name: \"x\",\n precision: \"big\",\n source: MinJerk())"), 2, "precision"),
+        (
+            "(source: Sampled(primitives: [\n(name: \"a\", points: [(0.0, 0.0), (1.0, 0.0), (2.0, 0.0)])]))".to_string(),
+            2,
+            "at least 4 points",
+        ),
+        (
+            "(source: Sampled(primitives: [\n(name: \"a\", points: [(0.0, 0.0), (1.0, NaN), (2.0, 0.0), (3.0, 0.0)])]))".to_string(),
+            2,
+            "not finite",
+        ),
+        (
+            "(source: Sampled(primitives: [\n(name: \"a\", points: [(0.0, 0.0), (1.0, 1.0), (2.0, 0.0), (0.0, 0.0)])]))".to_string(),
+            2,
+            "start and end coincide",
+        ),
+        (
+            format!("(source: Sampled(primitives: [(name: \"a\", points: {pts}),\n(name: \"a\", points: {pts})]))"),
+            2,
+            "two primitives are called `a`",
+        ),
+        (
+            "(source: Sampled(primitives: [(name: \"a\",\n points: [(0.0, 0.0), (1.0, 1.0, 1.0), (2.0, 0.0), (3.0, 0.0)])]))".to_string(),
+            2,
+            "point 1 has 3 coordinates",
+        ),
+        ("(source: Teleport())".to_string(), 1, "Teleport"),
+        ("(source: MinJerk(via_points: [(x: 0.5)]\n))".to_string(), 1, "y"),
+    ];
+    for (text, line, needle) in cases {
+        match SetSpec::from_ron_str(&text) {
+            Err(Error::Ron {
+                line: l,
+                column,
+                message,
+            }) => {
+                assert_eq!(l, line, "{text}: {message}");
+                assert!(column >= 1);
+                assert!(message.contains(needle), "{text}: {message}");
+            }
+            other => panic!("{text}: {other:?}"),
+        }
+    }
+    // In a file, the error names the file too.
+    let dir = std::env::temp_dir().join(format!("decomp-learned-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("bad.ron");
+    std::fs::write(
+        &file,
+        "(name: \"x\",\n precision: 0.0,\n source: MinJerk())",
+    )
+    .unwrap();
+    let e = Registry::new().load_file(&file).err().unwrap().to_string();
+    assert!(e.contains("bad.ron: line 2, column"), "{e}");
+    // A CSV primitive that is missing is named.
+    std::fs::write(
+        &file,
+        "(source: Sampled(primitives: [(name: \"a\", file: \"nope.csv\")]))",
+    )
+    .unwrap();
+    let e = Registry::new().load_file(&file).err().unwrap().to_string();
+    assert!(e.contains("nope.csv"), "{e}");
+    // A description with no name is named after its file.
+    std::fs::write(&file, "(source: MinJerk())").unwrap();
+    assert_eq!(Registry::new().load_file(&file).unwrap().name(), "bad");
+}
+
+/// Every file in the repository's `sets/` folder loads; the plugin example is refused unless
+/// plugins are allowed.
+#[test]
+fn every_file_in_sets_loads() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../sets");
+    let mut n = 0;
+    for entry in std::fs::read_dir(&dir).unwrap() {
+        let path = entry.unwrap().path();
+        if path.extension().is_none_or(|e| e != "ron") {
+            continue;
+        }
+        n += 1;
+        match Registry::new().load_file(&path) {
+            Ok(set) => set.validate().unwrap(),
+            Err(Error::InFile { source, .. }) if matches!(*source, Error::Plugin { .. }) => {
+                assert!(std::fs::read_to_string(&path).unwrap().contains("Plugin("));
+            }
+            Err(e) => panic!("{}: {e}", path.display()),
+        }
+    }
+    assert!(n >= 6, "{n} files");
+}
+
+#[test]
+fn built_in_names_resolve_through_the_registry() {
+    for name in primitives_learned::BUILTIN_NAMES {
+        let set = load(name).unwrap();
+        assert_eq!(set.name(), name);
+        set.validate().unwrap();
+    }
+    let e = load("nope").err().unwrap();
+    assert!(matches!(e, Error::UnknownSet { .. }), "{e}");
+}
