@@ -84,9 +84,9 @@ fn every_source_kind_builds() {
 fn bad_values_name_line_column_and_field() {
     let pts = "[(0.0, 0.0), (0.3, 0.2), (0.6, 0.2), (1.0, 0.0)]";
     let cases = [
-        (format!("(name: \"x\",\n precision: -0.5,\n source: Sampled(primitives: []))"), 2, "precision"),
-        (format!("(name: \"x\",\n colour: 3,\n source: Sampled(primitives: []))"), 2, "colour"),
-        (format!("(name: \"x\",\n precision: \"big\",\n source: MinJerk())"), 2, "precision"),
+        ("(name: \"x\",\n precision: -0.5,\n source: Sampled(primitives: []))".to_string(), 2, "precision"),
+        ("(name: \"x\",\n colour: 3,\n source: Sampled(primitives: []))".to_string(), 2, "colour"),
+        ("(name: \"x\",\n precision: \"big\",\n source: MinJerk())".to_string(), 2, "precision"),
         (
             "(source: Sampled(primitives: [\n(name: \"a\", points: [(0.0, 0.0), (1.0, 0.0), (2.0, 0.0)])]))".to_string(),
             2,
