@@ -303,3 +303,79 @@ macro_rules! export_set {
         }
     };
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    struct Boom;
+    impl PrimitiveSource for Boom {
+        fn name(&self) -> &str {
+            "boom"
+        }
+        fn precision(&self) -> f64 {
+            0.1
+        }
+        fn len(&self) -> usize {
+            1
+        }
+        fn primitive_name(&self, _: usize) -> &str {
+            "b"
+        }
+        fn eval_into(&self, _: usize, _: &[f64], _: &mut [Vec3]) {
+            panic!("evaluation panics");
+        }
+    }
+
+    #[test]
+    fn panics_become_status_codes_and_errors() {
+        let quiet = std::panic::take_hook();
+        std::panic::set_hook(Box::new(|_| {}));
+        // SAFETY: a null config of length 0 is allowed; the table is destroyed once.
+        unsafe {
+            let t = create(std::ptr::null(), 0, |_| Ok::<_, String>(Boom));
+            let table = &*t;
+            assert_eq!(
+                (table.abi_version, table.len, table.dim),
+                (ABI_VERSION, 1, 2)
+            );
+            assert!(table.error.is_null());
+            assert_eq!(read_str(table.name), Some("boom"));
+            assert_eq!(read_str(*table.primitive_names), Some("b"));
+            let eval = table.eval.unwrap();
+            let s = [0.5];
+            let mut out = [0.0; 3];
+            assert_eq!(
+                eval(table.state, 0, s.as_ptr(), 1, out.as_mut_ptr()),
+                STATUS_PANIC
+            );
+            assert_eq!(
+                eval(table.state, 7, s.as_ptr(), 1, out.as_mut_ptr()),
+                STATUS_BAD_INDEX
+            );
+            assert_eq!(
+                eval(table.state, 0, std::ptr::null(), 1, out.as_mut_ptr()),
+                STATUS_NULL
+            );
+            (table.destroy.unwrap())(t);
+
+            let t = create(std::ptr::null(), 0, |_| -> Result<Boom, String> {
+                panic!("no")
+            });
+            assert_eq!(
+                read_str((*t).error),
+                Some("the plugin's constructor panicked")
+            );
+            ((*t).destroy.unwrap())(t);
+            let config = "bad";
+            let t = create(
+                config.as_ptr().cast(),
+                config.len(),
+                |c| -> Result<Boom, String> { Err(format!("cannot use `{c}`")) },
+            );
+            assert_eq!(read_str((*t).error), Some("cannot use `bad`"));
+            ((*t).destroy.unwrap())(t);
+        }
+        std::panic::set_hook(quiet);
+    }
+}

@@ -145,7 +145,7 @@ impl Registry {
             _ => {}
         }
         match SetSpec::from_ron_str(text) {
-            Ok(spec) => self.build(&spec, base, default_name, depth),
+            Ok(spec) => self.build_at(&spec, base, default_name, depth),
             // An unnamed description without a source is the older minimum-jerk form.
             Err(e) if !text.contains("source") => match MinJerkSet::from_ron_str(text) {
                 Ok(set) => Ok(Box::new(set)),
@@ -168,8 +168,13 @@ impl Registry {
         Ok(spec.build(base, Some(&resolve))?)
     }
 
-    /// Builds a parsed description.
-    pub fn build(
+    /// Builds a parsed description; files it names are found relative to `base`, and a set without
+    /// a name is called `default_name`.
+    pub fn build(&self, spec: &SetSpec, base: &Path, default_name: &str) -> Result<BoxedSet> {
+        self.build_at(spec, base, default_name, 0)
+    }
+
+    fn build_at(
         &self,
         spec: &SetSpec,
         base: &Path,

@@ -3,8 +3,9 @@
 use decomp_core::Vec3;
 use primitives_dmp::DmpSource;
 use primitives_minjerk::{ViaGrid, ViaPoint};
-use serde::Deserialize;
 use serde::de::{self, Deserializer, SeqAccess, Visitor};
+use serde::ser::{SerializeSeq, SerializeTuple, Serializer};
+use serde::{Deserialize, Serialize};
 
 use crate::sampled::check_points;
 use crate::{Error, Result};
@@ -27,24 +28,39 @@ pub const DEFAULT_PRECISION: f64 = 0.025;
 /// `source` is one of `MinJerk(...)`, `Dmp(...)`, `Sampled(...)`, `Plugin(...)` ([`Source`];
 /// `docs/sets.md` has an example of each). The top-level name `Set` may be written or left out.
 /// Unknown fields, wrong types and bad values are errors with line, column and the field.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
 #[serde(rename = "Set", deny_unknown_fields)]
 pub struct SetSpec {
     /// The set's name.
-    #[serde(default, deserialize_with = "plain")]
+    #[serde(
+        default,
+        deserialize_with = "plain",
+        serialize_with = "bare",
+        skip_serializing_if = "Option::is_none"
+    )]
     pub name: Option<String>,
     /// Brush width as a fraction of the drawing area's shortest side (Section II-B).
-    #[serde(default, deserialize_with = "positive")]
+    #[serde(
+        default,
+        deserialize_with = "positive",
+        serialize_with = "bare",
+        skip_serializing_if = "Option::is_none"
+    )]
     pub precision: Option<f64>,
     /// Whether mirror images about the chord are members too.
-    #[serde(default, deserialize_with = "plain")]
+    #[serde(
+        default,
+        deserialize_with = "plain",
+        serialize_with = "bare",
+        skip_serializing_if = "Option::is_none"
+    )]
     pub mirror: Option<bool>,
     /// Where the primitives come from.
     pub source: Source,
 }
 
 /// Where a [`SetSpec`]'s primitives come from.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub enum Source {
     /// Minimum-jerk via-point curves (the paper's Appendix A; `primitives-minjerk`).
@@ -56,7 +72,12 @@ pub enum Source {
         #[serde(default)]
         via_points: Vec<ViaPoint>,
         /// A grid of via-points `(x: [...], y: [...][, t: 0.5])`, every combination.
-        #[serde(default, deserialize_with = "plain")]
+        #[serde(
+            default,
+            deserialize_with = "plain",
+            serialize_with = "bare",
+            skip_serializing_if = "Option::is_none"
+        )]
         grid: Option<ViaGrid>,
     },
     /// Dynamic Movement Primitives (`primitives-dmp`): `Weights(...)`, `Demonstrations(...)` or
@@ -83,16 +104,26 @@ pub enum Source {
 }
 
 /// One sampled primitive: its points, or a CSV file of them (relative to the description).
-#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
 #[serde(deny_unknown_fields)]
 pub struct SampledEntry {
     /// The primitive's name.
     pub name: String,
     /// Points `(x, y)` or `(x, y, z)`, at uniform normalised times.
-    #[serde(default, deserialize_with = "plain")]
+    #[serde(
+        default,
+        deserialize_with = "plain",
+        serialize_with = "bare",
+        skip_serializing_if = "Option::is_none"
+    )]
     pub points: Option<Points>,
     /// A CSV file of the points, read as `decomp decompose` reads inputs.
-    #[serde(default, deserialize_with = "plain")]
+    #[serde(
+        default,
+        deserialize_with = "plain",
+        serialize_with = "bare",
+        skip_serializing_if = "Option::is_none"
+    )]
     pub file: Option<String>,
 }
 
@@ -162,6 +193,37 @@ impl<'de> Deserialize<'de> for Points {
     }
 }
 
+impl Serialize for Points {
+    fn serialize<S: Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
+        struct Tuple<'a>(&'a [f64]);
+        impl Serialize for Tuple<'_> {
+            fn serialize<S: Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
+                let mut t = s.serialize_tuple(self.0.len())?;
+                for v in self.0 {
+                    t.serialize_element(v)?;
+                }
+                t.end()
+            }
+        }
+        let mut seq = s.serialize_seq(Some(self.points.len()))?;
+        for p in &self.points {
+            seq.serialize_element(&Tuple(&p.as_slice()[..self.dim]))?;
+        }
+        seq.end()
+    }
+}
+
+/// Writes an optional value as the bare value (only called when present).
+fn bare<S: Serializer, T: Serialize>(
+    value: &Option<T>,
+    s: S,
+) -> std::result::Result<S::Ok, S::Error> {
+    match value {
+        Some(v) => v.serialize(s),
+        None => s.serialize_none(),
+    }
+}
+
 fn yes() -> bool {
     true
 }
@@ -222,12 +284,59 @@ fn unique_names<'de, D: Deserializer<'de>>(
 }
 
 impl SetSpec {
+    /// The description as RON (parses back to an equal description).
+    pub fn to_ron(&self) -> String {
+        let config = ron::ser::PrettyConfig::new().depth_limit(4);
+        // Plain data with finite numbers always serialises.
+        ron::ser::to_string_pretty(self, config).unwrap_or_default() + "\n"
+    }
+
     /// Parses a description (a leading byte-order mark is skipped).
     pub fn from_ron_str(text: &str) -> Result<Self> {
-        ron::from_str(text.strip_prefix('\u{feff}').unwrap_or(text)).map_err(|e| Error::Ron {
-            line: e.span.start.line,
-            column: e.span.start.col,
-            message: e.code.to_string(),
+        let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+        ron::from_str(text).map_err(|e| {
+            let (line, column) = (e.span.start.line, e.span.start.col);
+            let mut message = e.code.to_string();
+            // The parser's own words ("Expected float") do not say which field; the text does.
+            if !message.contains('`')
+                && let Some(field) = field_before(text, line, column)
+            {
+                message = format!("{field}: {message}");
+            }
+            Error::Ron {
+                line,
+                column,
+                message,
+            }
         })
     }
+}
+
+/// The name of the field whose value starts before 1-based (`line`, `column`) of `text`: the
+/// last `identifier:` before that place.
+fn field_before(text: &str, line: usize, column: usize) -> Option<&str> {
+    let start: usize = text
+        .split_inclusive('\n')
+        .take(line.saturating_sub(1))
+        .map(str::len)
+        .sum();
+    let rest = text.get(start..)?;
+    let offset = rest
+        .char_indices()
+        .nth(column.saturating_sub(1))
+        .map_or(rest.len(), |(i, _)| i);
+    let before = &text[..start + offset];
+    let mut search = before;
+    while let Some(colon) = search.rfind(':') {
+        let head = search[..colon].trim_end();
+        let ident_start = head
+            .rfind(|c: char| !(c.is_ascii_alphanumeric() || c == '_'))
+            .map_or(0, |i| i + 1);
+        let ident = &head[ident_start..];
+        if !ident.is_empty() && !ident.starts_with(|c: char| c.is_ascii_digit()) {
+            return Some(ident);
+        }
+        search = &search[..colon];
+    }
+    None
 }

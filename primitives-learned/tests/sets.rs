@@ -113,6 +113,8 @@ fn bad_values_name_line_column_and_field() {
             "point 1 has 3 coordinates",
         ),
         ("(source: Teleport())".to_string(), 1, "Teleport"),
+        ("(source: MinJerk(\n  straight: 3))".to_string(), 2, "straight: "),
+        ("(name: 7, source: MinJerk())".to_string(), 1, "name: "),
         ("(source: MinJerk(via_points: [(x: 0.5)]\n))".to_string(), 1, "y"),
     ];
     for (text, line, needle) in cases {
@@ -185,4 +187,29 @@ fn built_in_names_resolve_through_the_registry() {
     }
     let e = load("nope").err().unwrap();
     assert!(matches!(e, Error::UnknownSet { .. }), "{e}");
+}
+
+/// Every source kind written back as RON reads as the same description, and builds the same set.
+#[test]
+fn descriptions_round_trip() {
+    let texts = [
+        "(name: \"m\", precision: 0.04, mirror: true, source: MinJerk(via_points: [(x: 0.5, y: 0.2, t: 0.4)], grid: (x: [0.3], y: [0.1, -0.1])))",
+        "(name: \"d\", source: Dmp(Imitate(set: \"minjerk-7\", basis: 12, learn: (method: Ridge))))",
+        "(source: Dmp(Weights(primitives: [(name: \"w\", weights: [[0.0, 1.5], [-2.0, 0.25]])])))",
+        "(name: \"s\", source: Sampled(normalized: true, primitives: [(name: \"a\", points: [(0.0, 0.0), (0.3, 0.1), (0.6, 0.15), (1.0, 0.0)]), (name: \"b\", points: [(0.0, 0.0, 0.0), (0.5, 0.1, 0.2), (0.7, 0.0, 0.1), (1.0, 0.0, 0.0)])]))",
+        "(name: \"p\", precision: 0.03, source: Plugin(path: \"lib.so\", config: \"1, 2\"))",
+    ];
+    for text in texts {
+        let spec = SetSpec::from_ron_str(text).unwrap_or_else(|e| panic!("{text}: {e}"));
+        let written = spec.to_ron();
+        let again = SetSpec::from_ron_str(&written).unwrap_or_else(|e| panic!("{written}: {e}"));
+        assert_eq!(again, spec, "{written}");
+    }
+    // Built, a round-tripped sampled set gives identical samples.
+    let spec = SetSpec::from_ron_str(texts[0]).unwrap();
+    let a = Registry::new().build(&spec, Path::new("."), "x").unwrap();
+    let b = Registry::new()
+        .from_ron_str(&spec.to_ron(), Path::new("."))
+        .unwrap();
+    assert_eq!(a.sample(3, 101), b.sample(3, 101));
 }
