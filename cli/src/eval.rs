@@ -16,7 +16,8 @@ use crate::solve_args::TuneArgs;
 #[command(after_help = "Examples:
   decomp eval synthetic:100:1 --strategy paper,refined,optimal
   decomp eval synthetic:100:1:0.01 --strategy refined         # +-1 % noise
-  decomp eval ../shared/data/uci_chartraj --sets minjerk-7,minjerk-51 --json uci.json")]
+  decomp eval ../shared/data/uci_chartraj --sets minjerk-7,minjerk-51 --json uci.json
+  decomp eval ../shared/data/uci_chartraj --sets minjerk-7,learned.ron --train-fraction 0.5 --split-seed 1")]
 pub struct EvalArgs {
     /// Datasets: folders of CSV files (with truth.json or _index.csv when present), or
     /// `synthetic:N:SEED[:NOISE]` (N trajectories of the paper's test drawn from minjerk-51).
@@ -50,6 +51,44 @@ pub struct EvalArgs {
     /// Worker threads (default: one per core).
     #[arg(long, value_name = "N")]
     pub jobs: Option<usize>,
+    #[command(flatten)]
+    pub split: SplitArgs,
+}
+
+/// Splitting a dataset into a part to learn from and a part to judge on.
+#[derive(Debug, Clone, Copy, clap::Args)]
+pub struct SplitArgs {
+    /// Split each dataset at random: `decomp learn` reads this fraction of it, `decomp eval` the
+    /// rest, so that a learned set is never judged on its training data.
+    #[arg(long, value_name = "F")]
+    pub train_fraction: Option<f64>,
+    /// Seed of the split (the same seed gives the same split in `learn` and `eval`).
+    #[arg(long, default_value_t = 1, value_name = "S")]
+    pub split_seed: u64,
+}
+
+impl SplitArgs {
+    /// The part of `data` a command reads: the training part for `learn`, the test part for
+    /// `eval`, or all of it without `--train-fraction`.
+    pub fn part(&self, data: Dataset, training: bool) -> CliResult<Dataset> {
+        let Some(f) = self.train_fraction else {
+            return Ok(data);
+        };
+        if !(f > 0.0 && f < 1.0) {
+            return Err(CliError::input(format!(
+                "--train-fraction must be between 0 and 1 (exclusive), got {f}"
+            )));
+        }
+        let (train, test) = data.split(f, self.split_seed);
+        let part = if training { train } else { test };
+        if part.items.is_empty() {
+            return Err(CliError::input(format!(
+                "{}: the split leaves this part empty",
+                part.name
+            )));
+        }
+        Ok(part)
+    }
 }
 
 /// Parses `synthetic:N:SEED[:NOISE]`.
@@ -118,7 +157,7 @@ pub fn run(args: &EvalArgs) -> CliResult {
     let base: Options = args.tune.options()?;
     let mut rows = Vec::new();
     for spec in &args.datasets {
-        let data = load(spec)?;
+        let data = args.split.part(load(spec)?, false)?;
         let report = evaluate(&data, &refs, &strategies, &base)
             .map_err(|e| CliError::input(format!("{spec}: {e}")))?;
         rows.extend(report.rows);

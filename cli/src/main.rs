@@ -11,6 +11,7 @@ mod gallery;
 mod generate;
 mod input;
 mod io;
+mod learn;
 mod picture;
 mod plot;
 mod render;
@@ -70,6 +71,8 @@ enum Command {
     Generate(generate::GenerateArgs),
     /// Evaluates sets x strategies over datasets: segments, errors, recovery, retention, time.
     Eval(eval::EvalArgs),
+    /// Learns a primitive repertoire from a corpus: fine decomposition, clustering, refinement.
+    Learn(learn::LearnArgs),
     /// Dynamic Movement Primitives: learns DMP sets from demonstrations.
     #[command(subcommand)]
     Dmp(dmp::DmpCommand),
@@ -159,6 +162,7 @@ fn run(cli: Cli) -> CliResult {
         Command::Generate(args) => generate::run(&args),
         Command::Eval(args) => eval::run(&args),
         Command::Dmp(command) => dmp::run(&command),
+        Command::Learn(args) => learn::run(&args),
         Command::Sets(SetsCommand::List) => {
             out!("{}", sets::list()?);
             Ok(())

@@ -73,6 +73,39 @@ fn io_err(path: &Path, e: impl std::fmt::Display) -> Error {
 }
 
 impl Dataset {
+    /// Splits the items at random into a training part of `round(train_fraction x n)` items and
+    /// a test part of the rest, both in their original order. The same seed gives the same split
+    /// of the same dataset on every machine, so that a set learned on one part (`decomp learn`)
+    /// is judged on the other (`decomp eval`).
+    ///
+    /// ```
+    /// use decomp_eval::Dataset;
+    /// let none = Dataset { name: "none".into(), items: vec![] };
+    /// let (train, test) = none.split(0.5, 1);
+    /// assert!(train.items.is_empty() && test.items.is_empty());
+    /// ```
+    pub fn split(&self, train_fraction: f64, seed: u64) -> (Dataset, Dataset) {
+        use rand::SeedableRng;
+        use rand::seq::SliceRandom;
+        let n = self.items.len();
+        let mut order: Vec<usize> = (0..n).collect();
+        order.shuffle(&mut rand_chacha::ChaCha8Rng::seed_from_u64(seed));
+        let k = ((train_fraction.clamp(0.0, 1.0) * n as f64).round() as usize).min(n);
+        let mut train: Vec<usize> = order[..k].to_vec();
+        let mut test: Vec<usize> = order[k..].to_vec();
+        train.sort_unstable();
+        test.sort_unstable();
+        let part = |idx: &[usize], what: &str| Dataset {
+            name: format!(
+                "{} ({what} {:.0} %, seed {seed})",
+                self.name,
+                100.0 * idx.len() as f64 / n.max(1) as f64
+            ),
+            items: idx.iter().map(|&i| self.items[i].clone()).collect(),
+        };
+        (part(&train, "train"), part(&test, "test"))
+    }
+
     /// `count` synthetic trajectories of series `seed` drawn from `set`.
     pub fn synthetic<S: PrimitiveSource + ?Sized>(
         set: &S,

@@ -3,7 +3,8 @@
 //! Primitive sets described in RON and loaded at run time, all through one [`Registry`]: the
 //! paper's minimum-jerk sets and their DMP imitations by name, and set files of every kind -
 //! minimum-jerk via-points, DMPs (`primitives-dmp`), sets sampled from data ([`SampledSet`]) and
-//! plugin libraries ([`PluginSet`], loaded with libloading, only when allowed).
+//! plugin libraries ([`PluginSet`], loaded with libloading, only when allowed) - and repertoires
+//! learned from a corpus of demonstrations ([`learn_repertoire`]).
 //!
 //! One call for library users: a name or path in, a boxed [`PrimitiveSource`] out.
 //!
@@ -31,12 +32,17 @@
 //!
 //! [`PrimitiveSource`]: decomp_core::PrimitiveSource
 
+mod corpus;
 mod error;
 mod plugin;
 mod registry;
 mod sampled;
 mod spec;
 
+pub use corpus::{
+    FIRST_READINGS, Repertoire, RepertoireOptions, Round, SHAPE_POINTS, learn_repertoire,
+    shape_distance,
+};
 pub use error::{Error, Result};
 pub use plugin::{PLUGIN_SAMPLES, PluginSet};
 pub use registry::{BUILTIN_NAMES, BoxedSet, MAX_NESTING, Registry, top_level_name};

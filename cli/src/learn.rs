@@ -1,0 +1,133 @@
+//! `decomp learn`: a primitive repertoire learned from a corpus of demonstrations.
+
+use std::io::IsTerminal;
+use std::path::PathBuf;
+
+use clap::Args;
+use indicatif::{ProgressBar, ProgressStyle};
+use primitives_dmp::DmpConfig;
+use primitives_learned::{RepertoireOptions, Round, learn_repertoire};
+
+use crate::error::{CliError, CliResult, display};
+use crate::eval::{SplitArgs, load};
+use crate::io::{check_writable, outln, write_atomic};
+
+/// `decomp learn` arguments.
+#[derive(Debug, Clone, Args)]
+#[command(after_help = "Examples:
+  decomp learn ../shared/data/uci_chartraj --size 15 --precision 0.05 --out uci15.ron
+  decomp learn letters/ --size 10 --dmp --out letters-dmp.ron
+  decomp learn ../shared/data/uci_chartraj --size 15 --precision 0.05 --out uci15.ron --train-fraction 0.5
+  decomp eval ../shared/data/uci_chartraj --sets minjerk-7,uci15.ron --train-fraction 0.5")]
+pub struct LearnArgs {
+    /// Corpora: folders of CSV files, or `synthetic:N:SEED[:NOISE]` (as `decomp eval` reads them).
+    #[arg(required = true, value_name = "DATA")]
+    pub data: Vec<String>,
+    /// Number of primitives, the straight line included.
+    #[arg(long, value_name = "K")]
+    pub size: usize,
+    /// Where to write the set (RON).
+    #[arg(long, value_name = "SET.ron")]
+    pub out: PathBuf,
+    /// The set's precision (brush width as a fraction of the drawing area).
+    #[arg(long, default_value_t = 0.05, value_name = "P")]
+    pub precision: f64,
+    /// Seed of the clustering.
+    #[arg(long, default_value_t = 1, value_name = "S")]
+    pub seed: u64,
+    /// Write the primitives as DMPs (30 basis functions) learned from the sampled ones.
+    #[arg(long)]
+    pub dmp: bool,
+    /// Leave the straight line out of the set.
+    #[arg(long)]
+    pub no_straight: bool,
+    /// Refinement rounds at most.
+    #[arg(long, default_value_t = 8, value_name = "N")]
+    pub rounds: usize,
+    /// Worker threads (default: one per core); the set is the same for any number.
+    #[arg(long, value_name = "N")]
+    pub jobs: Option<usize>,
+    #[command(flatten)]
+    pub split: SplitArgs,
+}
+
+/// Runs `decomp learn`.
+pub fn run(args: &LearnArgs) -> CliResult {
+    check_writable(&args.out)?;
+    if let Some(j) = args.jobs {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(j.max(1))
+            .build_global()
+            .map_err(|e| CliError::runtime(e.to_string()))?;
+    }
+    let mut corpus = vec![];
+    for spec in &args.data {
+        let data = args.split.part(load(spec)?, true)?;
+        corpus.extend(data.items.into_iter().map(|i| i.trajectory));
+    }
+    let name = args
+        .out
+        .file_stem()
+        .map_or_else(|| "learned".into(), |s| s.to_string_lossy().into_owned());
+    let options = RepertoireOptions {
+        name,
+        size: args.size,
+        precision: args.precision,
+        seed: args.seed,
+        straight: !args.no_straight,
+        rounds: args.rounds,
+        dmp: args.dmp.then(DmpConfig::default),
+        ..RepertoireOptions::default()
+    };
+    let readings = primitives_learned::FIRST_READINGS;
+    let bar = std::io::stderr().is_terminal().then(|| {
+        let b = ProgressBar::new(readings.len() as u64);
+        if let Ok(style) =
+            ProgressStyle::with_template("{bar:40} reading {pos}/{len} {elapsed} {msg}")
+        {
+            b.set_style(style);
+        }
+        b.set_message(format!("reading {} demonstrations", corpus.len()));
+        b
+    });
+    let report = |r: Round| {
+        let scale = readings[r.reading];
+        match &bar {
+            Some(b) => {
+                b.set_position(r.reading as u64);
+                b.set_message(format!("round {}: {} segments", r.round, r.segments));
+            }
+            None => eprintln!(
+                "first reading at {scale} x precision, round {}: {} segments",
+                r.round, r.segments
+            ),
+        }
+    };
+    let learned =
+        learn_repertoire(&corpus, &options, &report).map_err(|e| CliError::input(e.to_string()))?;
+    if let Some(b) = &bar {
+        b.finish_and_clear();
+    }
+    write_atomic(&args.out, learned.spec.to_ron().as_bytes())?;
+    let kept = learned.rounds.first().map_or(0, |r| r.reading);
+    outln!(
+        "{} demonstrations; kept the first reading at {} x precision ({} segments)",
+        corpus.len(),
+        readings[kept],
+        learned.fine_segments
+    );
+    for r in &learned.rounds {
+        outln!("round {}: {} segments", r.round, r.segments);
+    }
+    let best = learned.rounds.iter().map(|r| r.segments).min().unwrap_or(0);
+    outln!(
+        "set `{}`: {} primitives ({}), precision {}, {} segments on the corpus -> {}",
+        options.name,
+        args.size,
+        if args.dmp { "DMPs" } else { "sampled" },
+        args.precision,
+        best,
+        display(&args.out)
+    );
+    Ok(())
+}

@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# Learned repertoires against the paper's 7-set: for each corpus, sets of 5 to 60 primitives
+# learned from a random half (--train-fraction 0.5 --split-seed 1) at the 7-set's precision, each
+# judged (refined strategy) on the other half. Run from the repository root after
+# `cargo build --release -p decomp-cli`; writes the sets and tables to $OUT (default target/learn).
+set -euo pipefail
+DECOMP=${DECOMP:-./target/release/decomp}
+OUT=${OUT:-target/learn}
+mkdir -p "$OUT"
+for corpus in uci_chartraj pbdlib_2dletters; do
+    data=../shared/data/$corpus
+    sets=minjerk-7
+    for k in 5 10 15 30 60; do
+        "$DECOMP" learn "$data" --size "$k" --precision 0.05 --seed 1 \
+            --train-fraction 0.5 --split-seed 1 --out "$OUT/$corpus-$k.ron" > "$OUT/$corpus-$k.log" 2>&1
+        sets=$sets,$OUT/$corpus-$k.ron
+    done
+    "$DECOMP" eval "$data" --sets "$sets" --strategies refined --train-fraction 0.5 --split-seed 1 \
+        --json "$OUT/$corpus.json" --markdown "$OUT/$corpus.md" > /dev/null
+    cat "$OUT/$corpus.md"
+done

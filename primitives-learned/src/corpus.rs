@@ -1,0 +1,499 @@
+//! Learning a primitive repertoire from a corpus of demonstrations: [`learn_repertoire`].
+
+use decomp_core::{Anchors, Decomposer, PrimitiveSource, Trajectory, Vec3};
+use primitives_dmp::{DmpConfig, DmpSet, Learner, Method};
+use rand::{RngExt, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use rayon::prelude::*;
+
+use crate::spec::{Points, SampledEntry, SetSpec, Source};
+use crate::{Error, Result, SampledSet};
+
+/// Points per primitive of a learned set: every segment is resampled at this many uniform
+/// normalised times in its chord frame.
+pub const SHAPE_POINTS: usize = 33;
+
+/// How a repertoire is learned ([`learn_repertoire`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct RepertoireOptions {
+    /// The set's name.
+    pub name: String,
+    /// Number of primitives K, the straight line included when `straight`.
+    pub size: usize,
+    /// The set's precision (its brush): the corpus is read at this precision while refining.
+    pub precision: f64,
+    /// Seed of the clustering; the same seed gives the same set whatever the number of threads.
+    pub seed: u64,
+    /// Whether the straight line is one of the K primitives (fixed, never re-estimated).
+    pub straight: bool,
+    /// Refinement rounds at most (each decomposes the corpus once).
+    pub rounds: usize,
+    /// k-means++ restarts; the clustering with the least within-cluster error is kept.
+    pub restarts: usize,
+    /// Write the primitives as DMPs with this configuration instead of sampled curves.
+    pub dmp: Option<DmpConfig>,
+}
+
+impl Default for RepertoireOptions {
+    fn default() -> Self {
+        RepertoireOptions {
+            name: "learned".into(),
+            size: 15,
+            precision: 0.05,
+            seed: 1,
+            straight: true,
+            rounds: 8,
+            restarts: 4,
+            dmp: None,
+        }
+    }
+}
+
+/// One refinement round: the corpus read with the set of that round.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Round {
+    /// Which first reading the set came from: an index into [`FIRST_READINGS`].
+    pub reading: usize,
+    /// 0 for the set from clustering, then 1, 2, ...
+    pub round: usize,
+    /// Segments of the whole corpus.
+    pub segments: usize,
+}
+
+/// A learned repertoire: its description (sampled or DMP) and the rounds that made it.
+#[derive(Debug, Clone)]
+pub struct Repertoire {
+    /// The set, ready to write ([`SetSpec::to_ron`]).
+    pub spec: SetSpec,
+    /// The set as sampled curves (also when `spec` is written as DMPs).
+    pub set: SampledSet,
+    /// Segments of the first reading the kept set's clusters came from.
+    pub fine_segments: usize,
+    /// Each round's segment count, for the first reading kept; the set is that of the round with
+    /// the fewest.
+    pub rounds: Vec<Round>,
+}
+
+/// A shape: `SHAPE_POINTS` chord-frame points, flattened (x, y[, z] per point).
+type Shape = Vec<f64>;
+
+/// Learns a repertoire of `options.size` primitives from `corpus`:
+///
+/// 1. read every demonstration with the paper's 51-set (refined strategy, anchors on the samples)
+///    at each precision of [`FIRST_READINGS`] (half to twice the target's); each reading gives
+///    one candidate set through steps 2-4, and the candidate that reads the corpus with the
+///    fewest segments is kept;
+/// 2. map every segment to its chord frame (the similarity of its end samples, so the shape
+///    distance below is invariant to it) and resample it at [`SHAPE_POINTS`] uniform normalised
+///    times (linear between samples);
+/// 3. cluster the shapes by k-means++ (mean squared distance between corresponding points;
+///    `restarts` seeded restarts, the least within-cluster error kept) into K primitives, or
+///    K - 1 and the straight line;
+/// 4. refine: read the corpus with the set (refined strategy at the target precision) and move
+///    each primitive to the mean of the segments it was fitted to (in its own chord frame, mirror
+///    images unfolded), while the corpus's segment count does not rise and the primitives still
+///    move, for at most `rounds` rounds; the last round of fewest segments is kept.
+///
+/// `progress` is told of every round. Deterministic for a seed: demonstrations are read in
+/// parallel but collected in order, and the clustering is sequential.
+pub fn learn_repertoire(
+    corpus: &[Trajectory],
+    options: &RepertoireOptions,
+    progress: &(dyn Fn(Round) + Sync),
+) -> Result<Repertoire> {
+    let invalid = |message: String| Error::InvalidSet {
+        set: options.name.clone(),
+        message,
+    };
+    if corpus.is_empty() {
+        return Err(invalid("the corpus is empty".into()));
+    }
+    if options.size == 0 || options.size == 1 && options.straight {
+        return Err(invalid(format!(
+            "the set needs at least {} primitive{}, got --size {}",
+            1 + usize::from(options.straight),
+            if options.straight {
+                "s (the straight line and one more)"
+            } else {
+                ""
+            },
+            options.size
+        )));
+    }
+    if !(options.precision.is_finite() && options.precision > 0.0) {
+        return Err(invalid(format!(
+            "precision must be finite and > 0, got {}",
+            options.precision
+        )));
+    }
+    let dim = corpus[0].dim();
+    if let Some(t) = corpus.iter().position(|t| t.dim() != dim) {
+        return Err(invalid(format!(
+            "demonstration {t} is {}D, the first is {dim}D",
+            corpus[t].dim()
+        )));
+    }
+    let first_set = primitives_minjerk::builtin("minjerk-51")?;
+    let clusters = options.size - usize::from(options.straight);
+    // One candidate per first reading; the one that reads the corpus with fewest segments wins.
+    let mut best: Option<Candidate> = None;
+    for (scale_index, &scale) in FIRST_READINGS.iter().enumerate() {
+        let first = Decomposer::new(&first_set)?
+            .precision(options.precision * scale)
+            .anchors(Anchors::Samples);
+        let shapes: Vec<Shape> = read(&first, corpus)?
+            .into_iter()
+            .flat_map(|(t, r)| {
+                r.segments
+                    .iter()
+                    .filter_map(|s| shape(&corpus[t], s.start, s.end, s.frame.as_ref()))
+                    .collect::<Vec<_>>()
+            })
+            .collect();
+        if shapes.len() < clusters {
+            if best.is_some() {
+                continue;
+            }
+            return Err(invalid(format!(
+                "the corpus reads as {} segments, fewer than the {clusters} primitives to learn from them",
+                shapes.len()
+            )));
+        }
+        let mut centres = kmeans(&shapes, clusters, options.seed, options.restarts);
+        if options.straight {
+            centres.insert(0, straight(dim));
+        }
+        let candidate = refine(
+            corpus,
+            options,
+            dim,
+            centres,
+            scale_index,
+            shapes.len(),
+            progress,
+        )?;
+        if best
+            .as_ref()
+            .is_none_or(|b| candidate.segments < b.segments)
+        {
+            best = Some(candidate);
+        }
+    }
+    let Some(Candidate {
+        centres,
+        rounds,
+        first_segments: fine_segments,
+        ..
+    }) = best
+    else {
+        return Err(invalid("no first reading gave enough segments".into()));
+    };
+    let set = sampled(
+        &options.name,
+        options.precision,
+        dim,
+        &centres,
+        options.straight,
+    )?;
+    let spec = match &options.dmp {
+        None => SetSpec {
+            name: Some(options.name.clone()),
+            precision: Some(options.precision),
+            mirror: None,
+            source: Source::Sampled {
+                normalized: true,
+                primitives: (0..set.len())
+                    .map(|i| SampledEntry {
+                        name: set.primitive_name(i).to_string(),
+                        points: Some(Points {
+                            dim,
+                            points: points(&centres[i], dim),
+                        }),
+                        file: None,
+                    })
+                    .collect(),
+            },
+        },
+        Some(config) => {
+            let learner = Learner::new(*config, Method::Positions)?;
+            let dmps = DmpSet::imitate(&set, &learner)?.with_name(options.name.clone());
+            let written = dmps.to_spec();
+            SetSpec {
+                name: written.name,
+                precision: written.precision,
+                mirror: None,
+                source: Source::Dmp(written.source),
+            }
+        }
+    };
+    Ok(Repertoire {
+        spec,
+        set,
+        fine_segments,
+        rounds,
+    })
+}
+
+/// Precisions of the first readings, as multiples of the target precision (Section 14 of
+/// `docs/algorithm.md`: readings coarser than the target give longer, more telling segments).
+pub const FIRST_READINGS: [f64; 4] = [0.5, 1.0, 1.5, 2.0];
+
+/// A set learned from one first reading.
+struct Candidate {
+    centres: Vec<Shape>,
+    segments: usize,
+    rounds: Vec<Round>,
+    first_segments: usize,
+}
+
+/// Refinement from `centres`: read the corpus with the set, move each primitive to the mean of
+/// the segments it was fitted to, while the segment count falls; the best round's set.
+fn refine(
+    corpus: &[Trajectory],
+    options: &RepertoireOptions,
+    dim: usize,
+    mut centres: Vec<Shape>,
+    reading: usize,
+    first_segments: usize,
+    progress: &(dyn Fn(Round) + Sync),
+) -> Result<Candidate> {
+    let mut best: Option<(usize, Vec<Shape>)> = None;
+    let mut rounds = vec![];
+    for round in 0..=options.rounds {
+        let set = sampled(
+            &options.name,
+            options.precision,
+            dim,
+            &centres,
+            options.straight,
+        )?;
+        let reader = Decomposer::new(&set)?
+            .precision(options.precision)
+            .anchors(Anchors::Samples);
+        let results = read(&reader, corpus)?;
+        let segments: usize = results.iter().map(|(_, r)| r.segments.len()).sum();
+        let step = Round {
+            reading,
+            round,
+            segments,
+        };
+        progress(step);
+        rounds.push(step);
+        // More segments than the best round: stop. As few: keep this one, whose primitives sit
+        // closer to the segments they read.
+        if best.as_ref().is_some_and(|(n, _)| segments > *n) {
+            break;
+        }
+        best = Some((segments, centres.clone()));
+        let mut sums = vec![vec![0.0; centres[0].len()]; centres.len()];
+        let mut counts = vec![0usize; centres.len()];
+        for (t, r) in &results {
+            for s in &r.segments {
+                if let Some(v) = shape(&corpus[*t], s.start, s.end, s.frame.as_ref()) {
+                    sums[s.primitive]
+                        .iter_mut()
+                        .zip(&v)
+                        .for_each(|(a, b)| *a += b);
+                    counts[s.primitive] += 1;
+                }
+            }
+        }
+        let mut moved: f64 = 0.0;
+        for (i, c) in centres.iter_mut().enumerate() {
+            if counts[i] > 0 && !(options.straight && i == 0) {
+                let mean: Shape = sums[i].iter().map(|v| v / counts[i] as f64).collect();
+                moved = moved.max(distance2(&mean, c));
+                *c = mean;
+            }
+        }
+        if moved < 1e-12 {
+            break;
+        }
+    }
+    let (segments, centres) = best.unwrap_or((usize::MAX, centres));
+    Ok(Candidate {
+        centres,
+        segments,
+        rounds,
+        first_segments,
+    })
+}
+
+/// Every demonstration read by `decomposer`, in parallel, collected in order.
+fn read<S: PrimitiveSource + Sync + ?Sized>(
+    decomposer: &Decomposer<'_, S>,
+    corpus: &[Trajectory],
+) -> Result<Vec<(usize, decomp_core::Decomposition)>> {
+    corpus
+        .par_iter()
+        .enumerate()
+        .map(|(t, traj)| {
+            decomposer
+                .decompose(traj)
+                .map(|r| (t, r))
+                .map_err(Error::from)
+        })
+        .collect()
+}
+
+/// Samples `start..=end` of `traj` in the chord frame `frame` (un-mirrored), at `SHAPE_POINTS`
+/// uniform normalised times by linear interpolation; `None` for a dwell (no frame).
+fn shape(
+    traj: &Trajectory,
+    start: usize,
+    end: usize,
+    frame: Option<&decomp_core::ChordFrame>,
+) -> Option<Shape> {
+    let frame = frame?;
+    if end <= start {
+        return None;
+    }
+    let (t0, t1) = (traj.time(start), traj.time(end));
+    let s: Vec<f64> = (start..=end)
+        .map(|k| (traj.time(k) - t0) / (t1 - t0))
+        .collect();
+    let q: Vec<Vec3> = (start..=end)
+        .map(|k| frame.to_chord(traj.point(k)))
+        .collect();
+    let dim = traj.dim();
+    let mut out = Vec::with_capacity(SHAPE_POINTS * dim);
+    let mut j = 0;
+    for k in 0..SHAPE_POINTS {
+        let u = k as f64 / (SHAPE_POINTS - 1) as f64;
+        while j + 2 < s.len() && s[j + 1] < u {
+            j += 1;
+        }
+        let w = ((u - s[j]) / (s[j + 1] - s[j])).clamp(0.0, 1.0);
+        let p = q[j] * (1.0 - w) + q[j + 1] * w;
+        out.extend_from_slice(&p.as_slice()[..dim]);
+    }
+    // The ends are the chord's by construction; rounding aside.
+    out[..dim].fill(0.0);
+    out[(SHAPE_POINTS - 1) * dim..].fill(0.0);
+    out[(SHAPE_POINTS - 1) * dim] = 1.0;
+    Some(out)
+}
+
+fn straight(dim: usize) -> Shape {
+    (0..SHAPE_POINTS)
+        .flat_map(|k| {
+            let mut p = vec![0.0; dim];
+            p[0] = k as f64 / (SHAPE_POINTS - 1) as f64;
+            p
+        })
+        .collect()
+}
+
+fn points(shape: &[f64], dim: usize) -> Vec<Vec3> {
+    shape
+        .chunks_exact(dim)
+        .map(|c| Vec3::new(c[0], c[1], if dim == 3 { c[2] } else { 0.0 }))
+        .collect()
+}
+
+fn sampled(
+    name: &str,
+    precision: f64,
+    dim: usize,
+    centres: &[Shape],
+    straight: bool,
+) -> Result<SampledSet> {
+    let named = centres
+        .iter()
+        .enumerate()
+        .map(|(i, c)| {
+            let n = if straight && i == 0 {
+                "straight".to_string()
+            } else {
+                format!("p{:02}", i + usize::from(!straight))
+            };
+            (n, points(c, dim))
+        })
+        .collect();
+    SampledSet::new(name, precision, dim, named, true)
+}
+
+fn distance2(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| (x - y) * (x - y)).sum()
+}
+
+/// k-means++ with `restarts` seeded restarts: the centres with the least within-cluster error.
+fn kmeans(shapes: &[Shape], k: usize, seed: u64, restarts: usize) -> Vec<Shape> {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let mut best: Option<(f64, Vec<Shape>)> = None;
+    for _ in 0..restarts.max(1) {
+        // k-means++ seeding: each next centre drawn with probability proportional to its
+        // squared distance from the nearest chosen one.
+        let mut centres = vec![shapes[rng.random_range(0..shapes.len())].clone()];
+        let mut nearest: Vec<f64> = shapes.iter().map(|s| distance2(s, &centres[0])).collect();
+        while centres.len() < k {
+            let total: f64 = nearest.iter().sum();
+            let pick = if total > 0.0 {
+                let mut r = rng.random_range(0.0..total);
+                nearest
+                    .iter()
+                    .position(|&d| {
+                        r -= d;
+                        r < 0.0
+                    })
+                    .unwrap_or(shapes.len() - 1)
+            } else {
+                rng.random_range(0..shapes.len())
+            };
+            centres.push(shapes[pick].clone());
+            for (n, s) in nearest.iter_mut().zip(shapes) {
+                *n = n.min(distance2(s, &centres[centres.len() - 1]));
+            }
+        }
+        // Lloyd iterations.
+        let mut assign = vec![usize::MAX; shapes.len()];
+        for _ in 0..100 {
+            let mut changed = false;
+            for (a, s) in assign.iter_mut().zip(shapes) {
+                let c = (0..k)
+                    .min_by(|&i, &j| {
+                        distance2(s, &centres[i]).total_cmp(&distance2(s, &centres[j]))
+                    })
+                    .unwrap_or(0);
+                changed |= *a != c;
+                *a = c;
+            }
+            if !changed {
+                break;
+            }
+            let len = shapes[0].len();
+            let mut sums = vec![vec![0.0; len]; k];
+            let mut counts = vec![0usize; k];
+            for (a, s) in assign.iter().zip(shapes) {
+                sums[*a].iter_mut().zip(s).for_each(|(x, y)| *x += y);
+                counts[*a] += 1;
+            }
+            for i in 0..k {
+                if counts[i] > 0 {
+                    centres[i] = sums[i].iter().map(|v| v / counts[i] as f64).collect();
+                }
+            }
+        }
+        let error: f64 = assign
+            .iter()
+            .zip(shapes)
+            .map(|(a, s)| distance2(s, &centres[*a]))
+            .sum();
+        if best.as_ref().is_none_or(|(e, _)| error < *e) {
+            best = Some((error, centres));
+        }
+    }
+    best.map(|(_, c)| c).unwrap_or_default()
+}
+
+/// The mean squared distance between two primitives' chord-frame curves at 257 uniform times:
+/// the shape distance of the clustering, for comparing sets.
+pub fn shape_distance(a: &dyn PrimitiveSource, i: usize, b: &dyn PrimitiveSource, j: usize) -> f64 {
+    let n = 257;
+    let (p, q) = (a.sample(i, n), b.sample(j, n));
+    p.iter()
+        .zip(&q)
+        .map(|(x, y)| (x - y).norm_squared())
+        .sum::<f64>()
+        / n as f64
+}
