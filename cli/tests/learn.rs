@@ -1,0 +1,75 @@
+//! `decomp learn`: a set from a corpus, loadable wherever a set is; the split with `eval`;
+//! refusals.
+
+mod common;
+
+use common::{decomp, scratch, stderr, stdout};
+
+#[test]
+fn learn_writes_a_set_that_eval_and_sets_show_use() {
+    let dir = scratch("learn");
+    for (out, extra) in [("six.ron", vec![]), ("six-dmp.ron", vec!["--dmp"])] {
+        let path = dir.join(out);
+        let mut args = vec![
+            "learn",
+            "synthetic:24:3",
+            "--size",
+            "6",
+            "--precision",
+            "0.025",
+            "--out",
+            path.to_str().unwrap(),
+            "--train-fraction",
+            "0.5",
+        ];
+        args.extend(extra.iter().copied());
+        let o = decomp(&args);
+        assert!(o.status.success(), "{}", stderr(&o));
+        let text = stdout(&o);
+        assert!(
+            text.contains("round 0:") && text.contains("6 primitives"),
+            "{text}"
+        );
+        let o = decomp(&["sets", "show", path.to_str().unwrap()]);
+        assert!(o.status.success(), "{}", stderr(&o));
+        assert!(stdout(&o).contains("6 primitives"), "{}", stdout(&o));
+    }
+    let six = dir.join("six.ron");
+    let o = decomp(&[
+        "eval",
+        "synthetic:24:3",
+        "--sets",
+        six.to_str().unwrap(),
+        "--train-fraction",
+        "0.5",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stdout(&o).contains("test 50 %"), "{}", stdout(&o));
+}
+
+#[test]
+fn bad_learning_requests_exit_2_and_write_nothing() {
+    let dir = scratch("learn-bad");
+    let out = dir.join("set.ron");
+    let out_s = out.to_str().unwrap();
+    for (args, needle) in [
+        (vec!["synthetic:4:1", "--size", "0"], "--size 0"),
+        (
+            vec!["synthetic:1:1", "--size", "400"],
+            "fewer than the 399 primitives",
+        ),
+        (
+            vec!["synthetic:4:1", "--size", "5", "--train-fraction", "1.5"],
+            "--train-fraction",
+        ),
+        (vec!["no/such/folder", "--size", "5"], "no/such/folder"),
+    ] {
+        let mut all = vec!["learn"];
+        all.extend(args);
+        all.extend(["--out", out_s]);
+        let o = decomp(&all);
+        assert_eq!(o.status.code(), Some(2), "{all:?}: {}", stderr(&o));
+        assert!(stderr(&o).contains(needle), "{all:?}: {}", stderr(&o));
+        assert!(!out.exists());
+    }
+}
