@@ -138,7 +138,8 @@ impl Dataset {
     }
 
     /// Every `*.csv` file of `dir` (sorted by name), with `truth.json` and `_index.csv` when
-    /// present. Any unreadable file is an error naming it.
+    /// present; without either, files all named `LABEL_...` (`A_demo01.csv`) are labelled by that
+    /// prefix. Any unreadable file is an error naming it.
     pub fn load(dir: &Path) -> Result<Self> {
         let mut files: Vec<PathBuf> = std::fs::read_dir(dir)
             .map_err(|e| io_err(dir, e))?
@@ -193,6 +194,24 @@ impl Dataset {
         if items.is_empty() {
             return Err(io_err(dir, "no .csv files"));
         }
+        // Without an index, files named LABEL_REST.csv (pbdlib's `A_demo01.csv`) carry their
+        // label in the name, when every file is named so.
+        if labels.is_empty() && truth.is_none() {
+            let prefixes: Option<Vec<String>> = items
+                .iter()
+                .map(|i| {
+                    i.name
+                        .split_once('_')
+                        .filter(|(l, _)| !l.is_empty())
+                        .map(|(l, _)| l.to_string())
+                })
+                .collect();
+            if let Some(prefixes) = prefixes {
+                for (item, label) in items.iter_mut().zip(prefixes) {
+                    item.label = Some(label);
+                }
+            }
+        }
         Ok(Dataset {
             name: dir.display().to_string(),
             items,
@@ -234,4 +253,42 @@ fn read_labels(path: &Path) -> Result<Vec<(String, String)>> {
         }
     }
     Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn files_named_label_rest_are_labelled_and_splits_are_stable() {
+        let dir = std::env::temp_dir().join(format!("decomp-eval-labels-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(&dir).unwrap();
+        for name in ["A_demo01.csv", "A_demo02.csv", "B_demo01.csv", "C_x.csv"] {
+            std::fs::write(dir.join(name), "x,y\n0,0\n1,1\n2,0\n").unwrap();
+        }
+        let data = Dataset::load(&dir).unwrap();
+        let labels: Vec<_> = data
+            .items
+            .iter()
+            .map(|i| i.label.clone().unwrap())
+            .collect();
+        assert_eq!(labels, ["A", "A", "B", "C"]);
+        let (train, test) = data.split(0.5, 7);
+        assert_eq!((train.items.len(), test.items.len()), (2, 2));
+        let again = data.split(0.5, 7);
+        let names = |d: &Dataset| d.items.iter().map(|i| i.name.clone()).collect::<Vec<_>>();
+        assert_eq!(names(&train), names(&again.0));
+        assert!(names(&train).iter().all(|n| !names(&test).contains(n)));
+        // One file without a prefix: no labels from names at all.
+        std::fs::write(dir.join("plain.csv"), "x,y\n0,0\n1,1\n").unwrap();
+        assert!(
+            Dataset::load(&dir)
+                .unwrap()
+                .items
+                .iter()
+                .all(|i| i.label.is_none())
+        );
+        let _ = std::fs::remove_dir_all(&dir);
+    }
 }
