@@ -18,6 +18,7 @@ pub const DEFAULT_STEPS: usize = 1000;
 
 const MAX_BASIS: usize = 500;
 const MAX_STEPS: usize = 1_000_000;
+const MAX_TABLE: usize = 10_000_000;
 
 fn default_basis() -> usize {
     DEFAULT_BASIS
@@ -77,7 +78,8 @@ pub struct DmpConfig {
     /// h_i = -4 ln(overlap) / (c_{i+1} - c_i)^2.
     #[serde(default = "default_overlap")]
     pub overlap: f64,
-    /// Integration steps over the movement's duration, 10 to 1 000 000.
+    /// Integration steps over the movement's duration, 10 to 1 000 000, with (steps + 1) x basis at
+    /// most 10 000 000 (the tables' size).
     #[serde(default = "default_steps")]
     pub steps: usize,
 }
@@ -137,6 +139,16 @@ impl DmpConfig {
             return bad(
                 "steps",
                 format!("must be 10 to {MAX_STEPS}, got {}", self.steps),
+            );
+        }
+        // The tables are (steps + 1) x basis numbers; keep them under 80 MB.
+        if (self.steps + 1) * self.basis > MAX_TABLE {
+            return bad(
+                "steps",
+                format!(
+                    "x basis = {} x {} needs tables over {MAX_TABLE} numbers; use fewer",
+                    self.steps, self.basis
+                ),
             );
         }
         Ok(())
@@ -232,6 +244,14 @@ mod tests {
             (DmpConfig { alpha_x: 0.0, ..c }, "alpha_x"),
             (DmpConfig { steps: 5, ..c }, "steps"),
             (DmpConfig { overlap: 1.0, ..c }, "overlap"),
+            (
+                DmpConfig {
+                    steps: 1_000_000,
+                    basis: 50,
+                    ..c
+                },
+                "steps",
+            ),
             (DmpConfig { basis: 10_000, ..c }, "basis"),
         ] {
             match bad.validate() {

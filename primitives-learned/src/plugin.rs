@@ -12,8 +12,8 @@ use crate::{BoxedSet, Error, Result, SampledSet};
 
 /// Times at which each plugin primitive is sampled once, at load.
 pub const PLUGIN_SAMPLES: usize = 4097;
-/// Most primitives a plugin may declare.
-const MAX_PRIMITIVES: u64 = 100_000;
+/// Most primitives a plugin may declare (each is tabulated at load: 98 kB apiece).
+const MAX_PRIMITIVES: u64 = 1000;
 
 /// A set loaded from a plugin. Every primitive was sampled at [`PLUGIN_SAMPLES`] uniform times
 /// when the plugin was loaded, each sample checked, and is evaluated from then on by the

@@ -118,7 +118,7 @@ fn broken_plugins_are_refused_with_the_reason() {
         ("status", "failed with status 3"),
         ("unanchored", "must start at (0, 0) and end at (1, 0)"),
         ("utf8", "not UTF-8"),
-        ("zero", "1 to 100000 primitives"),
+        ("zero", "1 to 1000 primitives"),
     ] {
         let e = load(&faulty, config);
         assert!(e.contains(needle), "{config}: {e}");
