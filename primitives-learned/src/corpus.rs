@@ -92,7 +92,10 @@ type Shape = Vec<f64>;
 /// 4. refine: read the corpus with the set (refined strategy at the target precision) and move
 ///    each primitive to the mean of the segments it was fitted to (in its own chord frame, mirror
 ///    images unfolded), while the corpus's segment count does not rise and the primitives still
-///    move, for at most `rounds` rounds; the last round of fewest segments is kept.
+///    move, for at most `rounds` rounds; the last round of fewest segments is kept;
+/// 5. join (for the kept candidate): pairs of primitives that often follow each other are tried
+///    as one longer primitive in place of the least used one, kept when the refined set then
+///    reads the corpus with fewer segments.
 ///
 /// `progress` is told of every round. Deterministic for a seed: demonstrations are read in
 /// parallel but collected in order, and the clustering is sequential.
@@ -179,15 +182,15 @@ pub fn learn_repertoire(
             best = Some(candidate);
         }
     }
-    let Some(Candidate {
+    let Some(best) = best else {
+        return Err(invalid("no first reading gave enough segments".into()));
+    };
+    let Candidate {
         centres,
         rounds,
         first_segments: fine_segments,
         ..
-    }) = best
-    else {
-        return Err(invalid("no first reading gave enough segments".into()));
-    };
+    } = join_pairs(corpus, options, dim, best, progress)?;
     let set = sampled(
         &options.name,
         options.precision,
@@ -317,6 +320,110 @@ fn refine(
         rounds,
         first_segments,
     })
+}
+
+/// Pairs of neighbouring primitives tried as one per step.
+const JOIN_TRIALS: usize = 3;
+
+/// Joins primitives that often follow each other into one longer primitive - the paper's
+/// Section IV: "sequences of primitives could lead to the learning of a new longer primitive" -
+/// like byte-pair encoding on the corpus's readings: the most frequent neighbouring pairs (up to
+/// [`JOIN_TRIALS`]) are tried in turn, the pair's joined segments (mapped by their own chord)
+/// averaged into a primitive that replaces the least used one, and the set refined; a trial is
+/// kept when the corpus then reads with fewer segments. At most `size` joins.
+fn join_pairs(
+    corpus: &[Trajectory],
+    options: &RepertoireOptions,
+    dim: usize,
+    mut best: Candidate,
+    progress: &(dyn Fn(Round) + Sync),
+) -> Result<Candidate> {
+    let fixed = usize::from(options.straight);
+    if best.centres.len() <= fixed + 1 {
+        return Ok(best);
+    }
+    for _ in 0..options.size {
+        let set = sampled(
+            &options.name,
+            options.precision,
+            dim,
+            &best.centres,
+            options.straight,
+        )?;
+        let reader = Decomposer::new(&set)?
+            .precision(options.precision)
+            .anchors(Anchors::Samples);
+        let results = read(&reader, corpus)?;
+        let mut usage = vec![0usize; best.centres.len()];
+        let mut pairs: std::collections::BTreeMap<(usize, usize), Vec<(usize, usize, usize)>> =
+            Default::default();
+        for (t, r) in &results {
+            for s in &r.segments {
+                usage[s.primitive] += 1;
+            }
+            for w in r.segments.windows(2) {
+                if w[0].frame.is_some() && w[1].frame.is_some() {
+                    let key = (w[0].primitive, w[1].primitive);
+                    pairs
+                        .entry(key)
+                        .or_default()
+                        .push((*t, w[0].start, w[1].end));
+                }
+            }
+        }
+        let mut ranked: Vec<_> = pairs.into_iter().collect();
+        // Most frequent first; the key breaks ties, so the order is the same on every run.
+        ranked.sort_by(|a, b| b.1.len().cmp(&a.1.len()).then(a.0.cmp(&b.0)));
+        let victim = (fixed..usage.len())
+            .min_by_key(|&i| (usage[i], std::cmp::Reverse(i)))
+            .unwrap_or(fixed);
+        let mut joined = false;
+        for (_, occurrences) in ranked.iter().take(JOIN_TRIALS) {
+            let shapes: Vec<Shape> = occurrences
+                .iter()
+                .filter_map(|&(t, a, b)| {
+                    let traj = &corpus[t];
+                    let frame = decomp_core::ChordFrame::of_curve(dim, &traj.points()[a..=b])?;
+                    shape(traj, a, b, Some(&frame))
+                })
+                .collect();
+            if shapes.is_empty() {
+                continue;
+            }
+            let mut mean = vec![0.0; shapes[0].len()];
+            for v in &shapes {
+                mean.iter_mut()
+                    .zip(v)
+                    .for_each(|(m, x)| *m += x / shapes.len() as f64);
+            }
+            let mut trial = best.centres.clone();
+            trial[victim] = mean;
+            let reading = best.rounds.first().map_or(0, |r| r.reading);
+            let candidate = refine(
+                corpus,
+                options,
+                dim,
+                trial,
+                reading,
+                best.first_segments,
+                progress,
+            )?;
+            if candidate.segments < best.segments {
+                let mut rounds = std::mem::take(&mut best.rounds);
+                rounds.extend(candidate.rounds.iter().copied());
+                best = Candidate {
+                    rounds,
+                    ..candidate
+                };
+                joined = true;
+                break;
+            }
+        }
+        if !joined {
+            break;
+        }
+    }
+    Ok(best)
 }
 
 /// Every demonstration read by `decomposer`, in parallel, collected in order.

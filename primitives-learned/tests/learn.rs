@@ -5,16 +5,16 @@ use decomp_core::{PrimitiveSource, Trajectory, Vec3};
 use decomp_eval::{SyntheticSpec, synthetic_case};
 use primitives_learned::{RepertoireOptions, SampledSet, learn_repertoire, shape_distance};
 
-/// Six primitives far apart, each one bump (a shape the paper's 51-set reads as one segment, so
-/// that the first reading can find it): the straight line, two arcs, a flat and a steep bump
-/// late in time, and one early. (A two-bump S is not recovered: the first reading splits it.)
-fn known() -> SampledSet {
+/// Six primitives far apart: the straight line, two arcs, a flat arc (or, `with_s`, an S - two
+/// bumps, which the paper's 51-set reads as two segments), a bump late in time and one early.
+fn known(with_s: bool) -> SampledSet {
     let curve = |i: usize, s: f64| -> Vec3 {
         let pi = std::f64::consts::PI;
         let y = match i {
             0 => 0.0,
             1 => 0.35 * (pi * s).sin(),
             2 => -0.35 * (pi * s).sin(),
+            3 if with_s => 0.3 * (2.0 * pi * s).sin(),
             3 => 0.15 * (pi * s).sin(),
             4 => 0.5 * s * s * (1.0 - s) * 3.0,
             _ => -0.25 * (pi * s * s).sin(),
@@ -46,34 +46,44 @@ fn options(size: usize) -> RepertoireOptions {
     }
 }
 
-/// What learning achieves on a corpus drawn from a known set (the test; its target of
-/// recovering every primitive is not met yet, see `docs/algorithm.md`, Section 14): most
-/// primitives come back within a small shape distance and none is far off.
-#[test]
-fn learning_recovers_a_known_set() {
-    let truth = known();
-    let data = corpus(&truth, 40);
+/// The nearest learned primitive to each of `truth`'s, as a mean squared distance between the
+/// chord-frame curves (chord lengths; 1e-3 is an RMS gap of 3 % of the chord).
+fn recovery(truth: &SampledSet) -> Vec<f64> {
+    let data = corpus(truth, 40);
     let learned = learn_repertoire(&data, &options(6), &|_| {}).unwrap();
     let set = &learned.set;
     assert_eq!(set.len(), 6);
-    // Mean squared distance in chord lengths: 1e-3 is an RMS gap of 3 % of the chord.
-    let nearest: Vec<f64> = (0..truth.len())
+    (0..truth.len())
         .map(|i| {
             (0..set.len())
-                .map(|j| shape_distance(&truth, i, set, j))
+                .map(|j| shape_distance(truth, i, set, j))
                 .fold(f64::INFINITY, f64::min)
         })
-        .collect();
+        .collect()
+}
+
+#[test]
+fn learning_recovers_a_known_set() {
+    let nearest = recovery(&known(false));
+    assert!(nearest.iter().all(|&d| d < 1e-3), "{nearest:?}");
+}
+
+/// An S is recovered too - found by joining the two arcs the first reading splits it into - but
+/// then one other primitive comes back less well (measured: 6.7e-3).
+#[test]
+fn learning_recovers_an_s_by_joining_its_halves() {
+    let nearest = recovery(&known(true));
+    assert!(nearest[3] < 1e-4, "the S: {nearest:?}");
     assert!(
-        nearest.iter().filter(|&&d| d < 1e-3).count() >= 4,
+        nearest.iter().filter(|&&d| d < 1e-3).count() >= 5,
         "{nearest:?}"
     );
-    assert!(nearest.iter().all(|&d| d < 2e-2), "{nearest:?}");
+    assert!(nearest.iter().all(|&d| d < 1e-2), "{nearest:?}");
 }
 
 #[test]
 fn learning_depends_only_on_the_seed() {
-    let truth = known();
+    let truth = known(false);
     let data = corpus(&truth, 12);
     let run = |threads: usize, seed: u64| {
         rayon::ThreadPoolBuilder::new()
@@ -92,7 +102,7 @@ fn learning_depends_only_on_the_seed() {
 
 #[test]
 fn bad_requests_are_refused() {
-    let truth = known();
+    let truth = known(false);
     let data = corpus(&truth, 2);
     let err = |o: RepertoireOptions, d: &[Trajectory]| {
         learn_repertoire(d, &o, &|_| {})
