@@ -322,6 +322,9 @@ fn refine(
     })
 }
 
+/// Where a run of segments lies: trajectory, first sample, last sample.
+type Span = (usize, usize, usize);
+
 /// Pairs of neighbouring primitives tried as one per step.
 const JOIN_TRIALS: usize = 3;
 
@@ -355,8 +358,7 @@ fn join_pairs(
             .anchors(Anchors::Samples);
         let results = read(&reader, corpus)?;
         let mut usage = vec![0usize; best.centres.len()];
-        let mut pairs: std::collections::BTreeMap<(usize, usize), Vec<(usize, usize, usize)>> =
-            Default::default();
+        let mut pairs: std::collections::BTreeMap<(usize, usize), Vec<Span>> = Default::default();
         for (t, r) in &results {
             for s in &r.segments {
                 usage[s.primitive] += 1;
