@@ -2,7 +2,8 @@
 # Learned repertoires against the paper's 7-set: for each corpus, sets of 5 to 60 primitives
 # learned from a random half (--train-fraction 0.5 --split-seed 1) at the 7-set's precision, each
 # judged (refined strategy) on the other half. Run from the repository root after
-# `cargo build --release -p decomp-cli`; writes the sets and tables to $OUT (default target/learn).
+# `cargo build --release -p decomp-cli`; writes the sets, tables and charts to $OUT (default
+# target/learn); IMAGES=docs/images also copies the charts there.
 set -euo pipefail
 DECOMP=${DECOMP:-./target/release/decomp}
 OUT=${OUT:-target/learn}
@@ -16,6 +17,7 @@ for corpus in uci_chartraj pbdlib_2dletters; do
         sets=$sets,$OUT/$corpus-$k.ron
     done
     "$DECOMP" eval "$data" --sets "$sets" --strategies refined --train-fraction 0.5 --split-seed 1 \
-        --json "$OUT/$corpus.json" --markdown "$OUT/$corpus.md" > /dev/null
+        --json "$OUT/$corpus.json" --markdown "$OUT/$corpus.md" --plot "$OUT/$corpus-sizes.svg" > /dev/null
     cat "$OUT/$corpus.md"
+    if [ -n "${IMAGES:-}" ]; then cp "$OUT/$corpus-sizes.svg" "$IMAGES/learned-$corpus.svg"; fi
 done

@@ -6,6 +6,7 @@ use clap::Args;
 use decomp_core::{Options, PrimitiveSource, Strategy};
 use decomp_eval::{Dataset, Report, SyntheticSpec, evaluate};
 
+use crate::chart::{SizePoint, sizes_svg};
 use crate::error::{CliError, CliResult};
 use crate::io::{check_writable, out, write_atomic};
 use crate::sets::{BoxedSet, resolve};
@@ -48,6 +49,10 @@ pub struct EvalArgs {
     /// Writes the markdown table to a file as well.
     #[arg(long, value_name = "PATH")]
     pub markdown: Option<PathBuf>,
+    /// Draws mean segments and retention against each set's number of primitives (SVG), a line
+    /// per dataset, strategy and family of sets (names that differ only in a trailing `-N`).
+    #[arg(long, value_name = "PATH.svg")]
+    pub plot: Option<PathBuf>,
     /// Worker threads (default: one per core).
     #[arg(long, value_name = "N")]
     pub jobs: Option<usize>,
@@ -129,7 +134,10 @@ pub fn load(spec: &str) -> CliResult<Dataset> {
 
 /// Runs `decomp eval`.
 pub fn run(args: &EvalArgs) -> CliResult {
-    for p in [&args.json, &args.markdown].into_iter().flatten() {
+    for p in [&args.json, &args.markdown, &args.plot]
+        .into_iter()
+        .flatten()
+    {
         check_writable(p)?;
     }
     if let Some(j) = args.jobs {
@@ -167,6 +175,34 @@ pub fn run(args: &EvalArgs) -> CliResult {
     out!("{table}");
     if let Some(path) = &args.markdown {
         write_atomic(path, table.as_bytes())?;
+    }
+    if let Some(path) = &args.plot {
+        let points: Vec<SizePoint> = report
+            .rows
+            .iter()
+            .map(|r| {
+                let size = sets
+                    .iter()
+                    .find(|s| s.name() == r.set)
+                    .map_or(0, |s| s.len());
+                let family = match r.set.rsplit_once('-') {
+                    Some((head, n)) if n.parse::<usize>().is_ok() => head,
+                    _ => r.set.as_str(),
+                };
+                // The folder's name, without the split's note.
+                let dataset = r.dataset.split(" (").next().unwrap_or(&r.dataset);
+                let dataset = Path::new(dataset)
+                    .file_name()
+                    .map_or(dataset.to_string(), |f| f.to_string_lossy().into_owned());
+                SizePoint {
+                    series: format!("{dataset}, {}: {family}", r.strategy),
+                    size,
+                    segments: r.mean_segments,
+                    retention: r.retention,
+                }
+            })
+            .collect();
+        write_atomic(path, sizes_svg(&points)?.as_bytes())?;
     }
     if let Some(path) = &args.json {
         let json =

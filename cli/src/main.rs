@@ -2,6 +2,7 @@
 
 mod animate;
 mod batch;
+mod chart;
 mod decompose;
 mod demo;
 mod dmp;

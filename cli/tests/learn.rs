@@ -35,16 +35,27 @@ fn learn_writes_a_set_that_eval_and_sets_show_use() {
         assert!(stdout(&o).contains("6 primitives"), "{}", stdout(&o));
     }
     let six = dir.join("six.ron");
+    let plot = dir.join("sizes.svg");
+    let sets = format!("minjerk-7,minjerk-51,{}", six.display());
     let o = decomp(&[
         "eval",
         "synthetic:24:3",
         "--sets",
-        six.to_str().unwrap(),
+        &sets,
         "--train-fraction",
         "0.5",
+        "--plot",
+        plot.to_str().unwrap(),
     ]);
     assert!(o.status.success(), "{}", stderr(&o));
     assert!(stdout(&o).contains("test 50 %"), "{}", stdout(&o));
+    // The chart: a line per family of sets (minjerk-7 and minjerk-51 make one) in each panel.
+    let (lines, inked) = common::inspect_svg(
+        &std::fs::read_to_string(&plot).unwrap(),
+        common::SEGMENT_WIDTH,
+    );
+    assert!(lines >= 2, "{lines} lines");
+    assert!(inked > 1000);
 }
 
 #[test]
