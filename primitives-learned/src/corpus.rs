@@ -263,17 +263,7 @@ fn refine(
     let mut best: Option<(usize, Vec<Shape>)> = None;
     let mut rounds = vec![];
     for round in 0..=options.rounds {
-        let set = sampled(
-            &options.name,
-            options.precision,
-            dim,
-            &centres,
-            options.straight,
-        )?;
-        let reader = Decomposer::new(&set)?
-            .precision(options.precision)
-            .anchors(Anchors::Samples);
-        let results = read(&reader, corpus)?;
+        let results = read_with(corpus, options, dim, &centres)?;
         let segments: usize = results.iter().map(|(_, r)| r.segments.len()).sum();
         let step = Round {
             reading,
@@ -346,17 +336,7 @@ fn join_pairs(
         return Ok(best);
     }
     for _ in 0..options.size {
-        let set = sampled(
-            &options.name,
-            options.precision,
-            dim,
-            &best.centres,
-            options.straight,
-        )?;
-        let reader = Decomposer::new(&set)?
-            .precision(options.precision)
-            .anchors(Anchors::Samples);
-        let results = read(&reader, corpus)?;
+        let results = read_with(corpus, options, dim, &best.centres)?;
         let mut usage = vec![0usize; best.centres.len()];
         let mut pairs: std::collections::BTreeMap<(usize, usize), Vec<Span>> = Default::default();
         for (t, r) in &results {
@@ -426,6 +406,27 @@ fn join_pairs(
         }
     }
     Ok(best)
+}
+
+/// The corpus read with the set whose primitives are `centres` (refined strategy, the target
+/// precision, anchors on the samples).
+fn read_with(
+    corpus: &[Trajectory],
+    options: &RepertoireOptions,
+    dim: usize,
+    centres: &[Shape],
+) -> Result<Vec<(usize, decomp_core::Decomposition)>> {
+    let set = sampled(
+        &options.name,
+        options.precision,
+        dim,
+        centres,
+        options.straight,
+    )?;
+    let reader = Decomposer::new(&set)?
+        .precision(options.precision)
+        .anchors(Anchors::Samples);
+    read(&reader, corpus)
 }
 
 /// Every demonstration read by `decomposer`, in parallel, collected in order.
