@@ -85,7 +85,11 @@ fn learn(args: &LearnArgs) -> CliResult {
             ..LearnOptions::default()
         },
     )
-    .map_err(|e| CliError::input(format!("--{e}")))?;
+    .map_err(|e| match e {
+        // Configuration errors name the parameter, which is the flag of the same name.
+        primitives_dmp::Error::Config { .. } => CliError::input(format!("--{e}")),
+        e => CliError::input(e.to_string()),
+    })?;
     let options = args.read.options()?;
     let mut dmps = Vec::with_capacity(args.inputs.len());
     let mut rows = Vec::with_capacity(args.inputs.len());

@@ -41,6 +41,10 @@ pub struct LearnArgs {
     /// Leave the straight line out of the set.
     #[arg(long)]
     pub no_straight: bool,
+    /// Precisions of the first readings by the 51-set, as multiples of --precision; the one
+    /// whose set reads the corpus with fewest segments is kept.
+    #[arg(long, value_delimiter = ',', default_values_t = primitives_learned::FIRST_READINGS, value_name = "F,...")]
+    pub first_readings: Vec<f64>,
     /// Refinement rounds at most.
     #[arg(long, default_value_t = 8, value_name = "N")]
     pub rounds: usize,
@@ -77,9 +81,10 @@ pub fn run(args: &LearnArgs) -> CliResult {
         straight: !args.no_straight,
         rounds: args.rounds,
         dmp: args.dmp.then(DmpConfig::default),
+        first_readings: args.first_readings.clone(),
         ..RepertoireOptions::default()
     };
-    let readings = primitives_learned::FIRST_READINGS;
+    let readings = &args.first_readings;
     let bar = std::io::stderr().is_terminal().then(|| {
         let b = ProgressBar::new(readings.len() as u64);
         if let Ok(style) =

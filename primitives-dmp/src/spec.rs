@@ -404,7 +404,7 @@ pub fn read_demonstration(path: &Path) -> Result<(String, Trajectory)> {
         decomp_core::csv::read_strokes(&text, None).map_err(|e| bad(e.to_string()))?;
     if strokes.len() != 1 {
         return Err(bad(format!(
-            "has {} strokes; a DMP is learned from one",
+            "has {} strokes; one is needed (a primitive is one movement)",
             strokes.len()
         )));
     }

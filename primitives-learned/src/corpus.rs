@@ -32,6 +32,9 @@ pub struct RepertoireOptions {
     pub restarts: usize,
     /// Write the primitives as DMPs with this configuration instead of sampled curves.
     pub dmp: Option<DmpConfig>,
+    /// Precisions of the first readings, as multiples of `precision` (default
+    /// [`FIRST_READINGS`]); each gives one candidate set.
+    pub first_readings: Vec<f64>,
 }
 
 impl Default for RepertoireOptions {
@@ -45,6 +48,7 @@ impl Default for RepertoireOptions {
             rounds: 8,
             restarts: 4,
             dmp: None,
+            first_readings: FIRST_READINGS.to_vec(),
         }
     }
 }
@@ -52,7 +56,8 @@ impl Default for RepertoireOptions {
 /// One refinement round: the corpus read with the set of that round.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Round {
-    /// Which first reading the set came from: an index into [`FIRST_READINGS`].
+    /// Which first reading the set came from: an index into
+    /// [`RepertoireOptions::first_readings`].
     pub reading: usize,
     /// 0 for the set from clustering, then 1, 2, ...
     pub round: usize,
@@ -80,7 +85,8 @@ type Shape = Vec<f64>;
 /// Learns a repertoire of `options.size` primitives from `corpus`:
 ///
 /// 1. read every demonstration with the paper's 51-set (refined strategy, anchors on the samples)
-///    at each precision of [`FIRST_READINGS`] (half to twice the target's); each reading gives
+///    at each precision of `first_readings` ([`FIRST_READINGS`]: half to twice the target's);
+///    each reading gives
 ///    one candidate set through steps 2-4, and the candidate that reads the corpus with the
 ///    fewest segments is kept;
 /// 2. map every segment to its chord frame (the similarity of its end samples, so the shape
@@ -129,6 +135,17 @@ pub fn learn_repertoire(
             options.precision
         )));
     }
+    if options.first_readings.is_empty()
+        || options
+            .first_readings
+            .iter()
+            .any(|f| !(f.is_finite() && *f > 0.0))
+    {
+        return Err(invalid(format!(
+            "first readings must be finite multiples > 0 of the precision, got {:?}",
+            options.first_readings
+        )));
+    }
     let dim = corpus[0].dim();
     if let Some(t) = corpus.iter().position(|t| t.dim() != dim) {
         return Err(invalid(format!(
@@ -140,7 +157,7 @@ pub fn learn_repertoire(
     let clusters = options.size - usize::from(options.straight);
     // One candidate per first reading; the one that reads the corpus with fewest segments wins.
     let mut best: Option<Candidate> = None;
-    for (scale_index, &scale) in FIRST_READINGS.iter().enumerate() {
+    for (scale_index, &scale) in options.first_readings.iter().enumerate() {
         let first = Decomposer::new(&first_set)?
             .precision(options.precision * scale)
             .anchors(Anchors::Samples);

@@ -2,7 +2,7 @@
 
 use std::path::{Path, PathBuf};
 
-use decomp_core::{PrimitiveSource, Trajectory};
+use decomp_core::PrimitiveSource;
 use primitives_dmp::{DmpConfig, DmpSet, DmpSetSpec, Learner, Method};
 use primitives_minjerk::{MinJerkSet, MinJerkSpec};
 
@@ -225,7 +225,8 @@ impl Registry {
                     let (d, points) = match (&e.points, &e.file) {
                         (Some(p), _) => (p.dim, p.points.clone()),
                         (None, Some(file)) => {
-                            let t = read_points(&base.join(file))?;
+                            // The same single-stroke CSV reader as DMP demonstration files.
+                            let (_, t) = primitives_dmp::read_demonstration(&base.join(file))?;
                             (t.dim(), t.points().to_vec())
                         }
                         (None, None) => {
@@ -287,19 +288,6 @@ fn too_deep(e: &Error) -> bool {
         }
         _ => false,
     }
-}
-
-/// Reads a single-stroke CSV file of points, as `decomp decompose` reads inputs.
-fn read_points(path: &Path) -> Result<Trajectory> {
-    let text = std::fs::read_to_string(path).map_err(|e| Error::Io(e.to_string()).in_file(path))?;
-    let mut strokes =
-        decomp_core::csv::read_strokes(&text, None).map_err(|e| Error::from(e).in_file(path))?;
-    if strokes.len() != 1 {
-        return Err(
-            Error::Io(format!("has {} strokes; a primitive is one", strokes.len())).in_file(path),
-        );
-    }
-    Ok(strokes.remove(0))
 }
 
 /// The name before the first `(` of a RON text (`MinJerkSpec`, `DmpSet`, `Set`), after a
