@@ -41,6 +41,10 @@ pub struct LearnArgs {
     /// Leave the straight line out of the set.
     #[arg(long)]
     pub no_straight: bool,
+    /// Let every primitive also read its mirror image (2D): a segment and its reflection about
+    /// the chord are clustered as one shape, and the set is written with `mirror: true`.
+    #[arg(long)]
+    pub mirror: bool,
     /// Precisions of the first readings by the 51-set, as multiples of --precision; the one
     /// whose set reads the corpus with fewest segments is kept.
     #[arg(long, value_delimiter = ',', default_values_t = primitives_learned::FIRST_READINGS, value_name = "F,...")]
@@ -82,6 +86,7 @@ pub fn run(args: &LearnArgs) -> CliResult {
         rounds: args.rounds,
         dmp: args.dmp.then(DmpConfig::default),
         first_readings: args.first_readings.clone(),
+        mirror: args.mirror,
         ..RepertoireOptions::default()
     };
     let readings = &args.first_readings;
@@ -126,10 +131,15 @@ pub fn run(args: &LearnArgs) -> CliResult {
     }
     let best = learned.rounds.iter().map(|r| r.segments).min().unwrap_or(0);
     outln!(
-        "set `{}`: {} primitives ({}), precision {}, {} segments on the corpus -> {}",
+        "set `{}`: {} primitives ({}{}), precision {}, {} segments on the corpus -> {}",
         options.name,
         args.size,
         if args.dmp { "DMPs" } else { "sampled" },
+        if args.mirror {
+            ", with mirror images"
+        } else {
+            ""
+        },
         args.precision,
         best,
         display(&args.out)

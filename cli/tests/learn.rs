@@ -8,7 +8,11 @@ use common::{decomp, scratch, stderr, stdout};
 #[test]
 fn learn_writes_a_set_that_eval_and_sets_show_use() {
     let dir = scratch("learn");
-    for (out, extra) in [("six.ron", vec![]), ("six-dmp.ron", vec!["--dmp"])] {
+    for (out, extra) in [
+        ("six.ron", vec![]),
+        ("six-dmp.ron", vec!["--dmp"]),
+        ("six-mirror.ron", vec!["--mirror"]),
+    ] {
         let path = dir.join(out);
         let mut args = vec![
             "learn",
@@ -33,6 +37,12 @@ fn learn_writes_a_set_that_eval_and_sets_show_use() {
         let o = decomp(&["sets", "show", path.to_str().unwrap()]);
         assert!(o.status.success(), "{}", stderr(&o));
         assert!(stdout(&o).contains("6 primitives"), "{}", stdout(&o));
+        let written = std::fs::read_to_string(&path).unwrap();
+        assert_eq!(
+            written.contains("mirror: true"),
+            extra.contains(&"--mirror"),
+            "{written}"
+        );
     }
     let six = dir.join("six.ron");
     let plot = dir.join("sizes.svg");

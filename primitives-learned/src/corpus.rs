@@ -2,10 +2,9 @@
 
 use decomp_core::{Anchors, Decomposer, PrimitiveSource, Trajectory, Vec3};
 use primitives_dmp::{DmpConfig, DmpSet, Learner, Method};
-use rand::{RngExt, SeedableRng};
-use rand_chacha::ChaCha8Rng;
 use rayon::prelude::*;
 
+use crate::cluster::{Fold, Shape, distance2, kmeans};
 use crate::spec::{Points, SampledEntry, SetSpec, Source};
 use crate::{Error, Result, SampledSet};
 
@@ -35,6 +34,10 @@ pub struct RepertoireOptions {
     /// Precisions of the first readings, as multiples of `precision` (default
     /// [`FIRST_READINGS`]); each gives one candidate set.
     pub first_readings: Vec<f64>,
+    /// Whether the set allows mirror images (2D only): a segment and its reflection about the
+    /// chord are then one shape, folded together in the clustering, and every primitive reads
+    /// both.
+    pub mirror: bool,
 }
 
 impl Default for RepertoireOptions {
@@ -49,6 +52,7 @@ impl Default for RepertoireOptions {
             restarts: 4,
             dmp: None,
             first_readings: FIRST_READINGS.to_vec(),
+            mirror: false,
         }
     }
 }
@@ -79,9 +83,6 @@ pub struct Repertoire {
     pub rounds: Vec<Round>,
 }
 
-/// A shape: `SHAPE_POINTS` chord-frame points, flattened (x, y[, z] per point).
-type Shape = Vec<f64>;
-
 /// Learns a repertoire of `options.size` primitives from `corpus`:
 ///
 /// 1. read every demonstration with the paper's 51-set (refined strategy, anchors on the samples)
@@ -94,7 +95,8 @@ type Shape = Vec<f64>;
 ///    times (linear between samples);
 /// 3. cluster the shapes by k-means++ (mean squared distance between corresponding points;
 ///    `restarts` seeded restarts, the least within-cluster error kept) into K primitives, or
-///    K - 1 and the straight line;
+///    K - 1 and the straight line; with `mirror`, a shape and its reflection about the chord
+///    count as one (the distance is the smaller of the two), so a cluster gathers both;
 /// 4. refine: read the corpus with the set (refined strategy at the target precision) and move
 ///    each primitive to the mean of the segments it was fitted to (in its own chord frame, mirror
 ///    images unfolded), while the corpus's segment count does not rise and the primitives still
@@ -153,6 +155,11 @@ pub fn learn_repertoire(
             corpus[t].dim()
         )));
     }
+    if options.mirror && dim != 2 {
+        return Err(invalid(format!(
+            "mirror images apply to 2D sets; this corpus is {dim}D, where the roll about the chord already turns a planar primitive over"
+        )));
+    }
     let first_set = primitives_minjerk::builtin("minjerk-51")?;
     let clusters = options.size - usize::from(options.straight);
     // One candidate per first reading; the one that reads the corpus with fewest segments wins.
@@ -179,7 +186,8 @@ pub fn learn_repertoire(
                 shapes.len()
             )));
         }
-        let mut centres = kmeans(&shapes, clusters, options.seed, options.restarts);
+        let fold = Fold::new(options.mirror, dim);
+        let mut centres = kmeans(&shapes, clusters, options.seed, options.restarts, fold);
         if options.straight {
             centres.insert(0, straight(dim));
         }
@@ -208,18 +216,13 @@ pub fn learn_repertoire(
         first_segments: fine_segments,
         ..
     } = join_pairs(corpus, options, dim, best, progress)?;
-    let set = sampled(
-        &options.name,
-        options.precision,
-        dim,
-        &centres,
-        options.straight,
-    )?;
+    let set = sampled(options, dim, &centres)?;
+    let mirror = options.mirror.then_some(true);
     let spec = match &options.dmp {
         None => SetSpec {
             name: Some(options.name.clone()),
             precision: Some(options.precision),
-            mirror: None,
+            mirror,
             source: Source::Sampled {
                 normalized: true,
                 primitives: (0..set.len())
@@ -241,7 +244,7 @@ pub fn learn_repertoire(
             SetSpec {
                 name: written.name,
                 precision: written.precision,
-                mirror: None,
+                mirror,
                 source: Source::Dmp(written.source),
             }
         }
@@ -386,15 +389,9 @@ fn join_pairs(
                     shape(traj, a, b, Some(&frame))
                 })
                 .collect();
-            if shapes.is_empty() {
+            let Some(mean) = Fold::new(options.mirror, dim).mean(&shapes) else {
                 continue;
-            }
-            let mut mean = vec![0.0; shapes[0].len()];
-            for v in &shapes {
-                mean.iter_mut()
-                    .zip(v)
-                    .for_each(|(m, x)| *m += x / shapes.len() as f64);
-            }
+            };
             let mut trial = best.centres.clone();
             trial[victim] = mean;
             let reading = best.rounds.first().map_or(0, |r| r.reading);
@@ -433,13 +430,7 @@ fn read_with(
     dim: usize,
     centres: &[Shape],
 ) -> Result<Vec<(usize, decomp_core::Decomposition)>> {
-    let set = sampled(
-        &options.name,
-        options.precision,
-        dim,
-        centres,
-        options.straight,
-    )?;
+    let set = sampled(options, dim, centres)?;
     let reader = Decomposer::new(&set)?
         .precision(options.precision)
         .anchors(Anchors::Samples);
@@ -518,13 +509,8 @@ fn points(shape: &[f64], dim: usize) -> Vec<Vec3> {
         .collect()
 }
 
-fn sampled(
-    name: &str,
-    precision: f64,
-    dim: usize,
-    centres: &[Shape],
-    straight: bool,
-) -> Result<SampledSet> {
+fn sampled(options: &RepertoireOptions, dim: usize, centres: &[Shape]) -> Result<SampledSet> {
+    let straight = options.straight;
     let named = centres
         .iter()
         .enumerate()
@@ -537,80 +523,10 @@ fn sampled(
             (n, points(c, dim))
         })
         .collect();
-    SampledSet::new(name, precision, dim, named, true)
-}
-
-fn distance2(a: &[f64], b: &[f64]) -> f64 {
-    a.iter().zip(b).map(|(x, y)| (x - y) * (x - y)).sum()
-}
-
-/// k-means++ with `restarts` seeded restarts: the centres with the least within-cluster error.
-fn kmeans(shapes: &[Shape], k: usize, seed: u64, restarts: usize) -> Vec<Shape> {
-    let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    let mut best: Option<(f64, Vec<Shape>)> = None;
-    for _ in 0..restarts.max(1) {
-        // k-means++ seeding: each next centre drawn with probability proportional to its
-        // squared distance from the nearest chosen one.
-        let mut centres = vec![shapes[rng.random_range(0..shapes.len())].clone()];
-        let mut nearest: Vec<f64> = shapes.iter().map(|s| distance2(s, &centres[0])).collect();
-        while centres.len() < k {
-            let total: f64 = nearest.iter().sum();
-            let pick = if total > 0.0 {
-                let mut r = rng.random_range(0.0..total);
-                nearest
-                    .iter()
-                    .position(|&d| {
-                        r -= d;
-                        r < 0.0
-                    })
-                    .unwrap_or(shapes.len() - 1)
-            } else {
-                rng.random_range(0..shapes.len())
-            };
-            centres.push(shapes[pick].clone());
-            for (n, s) in nearest.iter_mut().zip(shapes) {
-                *n = n.min(distance2(s, &centres[centres.len() - 1]));
-            }
-        }
-        // Lloyd iterations.
-        let mut assign = vec![usize::MAX; shapes.len()];
-        for _ in 0..100 {
-            let mut changed = false;
-            for (a, s) in assign.iter_mut().zip(shapes) {
-                let c = (0..k)
-                    .min_by(|&i, &j| {
-                        distance2(s, &centres[i]).total_cmp(&distance2(s, &centres[j]))
-                    })
-                    .unwrap_or(0);
-                changed |= *a != c;
-                *a = c;
-            }
-            if !changed {
-                break;
-            }
-            let len = shapes[0].len();
-            let mut sums = vec![vec![0.0; len]; k];
-            let mut counts = vec![0usize; k];
-            for (a, s) in assign.iter().zip(shapes) {
-                sums[*a].iter_mut().zip(s).for_each(|(x, y)| *x += y);
-                counts[*a] += 1;
-            }
-            for i in 0..k {
-                if counts[i] > 0 {
-                    centres[i] = sums[i].iter().map(|v| v / counts[i] as f64).collect();
-                }
-            }
-        }
-        let error: f64 = assign
-            .iter()
-            .zip(shapes)
-            .map(|(a, s)| distance2(s, &centres[*a]))
-            .sum();
-        if best.as_ref().is_none_or(|(e, _)| error < *e) {
-            best = Some((error, centres));
-        }
-    }
-    best.map(|(_, c)| c).unwrap_or_default()
+    Ok(
+        SampledSet::new(&options.name, options.precision, dim, named, true)?
+            .with_mirror(options.mirror),
+    )
 }
 
 /// The mean squared distance between two primitives' chord-frame curves at 257 uniform times:

@@ -32,6 +32,7 @@
 //!
 //! [`PrimitiveSource`]: decomp_core::PrimitiveSource
 
+mod cluster;
 mod corpus;
 mod error;
 mod plugin;

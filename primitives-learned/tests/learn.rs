@@ -81,6 +81,67 @@ fn learning_recovers_an_s_by_joining_its_halves() {
     assert!(nearest.iter().all(|&d| d < 1e-2), "{nearest:?}");
 }
 
+/// Four shapes, three of them with their mirror images (straight; arc, late bump and flat arc,
+/// each both ways): six primitives that fold into four.
+fn mirrored_pairs() -> SampledSet {
+    use std::f64::consts::PI;
+    let shapes: [fn(f64) -> f64; 4] = [
+        |_| 0.0,
+        |s| 0.35 * (PI * s).sin(),
+        |s| 1.5 * s * s * (1.0 - s),
+        |s| 0.12 * (PI * s).sin(),
+    ];
+    let mut primitives = vec![];
+    for (i, y) in shapes.iter().enumerate() {
+        for side in if i == 0 { vec![1.0] } else { vec![1.0, -1.0] } {
+            let pts = (0..=64)
+                .map(|k| {
+                    let s = k as f64 / 64.0;
+                    Vec3::new(s, side * y(s), 0.0)
+                })
+                .collect();
+            primitives.push((format!("k{}", primitives.len()), pts));
+        }
+    }
+    SampledSet::new("pairs", 0.025, 2, primitives, true).unwrap()
+}
+
+/// With mirror images folded, a shape and its reflection are one primitive: four learned
+/// primitives, read with their mirror images, recover all seven.
+#[test]
+fn learning_with_mirror_images_folds_reflections_together() {
+    let truth = mirrored_pairs();
+    let data = corpus(&truth, 40);
+    let o = RepertoireOptions {
+        mirror: true,
+        ..options(4)
+    };
+    let learned = learn_repertoire(&data, &o, &|_| {}).unwrap();
+    let set = &learned.set;
+    assert_eq!(set.len(), 4);
+    assert!(set.allows_mirror());
+    assert_eq!(learned.spec.mirror, Some(true));
+    let n = 257;
+    let nearest: Vec<f64> = (0..truth.len())
+        .map(|i| {
+            let p = truth.sample(i, n);
+            (0..set.len())
+                .flat_map(|j| {
+                    let q = set.sample(j, n);
+                    [1.0, -1.0].map(|side| {
+                        p.iter()
+                            .zip(&q)
+                            .map(|(a, b)| (a - Vec3::new(b.x, side * b.y, b.z)).norm_squared())
+                            .sum::<f64>()
+                            / n as f64
+                    })
+                })
+                .fold(f64::INFINITY, f64::min)
+        })
+        .collect();
+    assert!(nearest.iter().all(|&d| d < 1e-3), "{nearest:?}");
+}
+
 #[test]
 fn learning_depends_only_on_the_seed() {
     let truth = known(false);
@@ -118,4 +179,14 @@ fn bad_requests_are_refused() {
         ..options(4)
     };
     assert!(err(bad, &data).contains("precision"));
+    let flat = |t: &Trajectory| {
+        let pts: Vec<Vec3> = t.points().to_vec();
+        Trajectory::new(3, pts).unwrap()
+    };
+    let solid: Vec<Trajectory> = data.iter().map(flat).collect();
+    let mirrored = RepertoireOptions {
+        mirror: true,
+        ..options(4)
+    };
+    assert!(err(mirrored, &solid).contains("mirror images apply to 2D sets"));
 }
