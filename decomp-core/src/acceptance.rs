@@ -2,7 +2,8 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::{NOISE_ALLOWANCE, Vec3};
+use crate::verdict::RuleVerdict;
+use crate::{NOISE_ALLOWANCE, Replay, Vec3, Verdict};
 
 /// A demonstration sample that lies outside the brush band of the fitted primitive.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -136,6 +137,15 @@ pub trait Acceptance {
         let _ = partial;
         None
     }
+
+    /// The verdict on one segment, reached incrementally: `evidence` holds what is complete
+    /// before the geometric search (its `outside` is ignored), and the solver pushes the samples
+    /// outside the reach one by one ([`Verdict`]). The default replays
+    /// [`Acceptance::early_verdict`] and [`Acceptance::accepts`] on the samples gathered
+    /// ([`Replay`]); a test whose batch check is not linear should give its own.
+    fn verdict<'e>(&'e self, evidence: SegmentEvidence<'e>) -> Box<dyn Verdict + 'e> {
+        Box::new(Replay::new(self, evidence))
+    }
 }
 
 macro_rules! forward_acceptance {
@@ -150,6 +160,9 @@ macro_rules! forward_acceptance {
             fn focus_margin(&self) -> f64 { (**self).focus_margin() }
             fn rejects_out_of_focus(&self) -> bool { (**self).rejects_out_of_focus() }
             fn label(&self) -> String { (**self).label() }
+            fn verdict<'e>(&'e self, evidence: SegmentEvidence<'e>) -> Box<dyn Verdict + 'e> {
+                (**self).verdict(evidence)
+            }
         }
     )*};
 }
@@ -263,5 +276,11 @@ impl Acceptance for StopRule {
     fn early_verdict(&self, partial: &SegmentEvidence<'_>) -> Option<bool> {
         // More samples outside the band never turn a rejection into an acceptance.
         (!self.accepts(partial)).then_some(false)
+    }
+
+    /// O(1) per sample pushed in 2D: sides seen (crossing), a sample beyond the band (band);
+    /// `within` is decided from the aligned errors before any push.
+    fn verdict<'e>(&'e self, evidence: SegmentEvidence<'e>) -> Box<dyn Verdict + 'e> {
+        Box::new(RuleVerdict::new(*self, &evidence))
     }
 }

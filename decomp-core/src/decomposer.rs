@@ -3,10 +3,14 @@
 use serde::{Deserialize, Serialize};
 
 use crate::anchors::fit_anchors;
-use crate::fit::Fitter;
+use crate::fitter::Fitter;
+use crate::optimal::Optimum;
+use crate::paper::PaperLoop;
+use crate::refined::RefinedLoop;
+use crate::search::{Given, Run, Search};
 use crate::{
     Acceptance, Alignment, Anchors, Brush, Decomposition, Error, PreparedSet, PrimitiveSource,
-    Result, Segment, StopRule, Strategy, Termination, Trajectory, optimal, paper, refined,
+    Result, Segment, StopRule, Strategy, Trajectory,
 };
 
 /// Options of a decomposition. `Default` is the refined strategy with its own stop test and
@@ -27,7 +31,8 @@ pub struct Options {
     pub brush: Brush,
     /// Overrides the set's precision (fraction of the drawing area).
     pub precision: Option<f64>,
-    /// Caps the main loop's iterations; default 4 n + 100 for n samples.
+    /// Caps the iterations of the strategy's main loop (see [`Strategy`]); default 4 n + 100
+    /// for n samples. A capped run returns what it has, with termination `IterationCap`.
     pub max_iterations: Option<usize>,
     /// Measurement noise sigma per coordinate, input units; `None`: estimated from the
     /// trajectory ([`Trajectory::noise_sigma`]). `Some(0.0)` treats the data as exact.
@@ -215,12 +220,36 @@ impl<'s, S: PrimitiveSource + ?Sized> Decomposer<'s, S> {
         self.solve(trajectory, Some(points), options)
     }
 
+    /// Resolve the options, search, assemble the result.
     fn solve(
         &self,
         trajectory: &Trajectory,
         given: Option<&[usize]>,
         o: &Options,
     ) -> Result<Decomposition> {
+        let r = self.resolve(trajectory, o)?;
+        let mut fitter = Fitter::new(
+            self.source,
+            &self.prepared,
+            trajectory,
+            r.alignment,
+            r.acceptance,
+            r.brush,
+            r.noise,
+        );
+        let cap = o.max_iterations.unwrap_or(4 * trajectory.len() + 100);
+        let run = match (given, o.strategy) {
+            (Some(points), _) => Given { points }.search(&mut fitter),
+            (None, Strategy::Paper) => PaperLoop { cap }.search(&mut fitter),
+            (None, Strategy::Refined) => RefinedLoop { cap }.search(&mut fitter),
+            (None, Strategy::Optimal) => Optimum { cap }.search(&mut fitter),
+        };
+        Ok(self.assemble(&mut fitter, run, &r, o))
+    }
+
+    /// The options of one decomposition made concrete: the strategy's defaults filled in, the
+    /// brush measured on `trajectory`, the noise estimated or checked.
+    fn resolve<'a>(&'a self, trajectory: &Trajectory, o: &'a Options) -> Result<Resolved<'a>> {
         let source = self.source;
         if source.dim() > trajectory.dim() {
             return Err(Error::DimensionMismatch {
@@ -238,7 +267,6 @@ impl<'s, S: PrimitiveSource + ?Sized> Decomposer<'s, S> {
                 .as_ref()
                 .unwrap_or(o.strategy.default_stop_rule()),
         };
-        let alignment = o.alignment.unwrap_or(o.strategy.default_alignment());
         let noise = match o.noise {
             Some(sigma) if sigma.is_finite() && sigma >= 0.0 => sigma,
             Some(sigma) => {
@@ -249,60 +277,48 @@ impl<'s, S: PrimitiveSource + ?Sized> Decomposer<'s, S> {
             }
             None => trajectory.noise_sigma(),
         };
-        let mut fitter = Fitter::new(
-            source,
-            &self.prepared,
-            trajectory,
-            alignment,
-            acceptance,
+        Ok(Resolved {
+            precision,
             brush,
+            acceptance,
+            alignment: o.alignment.unwrap_or(o.strategy.default_alignment()),
             noise,
-        );
-        let cap = o.max_iterations.unwrap_or(4 * trajectory.len() + 100);
-        let run = match (given, o.strategy) {
-            (Some(points), _) => {
-                let fits = points.windows(2).map(|w| fitter.fit(w[0], w[1])).collect();
-                paper::Run {
-                    partition: crate::partition::Partition {
-                        points: points.to_vec(),
-                        fits,
-                    },
-                    history: if points.len() == 2 {
-                        vec![points.to_vec()]
-                    } else {
-                        vec![vec![0, trajectory.len() - 1], points.to_vec()]
-                    },
-                    iterations: 0,
-                    termination: Termination::Converged,
-                }
-            }
-            (None, Strategy::Paper) => paper::run(&mut fitter, cap),
-            (None, Strategy::Refined) => refined::run(&mut fitter, cap),
-            (None, Strategy::Optimal) => optimal::run(&mut fitter),
-        };
+            anchors: o.anchors.unwrap_or(o.strategy.default_anchors()),
+        })
+    }
 
+    /// The decomposition from a search's run: segments, the reproduction (anchors fitted when
+    /// asked), errors and the record of the search.
+    fn assemble(
+        &self,
+        fitter: &mut Fitter<'_, S>,
+        run: Run,
+        r: &Resolved<'_>,
+        o: &Options,
+    ) -> Decomposition {
+        let trajectory = fitter.trajectory();
         let mut reproduction = Vec::with_capacity(trajectory.len());
-        let mut segments = Vec::with_capacity(run.partition.fits.len());
+        let mut segments = Vec::with_capacity(run.partition.segments());
         let (mut sse, mut max_error) = (0.0, 0.0f64);
-        for f in &run.partition.fits {
+        for f in run.partition.fits() {
             fitter.reproduce(f, &mut reproduction);
             sse += f.sse;
-            max_error = max_error.max(f.max_distance);
+            max_error = max_error.max(f.max_distance());
             segments.push(Segment {
                 start: f.start,
                 end: f.end,
-                primitive: f.primitive,
-                primitive_name: source.primitive_name(f.primitive).to_string(),
+                primitive: f.primitive(),
+                primitive_name: self.source.primitive_name(f.primitive()).to_string(),
                 frame: f.frame,
-                mse: f.mse,
-                me: f.me,
-                max_error: f.max_distance,
+                mse: f.mse(),
+                me: f.me(),
+                max_error: f.max_distance(),
                 out_of_focus: f.out_of_focus,
                 accepted: !f.needs_work,
             });
         }
         reproduction.push(trajectory.point(trajectory.len() - 1));
-        let anchors = match o.anchors.unwrap_or(o.strategy.default_anchors()) {
+        let anchors = match r.anchors {
             Anchors::LeastSquares if fit_anchors(trajectory, &mut segments, &mut reproduction) => {
                 max_error = segments.iter().map(|s| s.max_error).fold(0.0, f64::max);
                 sse = trajectory
@@ -318,14 +334,14 @@ impl<'s, S: PrimitiveSource + ?Sized> Decomposer<'s, S> {
         // With anchors on the samples, shared decomposition points have zero error, so summing
         // segment errors counts each sample's error once.
         let rmse = (sse / trajectory.len() as f64).sqrt();
-        Ok(Decomposition {
-            set: source.name().to_string(),
+        Decomposition {
+            set: self.source.name().to_string(),
             strategy: o.strategy,
-            alignment,
-            stop_rule: acceptance.label(),
-            precision,
-            brush,
-            noise,
+            alignment: r.alignment,
+            stop_rule: r.acceptance.label(),
+            precision: r.precision,
+            brush: r.brush,
+            noise: r.noise,
             anchors,
             dim: trajectory.dim(),
             segments,
@@ -335,8 +351,18 @@ impl<'s, S: PrimitiveSource + ?Sized> Decomposer<'s, S> {
             termination: run.termination,
             max_error,
             rmse,
-        })
+        }
     }
+}
+
+/// The options of one decomposition, made concrete for its trajectory.
+struct Resolved<'a> {
+    precision: f64,
+    brush: f64,
+    acceptance: &'a dyn Acceptance,
+    alignment: Alignment,
+    noise: f64,
+    anchors: Anchors,
 }
 
 /// Decomposes `trajectory` with `source` under `options`: [`Decomposer`] in one call.

@@ -86,7 +86,7 @@ pub struct Decomposition {
     pub reproduction: Vec<Vec3>,
     /// Decomposition points (including 0 and n - 1) after the start and after each accepted step.
     pub history: Vec<Vec<usize>>,
-    /// Iterations of the solver's main loop.
+    /// Iterations of the strategy's main loop (see [`Strategy`]).
     pub iterations: usize,
     /// Why the solver stopped.
     pub termination: Termination,

@@ -55,6 +55,7 @@ mod decomposer;
 mod decomposition;
 mod error;
 mod fit;
+mod fitter;
 mod focus;
 mod frame;
 mod noise;
@@ -66,9 +67,11 @@ mod primitive;
 mod record;
 mod refine;
 mod refined;
+mod search;
 mod spline;
 mod strategy;
 mod trajectory;
+mod verdict;
 
 pub use acceptance::{Acceptance, Outside, SegmentEvidence, StopRule};
 pub use alignment::Alignment;
@@ -77,7 +80,6 @@ pub use brush::{Brush, SHORT_SIDE_FLOOR};
 pub use decomposer::{Decomposer, Options, decompose};
 pub use decomposition::{Decomposition, Segment, Termination};
 pub use error::{Error, Result};
-pub use fit::SegmentFit;
 pub use focus::FocusArea;
 pub use frame::ChordFrame;
 pub use noise::{MIN_NOISE_SAMPLES, NOISE_ALLOWANCE};
@@ -87,6 +89,7 @@ pub use record::{DecompositionRecord, SegmentRecord, TransformRecord};
 pub use spline::{CubicSpline, hermite};
 pub use strategy::Strategy;
 pub use trajectory::{BoundingBox, MAX_COORDINATE, Trajectory};
+pub use verdict::{Replay, Verdict};
 
 /// A point or vector in 3D; 2D data has z = 0.
 pub type Vec3 = nalgebra::Vector3<f64>;

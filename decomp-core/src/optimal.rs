@@ -1,10 +1,11 @@
 //! The optimal strategy: the fewest segments such that every segment passes the stop test.
 
-use crate::fit::Fitter;
-use crate::paper::Run;
+use crate::fitter::Fitter;
 use crate::partition::Partition;
 use crate::refine::{shift_pairs, shift_points};
-use crate::{PrimitiveSource, Termination, refined};
+use crate::refined::RefinedLoop;
+use crate::search::{Run, Search};
+use crate::{PrimitiveSource, Termination};
 
 /// Candidate decomposition points the dynamic programme considers, at most.
 pub(crate) const CANDIDATES: usize = 120;
@@ -31,69 +32,90 @@ fn better(a: Cost, b: Cost) -> bool {
 /// the refined one; each decomposition point of the solution is then moved within +-stride
 /// samples to lower the error of its two segments ([`shift_points`](crate::refine)) without
 /// failing the stop test.
-pub(crate) fn run<S: PrimitiveSource + ?Sized>(fitter: &mut Fitter<'_, S>) -> Run {
-    let n = fitter.trajectory().len();
-    let stride = (n - 1).div_ceil(CANDIDATES).max(1);
-    let mut cand: Vec<usize> = (0..n - 1).step_by(stride).collect();
-    cand.push(n - 1);
-    if stride > 1 {
-        // The refined strategy's points join the candidates: when all its segments pass, the
-        // programme can do no worse than it (its reading is one of the paths), whatever the
-        // grid misses between candidates.
-        let seed = refined::run(fitter, 4 * n + 100);
-        if seed.partition.fits.iter().all(|f| !f.needs_work) {
-            cand.extend_from_slice(&seed.partition.points);
-            cand.sort_unstable();
-            cand.dedup();
+///
+/// An iteration is one candidate expanded (its row of the programme); after `cap` of them the
+/// programme stops, and the result reaches the last sample from the farthest candidate reached
+/// by one segment that may fail (termination `IterationCap`).
+pub(crate) struct Optimum {
+    pub(crate) cap: usize,
+}
+
+impl Search for Optimum {
+    fn search<S: PrimitiveSource + ?Sized>(&self, fitter: &mut Fitter<'_, S>) -> Run {
+        let n = fitter.trajectory().len();
+        let stride = (n - 1).div_ceil(CANDIDATES).max(1);
+        let mut cand: Vec<usize> = (0..n - 1).step_by(stride).collect();
+        cand.push(n - 1);
+        if stride > 1 {
+            // The refined strategy's points join the candidates: when all its segments pass, the
+            // programme can do no worse than it (its reading is one of the paths), whatever the
+            // grid misses between candidates.
+            let seed = RefinedLoop { cap: self.cap }.search(fitter);
+            if seed.partition.fits().iter().all(|f| !f.needs_work) {
+                cand.extend(seed.partition.points());
+                cand.sort_unstable();
+                cand.dedup();
+            }
         }
-    }
-    let k = cand.len();
-    let mut cost: Vec<Cost> = vec![(usize::MAX, f64::INFINITY); k];
-    let mut prev = vec![0usize; k];
-    cost[0] = (0, 0.0);
-    let mut iterations = 0;
-    for i in 0..k - 1 {
-        let (count, err) = cost[i];
-        if count == usize::MAX || count + 1 > cost[k - 1].0 {
-            continue;
-        }
-        for j in i + 1..k {
-            if cand[j] > cand[i] + 1 && fitter.surely_fails(cand[i], cand[j]) {
+        let k = cand.len();
+        let mut cost: Vec<Cost> = vec![(usize::MAX, f64::INFINITY); k];
+        let mut prev = vec![0usize; k];
+        cost[0] = (0, 0.0);
+        let mut iterations = 0;
+        let mut termination = Termination::Converged;
+        for i in 0..k - 1 {
+            let (count, err) = cost[i];
+            if count == usize::MAX || count + 1 > cost[k - 1].0 {
                 continue;
             }
-            let f = fitter.fit(cand[i], cand[j]);
+            if iterations >= self.cap {
+                termination = Termination::IterationCap;
+                break;
+            }
             iterations += 1;
-            if !f.needs_work || cand[j] == cand[i] + 1 {
-                let c = (count + 1, err.max(f.max_distance));
-                if better(c, cost[j]) {
-                    cost[j] = c;
-                    prev[j] = i;
+            for j in i + 1..k {
+                let accepted = if cand[j] == cand[i] + 1 {
+                    Some(fitter.fit(cand[i], cand[j]))
+                } else {
+                    fitter.passing(cand[i], cand[j])
+                };
+                if let Some(f) = accepted {
+                    let c = (count + 1, err.max(f.max_distance()));
+                    if better(c, cost[j]) {
+                        cost[j] = c;
+                        prev[j] = i;
+                    }
                 }
             }
         }
-    }
-    let mut idx = vec![k - 1];
-    while let Some(&j) = idx.last()
-        && j > 0
-    {
-        idx.push(prev[j]);
-    }
-    idx.reverse();
-    let points: Vec<usize> = idx.iter().map(|&j| cand[j]).collect();
-    let fits = points.windows(2).map(|w| fitter.fit(w[0], w[1])).collect();
-    let mut partition = Partition { points, fits };
-    let mut history = vec![vec![0, n - 1], partition.points.clone()];
-    if stride > 1 {
-        iterations += shift_points(fitter, &mut partition, stride);
-        iterations += shift_pairs(fitter, &mut partition, 2);
-        if history.last() != Some(&partition.points) {
-            history.push(partition.points.clone());
+        if cost[k - 1].0 == usize::MAX {
+            // Stopped by the cap before reaching the end: one segment from the farthest reached.
+            let reached = (0..k - 1)
+                .rev()
+                .find(|&j| cost[j].0 != usize::MAX)
+                .unwrap_or(0);
+            prev[k - 1] = reached;
         }
-    }
-    Run {
-        partition,
-        history,
-        iterations,
-        termination: Termination::Converged,
+        let mut idx = vec![k - 1];
+        while let Some(&j) = idx.last()
+            && j > 0
+        {
+            idx.push(prev[j]);
+        }
+        idx.reverse();
+        let points: Vec<usize> = idx.iter().map(|&j| cand[j]).collect();
+        let mut run = Run {
+            partition: Partition::at(fitter, &points),
+            history: vec![vec![0, n - 1]],
+            iterations,
+            termination,
+        };
+        run.record();
+        if stride > 1 && termination == Termination::Converged {
+            shift_points(fitter, &mut run.partition, stride);
+            shift_pairs(fitter, &mut run.partition, 2);
+            run.record();
+        }
+        run
     }
 }

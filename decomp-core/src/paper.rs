@@ -3,19 +3,12 @@
 
 use std::collections::HashSet;
 
-use crate::fit::Fitter;
+use crate::fitter::Fitter;
 use crate::partition::Partition;
+use crate::search::{Run, Search, find_segment_to_improve, split_pays};
 use crate::{PrimitiveSource, Termination};
 
-/// What a strategy hands back: the final partition and how it got there.
-pub(crate) struct Run {
-    pub(crate) partition: Partition,
-    pub(crate) history: Vec<Vec<usize>>,
-    pub(crate) iterations: usize,
-    pub(crate) termination: Termination,
-}
-
-/// Algorithm 1 with Algorithms 2 and 3.
+/// Algorithm 1 with Algorithms 2 and 3, for at most `cap` iterations.
 ///
 /// 1. Fit the best primitive between the first and last sample.
 /// 2. Algorithm 3: among segments whose fit fails the stop test, take the one of largest ME (Eq. 2).
@@ -24,68 +17,50 @@ pub(crate) struct Run {
 ///    Otherwise the segment is settled as it is.
 /// 4. Algorithm 2 on the new point; repeat from 2 until no segment is left, a configuration of
 ///    decomposition points repeats (a cycle), or `cap` iterations have run.
-pub(crate) fn run<S: PrimitiveSource + ?Sized>(fitter: &mut Fitter<'_, S>, cap: usize) -> Run {
-    let n = fitter.trajectory().len();
-    let mut partition = Partition::whole(fitter.fit(0, n - 1));
-    let mut history = vec![partition.points.clone()];
-    let mut seen = HashSet::from([partition.points.clone()]);
-    let mut settled: HashSet<(usize, usize)> = HashSet::new();
-    let mut iterations = 0;
-    let termination = loop {
-        let Some(i) = find_segment_to_improve(&partition, &settled) else {
-            break Termination::Converged;
-        };
-        if iterations >= cap {
-            break Termination::IterationCap;
-        }
-        iterations += 1;
-        let seg = partition.fits[i];
-        let p = seg.pme;
-        let left = fitter.fit(seg.start, p);
-        let right = fitter.fit(p, seg.end);
-        if left.me < seg.me || right.me < seg.me || seg.out_of_focus || seg.frame.is_none() {
-            partition.split(i, left, right);
-            verify_near_via_point(fitter, &mut partition, p);
-            let fresh = seen.insert(partition.points.clone());
-            history.push(partition.points.clone());
-            if !fresh {
-                break Termination::Cycle;
-            }
-        } else {
-            settled.insert((seg.start, seg.end));
-        }
-    };
-    Run {
-        partition,
-        history,
-        iterations,
-        termination,
-    }
+pub(crate) struct PaperLoop {
+    pub(crate) cap: usize,
 }
 
-/// Algorithm 3: the segment of largest ME among those that fail the stop test and can be split.
-pub(crate) fn find_segment_to_improve(
-    p: &Partition,
-    settled: &HashSet<(usize, usize)>,
-) -> Option<usize> {
-    let mut best: Option<(usize, f64)> = None;
-    for (i, f) in p.fits.iter().enumerate() {
-        if f.needs_work
-            && f.splittable()
-            && !settled.contains(&(f.start, f.end))
-            && best.is_none_or(|(_, me)| f.me > me)
-        {
-            best = Some((i, f.me));
-        }
+impl Search for PaperLoop {
+    fn search<S: PrimitiveSource + ?Sized>(&self, fitter: &mut Fitter<'_, S>) -> Run {
+        let n = fitter.trajectory().len();
+        let mut run = Run::start(Partition::whole(fitter.fit(0, n - 1)));
+        let mut seen = HashSet::from([run.partition.points()]);
+        let mut settled: HashSet<(usize, usize)> = HashSet::new();
+        run.termination = loop {
+            let Some(i) = find_segment_to_improve(&run.partition, &settled) else {
+                break Termination::Converged;
+            };
+            if run.iterations >= self.cap {
+                break Termination::IterationCap;
+            }
+            run.iterations += 1;
+            let seg = *run.partition.fit(i);
+            let p = seg.pme;
+            let left = fitter.fit(seg.start, p);
+            let right = fitter.fit(p, seg.end);
+            if split_pays(&seg, &left, &right) {
+                run.partition.split(i, left, right);
+                verify_near_via_point(fitter, &mut run.partition, p);
+                let points = run.partition.points();
+                let fresh = seen.insert(points.clone());
+                run.history.push(points);
+                if !fresh {
+                    break Termination::Cycle;
+                }
+            } else {
+                settled.insert((seg.start, seg.end));
+            }
+        };
+        run
     }
-    best.map(|(i, _)| i)
 }
 
 /// Algorithm 2: after inserting `p`, try primitives that skip each neighbouring decomposition
 /// point K. K is removed when the merged segment's ME is not larger than the larger ME of the two
 /// segments K separates (K does not reduce the maximum error), or when the merged segment passes
 /// the stop test. Repeats until no neighbour is removed.
-pub(crate) fn verify_near_via_point<S: PrimitiveSource + ?Sized>(
+fn verify_near_via_point<S: PrimitiveSource + ?Sized>(
     fitter: &mut Fitter<'_, S>,
     part: &mut Partition,
     p: usize,
@@ -93,21 +68,21 @@ pub(crate) fn verify_near_via_point<S: PrimitiveSource + ?Sized>(
     loop {
         let Some(j) = part.position(p) else { return };
         let mut removed = false;
-        // Left neighbour K = points[j - 1], an inner point.
+        // Left neighbour K = point j - 1, an inner point.
         if j >= 2 {
-            let merged = fitter.fit(part.points[j - 2], p);
-            let with_k = part.fits[j - 2].me.max(part.fits[j - 1].me);
-            if merged.me <= with_k || !merged.needs_work {
+            let merged = fitter.fit(part.point(j - 2), p);
+            let with_k = part.fit(j - 2).me().max(part.fit(j - 1).me());
+            if merged.me() <= with_k || !merged.needs_work {
                 part.remove(j - 1, merged);
                 removed = true;
             }
         }
         let Some(j) = part.position(p) else { return };
-        // Right neighbour K = points[j + 1], an inner point.
-        if j + 2 < part.points.len() {
-            let merged = fitter.fit(p, part.points[j + 2]);
-            let with_k = part.fits[j].me.max(part.fits[j + 1].me);
-            if merged.me <= with_k || !merged.needs_work {
+        // Right neighbour K = point j + 1, an inner point.
+        if j + 2 <= part.segments() {
+            let merged = fitter.fit(p, part.point(j + 2));
+            let with_k = part.fit(j).me().max(part.fit(j + 1).me());
+            if merged.me() <= with_k || !merged.needs_work {
                 part.remove(j + 1, merged);
                 removed = true;
             }

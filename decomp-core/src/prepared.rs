@@ -24,7 +24,6 @@ pub struct PreparedSet {
     inverse: Vec<Vec<f64>>,
     planar: FocusArea,
     radial: FocusArea,
-    pub(crate) mirror: bool,
     /// Per primitive: the largest distance of a dense point from the coarse polyline.
     sagitta: Vec<f64>,
 }
@@ -91,7 +90,6 @@ impl PreparedSet {
             by_arc,
             inverse,
             sagitta,
-            mirror,
         })
     }
 

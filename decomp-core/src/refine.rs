@@ -1,8 +1,9 @@
 //! Local refinement of decomposition points, shared by the optimal and refined strategies.
 
-use crate::fit::Fitter;
+use crate::PrimitiveSource;
+use crate::fit::SegmentFit;
+use crate::fitter::Fitter;
 use crate::partition::Partition;
-use crate::{PrimitiveSource, SegmentFit};
 
 /// How a pair of neighbouring segments is ranked: fewer that fail the stop test first, then the
 /// smaller summed squared error. (The sum, unlike the larger maximum error, lets each point move
@@ -72,28 +73,27 @@ pub(crate) fn shift_points<S: PrimitiveSource + ?Sized>(
     window: usize,
 ) -> usize {
     let mut tried = 0;
-    let mut dirty = vec![true; part.points.len()];
+    let count = part.segments() + 1;
+    let mut dirty = vec![true; count];
     for _ in 0..8 {
         let mut moved = false;
-        let mut next = vec![false; part.points.len()];
-        for j in 1..part.points.len() - 1 {
+        let mut next = vec![false; count];
+        for j in 1..count - 1 {
             if !dirty[j] {
                 continue;
             }
-            let (lo, p, hi) = (part.points[j - 1], part.points[j], part.points[j + 1]);
+            let (lo, p, hi) = (part.point(j - 1), part.point(j), part.point(j + 1));
             // The window reaches at least half-way into the shorter neighbouring segment.
             let window = window.max((p - lo).min(hi - p) / 2);
             let from = p.saturating_sub(window).max(lo + 1);
             let to = (p + window).min(hi - 1);
-            let start = (pair_key(&part.fits[j - 1], &part.fits[j]), p);
+            let start = (pair_key(part.fit(j - 1), part.fit(j)), p);
             let (_, q) = descend(from, to, start, |q| {
                 tried += 2;
                 pair_key(&fitter.fit(lo, q), &fitter.fit(q, hi))
             });
             if q != p {
-                part.points[j] = q;
-                part.fits[j - 1] = fitter.fit(lo, q);
-                part.fits[j] = fitter.fit(q, hi);
+                part.shift(j, fitter.fit(lo, q), fitter.fit(q, hi));
                 moved = true;
                 next[j - 1] = true;
                 next[j] = true;
@@ -120,12 +120,12 @@ pub(crate) fn shift_pairs<S: PrimitiveSource + ?Sized>(
     let mut tried = 0;
     for _ in 0..8 {
         let mut moved = false;
-        for j in 1..part.points.len().saturating_sub(2) {
+        for j in 1..part.segments().saturating_sub(1) {
             let (lo, p1, p2, hi) = (
-                part.points[j - 1],
-                part.points[j],
-                part.points[j + 1],
-                part.points[j + 2],
+                part.point(j - 1),
+                part.point(j),
+                part.point(j + 1),
+                part.point(j + 2),
             );
             let key3 = |a: &SegmentFit, b: &SegmentFit, c: &SegmentFit| {
                 (
@@ -133,11 +133,7 @@ pub(crate) fn shift_pairs<S: PrimitiveSource + ?Sized>(
                     a.sse + b.sse + c.sse,
                 )
             };
-            let mut best = (
-                key3(&part.fits[j - 1], &part.fits[j], &part.fits[j + 1]),
-                p1,
-                p2,
-            );
+            let mut best = (key3(part.fit(j - 1), part.fit(j), part.fit(j + 1)), p1, p2);
             for q1 in p1.saturating_sub(window).max(lo + 1)..=(p1 + window).min(p2 - 1) {
                 for q2 in p2.saturating_sub(window).max(q1 + 1)..=(p2 + window).min(hi - 1) {
                     if (q1, q2) == (p1, p2) {
@@ -153,11 +149,8 @@ pub(crate) fn shift_pairs<S: PrimitiveSource + ?Sized>(
             }
             if (best.1, best.2) != (p1, p2) {
                 let (q1, q2) = (best.1, best.2);
-                part.points[j] = q1;
-                part.points[j + 1] = q2;
-                part.fits[j - 1] = fitter.fit(lo, q1);
-                part.fits[j] = fitter.fit(q1, q2);
-                part.fits[j + 1] = fitter.fit(q2, hi);
+                let run = [fitter.fit(lo, q1), fitter.fit(q1, q2), fitter.fit(q2, hi)];
+                part.replace(j - 1, &run);
                 moved = true;
             }
         }

@@ -2,16 +2,19 @@
 
 use std::collections::HashSet;
 
-use crate::fit::Fitter;
-use crate::paper::{Run, find_segment_to_improve};
+use crate::fitter::Fitter;
 use crate::partition::Partition;
 use crate::refine::{best_split, shift_pairs, shift_points};
+use crate::search::{Run, Search, find_segment_to_improve, split_pays};
 use crate::{PrimitiveSource, Termination};
 
 /// Rounds of move, merge and split after the top-down pass, at most.
 const ROUNDS: usize = 8;
 
-/// The paper's process plus refinement:
+/// Longer input is solved on a decimated copy of about this many samples first.
+const COARSE_SAMPLES: usize = 100;
+
+/// The paper's process plus refinement, for at most `cap` iterations of the top-down pass:
 ///
 /// 1. **top-down**, as Algorithms 1 and 3: the failing segment of largest ME is split, while
 ///    every segment fails the shared stop test - but at the point (searched coarse to fine over
@@ -28,114 +31,117 @@ const ROUNDS: usize = 8;
 ///
 /// repeating 2-4 until a round changes nothing (at most `ROUNDS`), then moving neighbouring
 /// pairs of points together (+-2 samples) where single moves are stuck, and merging again.
-pub(crate) fn run<S: PrimitiveSource + ?Sized>(fitter: &mut Fitter<'_, S>, cap: usize) -> Run {
-    let traj = fitter.trajectory();
-    let n = traj.len();
-    let step = n.div_ceil(COARSE_SAMPLES);
-    if step < 2 {
-        return solve(fitter, cap);
-    }
-    // Long input: solve on every `step`-th sample, then place the points at full resolution.
-    let coarse = traj.decimate(step);
-    let mut coarse_run = {
-        let mut cf = fitter.for_trajectory(&coarse);
-        solve(&mut cf, cap)
-    };
-    let to_full = |p: usize| (p * step).min(n - 1);
-    let points: Vec<usize> = coarse_run
-        .partition
-        .points
-        .iter()
-        .map(|&p| to_full(p))
-        .collect();
-    let fits = points.windows(2).map(|w| fitter.fit(w[0], w[1])).collect();
-    let mut part = Partition { points, fits };
-    shift_points(fitter, &mut part, step);
-    merge(fitter, &mut part);
-    split_failing(fitter, &mut part);
-    shift_pairs(fitter, &mut part, 2);
-    merge(fitter, &mut part);
-    let mut history: Vec<Vec<usize>> = coarse_run
-        .history
-        .iter()
-        .map(|h| h.iter().map(|&p| to_full(p)).collect())
-        .collect();
-    if history.last() != Some(&part.points) {
-        history.push(part.points.clone());
-    }
-    coarse_run.partition = part;
-    coarse_run.history = history;
-    coarse_run
+/// Each split tried in 1 and each round of 2-4 is an iteration; at `cap` the run stops as it is.
+///
+/// Input longer than `COARSE_SAMPLES` is solved on every k-th sample first; the points are then
+/// placed at full resolution (moved within +-k samples), merged, split where they fail, and
+/// moved and merged once more.
+pub(crate) struct RefinedLoop {
+    pub(crate) cap: usize,
 }
 
-/// Longer input is solved on a decimated copy of about this many samples first.
-const COARSE_SAMPLES: usize = 100;
+impl Search for RefinedLoop {
+    fn search<S: PrimitiveSource + ?Sized>(&self, fitter: &mut Fitter<'_, S>) -> Run {
+        let traj = fitter.trajectory();
+        let n = traj.len();
+        let step = n.div_ceil(COARSE_SAMPLES);
+        if step < 2 {
+            return solve(fitter, self.cap);
+        }
+        // Long input: solve on every `step`-th sample, then place the points at full resolution.
+        let coarse = traj.decimate(step);
+        let coarse_run = {
+            let mut cf = fitter.for_trajectory(&coarse);
+            solve(&mut cf, self.cap)
+        };
+        let to_full = |p: usize| (p * step).min(n - 1);
+        let points: Vec<usize> = coarse_run
+            .partition
+            .points()
+            .into_iter()
+            .map(to_full)
+            .collect();
+        let mut part = Partition::at(fitter, &points);
+        shift_points(fitter, &mut part, step);
+        merge(fitter, &mut part);
+        split_failing(fitter, &mut part);
+        shift_pairs(fitter, &mut part, 2);
+        merge(fitter, &mut part);
+        let mut run = Run {
+            partition: part,
+            history: coarse_run
+                .history
+                .iter()
+                .map(|h| h.iter().map(|&p| to_full(p)).collect())
+                .collect(),
+            iterations: coarse_run.iterations,
+            termination: coarse_run.termination,
+        };
+        run.record();
+        run
+    }
+}
 
 /// The refined process on one resolution.
 fn solve<S: PrimitiveSource + ?Sized>(fitter: &mut Fitter<'_, S>, cap: usize) -> Run {
     let n = fitter.trajectory().len();
-    let mut part = Partition::whole(fitter.fit(0, n - 1));
-    let mut history = vec![part.points.clone()];
+    let mut run = Run::start(Partition::whole(fitter.fit(0, n - 1)));
     let mut settled: HashSet<(usize, usize)> = HashSet::new();
-    let mut iterations = 0;
-    let mut termination = Termination::Converged;
     // 1. Top-down: split the worst failing segment at its best point until every segment passes.
-    while let Some(i) = find_segment_to_improve(&part, &settled) {
-        if iterations >= cap {
-            termination = Termination::IterationCap;
+    while let Some(i) = find_segment_to_improve(&run.partition, &settled) {
+        if run.iterations >= cap {
+            run.termination = Termination::IterationCap;
             break;
         }
-        iterations += 1;
-        if !try_split(fitter, &mut part, i) {
-            settled.insert((part.fits[i].start, part.fits[i].end));
+        run.iterations += 1;
+        if try_split(fitter, &mut run.partition, i) {
+            run.history.push(run.partition.points());
         } else {
-            history.push(part.points.clone());
+            let f = run.partition.fit(i);
+            settled.insert((f.start, f.end));
         }
     }
     // 2-4. Move, merge, re-split until a round changes nothing.
     let window = (n / 20).max(3);
     let mut stable = false;
     for _ in 0..ROUNDS {
-        let before = part.points.clone();
-        shift_points(fitter, &mut part, window);
-        merge(fitter, &mut part);
-        split_failing(fitter, &mut part);
-        iterations += 1;
-        if part.points == before {
+        if run.iterations >= cap {
+            run.termination = Termination::IterationCap;
+            return run;
+        }
+        let before = run.partition.points();
+        shift_points(fitter, &mut run.partition, window);
+        merge(fitter, &mut run.partition);
+        split_failing(fitter, &mut run.partition);
+        run.iterations += 1;
+        let after = run.partition.points();
+        if after == before {
             stable = true;
             break;
         }
-        history.push(part.points.clone());
+        run.history.push(after);
     }
-    shift_pairs(fitter, &mut part, 2);
-    merge(fitter, &mut part);
-    if history.last() != Some(&part.points) {
-        history.push(part.points.clone());
+    shift_pairs(fitter, &mut run.partition, 2);
+    merge(fitter, &mut run.partition);
+    run.record();
+    if !stable && run.termination == Termination::Converged {
+        run.termination = Termination::IterationCap;
     }
-    if !stable && termination == Termination::Converged {
-        termination = Termination::IterationCap;
-    }
-    Run {
-        partition: part,
-        history,
-        iterations,
-        termination,
-    }
+    run
 }
 
-/// Splits segment `i` at its best point if that lowers the maximum error (Eq. 2) on either side,
-/// or the segment leaves the area of focus, or its chord is zero (Algorithm 1, line 6).
+/// Splits segment `i` at its best point if that pays off ([`split_pays`]).
 fn try_split<S: PrimitiveSource + ?Sized>(
     fitter: &mut Fitter<'_, S>,
     part: &mut Partition,
     i: usize,
 ) -> bool {
-    let f = part.fits[i];
+    let f = *part.fit(i);
     let Some((q, _)) = best_split(fitter, f.start, f.end, f.pme) else {
         return false;
     };
     let (l, r) = (fitter.fit(f.start, q), fitter.fit(q, f.end));
-    if l.me < f.me || r.me < f.me || f.out_of_focus || f.frame.is_none() {
+    if split_pays(&f, &l, &r) {
         part.split(i, l, r);
         true
     } else {
@@ -148,39 +154,34 @@ fn try_split<S: PrimitiveSource + ?Sized>(
 /// removes the most points (then of smallest maximum error) first, until none is left.
 fn merge<S: PrimitiveSource + ?Sized>(fitter: &mut Fitter<'_, S>, part: &mut Partition) {
     loop {
-        let k = part.points.len();
+        let k = part.segments() + 1;
         let mut best: Option<(usize, f64, usize, usize)> = None;
         for i in 0..k {
             for j in i + 2..k {
-                if fitter.surely_fails(part.points[i], part.points[j]) {
+                let Some(f) = fitter.passing(part.point(i), part.point(j)) else {
                     continue;
-                }
-                let f = fitter.fit(part.points[i], part.points[j]);
+                };
                 let better = best.is_none_or(|(span, e, _, _)| {
-                    j - i > span || (j - i == span && f.max_distance < e)
+                    j - i > span || (j - i == span && f.max_distance() < e)
                 });
-                if !f.needs_work && better {
-                    best = Some((j - i, f.max_distance, i, j));
+                if better {
+                    best = Some((j - i, f.max_distance(), i, j));
                 }
             }
         }
         let Some((_, _, i, j)) = best else {
             return;
         };
-        for _ in i + 1..j {
-            let merged = fitter.fit(part.points[i], part.points[i + 2]);
-            part.remove(i + 1, merged);
-        }
-        let merged = fitter.fit(part.points[i], part.points[i + 1]);
-        part.fits[i] = merged;
+        let merged = fitter.fit(part.point(i), part.point(j));
+        part.join(i, j, merged);
     }
 }
 
 /// Splits every segment that fails the stop test, as in the top-down pass.
 fn split_failing<S: PrimitiveSource + ?Sized>(fitter: &mut Fitter<'_, S>, part: &mut Partition) {
     let mut i = 0;
-    while i < part.fits.len() {
-        if !(part.fits[i].needs_work && try_split(fitter, part, i)) {
+    while i < part.segments() {
+        if !(part.fit(i).needs_work && try_split(fitter, part, i)) {
             i += 1;
         }
     }

@@ -6,8 +6,11 @@ use crate::{Alignment, Anchors, StopRule};
 
 /// How the solver searches for decomposition points.
 ///
-/// All strategies share one fitting path ([`SegmentFit`](crate::SegmentFit)) and one stop test
-/// ([`Acceptance`](crate::Acceptance)); they differ in how they choose where to split.
+/// All strategies share one fitting path and one stop test ([`Acceptance`](crate::Acceptance));
+/// they differ in how they choose where to split. Each counts its work in iterations of its
+/// main loop, which [`Options::max_iterations`](crate::Options::max_iterations) caps: a split
+/// tried (`paper`), a split tried or a round of moves, merges and splits (`refined`), a
+/// candidate decomposition point expanded by the dynamic programme (`optimal`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 #[non_exhaustive]

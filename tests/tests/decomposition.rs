@@ -202,14 +202,21 @@ fn iteration_cap_is_reported() {
     let set = s51();
     let parts = [(12, [1.0, 0.5]), (40, [0.7, -1.0]), (3, [-1.0, 0.2])];
     let (traj, _) = chain(&set, [0.0, 0.0], &parts, 80);
-    let mut o = Options::default();
-    o.strategy = Strategy::Paper;
-    o.max_iterations = Some(1);
-    o.stop_rule = Some(StopRule::Band);
-    let r = decompose(&set, &traj, &o).unwrap();
-    assert_eq!(r.termination, Termination::IterationCap);
-    assert_eq!(r.iterations, 1);
-    assert_well_formed(&traj, &r);
+    for strategy in Strategy::ALL {
+        let mut o = Options::default();
+        o.strategy = strategy;
+        o.max_iterations = Some(1);
+        o.stop_rule = Some(StopRule::Band);
+        let r = decompose(&set, &traj, &o).unwrap();
+        assert_eq!(r.termination, Termination::IterationCap, "{strategy:?}");
+        assert_eq!(r.iterations, 1, "{strategy:?}");
+        assert_well_formed(&traj, &r);
+        // Uncapped, the same strategy converges in more iterations.
+        o.max_iterations = None;
+        let r = decompose(&set, &traj, &o).unwrap();
+        assert_eq!(r.termination, Termination::Converged, "{strategy:?}");
+        assert!(r.iterations > 1, "{strategy:?}");
+    }
 }
 
 #[test]

@@ -1,0 +1,666 @@
+//! Fitting the best primitive of a set to segments [a, b] of one demonstration: the context
+//! (configuration, fixed for a run), scratch buffers, and a cache of answers.
+
+use std::collections::HashMap;
+use std::hash::{BuildHasherDefault, Hasher};
+
+use crate::alignment::normalised;
+use crate::fit::{Choice, SegmentFit};
+use crate::{
+    Acceptance, Alignment, ChordFrame, Outside, PreparedSet, PrimitiveSource, SegmentEvidence,
+    Trajectory, Vec3,
+};
+
+/// Samples scored per primitive when screening a long segment.
+const SCREEN: usize = 16;
+/// Fewest primitives kept after screening.
+const SHORTLIST_MIN: usize = 1;
+/// Most primitives kept after screening.
+const SHORTLIST_MAX: usize = 4;
+
+/// What fitting needs and never changes during a run: the set and its tables, the stop test,
+/// the brush and noise, and the demonstration with its arc length.
+pub(crate) struct FitContext<'a, S: ?Sized> {
+    source: &'a S,
+    prepared: &'a PreparedSet,
+    traj: &'a Trajectory,
+    alignment: Alignment,
+    acceptance: &'a dyn Acceptance,
+    brush: f64,
+    /// Measurement noise sigma, input units.
+    noise: f64,
+    /// Cumulative arc length at each sample.
+    arc: Vec<f64>,
+    /// Chords shorter than this (1e-9 of the extent) are dwells.
+    tiny: f64,
+}
+
+/// Buffers reused from fit to fit; nothing in them outlives a call.
+#[derive(Default)]
+struct Scratch {
+    /// Alignment parameters of the pairing in use.
+    u: Vec<f64>,
+    /// Time parameters, when alignment `Best` compares both pairings.
+    time_u: Vec<f64>,
+    /// Primitive parameters.
+    s: Vec<f64>,
+    /// The segment's samples in its chord frame.
+    q: Vec<Vec3>,
+    /// The primitive's points.
+    c: Vec<Vec3>,
+    /// Each sample's aligned Euclidean error.
+    errors: Vec<f64>,
+}
+
+/// A cached answer for a segment.
+#[derive(Clone, Copy)]
+enum Answer {
+    /// The fit, accepted or not.
+    Fitted(SegmentFit),
+    /// Known to fail the stop test without a fit (it leaves the area of focus).
+    Fails,
+}
+
+/// Per-trajectory fitting: the context, scratch buffers and the cache of answers.
+pub(crate) struct Fitter<'a, S: ?Sized> {
+    context: FitContext<'a, S>,
+    scratch: Scratch,
+    cache: HashMap<(usize, usize), Answer, BuildHasherDefault<PairHasher>>,
+}
+
+impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
+    pub(crate) fn new(
+        source: &'a S,
+        prepared: &'a PreparedSet,
+        traj: &'a Trajectory,
+        alignment: Alignment,
+        acceptance: &'a dyn Acceptance,
+        brush: f64,
+        noise: f64,
+    ) -> Self {
+        let extent = traj.bounding_box().diagonal();
+        Fitter {
+            context: FitContext {
+                source,
+                prepared,
+                traj,
+                alignment,
+                acceptance,
+                brush,
+                noise,
+                arc: traj.cumulative_arc_length(),
+                tiny: 1e-9 * extent,
+            },
+            scratch: Scratch::default(),
+            cache: HashMap::default(),
+        }
+    }
+
+    pub(crate) fn trajectory(&self) -> &'a Trajectory {
+        self.context.traj
+    }
+
+    /// A fitting context for another trajectory with the same set, options and brush.
+    pub(crate) fn for_trajectory<'b>(&self, traj: &'b Trajectory) -> Fitter<'b, S>
+    where
+        'a: 'b,
+    {
+        let c = &self.context;
+        Fitter::new(
+            c.source,
+            c.prepared,
+            traj,
+            c.alignment,
+            c.acceptance,
+            c.brush,
+            c.noise,
+        )
+    }
+
+    /// The best primitive on [a, b] (a < b), whether it passes the stop test or not; cached.
+    pub(crate) fn fit(&mut self, a: usize, b: usize) -> SegmentFit {
+        if let Some(Answer::Fitted(f)) = self.cache.get(&(a, b)) {
+            return *f;
+        }
+        let f = self.context.fit(&mut self.scratch, a, b);
+        self.cache.insert((a, b), Answer::Fitted(f));
+        f
+    }
+
+    /// The fit of [a, b] when it passes the stop test, `None` when it does not. Segments that
+    /// surely fail ([`FitContext::surely_fails`]) are not fitted; both answers are cached, so
+    /// a rejected segment is never fitted again.
+    pub(crate) fn passing(&mut self, a: usize, b: usize) -> Option<SegmentFit> {
+        match self.cache.get(&(a, b)) {
+            Some(Answer::Fitted(f)) => return (!f.needs_work).then_some(*f),
+            Some(Answer::Fails) => return None,
+            None => {}
+        }
+        if self.context.surely_fails(a, b) {
+            self.cache.insert((a, b), Answer::Fails);
+            return None;
+        }
+        let f = self.fit(a, b);
+        (!f.needs_work).then_some(f)
+    }
+
+    /// Appends the reproduction of `fit` for samples start..end (the last sample excluded) to
+    /// `out`; the first point is exactly p_start.
+    pub(crate) fn reproduce(&mut self, fit: &SegmentFit, out: &mut Vec<Vec3>) {
+        self.context.reproduce(&mut self.scratch, fit, out);
+    }
+
+    /// Fits done so far (cached answers that are fits), for tests.
+    #[cfg(test)]
+    pub(crate) fn fits_done(&self) -> usize {
+        self.cache
+            .values()
+            .filter(|a| matches!(a, Answer::Fitted(_)))
+            .count()
+    }
+}
+
+impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
+    /// The chord frame of [a, b], or `None` when the chord is (nearly) zero.
+    fn base_frame(&self, a: usize, b: usize) -> Option<ChordFrame> {
+        let (pa, pb) = (self.traj.point(a), self.traj.point(b));
+        ChordFrame::between(self.traj.dim(), pa, pb).filter(|f| f.scale > self.tiny)
+    }
+
+    /// Normalised alignment parameters u_k of [a, b] under `pairing`, into `u`.
+    fn align(&self, pairing: Alignment, a: usize, b: usize, u: &mut Vec<f64>) {
+        match pairing {
+            Alignment::ArcLength if self.arc[b] > self.arc[a] => {
+                normalised(|k| self.arc[k], a, b, u)
+            }
+            _ => normalised(|k| self.traj.time(k), a, b, u),
+        }
+    }
+
+    /// Primitive `choice.primitive` at the segment's alignment parameters `u`, into `c` (with
+    /// `s` for the primitive parameters).
+    fn place(&self, choice: &Choice, u: &[f64], s: &mut Vec<f64>, c: &mut Vec<Vec3>) {
+        let i = choice.primitive;
+        s.clear();
+        match choice.pairing {
+            Alignment::ArcLength => s.extend(u.iter().map(|&u| self.prepared.param_at_arc(i, u))),
+            _ => s.extend_from_slice(u),
+        }
+        c.resize(s.len(), Vec3::zeros());
+        self.source.eval_into(i, s, c);
+    }
+
+    /// Whether [a, b] certainly fails the stop test, known without a fit: the test rejects
+    /// segments that leave the area of focus, and a sample of [a, b] mapped into the chord frame
+    /// of (a, b) lies beyond the area's bounding box widened by the test's margin. A fit would
+    /// raise the boxFlag for that sample (the area holds every primitive, and mirror images when
+    /// the set allows them), so skipping such segments changes no result. The bounding box keeps
+    /// the check to a few operations per sample; segments that leave the area only between box
+    /// and hull are left to the fit.
+    fn surely_fails(&self, a: usize, b: usize) -> bool {
+        if !self.acceptance.rejects_out_of_focus() {
+            return false;
+        }
+        let Some(frame) = self.base_frame(a, b) else {
+            return false;
+        };
+        let focus = self.prepared.focus(self.traj.dim());
+        let margin = self.acceptance.focus_margin() * self.brush / frame.scale;
+        (a..=b).any(|k| focus.clearly_outside(frame.to_chord(self.traj.point(k)), margin))
+    }
+
+    /// The best primitive on [a, b] (a < b) and its verdict.
+    fn fit(&self, scratch: &mut Scratch, a: usize, b: usize) -> SegmentFit {
+        match self.base_frame(a, b) {
+            Some(frame) => self.fit_chord(scratch, a, b, frame),
+            None => self.fit_dwell(a, b),
+        }
+    }
+
+    /// A segment whose chord is (nearly) zero, drawn as one point: p_start.
+    fn fit_dwell(&self, a: usize, b: usize) -> SegmentFit {
+        let pa = self.traj.point(a);
+        let (mut sse, mut worst, mut pme) = (0.0, 0.0, a);
+        for k in a..=b {
+            let e = (self.traj.point(k) - pa).norm_squared();
+            sse += e;
+            if e > worst {
+                worst = e;
+                pme = k;
+            }
+        }
+        let fails = worst.sqrt() > self.brush / 2.0;
+        SegmentFit {
+            start: a,
+            end: b,
+            dim: self.traj.dim(),
+            choice: Choice {
+                primitive: 0,
+                mirrored: false,
+                roll: 0.0,
+                pairing: self.default_pairing(),
+            },
+            frame: None,
+            sse,
+            worst,
+            pme,
+            out_of_focus: fails,
+            needs_work: fails,
+        }
+    }
+
+    /// The pairing a fit starts from: time for `Time`, arc length otherwise.
+    fn default_pairing(&self) -> Alignment {
+        if self.alignment == Alignment::Time {
+            Alignment::Time
+        } else {
+            Alignment::ArcLength
+        }
+    }
+
+    fn fit_chord(
+        &self,
+        scratch: &mut Scratch,
+        a: usize,
+        b: usize,
+        frame: ChordFrame,
+    ) -> SegmentFit {
+        let Scratch {
+            u,
+            time_u,
+            s,
+            q,
+            c,
+            errors,
+        } = scratch;
+        q.clear();
+        q.extend((a..=b).map(|k| frame.to_chord(self.traj.point(k))));
+        let chord = frame.scale;
+        let choice = if self.alignment == Alignment::Best {
+            self.align(Alignment::Time, a, b, time_u);
+            self.align(Alignment::ArcLength, a, b, u);
+            self.choose(q, u, Some(time_u), chord, c)
+        } else {
+            self.align(self.default_pairing(), a, b, u);
+            self.choose(q, u, None, chord, c)
+        };
+        let u = if choice.pairing == Alignment::Time && self.alignment == Alignment::Best {
+            &*time_u
+        } else {
+            &*u
+        };
+        let frame = frame.rolled(choice.roll).mirror(choice.mirrored);
+        self.place(&choice, u, s, c);
+        self.evaluate(a, b, choice, frame, c, errors)
+    }
+
+    /// The primitive (with mirror flag, roll and pairing) of least squared error on the
+    /// chord-frame samples `q` at arc-length or configured parameters `u` (Eq. 1); `c` is
+    /// scratch.
+    ///
+    /// Long segments are screened first: every primitive is scored on `SCREEN + 1` evenly spread
+    /// samples, and only a shortlist (those within 1.5 times the best screening score, at least
+    /// `SHORTLIST_MIN` and at most `SHORTLIST_MAX`) is scored on all samples.
+    ///
+    /// With `time_u` (alignment `Best`), each shortlisted primitive is also scored under time
+    /// pairing unless the arc-length winner already fits within a quarter of the brush.
+    fn choose(
+        &self,
+        q: &[Vec3],
+        u: &[f64],
+        time_u: Option<&[f64]>,
+        chord: f64,
+        c: &mut Vec<Vec3>,
+    ) -> Choice {
+        let m = q.len();
+        let all = self.source.len();
+        let pairing = self.default_pairing();
+        let score = |i: usize, q: &[Vec3], u: &[f64], pairing: Alignment, c: &mut Vec<Vec3>| {
+            let e = self.score(i, q, u, pairing, c);
+            (
+                e.0,
+                Choice {
+                    primitive: i,
+                    mirrored: e.1,
+                    roll: e.2,
+                    pairing,
+                },
+            )
+        };
+        let mut best = (
+            f64::INFINITY,
+            Choice {
+                primitive: 0,
+                mirrored: false,
+                roll: 0.0,
+                pairing,
+            },
+        );
+        let mut shortlist: Vec<usize> = Vec::new();
+        if m > 2 * SCREEN && all > SHORTLIST_MAX {
+            let idx = (0..=SCREEN).map(|j| j * (m - 1) / SCREEN);
+            let (qs, us): (Vec<Vec3>, Vec<f64>) = idx.map(|k| (q[k], u[k])).unzip();
+            let mut scores: Vec<(f64, usize)> = (0..all)
+                .map(|i| (score(i, &qs, &us, pairing, c).0, i))
+                .collect();
+            scores.sort_unstable_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
+            let bound = 1.5 * scores[0].0;
+            let keep = scores
+                .iter()
+                .enumerate()
+                .take_while(|(rank, (e, _))| {
+                    *rank < SHORTLIST_MIN || (*e <= bound && *rank < SHORTLIST_MAX)
+                })
+                .count();
+            shortlist.extend(scores[..keep].iter().map(|&(_, i)| i));
+            for &(_, i) in &scores[..keep] {
+                let (e, ch) = score(i, q, u, pairing, c);
+                if e < best.0 || (e == best.0 && i < best.1.primitive) {
+                    best = (e, ch);
+                }
+            }
+        } else {
+            let mut scores = Vec::with_capacity(all);
+            for i in 0..all {
+                let (e, ch) = score(i, q, u, pairing, c);
+                scores.push((e, i));
+                if e < best.0 {
+                    best = (e, ch);
+                }
+            }
+            if time_u.is_some() {
+                scores.sort_unstable_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
+                shortlist.extend(scores.iter().take(SHORTLIST_MAX).map(|&(_, i)| i));
+            }
+        }
+        // Time pairing can only matter where arc length leaves a visible residual: skip it when
+        // the winner's RMS error (chord-frame units, `q` being scaled by the chord) is below a
+        // quarter of the brush.
+        let good = best.0 / m as f64 <= (0.25 * self.brush / chord).powi(2);
+        if let Some(tu) = time_u.filter(|_| !good) {
+            // The best few under arc-length pairing, once more under time pairing.
+            for i in shortlist {
+                let (e, ch) = score(i, q, tu, Alignment::Time, c);
+                if e < best.0 {
+                    best = (e, ch);
+                }
+            }
+        }
+        best.1
+    }
+
+    /// Least squared error of primitive `i` against chord-frame samples `q` at alignment
+    /// parameters `u` under `pairing`, over the mirror image (2D, when allowed) or the roll
+    /// about the chord (3D), with the mirror flag and roll that attain it; on the set's tables
+    /// (linear interpolation between 257 points, about 1e-4 chord lengths off): it ranks the
+    /// primitives, and the winner is then evaluated exactly. `c` is scratch.
+    fn score(
+        &self,
+        i: usize,
+        q: &[Vec3],
+        u: &[f64],
+        pairing: Alignment,
+        c: &mut Vec<Vec3>,
+    ) -> (f64, bool, f64) {
+        let by_arc = pairing == Alignment::ArcLength;
+        let p = self.prepared;
+        c.clear();
+        c.extend(u.iter().map(|&u| p.tabulated(i, u, by_arc)));
+        let (mut sx, mut syz, mut dot, mut cross) = (0.0, 0.0, 0.0, 0.0);
+        for (q, c) in q.iter().zip(c.iter()) {
+            sx += (q.x - c.x).powi(2);
+            syz += q.y * q.y + q.z * q.z + c.y * c.y + c.z * c.z;
+            dot += q.y * c.y + q.z * c.z;
+            cross += q.z * c.y - q.y * c.z;
+        }
+        if self.traj.dim() == 2 {
+            let plain = sx + syz - 2.0 * dot;
+            let mirrored = sx + syz + 2.0 * dot;
+            if self.source.allows_mirror() && mirrored < plain {
+                (mirrored, true, 0.0)
+            } else {
+                (plain, false, 0.0)
+            }
+        } else {
+            // argmin over the roll phi of sum |q - R_x(phi) c|^2: phi = atan2(cross, dot).
+            (sx + syz - 2.0 * dot.hypot(cross), false, cross.atan2(dot))
+        }
+    }
+
+    /// Errors, focus and stop test of `choice` placed by `frame` on [a, b], with `c` the
+    /// primitive at the segment's parameters; `errors` is scratch.
+    fn evaluate(
+        &self,
+        a: usize,
+        b: usize,
+        choice: Choice,
+        frame: ChordFrame,
+        c: &[Vec3],
+        errors: &mut Vec<f64>,
+    ) -> SegmentFit {
+        let (mut sse, mut worst, mut pme) = (0.0, 0.0, a);
+        errors.clear();
+        for (j, k) in (a..=b).enumerate() {
+            let p = self.traj.point(k);
+            let x_hat = if k == a || k == b {
+                p
+            } else {
+                frame.to_world(c[j])
+            };
+            let e = (p - x_hat).norm_squared();
+            sse += e;
+            if e > worst {
+                worst = e;
+                pme = k;
+            }
+            errors.push(e.sqrt());
+        }
+        let out_of_focus = self.leaves_focus(a, &frame, errors);
+        let accepted = self.judge(a, choice.primitive, &frame, errors, out_of_focus);
+        SegmentFit {
+            start: a,
+            end: b,
+            dim: self.traj.dim(),
+            choice,
+            frame: Some(frame),
+            sse,
+            worst,
+            pme,
+            out_of_focus,
+            needs_work: !accepted,
+        }
+    }
+
+    /// The boxFlag: whether a sample of the segment starting at `a` lies outside the area of
+    /// focus widened by the stop test's margin. The area contains the curve, so only a sample
+    /// whose aligned error exceeds the margin can leave it; those are checked, in the primitive's
+    /// own frame (roll and mirror undone).
+    fn leaves_focus(&self, a: usize, frame: &ChordFrame, errors: &[f64]) -> bool {
+        let focus = self.prepared.focus(self.traj.dim());
+        let margin = self.acceptance.focus_margin() * self.brush / frame.scale;
+        errors.iter().enumerate().any(|(j, &e)| {
+            e > margin * frame.scale
+                && !focus.contains(frame.to_chord(self.traj.point(a + j)), margin)
+        })
+    }
+
+    /// The stop test's verdict on primitive `i` placed by `frame` on the segment starting at `a`:
+    /// the samples farther from the curve than the test's reach are pushed in order, until the
+    /// verdict is known. The distance to the curve is at most the aligned error, so only samples
+    /// whose error exceeds the reach are measured.
+    fn judge(
+        &self,
+        a: usize,
+        i: usize,
+        frame: &ChordFrame,
+        errors: &[f64],
+        out_of_focus: bool,
+    ) -> bool {
+        let reach = self.acceptance.reach() * self.brush;
+        let mut verdict = self.acceptance.verdict(SegmentEvidence {
+            brush: self.brush,
+            reach,
+            chord: frame.scale,
+            errors,
+            outside: &[],
+            out_of_focus,
+            planar: self.traj.dim() == 2,
+            noise: self.noise,
+        });
+        for (j, &e) in errors.iter().enumerate() {
+            if e <= reach {
+                continue;
+            }
+            let q = frame.to_chord(self.traj.point(a + j));
+            let (offset, side) = self.prepared.lateral(i, q);
+            let distance = offset.norm() * frame.scale;
+            if distance <= reach {
+                continue;
+            }
+            let known = verdict.push(Outside {
+                offset_index: j,
+                distance,
+                side,
+                offset: offset * frame.scale,
+            });
+            if let Some(v) = known {
+                return v;
+            }
+        }
+        verdict.finish()
+    }
+
+    /// Appends the reproduction of `fit` for samples start..end (the last sample excluded) to
+    /// `out`; the first point is exactly p_start.
+    fn reproduce(&self, scratch: &mut Scratch, fit: &SegmentFit, out: &mut Vec<Vec3>) {
+        let (a, b) = (fit.start, fit.end);
+        let Some(frame) = fit.frame else {
+            out.extend(std::iter::repeat_n(self.traj.point(a), b - a));
+            return;
+        };
+        let Scratch { u, s, c, .. } = scratch;
+        self.align(fit.choice.pairing, a, b, u);
+        self.place(&fit.choice, u, s, c);
+        out.push(self.traj.point(a));
+        out.extend(c[1..b - a].iter().map(|&c| frame.to_world(c)));
+    }
+}
+
+/// A fast hasher for the fit cache's (start, end) keys (multiplicative mixing; the keys are
+/// sample indices, not attacker-controlled).
+#[derive(Default)]
+struct PairHasher(u64);
+
+impl Hasher for PairHasher {
+    fn finish(&self) -> u64 {
+        self.0
+    }
+
+    fn write(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.write_u64(u64::from(b));
+        }
+    }
+
+    fn write_usize(&mut self, v: usize) {
+        self.write_u64(v as u64);
+    }
+
+    fn write_u64(&mut self, v: u64) {
+        self.0 = (self.0.rotate_left(5) ^ v).wrapping_mul(0x9E37_79B9_7F4A_7C15);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{PreparedSet, StopRule, Trajectory};
+
+    /// The line and two sine bumps of height 0.2, up and down.
+    struct Bumps;
+    impl PrimitiveSource for Bumps {
+        fn name(&self) -> &str {
+            "bumps"
+        }
+        fn precision(&self) -> f64 {
+            0.05
+        }
+        fn len(&self) -> usize {
+            3
+        }
+        fn primitive_name(&self, index: usize) -> &str {
+            ["line", "up", "down"][index]
+        }
+        fn eval_into(&self, index: usize, s: &[f64], out: &mut [Vec3]) {
+            let h = [0.0, 0.2, -0.2][index];
+            for (o, &s) in out.iter_mut().zip(s) {
+                *o = Vec3::new(s, h * (std::f64::consts::PI * s).sin(), 0.0);
+            }
+        }
+    }
+
+    /// A wandering curve: loops and straight runs, 120 samples.
+    fn wandering() -> Trajectory {
+        let pts: Vec<[f64; 2]> = (0..120)
+            .map(|k| {
+                let t = k as f64 / 20.0;
+                [t + 0.8 * (1.3 * t).sin(), 0.6 * (0.9 * t).cos() * t]
+            })
+            .collect();
+        Trajectory::from_xy(&pts).unwrap()
+    }
+
+    #[test]
+    fn the_focus_precheck_never_rejects_what_a_fit_accepts() {
+        let traj = wandering();
+        let prepared = PreparedSet::new(&Bumps).unwrap();
+        let (mut pruned, mut total) = (0, 0);
+        for rule in [StopRule::WITHIN, StopRule::Crossing, StopRule::Band] {
+            let fitter = Fitter::new(&Bumps, &prepared, &traj, Alignment::Best, &rule, 0.3, 0.0);
+            let mut scratch = Scratch::default();
+            for a in (0..118).step_by(3) {
+                for b in (a + 2..120).step_by(5) {
+                    total += 1;
+                    if fitter.context.surely_fails(a, b) {
+                        pruned += 1;
+                        assert!(
+                            fitter.context.fit(&mut scratch, a, b).needs_work,
+                            "{rule:?}: [{a}, {b}] pruned but accepted"
+                        );
+                    }
+                }
+            }
+        }
+        // The check must prune something to be worth having.
+        assert!(pruned > total / 10, "{pruned} of {total} pruned");
+    }
+
+    #[test]
+    fn a_rejected_segment_is_never_fitted_again() {
+        let traj = wandering();
+        let prepared = PreparedSet::new(&Bumps).unwrap();
+        let rule = StopRule::Crossing;
+        let mut fitter = Fitter::new(&Bumps, &prepared, &traj, Alignment::Best, &rule, 0.3, 0.0);
+        let mut asked = 0;
+        for a in (0..118).step_by(7) {
+            for b in (a + 2..120).step_by(9) {
+                asked += 1;
+                let first = fitter.passing(a, b);
+                let done = fitter.fits_done();
+                // Asked again, in either form: the same answer and no new fit.
+                assert_eq!(fitter.passing(a, b), first);
+                assert_eq!(fitter.fits_done(), done, "[{a}, {b}] refitted");
+                if let Some(f) = first {
+                    assert_eq!(fitter.fit(a, b), f);
+                    assert_eq!(fitter.fits_done(), done);
+                }
+            }
+        }
+        // Some segments were turned away without a fit.
+        assert!(
+            fitter.fits_done() < asked,
+            "{} of {asked}",
+            fitter.fits_done()
+        );
+    }
+}
