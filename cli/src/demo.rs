@@ -3,13 +3,13 @@
 use std::path::PathBuf;
 
 use clap::Args;
-use decomp_core::{DecompositionRecord, Options, Trajectory};
+use decomp_core::{DecompositionRecord, Options, Strategy, Trajectory};
 
 use crate::error::{CliError, CliResult, display};
 use crate::io::{check_writable, out, outln, write_atomic};
 use crate::render::{Panel, Style, svg};
 use crate::sets::resolve;
-use crate::solve_args::{StrategyArg, solve};
+use crate::solve_args::{solve, strategy_values};
 use crate::summary::summary;
 
 /// The built-in samples: (label, CSV text). Sources and licenses: `cli/demo/NOTICE.md`.
@@ -35,15 +35,15 @@ pub struct DemoArgs {
     #[arg(long, default_value = "decomp-demo.svg", value_name = "PATH")]
     pub out: PathBuf,
     /// Search strategy: `paper` shows the paper's Algorithms 1-3 as written.
-    #[arg(long, value_enum, default_value_t = StrategyArg::Refined)]
-    pub strategy: StrategyArg,
+    #[arg(long, value_parser = strategy_values(), default_value_t = Strategy::Refined)]
+    pub strategy: Strategy,
 }
 
 /// Runs the demo: every sample with minjerk-7 and minjerk-51.
 pub fn run(args: &DemoArgs) -> CliResult {
     check_writable(&args.out)?;
     let mut options = Options::default();
-    options.strategy = args.strategy.strategy();
+    options.strategy = args.strategy;
     let mut trajectories = Vec::new();
     for (label, text) in SAMPLES {
         let t = Trajectory::from_csv_str(text)

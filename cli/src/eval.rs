@@ -10,7 +10,7 @@ use crate::chart::{SizePoint, sizes_svg};
 use crate::error::{CliError, CliResult};
 use crate::io::{check_writable, out, write_atomic};
 use crate::sets::{BoxedSet, resolve};
-use crate::solve_args::TuneArgs;
+use crate::solve_args::{TuneArgs, strategy_values};
 
 /// `decomp eval` arguments.
 #[derive(Debug, Clone, Args)]
@@ -38,9 +38,10 @@ pub struct EvalArgs {
         alias = "strategy",
         default_value = "refined",
         value_delimiter = ',',
-        value_name = "NAME,..."
+        value_name = "NAME,...",
+        value_parser = strategy_values()
     )]
-    pub strategies: Vec<String>,
+    pub strategies: Vec<Strategy>,
     #[command(flatten)]
     pub tune: TuneArgs,
     /// Writes the report as JSON.
@@ -146,16 +147,7 @@ pub fn run(args: &EvalArgs) -> CliResult {
             .build_global()
             .map_err(|e| CliError::runtime(e.to_string()))?;
     }
-    let strategies = args
-        .strategies
-        .iter()
-        .map(|s| {
-            Strategy::from_name(s).ok_or_else(|| {
-                CliError::input(format!("unknown strategy `{s}`"))
-                    .hint("strategies: paper, refined, optimal")
-            })
-        })
-        .collect::<CliResult<Vec<_>>>()?;
+    let strategies = &args.strategies;
     let sets: Vec<BoxedSet> = args
         .sets
         .iter()
@@ -166,7 +158,7 @@ pub fn run(args: &EvalArgs) -> CliResult {
     let mut rows = Vec::new();
     for spec in &args.datasets {
         let data = args.split.part(load(spec)?, false)?;
-        let report = evaluate(&data, &refs, &strategies, &base)
+        let report = evaluate(&data, &refs, strategies, &base)
             .map_err(|e| CliError::input(format!("{spec}: {e}")))?;
         rows.extend(report.rows);
     }

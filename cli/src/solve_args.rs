@@ -1,7 +1,10 @@
 //! The solver flags shared by every command that decomposes: set, strategy, alignment, stop
 //! test, brush, noise and anchors.
 
-use clap::{Args, ValueEnum};
+use std::str::FromStr;
+
+use clap::Args;
+use clap::builder::{PossibleValue, PossibleValuesParser, TypedValueParser};
 use decomp_core::{
     Alignment, Anchors, Brush, Decomposer, Decomposition, Options, StopRule, Strategy, Trajectory,
 };
@@ -9,57 +12,27 @@ use decomp_core::{
 use crate::error::{CliError, CliResult};
 use crate::sets::{BoxedSet, resolve};
 
-/// Search strategy.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum StrategyArg {
-    /// The paper's greedy loop (Algorithms 1-3).
-    Paper,
-    /// The paper's process with better split points, then moves, merges and re-splits.
-    Refined,
-    /// The fewest segments that pass the stop test (dynamic programming; slower).
-    Optimal,
+/// A clap value parser for a core enum: its values (with their descriptions for `--help`) are
+/// the enum's own spellings, parsed by its `FromStr`, so the command line, the options and the
+/// JSON record name every value the same way.
+pub fn values<T>(
+    all: &[T],
+    name: fn(&T) -> &'static str,
+    about: fn(&T) -> &'static str,
+) -> impl TypedValueParser<Value = T>
+where
+    T: FromStr<Err = decomp_core::Error> + Clone + Send + Sync + 'static,
+{
+    let possible: Vec<PossibleValue> = all
+        .iter()
+        .map(|v| PossibleValue::new(name(v)).help(about(v)))
+        .collect();
+    PossibleValuesParser::new(possible).try_map(|s: String| s.parse::<T>())
 }
 
-impl StrategyArg {
-    /// The solver's strategy.
-    pub fn strategy(self) -> Strategy {
-        match self {
-            StrategyArg::Paper => Strategy::Paper,
-            StrategyArg::Refined => Strategy::Refined,
-            StrategyArg::Optimal => Strategy::Optimal,
-        }
-    }
-}
-
-/// Sample-to-primitive pairing.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum AlignArg {
-    /// Equal normalised time (the paper's Appendix A).
-    Time,
-    /// Equal normalised arc length.
-    Arclength,
-    /// Per segment, time or arc length, whichever fits the best primitive better.
-    Best,
-}
-
-/// Stop test.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum StopArg {
-    /// Needs work while the demonstration crosses the brush band from one side to the other.
-    Crossing,
-    /// Needs work while any sample lies outside the brush band.
-    Band,
-    /// Needs work while a sample is farther than --tolerance brush widths from its paired primitive point.
-    Within,
-}
-
-/// Where the primitives' ends lie.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum AnchorsArg {
-    /// On the decomposition points' samples (the paper's placement).
-    Samples,
-    /// Where they explain all samples best (least squares).
-    LeastSquares,
+/// `--strategy`'s parser.
+pub fn strategy_values() -> impl TypedValueParser<Value = Strategy> {
+    values(&Strategy::ALL, |s| s.as_str(), |s| s.about())
 }
 
 /// The set and strategy of a decomposition, plus its [`TuneArgs`].
@@ -69,8 +42,8 @@ pub struct SolveArgs {
     #[arg(long, default_value = "minjerk-51", value_name = "NAME|PATH")]
     pub set: String,
     /// Search strategy.
-    #[arg(long, value_enum, default_value_t = StrategyArg::Refined)]
-    pub strategy: StrategyArg,
+    #[arg(long, value_parser = strategy_values(), default_value_t = Strategy::Refined)]
+    pub strategy: Strategy,
     #[command(flatten)]
     pub tune: TuneArgs,
 }
@@ -80,11 +53,11 @@ pub struct SolveArgs {
 pub struct TuneArgs {
     /// How samples are paired with primitive points [default: arclength for paper, best for
     /// refined and optimal].
-    #[arg(long, value_enum)]
-    pub align: Option<AlignArg>,
+    #[arg(long, value_parser = values(&Alignment::ALL, |a| a.as_str(), |a| a.about()))]
+    pub align: Option<Alignment>,
     /// The stop test [default: crossing for paper, within for refined and optimal].
-    #[arg(long, value_enum)]
-    pub stop_rule: Option<StopArg>,
+    #[arg(long, value_parser = values(&StopRule::ALL, |r| r.kind(), |r| r.about()))]
+    pub stop_rule: Option<StopRule>,
     /// Tolerance of `--stop-rule within`: the largest aligned error accepted, in brush widths.
     #[arg(long, value_name = "F", default_value_t = StopRule::DEFAULT_TOLERANCE, allow_negative_numbers = true)]
     pub tolerance: f64,
@@ -116,15 +89,15 @@ pub struct TuneArgs {
     pub noise: String,
     /// Where the primitives' ends lie [default: samples for paper, least-squares for refined and
     /// optimal].
-    #[arg(long, value_enum)]
-    pub anchors: Option<AnchorsArg>,
+    #[arg(long, value_parser = values(&Anchors::ALL, |a| a.as_str(), |a| a.about()))]
+    pub anchors: Option<Anchors>,
 }
 
 impl SolveArgs {
     /// The solver options these flags ask for.
     pub fn options(&self) -> CliResult<Options> {
         let mut o = self.tune.options()?;
-        o.strategy = self.strategy.strategy();
+        o.strategy = self.strategy;
         Ok(o)
     }
 
@@ -138,11 +111,7 @@ impl TuneArgs {
     /// The solver options these flags ask for (default strategy).
     pub fn options(&self) -> CliResult<Options> {
         let mut o = Options::default();
-        o.alignment = self.align.map(|a| match a {
-            AlignArg::Time => Alignment::Time,
-            AlignArg::Arclength => Alignment::ArcLength,
-            AlignArg::Best => Alignment::Best,
-        });
+        o.alignment = self.align;
         if !(self.tolerance.is_finite() && self.tolerance > 0.0) {
             return Err(CliError::input(format!(
                 "--tolerance must be finite and > 0, got {}",
@@ -150,9 +119,8 @@ impl TuneArgs {
             )));
         }
         o.stop_rule = self.stop_rule.map(|r| match r {
-            StopArg::Crossing => StopRule::Crossing,
-            StopArg::Band => StopRule::Band,
-            StopArg::Within => StopRule::Within(self.tolerance),
+            StopRule::Within(_) => StopRule::Within(self.tolerance),
+            other => other,
         });
         o.precision = self.precision;
         o.brush = match (self.brush, self.drawing_area, self.area_floor) {
@@ -172,10 +140,7 @@ impl TuneArgs {
                 }
             },
         };
-        o.anchors = self.anchors.map(|a| match a {
-            AnchorsArg::Samples => Anchors::Samples,
-            AnchorsArg::LeastSquares => Anchors::LeastSquares,
-        });
+        o.anchors = self.anchors;
         Ok(o)
     }
 }

@@ -16,10 +16,10 @@ pub fn summary(label: &str, r: &Decomposition) -> String {
         } else {
             0.0
         },
-        r.strategy.as_str(),
-        r.alignment.name(),
+        r.strategy,
+        r.alignment,
         r.stop_rule,
-        r.anchors.name(),
+        r.anchors,
     );
     let ratio = if r.brush > 0.0 {
         r.max_error / r.brush
@@ -33,7 +33,7 @@ pub fn summary(label: &str, r: &Decomposition) -> String {
         ratio,
         r.rmse,
         r.iterations,
-        r.termination.as_str()
+        r.termination
     );
     if r.termination != Termination::Converged {
         s += "  warning: the solver stopped before converging; the result is its last state\n";

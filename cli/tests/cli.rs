@@ -312,7 +312,11 @@ fn eval_rejects_bad_datasets() {
     assert!(stderr(&o).contains("/no/such/folder"));
     let o = decomp(&["eval", "synthetic:2:1", "--strategies", "greedy"]);
     assert_eq!(o.status.code(), Some(2));
-    assert!(stderr(&o).contains("unknown strategy"));
+    let e = stderr(&o);
+    assert!(
+        e.contains("'greedy'") && e.contains("paper, refined, optimal"),
+        "{e}"
+    );
 }
 
 #[test]
@@ -331,4 +335,54 @@ fn an_output_in_a_missing_folder_fails_before_any_work() {
     assert!(stdout(&o).is_empty(), "nothing printed: {}", stdout(&o));
     assert!(stderr(&o).contains("does not exist"), "{}", stderr(&o));
     assert!(!dir.join("r.json").exists(), "nothing written");
+}
+
+/// The values `--help` lists for `flag` (the lines `- NAME: ...` under it).
+fn listed_values(help: &str, flag: &str) -> Vec<String> {
+    let start = help
+        .find(&format!("{flag} <"))
+        .expect("the flag is documented");
+    let block = &help[start..];
+    let end = block[1..].find("\n      --").map_or(block.len(), |e| e + 1);
+    block[..end]
+        .lines()
+        .filter_map(|l| l.trim().strip_prefix("- "))
+        .filter_map(|l| l.split(':').next())
+        .map(str::to_string)
+        .collect()
+}
+
+/// Every value of every enum option reads back from the JSON record as `--help` spells it.
+#[test]
+fn option_names_round_trip_between_help_and_the_record() {
+    let help = stdout(&decomp(&["decompose", "--help"]));
+    let input = common::fixture("uci/a_01.csv");
+    let dir = scratch("names");
+    let json = dir.join("r.json");
+    for (flag, field) in [
+        ("--strategy", "strategy"),
+        ("--align", "alignment"),
+        ("--stop-rule", "stop_rule"),
+        ("--anchors", "anchors"),
+    ] {
+        let values = listed_values(&help, flag);
+        assert!(values.len() >= 2, "{flag}: {values:?}");
+        for v in values {
+            let o = decomp(&[
+                "decompose",
+                &input,
+                flag,
+                &v,
+                "--json",
+                json.to_str().unwrap(),
+            ]);
+            assert!(o.status.success(), "{flag} {v}: {}", stderr(&o));
+            let record: serde_json::Value =
+                serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+            let recorded = record[field].as_str().unwrap().to_string();
+            // The within rule records its tolerance: `within:1.25`.
+            let kind = recorded.split(':').next().unwrap();
+            assert_eq!(kind, v, "{flag} {v} recorded as `{recorded}`");
+        }
+    }
 }

@@ -173,8 +173,7 @@ forward_acceptance!(&T, Box<T>);
 ///
 /// Both also reject a segment whose demonstration leaves the area of focus (the paper's
 /// boxFlag). See `docs/algorithm.md` for the measurements behind each.
-#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
 #[non_exhaustive]
 pub enum StopRule {
     /// Needs work while the demonstration passes from one side of the brush band to the other.
@@ -203,7 +202,7 @@ impl StopRule {
     pub const ALL: [StopRule; 3] = [StopRule::Crossing, StopRule::Band, StopRule::WITHIN];
 
     /// The rule's kind: `crossing`, `band` or `within`.
-    pub fn as_str(self) -> &'static str {
+    pub fn kind(self) -> &'static str {
         match self {
             StopRule::Crossing => "crossing",
             StopRule::Band => "band",
@@ -211,35 +210,76 @@ impl StopRule {
         }
     }
 
-    /// Parses `crossing`, `band`, `within` (default tolerance) or `within:F`.
-    pub fn from_name(name: &str) -> Option<Self> {
+    /// A one-line description of the rule's kind (for `--help`).
+    pub fn about(self) -> &'static str {
+        match self {
+            StopRule::Crossing => {
+                "Needs work while the demonstration crosses the brush band from one side to the other"
+            }
+            StopRule::Band => "Needs work while any sample lies outside the brush band",
+            StopRule::Within(_) => {
+                "Needs work while a sample is farther than --tolerance brush widths from its paired primitive point"
+            }
+        }
+    }
+}
+
+/// The rule's one spelling: `crossing`, `band` or `within:F` (as results record it).
+impl std::fmt::Display for StopRule {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            StopRule::Within(t) => write!(f, "within:{t}"),
+            other => f.write_str(other.kind()),
+        }
+    }
+}
+
+/// Parses `crossing`, `band`, `within:F` (F finite and > 0) or `within` (the default tolerance).
+impl std::str::FromStr for StopRule {
+    type Err = crate::Error;
+
+    fn from_str(name: &str) -> crate::Result<Self> {
+        let unknown = || crate::Error::UnknownName {
+            kind: "stop rule",
+            name: name.to_string(),
+            expected: "crossing, band, within, within:F (F > 0)".into(),
+        };
         match name.split_once(':') {
             Some(("within", f)) => f
                 .parse::<f64>()
                 .ok()
                 .filter(|f| f.is_finite() && *f > 0.0)
-                .map(StopRule::Within),
-            Some(_) => None,
-            None => Self::ALL.into_iter().find(|r| r.as_str() == name),
+                .map(StopRule::Within)
+                .ok_or_else(unknown),
+            Some(_) => Err(unknown()),
+            None => Self::ALL
+                .into_iter()
+                .find(|r| r.kind() == name)
+                .ok_or_else(unknown),
         }
     }
+}
 
-    /// The rule as shown in results: `crossing`, `band` or `within:F`.
-    pub fn label(self) -> String {
-        match self {
-            StopRule::Within(f) => format!("within:{f}"),
-            other => other.as_str().to_string(),
-        }
+impl Serialize for StopRule {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.collect_str(self)
+    }
+}
+
+impl<'de> Deserialize<'de> for StopRule {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let s = <std::borrow::Cow<'de, str>>::deserialize(d)?;
+        s.parse().map_err(serde::de::Error::custom)
     }
 }
 
 impl Acceptance for StopRule {
     fn name(&self) -> &str {
-        self.as_str()
+        self.kind()
     }
 
     fn label(&self) -> String {
-        StopRule::label(*self)
+        self.to_string()
     }
 
     fn accepts(&self, e: &SegmentEvidence<'_>) -> bool {

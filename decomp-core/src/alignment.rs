@@ -1,6 +1,6 @@
 //! How demonstration samples are paired with points of a primitive (Appendix A).
 
-use serde::{Deserialize, Serialize};
+use crate::names::named_enum;
 
 /// How the samples p_a .. p_b of a segment are paired with parameters of a primitive.
 ///
@@ -9,8 +9,7 @@ use serde::{Deserialize, Serialize};
 /// - `ArcLength`: u_k is the demonstration's normalised cumulative arc length, and the primitive is
 ///   evaluated where *its* normalised arc length equals u_k, so shapes are compared regardless of
 ///   the speed they were drawn at.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
 #[non_exhaustive]
 pub enum Alignment {
     /// Equal normalised time (the paper's choice).
@@ -24,26 +23,11 @@ pub enum Alignment {
     Best,
 }
 
-impl Alignment {
-    /// The name used on the command line and in results: `time`, `arclength` or `best`.
-    pub fn name(self) -> &'static str {
-        match self {
-            Alignment::Time => "time",
-            Alignment::ArcLength => "arclength",
-            Alignment::Best => "best",
-        }
-    }
-
-    /// Parses [`Alignment::name`].
-    pub fn from_name(name: &str) -> Option<Self> {
-        match name {
-            "time" => Some(Alignment::Time),
-            "arclength" | "arc-length" => Some(Alignment::ArcLength),
-            "best" => Some(Alignment::Best),
-            _ => None,
-        }
-    }
-}
+named_enum!(Alignment, "alignment", {
+    Time => "time", "Equal normalised time (the paper's Appendix A)";
+    ArcLength => "arclength" | "arc-length", "Equal normalised arc length";
+    Best => "best", "Per segment, time or arc length, whichever fits the best primitive better";
+});
 
 /// Writes u_k = (v_k - v_a) / (v_b - v_a) for k = a..=b into `out`, where `v` is the time or
 /// cumulative arc length of each sample; falls back to uniform u when v_b == v_a.

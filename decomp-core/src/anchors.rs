@@ -1,10 +1,9 @@
 //! Where the primitives' ends are placed: on the decomposition points' samples, or where they
 //! explain all samples best.
 
-use nalgebra::Complex;
-use serde::{Deserialize, Serialize};
-
+use crate::names::named_enum;
 use crate::{ChordFrame, Segment, Trajectory, Vec3};
+use nalgebra::Complex;
 
 /// Where the ends of the fitted primitives (the anchors) lie.
 ///
@@ -24,11 +23,10 @@ use crate::{ChordFrame, Segment, Trajectory, Vec3};
 ///
 /// ```
 /// use decomp_core::Anchors;
-/// assert_eq!(Anchors::from_name("least-squares"), Some(Anchors::LeastSquares));
-/// assert_eq!(Anchors::Samples.name(), "samples");
+/// assert_eq!("least-squares".parse::<Anchors>().unwrap(), Anchors::LeastSquares);
+/// assert_eq!(Anchors::Samples.to_string(), "samples");
 /// ```
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
 #[non_exhaustive]
 pub enum Anchors {
     /// On the decomposition points' samples (the paper's placement).
@@ -38,24 +36,10 @@ pub enum Anchors {
     LeastSquares,
 }
 
-impl Anchors {
-    /// The name used on the command line and in results: `samples` or `least-squares`.
-    pub fn name(self) -> &'static str {
-        match self {
-            Anchors::Samples => "samples",
-            Anchors::LeastSquares => "least-squares",
-        }
-    }
-
-    /// Parses [`Anchors::name`].
-    pub fn from_name(name: &str) -> Option<Self> {
-        match name {
-            "samples" => Some(Anchors::Samples),
-            "least-squares" | "lsq" => Some(Anchors::LeastSquares),
-            _ => None,
-        }
-    }
-}
+named_enum!(Anchors, "anchors", {
+    Samples => "samples", "On the decomposition points' samples (the paper's placement)";
+    LeastSquares => "least-squares" | "lsq", "Where they explain all samples best (least squares)";
+});
 
 fn complex(p: Vec3) -> Complex<f64> {
     Complex::new(p.x, p.y)

@@ -1,7 +1,6 @@
 //! The result of a decomposition: segments, the reproduction, and how the solver got there.
 
-use serde::{Deserialize, Serialize};
-
+use crate::names::named_enum;
 use crate::{Alignment, Anchors, ChordFrame, Strategy, Vec3};
 
 /// One segment of a decomposition: the samples start..=end drawn by one primitive.
@@ -31,8 +30,7 @@ pub struct Segment {
 }
 
 /// Why the solver stopped.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 #[non_exhaustive]
 pub enum Termination {
     /// No segment is left that needs work and can be improved.
@@ -43,16 +41,11 @@ pub enum Termination {
     IterationCap,
 }
 
-impl Termination {
-    /// The name in results: `converged`, `cycle` or `iteration-cap`.
-    pub fn as_str(self) -> &'static str {
-        match self {
-            Termination::Converged => "converged",
-            Termination::Cycle => "cycle",
-            Termination::IterationCap => "iteration-cap",
-        }
-    }
-}
+named_enum!(Termination, "termination", {
+    Converged => "converged", "No segment is left that needs work and can be improved";
+    Cycle => "cycle", "A configuration of decomposition points repeated";
+    IterationCap => "iteration-cap", "The iteration cap was reached";
+});
 
 /// A demonstration read as a sequence of primitives.
 ///

@@ -86,6 +86,16 @@ pub enum Error {
         /// Dimension of the trajectory.
         trajectory_dim: usize,
     },
+    /// A name that is not one of an option's values.
+    #[error("unknown {kind} `{name}`; expected one of: {expected}")]
+    UnknownName {
+        /// Which option: `strategy`, `alignment`, `anchors`, `stop rule`, `termination`.
+        kind: &'static str,
+        /// The name given.
+        name: String,
+        /// The names it can be.
+        expected: String,
+    },
     /// An option of the solver is out of range.
     #[error("option `{name}`: {message}")]
     InvalidOption {

@@ -58,6 +58,7 @@ mod fit;
 mod fitter;
 mod focus;
 mod frame;
+mod names;
 mod noise;
 mod optimal;
 mod paper;

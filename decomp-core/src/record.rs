@@ -2,7 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::{ChordFrame, Decomposition, Vec3};
+use crate::{Alignment, Anchors, ChordFrame, Decomposition, Strategy, Termination, Vec3};
 
 /// A primitive's placement as plain numbers: x = origin + scale * rotation * M * c (see
 /// [`ChordFrame`]).
@@ -48,11 +48,12 @@ pub struct SegmentRecord {
 pub struct DecompositionRecord {
     /// Primitive set name.
     pub set: String,
-    /// Strategy name.
-    pub strategy: String,
-    /// Alignment name.
-    pub alignment: String,
-    /// Stop test name.
+    /// The strategy.
+    pub strategy: Strategy,
+    /// How samples were paired with primitive points.
+    pub alignment: Alignment,
+    /// The stop test's label (a [`StopRule`](crate::StopRule)'s, like `within:1.25`, or a
+    /// custom test's).
     pub stop_rule: String,
     /// Precision (fraction of the drawing area).
     pub precision: f64,
@@ -61,9 +62,9 @@ pub struct DecompositionRecord {
     /// Measurement noise sigma the stop test allowed for, input units (0 in older records).
     #[serde(default)]
     pub noise: f64,
-    /// Where the primitives' ends lie: `samples` or `least-squares` (`samples` in older records).
-    #[serde(default = "samples")]
-    pub anchors: String,
+    /// Where the primitives' ends lie (`samples` in older records).
+    #[serde(default)]
+    pub anchors: Anchors,
     /// Dimension of the input.
     pub dim: usize,
     /// Number of input samples.
@@ -75,7 +76,7 @@ pub struct DecompositionRecord {
     /// Iterations of the main loop.
     pub iterations: usize,
     /// Why the solver stopped.
-    pub termination: String,
+    pub termination: Termination,
     /// Decomposition points, 0 and n - 1 included.
     pub decomposition_points: Vec<usize>,
     /// The segments.
@@ -97,10 +98,6 @@ impl DecompositionRecord {
         self.demonstration = trajectory.points().iter().map(|p| coords(p, dim)).collect();
         self
     }
-}
-
-fn samples() -> String {
-    crate::Anchors::Samples.name().to_string()
 }
 
 fn coords(p: &Vec3, dim: usize) -> Vec<f64> {
@@ -136,19 +133,19 @@ impl Decomposition {
         let dim = self.dim;
         DecompositionRecord {
             set: self.set.clone(),
-            strategy: self.strategy.as_str().to_string(),
-            alignment: self.alignment.name().to_string(),
+            strategy: self.strategy,
+            alignment: self.alignment,
             stop_rule: self.stop_rule.clone(),
             precision: self.precision,
             brush: self.brush,
             noise: self.noise,
-            anchors: self.anchors.name().to_string(),
+            anchors: self.anchors,
             dim,
             samples: self.samples(),
             max_error: self.max_error,
             rmse: self.rmse,
             iterations: self.iterations,
-            termination: self.termination.as_str().to_string(),
+            termination: self.termination,
             decomposition_points: self.decomposition_points(),
             segments: self
                 .segments

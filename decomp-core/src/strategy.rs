@@ -1,7 +1,6 @@
 //! The decomposition strategies.
 
-use serde::{Deserialize, Serialize};
-
+use crate::names::named_enum;
 use crate::{Alignment, Anchors, StopRule};
 
 /// How the solver searches for decomposition points.
@@ -11,8 +10,7 @@ use crate::{Alignment, Anchors, StopRule};
 /// main loop, which [`Options::max_iterations`](crate::Options::max_iterations) caps: a split
 /// tried (`paper`), a split tried or a round of moves, merges and splits (`refined`), a
 /// candidate decomposition point expanded by the dynamic programme (`optimal`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
 #[non_exhaustive]
 pub enum Strategy {
     /// The paper's greedy loop: Algorithms 1-3 (Section II and Appendix B).
@@ -26,19 +24,13 @@ pub enum Strategy {
     Optimal,
 }
 
+named_enum!(Strategy, "strategy", {
+    Paper => "paper", "The paper's greedy loop (Algorithms 1-3)";
+    Refined => "refined", "The paper's process with better split points, then moves, merges and re-splits";
+    Optimal => "optimal", "The fewest segments that pass the stop test (dynamic programming; slower)";
+});
+
 impl Strategy {
-    /// All strategies.
-    pub const ALL: [Strategy; 3] = [Strategy::Paper, Strategy::Refined, Strategy::Optimal];
-
-    /// The strategy's name: `paper`, `refined`, `optimal`.
-    pub fn as_str(self) -> &'static str {
-        match self {
-            Strategy::Paper => "paper",
-            Strategy::Refined => "refined",
-            Strategy::Optimal => "optimal",
-        }
-    }
-
     /// The stop test used unless one is given: the paper's literal "intersection" (crossing) for
     /// `paper`, [`StopRule::WITHIN`] for `refined` and `optimal` (measured in `docs/quality.md`).
     pub fn default_stop_rule(self) -> &'static StopRule {
@@ -66,10 +58,5 @@ impl Strategy {
             Strategy::Paper => Anchors::Samples,
             Strategy::Refined | Strategy::Optimal => Anchors::LeastSquares,
         }
-    }
-
-    /// Parses [`Strategy::as_str`].
-    pub fn from_name(name: &str) -> Option<Self> {
-        Self::ALL.into_iter().find(|s| s.as_str() == name)
     }
 }

@@ -80,7 +80,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 let n = noisy.items.len();
                 println!(
                     "| {seed} | {k} | {} | {} % | {} % |",
-                    anchors.name(),
+                    anchors.as_str(),
                     100 * near / n,
                     100 * closer / n
                 );

@@ -150,7 +150,7 @@ pub fn evaluate<S: PrimitiveSource + Sync + ?Sized>(
                         truth_ok: truth_run
                             .as_ref()
                             .map(|t| t.segments.iter().all(|s| s.accepted)),
-                        labels: (r.stop_rule.clone(), r.alignment.name().to_string()),
+                        labels: (r.stop_rule.clone(), r.alignment.to_string()),
                         reproduction: r.reproduction,
                     })
                 })
