@@ -257,7 +257,10 @@ fn process(
         style: pictures.style(),
     }];
     pictures.render(&panel[..], 1)?.write()?;
-    write_atomic(out, file.to_json()?.as_bytes())?;
+    let json = file
+        .to_json()
+        .map_err(|e| CliError::runtime(e.to_string()))?;
+    write_atomic(out, json.as_bytes())?;
     Ok(file)
 }
 

@@ -115,7 +115,9 @@ pub fn run(args: &DecomposeArgs) -> CliResult {
     let results = solve_demonstration(&decomposer(&set)?, args.solve.options()?, &demo)?;
     let file = ResultFile::new(&demo, &results);
     // Render everything before writing anything, so an error leaves no file behind.
-    let json = file.to_json()?;
+    let json = file
+        .to_json()
+        .map_err(|e| CliError::runtime(e.to_string()))?;
     let pictures = args.picture.render(
         &[Panel {
             title: title(&demo.label, file.strokes()),

@@ -3,7 +3,7 @@
 use std::path::PathBuf;
 
 use clap::Args;
-use decomp_core::{DecompositionRecord, Options, Strategy, Trajectory};
+use decomp_core::{DecompositionRecord, Options, Strategy};
 
 use crate::error::{CliError, CliResult, display};
 use crate::io::{check_writable, out, outln, write_atomic};
@@ -46,7 +46,7 @@ pub fn run(args: &DemoArgs) -> CliResult {
     options.strategy = args.strategy;
     let mut trajectories = Vec::new();
     for (label, text) in SAMPLES {
-        let t = Trajectory::from_csv_str(text)
+        let t = decomp_io::read_trajectory(text)
             .map_err(|e| CliError::runtime(format!("built-in sample {label}: {e}")))?;
         trajectories.push((label, t));
     }

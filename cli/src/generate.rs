@@ -45,15 +45,6 @@ pub struct GenerateArgs {
     pub samples_per_unit: f64,
 }
 
-/// Formats points as CSV with a header.
-fn csv(points: &[decomp_core::Vec3]) -> String {
-    let mut s = String::from("x,y\n");
-    for p in points {
-        s += &format!("{},{}\n", p.x, p.y);
-    }
-    s
-}
-
 /// Runs `decomp generate`.
 pub fn run(args: &GenerateArgs) -> CliResult {
     let set = resolve(&args.set)?;
@@ -82,7 +73,10 @@ pub fn run(args: &GenerateArgs) -> CliResult {
     };
     for (i, c) in cases.iter().enumerate() {
         let file = format!("synthetic-{i:04}.csv");
-        write_atomic(&args.out.join(&file), csv(c.trajectory.points()).as_bytes())?;
+        write_atomic(
+            &args.out.join(&file),
+            decomp_io::write_csv(&c.trajectory).as_bytes(),
+        )?;
         truth.trajectories.push(TruthEntry {
             file,
             breakpoints: c.breakpoints.clone(),

@@ -1,20 +1,16 @@
 //! Reading inputs and writing results atomically.
 
-use std::io::{Read, Write};
+use std::io::Write;
 use std::path::{Path, PathBuf};
 
 use crate::error::{CliError, CliResult, display};
 
 /// Reads the whole of `path` (`-` for standard input) as text.
 pub fn read_text(path: &Path) -> CliResult<String> {
-    let mut text = String::new();
-    let res = if path == Path::new("-") {
-        std::io::stdin().read_to_string(&mut text).map(|_| ())
-    } else {
-        std::fs::File::open(path).and_then(|mut f| f.read_to_string(&mut text).map(|_| ()))
-    };
-    res.map_err(|e| CliError::in_file(path, e))?;
-    Ok(text)
+    decomp_io::read_text(path).map_err(|e| match e {
+        decomp_io::Error::Io { message, .. } => CliError::in_file(path, message),
+        other => CliError::in_file(path, other),
+    })
 }
 
 /// Checks, before any work, that `path` can be written: its folder exists (`-`, standard

@@ -27,38 +27,10 @@ pub struct PlotArgs {
 /// Reads a result file, checking that it can be drawn.
 pub fn read_result(path: &std::path::Path) -> CliResult<ResultFile> {
     let text = read_text(path)?;
-    let file: ResultFile = serde_json::from_str(&text).map_err(|e| {
-        CliError::in_file(
-            path,
-            format!(
-                "line {}, column {}: not a decomp result: {e}",
-                e.line(),
-                e.column()
-            ),
-        )
-        .hint("expected the JSON that `decomp decompose --json` or `decomp batch` writes")
+    let file = ResultFile::from_json(&text).map_err(|e| {
+        CliError::in_file(path, e)
+            .hint("expected the JSON that `decomp decompose --json` or `decomp batch` writes")
     })?;
-    for (k, r) in file.strokes().iter().enumerate() {
-        let n = r.reproduction.len();
-        let fail = |what: String| CliError::in_file(path, format!("stroke {}: {what}", k + 1));
-        if r.demonstration.len() != n {
-            return Err(fail(format!(
-                "{} demonstration samples for {n} reproduction points (results written before \
-                 decomp 0.1 lack the demonstration; decompose again)",
-                r.demonstration.len()
-            )));
-        }
-        let short = |p: &Vec<f64>| p.len() < 2 || p.iter().any(|v| !v.is_finite());
-        if r.demonstration.iter().chain(&r.reproduction).any(short) {
-            return Err(fail("a point has fewer than 2 finite coordinates".into()));
-        }
-        if let Some(s) = r.segments.iter().find(|s| s.start >= s.end || s.end >= n) {
-            return Err(fail(format!(
-                "segment {}..{} lies outside the {n} samples",
-                s.start, s.end
-            )));
-        }
-    }
     Ok(file)
 }
 

@@ -60,7 +60,7 @@ fn batch_reports_a_bad_file_finishes_the_rest_and_is_independent_of_jobs() {
         assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
         let e = stderr(&o);
         assert!(e.contains("1 of 5 inputs failed"), "{e}");
-        assert!(e.contains("broken.csv: line 3, column 3"), "{e}");
+        assert!(e.contains("broken.csv: line 3, column 2 (y)"), "{e}");
         runs.push(outputs(&out));
     }
     assert_eq!(runs[0], runs[1], "results do not depend on --jobs");

@@ -117,7 +117,7 @@ fn bad_input_names_file_and_line_exits_2_and_writes_nothing() {
     assert_eq!(o.status.code(), Some(2));
     let e = stderr(&o);
     assert!(
-        e.contains("broken.csv") && e.contains("line 4, column 3") && e.contains("oops"),
+        e.contains("broken.csv") && e.contains("line 4, column 2 (y)") && e.contains("oops"),
         "{e}"
     );
     assert!(!json.exists(), "no result file on error");

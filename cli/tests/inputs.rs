@@ -63,6 +63,29 @@ fn the_same_samples_read_the_same_in_every_format() {
         reference
     );
     assert_eq!(points(&result_json(json.to_str().unwrap(), &[])), reference);
+    // As spreadsheets write it: quoted numbers; and in a comma-decimal locale, `;` between
+    // fields, decimal commas, a byte-order mark and CRLF line ends.
+    let quoted = dir.join("quoted.csv");
+    let text: String = std::iter::once("\"x\",\"y\"\n".to_string())
+        .chain(s.iter().map(|(x, y)| format!("\"{x}\",\"{y}\"\n")))
+        .collect();
+    std::fs::write(&quoted, text).unwrap();
+    assert_eq!(
+        points(&result_json(quoted.to_str().unwrap(), &[])),
+        reference
+    );
+    let locale = dir.join("locale.csv");
+    let text: String = std::iter::once("\u{feff}X;Y\r\n".to_string())
+        .chain(
+            s.iter()
+                .map(|(x, y)| format!("{};{}\r\n", x.replace('.', ","), y.replace('.', ","))),
+        )
+        .collect();
+    std::fs::write(&locale, text).unwrap();
+    assert_eq!(
+        points(&result_json(locale.to_str().unwrap(), &[])),
+        reference
+    );
 
     let o = decomp(&[
         "decompose",

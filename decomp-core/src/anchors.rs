@@ -144,24 +144,9 @@ pub(crate) fn fit_anchors(
             reproduction[i] = Vec3::new(x_hat.re, x_hat.im, 0.0);
         }
         s.frame = frame;
-        update_errors(s, trajectory, reproduction);
+        s.measure(trajectory, reproduction);
     }
     true
-}
-
-/// Recomputes a segment's MSE (Eq. 1), ME (Eq. 2) and largest distance from its stretch of the
-/// reproduction.
-pub(crate) fn update_errors(s: &mut Segment, trajectory: &Trajectory, reproduction: &[Vec3]) {
-    let (mut sse, mut worst) = (0.0, 0.0f64);
-    for (k, x) in (s.start..=s.end).zip(&reproduction[s.start..=s.end]) {
-        let e = (trajectory.point(k) - x).norm_squared();
-        sse += e;
-        worst = worst.max(e);
-    }
-    let dim = trajectory.dim() as f64;
-    s.mse = sse / (dim * (s.end - s.start + 1) as f64);
-    s.me = worst / dim;
-    s.max_error = worst.sqrt();
 }
 
 /// Solves A x = r for a Hermitian positive definite tridiagonal A (real diagonal `diag`,

@@ -233,7 +233,7 @@ pub(crate) fn fit_anchors_3d(
                 mirrored: old.mirrored,
             });
         }
-        crate::anchors::update_errors(s, trajectory, reproduction);
+        s.measure(trajectory, reproduction);
     }
     true
 }

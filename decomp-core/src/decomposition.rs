@@ -1,7 +1,7 @@
 //! The result of a decomposition: segments, the reproduction, and how the solver got there.
 
 use crate::names::named_enum;
-use crate::{Alignment, Anchors, ChordFrame, Strategy, Vec3};
+use crate::{Alignment, Anchors, ChordFrame, Strategy, Trajectory, Vec3};
 
 /// One segment of a decomposition: the samples start..=end drawn by one primitive.
 #[derive(Debug, Clone, PartialEq)]
@@ -39,6 +39,23 @@ pub enum Termination {
     Cycle,
     /// The iteration cap was reached.
     IterationCap,
+}
+
+impl Segment {
+    /// Recomputes the segment's MSE (Eq. 1), ME (Eq. 2) and largest distance from its stretch
+    /// of `reproduction` against `trajectory` (after the anchors moved).
+    pub(crate) fn measure(&mut self, trajectory: &Trajectory, reproduction: &[Vec3]) {
+        let (mut sse, mut worst) = (0.0, 0.0f64);
+        for (k, x) in (self.start..=self.end).zip(&reproduction[self.start..=self.end]) {
+            let e = (trajectory.point(k) - x).norm_squared();
+            sse += e;
+            worst = worst.max(e);
+        }
+        let dim = trajectory.dim() as f64;
+        self.mse = sse / (dim * (self.end - self.start + 1) as f64);
+        self.me = worst / dim;
+        self.max_error = worst.sqrt();
+    }
 }
 
 named_enum!(Termination, "termination", {

@@ -58,16 +58,6 @@ pub enum Error {
         /// The offending stamp.
         value: f64,
     },
-    /// Text input could not be read; line and column are 1-based (column 0: the whole line).
-    #[error("{}", located(*line, *column, message))]
-    Parse {
-        /// 1-based line number.
-        line: usize,
-        /// 1-based column number (0 when the whole line is at fault).
-        column: usize,
-        /// What is wrong.
-        message: String,
-    },
     /// A primitive set breaks the contract of [`PrimitiveSource`](crate::PrimitiveSource).
     #[error("primitive set `{set}`: {message}")]
     InvalidSet {
@@ -104,14 +94,6 @@ pub enum Error {
         /// What is wrong.
         message: String,
     },
-}
-
-fn located(line: usize, column: usize, message: &str) -> String {
-    if column == 0 {
-        format!("line {line}: {message}")
-    } else {
-        format!("line {line}, column {column}: {message}")
-    }
 }
 
 /// `Result` with [`enum@Error`].

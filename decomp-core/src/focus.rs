@@ -58,7 +58,8 @@ impl FocusArea {
     }
 
     /// Hull vertices, counter-clockwise.
-    pub fn hull(&self) -> &[[f64; 2]] {
+    #[cfg(test)]
+    fn hull(&self) -> &[[f64; 2]] {
         &self.hull
     }
 

@@ -7,11 +7,10 @@
 //! and stop when the primitive's brush says no feature is left.
 //!
 //! - [`PrimitiveSource`]: the trait a primitive set implements (five required methods).
-//! - [`Trajectory`]: validated input samples; [`Trajectory::from_csv_str`] reads CSV.
+//! - [`Trajectory`]: validated input samples (files are read by the `decomp-io` crate).
 //! - [`Decomposer`] / [`decompose`]: the solver, generic over the set, with [`Options`]
 //!   ([`Strategy`], [`Alignment`], [`StopRule`], [`Brush`], [`Anchors`], the measurement noise
 //!   of [`Trajectory::noise_sigma`]).
-//! - [`csv::read_strokes`]: demonstrations of several strokes, with chosen columns.
 //! - [`CubicSpline`]: the not-a-knot C2 cubic through samples (resampling demonstrations).
 //! - [`Decomposition`]: segments, reproduction and history; [`DecompositionRecord`] is its JSON form.
 //!
@@ -50,7 +49,6 @@ mod alignment;
 mod anchors;
 mod anchors3d;
 mod brush;
-pub mod csv;
 mod decomposer;
 mod decomposition;
 mod error;
@@ -81,10 +79,10 @@ pub use brush::{Brush, SHORT_SIDE_FLOOR};
 pub use decomposer::{Decomposer, Options, decompose};
 pub use decomposition::{Decomposition, Segment, Termination};
 pub use error::{Error, Result};
-pub use focus::FocusArea;
+pub(crate) use focus::FocusArea;
 pub use frame::ChordFrame;
 pub use noise::{MIN_NOISE_SAMPLES, NOISE_ALLOWANCE};
-pub use prepared::PreparedSet;
+pub(crate) use prepared::PreparedSet;
 pub use primitive::PrimitiveSource;
 pub use record::{DecompositionRecord, SegmentRecord, TransformRecord};
 pub use spline::{CubicSpline, hermite};

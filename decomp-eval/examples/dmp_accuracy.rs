@@ -19,7 +19,7 @@ use std::path::Path;
 use std::time::Instant;
 
 use decomp_core::PrimitiveSource;
-use primitives_dmp::{DmpConfig, DmpSet, Error, LearnOptions, Learner, Method, read_demonstration};
+use primitives_dmp::{DmpConfig, DmpSet, Error, LearnOptions, Learner, Method};
 
 fn percentile(sorted: &[f64], p: f64) -> f64 {
     sorted[((sorted.len() - 1) as f64 * p).round() as usize]
@@ -73,7 +73,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             .collect();
         files.sort();
         for f in files {
-            demos.push(read_demonstration(Path::new(&f))?.1);
+            demos.push(decomp_io::read_trajectory(&std::fs::read_to_string(
+                Path::new(&f),
+            )?)?);
         }
     }
     let learner = |method, basis, overlap| {

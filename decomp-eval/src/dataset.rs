@@ -169,7 +169,7 @@ impl Dataset {
                 .map(|n| n.to_string_lossy().into_owned())
                 .unwrap_or_default();
             let text = std::fs::read_to_string(&path).map_err(|e| io_err(&path, e))?;
-            let trajectory = Trajectory::from_csv_str(&text).map_err(|e| io_err(&path, e))?;
+            let trajectory = decomp_io::read_trajectory(&text).map_err(|e| io_err(&path, e))?;
             let entry = truth
                 .as_ref()
                 .and_then(|t| t.trajectories.iter().find(|e| e.file == name));

@@ -9,7 +9,18 @@
 use std::path::Path;
 
 use decomp_core::{ChordFrame, PrimitiveSource, Trajectory, Vec3, decompose};
-use primitives_dmp::{DmpConfig, DmpSet, Learner, Method, read_demonstration};
+use primitives_dmp::{DmpConfig, DmpSet, Learner, Method};
+
+/// A one-stroke CSV demonstration (read by decomp-io), named after its file.
+fn read_demonstration(path: &Path) -> Result<(String, Trajectory), Box<dyn std::error::Error>> {
+    let t = decomp_io::read_trajectory(&std::fs::read_to_string(path)?)?;
+    let name = path
+        .file_stem()
+        .unwrap_or_default()
+        .to_string_lossy()
+        .into_owned();
+    Ok((name, t))
+}
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let fixtures = Path::new(env!("CARGO_MANIFEST_DIR")).join("../tests/fixtures/pbdlib");

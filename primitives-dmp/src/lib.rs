@@ -67,6 +67,6 @@ pub use learn::{
 };
 pub use set::DmpSet;
 pub use spec::{
-    DEFAULT_PRECISION, DmpSetSpec, DmpSource, Dynamics, LearnSpec, Resolve, WeightsSpec,
-    read_demonstration,
+    DEFAULT_PRECISION, DmpSetSpec, DmpSource, Dynamics, LearnSpec, NoResolver, Resolver,
+    WeightsSpec,
 };

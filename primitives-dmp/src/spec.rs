@@ -11,10 +11,39 @@ use crate::{DEFAULT_BASIS, DmpConfig, DmpSet, Error, LearnOptions, Learner, Meth
 /// names none: the paper's finer brush (its 51-set).
 pub const DEFAULT_PRECISION: f64 = 0.025;
 
-/// Finds the set an [`DmpSource::Imitate`] names: called with the name or path as written and the
-/// folder of the description, it returns the set or a message.
-pub type Resolve<'a> =
-    &'a dyn Fn(&str, &Path) -> std::result::Result<Box<dyn PrimitiveSource + Send + Sync>, String>;
+/// What building a description needs from outside this crate: the set a
+/// [`DmpSource::Imitate`] names and the demonstrations a [`DmpSource::Demonstrations`] lists.
+/// Both default to refusing; [`NoResolver`] builds descriptions by weights only, and
+/// `primitives_learned::Registry` resolves set names and files and reads demonstrations with
+/// `decomp-io`.
+pub trait Resolver {
+    /// The set named `name` (as written in the description), relative to the description's
+    /// folder `base`; a message when there is none.
+    fn set(
+        &self,
+        name: &str,
+        base: &Path,
+    ) -> std::result::Result<Box<dyn PrimitiveSource + Send + Sync>, String> {
+        let _ = (name, base);
+        Err("this loader cannot resolve other sets".into())
+    }
+
+    /// The one-stroke demonstration in the file `path`; a message when it cannot be read.
+    fn demonstration(&self, path: &Path) -> std::result::Result<Trajectory, String> {
+        let _ = path;
+        Err(
+            "this loader cannot read demonstration files (load the set through \
+             primitives_learned::Registry)"
+                .into(),
+        )
+    }
+}
+
+/// A [`Resolver`] that resolves nothing: descriptions by weights only.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct NoResolver;
+
+impl Resolver for NoResolver {}
 
 /// A DMP set as written in a RON file. The top-level name `DmpSet` tells it from other set files.
 ///
@@ -308,8 +337,8 @@ impl DmpSetSpec {
     }
 
     /// Builds the set. Demonstration files and imitated set files are found relative to `base`
-    /// (the description's folder); `resolve` finds imitated sets (without it `Imitate` fails).
-    pub fn build(&self, base: &Path, resolve: Option<Resolve<'_>>) -> Result<DmpSet> {
+    /// (the description's folder) by `resolver`.
+    pub fn build(&self, base: &Path, resolver: &dyn Resolver) -> Result<DmpSet> {
         let set_name = self.name.clone().unwrap_or_else(|| "dmp".into());
         let precision = self.precision.unwrap_or(DEFAULT_PRECISION);
         let set = match &self.source {
@@ -344,7 +373,19 @@ impl DmpSetSpec {
                 let learner = learner(dynamics.config(*basis), learn)?;
                 let demos = files
                     .iter()
-                    .map(|f| read_demonstration(&base.join(f)))
+                    .map(|f| {
+                        let path = base.join(f);
+                        let name = path
+                            .file_stem()
+                            .map_or_else(|| f.clone(), |s| s.to_string_lossy().into_owned());
+                        resolver
+                            .demonstration(&path)
+                            .map(|t| (name, t))
+                            .map_err(|message| Error::Demonstration {
+                                path: path.display().to_string(),
+                                message,
+                            })
+                    })
                     .collect::<Result<Vec<_>>>()?;
                 DmpSet::from_demonstrations(set_name, precision, &demos, &learner)?.0
             }
@@ -358,9 +399,7 @@ impl DmpSetSpec {
                     set: set.clone(),
                     message,
                 };
-                let resolve = resolve
-                    .ok_or_else(|| imitate_error("this loader cannot resolve other sets".into()))?;
-                let source = resolve(set, base).map_err(imitate_error)?;
+                let source = resolver.set(set, base).map_err(imitate_error)?;
                 let learner = learner(dynamics.config(*basis), learn)?;
                 let mut out = DmpSet::imitate(&source, &learner)?;
                 if let Some(name) = &self.name {
@@ -389,29 +428,6 @@ fn learner(config: DmpConfig, options: &LearnSpec) -> Result<Learner> {
             ..LearnOptions::default()
         },
     )
-}
-
-/// Reads one single-stroke demonstration from a CSV file (decomp's CSV reader), named after the
-/// file's stem.
-pub fn read_demonstration(path: &Path) -> Result<(String, Trajectory)> {
-    let shown = path.display().to_string();
-    let bad = |message: String| Error::Demonstration {
-        path: shown.clone(),
-        message,
-    };
-    let text = std::fs::read_to_string(path).map_err(|e| bad(e.to_string()))?;
-    let mut strokes =
-        decomp_core::csv::read_strokes(&text, None).map_err(|e| bad(e.to_string()))?;
-    if strokes.len() != 1 {
-        return Err(bad(format!(
-            "has {} strokes; one is needed (a primitive is one movement)",
-            strokes.len()
-        )));
-    }
-    let name = path
-        .file_stem()
-        .map_or_else(|| shown.clone(), |s| s.to_string_lossy().into_owned());
-    Ok((name, strokes.remove(0)))
 }
 
 impl DmpSet {
@@ -448,19 +464,20 @@ impl DmpSet {
         self.to_spec().to_ron()
     }
 
-    /// Parses and builds a description; files are found relative to `base`. `Imitate` needs
-    /// [`DmpSetSpec::build`] with a resolver.
+    /// Parses and builds a description given by weights; `Demonstrations` and `Imitate` need
+    /// [`DmpSetSpec::build`] with a [`Resolver`]. `base` is the description's folder.
     pub fn from_ron_str(text: &str, base: &Path) -> Result<Self> {
-        DmpSetSpec::from_ron_str(text)?.build(base, None)
+        DmpSetSpec::from_ron_str(text)?.build(base, &NoResolver)
     }
 
-    /// Reads, parses and builds the description in `path`, resolving `Imitate` with `resolve`.
-    pub fn from_ron_file(path: &Path, resolve: Option<Resolve<'_>>) -> Result<Self> {
+    /// Reads, parses and builds the description in `path`, finding what it names with
+    /// `resolver`.
+    pub fn from_ron_file(path: &Path, resolver: &dyn Resolver) -> Result<Self> {
         let text = std::fs::read_to_string(path).map_err(|e| Error::Io {
             path: path.display().to_string(),
             message: e.to_string(),
         })?;
         let base = path.parent().unwrap_or(Path::new("."));
-        DmpSetSpec::from_ron_str(&text)?.build(base, resolve)
+        DmpSetSpec::from_ron_str(&text)?.build(base, resolver)
     }
 }

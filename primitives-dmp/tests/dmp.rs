@@ -4,9 +4,26 @@ use std::path::{Path, PathBuf};
 
 use decomp_core::{ChordFrame, Mat3, PrimitiveSource, Trajectory, Vec3};
 use primitives_dmp::{
-    Dmp, DmpConfig, DmpSet, DmpSetSpec, Error, LearnOptions, Learner, Method, demonstration_frame,
-    read_demonstration,
+    Dmp, DmpConfig, DmpSet, DmpSetSpec, Error, LearnOptions, Learner, Method, Resolver,
+    demonstration_frame,
 };
+
+/// A one-stroke CSV demonstration, named after its file.
+fn read_demonstration(path: &Path) -> Result<(String, Trajectory), String> {
+    let text = std::fs::read_to_string(path).map_err(|e| e.to_string())?;
+    let t = decomp_io::read_trajectory(&text).map_err(|e| e.to_string())?;
+    let name = path.file_stem().unwrap().to_string_lossy().into_owned();
+    Ok((name, t))
+}
+
+/// Reads demonstration files with decomp-io, as the registry does.
+struct Files;
+
+impl Resolver for Files {
+    fn demonstration(&self, path: &Path) -> Result<Trajectory, String> {
+        read_demonstration(path).map(|(_, t)| t)
+    }
+}
 
 /// A smooth stroke that starts and ends moving: a loop-free S with varying speed.
 fn stroke(n: usize) -> Vec<Vec3> {
@@ -278,12 +295,13 @@ fn demonstrations_are_learned_from_files_relative_to_the_description() {
             learn: (method: Ridge),
         ),
     )"#;
-    let set = DmpSet::from_ron_str(text, &base).unwrap();
+    let build = |text: &str| DmpSetSpec::from_ron_str(text).and_then(|s| s.build(&base, &Files));
+    let set = build(text).unwrap();
     assert_eq!(set.len(), 3);
     assert_eq!(set.primitive_name(2), "a_01");
     assert_eq!(set.precision(), primitives_dmp::DEFAULT_PRECISION);
     assert_eq!(set.dmp(0).config().basis, 25);
-    let missing = DmpSet::from_ron_str(&text.replace("uci/a_01", "uci/nope"), &base).unwrap_err();
+    let missing = build(&text.replace("uci/a_01", "uci/nope")).unwrap_err();
     assert!(
         matches!(&missing, Error::Demonstration { path, .. } if path.ends_with("nope.csv")),
         "{missing}"

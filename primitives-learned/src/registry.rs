@@ -2,7 +2,7 @@
 
 use std::path::{Path, PathBuf};
 
-use decomp_core::PrimitiveSource;
+use decomp_core::{PrimitiveSource, Trajectory};
 use primitives_dmp::{DmpConfig, DmpSet, DmpSetSpec, Learner, Method};
 use primitives_minjerk::{MinJerkSet, MinJerkSpec};
 
@@ -156,16 +156,13 @@ impl Registry {
     }
 
     fn build_dmp(&self, spec: DmpSetSpec, base: &Path, depth: usize) -> Result<DmpSet> {
-        let resolve = |name: &str, folder: &Path| {
-            self.resolve_at(name, folder, depth + 1).map_err(|e| {
-                if too_deep(&e) {
-                    Error::TooDeep(MAX_NESTING).to_string()
-                } else {
-                    e.to_string()
-                }
-            })
-        };
-        Ok(spec.build(base, Some(&resolve))?)
+        Ok(spec.build(
+            base,
+            &DmpResolver {
+                registry: self,
+                depth,
+            },
+        )?)
     }
 
     /// Builds a parsed description; files it names are found relative to `base`, and a set without
@@ -225,8 +222,13 @@ impl Registry {
                     let (d, points) = match (&e.points, &e.file) {
                         (Some(p), _) => (p.dim, p.points.clone()),
                         (None, Some(file)) => {
-                            // The same single-stroke CSV reader as DMP demonstration files.
-                            let (_, t) = primitives_dmp::read_demonstration(&base.join(file))?;
+                            // The same single-stroke reader as DMP demonstration files.
+                            let path = base.join(file);
+                            let t =
+                                read_one_stroke(&path).map_err(|message| Error::InvalidSet {
+                                    set: name.clone(),
+                                    message: format!("{}: {message}", path.display()),
+                                })?;
                             (t.dim(), t.points().to_vec())
                         }
                         (None, None) => {
@@ -317,4 +319,55 @@ pub fn top_level_name(text: &str) -> Option<&str> {
         .unwrap_or(rest.len());
     let (name, after) = rest.split_at(end);
     (!name.is_empty() && after.trim_start().starts_with('(')).then_some(name)
+}
+
+/// What a DMP description names, found by the registry: sets one level deeper (so that cycles
+/// end at [`MAX_NESTING`]), demonstrations read with `decomp-io`.
+struct DmpResolver<'r> {
+    registry: &'r Registry,
+    depth: usize,
+}
+
+impl primitives_dmp::Resolver for DmpResolver<'_> {
+    fn set(
+        &self,
+        name: &str,
+        base: &Path,
+    ) -> std::result::Result<Box<dyn PrimitiveSource + Send + Sync>, String> {
+        self.registry
+            .resolve_at(name, base, self.depth + 1)
+            .map_err(|e| {
+                if too_deep(&e) {
+                    Error::TooDeep(MAX_NESTING).to_string()
+                } else {
+                    e.to_string()
+                }
+            })
+    }
+
+    fn demonstration(&self, path: &Path) -> std::result::Result<Trajectory, String> {
+        read_one_stroke(path)
+    }
+}
+
+/// The one stroke of the demonstration file `path` (CSV or JSON, as `decomp` reads inputs).
+fn read_one_stroke(path: &Path) -> std::result::Result<Trajectory, String> {
+    let text = decomp_io::read_text(path).map_err(|e| match e {
+        decomp_io::Error::Io { message, .. } => message,
+        other => other.to_string(),
+    })?;
+    let demo = decomp_io::Demonstration::from_text(
+        &text,
+        &path.display().to_string(),
+        &decomp_io::ReadOptions::default(),
+    )
+    .map_err(|e| e.to_string())?;
+    let mut strokes = demo.strokes;
+    if strokes.len() != 1 {
+        return Err(format!(
+            "has {} strokes; one is needed (a primitive is one movement)",
+            strokes.len()
+        ));
+    }
+    Ok(strokes.remove(0))
 }

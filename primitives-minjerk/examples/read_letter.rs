@@ -5,7 +5,7 @@
 //! cargo run --release -p primitives-minjerk --example read_letter -- my.csv  # your own CSV
 //! ```
 
-use decomp_core::{Decomposer, Trajectory};
+use decomp_core::Decomposer;
 
 /// A UCI "a" shipped with the command's demo (CC BY 4.0, see `cli/demo/NOTICE.md`).
 const LETTER: &str = include_str!("../../cli/demo/uci_a_01.csv");
@@ -15,7 +15,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         Some(path) => std::fs::read_to_string(&path).map_err(|e| format!("{path}: {e}"))?,
         None => LETTER.to_string(),
     };
-    let letter = Trajectory::from_csv_str(&text)?;
+    let letter = decomp_io::read_trajectory(&text)?;
     for name in ["minjerk-7", "minjerk-51"] {
         let set = primitives_minjerk::builtin(name)?;
         let result = Decomposer::new(&set)?.decompose(&letter)?;

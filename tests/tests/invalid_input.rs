@@ -41,14 +41,14 @@ fn each_invalid_csv_names_line_and_problem() {
         ("x,y\n", "at least 2 samples"),
         ("x,y\n1,2\n", "at least 2 samples"),
         ("x,y\n1,2\n3\n", "line 3"),
-        ("x,y\n1,2\n3,four\n", "line 3, column 3"),
+        ("x,y\n1,2\n3,four\n", "line 3, column 2 (y)"),
         ("x,y\n1,2\n3,NaN\n", "not a finite number"),
         ("u,v\n1,2\n3,4\n", "no `x` column"),
         ("x,y,t\n1,2,0\n3,4,0\n", "does not increase"),
         ("1,2,3,4\n5,6,7,8\n", "4 columns"),
     ];
     for (text, expected) in cases {
-        let e = Trajectory::from_csv_str(text).unwrap_err();
+        let e = decomp_io::read_trajectory(text).unwrap_err();
         assert!(
             e.to_string().contains(expected),
             "{text:?}: `{e}` lacks `{expected}`"
@@ -98,8 +98,8 @@ fn a_negative_noise_level_is_an_error() {
 }
 
 mod fuzz {
-    use decomp_core::csv::{ColumnSpec, read_strokes};
-    use decomp_core::{Decomposer, Error};
+    use decomp_core::Decomposer;
+    use decomp_io::{ColumnSpec, Error, read_strokes};
     use proptest::prelude::*;
 
     /// Lines made of the characters that matter to the reader: digits, signs, separators,
@@ -127,7 +127,7 @@ mod fuzz {
                         prop_assert!(s.points().iter().all(|p| p.iter().all(|v| v.is_finite())));
                     }
                 }
-                Err(Error::Parse { line, .. }) => prop_assert!(line <= lines.len().max(1)),
+                Err(Error::Csv { line, .. }) => prop_assert!(line <= lines.len().max(1)),
                 Err(other) => prop_assert!(false, "unexpected error kind: {other}"),
             }
         }
@@ -161,13 +161,13 @@ fn coordinates_beyond_the_safe_range_are_rejected_with_their_place() {
         ),
         "{e}"
     );
-    let e = Trajectory::from_csv_str("x,y\n0,0\n1,-1e151\n").unwrap_err();
+    let e = decomp_io::read_trajectory("x,y\n0,0\n1,-1e151\n").unwrap_err();
     assert!(
         matches!(
             e,
-            Error::Parse {
+            decomp_io::Error::Csv {
                 line: 3,
-                column: 3,
+                column: 2,
                 ..
             }
         ),

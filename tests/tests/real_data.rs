@@ -20,7 +20,7 @@ fn fixtures(dir: &str) -> Vec<(String, Trajectory)> {
         .into_iter()
         .map(|p| {
             let text = std::fs::read_to_string(&p).unwrap();
-            let t = Trajectory::from_csv_str(&text).unwrap();
+            let t = decomp_io::read_trajectory(&text).unwrap();
             (p.file_name().unwrap().to_string_lossy().into_owned(), t)
         })
         .collect()

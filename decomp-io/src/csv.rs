@@ -1,0 +1,527 @@
+//! Reading trajectories from delimited text (CSV).
+//!
+//! Accepted input: an optional header naming the columns `x`, `y`, optionally `z`, `t` (or
+//! `time`) and `stroke` (in any order, case-insensitive; other columns are ignored), then one
+//! sample per line. Without a header, two columns are `x,y` and three are `x,y,z`; other layouts
+//! need a [`ColumnSpec`]. Lines starting with `#` are skipped; a UTF-8 byte-order mark and CRLF
+//! line ends are accepted.
+//!
+//! The delimiter is taken from the first line that is not blank or a comment: a tab if it has
+//! one, else `;`, else `,`, else runs of white space. Fields may be quoted (`"0.5"`), as
+//! spreadsheets write them; with `;` or tab delimiters a decimal comma (`0,5`, as spreadsheets in
+//! many locales write numbers) reads as a decimal point. Quoted fields are split by the `csv`
+//! crate; white-space-separated text, which it does not read, by `split_whitespace`.
+//!
+//! A file may hold several strokes (pen-down movements): a new stroke starts where the `stroke`
+//! column changes value, or after one or more blank lines between samples. [`read_strokes`]
+//! returns them in order; [`read_trajectory`] accepts one stroke only.
+
+use decomp_core::{MAX_COORDINATE, Trajectory, Vec3};
+
+use crate::{Column, ColumnSpec, Error, Result};
+
+/// How the fields of a line are separated.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Delimiter {
+    /// One byte: `,`, `;` or a tab.
+    Byte(u8),
+    /// Runs of white space.
+    Whitespace,
+}
+
+impl Delimiter {
+    /// The delimiter of a file whose first line is `line`.
+    fn detect(line: &str) -> Self {
+        [b'\t', b';', b',']
+            .into_iter()
+            .find(|&b| line.as_bytes().contains(&b))
+            .map_or(Delimiter::Whitespace, Delimiter::Byte)
+    }
+
+    fn name(self) -> &'static str {
+        match self {
+            Delimiter::Byte(b'\t') => "tabs",
+            Delimiter::Byte(b';') => "`;`",
+            Delimiter::Byte(_) => "`,`",
+            Delimiter::Whitespace => "spaces",
+        }
+    }
+
+    /// The fields of `line`, trimmed and unquoted.
+    fn split(self, line: &str) -> std::result::Result<Vec<String>, String> {
+        match self {
+            Delimiter::Whitespace => Ok(line.split_whitespace().map(str::to_string).collect()),
+            Delimiter::Byte(b) => {
+                let mut reader = csv::ReaderBuilder::new()
+                    .has_headers(false)
+                    .flexible(true)
+                    .delimiter(b)
+                    .trim(csv::Trim::All)
+                    .buffer_capacity(line.len().max(64))
+                    .from_reader(line.as_bytes());
+                match reader.records().next() {
+                    Some(Ok(r)) => Ok(r.iter().map(str::to_string).collect()),
+                    Some(Err(e)) => Err(e.to_string()),
+                    None => Ok(vec![]),
+                }
+            }
+        }
+    }
+}
+
+/// Resolved 0-based column positions.
+#[derive(Debug, Clone, Copy)]
+struct Columns {
+    x: usize,
+    y: usize,
+    z: Option<usize>,
+    t: Option<usize>,
+    stroke: Option<usize>,
+}
+
+/// The layout of the file: delimiter, header and columns, as found on its first line.
+struct Layout {
+    delimiter: Delimiter,
+    header: Option<Vec<String>>,
+    columns: Columns,
+    width: usize,
+}
+
+impl Layout {
+    /// The error at `line`, field `k` (0-based).
+    fn error(&self, line: usize, k: usize, message: String) -> Error {
+        Error::Csv {
+            line,
+            column: k + 1,
+            name: self.header.as_ref().and_then(|h| h.get(k).cloned()),
+            message,
+        }
+    }
+
+    /// Field `k` of `fields` as a finite coordinate.
+    fn number(&self, line: usize, fields: &[String], k: usize) -> Result<f64> {
+        let s = &fields[k];
+        let v = number(s, self.delimiter)
+            .ok_or_else(|| self.error(line, k, format!("`{s}` is not a number")))?;
+        if !v.is_finite() {
+            Err(self.error(line, k, format!("`{s}` is not a finite number")))
+        } else if v.abs() > MAX_COORDINATE {
+            Err(self.error(
+                line,
+                k,
+                format!("`{s}` is beyond +-1e150; rescale the input"),
+            ))
+        } else {
+            Ok(v)
+        }
+    }
+}
+
+/// `s` as a number; with a delimiter other than `,`, a decimal comma reads as a point.
+fn number(s: &str, delimiter: Delimiter) -> Option<f64> {
+    s.parse().ok().or_else(|| {
+        let comma = delimiter != Delimiter::Byte(b',') && s.matches(',').count() == 1;
+        (comma && !s.contains('.'))
+            .then(|| s.replace(',', ".").parse().ok())
+            .flatten()
+    })
+}
+
+fn resolve(
+    line: usize,
+    spec: Option<&ColumnSpec>,
+    header: Option<&[String]>,
+    width: usize,
+    delimiter: Delimiter,
+) -> Result<Columns> {
+    let err = |message: String| Error::Csv {
+        line,
+        column: 0,
+        name: None,
+        message,
+    };
+    let find =
+        |want: &str| header.and_then(|h| h.iter().position(|n| n.eq_ignore_ascii_case(want)));
+    let found = || {
+        header.map_or_else(String::new, |h| {
+            format!(
+                "; it has {} (separated by {})",
+                h.iter()
+                    .map(|n| format!("`{n}`"))
+                    .collect::<Vec<_>>()
+                    .join(", "),
+                delimiter.name()
+            )
+        })
+    };
+    let Some(spec) = spec else {
+        return match header {
+            Some(_) => {
+                let missing = |w: &str| {
+                    err(format!(
+                        "the header has no `{w}` column (expected x,y[,z][,t][,stroke]){}",
+                        found()
+                    ))
+                };
+                Ok(Columns {
+                    x: find("x").ok_or_else(|| missing("x"))?,
+                    y: find("y").ok_or_else(|| missing("y"))?,
+                    z: find("z"),
+                    t: find("t").or_else(|| find("time")),
+                    stroke: find("stroke"),
+                })
+            }
+            None => match width {
+                2 | 3 => Ok(Columns {
+                    x: 0,
+                    y: 1,
+                    z: (width == 3).then_some(2),
+                    t: None,
+                    stroke: None,
+                }),
+                n => Err(err(format!(
+                    "{n} columns without a header (separated by {}); expected 2 (x,y) or 3 (x,y,z), or name the columns (x=1,y=2,...)",
+                    delimiter.name()
+                ))),
+            },
+        };
+    };
+    let one = |c: &Column| -> Result<usize> {
+        match c {
+            Column::Position(k) if *k <= width => Ok(k - 1),
+            Column::Position(k) => Err(err(format!(
+                "column {k} does not exist: the line has {width} fields (separated by {})",
+                delimiter.name()
+            ))),
+            Column::Name(n) => match header {
+                Some(_) => {
+                    find(n).ok_or_else(|| err(format!("the header has no `{n}` column{}", found())))
+                }
+                None => Err(err(format!(
+                    "column `{n}` is named, but the input has no header"
+                ))),
+            },
+        }
+    };
+    let opt = |c: &Option<Column>| c.as_ref().map(one).transpose();
+    Ok(Columns {
+        x: one(&spec.x)?,
+        y: one(&spec.y)?,
+        z: opt(&spec.z)?,
+        t: opt(&spec.t)?,
+        stroke: opt(&spec.stroke)?,
+    })
+}
+
+/// A stroke being read: its samples, time stamps and where it started.
+struct Builder {
+    points: Vec<Vec3>,
+    times: Vec<f64>,
+    first_line: usize,
+    last_line: usize,
+}
+
+impl Builder {
+    fn finish(self, cols: &Columns) -> Result<Trajectory> {
+        if self.points.len() < 2 {
+            return Err(Error::Csv {
+                line: self.last_line,
+                column: 0,
+                name: None,
+                message: format!(
+                    "a trajectory needs at least 2 samples, found {} (stroke starting at line {})",
+                    self.points.len(),
+                    self.first_line
+                ),
+            });
+        }
+        let dim = if cols.z.is_some() { 3 } else { 2 };
+        let traj = Trajectory::new(dim, self.points)?;
+        Ok(if cols.t.is_some() {
+            traj.with_times(self.times)?
+        } else {
+            traj
+        })
+    }
+}
+
+/// Reads every stroke of CSV text (see the [module docs](crate::csv)); `columns` overrides the
+/// header. Errors name the 1-based line and field of the first problem.
+///
+/// ```
+/// use decomp_io::read_strokes;
+/// let text = "x,y\n0,0\n1,1\n2,0\n\n5,5\n6,5\n";
+/// let strokes = read_strokes(text, None)?;
+/// assert_eq!(strokes.iter().map(|s| s.len()).collect::<Vec<_>>(), vec![3, 2]);
+/// let text = "stroke,x,y\n1,0,0\n1,1,1\n2,4,4\n2,5,5\n";
+/// assert_eq!(read_strokes(text, None)?.len(), 2);
+/// // A spreadsheet's export in a comma-decimal locale, with a byte-order mark.
+/// let text = "\u{feff}x;y\r\n\"0,5\";1\r\n1,5;2\r\n";
+/// assert_eq!(read_strokes(text, None)?[0].point(0).x, 0.5);
+/// # Ok::<(), decomp_io::Error>(())
+/// ```
+pub fn read_strokes(text: &str, columns: Option<&ColumnSpec>) -> Result<Vec<Trajectory>> {
+    Ok(read_located(text, columns)?
+        .into_iter()
+        .map(|(t, _)| t)
+        .collect())
+}
+
+/// The strokes with the line each starts on.
+fn read_located(text: &str, columns: Option<&ColumnSpec>) -> Result<Vec<(Trajectory, usize)>> {
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+    let mut layout: Option<Layout> = None;
+    let mut strokes = Vec::new();
+    let mut current: Option<Builder> = None;
+    let mut blank_since_sample = false;
+    let mut stroke_value: Option<String> = None;
+    let mut header_line = 1;
+    for (i, raw) in text.lines().enumerate() {
+        let line_no = i + 1;
+        let line = raw.trim();
+        if line.is_empty() {
+            blank_since_sample = true;
+            continue;
+        }
+        if line.starts_with('#') {
+            continue;
+        }
+        let delimiter = layout
+            .as_ref()
+            .map_or_else(|| Delimiter::detect(line), |l| l.delimiter);
+        let f = delimiter.split(line).map_err(|message| Error::Csv {
+            line: line_no,
+            column: 0,
+            name: None,
+            message,
+        })?;
+        if layout.is_none() {
+            let numeric = f.iter().all(|s| number(s, delimiter).is_some());
+            let header = (!numeric).then_some(f.as_slice());
+            let columns = resolve(line_no, columns, header, f.len(), delimiter)?;
+            header_line = line_no;
+            layout = Some(Layout {
+                delimiter,
+                header: header.map(<[String]>::to_vec),
+                columns,
+                width: f.len(),
+            });
+            if !numeric {
+                continue;
+            }
+        }
+        let Some(l) = &layout else { continue };
+        let c = l.columns;
+        if f.len() != l.width {
+            return Err(Error::Csv {
+                line: line_no,
+                column: 0,
+                name: None,
+                message: format!(
+                    "{} fields, expected {} (separated by {})",
+                    f.len(),
+                    l.width,
+                    delimiter.name()
+                ),
+            });
+        }
+        let new_stroke = match c.stroke {
+            Some(k) => {
+                let changed = stroke_value.as_ref().is_some_and(|p| *p != f[k]);
+                stroke_value = Some(f[k].clone());
+                changed
+            }
+            None => blank_since_sample && current.is_some(),
+        };
+        blank_since_sample = false;
+        if new_stroke && let Some(b) = current.take() {
+            let first = b.first_line;
+            strokes.push((b.finish(&c)?, first));
+        }
+        let b = current.get_or_insert_with(|| Builder {
+            points: Vec::new(),
+            times: Vec::new(),
+            first_line: line_no,
+            last_line: line_no,
+        });
+        b.last_line = line_no;
+        let z = match c.z {
+            Some(k) => l.number(line_no, &f, k)?,
+            None => 0.0,
+        };
+        b.points.push(Vec3::new(
+            l.number(line_no, &f, c.x)?,
+            l.number(line_no, &f, c.y)?,
+            z,
+        ));
+        if let Some(k) = c.t {
+            let t = l.number(line_no, &f, k)?;
+            if let Some(&prev) = b.times.last()
+                && t <= prev
+            {
+                return Err(l.error(
+                    line_no,
+                    k,
+                    format!("time {t} does not increase (previous {prev})"),
+                ));
+            }
+            b.times.push(t);
+        }
+    }
+    let empty = |line, message: &str| Error::Csv {
+        line,
+        column: 0,
+        name: None,
+        message: message.into(),
+    };
+    match (layout, current) {
+        (Some(l), Some(b)) => {
+            let first = b.first_line;
+            strokes.push((b.finish(&l.columns)?, first));
+            Ok(strokes)
+        }
+        (Some(_), None) => Err(empty(
+            header_line,
+            "a trajectory needs at least 2 samples, found 0 after the header",
+        )),
+        _ => Err(empty(1, "no samples: the input is empty")),
+    }
+}
+
+/// Parses a one-stroke trajectory from CSV text (see the [module docs](crate::csv) for the
+/// format; [`read_strokes`] reads several strokes). Errors name the 1-based line and field of
+/// the first problem.
+///
+/// ```
+/// use decomp_io::read_trajectory;
+/// let t = read_trajectory("x,y,t\n0,0,0\n1,2,0.5\n2,0,1.5\n")?;
+/// assert_eq!((t.len(), t.dim()), (3, 2));
+/// assert_eq!(t.time(2), 1.5);
+/// let bad = read_trajectory("x,y\n0,0\n1,oops\n").unwrap_err();
+/// assert_eq!(bad.to_string(), "line 3, column 2 (y): `oops` is not a number");
+/// # Ok::<(), decomp_io::Error>(())
+/// ```
+pub fn read_trajectory(text: &str) -> Result<Trajectory> {
+    let mut strokes = read_located(text, None)?;
+    if let Some(&(_, line)) = strokes.get(1) {
+        return Err(Error::Csv {
+            line,
+            column: 0,
+            name: None,
+            message: format!(
+                "a second stroke starts here (of {}; a blank line or a new stroke value \
+                 separates them); read several strokes with read_strokes",
+                strokes.len()
+            ),
+        });
+    }
+    Ok(strokes.remove(0).0)
+}
+
+/// `traj` as CSV text: a header `x,y[,z][,t]` (`t` when it has time stamps) and one sample per
+/// line, numbers written so that they read back exactly.
+///
+/// ```
+/// use decomp_core::Trajectory;
+/// use decomp_io::{read_trajectory, write_csv};
+/// let t = Trajectory::from_xy(&[[0.0, 0.1], [1.0 / 3.0, 2.0]])?;
+/// assert_eq!(read_trajectory(&write_csv(&t))?, t);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+pub fn write_csv(traj: &Trajectory) -> String {
+    let dim = traj.dim();
+    let timed = traj.times().is_some();
+    let mut out = ["x", "y", "z"][..dim].join(",");
+    out.push_str(if timed { ",t\n" } else { "\n" });
+    for (k, p) in traj.points().iter().enumerate() {
+        let fields: Vec<String> = p.as_slice()[..dim].iter().map(f64::to_string).collect();
+        out.push_str(&fields.join(","));
+        if timed {
+            out.push_str(&format!(",{}", traj.time(k)));
+        }
+        out.push('\n');
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn reads_strokes_and_named_columns() {
+        let text = "# a comment\ntime,px,py,stroke\n0,0,0,a\n1,1,0,a\n2,2,1,b\n3,3,1,b\n";
+        let spec = ColumnSpec::parse("x=px,y=py,t=time,stroke=stroke").unwrap();
+        let s = read_strokes(text, Some(&spec)).unwrap();
+        assert_eq!(s.len(), 2);
+        assert_eq!(s[1].time(0), 2.0);
+        assert!(
+            read_strokes(text, None)
+                .unwrap_err()
+                .to_string()
+                .contains("`time`, `px`")
+        );
+    }
+
+    #[test]
+    fn reads_headers_and_headerless() {
+        assert_eq!(read_trajectory("0 0\n1 1\n2 0\n").unwrap().len(), 3);
+        assert_eq!(read_trajectory("0\t0\t0\n1\t1\t1\n").unwrap().dim(), 3);
+        assert_eq!(read_trajectory("X,Y\n0,0\n1,1\n").unwrap().len(), 2);
+        let e = read_trajectory("1,2,3,4\n5,6,7,8\n")
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("4 columns without a header"), "{e}");
+    }
+
+    #[test]
+    fn reads_quoted_fields_and_spreadsheet_locales() {
+        let t = read_trajectory("\"x\",\"y\"\n\"0\",\"1\"\n\"2\",\"3\"\n").unwrap();
+        assert_eq!(t.point(1), Vec3::new(2.0, 3.0, 0.0));
+        let t = read_trajectory("\u{feff}X;Y\r\n0,5;1\r\n1,5;\"2,25\"\r\n").unwrap();
+        assert_eq!(t.point(1), Vec3::new(1.5, 2.25, 0.0));
+        // With commas as delimiters a quoted decimal comma is not a number.
+        let e = read_trajectory("x,y\n\"0,5\",1\n1,2\n")
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("`0,5` is not a number"), "{e}");
+    }
+
+    #[test]
+    fn reports_line_and_field() {
+        let e = read_trajectory("x,y\n0,0\n1,2,3\n")
+            .unwrap_err()
+            .to_string();
+        assert_eq!(e, "line 3: 3 fields, expected 2 (separated by `,`)");
+        let e = read_trajectory("x,y,t\n0,0,1\n1,1,1\n")
+            .unwrap_err()
+            .to_string();
+        assert!(e.starts_with("line 3, column 3 (t): time 1"), "{e}");
+        let e = read_trajectory("x,y\n0,0\n").unwrap_err().to_string();
+        assert!(e.contains("at least 2 samples, found 1"), "{e}");
+        let e = read_trajectory("").unwrap_err().to_string();
+        assert!(e.contains("empty"), "{e}");
+        let e = read_trajectory("x,y\n0,0\n1,1\n\n2,2\n3,3\n")
+            .unwrap_err()
+            .to_string();
+        assert!(e.starts_with("line 5: a second stroke"), "{e}");
+    }
+
+    proptest::proptest! {
+        /// Any text reads as strokes or gives a message; no panic.
+        #[test]
+        fn reader_never_panics(text in "[0-9a-z.,;\"\t \n#-]{0,80}") {
+            if let Ok(strokes) = read_strokes(&text, None) {
+                proptest::prop_assert!(strokes.iter().all(|s| s.len() >= 2));
+            }
+        }
+
+        /// Written trajectories read back exactly.
+        #[test]
+        fn write_then_read(points in proptest::collection::vec((-1e6f64..1e6, -1e6f64..1e6), 2..20)) {
+            let pts: Vec<[f64; 2]> = points.iter().map(|&(x, y)| [x, y]).collect();
+            let t = Trajectory::from_xy(&pts).unwrap();
+            proptest::prop_assert_eq!(read_trajectory(&write_csv(&t)).unwrap(), t);
+        }
+    }
+}

@@ -1,0 +1,168 @@
+//! A demonstration as a file holds it: one or more strokes, read from CSV or JSON, from a path
+//! or standard input.
+
+use std::io::Read;
+use std::path::Path;
+
+use decomp_core::Trajectory;
+
+use crate::{ColumnSpec, Error, Result, read_json_strokes, read_strokes};
+
+/// The input formats.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum Format {
+    /// Delimited text ([`crate::csv`]).
+    Csv,
+    /// A JSON array of points or of strokes ([`read_json_strokes`]).
+    Json,
+}
+
+impl Format {
+    /// The format of a file named `name` holding `text`: from the extension (`.json`; `.csv`,
+    /// `.txt`, `.tsv`), else JSON when the text starts with `[` or `{`, else CSV.
+    pub fn guess(name: &Path, text: &str) -> Self {
+        let ext = name
+            .extension()
+            .and_then(|e| e.to_str())
+            .map(str::to_ascii_lowercase);
+        match ext.as_deref() {
+            Some("json") => Format::Json,
+            Some("csv" | "txt" | "tsv") => Format::Csv,
+            _ if text
+                .trim_start_matches('\u{feff}')
+                .trim_start()
+                .starts_with(['[', '{']) =>
+            {
+                Format::Json
+            }
+            _ => Format::Csv,
+        }
+    }
+}
+
+/// How to read an input: its format (`None`: [`Format::guess`]) and which CSV columns hold
+/// what.
+#[derive(Debug, Clone, Default)]
+pub struct ReadOptions {
+    /// The format; `None` guesses.
+    pub format: Option<Format>,
+    /// CSV columns (`x=COL,y=COL[,z=COL][,t=COL][,stroke=COL]`); an error for JSON input.
+    pub columns: Option<ColumnSpec>,
+}
+
+/// A demonstration: one or more strokes (pen-down movements), in order.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Demonstration {
+    /// How the input is named in messages and results.
+    pub label: String,
+    /// The strokes, each at least two samples.
+    pub strokes: Vec<Trajectory>,
+}
+
+impl Demonstration {
+    /// Reads `text`, the contents of the input named `label` (its extension guides the format).
+    pub fn from_text(text: &str, label: &str, options: &ReadOptions) -> Result<Self> {
+        let format = options
+            .format
+            .unwrap_or_else(|| Format::guess(Path::new(label), text));
+        let strokes = match format {
+            Format::Csv => read_strokes(text, options.columns.as_ref())?,
+            Format::Json => {
+                if options.columns.is_some() {
+                    return Err(Error::Columns(
+                        "columns apply to CSV input only, this is JSON".into(),
+                    ));
+                }
+                read_json_strokes(text)?
+            }
+        };
+        Ok(Demonstration {
+            label: label.to_string(),
+            strokes,
+        })
+    }
+}
+
+/// Reads the demonstration in `path` (`-`: standard input); errors name the file.
+pub fn read_demonstration(path: &Path, options: &ReadOptions) -> Result<Demonstration> {
+    let text = read_text(path)?;
+    let label = path.display().to_string();
+    Demonstration::from_text(&text, &label, options).map_err(|e| match e {
+        Error::Io { .. } => e,
+        other => Error::Io {
+            path: label.clone(),
+            message: other.to_string(),
+        },
+    })
+}
+
+/// The whole of `path` (`-`: standard input) as text. UTF-8 only (a byte-order mark is kept for
+/// the readers to skip); UTF-16 and other encodings are refused with a message that says so.
+pub fn read_text(path: &Path) -> Result<String> {
+    let shown = path.display().to_string();
+    let io = |message: String| Error::Io {
+        path: shown.clone(),
+        message,
+    };
+    let mut bytes = Vec::new();
+    let read = if path == Path::new("-") {
+        std::io::stdin().read_to_end(&mut bytes)
+    } else {
+        std::fs::File::open(path).and_then(|mut f| f.read_to_end(&mut bytes))
+    };
+    read.map_err(|e| io(e.to_string()))?;
+    text(bytes).map_err(|e| io(e.to_string()))
+}
+
+/// `bytes` as UTF-8 text, or an encoding error that names what the bytes look like.
+fn text(bytes: Vec<u8>) -> Result<String> {
+    if bytes.starts_with(&[0xFF, 0xFE]) || bytes.starts_with(&[0xFE, 0xFF]) {
+        return Err(Error::Encoding(
+            "the text is UTF-16 (it starts with a UTF-16 byte-order mark); save it as UTF-8".into(),
+        ));
+    }
+    String::from_utf8(bytes).map_err(|e| {
+        let at = e.utf8_error().valid_up_to();
+        let line = e.as_bytes()[..at].iter().filter(|&&b| b == b'\n').count() + 1;
+        Error::Encoding(format!(
+            "line {line}: not UTF-8 text (byte {at} is not valid UTF-8); save it as UTF-8"
+        ))
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn encodings_are_accepted_or_refused_clearly() {
+        assert_eq!(
+            text(b"\xEF\xBB\xBFx,y\n".to_vec()).unwrap(),
+            "\u{feff}x,y\n"
+        );
+        let e = text(vec![0xFF, 0xFE, b'x', 0]).unwrap_err().to_string();
+        assert!(e.contains("UTF-16"), "{e}");
+        let e = text(b"x,y\n0,0\n1,\xE9\n".to_vec())
+            .unwrap_err()
+            .to_string();
+        assert!(e.starts_with("line 3: not UTF-8"), "{e}");
+    }
+
+    #[test]
+    fn the_format_is_guessed_from_the_name_then_the_text() {
+        let d = |text: &str, label: &str| {
+            Demonstration::from_text(text, label, &ReadOptions::default())
+        };
+        assert_eq!(d("[[0,0],[1,1]]", "-").unwrap().strokes.len(), 1);
+        assert_eq!(d("0,0\n1,1\n", "a.txt").unwrap().strokes.len(), 1);
+        assert!(d("[[0,0],[1,1]]", "a.csv").is_err());
+        let columns = Some(ColumnSpec::parse("x=1,y=2").unwrap());
+        let o = ReadOptions {
+            format: None,
+            columns,
+        };
+        let e = Demonstration::from_text("[[0,0],[1,1]]", "a.json", &o).unwrap_err();
+        assert!(e.to_string().contains("CSV input only"), "{e}");
+    }
+}

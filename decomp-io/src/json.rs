@@ -1,0 +1,167 @@
+//! Reading demonstrations from JSON: an array of points, an array of strokes, or an object with
+//! a `strokes` (or `points`) field.
+
+use decomp_core::{Trajectory, Vec3};
+use serde_json::Value;
+
+use crate::{Error, Result};
+
+/// Reads the strokes of JSON text: `[[x, y], ...]` (one stroke), `[[[x, y], ...], ...]` (several),
+/// or `{"strokes": [...]}` / `{"points": [...]}`; points have 2 or 3 finite coordinates. Strokes
+/// and points are counted from 1 in messages, as lines are.
+///
+/// ```
+/// use decomp_io::read_json_strokes;
+/// assert_eq!(read_json_strokes("[[0,0],[1,1],[2,0]]")?.len(), 1);
+/// let e = read_json_strokes("[[0,0],[1,\"a\"]]").unwrap_err();
+/// assert_eq!(e.to_string(), "point 2: coordinates must be finite numbers");
+/// # Ok::<(), decomp_io::Error>(())
+/// ```
+pub fn read_json_strokes(text: &str) -> Result<Vec<Trajectory>> {
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+    let v: Value = serde_json::from_str(text).map_err(|e| Error::Json {
+        line: e.line(),
+        column: e.column(),
+        message: e.to_string(),
+    })?;
+    strokes(&v).map_err(|message| Error::Json {
+        line: 0,
+        column: 0,
+        message,
+    })
+}
+
+fn strokes(v: &Value) -> std::result::Result<Vec<Trajectory>, String> {
+    let body = match v {
+        Value::Object(m) => match (m.get("strokes"), m.get("points")) {
+            (Some(s), _) => s,
+            (None, Some(p)) => p,
+            (None, None) => return Err("an object needs a `strokes` or `points` field".into()),
+        },
+        other => other,
+    };
+    let Value::Array(items) = body else {
+        return Err("not an array".into());
+    };
+    let is_point =
+        |v: &Value| matches!(v, Value::Array(a) if a.first().is_some_and(Value::is_number));
+    let strokes: Vec<&Vec<Value>> = match items.first() {
+        None => return Err("no samples: the array is empty".into()),
+        Some(first) if is_point(first) => vec![items],
+        Some(_) => items
+            .iter()
+            .enumerate()
+            .map(|(k, s)| match s {
+                Value::Array(a) => Ok(a),
+                _ => Err(format!("stroke {} is not an array of points", k + 1)),
+            })
+            .collect::<std::result::Result<_, _>>()?,
+    };
+    let several = strokes.len() > 1;
+    strokes
+        .into_iter()
+        .enumerate()
+        .map(|(k, s)| {
+            stroke(s).map_err(|e| {
+                if several {
+                    format!("stroke {}: {e}", k + 1)
+                } else {
+                    e
+                }
+            })
+        })
+        .collect()
+}
+
+fn stroke(points: &[Value]) -> std::result::Result<Trajectory, String> {
+    let mut dim = None;
+    let mut out = Vec::with_capacity(points.len());
+    for (i, p) in points.iter().enumerate() {
+        let n = i + 1;
+        let coords: Vec<f64> = match p {
+            Value::Array(a) => a
+                .iter()
+                .map(|c| c.as_f64().filter(|v| v.is_finite()))
+                .collect::<Option<_>>()
+                .ok_or_else(|| format!("point {n}: coordinates must be finite numbers"))?,
+            _ => return Err(format!("point {n} is not an array of 2 or 3 numbers")),
+        };
+        if !(2..=3).contains(&coords.len()) {
+            return Err(format!(
+                "point {n} has {} coordinates; expected 2 or 3",
+                coords.len()
+            ));
+        }
+        match dim {
+            None => dim = Some(coords.len()),
+            Some(d) if d != coords.len() => {
+                return Err(format!(
+                    "point {n} has {} coordinates, the first has {d}",
+                    coords.len()
+                ));
+            }
+            _ => {}
+        }
+        out.push(Vec3::new(
+            coords[0],
+            coords[1],
+            coords.get(2).copied().unwrap_or(0.0),
+        ));
+    }
+    if out.len() < 2 {
+        return Err(format!(
+            "a trajectory needs at least 2 samples, found {}",
+            out.len()
+        ));
+    }
+    Trajectory::new(dim.unwrap_or(2), out).map_err(|e| e.to_string())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn message(text: &str) -> String {
+        read_json_strokes(text).unwrap_err().to_string()
+    }
+
+    #[test]
+    fn json_points_strokes_and_errors() {
+        assert_eq!(read_json_strokes("[[0,0],[1,1],[2,0]]").unwrap().len(), 1);
+        let s =
+            read_json_strokes(r#"{"strokes": [[[0,0,0],[1,1,1]], [[5,5,5],[6,6,6]]]}"#).unwrap();
+        assert_eq!((s.len(), s[1].dim()), (2, 3));
+        assert!(message("[[0,0],\n[1,\"a\"]]").contains("point 2"));
+        assert!(message("[[0,0],\n[1,").starts_with("line 2"));
+        assert!(message("[[0,0]]").contains("at least 2"));
+        assert!(message("[[0,0],[1,1,1]]").contains("the first has 2"));
+        let e = message(r#"{"strokes": [[[0,0],[1,1]], [[5,5]]]}"#);
+        assert!(e.starts_with("stroke 2: "), "{e}");
+        assert_eq!(read_json_strokes("\u{feff}[[0,0],[1,1]]").unwrap().len(), 1);
+    }
+
+    proptest::proptest! {
+        /// Any text of JSON-ish characters reads as strokes or gives a message; no panic.
+        #[test]
+        fn json_reader_never_panics(text in "[\\[\\]{}0-9.,:e\" -]{0,40}") {
+            if let Ok(strokes) = read_json_strokes(&text) {
+                proptest::prop_assert!(strokes.iter().all(|s| s.len() >= 2));
+            }
+        }
+
+        /// Arrays of points of any length and size, as strokes or not.
+        #[test]
+        fn json_points_of_any_shape(points in proptest::collection::vec(
+                proptest::collection::vec(-1e300f64..1e300, 0..5), 0..6),
+                strokes in proptest::bool::ANY) {
+            let one = serde_json::to_string(&points).unwrap();
+            let text = if strokes { format!("{{\"strokes\": [{one}, {one}]}}") } else { one };
+            if let Ok(read) = read_json_strokes(&text) {
+                for s in &read {
+                    proptest::prop_assert!(s.len() >= 2);
+                    proptest::prop_assert!(s.points().iter().all(|p| p.iter().all(|v| v.is_finite())));
+                }
+            }
+        }
+    }
+}

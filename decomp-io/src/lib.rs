@@ -1,0 +1,30 @@
+//! # decomp-io
+//!
+//! decomp's inputs and results as files: demonstrations in CSV ([`read_strokes`],
+//! [`read_trajectory`], [`write_csv`]) or JSON ([`read_json_strokes`]), read from a path or
+//! standard input with the format guessed ([`read_demonstration`]); the rules for a drawing of
+//! several strokes, which share one brush and one noise level ([`decompose_drawing`]); and result
+//! files, checked before use ([`ResultFile`]).
+//!
+//! ```
+//! use decomp_io::{Demonstration, Format, ReadOptions};
+//! let demo = Demonstration::from_text("x,y\n0,0\n1,1\n2,0\n", "letter.csv", &ReadOptions::default())?;
+//! assert_eq!((demo.strokes.len(), demo.strokes[0].len()), (1, 3));
+//! # Ok::<(), decomp_io::Error>(())
+//! ```
+
+mod columns;
+pub mod csv;
+mod demonstration;
+mod drawing;
+mod error;
+mod json;
+mod result;
+
+pub use columns::{Column, ColumnSpec};
+pub use csv::{read_strokes, read_trajectory, write_csv};
+pub use demonstration::{Demonstration, Format, ReadOptions, read_demonstration, read_text};
+pub use drawing::{StrokeError, concatenated, decompose_drawing};
+pub use error::{Error, Result};
+pub use json::read_json_strokes;
+pub use result::{ResultFile, StrokesFile};

@@ -1,0 +1,108 @@
+//! Result files: what `decomp decompose --json` and `decomp batch` write, and read back.
+
+use decomp_core::{Decomposition, DecompositionRecord};
+use serde::{Deserialize, Serialize};
+
+use crate::{Demonstration, Error, Result};
+
+/// A decomposed multi-stroke demonstration: one record per stroke, in order.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct StrokesFile {
+    /// The input, as named on the command line.
+    pub input: String,
+    /// One result per stroke.
+    pub strokes: Vec<DecompositionRecord>,
+}
+
+/// A result file: a single record for a one-stroke input (the schema in the README), or
+/// [`StrokesFile`] for several strokes.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(untagged)]
+pub enum ResultFile {
+    /// Several strokes.
+    Strokes(StrokesFile),
+    /// One stroke.
+    Single(Box<DecompositionRecord>),
+}
+
+impl ResultFile {
+    /// The file for `results` of the strokes of `demo`, each record with its samples.
+    pub fn new(demo: &Demonstration, results: &[Decomposition]) -> Self {
+        let mut records: Vec<DecompositionRecord> = results
+            .iter()
+            .zip(&demo.strokes)
+            .map(|(r, t)| r.to_record().with_demonstration(t))
+            .collect();
+        if records.len() == 1 {
+            ResultFile::Single(Box::new(records.remove(0)))
+        } else {
+            ResultFile::Strokes(StrokesFile {
+                input: demo.label.clone(),
+                strokes: records,
+            })
+        }
+    }
+
+    /// The per-stroke records.
+    pub fn strokes(&self) -> &[DecompositionRecord] {
+        match self {
+            ResultFile::Strokes(s) => &s.strokes,
+            ResultFile::Single(r) => std::slice::from_ref(r),
+        }
+    }
+
+    /// Pretty JSON with a final newline.
+    pub fn to_json(&self) -> Result<String> {
+        serde_json::to_string_pretty(self)
+            .map(|s| s + "\n")
+            .map_err(|e| Error::Json {
+                line: 0,
+                column: 0,
+                message: e.to_string(),
+            })
+    }
+
+    /// Reads a result file and checks that it can be drawn: every stroke has as many
+    /// demonstration samples as reproduction points, every point at least two finite
+    /// coordinates, every segment within the samples. Strokes are counted from 1.
+    ///
+    /// ```
+    /// use decomp_io::ResultFile;
+    /// let e = ResultFile::from_json("{\"points\": []}").unwrap_err();
+    /// assert!(e.to_string().contains("not a decomp result"));
+    /// ```
+    pub fn from_json(text: &str) -> Result<Self> {
+        let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+        let file: ResultFile = serde_json::from_str(text).map_err(|e| Error::Json {
+            line: e.line(),
+            column: e.column(),
+            message: format!("not a decomp result: {e}"),
+        })?;
+        for (k, r) in file.strokes().iter().enumerate() {
+            let n = r.reproduction.len();
+            let fail = |what: String| Error::Json {
+                line: 0,
+                column: 0,
+                message: format!("stroke {}: {what}", k + 1),
+            };
+            if r.demonstration.len() != n {
+                return Err(fail(format!(
+                    "{} demonstration samples for {n} reproduction points (results written \
+                     before decomp 0.1 lack the demonstration; decompose again)",
+                    r.demonstration.len()
+                )));
+            }
+            let short = |p: &Vec<f64>| p.len() < 2 || p.iter().any(|v| !v.is_finite());
+            if r.demonstration.iter().chain(&r.reproduction).any(short) {
+                return Err(fail("a point has fewer than 2 finite coordinates".into()));
+            }
+            if let Some(s) = r.segments.iter().find(|s| s.start >= s.end || s.end >= n) {
+                return Err(fail(format!(
+                    "segment {}..{} lies outside the {n} samples",
+                    s.start, s.end
+                )));
+            }
+        }
+        Ok(file)
+    }
+}
