@@ -46,27 +46,105 @@ impl Delimiter {
             Delimiter::Whitespace => "spaces",
         }
     }
+}
 
-    /// The fields of `line`, trimmed and unquoted.
-    fn split(self, line: &str) -> std::result::Result<Vec<String>, String> {
-        match self {
-            Delimiter::Whitespace => Ok(line.split_whitespace().map(str::to_string).collect()),
-            Delimiter::Byte(b) => {
-                let mut reader = csv::ReaderBuilder::new()
-                    .has_headers(false)
-                    .flexible(true)
-                    .delimiter(b)
-                    .trim(csv::Trim::All)
-                    .buffer_capacity(line.len().max(64))
-                    .from_reader(line.as_bytes());
-                match reader.records().next() {
-                    Some(Ok(r)) => Ok(r.iter().map(str::to_string).collect()),
-                    Some(Err(e)) => Err(e.to_string()),
-                    None => Ok(vec![]),
-                }
+/// One line of samples (or the header): its 1-based line, whether blank lines came before it
+/// (since the previous record), and its fields, trimmed and unquoted.
+struct Record {
+    line: usize,
+    blank_before: bool,
+    fields: Vec<String>,
+}
+
+/// Every record of `text` (blank lines and `#` comments left out), split by `delimiter`: by one
+/// `csv` reader over the whole text for byte delimiters, by `split_whitespace` otherwise.
+fn records(text: &str, delimiter: Delimiter) -> Result<Vec<Record>> {
+    let Delimiter::Byte(b) = delimiter else {
+        let mut out = Vec::new();
+        let mut blank = false;
+        for (i, raw) in text.lines().enumerate() {
+            let line = raw.trim();
+            if line.is_empty() {
+                blank = true;
+            } else if !line.starts_with('#') {
+                out.push(Record {
+                    line: i + 1,
+                    blank_before: std::mem::take(&mut blank),
+                    fields: line.split_whitespace().map(str::to_string).collect(),
+                });
             }
         }
+        return Ok(out);
+    };
+    let mut reader = csv::ReaderBuilder::new()
+        .has_headers(false)
+        .flexible(true)
+        .delimiter(b)
+        .trim(csv::Trim::All)
+        .comment(Some(b'#'))
+        .from_reader(text.as_bytes());
+    let mut out = Vec::new();
+    let mut record = csv::StringRecord::new();
+    let mut blank = false;
+    loop {
+        match reader.read_record(&mut record) {
+            Ok(true) => {}
+            Ok(false) => break,
+            Err(e) => {
+                return Err(Error::Csv {
+                    line: e.position().map_or(0, csv::Position::line) as usize,
+                    column: 0,
+                    name: None,
+                    message: e.to_string(),
+                });
+            }
+        }
+        // The reader skips empty lines and comments silently, and a record's position is where
+        // the reading started: find the record's own line, noting blank lines on the way.
+        let (line, skipped_blank) = match record.position() {
+            Some(p) => locate(text, p.byte() as usize, p.line() as usize),
+            None => (0, false),
+        };
+        blank |= skipped_blank;
+        if record.len() == 1 && record[0].is_empty() {
+            // A line of white space only.
+            blank = true;
+            continue;
+        }
+        if record.get(0).is_some_and(|f| f.starts_with('#')) {
+            // A comment after leading white space (the reader takes `#` in the first column).
+            continue;
+        }
+        out.push(Record {
+            line,
+            blank_before: std::mem::take(&mut blank),
+            fields: record.iter().map(str::to_string).collect(),
+        });
     }
+    Ok(out)
+}
+
+/// From byte `at`, on line `line`, past blank and comment lines: the line the next record starts
+/// on, and whether a blank line was passed.
+fn locate(text: &str, at: usize, mut line: usize) -> (usize, bool) {
+    let mut blank = false;
+    let mut rest = text.get(at..).unwrap_or("");
+    // The reader ends a record at the `\r` of a CRLF, so the `\n` is still ahead: the end of
+    // that line, not a blank one.
+    if at > 0 && text.as_bytes()[at - 1] == b'\r' && rest.starts_with('\n') {
+        rest = &rest[1..];
+        line += 1;
+    }
+    for raw in rest.split_inclusive('\n') {
+        let content = raw.trim();
+        if content.is_empty() && raw.ends_with('\n') {
+            blank = true;
+        } else if !content.starts_with('#') {
+            break;
+        }
+        line += 1;
+    }
+    (line, blank)
 }
 
 /// Resolved 0-based column positions.
@@ -276,25 +354,26 @@ fn read_located(text: &str, columns: Option<&ColumnSpec>) -> Result<Vec<(Traject
     let mut blank_since_sample = false;
     let mut stroke_value: Option<String> = None;
     let mut header_line = 1;
-    for (i, raw) in text.lines().enumerate() {
-        let line_no = i + 1;
-        let line = raw.trim();
-        if line.is_empty() {
-            blank_since_sample = true;
-            continue;
-        }
-        if line.starts_with('#') {
-            continue;
-        }
-        let delimiter = layout
-            .as_ref()
-            .map_or_else(|| Delimiter::detect(line), |l| l.delimiter);
-        let f = delimiter.split(line).map_err(|message| Error::Csv {
-            line: line_no,
+    let Some(first) = text
+        .lines()
+        .map(str::trim)
+        .find(|l| !l.is_empty() && !l.starts_with('#'))
+    else {
+        return Err(Error::Csv {
+            line: 1,
             column: 0,
             name: None,
-            message,
-        })?;
+            message: "no samples: the input is empty".into(),
+        });
+    };
+    let delimiter = Delimiter::detect(first);
+    for Record {
+        line: line_no,
+        blank_before,
+        fields: f,
+    } in records(text, delimiter)?
+    {
+        blank_since_sample |= blank_before;
         if layout.is_none() {
             let numeric = f.iter().all(|s| number(s, delimiter).is_some());
             let header = (!numeric).then_some(f.as_slice());
@@ -505,6 +584,24 @@ mod tests {
             .unwrap_err()
             .to_string();
         assert!(e.starts_with("line 5: a second stroke"), "{e}");
+        // Line ends of either kind, comments and blank lines counted alike.
+        for end in ["\n", "\r\n"] {
+            let text = [
+                "x,y",
+                "# c",
+                "0,0",
+                "  # indented",
+                "1,1",
+                "",
+                "2,2",
+                "3,oops",
+            ]
+            .join(end);
+            let e = read_strokes(&text, None).unwrap_err().to_string();
+            assert_eq!(e, "line 8, column 2 (y): `oops` is not a number", "{end:?}");
+            let ok = text.replace("oops", "3");
+            assert_eq!(read_strokes(&ok, None).unwrap().len(), 2, "{end:?}");
+        }
     }
 
     proptest::proptest! {
