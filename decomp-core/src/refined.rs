@@ -34,8 +34,10 @@ const COARSE_SAMPLES: usize = 100;
 /// Each split tried in 1 and each round of 2-4 is an iteration; at `cap` the run stops as it is.
 ///
 /// Input longer than `COARSE_SAMPLES` is solved on every k-th sample first; the points are then
-/// placed at full resolution (moved within +-k samples), merged, split where they fail, and
-/// moved and merged once more.
+/// placed at finer resolutions, every k/10-th, k/100-th, ... sample while that is 2 or more, and
+/// finally every sample: at each, moved within the window of the previous step, merged, split
+/// where they fail, and moved and merged once more ([`place`]). Up to 20 x `COARSE_SAMPLES`
+/// samples there is no intermediate resolution.
 pub(crate) struct RefinedLoop {
     pub(crate) cap: usize,
 }
@@ -54,19 +56,45 @@ impl Search for RefinedLoop {
             let mut cf = fitter.for_trajectory(&coarse);
             solve(&mut cf, self.cap)
         };
-        let to_full = |p: usize| (p * step).min(n - 1);
-        let points: Vec<usize> = coarse_run
+        let to_full = |p: usize, s: usize| (p * s).min(n - 1);
+        let mut points: Vec<usize> = coarse_run
             .partition
             .points()
             .into_iter()
-            .map(to_full)
+            .map(|p| to_full(p, step))
             .collect();
-        let mut part = Partition::at(fitter, &points);
-        shift_points(fitter, &mut part, step);
-        merge(fitter, &mut part);
-        split_failing(fitter, &mut part);
-        shift_pairs(fitter, &mut part, 2);
-        merge(fitter, &mut part);
+        // Placed at finer and finer resolution - every tenth of the step, down to every sample -
+        // so that features too small for the coarse copy are found on a copy where they are
+        // first visible, at a tenth of the cost of finding them at full resolution.
+        let mut s = step;
+        let part = loop {
+            let next = s / 10;
+            if next < 2 {
+                break place(fitter, &points, s);
+            }
+            let level = traj.decimate(next);
+            let m = level.len();
+            let mut lf = fitter.for_trajectory(&level);
+            let mut at_level: Vec<usize> = points
+                .iter()
+                .map(|&p| {
+                    if p == n - 1 {
+                        m - 1
+                    } else {
+                        ((p + next / 2) / next).min(m - 1)
+                    }
+                })
+                .collect();
+            at_level.dedup();
+            let placed = place(&mut lf, &at_level, s / next);
+            points = placed
+                .points()
+                .into_iter()
+                .map(|p| if p == m - 1 { n - 1 } else { to_full(p, next) })
+                .collect();
+            s = next;
+        };
+        let to_full = |p: usize| to_full(p, step);
         let mut run = Run {
             partition: part,
             history: coarse_run
@@ -80,6 +108,22 @@ impl Search for RefinedLoop {
         run.record();
         run
     }
+}
+
+/// Decomposition points found on a coarser copy, placed on `fitter`'s trajectory: moved within
+/// +-`window` samples, merged, split where they fail, moved in pairs and merged again.
+fn place<S: PrimitiveSource + ?Sized>(
+    fitter: &mut Fitter<'_, S>,
+    points: &[usize],
+    window: usize,
+) -> Partition {
+    let mut part = Partition::at(fitter, points);
+    shift_points(fitter, &mut part, window);
+    merge(fitter, &mut part);
+    split_failing(fitter, &mut part);
+    shift_pairs(fitter, &mut part, 2);
+    merge(fitter, &mut part);
+    part
 }
 
 /// The refined process on one resolution.
@@ -149,15 +193,28 @@ fn try_split<S: PrimitiveSource + ?Sized>(
     }
 }
 
+/// Decompositions of up to this many points are merged over every pair of points.
+const MERGE_ALL: usize = 64;
+
+/// Segments a merge may join into one, at most, in decompositions of more than `MERGE_ALL`
+/// points: bounds a merge pass to O(points x MERGE_RUN) candidate segments of at most MERGE_RUN
+/// segments each, where trying every pair of points costs O(points^2) fits of up to the whole
+/// input (on 10^5 samples, a thousand points after the full-resolution splits took over a
+/// minute).
+const MERGE_RUN: usize = 16;
+
 /// Replaces runs of consecutive segments by one segment that passes the stop test: among all
-/// pairs of decomposition points i < j - 1 whose skipping segment [p_i, p_j] passes, the one that
-/// removes the most points (then of smallest maximum error) first, until none is left.
+/// pairs of decomposition points i < j - 1 (j - i <= `MERGE_RUN` beyond `MERGE_ALL` points)
+/// whose skipping segment
+/// [p_i, p_j] passes, the one that removes the most points (then of smallest maximum error)
+/// first, until none is left. Answers are cached, so a rescan after a merge refits nothing.
 fn merge<S: PrimitiveSource + ?Sized>(fitter: &mut Fitter<'_, S>, part: &mut Partition) {
     loop {
         let k = part.segments() + 1;
+        let run = if k <= MERGE_ALL { k } else { MERGE_RUN };
         let mut best: Option<(usize, f64, usize, usize)> = None;
         for i in 0..k {
-            for j in i + 2..k {
+            for j in i + 2..k.min(i + run + 1) {
                 let Some(f) = fitter.passing(part.point(i), part.point(j)) else {
                     continue;
                 };
