@@ -4,6 +4,10 @@ use crate::names::named_enum;
 use crate::{Alignment, Anchors, ChordFrame, Strategy, Trajectory, Vec3};
 
 /// One segment of a decomposition: the samples start..=end drawn by one primitive.
+///
+/// The errors are measured on the final reproduction: with least-squares anchors
+/// ([`Anchors::LeastSquares`]) the primitive's ends move after the search, and the errors are
+/// measured again, so they are the result's, not the search's.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Segment {
     /// First sample index (a decomposition point, or 0).

@@ -76,6 +76,9 @@ pub trait PrimitiveSource {
     }
 
     /// Primitive `index` at one parameter `s`.
+    ///
+    /// # Panics
+    /// If `index >= self.len()` (as [`PrimitiveSource::eval_into`]).
     fn eval(&self, index: usize, s: f64) -> Vec3 {
         let mut out = [Vec3::zeros()];
         self.eval_into(index, &[s], &mut out);
@@ -83,6 +86,9 @@ pub trait PrimitiveSource {
     }
 
     /// Primitive `index` at `n >= 2` uniform parameters s_k = k / (n - 1).
+    ///
+    /// # Panics
+    /// If `index >= self.len()` (as [`PrimitiveSource::eval_into`]).
     fn sample(&self, index: usize, n: usize) -> Vec<Vec3> {
         let n = n.max(2);
         let s: Vec<f64> = (0..n).map(|k| k as f64 / (n - 1) as f64).collect();

@@ -186,6 +186,9 @@ impl Trajectory {
     }
 
     /// Sample `k`.
+    ///
+    /// # Panics
+    /// If `k >= self.len()`.
     pub fn point(&self, k: usize) -> Vec3 {
         self.points[k]
     }
@@ -195,7 +198,11 @@ impl Trajectory {
         self.times.as_deref()
     }
 
-    /// Time of sample `k`: its stamp, or `k` for uniformly sampled input.
+    /// Time of sample `k`: its stamp, or `k` for uniformly sampled input. Strictly increasing
+    /// in `k` (a trajectory's invariant).
+    ///
+    /// # Panics
+    /// If the trajectory has time stamps and `k >= self.len()`.
     pub fn time(&self, k: usize) -> f64 {
         self.times.as_ref().map_or(k as f64, |t| t[k])
     }
@@ -241,6 +248,9 @@ impl Trajectory {
     }
 
     /// Sample `k` as a vector of `dim` coordinates.
+    ///
+    /// # Panics
+    /// If `k >= self.len()`.
     pub fn coords(&self, k: usize) -> Vec<f64> {
         self.points[k].as_slice()[..self.dim].to_vec()
     }
