@@ -161,7 +161,7 @@ fn seg_dist2(a: [f64; 2], b: [f64; 2], p: [f64; 2]) -> f64 {
 
 /// Andrew's monotone chain; counter-clockwise, without collinear points.
 fn convex_hull(mut pts: Vec<[f64; 2]>) -> Vec<[f64; 2]> {
-    pts.sort_by(|a, b| a[0].total_cmp(&b[0]).then(a[1].total_cmp(&b[1])));
+    pts.sort_unstable_by(|a, b| a[0].total_cmp(&b[0]).then(a[1].total_cmp(&b[1])));
     pts.dedup();
     if pts.len() < 3 {
         return pts;

@@ -61,14 +61,7 @@ impl PreparedSet {
                     * (1.0 + 1e-9)
             })
             .collect();
-        let inverse: Vec<Vec<f64>> = arc
-            .iter()
-            .map(|a| {
-                (0..INVERSE)
-                    .map(|k| invert(a, k as f64 / (INVERSE - 1) as f64))
-                    .collect()
-            })
-            .collect();
+        let inverse: Vec<Vec<f64>> = arc.iter().map(|a| inverse_table(a)).collect();
         let by_arc = inverse
             .iter()
             .enumerate()
@@ -159,10 +152,34 @@ impl PreparedSet {
     }
 }
 
+/// The parameters at which the normalised cumulative arc length `arc` (at `DENSE` uniform
+/// parameters, non-decreasing) reaches each of `INVERSE` uniform fractions: [`invert`] at each,
+/// with the search for the first entry >= u made by one sweep, since u increases (the same
+/// entry a binary search finds, in O(DENSE + INVERSE) for the whole table).
+fn inverse_table(arc: &[f64]) -> Vec<f64> {
+    let mut j = 0;
+    (0..INVERSE)
+        .map(|k| {
+            let u = k as f64 / (INVERSE - 1) as f64;
+            while j < arc.len() && arc[j] < u {
+                j += 1;
+            }
+            interpolate(arc, j, u)
+        })
+        .collect()
+}
+
 /// The parameter at which the normalised cumulative arc length `arc` (at `DENSE` uniform
 /// parameters) reaches `u`, by linear interpolation.
+#[cfg(test)]
 fn invert(arc: &[f64], u: f64) -> f64 {
-    let j = arc.partition_point(|&v| v < u).clamp(1, DENSE - 1);
+    interpolate(arc, arc.partition_point(|&v| v < u), u)
+}
+
+/// Linear interpolation of the parameter where `arc` reaches `u`, with `j` the first entry of
+/// `arc` >= u.
+fn interpolate(arc: &[f64], j: usize, u: f64) -> f64 {
+    let j = j.clamp(1, DENSE - 1);
     let (a0, a1) = (arc[j - 1], arc[j]);
     let f = if a1 > a0 {
         ((u - a0) / (a1 - a0)).clamp(0.0, 1.0)
@@ -284,6 +301,26 @@ mod tests {
                     0.0,
                 );
             }
+        }
+    }
+
+    #[test]
+    fn the_inverse_table_sweep_agrees_with_binary_search() {
+        // A non-uniform, non-decreasing arc with flat runs.
+        let arc: Vec<f64> = (0..DENSE)
+            .map(|k| {
+                let t = k as f64 / (DENSE - 1) as f64;
+                (t * t * (3.0 - 2.0 * t)).min(if k > 100 && k < 120 { 0.3 } else { 1.0 })
+            })
+            .scan(0.0f64, |m, v| {
+                *m = m.max(v);
+                Some(*m)
+            })
+            .collect();
+        let table = inverse_table(&arc);
+        for (k, &v) in table.iter().enumerate() {
+            let u = k as f64 / (INVERSE - 1) as f64;
+            assert_eq!(v.to_bits(), invert(&arc, u).to_bits(), "u = {u}");
         }
     }
 }

@@ -58,6 +58,28 @@ fn main() -> Result<(), BoxError> {
     for m in &missing {
         println!("Not measured: {m}\n");
     }
+    println!("## Loading a set\n");
+    println!(
+        "Resolving the name or RON file (`primitives_learned::Registry::resolve`), then building \
+         the solver's tables (`Decomposer::new`), as every command does before its first input.\n"
+    );
+    println!("| set | resolve ms | tables ms |");
+    println!("|---|---|---|");
+    let registry = primitives_learned::Registry::new().allow_plugins(true);
+    for s in &sets {
+        let name = match s.label.as_str() {
+            "dmp-minjerk-7" => decomp_bench::root().join("sets/dmp-minjerk-7.ron"),
+            "sampled-arcs" => decomp_bench::root().join("sets/arcs.ron"),
+            "plugin-arcs" => decomp_bench::root().join("sets/plugin-arcs.ron"),
+            other => other.into(),
+        };
+        let name = name.display().to_string();
+        let (t_load, loaded) = median(|| registry.resolve(&name));
+        let loaded = loaded?;
+        let (t_tables, _) = median(|| Decomposer::new(&loaded).map(|_| ()));
+        println!("| {} | {} | {} |", s.label, ms(t_load), ms(t_tables));
+    }
+    println!();
     for input in inputs()? {
         let w = brush(&input)?;
         let eps = w / 2.0;
