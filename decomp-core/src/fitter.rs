@@ -6,6 +6,7 @@ use std::hash::{BuildHasherDefault, Hasher};
 
 use crate::alignment::normalised;
 use crate::fit::{Choice, SegmentFit};
+use crate::prepared::TablePos;
 use crate::{
     Acceptance, Alignment, ChordFrame, Outside, PreparedSet, PrimitiveSource, SegmentEvidence,
     Trajectory, Vec3,
@@ -42,6 +43,9 @@ struct Scratch {
     u: Vec<f64>,
     /// Time parameters, when alignment `Best` compares both pairings.
     time_u: Vec<f64>,
+    /// Where `u` and `time_u` fall in the primitives' tables.
+    at: Vec<TablePos>,
+    time_at: Vec<TablePos>,
     /// Primitive parameters.
     s: Vec<f64>,
     /// The segment's samples in its chord frame.
@@ -268,6 +272,8 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
         let Scratch {
             u,
             time_u,
+            at,
+            time_at,
             s,
             q,
             c,
@@ -276,13 +282,20 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
         q.clear();
         q.extend((a..=b).map(|k| frame.to_chord(self.traj.point(k))));
         let chord = frame.scale;
+        let positions = |u: &[f64], at: &mut Vec<TablePos>| {
+            at.clear();
+            at.extend(u.iter().map(|&u| TablePos::of(u)));
+        };
         let choice = if self.alignment == Alignment::Best {
             self.align(Alignment::Time, a, b, time_u);
             self.align(Alignment::ArcLength, a, b, u);
-            self.choose(q, u, Some(time_u), chord, c)
+            positions(time_u, time_at);
+            positions(u, at);
+            self.choose(q, at, Some(time_at), chord)
         } else {
             self.align(self.default_pairing(), a, b, u);
-            self.choose(q, u, None, chord, c)
+            positions(u, at);
+            self.choose(q, at, None, chord)
         };
         let u = if choice.pairing == Alignment::Time && self.alignment == Alignment::Best {
             &*time_u
@@ -295,28 +308,27 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
     }
 
     /// The primitive (with mirror flag, roll and pairing) of least squared error on the
-    /// chord-frame samples `q` at arc-length or configured parameters `u` (Eq. 1); `c` is
-    /// scratch.
+    /// chord-frame samples `q` at the table positions `at` of the arc-length or configured
+    /// parameters (Eq. 1).
     ///
     /// Long segments are screened first: every primitive is scored on `SCREEN + 1` evenly spread
     /// samples, and only a shortlist (those within 1.5 times the best screening score, at least
     /// `SHORTLIST_MIN` and at most `SHORTLIST_MAX`) is scored on all samples.
     ///
-    /// With `time_u` (alignment `Best`), each shortlisted primitive is also scored under time
+    /// With `time_at` (alignment `Best`), each shortlisted primitive is also scored under time
     /// pairing unless the arc-length winner already fits within a quarter of the brush.
     fn choose(
         &self,
         q: &[Vec3],
-        u: &[f64],
-        time_u: Option<&[f64]>,
+        at: &[TablePos],
+        time_at: Option<&[TablePos]>,
         chord: f64,
-        c: &mut Vec<Vec3>,
     ) -> Choice {
         let m = q.len();
         let all = self.source.len();
         let pairing = self.default_pairing();
-        let score = |i: usize, q: &[Vec3], u: &[f64], pairing: Alignment, c: &mut Vec<Vec3>| {
-            let e = self.score(i, q, u, pairing, c);
+        let score = |i: usize, q: &[Vec3], at: &[TablePos], pairing: Alignment| {
+            let e = self.score(i, q, at, pairing);
             (
                 e.0,
                 Choice {
@@ -339,9 +351,9 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
         let mut shortlist: Vec<usize> = Vec::new();
         if m > 2 * SCREEN && all > SHORTLIST_MAX {
             let idx = (0..=SCREEN).map(|j| j * (m - 1) / SCREEN);
-            let (qs, us): (Vec<Vec3>, Vec<f64>) = idx.map(|k| (q[k], u[k])).unzip();
+            let (qs, ats): (Vec<Vec3>, Vec<TablePos>) = idx.map(|k| (q[k], at[k])).unzip();
             let mut scores: Vec<(f64, usize)> = (0..all)
-                .map(|i| (score(i, &qs, &us, pairing, c).0, i))
+                .map(|i| (score(i, &qs, &ats, pairing).0, i))
                 .collect();
             scores.sort_unstable_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
             let bound = 1.5 * scores[0].0;
@@ -354,7 +366,7 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
                 .count();
             shortlist.extend(scores[..keep].iter().map(|&(_, i)| i));
             for &(_, i) in &scores[..keep] {
-                let (e, ch) = score(i, q, u, pairing, c);
+                let (e, ch) = score(i, q, at, pairing);
                 if e < best.0 || (e == best.0 && i < best.1.primitive) {
                     best = (e, ch);
                 }
@@ -362,13 +374,13 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
         } else {
             let mut scores = Vec::with_capacity(all);
             for i in 0..all {
-                let (e, ch) = score(i, q, u, pairing, c);
+                let (e, ch) = score(i, q, at, pairing);
                 scores.push((e, i));
                 if e < best.0 {
                     best = (e, ch);
                 }
             }
-            if time_u.is_some() {
+            if time_at.is_some() {
                 scores.sort_unstable_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
                 shortlist.extend(scores.iter().take(SHORTLIST_MAX).map(|&(_, i)| i));
             }
@@ -377,10 +389,10 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
         // the winner's RMS error (chord-frame units, `q` being scaled by the chord) is below a
         // quarter of the brush.
         let good = best.0 / m as f64 <= (0.25 * self.brush / chord).powi(2);
-        if let Some(tu) = time_u.filter(|_| !good) {
+        if let Some(tu) = time_at.filter(|_| !good) {
             // The best few under arc-length pairing, once more under time pairing.
             for i in shortlist {
-                let (e, ch) = score(i, q, tu, Alignment::Time, c);
+                let (e, ch) = score(i, q, tu, Alignment::Time);
                 if e < best.0 {
                     best = (e, ch);
                 }
@@ -389,25 +401,17 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
         best.1
     }
 
-    /// Least squared error of primitive `i` against chord-frame samples `q` at alignment
-    /// parameters `u` under `pairing`, over the mirror image (2D, when allowed) or the roll
-    /// about the chord (3D), with the mirror flag and roll that attain it; on the set's tables
-    /// (linear interpolation between 257 points, about 1e-4 chord lengths off): it ranks the
-    /// primitives, and the winner is then evaluated exactly. `c` is scratch.
-    fn score(
-        &self,
-        i: usize,
-        q: &[Vec3],
-        u: &[f64],
-        pairing: Alignment,
-        c: &mut Vec<Vec3>,
-    ) -> (f64, bool, f64) {
+    /// Least squared error of primitive `i` against chord-frame samples `q` at the table
+    /// positions `at` of the alignment parameters under `pairing`, over the mirror image (2D,
+    /// when allowed) or the roll about the chord (3D), with the mirror flag and roll that attain
+    /// it; on the set's tables (linear interpolation between 257 points, about 1e-4 chord
+    /// lengths off): it ranks the primitives, and the winner is then evaluated exactly.
+    fn score(&self, i: usize, q: &[Vec3], at: &[TablePos], pairing: Alignment) -> (f64, bool, f64) {
         let by_arc = pairing == Alignment::ArcLength;
         let p = self.prepared;
-        c.clear();
-        c.extend(u.iter().map(|&u| p.tabulated(i, u, by_arc)));
         let (mut sx, mut syz, mut dot, mut cross) = (0.0, 0.0, 0.0, 0.0);
-        for (q, c) in q.iter().zip(c.iter()) {
+        for (q, &at) in q.iter().zip(at) {
+            let c = p.tabulated(i, at, by_arc);
             sx += (q.x - c.x).powi(2);
             syz += q.y * q.y + q.z * q.z + c.y * c.y + c.z * c.z;
             dot += q.y * c.y + q.z * c.z;

@@ -91,17 +91,18 @@ impl PreparedSet {
         if dim == 3 { &self.radial } else { &self.planar }
     }
 
-    /// Primitive `i` at parameter `u` by linear interpolation in its tables: `u` is s (uniform
-    /// time) or, with `by_arc`, the fraction of its arc length. Off by at most the chord of the
-    /// table's spacing times its curvature, about 1e-4 chord lengths for smooth primitives.
+    /// Primitive `i` at the table position `at` (see [`TablePos`]): `at` is taken from s
+    /// (uniform time) or, with `by_arc`, from the fraction of its arc length. Linear
+    /// interpolation, off by at most the chord of the table's spacing times its curvature, about
+    /// 1e-4 chord lengths for smooth primitives.
     #[inline]
-    pub(crate) fn tabulated(&self, i: usize, u: f64, by_arc: bool) -> Vec3 {
+    pub(crate) fn tabulated(&self, i: usize, at: TablePos, by_arc: bool) -> Vec3 {
         let t = if by_arc {
             &self.by_arc[i]
         } else {
             &self.dense[i]
         };
-        lerp(t, u)
+        t[at.j] + (t[at.j + 1] - t[at.j]) * at.f
     }
 
     /// The parameter s at which primitive `i` has covered the fraction `u` of its arc length
@@ -200,6 +201,25 @@ fn seg_dist2(a: Vec3, b: Vec3, q: Vec3) -> (f64, Vec3, Vec3) {
     };
     let o = q - (a + d * t);
     (o.norm_squared(), o, d)
+}
+
+/// Where a parameter u in [0, 1] (clamped) falls in a table of `DENSE` values at uniform
+/// parameters: entry `j` and the fraction `f` towards entry j + 1. The same for every primitive
+/// and both of its tables, so a fit computes it once per sample, not once per primitive.
+#[derive(Debug, Clone, Copy, Default)]
+pub(crate) struct TablePos {
+    j: usize,
+    f: f64,
+}
+
+impl TablePos {
+    /// The position of `u`: the same entry and fraction as [`lerp`] takes.
+    #[inline]
+    pub(crate) fn of(u: f64) -> Self {
+        let x = u.clamp(0.0, 1.0) * (DENSE - 1) as f64;
+        let j = (x as usize).min(DENSE - 2);
+        TablePos { j, f: x - j as f64 }
+    }
 }
 
 /// Linear interpolation at u in [0, 1] (clamped) in a table of values at uniform u (>= 2 entries).
