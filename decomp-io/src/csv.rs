@@ -56,72 +56,115 @@ struct Record {
     fields: Vec<String>,
 }
 
-/// Every record of `text` (blank lines and `#` comments left out), split by `delimiter`: by one
-/// `csv` reader over the whole text for byte delimiters, by `split_whitespace` otherwise.
-fn records(text: &str, delimiter: Delimiter) -> Result<Vec<Record>> {
-    let Delimiter::Byte(b) = delimiter else {
-        let mut out = Vec::new();
-        let mut blank = false;
-        for (i, raw) in text.lines().enumerate() {
-            let line = raw.trim();
-            if line.is_empty() {
-                blank = true;
-            } else if !line.starts_with('#') {
-                out.push(Record {
-                    line: i + 1,
-                    blank_before: std::mem::take(&mut blank),
-                    fields: line.split_whitespace().map(str::to_string).collect(),
-                });
-            }
+/// Every record of `text` (blank lines and `#` comments left out), split by `delimiter`, one at
+/// a time: by one `csv` reader over the whole text for byte delimiters, by `split_whitespace`
+/// otherwise (no crate splits on runs of white space).
+enum Records<'t> {
+    Whitespace {
+        lines: std::iter::Enumerate<std::str::Lines<'t>>,
+    },
+    Csv {
+        text: &'t str,
+        reader: csv::Reader<&'t [u8]>,
+        record: csv::StringRecord,
+        done: bool,
+    },
+}
+
+impl<'t> Records<'t> {
+    fn new(text: &'t str, delimiter: Delimiter) -> Self {
+        match delimiter {
+            Delimiter::Whitespace => Records::Whitespace {
+                lines: text.lines().enumerate(),
+            },
+            Delimiter::Byte(b) => Records::Csv {
+                text,
+                reader: csv::ReaderBuilder::new()
+                    .has_headers(false)
+                    .flexible(true)
+                    .delimiter(b)
+                    .trim(csv::Trim::All)
+                    .comment(Some(b'#'))
+                    .from_reader(text.as_bytes()),
+                record: csv::StringRecord::new(),
+                done: false,
+            },
         }
-        return Ok(out);
-    };
-    let mut reader = csv::ReaderBuilder::new()
-        .has_headers(false)
-        .flexible(true)
-        .delimiter(b)
-        .trim(csv::Trim::All)
-        .comment(Some(b'#'))
-        .from_reader(text.as_bytes());
-    let mut out = Vec::new();
-    let mut record = csv::StringRecord::new();
-    let mut blank = false;
-    loop {
-        match reader.read_record(&mut record) {
-            Ok(true) => {}
-            Ok(false) => break,
-            Err(e) => {
-                return Err(Error::Csv {
-                    line: e.position().map_or(0, csv::Position::line) as usize,
-                    column: 0,
-                    name: None,
-                    message: e.to_string(),
-                });
-            }
-        }
-        // The reader skips empty lines and comments silently, and a record's position is where
-        // the reading started: find the record's own line, noting blank lines on the way.
-        let (line, skipped_blank) = match record.position() {
-            Some(p) => locate(text, p.byte() as usize, p.line() as usize),
-            None => (0, false),
-        };
-        blank |= skipped_blank;
-        if record.len() == 1 && record[0].is_empty() {
-            // A line of white space only.
-            blank = true;
-            continue;
-        }
-        if record.get(0).is_some_and(|f| f.starts_with('#')) {
-            // A comment after leading white space (the reader takes `#` in the first column).
-            continue;
-        }
-        out.push(Record {
-            line,
-            blank_before: std::mem::take(&mut blank),
-            fields: record.iter().map(str::to_string).collect(),
-        });
     }
-    Ok(out)
+}
+
+impl Iterator for Records<'_> {
+    type Item = Result<Record>;
+
+    fn next(&mut self) -> Option<Result<Record>> {
+        let mut blank = false;
+        match self {
+            Records::Whitespace { lines } => {
+                for (i, raw) in lines.by_ref() {
+                    let line = raw.trim();
+                    if line.is_empty() {
+                        blank = true;
+                    } else if !line.starts_with('#') {
+                        return Some(Ok(Record {
+                            line: i + 1,
+                            blank_before: blank,
+                            fields: line.split_whitespace().map(str::to_string).collect(),
+                        }));
+                    }
+                }
+                None
+            }
+            Records::Csv {
+                text,
+                reader,
+                record,
+                done,
+            } => loop {
+                if *done {
+                    return None;
+                }
+                match reader.read_record(record) {
+                    Ok(true) => {}
+                    Ok(false) => {
+                        *done = true;
+                        return None;
+                    }
+                    Err(e) => {
+                        *done = true;
+                        return Some(Err(Error::Csv {
+                            line: e.position().map_or(0, csv::Position::line) as usize,
+                            column: 0,
+                            name: None,
+                            message: e.to_string(),
+                        }));
+                    }
+                }
+                // The reader skips empty lines and comments silently, and a record's position
+                // is where the reading started: find the record's own line, noting blank lines
+                // on the way.
+                let (line, skipped_blank) = match record.position() {
+                    Some(p) => locate(text, p.byte() as usize, p.line() as usize),
+                    None => (0, false),
+                };
+                blank |= skipped_blank;
+                if record.len() == 1 && record[0].is_empty() {
+                    // A line of white space only.
+                    blank = true;
+                    continue;
+                }
+                if record.get(0).is_some_and(|f| f.starts_with('#')) {
+                    // A comment after leading white space (the reader takes `#` in the first
+                    // column only).
+                    continue;
+                }
+                return Some(Ok(Record {
+                    line,
+                    blank_before: blank,
+                    fields: record.iter().map(str::to_string).collect(),
+                }));
+            },
+        }
+    }
 }
 
 /// From byte `at`, on line `line`, past blank and comment lines: the line the next record starts
@@ -367,12 +410,12 @@ fn read_located(text: &str, columns: Option<&ColumnSpec>) -> Result<Vec<(Traject
         });
     };
     let delimiter = Delimiter::detect(first);
-    for Record {
-        line: line_no,
-        blank_before,
-        fields: f,
-    } in records(text, delimiter)?
-    {
+    for record in Records::new(text, delimiter) {
+        let Record {
+            line: line_no,
+            blank_before,
+            fields: f,
+        } = record?;
         blank_since_sample |= blank_before;
         if layout.is_none() {
             let numeric = f.iter().all(|s| number(s, delimiter).is_some());
