@@ -112,6 +112,8 @@ pub fn inputs() -> Result<Vec<Input>, BoxError> {
 pub struct BenchSet {
     /// Label in the report.
     pub label: String,
+    /// The built-in name or RON file it was resolved from.
+    pub source: String,
     /// The set.
     pub set: primitives_learned::BoxedSet,
 }
@@ -143,6 +145,7 @@ pub fn sets() -> Result<(Vec<BenchSet>, Vec<String>), BoxError> {
         match registry.resolve(&name) {
             Ok(set) => out.push(BenchSet {
                 label: label.into(),
+                source: name,
                 set,
             }),
             Err(e) if label == "plugin-arcs" => missing.push(format!("{label}: {e}")),

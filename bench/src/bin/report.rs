@@ -67,14 +67,7 @@ fn main() -> Result<(), BoxError> {
     println!("|---|---|---|");
     let registry = primitives_learned::Registry::new().allow_plugins(true);
     for s in &sets {
-        let name = match s.label.as_str() {
-            "dmp-minjerk-7" => decomp_bench::root().join("sets/dmp-minjerk-7.ron"),
-            "sampled-arcs" => decomp_bench::root().join("sets/arcs.ron"),
-            "plugin-arcs" => decomp_bench::root().join("sets/plugin-arcs.ron"),
-            other => other.into(),
-        };
-        let name = name.display().to_string();
-        let (t_load, loaded) = median(|| registry.resolve(&name));
+        let (t_load, loaded) = median(|| registry.resolve(&s.source));
         let loaded = loaded?;
         let (t_tables, _) = median(|| Decomposer::new(&loaded).map(|_| ()));
         println!("| {} | {} | {} |", s.label, ms(t_load), ms(t_tables));
