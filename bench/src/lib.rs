@@ -5,7 +5,8 @@
 //! decomp-bench --bin report`, which writes `docs/benchmarks.md`).
 //!
 //! Inputs: the paper's synthetic test (three minjerk-51 primitives), a real letter (a UCI "a"),
-//! a long trajectory (ten primitives resampled to 10 000 samples) and a word of five letters
+//! the same letter resampled to 1000 samples (the size of the speed targets), a long
+//! trajectory (ten primitives resampled to 10 000 samples) and a word of five letters
 //! written as strokes. Sets: minjerk-7, minjerk-51, a DMP set, a sampled set and the example
 //! plugin when it is built. Peers, on the same polylines at half the brush: geo's
 //! Ramer-Douglas-Peucker and kurbo's `simplify_bezpath` (subdivide and optimize levels).
@@ -67,7 +68,7 @@ fn resampled(traj: &Trajectory, n: usize) -> Result<Trajectory, BoxError> {
     Ok(Trajectory::new(traj.dim(), points)?)
 }
 
-/// The four fixed inputs.
+/// The five fixed inputs.
 pub fn inputs() -> Result<Vec<Input>, BoxError> {
     let s51 = primitives_learned::Registry::new().resolve("minjerk-51")?;
     let synthetic = synthetic_case(&s51, &SyntheticSpec::default(), 1, 0)?.trajectory;
@@ -96,6 +97,10 @@ pub fn inputs() -> Result<Vec<Input>, BoxError> {
         Input {
             name: "letter-a",
             strokes: vec![letter("a_01.csv")?],
+        },
+        Input {
+            name: "letter-1000",
+            strokes: vec![resampled(&letter("a_01.csv")?, 1000)?],
         },
         Input {
             name: "long-10k",

@@ -50,6 +50,8 @@ struct Scratch {
     s: Vec<f64>,
     /// The segment's samples in its chord frame.
     q: Vec<Vec3>,
+    /// The primitive of the previous fit: scored first by the next one.
+    hint: usize,
     /// The primitive's points.
     c: Vec<Vec3>,
     /// Each sample's aligned Euclidean error.
@@ -278,6 +280,7 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
             q,
             c,
             errors,
+            hint,
         } = scratch;
         q.clear();
         q.extend((a..=b).map(|k| frame.to_chord(self.traj.point(k))));
@@ -291,17 +294,18 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
             self.align(Alignment::ArcLength, a, b, u);
             positions(time_u, time_at);
             positions(u, at);
-            self.choose(q, at, Some(time_at), chord)
+            self.choose(q, at, Some(time_at), chord, *hint)
         } else {
             self.align(self.default_pairing(), a, b, u);
             positions(u, at);
-            self.choose(q, at, None, chord)
+            self.choose(q, at, None, chord, *hint)
         };
         let u = if choice.pairing == Alignment::Time && self.alignment == Alignment::Best {
             &*time_u
         } else {
             &*u
         };
+        *hint = choice.primitive;
         let frame = frame.rolled(choice.roll).mirror(choice.mirrored);
         self.place(&choice, u, s, c);
         self.evaluate(a, b, choice, frame, c, errors)
@@ -323,21 +327,28 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
         at: &[TablePos],
         time_at: Option<&[TablePos]>,
         chord: f64,
+        hint: usize,
     ) -> Choice {
         let m = q.len();
         let all = self.source.len();
         let pairing = self.default_pairing();
-        let score = |i: usize, q: &[Vec3], at: &[TablePos], pairing: Alignment| {
-            let e = self.score(i, q, at, pairing);
-            (
-                e.0,
-                Choice {
-                    primitive: i,
-                    mirrored: e.1,
-                    roll: e.2,
-                    pairing,
-                },
-            )
+        // The hint (the previous fit's primitive, often the best again) first, so that the
+        // bounds below cut the others' scores short; ties go to the lower index whatever the
+        // order, so the order changes no result.
+        let hint = hint.min(all - 1);
+        let order = || std::iter::once(hint).chain((0..all).filter(move |&i| i != hint));
+        let scored = |i: usize, q: &[Vec3], at: &[TablePos], pairing: Alignment, bound: f64| {
+            self.score(i, q, at, pairing, bound).map(|e| {
+                (
+                    e.0,
+                    Choice {
+                        primitive: i,
+                        mirrored: e.1,
+                        roll: e.2,
+                        pairing,
+                    },
+                )
+            })
         };
         let mut best = (
             f64::INFINITY,
@@ -348,13 +359,22 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
                 pairing,
             },
         );
+        let better = |e: f64, i: usize, best: &(f64, Choice)| {
+            e < best.0 || (e == best.0 && i < best.1.primitive)
+        };
         let mut shortlist: Vec<usize> = Vec::new();
         if m > 2 * SCREEN && all > SHORTLIST_MAX {
             let idx = (0..=SCREEN).map(|j| j * (m - 1) / SCREEN);
             let (qs, ats): (Vec<Vec3>, Vec<TablePos>) = idx.map(|k| (q[k], at[k])).unzip();
-            let mut scores: Vec<(f64, usize)> = (0..all)
-                .map(|i| (score(i, &qs, &ats, pairing).0, i))
-                .collect();
+            // Screening scores above 1.5 times the best so far can never make the shortlist.
+            let mut least = f64::INFINITY;
+            let mut scores: Vec<(f64, usize)> = Vec::with_capacity(all);
+            for i in order() {
+                if let Some((e, _)) = scored(i, &qs, &ats, pairing, 1.5 * least) {
+                    least = least.min(e);
+                    scores.push((e, i));
+                }
+            }
             scores.sort_unstable_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
             let bound = 1.5 * scores[0].0;
             let keep = scores
@@ -366,34 +386,54 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
                 .count();
             shortlist.extend(scores[..keep].iter().map(|&(_, i)| i));
             for &(_, i) in &scores[..keep] {
-                let (e, ch) = score(i, q, at, pairing);
-                if e < best.0 || (e == best.0 && i < best.1.primitive) {
+                if let Some((e, ch)) = scored(i, q, at, pairing, best.0)
+                    && better(e, i, &best)
+                {
                     best = (e, ch);
                 }
             }
         } else {
-            let mut scores = Vec::with_capacity(all);
-            for i in 0..all {
-                let (e, ch) = score(i, q, at, pairing);
-                scores.push((e, i));
-                if e < best.0 {
-                    best = (e, ch);
+            // Scores above the best so far are cut short; the best `SHORTLIST_MAX` are only
+            // needed when time pairing follows, so those cut short are then scored again.
+            let mut done: Vec<(f64, usize)> = Vec::with_capacity(all);
+            let mut cut = Vec::new();
+            for i in order() {
+                match scored(i, q, at, pairing, best.0) {
+                    Some((e, ch)) => {
+                        done.push((e, i));
+                        if better(e, i, &best) {
+                            best = (e, ch);
+                        }
+                    }
+                    None => cut.push(i),
                 }
             }
-            if time_at.is_some() {
-                scores.sort_unstable_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
-                shortlist.extend(scores.iter().take(SHORTLIST_MAX).map(|&(_, i)| i));
+            if time_at.is_some() && !self.good(best.0, m, chord) {
+                let rank =
+                    |x: &(f64, usize), y: &(f64, usize)| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1));
+                done.sort_unstable_by(rank);
+                done.truncate(SHORTLIST_MAX);
+                for i in cut {
+                    let bound = if done.len() < SHORTLIST_MAX {
+                        f64::INFINITY
+                    } else {
+                        done[SHORTLIST_MAX - 1].0
+                    };
+                    if let Some((e, _)) = scored(i, q, at, pairing, bound) {
+                        let at = done.partition_point(|&(f, j)| (f, j) < (e, i));
+                        done.insert(at, (e, i));
+                        done.truncate(SHORTLIST_MAX);
+                    }
+                }
+                shortlist.extend(done.iter().map(|&(_, i)| i));
             }
         }
-        // Time pairing can only matter where arc length leaves a visible residual: skip it when
-        // the winner's RMS error (chord-frame units, `q` being scaled by the chord) is below a
-        // quarter of the brush.
-        let good = best.0 / m as f64 <= (0.25 * self.brush / chord).powi(2);
-        if let Some(tu) = time_at.filter(|_| !good) {
+        if let Some(tu) = time_at.filter(|_| !self.good(best.0, m, chord)) {
             // The best few under arc-length pairing, once more under time pairing.
             for i in shortlist {
-                let (e, ch) = score(i, q, tu, Alignment::Time);
-                if e < best.0 {
+                if let Some((e, ch)) = scored(i, q, tu, Alignment::Time, best.0)
+                    && e < best.0
+                {
                     best = (e, ch);
                 }
             }
@@ -401,33 +441,74 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
         best.1
     }
 
+    /// Whether a least squared error `sse` over `m` chord-frame samples (of a chord of length
+    /// `chord`) is good enough to skip time pairing: time pairing can only matter where arc
+    /// length leaves a visible residual, so it is skipped when the RMS error is below a quarter
+    /// of the brush.
+    fn good(&self, sse: f64, m: usize, chord: f64) -> bool {
+        sse / m as f64 <= (0.25 * self.brush / chord).powi(2)
+    }
+
     /// Least squared error of primitive `i` against chord-frame samples `q` at the table
     /// positions `at` of the alignment parameters under `pairing`, over the mirror image (2D,
     /// when allowed) or the roll about the chord (3D), with the mirror flag and roll that attain
     /// it; on the set's tables (linear interpolation between 257 points, about 1e-4 chord
     /// lengths off): it ranks the primitives, and the winner is then evaluated exactly.
-    fn score(&self, i: usize, q: &[Vec3], at: &[TablePos], pairing: Alignment) -> (f64, bool, f64) {
+    ///
+    /// `None` when the error is known to exceed `bound` before every sample is read: the least
+    /// error over the samples read so far never decreases as samples are added (each sample adds
+    /// a non-negative term for every mirror flag and roll), so the primitive cannot attain a
+    /// score within `bound`. In 2D the sums are of non-negative terms, so this holds in floating
+    /// point exactly; in 3D the test allows 1e-9 of the sums' magnitude for rounding.
+    fn score(
+        &self,
+        i: usize,
+        q: &[Vec3],
+        at: &[TablePos],
+        pairing: Alignment,
+        bound: f64,
+    ) -> Option<(f64, bool, f64)> {
+        /// Samples between two checks of the bound.
+        const CHUNK: usize = 4;
         let by_arc = pairing == Alignment::ArcLength;
         let p = self.prepared;
-        let (mut sx, mut syz, mut dot, mut cross) = (0.0, 0.0, 0.0, 0.0);
-        for (q, &at) in q.iter().zip(at) {
-            let c = p.tabulated(i, at, by_arc);
-            sx += (q.x - c.x).powi(2);
-            syz += q.y * q.y + q.z * q.z + c.y * c.y + c.z * c.z;
-            dot += q.y * c.y + q.z * c.z;
-            cross += q.z * c.y - q.y * c.z;
-        }
         if self.traj.dim() == 2 {
-            let plain = sx + syz - 2.0 * dot;
-            let mirrored = sx + syz + 2.0 * dot;
-            if self.source.allows_mirror() && mirrored < plain {
+            let mirror = self.source.allows_mirror();
+            let (mut plain, mut mirrored) = (0.0, 0.0);
+            for (qs, ats) in q.chunks(CHUNK).zip(at.chunks(CHUNK)) {
+                for (q, &at) in qs.iter().zip(ats) {
+                    let c = p.tabulated(i, at, by_arc);
+                    let dx = (q.x - c.x).powi(2);
+                    plain += dx + (q.y - c.y).powi(2);
+                    mirrored += dx + (q.y + c.y).powi(2);
+                }
+                let least = if mirror { plain.min(mirrored) } else { plain };
+                if least > bound {
+                    return None;
+                }
+            }
+            Some(if mirror && mirrored < plain {
                 (mirrored, true, 0.0)
             } else {
                 (plain, false, 0.0)
-            }
+            })
         } else {
-            // argmin over the roll phi of sum |q - R_x(phi) c|^2: phi = atan2(cross, dot).
-            (sx + syz - 2.0 * dot.hypot(cross), false, cross.atan2(dot))
+            let (mut sx, mut syz, mut dot, mut cross) = (0.0, 0.0, 0.0, 0.0);
+            for (qs, ats) in q.chunks(CHUNK).zip(at.chunks(CHUNK)) {
+                for (q, &at) in qs.iter().zip(ats) {
+                    let c = p.tabulated(i, at, by_arc);
+                    sx += (q.x - c.x).powi(2);
+                    syz += q.y * q.y + q.z * q.z + c.y * c.y + c.z * c.z;
+                    dot += q.y * c.y + q.z * c.z;
+                    cross += q.z * c.y - q.y * c.z;
+                }
+                // argmin over the roll phi of sum |q - R_x(phi) c|^2: phi = atan2(cross, dot).
+                let least = sx + syz - 2.0 * dot.hypot(cross);
+                if least - 1e-9 * (sx + syz) > bound {
+                    return None;
+                }
+            }
+            Some((sx + syz - 2.0 * dot.hypot(cross), false, cross.atan2(dot)))
         }
     }
 
@@ -666,5 +747,111 @@ mod tests {
             "{} of {asked}",
             fitter.fits_done()
         );
+    }
+
+    /// The wandering curve lifted into 3D (a helix-like climb), 120 samples.
+    fn wandering_3d() -> Trajectory {
+        let pts = wandering()
+            .points()
+            .iter()
+            .enumerate()
+            .map(|(k, p)| Vec3::new(p.x, p.y, 0.4 * (k as f64 / 15.0).sin()))
+            .collect();
+        Trajectory::new(3, pts).unwrap()
+    }
+
+    #[test]
+    fn a_bounded_score_is_the_score_or_shows_it_exceeds_the_bound() {
+        let prepared = PreparedSet::new(&Bumps).unwrap();
+        let rule = StopRule::WITHIN;
+        let (mut cut, mut total) = (0, 0);
+        for traj in [wandering(), wandering_3d()] {
+            let fitter = Fitter::new(&Bumps, &prepared, &traj, Alignment::Best, &rule, 0.3, 0.0);
+            let c = &fitter.context;
+            let mut u = Vec::new();
+            for a in (0..110).step_by(4) {
+                for b in (a + 2..120).step_by(7) {
+                    let frame = c.base_frame(a, b).unwrap();
+                    let q: Vec<Vec3> = (a..=b).map(|k| frame.to_chord(traj.point(k))).collect();
+                    for pairing in [Alignment::ArcLength, Alignment::Time] {
+                        c.align(pairing, a, b, &mut u);
+                        let at: Vec<TablePos> = u.iter().map(|&u| TablePos::of(u)).collect();
+                        for i in 0..Bumps.len() {
+                            let full = c.score(i, &q, &at, pairing, f64::INFINITY).unwrap();
+                            for factor in [0.3, 0.9, 1.0, 1.1, 3.0] {
+                                let bound = factor * full.0;
+                                total += 1;
+                                match c.score(i, &q, &at, pairing, bound) {
+                                    // Whenever it answers, the answer is the full one, bit for bit.
+                                    Some(s) => assert_eq!(s, full),
+                                    None => {
+                                        cut += 1;
+                                        assert!(
+                                            full.0 > bound,
+                                            "[{a}, {b}] {i}: cut within its bound"
+                                        );
+                                    }
+                                }
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        // Bounds below the score must cut it short in most cases to be worth having.
+        assert!(cut > total / 4, "{cut} of {total} cut short");
+    }
+
+    /// Sine bumps of nine heights, from -0.4 to 0.4: enough primitives to be screened.
+    struct Heights(Vec<String>);
+    impl Heights {
+        fn new() -> Self {
+            Heights((0..9).map(|k| format!("bump{k}")).collect())
+        }
+    }
+    impl PrimitiveSource for Heights {
+        fn name(&self) -> &str {
+            "heights"
+        }
+        fn precision(&self) -> f64 {
+            0.05
+        }
+        fn len(&self) -> usize {
+            self.0.len()
+        }
+        fn primitive_name(&self, index: usize) -> &str {
+            &self.0[index]
+        }
+        fn eval_into(&self, index: usize, s: &[f64], out: &mut [Vec3]) {
+            let h = 0.1 * index as f64 - 0.4;
+            for (o, &s) in out.iter_mut().zip(s) {
+                *o = Vec3::new(s, h * (std::f64::consts::PI * s).sin(), 0.0);
+            }
+        }
+    }
+
+    #[test]
+    fn the_primitive_scored_first_changes_no_fit() {
+        let set = Heights::new();
+        let prepared = PreparedSet::new(&set).unwrap();
+        for traj in [wandering(), wandering_3d()] {
+            for alignment in [Alignment::Best, Alignment::ArcLength, Alignment::Time] {
+                let rule = StopRule::Crossing;
+                let fitter = Fitter::new(&set, &prepared, &traj, alignment, &rule, 0.3, 0.0);
+                let mut scratch = Scratch::default();
+                // Short segments (every primitive scored in full) and long ones (screened).
+                for a in (0..110).step_by(6) {
+                    for b in (a + 2..120).step_by(11) {
+                        let fits: Vec<SegmentFit> = (0..set.len())
+                            .map(|hint| {
+                                scratch.hint = hint;
+                                fitter.context.fit(&mut scratch, a, b)
+                            })
+                            .collect();
+                        assert!(fits.iter().all(|f| *f == fits[0]), "[{a}, {b}] {alignment}");
+                    }
+                }
+            }
+        }
     }
 }

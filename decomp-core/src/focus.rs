@@ -84,6 +84,9 @@ impl FocusArea {
         } else {
             [q.x, q.y]
         };
+        if self.clearly_outside(q, margin) {
+            return false;
+        }
         let n = self.hull.len();
         if n < 3 {
             return self.hull.iter().any(|h| dist2(*h, p) <= margin * margin)

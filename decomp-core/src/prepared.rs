@@ -18,8 +18,11 @@ const COARSE: usize = 8;
 #[derive(Debug, Clone)]
 pub struct PreparedSet {
     pub(crate) dense: Vec<Vec<Vec3>>,
-    /// Per primitive: `DENSE` points at uniform fractions of its arc length.
-    by_arc: Vec<Vec<Vec3>>,
+    /// The primitives at uniform s, laid out for interpolation: for primitive i, entry
+    /// i (DENSE - 1) + j holds point j and the step to point j + 1.
+    ramp_time: Vec<[Vec3; 2]>,
+    /// The same at uniform fractions of each primitive's arc length.
+    ramp_arc: Vec<[Vec3; 2]>,
     /// Per primitive: s at `INVERSE` uniform fractions of arc length.
     inverse: Vec<Vec<f64>>,
     planar: FocusArea,
@@ -62,7 +65,7 @@ impl PreparedSet {
             })
             .collect();
         let inverse: Vec<Vec<f64>> = arc.iter().map(|a| inverse_table(a)).collect();
-        let by_arc = inverse
+        let by_arc: Vec<Vec<Vec3>> = inverse
             .iter()
             .enumerate()
             .map(|(i, inv)| {
@@ -74,13 +77,20 @@ impl PreparedSet {
                 out
             })
             .collect();
+        let ramps = |tables: &[Vec<Vec3>]| -> Vec<[Vec3; 2]> {
+            tables
+                .iter()
+                .flat_map(|t| t.windows(2).map(|w| [w[0], w[1] - w[0]]))
+                .collect()
+        };
         let all = || dense.iter().flatten().copied();
         let mirror = source.allows_mirror();
         Ok(PreparedSet {
             planar: FocusArea::new(all(), mirror, false),
             radial: FocusArea::new(all(), mirror, true),
+            ramp_time: ramps(&dense),
+            ramp_arc: ramps(&by_arc),
             dense,
-            by_arc,
             inverse,
             sagitta,
         })
@@ -97,12 +107,13 @@ impl PreparedSet {
     /// 1e-4 chord lengths for smooth primitives.
     #[inline]
     pub(crate) fn tabulated(&self, i: usize, at: TablePos, by_arc: bool) -> Vec3 {
-        let t = if by_arc {
-            &self.by_arc[i]
+        let ramps = if by_arc {
+            &self.ramp_arc
         } else {
-            &self.dense[i]
+            &self.ramp_time
         };
-        t[at.j] + (t[at.j + 1] - t[at.j]) * at.f
+        let [point, step] = ramps[i * (DENSE - 1) + at.j];
+        point + step * at.f
     }
 
     /// The parameter s at which primitive `i` has covered the fraction `u` of its arc length

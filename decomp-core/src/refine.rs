@@ -21,21 +21,43 @@ fn less(a: Key, b: Key) -> bool {
     a.0 < b.0 || (a.0 == b.0 && a.1 < b.1)
 }
 
-/// Coarse-to-fine search of the integer range [from, to] for the position of smallest key,
+/// A key no position is ranked below: what a position known not to beat the best is given.
+const BEATEN: Key = (u8::MAX, f64::INFINITY);
+
+/// The [`pair_key`] of the split of [lo, hi] at q, or [`BEATEN`] when the left segment alone
+/// shows that it cannot rank below `best`: the key of the pair is never below the left
+/// segment's own (failing count and squared error only add up; a floating-point sum of
+/// non-negative terms never decreases), so the right segment is then not fitted.
+fn split_key<S: PrimitiveSource + ?Sized>(
+    fitter: &mut Fitter<'_, S>,
+    lo: usize,
+    q: usize,
+    hi: usize,
+    best: Key,
+) -> Key {
+    let left = fitter.fit(lo, q);
+    if !less((u8::from(left.needs_work), left.sse), best) {
+        return BEATEN;
+    }
+    pair_key(&left, &fitter.fit(q, hi))
+}
+
+/// Coarse-to-fine search of the integer range [from, to] for the position of smallest key
+/// (`key(q, best)` may answer [`BEATEN`] for a position that cannot rank below `best`),
 /// starting from `best`: a grid of about 8 steps, then grids four times finer around the best
 /// so far, down to single samples (about 8 + 8 log4(range / 8) evaluations instead of `range`).
 fn descend(
     from: usize,
     to: usize,
     mut best: (Key, usize),
-    mut key: impl FnMut(usize) -> Key,
+    mut key: impl FnMut(usize, Key) -> Key,
 ) -> (Key, usize) {
     if from > to {
         return best;
     }
     let mut consider = |q: usize, best: &mut (Key, usize)| {
         if q != best.1 && q >= from && q <= to {
-            let k = key(q);
+            let k = key(q, best.0);
             if less(k, best.0) {
                 *best = (k, q);
             }
@@ -88,9 +110,9 @@ pub(crate) fn shift_points<S: PrimitiveSource + ?Sized>(
             let from = p.saturating_sub(window).max(lo + 1);
             let to = (p + window).min(hi - 1);
             let start = (pair_key(part.fit(j - 1), part.fit(j)), p);
-            let (_, q) = descend(from, to, start, |q| {
+            let (_, q) = descend(from, to, start, |q, best| {
                 tried += 2;
-                pair_key(&fitter.fit(lo, q), &fitter.fit(q, hi))
+                split_key(fitter, lo, q, hi, best)
             });
             if q != p {
                 part.shift(j, fitter.fit(lo, q), fitter.fit(q, hi));
@@ -139,9 +161,22 @@ pub(crate) fn shift_pairs<S: PrimitiveSource + ?Sized>(
                     if (q1, q2) == (p1, p2) {
                         continue;
                     }
-                    let (a, b, c) = (fitter.fit(lo, q1), fitter.fit(q1, q2), fitter.fit(q2, hi));
-                    tried += 3;
-                    let key = key3(&a, &b, &c);
+                    // Keys only add up segment by segment, so a pair whose first segments
+                    // already rank no better than the best is left there.
+                    tried += 1;
+                    let a = fitter.fit(lo, q1);
+                    if !less((u8::from(a.needs_work), a.sse), best.0) {
+                        continue;
+                    }
+                    tried += 1;
+                    let b = fitter.fit(q1, q2);
+                    let ab = pair_key(&a, &b);
+                    if !less(ab, best.0) {
+                        continue;
+                    }
+                    tried += 1;
+                    let c = fitter.fit(q2, hi);
+                    let key = (ab.0 + u8::from(c.needs_work), ab.1 + c.sse);
                     if less(key, best.0) {
                         best = (key, q1, q2);
                     }
@@ -176,9 +211,9 @@ pub(crate) fn best_split<S: PrimitiveSource + ?Sized>(
     let hint = hint.clamp(a + 1, b - 1);
     let mut tried = 2;
     let start = (pair_key(&fitter.fit(a, hint), &fitter.fit(hint, b)), hint);
-    let (_, q) = descend(a + 1, b - 1, start, |q| {
+    let (_, q) = descend(a + 1, b - 1, start, |q, best| {
         tried += 2;
-        pair_key(&fitter.fit(a, q), &fitter.fit(q, b))
+        split_key(fitter, a, q, b, best)
     });
     Some((q, tried))
 }

@@ -7,15 +7,17 @@
 //! cargo run --release -p decomp-bench --bin report > docs/benchmarks.md
 //! ```
 //!
-//! Times are medians over repeated runs on one thread (more runs for faster cases, at least 3).
+//! Times are the fastest of repeated runs on one thread (more runs for faster cases, at least 3).
 
 use std::time::{Duration, Instant};
 
 use decomp_bench::{BoxError, brush, inputs, kurbo_segments, rdp, sets};
 use decomp_core::{Decomposer, Options, Strategy};
 
-/// The median wall-clock time of `f`, repeated until about 0.3 s have passed (3 to 200 runs).
-fn median<T>(mut f: impl FnMut() -> T) -> (Duration, T) {
+/// The fastest wall-clock time of `f`, repeated until about 0.3 s have passed (3 to 200 runs):
+/// on a shared machine the other load only ever adds time, so the fastest run is the one least
+/// disturbed (a median moved by 20 % to 3x between runs of this report here).
+fn fastest<T>(mut f: impl FnMut() -> T) -> (Duration, T) {
     let mut times = Vec::new();
     let start = Instant::now();
     let mut last;
@@ -28,8 +30,7 @@ fn median<T>(mut f: impl FnMut() -> T) -> (Duration, T) {
             break;
         }
     }
-    times.sort();
-    (times[times.len() / 2], last)
+    (times.into_iter().min().unwrap_or_default(), last)
 }
 
 fn ms(d: Duration) -> String {
@@ -52,7 +53,7 @@ fn main() -> Result<(), BoxError> {
          and the largest error (in brush widths) of each set and strategy on fixed inputs, and \
          the peers on the same polylines at a tolerance of half the brush (the 51-set's \
          automatic brush of the input): geo's Ramer-Douglas-Peucker (line segments) and kurbo's \
-         `simplify_bezpath` (cubic segments; the polyline is given to it as the Catmull-Rom spline through its samples, since it passes line segments and corners through unchanged), whose largest error is their tolerance by construction (`<= 0.50`). Times are medians of repeated runs; `x RDP` is the \
+         `simplify_bezpath` (cubic segments; the polyline is given to it as the Catmull-Rom spline through its samples, since it passes line segments and corners through unchanged), whose largest error is their tolerance by construction (`<= 0.50`). Times are the fastest of repeated runs (3 to 200, about 0.3 s per case); `x RDP` is the \
          time over RDP's on the same input, in the same run.\n"
     );
     for m in &missing {
@@ -67,16 +68,16 @@ fn main() -> Result<(), BoxError> {
     println!("|---|---|---|");
     let registry = primitives_learned::Registry::new().allow_plugins(true);
     for s in &sets {
-        let (t_load, loaded) = median(|| registry.resolve(&s.source));
+        let (t_load, loaded) = fastest(|| registry.resolve(&s.source));
         let loaded = loaded?;
-        let (t_tables, _) = median(|| Decomposer::new(&loaded).map(|_| ()));
+        let (t_tables, _) = fastest(|| Decomposer::new(&loaded).map(|_| ()));
         println!("| {} | {} | {} |", s.label, ms(t_load), ms(t_tables));
     }
     println!();
     for input in inputs()? {
         let w = brush(&input)?;
         let eps = w / 2.0;
-        let (t_rdp, n_rdp) = median(|| rdp(&input.strokes, eps));
+        let (t_rdp, n_rdp) = fastest(|| rdp(&input.strokes, eps));
         println!(
             "## {} ({} samples, {} stroke{}, brush {:.4})\n",
             input.name,
@@ -94,7 +95,7 @@ fn main() -> Result<(), BoxError> {
             for strategy in Strategy::ALL {
                 let mut o = Options::default();
                 o.strategy = strategy;
-                let (t, r) = median(|| decomp_io::decompose_drawing(&d, o, &demo));
+                let (t, r) = fastest(|| decomp_io::decompose_drawing(&d, o, &demo));
                 let r = r?;
                 let segments: usize = r.iter().map(|r| r.segments.len()).sum();
                 let err = r.iter().map(|r| r.max_error / r.brush).fold(0.0, f64::max);
@@ -111,7 +112,7 @@ fn main() -> Result<(), BoxError> {
             ms(t_rdp)
         );
         for (name, optimize) in [("kurbo subdivide", false), ("kurbo optimize", true)] {
-            let (t, (cubics, lines)) = median(|| kurbo_segments(&input.strokes, eps, optimize));
+            let (t, (cubics, lines)) = fastest(|| kurbo_segments(&input.strokes, eps, optimize));
             println!(
                 "| {name} | accuracy = brush / 2 | {} | <= 0.50 | {} | {:.0} |",
                 cubics + lines,

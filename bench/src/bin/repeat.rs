@@ -1,0 +1,43 @@
+//! Runs one fixed input with one set and strategy many times, for a profiler:
+//!
+//! ```text
+//! cargo build --release -p decomp-bench --bin repeat
+//! perf record -g target/release/repeat letter-1000 minjerk-51 refined 200
+//! ```
+//!
+//! Prints the segments and the mean time per run.
+
+use std::time::Instant;
+
+use decomp_bench::{BoxError, inputs, sets};
+use decomp_core::{Decomposer, Options, Strategy};
+
+fn main() -> Result<(), BoxError> {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let [input, set, strategy, runs] = args.as_slice() else {
+        return Err("usage: repeat INPUT SET STRATEGY RUNS".into());
+    };
+    let input = inputs()?
+        .into_iter()
+        .find(|i| i.name == input)
+        .ok_or_else(|| format!("no input `{input}`"))?;
+    let (sets, _) = sets()?;
+    let set = sets
+        .iter()
+        .find(|s| &s.label == set)
+        .ok_or_else(|| format!("no set `{set}`"))?;
+    let mut o = Options::default();
+    o.strategy = strategy.parse::<Strategy>()?;
+    let runs: usize = runs.parse()?;
+    let d = Decomposer::new(&set.set)?;
+    let demo = input.demonstration();
+    let start = Instant::now();
+    let mut segments = 0;
+    for _ in 0..runs {
+        let r = decomp_io::decompose_drawing(&d, o, &demo)?;
+        segments = r.iter().map(|r| r.segments.len()).sum();
+    }
+    let each = start.elapsed().as_secs_f64() / runs.max(1) as f64;
+    println!("{segments} segments, {:.3} ms per run", each * 1e3);
+    Ok(())
+}
