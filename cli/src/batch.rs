@@ -12,7 +12,7 @@ use rayon::prelude::*;
 use crate::decompose::{csv_field, title};
 use crate::error::{CliError, CliResult, EXIT_INPUT, EXIT_RUNTIME, display};
 use crate::input::{ReadArgs, ReadOptions, read_demonstration};
-use crate::io::write_atomic;
+use crate::io::{write_atomic, write_atomic_with};
 use crate::picture::PictureArgs;
 use crate::plot::read_result;
 use crate::render::Panel;
@@ -257,10 +257,7 @@ fn process(
         style: pictures.style(),
     }];
     pictures.render(&panel[..], 1)?.write()?;
-    let json = file
-        .to_json()
-        .map_err(|e| CliError::runtime(e.to_string()))?;
-    write_atomic(out, json.as_bytes())?;
+    write_atomic_with(out, |w| file.write_json(w).map_err(std::io::Error::other))?;
     Ok(file)
 }
 

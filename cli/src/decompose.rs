@@ -6,7 +6,7 @@ use clap::{Args, ValueEnum};
 
 use crate::error::{CliError, CliResult, display};
 use crate::input::{ReadArgs, read_demonstration};
-use crate::io::{check_writable, out, outln, write_atomic};
+use crate::io::{check_writable, out, outln, write_atomic_with};
 use crate::picture::PictureArgs;
 use crate::render::Panel;
 use crate::result::{ResultFile, decomposer, solve_demonstration};
@@ -114,10 +114,10 @@ pub fn run(args: &DecomposeArgs) -> CliResult {
     let set = args.solve.set()?;
     let results = solve_demonstration(&decomposer(&set)?, args.solve.options()?, &demo)?;
     let file = ResultFile::new(&demo, &results);
-    // Render everything before writing anything, so an error leaves no file behind.
-    let json = file
-        .to_json()
-        .map_err(|e| CliError::runtime(e.to_string()))?;
+    // Render the pictures before writing anything, so an error leaves no file behind; the JSON
+    // is streamed to its file (through a temporary one) or to standard output, never held
+    // whole (10^6 samples make about 100 MB of it).
+    let write_json = |w: &mut dyn std::io::Write| file.write_json(w).map_err(std::io::Error::other);
     let pictures = args.picture.render(
         &[Panel {
             title: title(&demo.label, file.strokes()),
@@ -156,11 +156,11 @@ pub fn run(args: &DecomposeArgs) -> CliResult {
     match args.format {
         OutputFormat::Text if file_to_stdout => eprint!("{text}"),
         OutputFormat::Text => out!("{text}"),
-        OutputFormat::Json => out!("{json}"),
+        OutputFormat::Json => write_atomic_with(std::path::Path::new("-"), write_json)?,
         OutputFormat::Csv => out!("{}", segments_csv(&file)),
     }
     if let Some(path) = &args.json {
-        write_atomic(path, json.as_bytes())?;
+        write_atomic_with(path, write_json)?;
     }
     for path in pictures.write()? {
         if args.format == OutputFormat::Text && !file_to_stdout {

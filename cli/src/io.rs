@@ -47,6 +47,26 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> CliResult {
         stdout_bytes(bytes);
         return Ok(());
     }
+    write_atomic_with(path, |w| w.write_all(bytes))
+}
+
+/// Like [`write_atomic`], with the contents written by `write` into a buffered writer (so that
+/// large output is never held in memory whole); `-` writes to standard output as it goes. A
+/// failure of `write` or of the disk removes the temporary file.
+pub fn write_atomic_with(
+    path: &Path,
+    write: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
+) -> CliResult {
+    let failed =
+        |e: std::io::Error| CliError::runtime(format!("{}: cannot write: {e}", display(path)));
+    if path == Path::new("-") {
+        let mut out = std::io::BufWriter::new(std::io::stdout().lock());
+        let result = write(&mut out).and_then(|_| out.flush());
+        return match result {
+            Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => std::process::exit(0),
+            other => other.map_err(failed),
+        };
+    }
     let name = path
         .file_name()
         .ok_or_else(|| CliError::input(format!("{}: not a file name", display(path))))?;
@@ -54,13 +74,16 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> CliResult {
     tmp_name.push(name);
     tmp_name.push(format!(".tmp-{}", std::process::id()));
     let tmp: PathBuf = path.with_file_name(tmp_name);
-    let result = std::fs::write(&tmp, bytes).and_then(|_| std::fs::rename(&tmp, path));
+    let result = std::fs::File::create(&tmp)
+        .and_then(|file| {
+            let mut w = std::io::BufWriter::new(file);
+            write(&mut w)?;
+            w.flush()
+        })
+        .and_then(|_| std::fs::rename(&tmp, path));
     if let Err(e) = result {
         let _ = std::fs::remove_file(&tmp);
-        return Err(CliError::runtime(format!(
-            "{}: cannot write: {e}",
-            display(path)
-        )));
+        return Err(failed(e));
     }
     Ok(())
 }

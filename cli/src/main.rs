@@ -20,6 +20,7 @@ mod result;
 mod sets;
 mod solve_args;
 mod summary;
+mod table_chart;
 
 use std::process::ExitCode;
 
@@ -74,6 +75,8 @@ enum Command {
     Eval(eval::EvalArgs),
     /// Learns a primitive repertoire from a corpus: fine decomposition, clustering, refinement.
     Learn(learn::LearnArgs),
+    /// Draws two columns of a CSV table as a line chart (SVG), a line per series.
+    Chart(table_chart::ChartArgs),
     /// Dynamic Movement Primitives: learns DMP sets from demonstrations.
     #[command(subcommand)]
     Dmp(dmp::DmpCommand),
@@ -147,6 +150,7 @@ fn run(cli: Cli) -> CliResult {
         Command::Decompose(args) => decompose::run(&args),
         Command::Batch(args) => batch::run(&args),
         Command::Plot(args) => plot::run(&args),
+        Command::Chart(args) => table_chart::run(&args),
         Command::Animate(args) => animate::run(&args),
         Command::Sets(SetsCommand::Show { set, picture }) => {
             let s = sets::resolve(&set)?;

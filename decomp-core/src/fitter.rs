@@ -189,7 +189,7 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
         let i = choice.primitive;
         s.clear();
         match choice.pairing {
-            Alignment::ArcLength => s.extend(u.iter().map(|&u| self.prepared.param_at_arc(i, u))),
+            Alignment::ArcLength => self.prepared.params_at_arc(i, u, s),
             _ => s.extend_from_slice(u),
         }
         c.resize(s.len(), Vec3::zeros());

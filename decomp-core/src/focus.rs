@@ -162,8 +162,50 @@ fn seg_dist2(a: [f64; 2], b: [f64; 2], p: [f64; 2]) -> f64 {
     dist2([a[0] + t * d[0], a[1] + t * d[1]], p)
 }
 
+/// The points that can be vertices of the convex hull of `pts`: all but those strictly inside
+/// the polygon of the extreme points in eight directions (x, x + y, y, y - x and their
+/// opposites), which are strictly inside the hull (the Akl-Toussaint heuristic). Of the tens of
+/// thousands of tabulated points of a set, few remain to be sorted.
+fn outside_octagon(mut pts: Vec<[f64; 2]>) -> Vec<[f64; 2]> {
+    // Counter-clockwise directions; the extreme point of each maximises d . p.
+    const DIRECTIONS: [[f64; 2]; 8] = [
+        [1.0, 0.0],
+        [1.0, 1.0],
+        [0.0, 1.0],
+        [-1.0, 1.0],
+        [-1.0, 0.0],
+        [-1.0, -1.0],
+        [0.0, -1.0],
+        [1.0, -1.0],
+    ];
+    let Some(&first) = pts.first() else {
+        return pts;
+    };
+    let mut extreme = [first; 8];
+    for p in &pts {
+        for (e, d) in extreme.iter_mut().zip(DIRECTIONS) {
+            if d[0] * p[0] + d[1] * p[1] > d[0] * e[0] + d[1] * e[1] {
+                *e = *p;
+            }
+        }
+    }
+    let mut polygon: Vec<[f64; 2]> = Vec::with_capacity(8);
+    for e in extreme {
+        if polygon.last() != Some(&e) && polygon.first() != Some(&e) {
+            polygon.push(e);
+        }
+    }
+    if polygon.len() < 3 {
+        return pts;
+    }
+    let k = polygon.len();
+    pts.retain(|&p| (0..k).any(|i| cross(polygon[i], polygon[(i + 1) % k], p) <= 0.0));
+    pts
+}
+
 /// Andrew's monotone chain; counter-clockwise, without collinear points.
-fn convex_hull(mut pts: Vec<[f64; 2]>) -> Vec<[f64; 2]> {
+fn convex_hull(pts: Vec<[f64; 2]>) -> Vec<[f64; 2]> {
+    let mut pts = outside_octagon(pts);
     pts.sort_unstable_by(|a, b| a[0].total_cmp(&b[0]).then(a[1].total_cmp(&b[1])));
     pts.dedup();
     if pts.len() < 3 {

@@ -10,6 +10,16 @@ use crate::{PrimitiveSource, Termination};
 /// Candidate decomposition points the dynamic programme considers, at most.
 pub(crate) const CANDIDATES: usize = 120;
 
+/// Beyond this many candidates, a segment spans at most `WINDOW` of them.
+const ALL_PAIRS: usize = 2 * CANDIDATES + 2;
+
+/// Candidates a segment may span, at most, when there are more than `ALL_PAIRS` (long input with
+/// many features, where the refined points join the grid): bounds the programme to O(candidates
+/// x WINDOW) segment fits instead of O(candidates^2) - on 10^6 samples with 9 000 refined points
+/// every pair took over 7 GB and did not finish in 11 minutes. A segment over more than 32
+/// candidates is then left out, as the refined strategy's merge joins at most 16 segments.
+const WINDOW: usize = 32;
+
 /// Lexicographic cost of a partial decomposition: (segments, largest max error).
 type Cost = (usize, f64);
 
@@ -26,7 +36,7 @@ fn better(a: Cost, b: Cost) -> bool {
 ///             (cost(c_i).segments + 1, max(cost(c_i).max_error, max_error[c_i, c_j])),
 ///
 /// lexicographically, from cost(0) = (0, 0): the fewest segments, and among those the smallest
-/// maximum error. A segment of two samples (a straight line through both) is always accepted,
+/// maximum error (over at most `WINDOW` candidates per segment beyond `ALL_PAIRS` candidates). A segment of two samples (a straight line through both) is always accepted,
 /// so a solution exists. With stride > 1 the refined strategy's decomposition points are
 /// candidates too (when all its segments pass), so the result never has more segments than
 /// the refined one; each decomposition point of the solution is then moved within +-stride
@@ -58,6 +68,7 @@ impl Search for Optimum {
             }
         }
         let k = cand.len();
+        let window = if k > ALL_PAIRS { WINDOW } else { k };
         let mut cost: Vec<Cost> = vec![(usize::MAX, f64::INFINITY); k];
         let mut prev = vec![0usize; k];
         cost[0] = (0, 0.0);
@@ -73,7 +84,7 @@ impl Search for Optimum {
                 break;
             }
             iterations += 1;
-            for j in i + 1..k {
+            for j in i + 1..k.min(i + window + 1) {
                 let accepted = if cand[j] == cand[i] + 1 {
                     Some(fitter.fit(cand[i], cand[j]))
                 } else {

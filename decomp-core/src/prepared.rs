@@ -1,5 +1,7 @@
 //! Tables computed once per primitive set: dense samples, arc-length parametrisation, area of focus.
 
+use std::sync::OnceLock;
+
 use crate::{FocusArea, PrimitiveSource, Result, Vec3};
 
 /// Number of uniform parameters at which each primitive is tabulated.
@@ -23,10 +25,17 @@ pub struct PreparedSet {
     ramp_time: Vec<[Vec3; 2]>,
     /// The same at uniform fractions of each primitive's arc length.
     ramp_arc: Vec<[Vec3; 2]>,
-    /// Per primitive: s at `INVERSE` uniform fractions of arc length.
-    inverse: Vec<Vec<f64>>,
-    planar: FocusArea,
-    radial: FocusArea,
+    /// Per primitive: the normalised cumulative arc length at the `DENSE` uniform parameters.
+    arc: Vec<Vec<f64>>,
+    /// Per primitive: s at `INVERSE` uniform fractions of arc length, computed when the
+    /// primitive is first evaluated by arc length (most of a large set never wins a fit of a
+    /// short input).
+    inverse: Vec<OnceLock<Vec<f64>>>,
+    /// The area of focus in the plane and about the chord, each computed when first asked for
+    /// (a 2D input never needs the second).
+    planar: OnceLock<FocusArea>,
+    radial: OnceLock<FocusArea>,
+    mirror: bool,
     /// Per primitive: the largest distance of a dense point from the coarse polyline.
     sagitta: Vec<f64>,
 }
@@ -64,13 +73,14 @@ impl PreparedSet {
                     * (1.0 + 1e-9)
             })
             .collect();
-        let inverse: Vec<Vec<f64>> = arc.iter().map(|a| inverse_table(a)).collect();
-        let by_arc: Vec<Vec<Vec3>> = inverse
+        let by_arc: Vec<Vec<Vec3>> = arc
             .iter()
             .enumerate()
-            .map(|(i, inv)| {
+            .map(|(i, arc)| {
+                // The entries of the inverse table at every (INVERSE - 1) / (DENSE - 1)-th
+                // fraction, computed alone (the same values, `inverse_table`'s test).
                 let s: Vec<f64> = (0..DENSE)
-                    .map(|k| inv[k * (INVERSE - 1) / (DENSE - 1)])
+                    .map(|k| invert(arc, inverse_fraction(k * (INVERSE - 1) / (DENSE - 1))))
                     .collect();
                 let mut out = vec![Vec3::zeros(); DENSE];
                 source.eval_into(i, &s, &mut out);
@@ -83,22 +93,26 @@ impl PreparedSet {
                 .flat_map(|t| t.windows(2).map(|w| [w[0], w[1] - w[0]]))
                 .collect()
         };
-        let all = || dense.iter().flatten().copied();
-        let mirror = source.allows_mirror();
         Ok(PreparedSet {
-            planar: FocusArea::new(all(), mirror, false),
-            radial: FocusArea::new(all(), mirror, true),
+            planar: OnceLock::new(),
+            radial: OnceLock::new(),
+            mirror: source.allows_mirror(),
             ramp_time: ramps(&dense),
             ramp_arc: ramps(&by_arc),
             dense,
-            inverse,
+            inverse: arc.iter().map(|_| OnceLock::new()).collect(),
+            arc,
             sagitta,
         })
     }
 
     /// The area of focus for trajectories of dimension `dim`.
     pub fn focus(&self, dim: usize) -> &FocusArea {
-        if dim == 3 { &self.radial } else { &self.planar }
+        let radial = dim == 3;
+        let area = if radial { &self.radial } else { &self.planar };
+        area.get_or_init(|| {
+            FocusArea::new(self.dense.iter().flatten().copied(), self.mirror, radial)
+        })
     }
 
     /// Primitive `i` at the table position `at` (see [`TablePos`]): `at` is taken from s
@@ -118,9 +132,20 @@ impl PreparedSet {
 
     /// The parameter s at which primitive `i` has covered the fraction `u` of its arc length
     /// (linear interpolation in a table of `INVERSE` uniform fractions).
-    #[inline]
+    #[cfg(test)]
     pub fn param_at_arc(&self, i: usize, u: f64) -> f64 {
-        lerp(&self.inverse[i], u)
+        lerp(self.inverse(i), u)
+    }
+
+    /// [`param_at_arc`](Self::param_at_arc) at each of `u`, appended to `out`.
+    pub(crate) fn params_at_arc(&self, i: usize, u: &[f64], out: &mut Vec<f64>) {
+        let table = self.inverse(i);
+        out.extend(u.iter().map(|&u| lerp(table, u)));
+    }
+
+    /// Primitive `i`'s inverse arc-length table, computed on first use.
+    fn inverse(&self, i: usize) -> &[f64] {
+        self.inverse[i].get_or_init(|| inverse_table(&self.arc[i]))
     }
 
     /// Nearest point of primitive `i`'s dense polyline to the chord-frame point `q`: returns the
@@ -172,7 +197,7 @@ fn inverse_table(arc: &[f64]) -> Vec<f64> {
     let mut j = 0;
     (0..INVERSE)
         .map(|k| {
-            let u = k as f64 / (INVERSE - 1) as f64;
+            let u = inverse_fraction(k);
             while j < arc.len() && arc[j] < u {
                 j += 1;
             }
@@ -181,9 +206,13 @@ fn inverse_table(arc: &[f64]) -> Vec<f64> {
         .collect()
 }
 
+/// The fraction of arc length of the inverse table's entry `k`.
+fn inverse_fraction(k: usize) -> f64 {
+    k as f64 / (INVERSE - 1) as f64
+}
+
 /// The parameter at which the normalised cumulative arc length `arc` (at `DENSE` uniform
 /// parameters) reaches `u`, by linear interpolation.
-#[cfg(test)]
 fn invert(arc: &[f64], u: f64) -> f64 {
     interpolate(arc, arc.partition_point(|&v| v < u), u)
 }
@@ -350,7 +379,8 @@ mod tests {
             .collect();
         let table = inverse_table(&arc);
         for (k, &v) in table.iter().enumerate() {
-            let u = k as f64 / (INVERSE - 1) as f64;
+            // INVERSE - 1 is a power of two, so this product is the exact quotient.
+            let u = k as f64 * (1.0 / (INVERSE - 1) as f64);
             assert_eq!(v.to_bits(), invert(&arc, u).to_bits(), "u = {u}");
         }
     }

@@ -53,13 +53,26 @@ impl ResultFile {
 
     /// Pretty JSON with a final newline.
     pub fn to_json(&self) -> Result<String> {
-        serde_json::to_string_pretty(self)
-            .map(|s| s + "\n")
-            .map_err(|e| Error::Json {
-                line: 0,
-                column: 0,
-                message: e.to_string(),
-            })
+        let mut out = Vec::new();
+        self.write_json(&mut out)?;
+        String::from_utf8(out).map_err(|e| Error::Json {
+            line: 0,
+            column: 0,
+            message: e.to_string(),
+        })
+    }
+
+    /// Writes the result as [`to_json`](Self::to_json) does, straight to `w` (buffer it:
+    /// the JSON is written a number at a time), without holding the text in memory: a
+    /// decomposition of 10^6 samples is about 100 MB of JSON.
+    pub fn write_json(&self, mut w: impl std::io::Write) -> Result<()> {
+        let failed = |message: String| Error::Json {
+            line: 0,
+            column: 0,
+            message,
+        };
+        serde_json::to_writer_pretty(&mut w, self).map_err(|e| failed(e.to_string()))?;
+        w.write_all(b"\n").map_err(|e| failed(e.to_string()))
     }
 
     /// Reads a result file and checks that it can be drawn: every stroke has as many

@@ -56,6 +56,10 @@ fn main() -> Result<(), BoxError> {
          `simplify_bezpath` (cubic segments; the polyline is given to it as the Catmull-Rom spline through its samples, since it passes line segments and corners through unchanged), whose largest error is their tolerance by construction (`<= 0.50`). Times are the fastest of repeated runs (3 to 200, about 0.3 s per case); `x RDP` is the \
          time over RDP's on the same input, in the same run.\n"
     );
+    println!(
+        "Time and memory against the number of samples (10^3 to 10^6): `docs/scaling.md`, \
+         written by `target/release/scaling` (see there).\n"
+    );
     for m in &missing {
         println!("Not measured: {m}\n");
     }

@@ -12,8 +12,44 @@ use decomp_core::{PrimitiveSource, Vec3};
 /// Circular arcs of the given heights, and the straight line first.
 #[derive(Debug, Clone)]
 pub struct Arcs {
-    heights: Vec<f64>,
+    /// Per primitive: its arc, `None` for the straight line.
+    arcs: Vec<Option<Arc>>,
     names: Vec<String>,
+}
+
+/// A circular arc from (0, 0) to (1, 0) through (0.5, h): centre (0.5, c), radius r, travelled
+/// at uniform speed from the angle `start` through `sweep` radians.
+#[derive(Debug, Clone, Copy)]
+struct Arc {
+    r: f64,
+    c: f64,
+    start: f64,
+    sweep: f64,
+}
+
+impl Arc {
+    /// The arc of height `h` (non-zero, |h| < 0.5).
+    fn new(h: f64) -> Self {
+        let r = (0.25 + h * h) / (2.0 * h.abs());
+        let c = h.signum() * (h.abs() - r);
+        let start = (0.0 - c).atan2(-0.5);
+        let end = (0.0 - c).atan2(0.5);
+        let mut sweep = end - start;
+        // The arc passes through (0.5, h): sweep the way that does.
+        if h > 0.0 && sweep > 0.0 {
+            sweep -= std::f64::consts::TAU;
+        }
+        if h < 0.0 && sweep < 0.0 {
+            sweep += std::f64::consts::TAU;
+        }
+        Arc { r, c, start, sweep }
+    }
+
+    /// The point at s in [0, 1].
+    fn point(&self, s: f64) -> Vec3 {
+        let a = self.start + self.sweep * s;
+        Vec3::new(0.5 + self.r * a.cos(), self.c + self.r * a.sin(), 0.0)
+    }
 }
 
 impl Arcs {
@@ -29,34 +65,9 @@ impl Arcs {
         }
         let mut names = vec!["straight".to_string()];
         names.extend(heights.iter().map(|h| format!("arc{h:+.2}")));
-        let mut all = vec![0.0];
-        all.extend(heights);
-        Ok(Arcs {
-            heights: all,
-            names,
-        })
-    }
-
-    /// The point of arc `h` at s, travelled at uniform speed along the arc.
-    fn point(h: f64, s: f64) -> Vec3 {
-        if h == 0.0 {
-            return Vec3::new(s, 0.0, 0.0);
-        }
-        // Circle through (0, 0), (1, 0) and (0.5, h): centre (0.5, c), radius r.
-        let r = (0.25 + h * h) / (2.0 * h.abs());
-        let c = h.signum() * (h.abs() - r);
-        let start = (0.0 - c).atan2(-0.5);
-        let end = (0.0 - c).atan2(0.5);
-        let mut sweep = end - start;
-        // The arc passes through (0.5, h): sweep the way that does.
-        if h > 0.0 && sweep > 0.0 {
-            sweep -= std::f64::consts::TAU;
-        }
-        if h < 0.0 && sweep < 0.0 {
-            sweep += std::f64::consts::TAU;
-        }
-        let a = start + sweep * s;
-        Vec3::new(0.5 + r * a.cos(), c + r * a.sin(), 0.0)
+        let mut arcs = vec![None];
+        arcs.extend(heights.into_iter().map(|h| Some(Arc::new(h))));
+        Ok(Arcs { arcs, names })
     }
 }
 
@@ -68,20 +79,23 @@ impl PrimitiveSource for Arcs {
         0.025
     }
     fn len(&self) -> usize {
-        self.heights.len()
+        self.arcs.len()
     }
     fn primitive_name(&self, index: usize) -> &str {
         &self.names[index]
     }
     fn eval_into(&self, index: usize, s: &[f64], out: &mut [Vec3]) {
-        let h = self.heights[index];
+        let arc = self.arcs[index];
         for (o, &s) in out.iter_mut().zip(s) {
             *o = if s <= 0.0 {
                 Vec3::zeros()
             } else if s >= 1.0 {
                 Vec3::x()
             } else {
-                Self::point(h, s)
+                match &arc {
+                    Some(arc) => arc.point(s),
+                    None => Vec3::new(s, 0.0, 0.0),
+                }
             };
         }
     }
