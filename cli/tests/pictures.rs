@@ -145,7 +145,10 @@ fn chart_draws_a_line_per_series_and_names_what_is_wrong() {
     let text = std::fs::read_to_string(&svg).unwrap();
     // A line per series and its key in the legend (the axes are thinner), both names there.
     assert_eq!(text.matches("stroke-width=\"2\"").count(), 2 + 2, "{text}");
-    assert!(text.contains("\na, one\n") && text.contains("\nb\n"), "{text}");
+    assert!(
+        text.contains("\na, one\n") && text.contains("\nb\n"),
+        "{text}"
+    );
     // A missing column lists the columns there are; a cell that is not a number names its line.
     let o = decomp(&["chart", t, "--x", "samples", "--y", "time", "--svg", s]);
     assert_eq!(o.status.code(), Some(2));
@@ -153,5 +156,9 @@ fn chart_draws_a_line_per_series_and_names_what_is_wrong() {
     std::fs::write(&table, "x,y\n1,2\n2,two\n").unwrap();
     let o = decomp(&["chart", t, "--x", "x", "--y", "y", "--svg", s]);
     assert_eq!(o.status.code(), Some(2));
-    assert!(stderr(&o).contains("line 3: `y` is `two`, not a number"), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("line 3: `y` is `two`, not a number"),
+        "{}",
+        stderr(&o)
+    );
 }
