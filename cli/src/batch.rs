@@ -136,8 +136,25 @@ pub fn expand(inputs: &[String], skip: Option<&Path>) -> CliResult<Vec<PathBuf>>
     }
     let mut seen = std::collections::HashSet::new();
     out.retain(|p| seen.insert(p.clone()));
+    // Results and summaries of an earlier `batch --out` into the same folder are not inputs.
+    let mut own = 0;
+    out.retain(|p| match decomp_io::decomp_output_file(p) {
+        Some(kind) => {
+            eprintln!("skipped {}: {kind}, not a demonstration", display(p));
+            own += 1;
+            false
+        }
+        None => true,
+    });
     if out.is_empty() {
-        return Err(CliError::input("no input files found (.csv or .json)"));
+        let note = if own > 0 {
+            format!(" ({own} files skipped as decomp's own output)")
+        } else {
+            String::new()
+        };
+        return Err(CliError::input(format!(
+            "no input files found (.csv or .json){note}"
+        )));
     }
     Ok(out)
 }
@@ -327,8 +344,9 @@ pub fn run(args: &BatchArgs) -> CliResult {
     if let Some(b) = &bar {
         b.finish_and_clear();
     }
-    let mut table = String::from(
-        "file,status,strokes,samples,segments,max_error,max_error_per_brush,rmse,brush,error\n",
+    let mut table = format!(
+        "{},max_error,max_error_per_brush,rmse,brush,error\n",
+        decomp_io::SUMMARY_HEADER
     );
     for r in &rows {
         table += &r.csv();

@@ -7,7 +7,7 @@ use decomp_core::{Options, PrimitiveSource, Strategy};
 use decomp_eval::{Dataset, Report, SyntheticSpec, evaluate};
 
 use crate::chart::{SizePoint, sizes_svg};
-use crate::error::{CliError, CliResult};
+use crate::error::{CliError, CliResult, display};
 use crate::io::{check_writable, out, write_atomic};
 use crate::sets::{BoxedSet, resolve};
 use crate::solve_args::{TuneArgs, strategy_values};
@@ -130,7 +130,11 @@ pub fn load(spec: &str) -> CliResult<Dataset> {
         };
         return Dataset::synthetic(&set, &s, n, seed).map_err(|e| CliError::input(e.to_string()));
     }
-    Dataset::load(Path::new(spec)).map_err(|e| CliError::input(e.to_string()))
+    let data = Dataset::load(Path::new(spec)).map_err(|e| CliError::input(e.to_string()))?;
+    for s in &data.skipped {
+        eprintln!("skipped {}: {}, not a demonstration", s.file, s.reason);
+    }
+    Ok(data)
 }
 
 /// Runs `decomp eval`.
@@ -156,14 +160,28 @@ pub fn run(args: &EvalArgs) -> CliResult {
     let refs: Vec<&(dyn PrimitiveSource + Send + Sync)> = sets.iter().map(|s| s.as_ref()).collect();
     let base: Options = args.tune.options()?;
     let mut rows = Vec::new();
+    let mut unreadable = Vec::new();
     for spec in &args.datasets {
         let data = args.split.part(load(spec)?, false)?;
         let report = evaluate(&data, &refs, strategies, &base)
             .map_err(|e| CliError::input(format!("{spec}: {e}")))?;
         rows.extend(report.rows);
+        let folder = Path::new(spec);
+        unreadable.extend(
+            data.unreadable
+                .iter()
+                .map(|u| format!("{}: {}", display(&folder.join(&u.file)), u.reason)),
+        );
     }
     let report = Report { rows };
-    let table = report.markdown();
+    let mut table = report.markdown();
+    if !unreadable.is_empty() {
+        // Listed under the table, and counted in its `failed` column.
+        table += &format!("\nNot read ({}):\n\n", unreadable.len());
+        for u in &unreadable {
+            table += &format!("- {u}\n");
+        }
+    }
     out!("{table}");
     if let Some(path) = &args.markdown {
         write_atomic(path, table.as_bytes())?;
@@ -200,6 +218,12 @@ pub fn run(args: &EvalArgs) -> CliResult {
         let json =
             serde_json::to_string_pretty(&report).map_err(|e| CliError::runtime(e.to_string()))?;
         write_atomic(path, (json + "\n").as_bytes())?;
+    }
+    if !unreadable.is_empty() {
+        return Err(CliError::input(format!(
+            "{} input files could not be read (listed under the table)",
+            unreadable.len()
+        )));
     }
     Ok(())
 }

@@ -71,6 +71,15 @@ pub fn run(args: &LearnArgs) -> CliResult {
     let mut corpus = vec![];
     for spec in &args.data {
         let data = args.split.part(load(spec)?, true)?;
+        // A set learned without some of its corpus would differ silently: refuse instead.
+        if let Some(u) = data.unreadable.first() {
+            return Err(CliError::input(format!(
+                "{}: {} (and {} more unreadable); a corpus is learned from whole",
+                crate::error::display(&std::path::Path::new(spec).join(&u.file)),
+                u.reason,
+                data.unreadable.len() - 1
+            )));
+        }
         corpus.extend(data.items.into_iter().map(|i| i.trajectory));
     }
     let name = args

@@ -179,3 +179,75 @@ fn batch_draws_each_result_when_asked() {
         assert_eq!(common::inspect_png(&png).0, (200, 150));
     }
 }
+
+#[test]
+fn a_later_batch_skips_the_results_and_summary_an_earlier_one_left_in_its_input() {
+    let dir = scratch("own-output");
+    let input = dir.join("in");
+    copy_fixtures(&input, &["uci/a_01.csv", "uci/b_01.csv"]);
+    let (i, earlier) = (input.to_str().unwrap(), input.join("results"));
+    let o = decomp(&["batch", i, "--out", earlier.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    // Another output folder: the earlier results are found in the input but not read as inputs.
+    let other = dir.join("other");
+    let o = decomp(&["batch", i, "--out", other.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let e = stderr(&o);
+    assert!(
+        e.contains("a_01.json: a decomp result, not a demonstration"),
+        "{e}"
+    );
+    assert!(e.contains("summary.csv: a decomp batch summary"), "{e}");
+    assert!(e.contains("2 of 2 inputs decomposed"), "{e}");
+    // Only decomp's own output: nothing to do, and the message says why.
+    let o = decomp(&[
+        "batch",
+        earlier.to_str().unwrap(),
+        "--out",
+        dir.join("x").to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("3 files skipped as decomp's own output"),
+        "{}",
+        stderr(&o)
+    );
+}
+
+#[test]
+fn eval_goes_on_past_an_unreadable_file_and_lists_it_under_the_table() {
+    let dir = scratch("eval-bad");
+    let input = dir.join("in");
+    copy_fixtures(&input, &["uci/a_01.csv", "uci/b_01.csv"]);
+    std::fs::write(input.join("c_bad.csv"), "x,y\n0,0\n1,oops\n").unwrap();
+    // A batch summary in the folder is decomp's, not a trajectory: skipped, not failed.
+    std::fs::write(
+        input.join("summary.csv"),
+        "file,status,strokes,samples,segments\n",
+    )
+    .unwrap();
+    let json = dir.join("r.json");
+    let o = decomp(&[
+        "eval",
+        input.to_str().unwrap(),
+        "--sets",
+        "minjerk-7",
+        "--strategies",
+        "paper",
+        "--json",
+        json.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    let out = common::stdout(&o);
+    assert!(out.contains("Not read (1):"), "{out}");
+    assert!(
+        out.contains("c_bad.csv: line 3, column 2 (y): `oops` is not a number"),
+        "{out}"
+    );
+    assert!(stderr(&o).contains("skipped summary.csv: a decomp batch summary"));
+    // The report is written whole, the bad file counted as failed.
+    let report: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    assert_eq!(report["rows"][0]["trajectories"], 3);
+    assert_eq!(report["rows"][0]["failures"], 1);
+}

@@ -31,6 +31,19 @@ pub struct Dataset {
     pub name: String,
     /// The items, in a fixed order.
     pub items: Vec<Item>,
+    /// Files of the folder that could not be read, and why (a report counts them as failed).
+    pub unreadable: Vec<NotRead>,
+    /// Files of the folder left out because they are decomp's own output (a batch summary).
+    pub skipped: Vec<NotRead>,
+}
+
+/// A file of a dataset folder that was not read, and why.
+#[derive(Debug, Clone, PartialEq)]
+pub struct NotRead {
+    /// The file's name.
+    pub file: String,
+    /// Why it was not read.
+    pub reason: String,
 }
 
 /// The truth file that `decomp generate` writes next to the CSV files.
@@ -80,7 +93,7 @@ impl Dataset {
     ///
     /// ```
     /// use decomp_eval::Dataset;
-    /// let none = Dataset { name: "none".into(), items: vec![] };
+    /// let none = Dataset { name: "none".into(), items: vec![], unreadable: vec![], skipped: vec![] };
     /// let (train, test) = none.split(0.5, 1);
     /// assert!(train.items.is_empty() && test.items.is_empty());
     /// ```
@@ -102,6 +115,8 @@ impl Dataset {
                 100.0 * idx.len() as f64 / n.max(1) as f64
             ),
             items: idx.iter().map(|&i| self.items[i].clone()).collect(),
+            unreadable: self.unreadable.clone(),
+            skipped: self.skipped.clone(),
         };
         (part(&train, "train"), part(&test, "test"))
     }
@@ -134,12 +149,15 @@ impl Dataset {
                 }
             ),
             items,
+            unreadable: Vec::new(),
+            skipped: Vec::new(),
         })
     }
 
     /// Every `*.csv` file of `dir` (sorted by name), with `truth.json` and `_index.csv` when
     /// present; without either, files all named `LABEL_...` (`A_demo01.csv`) are labelled by that
-    /// prefix. Any unreadable file is an error naming it.
+    /// prefix. A file that cannot be read as a trajectory is listed in `unreadable` with the
+    /// reason (a batch summary in `skipped`); a folder without one readable file is an error.
     pub fn load(dir: &Path) -> Result<Self> {
         let mut files: Vec<PathBuf> = std::fs::read_dir(dir)
             .map_err(|e| io_err(dir, e))?
@@ -163,13 +181,37 @@ impl Dataset {
         };
         let labels = read_labels(&dir.join(INDEX_FILE))?;
         let mut items = Vec::with_capacity(files.len());
+        let (mut unreadable, mut skipped) = (Vec::new(), Vec::new());
         for path in files {
             let name = path
                 .file_name()
                 .map(|n| n.to_string_lossy().into_owned())
                 .unwrap_or_default();
-            let text = std::fs::read_to_string(&path).map_err(|e| io_err(&path, e))?;
-            let trajectory = decomp_io::read_trajectory(&text).map_err(|e| io_err(&path, e))?;
+            let read =
+                decomp_io::read_text(&path).and_then(|text| {
+                    match decomp_io::decomp_output(&text) {
+                        Some(kind) => Ok(Err(kind)),
+                        None => decomp_io::read_trajectory(&text).map(Ok),
+                    }
+                });
+            let trajectory = match read {
+                Ok(Ok(t)) => t,
+                Ok(Err(kind)) => {
+                    skipped.push(NotRead {
+                        file: name,
+                        reason: kind.to_string(),
+                    });
+                    continue;
+                }
+                Err(e) => {
+                    let reason = match e {
+                        decomp_io::Error::Io { message, .. } => message,
+                        other => other.to_string(),
+                    };
+                    unreadable.push(NotRead { file: name, reason });
+                    continue;
+                }
+            };
             let entry = truth
                 .as_ref()
                 .and_then(|t| t.trajectories.iter().find(|e| e.file == name));
@@ -192,7 +234,22 @@ impl Dataset {
             });
         }
         if items.is_empty() {
-            return Err(io_err(dir, "no .csv files"));
+            return Err(io_err(
+                dir,
+                match unreadable.first() {
+                    Some(u) => format!(
+                        "no readable .csv file ({} unreadable; {}: {})",
+                        unreadable.len(),
+                        u.file,
+                        u.reason
+                    ),
+                    None if !skipped.is_empty() => format!(
+                        "no .csv files but decomp's own output ({}: {})",
+                        skipped[0].file, skipped[0].reason
+                    ),
+                    None => "no .csv files".into(),
+                },
+            ));
         }
         // Without an index, files named LABEL_REST.csv (pbdlib's `A_demo01.csv`) carry their
         // label in the name, when every file is named so.
@@ -215,6 +272,8 @@ impl Dataset {
         Ok(Dataset {
             name: dir.display().to_string(),
             items,
+            unreadable,
+            skipped,
         })
     }
 }

@@ -10,7 +10,7 @@ mod metrics;
 mod retention;
 mod synthetic;
 
-pub use dataset::{Dataset, INDEX_FILE, Item, TRUTH_FILE, TruthEntry, TruthFile};
+pub use dataset::{Dataset, INDEX_FILE, Item, NotRead, TRUTH_FILE, TruthEntry, TruthFile};
 pub use error::{Error, Result};
 pub use evaluate::{Report, Row, evaluate};
 pub use metrics::{exact_recovery, relative_rmse, rmse_between};

@@ -19,6 +19,7 @@ mod demonstration;
 mod drawing;
 mod error;
 mod json;
+mod own;
 mod result;
 
 pub use columns::{Column, ColumnSpec};
@@ -27,4 +28,5 @@ pub use demonstration::{Demonstration, Format, ReadOptions, read_demonstration, 
 pub use drawing::{StrokeError, concatenated, decompose_drawing};
 pub use error::{Error, Result};
 pub use json::read_json_strokes;
+pub use own::{SUMMARY_HEADER, decomp_output, decomp_output_file};
 pub use result::{ResultFile, StrokesFile};
