@@ -41,6 +41,7 @@ pub struct DemoArgs {
 
 /// Runs the demo: every sample with minjerk-7 and minjerk-51.
 pub fn run(args: &DemoArgs) -> CliResult {
+    crate::picture::check_extension(&args.out, "--out", "svg")?;
     check_writable(&args.out)?;
     let mut options = Options::default();
     options.strategy = args.strategy;

@@ -131,14 +131,15 @@ struct GalleryArgs {
 
 impl GalleryArgs {
     fn render(&self, g: &gallery::Gallery, cols: usize) -> CliResult<picture::Rendered> {
-        picture::PictureArgs {
+        let args = picture::PictureArgs {
             svg: self.svg.clone(),
             png: self.png.clone(),
             size: self.size,
             no_names: true,
             draw_brush: false,
-        }
-        .render(g, cols)
+        };
+        args.check()?;
+        args.render(g, cols)
     }
 }
 

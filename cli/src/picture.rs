@@ -1,11 +1,11 @@
 //! The picture flags shared by commands that draw: `--svg`, `--png`, `--size`, `--no-names`,
 //! `--draw-brush`.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use clap::Args;
 
-use crate::error::{CliError, CliResult};
+use crate::error::{CliError, CliResult, display};
 use crate::io::{check_writable, write_atomic};
 use crate::render::{Picture, Style, png, svg};
 
@@ -56,8 +56,11 @@ impl PictureArgs {
 
     /// Checks that every asked picture can be written (see [`check_writable`]).
     pub fn check(&self) -> CliResult {
-        for p in [&self.svg, &self.png].into_iter().flatten() {
-            check_writable(p)?;
+        for (p, flag, ext) in [(&self.svg, "--svg", "svg"), (&self.png, "--png", "png")] {
+            if let Some(p) = p {
+                check_extension(p, flag, ext)?;
+                check_writable(p)?;
+            }
         }
         Ok(())
     }
@@ -72,6 +75,22 @@ impl PictureArgs {
             out.push((path.clone(), png(picture, cols, self.size)?));
         }
         Ok(Rendered(out))
+    }
+}
+
+/// Refuses an output name whose extension says another format than the flag writes
+/// (`--png out.jpg` would be a PNG named .jpg); a name without an extension, or `-`, is fine.
+pub fn check_extension(path: &Path, flag: &str, ext: &str) -> CliResult {
+    match path
+        .extension()
+        .map(|e| e.to_string_lossy().to_ascii_lowercase())
+    {
+        Some(e) if e != ext => Err(CliError::input(format!(
+            "{}: {flag} writes {} but the name ends in .{e}; name it .{ext}",
+            display(path),
+            ext.to_ascii_uppercase()
+        ))),
+        _ => Ok(()),
     }
 }
 

@@ -162,3 +162,39 @@ fn chart_draws_a_line_per_series_and_names_what_is_wrong() {
         stderr(&o)
     );
 }
+
+#[test]
+fn a_picture_named_for_another_format_is_refused_before_any_work() {
+    let dir = scratch("extension");
+    let letter = fixture("uci/a_01.csv");
+    for (flag, name, says) in [
+        (
+            "--png",
+            "a.jpg",
+            "--png writes PNG but the name ends in .jpg; name it .png",
+        ),
+        (
+            "--svg",
+            "a.png",
+            "--svg writes SVG but the name ends in .png; name it .svg",
+        ),
+    ] {
+        let path = dir.join(name);
+        let json = dir.join("a.json");
+        let o = decomp(&[
+            "decompose",
+            &letter,
+            flag,
+            path.to_str().unwrap(),
+            "--json",
+            json.to_str().unwrap(),
+        ]);
+        assert_eq!(o.status.code(), Some(2));
+        assert!(stderr(&o).contains(says), "{}", stderr(&o));
+        assert!(!path.exists() && !json.exists(), "nothing is written");
+    }
+    // Upper-case extensions are the same format.
+    let path = dir.join("A.PNG");
+    let o = decomp(&["decompose", &letter, "--png", path.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+}
