@@ -62,14 +62,15 @@ pub fn csv_field(s: &str) -> String {
 /// The segments of every stroke as CSV, one row per segment.
 pub fn segments_csv(file: &ResultFile) -> String {
     let mut out = String::from(
-        "stroke,segment,start,end,primitive,primitive_index,origin_x,origin_y,origin_z,scale,angle,mirrored,max_error,mse,accepted\n",
+        "stroke,segment,start,end,primitive,primitive_index,origin_x,origin_y,origin_z,scale,angle,mirrored,max_error,mse,accepted,t_start,t_end\n",
     );
     for (k, r) in file.strokes().iter().enumerate() {
         for (i, s) in r.segments.iter().enumerate() {
             let o = &s.transform.origin;
             let c = |j: usize| o.get(j).copied().unwrap_or(0.0);
+            let t = |v: Option<f64>| v.map_or(String::new(), |v| v.to_string());
             out += &format!(
-                "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
+                "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
                 k + 1,
                 i + 1,
                 s.start,
@@ -84,7 +85,9 @@ pub fn segments_csv(file: &ResultFile) -> String {
                 s.transform.mirrored,
                 s.max_error,
                 s.mse,
-                s.accepted
+                s.accepted,
+                t(s.t_start),
+                t(s.t_end)
             );
         }
     }

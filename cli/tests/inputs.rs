@@ -157,3 +157,51 @@ fn bad_json_names_the_line_and_column() {
     assert!(e.contains("bad.json: line 3, column"), "{e}");
     assert!(e.contains("hint:"), "{e}");
 }
+
+#[test]
+fn a_logger_with_repeated_stamps_reads_and_each_segment_carries_its_times() {
+    let dir = scratch("times");
+    // Two samples per 2 ms stamp, as a logger at 1 kHz with a 2 ms clock writes them.
+    let mut text = String::from("time,px,py\r\n");
+    for k in 0..300 {
+        let u = k as f64 / 299.0;
+        let t = (k / 2) as f64 * 0.002;
+        text += &format!("{t:.3},{:.5},{:.5}\r\n", (3.0 * u).cos(), (5.0 * u).sin());
+    }
+    let input = dir.join("log.csv");
+    std::fs::write(&input, &text).unwrap();
+    let i = input.to_str().unwrap();
+    let o = decomp(&[
+        "decompose",
+        i,
+        "--columns",
+        "x=px,y=py,t=time",
+        "--json",
+        "-",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let r: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    let times: Vec<f64> = r["times"]
+        .as_array()
+        .expect("the times are kept")
+        .iter()
+        .map(|v| v.as_f64().unwrap())
+        .collect();
+    assert_eq!(times.len(), 300, "every sample kept");
+    assert!(times.windows(2).all(|w| w[1] > w[0]), "spread to increase");
+    // Each segment starts and ends at the times of its end samples.
+    for s in r["segments"].as_array().unwrap() {
+        let (a, b) = (s["start"].as_u64().unwrap(), s["end"].as_u64().unwrap());
+        assert_eq!(s["t_start"].as_f64(), Some(times[a as usize]));
+        assert_eq!(s["t_end"].as_f64(), Some(times[b as usize]));
+    }
+    // Time going backwards is still an error naming the line.
+    std::fs::write(&input, "t,x,y\n0,0,0\n1,1,1\n0.5,2,0\n").unwrap();
+    let o = decomp(&["decompose", i]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("line 4, column 1 (t): time 0.5 goes backwards"),
+        "{}",
+        stderr(&o)
+    );
+}

@@ -41,6 +41,13 @@ pub struct SegmentRecord {
     pub transform: TransformRecord,
     /// Whether the stop test accepted the segment.
     pub accepted: bool,
+    /// Time of the first sample, when the input has times
+    /// ([`DecompositionRecord::with_demonstration`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub t_start: Option<f64>,
+    /// Time of the last sample, when the input has times.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub t_end: Option<f64>,
 }
 
 /// A [`Decomposition`] as plain numbers; fields may be added in later versions, never renamed.
@@ -89,13 +96,25 @@ pub struct DecompositionRecord {
     /// ([`DecompositionRecord::with_demonstration`]); empty otherwise.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub demonstration: Vec<Vec<f64>>,
+    /// The input's time stamps, one per sample, when it has them and the writer included the
+    /// demonstration; empty otherwise.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub times: Vec<f64>,
 }
 
 impl DecompositionRecord {
-    /// This record with the input samples included, so that it can be drawn on its own.
+    /// This record with the input samples included, so that it can be drawn on its own, and,
+    /// when the input has times, those times and each segment's first and last.
     pub fn with_demonstration(mut self, trajectory: &crate::Trajectory) -> Self {
         let dim = trajectory.dim();
         self.demonstration = trajectory.points().iter().map(|p| coords(p, dim)).collect();
+        if let Some(times) = trajectory.times() {
+            self.times = times.to_vec();
+            for s in &mut self.segments {
+                s.t_start = times.get(s.start).copied();
+                s.t_end = times.get(s.end).copied();
+            }
+        }
         self
     }
 }
@@ -160,11 +179,14 @@ impl Decomposition {
                     max_error: s.max_error,
                     transform: transform(s.frame.as_ref(), self.reproduction[s.start], dim),
                     accepted: s.accepted,
+                    t_start: None,
+                    t_end: None,
                 })
                 .collect(),
             reproduction: self.reproduction.iter().map(|p| coords(p, dim)).collect(),
             history: self.history.clone(),
             demonstration: Vec::new(),
+            times: Vec::new(),
         }
     }
 }

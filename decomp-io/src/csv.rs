@@ -12,6 +12,11 @@
 //! many locales write numbers) reads as a decimal point. Quoted fields are split by the `csv`
 //! crate; white-space-separated text, which it does not read, by `split_whitespace`.
 //!
+//! Times (a `t` column) must never decrease. Repeated stamps, which loggers write when they
+//! sample faster than their clock ticks, are spread evenly over the interval to the next stamp
+//! (every sample kept, so sample indices stay those of the file); a time that goes backwards is
+//! an error naming its line.
+//!
 //! A file may hold several strokes (pen-down movements): a new stroke starts where the `stroke`
 //! column changes value, or after one or more blank lines between samples. [`read_strokes`]
 //! returns them in order; [`read_trajectory`] accepts one stroke only.
@@ -359,11 +364,51 @@ impl Builder {
         let dim = if cols.z.is_some() { 3 } else { 2 };
         let traj = Trajectory::new(dim, self.points)?;
         Ok(if cols.t.is_some() {
-            traj.with_times(self.times)?
+            let mut times = self.times;
+            spread_repeated(&mut times).map_err(|message| Error::Csv {
+                line: self.first_line,
+                column: 0,
+                name: None,
+                message,
+            })?;
+            traj.with_times(times)?
         } else {
             traj
         })
     }
+}
+
+/// Spreads runs of repeated time stamps (loggers that stamp faster than their clock ticks write
+/// them) evenly over the interval to the next stamp: a run of r samples stamped t, followed by
+/// a sample stamped t', becomes t, t + (t' - t) / r, ..., t + (r - 1) (t' - t) / r. A run at the
+/// end of the stroke is spread over the interval before it. Every sample is kept, so sample
+/// indices stay those of the file. `times` must never decrease; an error when every stamp is
+/// the same (the time says nothing then).
+fn spread_repeated(times: &mut [f64]) -> std::result::Result<(), String> {
+    let n = times.len();
+    let mut i = 0;
+    while i < n {
+        let mut j = i + 1;
+        while j < n && times[j] == times[i] {
+            j += 1;
+        }
+        let run = j - i;
+        if run > 1 {
+            let t = times[i];
+            let step = if j < n {
+                (times[j] - t) / run as f64
+            } else if i > 0 {
+                (t - times[i - 1]) / run as f64
+            } else {
+                return Err(format!("every time stamp is {t}: the times say nothing"));
+            };
+            for (k, v) in times[i..j].iter_mut().enumerate() {
+                *v = t + k as f64 * step;
+            }
+        }
+        i = j;
+    }
+    Ok(())
 }
 
 /// Reads every stroke of CSV text (see the [module docs](crate::csv)); `columns` overrides the
@@ -479,12 +524,12 @@ fn read_located(text: &str, columns: Option<&ColumnSpec>) -> Result<Vec<(Traject
         if let Some(k) = c.t {
             let t = l.number(line_no, &f, k)?;
             if let Some(&prev) = b.times.last()
-                && t <= prev
+                && t < prev
             {
                 return Err(l.error(
                     line_no,
                     k,
-                    format!("time {t} does not increase (previous {prev})"),
+                    format!("time {t} goes backwards (previous {prev})"),
                 ));
             }
             b.times.push(t);
@@ -615,10 +660,10 @@ mod tests {
             .unwrap_err()
             .to_string();
         assert_eq!(e, "line 3: 3 fields, expected 2 (separated by `,`)");
-        let e = read_trajectory("x,y,t\n0,0,1\n1,1,1\n")
+        let e = read_trajectory("x,y,t\n0,0,1\n1,1,0\n")
             .unwrap_err()
             .to_string();
-        assert!(e.starts_with("line 3, column 3 (t): time 1"), "{e}");
+        assert!(e.starts_with("line 3, column 3 (t): time 0 goes backwards"), "{e}");
         let e = read_trajectory("x,y\n0,0\n").unwrap_err().to_string();
         assert!(e.contains("at least 2 samples, found 1"), "{e}");
         let e = read_trajectory("").unwrap_err().to_string();

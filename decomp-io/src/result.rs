@@ -105,6 +105,12 @@ impl ResultFile {
                     r.demonstration.len()
                 )));
             }
+            if !r.times.is_empty() && r.times.len() != n {
+                return Err(fail(format!(
+                    "{} times for {n} reproduction points",
+                    r.times.len()
+                )));
+            }
             let short = |p: &Vec<f64>| p.len() < 2 || p.iter().any(|v| !v.is_finite());
             if r.demonstration.iter().chain(&r.reproduction).any(short) {
                 return Err(fail("a point has fewer than 2 finite coordinates".into()));

@@ -44,7 +44,11 @@ fn each_invalid_csv_names_line_and_problem() {
         ("x,y\n1,2\n3,four\n", "line 3, column 2 (y)"),
         ("x,y\n1,2\n3,NaN\n", "not a finite number"),
         ("u,v\n1,2\n3,4\n", "no `x` column"),
-        ("x,y,t\n1,2,0\n3,4,0\n", "does not increase"),
+        ("x,y,t\n1,2,0\n3,4,0\n", "every time stamp is 0"),
+        (
+            "x,y,t\n1,2,0\n3,4,1\n5,6,0.5\n",
+            "line 4, column 3 (t): time 0.5 goes backwards",
+        ),
         ("1,2,3,4\n5,6,7,8\n", "4 columns"),
     ];
     for (text, expected) in cases {
@@ -53,6 +57,21 @@ fn each_invalid_csv_names_line_and_problem() {
             e.to_string().contains(expected),
             "{text:?}: `{e}` lacks `{expected}`"
         );
+    }
+}
+
+#[test]
+fn repeated_time_stamps_are_spread_to_the_next_one_and_every_sample_kept() {
+    // A logger that stamps in whole milliseconds at 3 kHz: three samples per stamp.
+    let text = "x,y,t\n0,0,0\n1,0,0\n2,0,0\n3,0,1\n4,0,1\n5,1,2\n6,1,2\n";
+    let t = decomp_io::read_trajectory(text).unwrap();
+    assert_eq!(t.len(), 7, "no sample dropped");
+    let times: Vec<f64> = (0..t.len()).map(|k| t.time(k)).collect();
+    // Runs spread evenly to the next stamp; the last run over the interval before it.
+    let third = 1.0 / 3.0;
+    let expected = [0.0, third, 2.0 * third, 1.0, 1.5, 2.0, 2.25];
+    for (got, want) in times.iter().zip(expected) {
+        assert!((got - want).abs() < 1e-12, "{times:?}");
     }
 }
 
