@@ -29,9 +29,9 @@ pub enum OutputFormat {
 #[command(after_help = "Examples:
   decomp decompose letter.csv
   decomp decompose letter.csv --set minjerk-7 --json result.json --svg result.svg
-  decomp decompose word.csv --columns x=px,y=py,stroke=id --png word.png
+  decomp decompose tablet.csv --columns x=px,y=py,stroke=id --png tablet.png
   cat letter.csv | decomp decompose - --format json > result.json
-  decomp decompose letter.csv --format csv | column -s, -t")]
+  decomp decompose letter.csv --format csv > segments.csv")]
 pub struct DecomposeArgs {
     /// Input: CSV (header x,y or x,y,z, optional t and stroke; or 2-3 numbers per line) or JSON
     /// points; blank lines or a stroke column separate strokes; `-` reads stdin.

@@ -663,7 +663,10 @@ mod tests {
         let e = read_trajectory("x,y,t\n0,0,1\n1,1,0\n")
             .unwrap_err()
             .to_string();
-        assert!(e.starts_with("line 3, column 3 (t): time 0 goes backwards"), "{e}");
+        assert!(
+            e.starts_with("line 3, column 3 (t): time 0 goes backwards"),
+            "{e}"
+        );
         let e = read_trajectory("x,y\n0,0\n").unwrap_err().to_string();
         assert!(e.contains("at least 2 samples, found 1"), "{e}");
         let e = read_trajectory("").unwrap_err().to_string();
