@@ -9,7 +9,9 @@ use crate::error::{CliError, CliResult, display};
 use crate::io::read_text;
 
 const CSV_HINT: &str = "expected CSV with a header x,y (or x,y,z; optional t, stroke) or 2-3 \
-                        numbers per line; --columns x=COL,y=COL,... picks other columns";
+                        numbers per line; --columns x=COL,y=COL,... picks other columns, \
+                        --delimiter ,|;|tab|space and --decimal-comma force how it is split and \
+                        read";
 const JSON_HINT: &str = "expected a JSON array of points [[x, y], ...], an array of strokes \
                          [[[x, y], ...], ...], or {\"strokes\": [...]}";
 
@@ -42,6 +44,27 @@ pub struct ReadArgs {
     /// Input format [default: from the extension, else JSON if it starts with `[` or `{`].
     #[arg(long, value_enum, value_name = "FORMAT")]
     pub input_format: Option<InputFormatArg>,
+    /// CSV delimiter: `,`, `;`, `tab` or `space` (runs of white space) [default: from the first
+    /// line: a tab if it has one, else `;`, else `,`, else spaces].
+    #[arg(long, value_name = "D", value_parser = parse_delimiter)]
+    pub delimiter: Option<char>,
+    /// Reads `0,5` as 0.5 whatever the delimiter (with `,`, such fields must be quoted, as
+    /// spreadsheets write them) [default: with `;` and tab delimiters only].
+    #[arg(long)]
+    pub decimal_comma: bool,
+}
+
+/// `--delimiter` values.
+fn parse_delimiter(s: &str) -> Result<char, String> {
+    match s {
+        "," | "comma" => Ok(','),
+        ";" | "semicolon" => Ok(';'),
+        "tab" | "\\t" | "\t" => Ok('\t'),
+        "space" | "whitespace" | " " => Ok(' '),
+        other => Err(format!(
+            "`{other}` is not a delimiter: use `,`, `;`, `tab` or `space`"
+        )),
+    }
 }
 
 /// `--input-format` values.
@@ -68,6 +91,8 @@ impl ReadArgs {
                 InputFormatArg::Json => Format::Json,
             }),
             columns,
+            delimiter: self.delimiter,
+            decimal_comma: self.decimal_comma.then_some(true),
         })
     }
 }

@@ -205,3 +205,37 @@ fn a_logger_with_repeated_stamps_reads_and_each_segment_carries_its_times() {
         stderr(&o)
     );
 }
+
+#[test]
+fn the_delimiter_and_the_decimal_comma_can_be_forced() {
+    let dir = scratch("delimiter");
+    // Quoted decimal commas in a comma-separated export: refused unless told, then read.
+    let quoted = dir.join("quoted.csv");
+    std::fs::write(&quoted, "x,y\n\"0,5\",\"1\"\n\"1\",\"2,5\"\n\"2\",\"0\"\n").unwrap();
+    let q = quoted.to_str().unwrap();
+    let o = decomp(&["decompose", q]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("--decimal-comma"),
+        "the hint names the flag"
+    );
+    let o = decomp(&["decompose", q, "--decimal-comma", "--json", "-"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let r: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(r["demonstration"][0][0].as_f64(), Some(0.5));
+    // A `;` in a header name makes `;` the detected delimiter of a comma-separated file.
+    let odd = dir.join("odd.csv");
+    std::fs::write(&odd, "pos x (mm;raw),pos y\n0,0\n1,1\n2,0\n").unwrap();
+    let t = odd.to_str().unwrap();
+    let o = decomp(&["decompose", t, "--columns", "x=1,y=2"]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    let o = decomp(&["decompose", t, "--columns", "x=1,y=2", "--delimiter", ","]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let o = decomp(&["decompose", t, "--delimiter", "|"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("use `,`, `;`, `tab` or `space`"),
+        "{}",
+        stderr(&o)
+    );
+}

@@ -25,6 +25,19 @@ use decomp_core::{MAX_COORDINATE, Trajectory, Vec3};
 
 use crate::{Column, ColumnSpec, Error, Result};
 
+/// What to force when reading delimited text, instead of detecting it.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct CsvOptions {
+    /// Which columns hold what (default: the header's names, or 2-3 unnamed columns).
+    pub columns: Option<ColumnSpec>,
+    /// The delimiter: `,`, `;`, `\t`, or ` ` for runs of white space (default: detected from
+    /// the first line).
+    pub delimiter: Option<char>,
+    /// Whether `0,5` is a number (default: with `;` and tab delimiters, and for quoted fields
+    /// never with `,`; `Some(true)` reads a quoted `"0,5"` under `,` too, `Some(false)` never).
+    pub decimal_comma: Option<bool>,
+}
+
 /// How the fields of a line are separated.
 #[derive(Debug, Clone, Copy, PartialEq)]
 enum Delimiter {
@@ -41,6 +54,22 @@ impl Delimiter {
             .into_iter()
             .find(|&b| line.as_bytes().contains(&b))
             .map_or(Delimiter::Whitespace, Delimiter::Byte)
+    }
+
+    /// The delimiter a user named.
+    fn named(c: char) -> Result<Self> {
+        match c {
+            ',' | ';' | '\t' => Ok(Delimiter::Byte(c as u8)),
+            ' ' => Ok(Delimiter::Whitespace),
+            other => Err(Error::Csv {
+                line: 0,
+                column: 0,
+                name: None,
+                message: format!(
+                    "the delimiter must be `,`, `;`, a tab or white space, got {other:?}"
+                ),
+            }),
+        }
     }
 
     fn name(self) -> &'static str {
@@ -208,6 +237,7 @@ struct Columns {
 /// The layout of the file: delimiter, header and columns, as found on its first line.
 struct Layout {
     delimiter: Delimiter,
+    decimal_comma: Option<bool>,
     header: Option<Vec<String>>,
     columns: Columns,
     width: usize,
@@ -227,7 +257,7 @@ impl Layout {
     /// Field `k` of `fields` as a finite coordinate.
     fn number(&self, line: usize, fields: &[String], k: usize) -> Result<f64> {
         let s = &fields[k];
-        let v = number(s, self.delimiter)
+        let v = number(s, self.delimiter, self.decimal_comma)
             .ok_or_else(|| self.error(line, k, format!("`{s}` is not a number")))?;
         if !v.is_finite() {
             Err(self.error(line, k, format!("`{s}` is not a finite number")))
@@ -243,10 +273,12 @@ impl Layout {
     }
 }
 
-/// `s` as a number; with a delimiter other than `,`, a decimal comma reads as a point.
-fn number(s: &str, delimiter: Delimiter) -> Option<f64> {
+/// `s` as a number; with a delimiter other than `,` (or `decimal_comma` forced on), one decimal
+/// comma reads as a point; never with `decimal_comma` forced off.
+fn number(s: &str, delimiter: Delimiter, decimal_comma: Option<bool>) -> Option<f64> {
     s.parse().ok().or_else(|| {
-        let comma = delimiter != Delimiter::Byte(b',') && s.matches(',').count() == 1;
+        let allowed = decimal_comma.unwrap_or(delimiter != Delimiter::Byte(b','));
+        let comma = allowed && s.matches(',').count() == 1;
         (comma && !s.contains('.'))
             .then(|| s.replace(',', ".").parse().ok())
             .flatten()
@@ -427,14 +459,36 @@ fn spread_repeated(times: &mut [f64]) -> std::result::Result<(), String> {
 /// # Ok::<(), decomp_io::Error>(())
 /// ```
 pub fn read_strokes(text: &str, columns: Option<&ColumnSpec>) -> Result<Vec<Trajectory>> {
-    Ok(read_located(text, columns)?
+    read_strokes_with(
+        text,
+        &CsvOptions {
+            columns: columns.cloned(),
+            ..CsvOptions::default()
+        },
+    )
+}
+
+/// [`read_strokes`] with the delimiter or the decimal comma forced ([`CsvOptions`]).
+///
+/// ```
+/// use decomp_io::csv::{CsvOptions, read_strokes_with};
+/// // Quoted decimal commas in a comma-separated file: numbers only when told.
+/// let text = "x,y\n\"0,5\",\"1,0\"\n\"2,5\",\"3,0\"\n";
+/// assert!(read_strokes_with(text, &CsvOptions::default()).is_err());
+/// let forced = CsvOptions { decimal_comma: Some(true), ..CsvOptions::default() };
+/// assert_eq!(read_strokes_with(text, &forced)?[0].point(1).x, 2.5);
+/// # Ok::<(), decomp_io::Error>(())
+/// ```
+pub fn read_strokes_with(text: &str, options: &CsvOptions) -> Result<Vec<Trajectory>> {
+    Ok(read_located(text, options)?
         .into_iter()
         .map(|(t, _)| t)
         .collect())
 }
 
 /// The strokes with the line each starts on.
-fn read_located(text: &str, columns: Option<&ColumnSpec>) -> Result<Vec<(Trajectory, usize)>> {
+fn read_located(text: &str, options: &CsvOptions) -> Result<Vec<(Trajectory, usize)>> {
+    let columns = options.columns.as_ref();
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let mut layout: Option<Layout> = None;
     let mut strokes = Vec::new();
@@ -454,7 +508,10 @@ fn read_located(text: &str, columns: Option<&ColumnSpec>) -> Result<Vec<(Traject
             message: "no samples: the input is empty".into(),
         });
     };
-    let delimiter = Delimiter::detect(first);
+    let delimiter = match options.delimiter {
+        Some(c) => Delimiter::named(c)?,
+        None => Delimiter::detect(first),
+    };
     for record in Records::new(text, delimiter) {
         let Record {
             line: line_no,
@@ -463,12 +520,15 @@ fn read_located(text: &str, columns: Option<&ColumnSpec>) -> Result<Vec<(Traject
         } = record?;
         blank_since_sample |= blank_before;
         if layout.is_none() {
-            let numeric = f.iter().all(|s| number(s, delimiter).is_some());
+            let numeric = f
+                .iter()
+                .all(|s| number(s, delimiter, options.decimal_comma).is_some());
             let header = (!numeric).then_some(f.as_slice());
             let columns = resolve(line_no, columns, header, f.len(), delimiter)?;
             header_line = line_no;
             layout = Some(Layout {
                 delimiter,
+                decimal_comma: options.decimal_comma,
                 header: header.map(<[String]>::to_vec),
                 columns,
                 width: f.len(),
@@ -569,7 +629,7 @@ fn read_located(text: &str, columns: Option<&ColumnSpec>) -> Result<Vec<(Traject
 /// # Ok::<(), decomp_io::Error>(())
 /// ```
 pub fn read_trajectory(text: &str) -> Result<Trajectory> {
-    let mut strokes = read_located(text, None)?;
+    let mut strokes = read_located(text, &CsvOptions::default())?;
     if let Some(&(_, line)) = strokes.get(1) {
         return Err(Error::Csv {
             line,

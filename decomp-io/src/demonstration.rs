@@ -6,7 +6,7 @@ use std::path::Path;
 
 use decomp_core::Trajectory;
 
-use crate::{ColumnSpec, Error, Result, read_json_strokes, read_strokes};
+use crate::{ColumnSpec, Error, Result, read_json_strokes};
 
 /// The input formats.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -49,6 +49,10 @@ pub struct ReadOptions {
     pub format: Option<Format>,
     /// CSV columns (`x=COL,y=COL[,z=COL][,t=COL][,stroke=COL]`); an error for JSON input.
     pub columns: Option<ColumnSpec>,
+    /// The CSV delimiter, forced (see [`CsvOptions`](crate::csv::CsvOptions)).
+    pub delimiter: Option<char>,
+    /// Whether a decimal comma is read, forced (see [`CsvOptions`](crate::csv::CsvOptions)).
+    pub decimal_comma: Option<bool>,
 }
 
 /// A demonstration: one or more strokes (pen-down movements), in order.
@@ -67,11 +71,23 @@ impl Demonstration {
             .format
             .unwrap_or_else(|| Format::guess(Path::new(label), text));
         let strokes = match format {
-            Format::Csv => read_strokes(text, options.columns.as_ref())?,
+            Format::Csv => crate::csv::read_strokes_with(
+                text,
+                &crate::csv::CsvOptions {
+                    columns: options.columns.clone(),
+                    delimiter: options.delimiter,
+                    decimal_comma: options.decimal_comma,
+                },
+            )?,
             Format::Json => {
-                if options.columns.is_some() {
+                if options.columns.is_some()
+                    || options.delimiter.is_some()
+                    || options.decimal_comma.is_some()
+                {
                     return Err(Error::Columns(
-                        "columns apply to CSV input only, this is JSON".into(),
+                        "columns, delimiter and decimal comma apply to CSV input only, this is \
+                         JSON"
+                            .into(),
                     ));
                 }
                 read_json_strokes(text)?
@@ -159,8 +175,8 @@ mod tests {
         assert!(d("[[0,0],[1,1]]", "a.csv").is_err());
         let columns = Some(ColumnSpec::parse("x=1,y=2").unwrap());
         let o = ReadOptions {
-            format: None,
             columns,
+            ..ReadOptions::default()
         };
         let e = Demonstration::from_text("[[0,0],[1,1]]", "a.json", &o).unwrap_err();
         assert!(e.to_string().contains("CSV input only"), "{e}");
