@@ -52,6 +52,13 @@ pub struct ReadArgs {
     /// spreadsheets write them) [default: with `;` and tab delimiters only].
     #[arg(long)]
     pub decimal_comma: bool,
+    /// A pen column (a tablet's 0/1 pen-down flag or its pressure), by header name or 1-based
+    /// position: only samples with the pen down are read, and a stroke ends where it lifts.
+    #[arg(long, value_name = "COL")]
+    pub pen: Option<String>,
+    /// The pen is down where the pen column is above this value.
+    #[arg(long, value_name = "V", default_value_t = 0.0, requires = "pen")]
+    pub pen_threshold: f64,
 }
 
 /// `--delimiter` values.
@@ -93,6 +100,8 @@ impl ReadArgs {
             columns,
             delimiter: self.delimiter,
             decimal_comma: self.decimal_comma.then_some(true),
+            pen: self.pen.as_deref().map(decomp_io::Column::parse),
+            pen_threshold: self.pen_threshold,
         })
     }
 }

@@ -239,3 +239,54 @@ fn the_delimiter_and_the_decimal_comma_can_be_forced() {
         stderr(&o)
     );
 }
+
+#[test]
+fn a_pen_column_keeps_the_pen_down_samples_and_splits_strokes_where_it_lifts() {
+    let dir = scratch("pen");
+    // A tablet's export: x, y, a 0/1 pen flag and the pressure; 20 hover samples in the middle.
+    let mut text = String::from("x,y,pen,pressure\n");
+    for k in 0..200 {
+        let u = k as f64 / 199.0;
+        let down = !(90..110).contains(&k);
+        let (pen, pressure) = if down { (1, 512) } else { (0, 0) };
+        text += &format!(
+            "{:.4},{:.4},{pen},{pressure}\n",
+            (3.0 * u).cos(),
+            (5.0 * u).sin()
+        );
+    }
+    let input = dir.join("tablet.csv");
+    std::fs::write(&input, &text).unwrap();
+    let i = input.to_str().unwrap();
+    for pen in [
+        &["--pen", "pen"][..],
+        &["--pen", "4", "--pen-threshold", "100"],
+    ] {
+        let mut args = vec!["decompose", i, "--json", "-"];
+        args.extend_from_slice(pen);
+        let o = decomp(&args);
+        assert!(o.status.success(), "{}", stderr(&o));
+        let r: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+        let strokes = r["strokes"].as_array().expect("two strokes");
+        let sizes: Vec<usize> = strokes
+            .iter()
+            .map(|s| s["demonstration"].as_array().unwrap().len())
+            .collect();
+        assert_eq!(
+            sizes,
+            vec![90, 90],
+            "{pen:?}: the hover samples are left out"
+        );
+    }
+    // Without --pen the hover samples are part of one stroke.
+    let o = decomp(&["decompose", i, "--json", "-"]);
+    let r: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(r["samples"], 200);
+    // Every sample up, or a pen column that is not there: clear errors.
+    std::fs::write(&input, "x,y,pen\n0,0,0\n1,1,0\n").unwrap();
+    let o = decomp(&["decompose", i, "--pen", "pen"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("no pen-down samples: all 2 have the pen column at or below 0"));
+    let o = decomp(&["decompose", i, "--pen", "nib"]);
+    assert!(stderr(&o).contains("no pen column `nib`; the columns are x, y, pen"));
+}

@@ -12,7 +12,14 @@ pub enum Column {
 }
 
 impl Column {
-    fn parse(s: &str) -> Self {
+    /// A 1-based position when `s` is a positive integer, else a header name.
+    ///
+    /// ```
+    /// use decomp_io::Column;
+    /// assert_eq!(Column::parse("3"), Column::Position(3));
+    /// assert_eq!(Column::parse("pen"), Column::Name("pen".into()));
+    /// ```
+    pub fn parse(s: &str) -> Self {
         match s.parse::<usize>() {
             Ok(k) if k > 0 => Column::Position(k),
             _ => Column::Name(s.to_string()),

@@ -19,7 +19,10 @@
 //!
 //! A file may hold several strokes (pen-down movements): a new stroke starts where the `stroke`
 //! column changes value, or after one or more blank lines between samples. [`read_strokes`]
-//! returns them in order; [`read_trajectory`] accepts one stroke only.
+//! returns them in order; [`read_trajectory`] accepts one stroke only. With a pen column
+//! ([`CsvOptions::pen`]: a tablet's pen-down flag or pressure) only the samples with the pen down
+//! are read, and a stroke ends wherever the pen lifts; sample indices then count the samples
+//! read.
 
 use decomp_core::{MAX_COORDINATE, Trajectory, Vec3};
 
@@ -36,6 +39,11 @@ pub struct CsvOptions {
     /// Whether `0,5` is a number (default: with `;` and tab delimiters, and for quoted fields
     /// never with `,`; `Some(true)` reads a quoted `"0,5"` under `,` too, `Some(false)` never).
     pub decimal_comma: Option<bool>,
+    /// A pen column (a tablet's pen-down flag or pressure): only samples whose value exceeds
+    /// `pen_threshold` are kept, and a stroke ends wherever the pen lifts.
+    pub pen: Option<Column>,
+    /// The pen is down where the pen column is above this (default 0: any positive value).
+    pub pen_threshold: f64,
 }
 
 /// How the fields of a line are separated.
@@ -410,6 +418,32 @@ impl Builder {
     }
 }
 
+/// The 0-based index of the pen column `col`, given the header (if any) and the line's width.
+fn pen_column(line: usize, col: &Column, header: Option<&[String]>, width: usize) -> Result<usize> {
+    let err = |message: String| Error::Csv {
+        line,
+        column: 0,
+        name: None,
+        message,
+    };
+    match col {
+        Column::Position(k) if *k <= width => Ok(k - 1),
+        Column::Position(k) => Err(err(format!(
+            "the pen column {k} is beyond the {width} columns"
+        ))),
+        Column::Name(n) => header
+            .and_then(|h| h.iter().position(|c| c.eq_ignore_ascii_case(n)))
+            .ok_or_else(|| {
+                err(match header {
+                    Some(h) => format!("no pen column `{n}`; the columns are {}", h.join(", ")),
+                    None => {
+                        format!("no pen column `{n}`: the file has no header (give a position)")
+                    }
+                })
+            }),
+    }
+}
+
 /// Spreads runs of repeated time stamps (loggers that stamp faster than their clock ticks write
 /// them) evenly over the interval to the next stamp: a run of r samples stamped t, followed by
 /// a sample stamped t', becomes t, t + (t' - t) / r, ..., t + (r - 1) (t' - t) / r. A run at the
@@ -512,6 +546,9 @@ fn read_located(text: &str, options: &CsvOptions) -> Result<Vec<(Trajectory, usi
         Some(c) => Delimiter::named(c)?,
         None => Delimiter::detect(first),
     };
+    let mut pen: Option<usize> = None;
+    // Samples left out with the pen up, for the message when none is left.
+    let mut pen_up = 0;
     for record in Records::new(text, delimiter) {
         let Record {
             line: line_no,
@@ -526,6 +563,10 @@ fn read_located(text: &str, options: &CsvOptions) -> Result<Vec<(Trajectory, usi
             let header = (!numeric).then_some(f.as_slice());
             let columns = resolve(line_no, columns, header, f.len(), delimiter)?;
             header_line = line_no;
+            pen = match &options.pen {
+                None => None,
+                Some(col) => Some(pen_column(line_no, col, header, f.len())?),
+            };
             layout = Some(Layout {
                 delimiter,
                 decimal_comma: options.decimal_comma,
@@ -551,6 +592,14 @@ fn read_located(text: &str, options: &CsvOptions) -> Result<Vec<(Trajectory, usi
                     delimiter.name()
                 ),
             });
+        }
+        if let Some(k) = pen {
+            // Pen up: the sample is left out and the stroke ends (a blank line's effect).
+            if l.number(line_no, &f, k)? <= options.pen_threshold {
+                pen_up += 1;
+                blank_since_sample = true;
+                continue;
+            }
         }
         let new_stroke = match c.stroke {
             Some(k) => {
@@ -607,6 +656,13 @@ fn read_located(text: &str, options: &CsvOptions) -> Result<Vec<(Trajectory, usi
             strokes.push((b.finish(&l.columns)?, first));
             Ok(strokes)
         }
+        (Some(_), None) if pen_up > 0 => Err(empty(
+            header_line,
+            &format!(
+                "no pen-down samples: all {} have the pen column at or below {}",
+                pen_up, options.pen_threshold
+            ),
+        )),
         (Some(_), None) => Err(empty(
             header_line,
             "a trajectory needs at least 2 samples, found 0 after the header",

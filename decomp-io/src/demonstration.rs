@@ -53,6 +53,11 @@ pub struct ReadOptions {
     pub delimiter: Option<char>,
     /// Whether a decimal comma is read, forced (see [`CsvOptions`](crate::csv::CsvOptions)).
     pub decimal_comma: Option<bool>,
+    /// A pen column: only pen-down samples are kept, strokes split at pen lifts (see
+    /// [`CsvOptions`](crate::csv::CsvOptions)).
+    pub pen: Option<crate::Column>,
+    /// The pen is down above this value.
+    pub pen_threshold: f64,
 }
 
 /// A demonstration: one or more strokes (pen-down movements), in order.
@@ -77,16 +82,19 @@ impl Demonstration {
                     columns: options.columns.clone(),
                     delimiter: options.delimiter,
                     decimal_comma: options.decimal_comma,
+                    pen: options.pen.clone(),
+                    pen_threshold: options.pen_threshold,
                 },
             )?,
             Format::Json => {
                 if options.columns.is_some()
                     || options.delimiter.is_some()
                     || options.decimal_comma.is_some()
+                    || options.pen.is_some()
                 {
                     return Err(Error::Columns(
-                        "columns, delimiter and decimal comma apply to CSV input only, this is \
-                         JSON"
+                        "columns, delimiter, decimal comma and pen apply to CSV input only, \
+                         this is JSON"
                             .into(),
                     ));
                 }
