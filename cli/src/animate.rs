@@ -130,7 +130,7 @@ pub fn run(args: &AnimateArgs) -> CliResult {
             strokes,
             style: Style {
                 names,
-                brush: false,
+                ..Style::default()
             },
         }]
     }

@@ -267,6 +267,8 @@ fn process(
         size: args.size,
         no_names: false,
         draw_brush: false,
+        view: crate::projection::View3::All,
+        flip_y: false,
     };
     let panel = [Panel {
         title: title(&demo.label, file.strokes()),

@@ -15,6 +15,7 @@ mod io;
 mod learn;
 mod picture;
 mod plot;
+mod projection;
 mod render;
 mod result;
 mod sets;
@@ -137,6 +138,8 @@ impl GalleryArgs {
             size: self.size,
             no_names: true,
             draw_brush: false,
+            view: crate::projection::View3::All,
+            flip_y: false,
         };
         args.check()?;
         args.render(g, cols)

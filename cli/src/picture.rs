@@ -7,6 +7,7 @@ use clap::Args;
 
 use crate::error::{CliError, CliResult, display};
 use crate::io::{check_writable, write_atomic};
+use crate::projection::View3;
 use crate::render::{Picture, Style, png, svg};
 
 /// Where and how to draw.
@@ -27,6 +28,13 @@ pub struct PictureArgs {
     /// Shades the brush band around the reproduction.
     #[arg(long)]
     pub draw_brush: bool,
+    /// The view of 3D input: the xy, xz and yz views side by side (`all`), one of them, or an
+    /// isometric view; always labelled.
+    #[arg(long, value_enum, default_value_t = View3::All)]
+    pub view: View3,
+    /// Draws y downwards, as tablets and screens record it.
+    #[arg(long)]
+    pub flip_y: bool,
 }
 
 /// Parses `WxH`.
@@ -51,6 +59,8 @@ impl PictureArgs {
         Style {
             names: !self.no_names,
             brush: self.draw_brush,
+            view: self.view,
+            flip_y: self.flip_y,
         }
     }
 

@@ -49,6 +49,10 @@ pub struct Style {
     pub names: bool,
     /// Shades the brush band (width w) around the reproduction.
     pub brush: bool,
+    /// The view of 3D data.
+    pub view: crate::projection::View3,
+    /// Draws y downwards (tablets' and screens' convention).
+    pub flip_y: bool,
 }
 
 /// One picture: the strokes of a demonstration and their decompositions, with a title. Each
@@ -250,7 +254,35 @@ impl Picture for [Panel<'_>] {
     }
 
     fn draw<DB: DrawingBackend>(&self, k: usize, area: &DrawingArea<DB, Shift>) -> DrawResult {
-        draw_panel(area, &self[k])
+        let panel = &self[k];
+        let three_d = panel.strokes.iter().any(|r| r.dim == 3);
+        if !three_d && !panel.style.flip_y {
+            return draw_panel(area, panel);
+        }
+        // 3D: each view labelled, side by side; 2D with y flipped: one view.
+        let views = if three_d {
+            panel.style.view.views()
+        } else {
+            vec![crate::projection::View3::Xy]
+        };
+        let areas = area.split_evenly((1, views.len()));
+        for (i, (v, sub)) in views.iter().zip(&areas).enumerate() {
+            let strokes = v.records(panel.strokes, panel.style.flip_y);
+            let title = match (three_d, i) {
+                (false, _) => format!("{} (y down)", panel.title),
+                (true, 0) => format!("{} - {}", panel.title, v.label()),
+                (true, _) => v.label().to_string(),
+            };
+            draw_panel(
+                sub,
+                &Panel {
+                    title,
+                    strokes: &strokes,
+                    style: panel.style,
+                },
+            )?;
+        }
+        Ok(())
     }
 }
 

@@ -198,3 +198,56 @@ fn a_picture_named_for_another_format_is_refused_before_any_work() {
     let o = decomp(&["decompose", &letter, "--png", path.to_str().unwrap()]);
     assert!(o.status.success(), "{}", stderr(&o));
 }
+
+#[test]
+fn a_3d_input_is_drawn_in_three_labelled_views_and_2d_can_be_flipped() {
+    let dir = scratch("views");
+    // A robot's move: a curve in xy while z rises, then a curve at constant height.
+    let mut text = String::from("t,px,py,pz\n");
+    for k in 0..400 {
+        let t = k as f64 / 200.0;
+        let z = 0.2 * (k.min(200) as f64 / 200.0);
+        text += &format!(
+            "{t},{:.5},{:.5},{z:.5}\n",
+            0.3 * (2.0 * t).cos(),
+            0.2 * (3.0 * t).sin()
+        );
+    }
+    let input = dir.join("robot.csv");
+    std::fs::write(&input, text).unwrap();
+    let (i, svg) = (input.to_str().unwrap(), dir.join("r.svg"));
+    let s = svg.to_str().unwrap();
+    let columns = "x=px,y=py,z=pz,t=t";
+    let o = decomp(&["decompose", i, "--columns", columns, "--svg", s]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = std::fs::read_to_string(&svg).unwrap();
+    for label in ["xy view", "\nxz view\n", "\nyz view\n"] {
+        assert!(text.contains(label), "`{label}` missing");
+    }
+    let o = decomp(&[
+        "decompose",
+        i,
+        "--columns",
+        columns,
+        "--svg",
+        s,
+        "--view",
+        "xz",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = std::fs::read_to_string(&svg).unwrap();
+    assert!(text.contains("xz view") && !text.contains("yz view"));
+    // 2D with y downwards: labelled, and the drawing is mirrored top to bottom.
+    let first_y = |svg: &str| -> i32 {
+        let p = svg.split("points=\"").nth(1).unwrap();
+        p.split([' ', ',']).nth(1).unwrap().parse().unwrap()
+    };
+    let letter = fixture("uci/a_01.csv");
+    decomp(&["decompose", &letter, "--svg", s]);
+    let up = std::fs::read_to_string(&svg).unwrap();
+    let o = decomp(&["decompose", &letter, "--svg", s, "--flip-y"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let down = std::fs::read_to_string(&svg).unwrap();
+    assert!(down.contains("(y down)"));
+    assert_ne!(first_y(&up), first_y(&down));
+}
