@@ -183,20 +183,7 @@ fn draw_panel<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, panel: &Panel<'
         }
     }
     if panel.style.names {
-        let font = ("sans-serif", 11).into_font().color(&RGBColor(60, 60, 60));
-        for r in panel.strokes {
-            for s in &r.segments {
-                if let Some(p) = r.reproduction.get((s.start + s.end) / 2) {
-                    let (x, y) = view.px(p);
-                    area.draw(&Text::new(
-                        s.primitive.clone(),
-                        (x + 4, y - 12),
-                        font.clone(),
-                    ))
-                    .map_err(e)?;
-                }
-            }
-        }
+        draw_names(area, panel, &view, size).map_err(e)?;
     }
     area.draw(&Text::new(
         panel.title.clone(),
@@ -204,6 +191,59 @@ fn draw_panel<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, panel: &Panel<'
         ("sans-serif", 13).into_font().color(&BLACK),
     ))
     .map_err(e)?;
+    Ok(())
+}
+
+/// A label's box in pixels: left, top, right, bottom.
+type LabelBox = (i32, i32, i32, i32);
+
+fn overlaps(a: LabelBox, b: LabelBox) -> bool {
+    a.0 < b.2 && b.0 < a.2 && a.1 < b.3 && b.1 < a.3
+}
+
+/// Each segment's primitive name beside its middle: at the first of four places around the
+/// point (above right, below right, above left, below left) where it stays inside the panel and
+/// clear of the title and of the names placed before it; a name with no such place is left out.
+fn draw_names<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    panel: &Panel<'_>,
+    view: &View,
+    size: (u32, u32),
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    let font = ("sans-serif", 11).into_font().color(&RGBColor(60, 60, 60));
+    let (w_max, h_max) = (size.0 as i32, size.1 as i32);
+    // The title band is taken.
+    let mut placed: Vec<LabelBox> = vec![(0, 0, w_max, 26)];
+    for r in panel.strokes {
+        for s in &r.segments {
+            let Some(p) = r.reproduction.get((s.start + s.end) / 2) else {
+                continue;
+            };
+            let (x, y) = view.px(p);
+            let (w, h) = area.estimate_text_size(&s.primitive, &font)?;
+            let (w, h) = (w as i32, h as i32);
+            let spots = [
+                (x + 4, y - 4 - h),
+                (x + 4, y + 4),
+                (x - 4 - w, y - 4 - h),
+                (x - 4 - w, y + 4),
+            ];
+            let free = spots
+                .into_iter()
+                .map(|(l, t)| (l, t, l + w, t + h))
+                .find(|b| {
+                    b.0 >= 0
+                        && b.1 >= 0
+                        && b.2 <= w_max
+                        && b.3 <= h_max
+                        && !placed.iter().any(|q| overlaps(*b, *q))
+                });
+            if let Some(b) = free {
+                area.draw(&Text::new(s.primitive.clone(), (b.0, b.1), font.clone()))?;
+                placed.push(b);
+            }
+        }
+    }
     Ok(())
 }
 

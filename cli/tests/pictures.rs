@@ -251,3 +251,42 @@ fn a_3d_input_is_drawn_in_three_labelled_views_and_2d_can_be_flipped() {
     assert!(down.contains("(y down)"));
     assert_ne!(first_y(&up), first_y(&down));
 }
+
+#[test]
+fn names_stay_inside_the_picture_and_never_share_a_place() {
+    let dir = scratch("labels");
+    let svg = dir.join("w.svg");
+    // A small picture of a letter of many segments (the 7-set reads more of them).
+    let o = decomp(&[
+        "decompose",
+        &fixture("uci/b_01.csv"),
+        "--set",
+        "minjerk-7",
+        "--svg",
+        svg.to_str().unwrap(),
+        "--size",
+        "220x160",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = std::fs::read_to_string(&svg).unwrap();
+    let attr = |tag: &str, name: &str| -> i32 {
+        let v = tag.split(&format!(" {name}=\"")).nth(1).unwrap();
+        v[..v.find('"').unwrap()].parse::<f64>().unwrap() as i32
+    };
+    let mut labels: Vec<(i32, i32)> = text
+        .split("<text")
+        .skip(1)
+        .map(|t| (attr(t, "x"), attr(t, "y")))
+        .collect();
+    labels.pop(); // the title, drawn last
+    assert!(!labels.is_empty());
+    for (k, &(x, y)) in labels.iter().enumerate() {
+        assert!(
+            (0..220).contains(&x) && (26..160).contains(&y),
+            "label at {x},{y}"
+        );
+        for &(x2, y2) in &labels[k + 1..] {
+            assert!((x - x2).abs() >= 4 || (y - y2).abs() >= 4, "{labels:?}");
+        }
+    }
+}
