@@ -38,10 +38,7 @@ impl Input {
 
     /// The strokes as one demonstration (for `decompose_drawing`).
     pub fn demonstration(&self) -> decomp_io::Demonstration {
-        decomp_io::Demonstration {
-            label: self.name.to_string(),
-            strokes: self.strokes.clone(),
-        }
+        decomp_io::Demonstration::of_strokes(self.name, self.strokes.clone())
     }
 }
 

@@ -144,12 +144,28 @@ pub fn run(args: &DecomposeArgs) -> CliResult {
         ));
     }
     let file_to_stdout = to_stdout[..3].iter().any(|&b| b);
+    for (k, d) in demo.dots.iter().enumerate() {
+        eprintln!(
+            "note: {}: stroke {} ({} {}) is a single sample: kept as a dot",
+            demo.label,
+            d.before + k + 1,
+            if demo.label.ends_with(".json") {
+                "stroke"
+            } else {
+                "line"
+            },
+            d.at
+        );
+    }
+    let strokes = results.len() + demo.dots.len();
     let text: String = results
         .iter()
         .enumerate()
         .map(|(k, r)| {
-            let label = if results.len() > 1 {
-                format!("{} stroke {}", demo.label, k + 1)
+            // Strokes count in the input's order, the dots among them.
+            let number = k + 1 + demo.dots.iter().filter(|d| d.before <= k).count();
+            let label = if strokes > 1 {
+                format!("{} stroke {number}", demo.label)
             } else {
                 demo.label.clone()
             };

@@ -161,6 +161,16 @@ fn draw_panel<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, panel: &Panel<'
     let mut colour = 0;
     for r in panel.strokes {
         for s in &r.segments {
+            if s.dot {
+                // A stroke of one sample: a dot of the segment's colour.
+                if let Some(p) = r.reproduction.first() {
+                    let c = PALETTE[colour % PALETTE.len()];
+                    area.draw(&Circle::new(view.px(p), 4, c.filled()))
+                        .map_err(e)?;
+                }
+                colour += 1;
+                continue;
+            }
             let end = s.end.min(r.reproduction.len().saturating_sub(1));
             let pts = line(&r.reproduction[s.start.min(end)..=end]);
             area.draw(&PathElement::new(
@@ -171,7 +181,7 @@ fn draw_panel<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, panel: &Panel<'
             colour += 1;
         }
     }
-    for r in panel.strokes {
+    for r in panel.strokes.iter().filter(|r| r.samples > 1) {
         for &k in &r.decomposition_points {
             let Some(p) = r.reproduction.get(k) else {
                 continue;

@@ -290,3 +290,62 @@ fn a_pen_column_keeps_the_pen_down_samples_and_splits_strokes_where_it_lifts() {
     let o = decomp(&["decompose", i, "--pen", "nib"]);
     assert!(stderr(&o).contains("no pen column `nib`; the columns are x, y, pen"));
 }
+
+#[test]
+fn a_stroke_of_one_sample_is_kept_as_a_dot_in_its_place() {
+    let dir = scratch("dots");
+    // An "i": its stem, then the dot (one sample), then another stroke.
+    let csv = dir.join("i.csv");
+    std::fs::write(
+        &csv,
+        "x,y,stroke\n0,0,1\n0.1,1,1\n0.2,2,1\n0.1,3,2\n1,0,3\n1.5,1,3\n2,0,3\n",
+    )
+    .unwrap();
+    let json = dir.join("i.json");
+    std::fs::write(
+        &json,
+        "[[[0,0],[0.1,1],[0.2,2]], [[0.1,3]], [[1,0],[1.5,1],[2,0]]]",
+    )
+    .unwrap();
+    for input in [&csv, &json] {
+        let result = dir.join("r.json");
+        let o = decomp(&[
+            "decompose",
+            input.to_str().unwrap(),
+            "--json",
+            result.to_str().unwrap(),
+        ]);
+        assert!(o.status.success(), "{}", stderr(&o));
+        assert!(stderr(&o).contains("stroke 2"), "{}", stderr(&o));
+        assert!(stderr(&o).contains("is a single sample: kept as a dot"));
+        // The text counts strokes in the input's order.
+        assert!(stdout(&o).contains("stroke 3:"), "{}", stdout(&o));
+        let r: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(&result).unwrap()).unwrap();
+        let strokes = r["strokes"].as_array().unwrap();
+        assert_eq!(strokes.len(), 3);
+        let dot = &strokes[1];
+        assert_eq!(dot["samples"], 1);
+        assert_eq!(dot["segments"][0]["dot"], true);
+        assert_eq!(dot["demonstration"][0][1].as_f64(), Some(3.0));
+        assert!(strokes[0]["segments"][0].get("dot").is_none());
+        // The result draws again on its own.
+        let svg = dir.join("r.svg");
+        let o = decomp(&[
+            "plot",
+            result.to_str().unwrap(),
+            "--svg",
+            svg.to_str().unwrap(),
+        ]);
+        assert!(o.status.success(), "{}", stderr(&o));
+    }
+    // A file of one sample has no movement at all: still an error.
+    std::fs::write(&csv, "x,y\n1,2\n").unwrap();
+    let o = decomp(&["decompose", csv.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("at least 2 samples, found 1"),
+        "{}",
+        stderr(&o)
+    );
+}

@@ -48,6 +48,10 @@ pub struct SegmentRecord {
     /// Time of the last sample, when the input has times.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub t_end: Option<f64>,
+    /// A stroke of a single sample (the dot of an i, a tap), kept as a dot: no primitive is
+    /// fitted (`primitive` is `dot`, `primitive_index` 0) and `start` = `end` = 0.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub dot: bool,
 }
 
 /// A [`Decomposition`] as plain numbers; fields may be added in later versions, never renamed.
@@ -181,6 +185,7 @@ impl Decomposition {
                     accepted: s.accepted,
                     t_start: None,
                     t_end: None,
+                    dot: false,
                 })
                 .collect(),
             reproduction: self.reproduction.iter().map(|p| coords(p, dim)).collect(),

@@ -26,6 +26,7 @@
 
 use decomp_core::{MAX_COORDINATE, Trajectory, Vec3};
 
+use crate::demonstration::Piece;
 use crate::{Column, ColumnSpec, Error, Result};
 
 /// What to force when reading delimited text, instead of detecting it.
@@ -388,18 +389,10 @@ struct Builder {
 }
 
 impl Builder {
-    fn finish(self, cols: &Columns) -> Result<Trajectory> {
+    /// The stroke, or a dot when it has a single sample.
+    fn finish(self, cols: &Columns) -> Result<Piece> {
         if self.points.len() < 2 {
-            return Err(Error::Csv {
-                line: self.last_line,
-                column: 0,
-                name: None,
-                message: format!(
-                    "a trajectory needs at least 2 samples, found {} (stroke starting at line {})",
-                    self.points.len(),
-                    self.first_line
-                ),
-            });
+            return Ok(Piece::Dot(self.points[0]));
         }
         let dim = if cols.z.is_some() { 3 } else { 2 };
         let traj = Trajectory::new(dim, self.points)?;
@@ -411,9 +404,9 @@ impl Builder {
                 name: None,
                 message,
             })?;
-            traj.with_times(times)?
+            Piece::Stroke(traj.with_times(times)?)
         } else {
-            traj
+            Piece::Stroke(traj)
         })
     }
 }
@@ -514,14 +507,32 @@ pub fn read_strokes(text: &str, columns: Option<&ColumnSpec>) -> Result<Vec<Traj
 /// # Ok::<(), decomp_io::Error>(())
 /// ```
 pub fn read_strokes_with(text: &str, options: &CsvOptions) -> Result<Vec<Trajectory>> {
-    Ok(read_located(text, options)?
+    Ok(strokes_only(read_pieces(text, options)?)?
         .into_iter()
         .map(|(t, _)| t)
         .collect())
 }
 
-/// The strokes with the line each starts on.
-fn read_located(text: &str, options: &CsvOptions) -> Result<Vec<(Trajectory, usize)>> {
+/// The strokes of `pieces`, or the error of the first single-sample stroke.
+fn strokes_only(pieces: Vec<(Piece, usize)>) -> Result<Vec<(Trajectory, usize)>> {
+    pieces
+        .into_iter()
+        .map(|(p, line)| match p {
+            Piece::Stroke(t) => Ok((t, line)),
+            Piece::Dot(_) => Err(Error::Csv {
+                line,
+                column: 0,
+                name: None,
+                message: format!(
+                    "a trajectory needs at least 2 samples, found 1 (stroke starting at line {line})"
+                ),
+            }),
+        })
+        .collect()
+}
+
+/// The strokes and single samples, with the line each starts on.
+pub(crate) fn read_pieces(text: &str, options: &CsvOptions) -> Result<Vec<(Piece, usize)>> {
     let columns = options.columns.as_ref();
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let mut layout: Option<Layout> = None;
@@ -685,7 +696,7 @@ fn read_located(text: &str, options: &CsvOptions) -> Result<Vec<(Trajectory, usi
 /// # Ok::<(), decomp_io::Error>(())
 /// ```
 pub fn read_trajectory(text: &str) -> Result<Trajectory> {
-    let mut strokes = read_located(text, &CsvOptions::default())?;
+    let mut strokes = strokes_only(read_pieces(text, &CsvOptions::default())?)?;
     if let Some(&(_, line)) = strokes.get(1) {
         return Err(Error::Csv {
             line,

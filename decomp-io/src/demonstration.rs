@@ -4,9 +4,9 @@
 use std::io::Read;
 use std::path::Path;
 
-use decomp_core::Trajectory;
+use decomp_core::{Trajectory, Vec3};
 
-use crate::{ColumnSpec, Error, Result, read_json_strokes};
+use crate::{ColumnSpec, Error, Result};
 
 /// The input formats.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -67,6 +67,76 @@ pub struct Demonstration {
     pub label: String,
     /// The strokes, each at least two samples.
     pub strokes: Vec<Trajectory>,
+    /// Strokes of a single sample (the dot of an i, a tap), which have no movement to read:
+    /// kept in the result as dots, in their place among the strokes.
+    pub dots: Vec<Dot>,
+}
+
+/// A stroke of a single sample.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Dot {
+    /// How many strokes (of two or more samples) come before it in the input.
+    pub before: usize,
+    /// Where it is (z = 0 in 2D).
+    pub point: Vec3,
+    /// The 1-based line (CSV) or stroke (JSON) it was read from.
+    pub at: usize,
+}
+
+/// A stroke as read: a movement, or a single sample.
+pub(crate) enum Piece {
+    Stroke(Trajectory),
+    Dot(Vec3),
+}
+
+impl Demonstration {
+    /// A demonstration of `strokes` without dots.
+    pub fn of_strokes(label: impl Into<String>, strokes: Vec<Trajectory>) -> Self {
+        Demonstration {
+            label: label.into(),
+            strokes,
+            dots: Vec::new(),
+        }
+    }
+
+    /// Splits read pieces into strokes and dots; at least one stroke is needed.
+    fn from_pieces(label: &str, pieces: Vec<(Piece, usize)>, unit: &str) -> Result<Self> {
+        let mut strokes = Vec::new();
+        let mut dots = Vec::new();
+        for (piece, at) in pieces {
+            match piece {
+                Piece::Stroke(t) => strokes.push(t),
+                Piece::Dot(point) => dots.push(Dot {
+                    before: strokes.len(),
+                    point,
+                    at,
+                }),
+            }
+        }
+        if strokes.is_empty() {
+            let at = dots.first().map_or(1, |d| d.at);
+            let message = "a trajectory needs at least 2 samples, found 1".to_string();
+            return Err(if unit == "line" {
+                Error::Csv {
+                    line: at,
+                    column: 0,
+                    name: None,
+                    message,
+                }
+            } else {
+                Error::Json {
+                    line: 0,
+                    column: 0,
+                    message,
+                }
+            });
+        }
+        Ok(Demonstration {
+            label: label.to_string(),
+            strokes,
+            dots,
+        })
+    }
 }
 
 impl Demonstration {
@@ -76,7 +146,7 @@ impl Demonstration {
             .format
             .unwrap_or_else(|| Format::guess(Path::new(label), text));
         let strokes = match format {
-            Format::Csv => crate::csv::read_strokes_with(
+            Format::Csv => crate::csv::read_pieces(
                 text,
                 &crate::csv::CsvOptions {
                     columns: options.columns.clone(),
@@ -98,13 +168,15 @@ impl Demonstration {
                             .into(),
                     ));
                 }
-                read_json_strokes(text)?
+                crate::json::read_json_pieces(text)?
             }
         };
-        Ok(Demonstration {
-            label: label.to_string(),
-            strokes,
-        })
+        let unit = if format == Format::Csv {
+            "line"
+        } else {
+            "stroke"
+        };
+        Demonstration::from_pieces(label, strokes, unit)
     }
 }
 

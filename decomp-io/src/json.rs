@@ -4,6 +4,7 @@
 use decomp_core::{Trajectory, Vec3};
 use serde_json::Value;
 
+use crate::demonstration::Piece;
 use crate::{Error, Result};
 
 /// Reads the strokes of JSON text: `[[x, y], ...]` (one stroke), `[[[x, y], ...], ...]` (several),
@@ -18,6 +19,21 @@ use crate::{Error, Result};
 /// # Ok::<(), decomp_io::Error>(())
 /// ```
 pub fn read_json_strokes(text: &str) -> Result<Vec<Trajectory>> {
+    read_json_pieces(text)?
+        .into_iter()
+        .map(|(p, k)| match p {
+            Piece::Stroke(t) => Ok(t),
+            Piece::Dot(_) => Err(Error::Json {
+                line: 0,
+                column: 0,
+                message: format!("stroke {k}: a trajectory needs at least 2 samples, found 1"),
+            }),
+        })
+        .collect()
+}
+
+/// The strokes and single samples of JSON text, with each one's 1-based stroke number.
+pub(crate) fn read_json_pieces(text: &str) -> Result<Vec<(Piece, usize)>> {
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let v: Value = serde_json::from_str(text).map_err(|e| Error::Json {
         line: e.line(),
@@ -31,7 +47,7 @@ pub fn read_json_strokes(text: &str) -> Result<Vec<Trajectory>> {
     })
 }
 
-fn strokes(v: &Value) -> std::result::Result<Vec<Trajectory>, String> {
+fn strokes(v: &Value) -> std::result::Result<Vec<(Piece, usize)>, String> {
     let body = match v {
         Value::Object(m) => match (m.get("strokes"), m.get("points")) {
             (Some(s), _) => s,
@@ -62,7 +78,7 @@ fn strokes(v: &Value) -> std::result::Result<Vec<Trajectory>, String> {
         .into_iter()
         .enumerate()
         .map(|(k, s)| {
-            stroke(s).map_err(|e| {
+            stroke(s).map(|p| (p, k + 1)).map_err(|e| {
                 if several {
                     format!("stroke {}: {e}", k + 1)
                 } else {
@@ -73,7 +89,7 @@ fn strokes(v: &Value) -> std::result::Result<Vec<Trajectory>, String> {
         .collect()
 }
 
-fn stroke(points: &[Value]) -> std::result::Result<Trajectory, String> {
+fn stroke(points: &[Value]) -> std::result::Result<Piece, String> {
     let mut dim = None;
     let mut out = Vec::with_capacity(points.len());
     for (i, p) in points.iter().enumerate() {
@@ -108,13 +124,13 @@ fn stroke(points: &[Value]) -> std::result::Result<Trajectory, String> {
             coords.get(2).copied().unwrap_or(0.0),
         ));
     }
-    if out.len() < 2 {
-        return Err(format!(
-            "a trajectory needs at least 2 samples, found {}",
-            out.len()
-        ));
+    match out.len() {
+        0 => Err("a trajectory needs at least 2 samples, found 0".into()),
+        1 => Ok(Piece::Dot(out[0])),
+        _ => Trajectory::new(dim.unwrap_or(2), out)
+            .map(Piece::Stroke)
+            .map_err(|e| e.to_string()),
     }
-    Trajectory::new(dim.unwrap_or(2), out).map_err(|e| e.to_string())
 }
 
 #[cfg(test)]

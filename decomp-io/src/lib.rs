@@ -24,7 +24,7 @@ mod result;
 
 pub use columns::{Column, ColumnSpec};
 pub use csv::{read_strokes, read_trajectory, write_csv};
-pub use demonstration::{Demonstration, Format, ReadOptions, read_demonstration, read_text};
+pub use demonstration::{Demonstration, Dot, Format, ReadOptions, read_demonstration, read_text};
 pub use drawing::{StrokeError, concatenated, decompose_drawing};
 pub use error::{Error, Result};
 pub use json::read_json_strokes;

@@ -1,6 +1,6 @@
 //! Result files: what `decomp decompose --json` and `decomp batch` write, and read back.
 
-use decomp_core::{Decomposition, DecompositionRecord};
+use decomp_core::{Decomposition, DecompositionRecord, SegmentRecord, TransformRecord};
 use serde::{Deserialize, Serialize};
 
 use crate::{Demonstration, Error, Result};
@@ -25,14 +25,76 @@ pub enum ResultFile {
     Single(Box<DecompositionRecord>),
 }
 
+/// The record of dot `d`, with the settings of `like` (a record of the same run).
+fn dot_record(like: &DecompositionRecord, d: &crate::Dot) -> DecompositionRecord {
+    let dim = like.dim;
+    let p: Vec<f64> = d.point.as_slice()[..dim].to_vec();
+    DecompositionRecord {
+        set: like.set.clone(),
+        strategy: like.strategy,
+        alignment: like.alignment,
+        stop_rule: like.stop_rule.clone(),
+        precision: like.precision,
+        brush: like.brush,
+        noise: like.noise,
+        anchors: like.anchors,
+        dim,
+        samples: 1,
+        max_error: 0.0,
+        rmse: 0.0,
+        iterations: 0,
+        termination: decomp_core::Termination::Converged,
+        decomposition_points: vec![0],
+        segments: vec![SegmentRecord {
+            start: 0,
+            end: 0,
+            primitive: "dot".into(),
+            primitive_index: 0,
+            mse: 0.0,
+            me: 0.0,
+            max_error: 0.0,
+            transform: TransformRecord {
+                origin: p.clone(),
+                scale: 0.0,
+                angle: 0.0,
+                rotation: (0..dim)
+                    .map(|r| (0..dim).map(|c| f64::from(u8::from(r == c))).collect())
+                    .collect(),
+                mirrored: false,
+            },
+            accepted: true,
+            t_start: None,
+            t_end: None,
+            dot: true,
+        }],
+        reproduction: vec![p.clone()],
+        history: Vec::new(),
+        demonstration: vec![p],
+        times: Vec::new(),
+    }
+}
+
 impl ResultFile {
     /// The file for `results` of the strokes of `demo`, each record with its samples.
+    ///
+    /// The demonstration's dots (strokes of a single sample) take their places among the
+    /// strokes, each as a record of one sample and one segment marked `dot`, with the run's
+    /// settings.
     pub fn new(demo: &Demonstration, results: &[Decomposition]) -> Self {
-        let mut records: Vec<DecompositionRecord> = results
-            .iter()
-            .zip(&demo.strokes)
-            .map(|(r, t)| r.to_record().with_demonstration(t))
-            .collect();
+        let mut records: Vec<DecompositionRecord> = Vec::new();
+        let mut dots = demo.dots.iter().peekable();
+        for (k, (r, t)) in results.iter().zip(&demo.strokes).enumerate() {
+            let record = r.to_record().with_demonstration(t);
+            while let Some(d) = dots.next_if(|d| d.before <= k) {
+                records.push(dot_record(&record, d));
+            }
+            records.push(record);
+        }
+        if let Some(last) = records.last().cloned() {
+            for d in dots {
+                records.push(dot_record(&last, d));
+            }
+        }
         if records.len() == 1 {
             ResultFile::Single(Box::new(records.remove(0)))
         } else {
@@ -115,7 +177,10 @@ impl ResultFile {
             if r.demonstration.iter().chain(&r.reproduction).any(short) {
                 return Err(fail("a point has fewer than 2 finite coordinates".into()));
             }
-            if let Some(s) = r.segments.iter().find(|s| s.start >= s.end || s.end >= n) {
+            let outside = |s: &&SegmentRecord| {
+                s.end >= n || (s.start >= s.end && !(s.dot && s.start == s.end))
+            };
+            if let Some(s) = r.segments.iter().find(outside) {
                 return Err(fail(format!(
                     "segment {}..{} lies outside the {n} samples",
                     s.start, s.end
