@@ -195,13 +195,44 @@ fn draw_panel<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, panel: &Panel<'
     if panel.style.names {
         draw_names(area, panel, &view, size).map_err(e)?;
     }
-    area.draw(&Text::new(
-        panel.title.clone(),
-        (10, 8),
-        ("sans-serif", 13).into_font().color(&BLACK),
-    ))
-    .map_err(e)?;
+    let font = ("sans-serif", 13).into_font().color(&BLACK);
+    let title = fitted(area, &panel.title, &font, size.0.saturating_sub(20)).map_err(e)?;
+    area.draw(&Text::new(title, (10, 8), font)).map_err(e)?;
     Ok(())
+}
+
+/// `text` shortened from the left (a path's folders go first), with `...` in front, until it is
+/// at most `width` pixels wide.
+fn fitted<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    text: &str,
+    font: &TextStyle<'_>,
+    width: u32,
+) -> Result<String, DrawingAreaErrorKind<DB::ErrorType>> {
+    if area.estimate_text_size(text, font)?.0 <= width {
+        return Ok(text.to_string());
+    }
+    // The input's folders first: `data/uci/a_01.csv | ...` becomes `.../a_01.csv | ...`.
+    let (head, tail) = text.split_once(" | ").unwrap_or((text, ""));
+    let text = match head.rsplit_once(['/', '\\']) {
+        Some((_, name)) if tail.is_empty() => format!(".../{name}"),
+        Some((_, name)) => format!(".../{name} | {tail}"),
+        None => text.to_string(),
+    };
+    if area.estimate_text_size(&text, font)?.0 <= width {
+        return Ok(text);
+    }
+    let chars: Vec<char> = text.chars().collect();
+    for skip in 1..chars.len() {
+        let short: String = std::iter::once('.')
+            .chain(std::iter::repeat_n('.', 2))
+            .chain(chars[skip..].iter().copied())
+            .collect();
+        if area.estimate_text_size(&short, font)?.0 <= width {
+            return Ok(short);
+        }
+    }
+    Ok(String::new())
 }
 
 /// A label's box in pixels: left, top, right, bottom.

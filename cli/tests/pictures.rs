@@ -279,6 +279,20 @@ fn names_stay_inside_the_picture_and_never_share_a_place() {
         .map(|t| (attr(t, "x"), attr(t, "y")))
         .collect();
     labels.pop(); // the title, drawn last
+    // The title, too long for 220 pixels, is shortened from the left and keeps its end.
+    let title = text.rsplit("<text").next().unwrap();
+    let title = title
+        .split('>')
+        .nth(1)
+        .unwrap()
+        .split('<')
+        .next()
+        .unwrap()
+        .trim();
+    assert!(
+        title.starts_with("...") && title.ends_with("segments"),
+        "{title}"
+    );
     assert!(!labels.is_empty());
     for (k, &(x, y)) in labels.iter().enumerate() {
         assert!(
