@@ -14,7 +14,7 @@ use crate::{ColumnSpec, Error, Result};
 pub enum Format {
     /// Delimited text ([`crate::csv`]).
     Csv,
-    /// A JSON array of points or of strokes ([`read_json_strokes`]).
+    /// A JSON array of points or of strokes ([`read_json_strokes`](crate::read_json_strokes)).
     Json,
 }
 
