@@ -57,6 +57,12 @@ pub struct BatchArgs {
     /// Size of the pictures, pixels.
     #[arg(long, value_name = "WxH", default_value = "640x480", value_parser = crate::picture::parse_size)]
     pub size: (u32, u32),
+    /// The view of 3D inputs in the pictures: xy, xz and yz side by side, or one of them.
+    #[arg(long, value_enum, default_value_t = crate::projection::View3::All)]
+    pub view: crate::projection::View3,
+    /// Draws y downwards in the pictures, as tablets record it.
+    #[arg(long)]
+    pub flip_y: bool,
     #[command(flatten)]
     pub read: ReadArgs,
     #[command(flatten)]
@@ -267,8 +273,8 @@ fn process(
         size: args.size,
         no_names: false,
         draw_brush: false,
-        view: crate::projection::View3::All,
-        flip_y: false,
+        view: args.view,
+        flip_y: args.flip_y,
     };
     let panel = [Panel {
         title: title(&demo.label, file.strokes()),

@@ -251,3 +251,22 @@ fn eval_goes_on_past_an_unreadable_file_and_lists_it_under_the_table() {
     assert_eq!(report["rows"][0]["trajectories"], 3);
     assert_eq!(report["rows"][0]["failures"], 1);
 }
+
+#[test]
+fn batch_pictures_take_the_view_flags() {
+    let dir = scratch("batch-flip");
+    let input = dir.join("in");
+    copy_fixtures(&input, &["uci/a_01.csv"]);
+    let out = dir.join("out");
+    let o = decomp(&[
+        "batch",
+        input.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+        "--svg",
+        "--flip-y",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let svg = std::fs::read_to_string(out.join("a_01.svg")).unwrap();
+    assert!(svg.contains("(y down)"));
+}
