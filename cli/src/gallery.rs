@@ -92,12 +92,7 @@ impl Picture for Gallery {
             area.draw(&Circle::new(view.px(&end), 2, BLACK.filled()))
                 .map_err(e)?;
         }
-        area.draw(&Text::new(
-            format!("{k}: {name}"),
-            (4, 3),
-            ("sans-serif", 10).into_font().color(&BLACK),
-        ))
-        .map_err(e)?;
+        crate::text::draw_text(area, &format!("{k}: {name}"), (4, 3), 10.0, BLACK).map_err(e)?;
         Ok(())
     }
 }

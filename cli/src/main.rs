@@ -22,6 +22,7 @@ mod sets;
 mod solve_args;
 mod summary;
 mod table_chart;
+mod text;
 
 use std::process::ExitCode;
 

@@ -12,7 +12,7 @@ use plotters::style::FontStyle;
 
 use crate::error::{CliError, CliResult};
 
-static FONT: &[u8] = include_bytes!("../assets/DejaVuSansMono.ttf");
+pub static FONT: &[u8] = include_bytes!("../assets/DejaVuSansMono.ttf");
 static REGISTER: Once = Once::new();
 
 /// Makes the shipped font the "sans-serif" family of plotters (once per process).
@@ -197,7 +197,7 @@ fn draw_panel<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, panel: &Panel<'
     }
     let font = ("sans-serif", 13).into_font().color(&BLACK);
     let title = fitted(area, &panel.title, &font, size.0.saturating_sub(20)).map_err(e)?;
-    area.draw(&Text::new(title, (10, 8), font)).map_err(e)?;
+    crate::text::draw_text(area, &title, (10, 8), 13.0, BLACK).map_err(e)?;
     Ok(())
 }
 
@@ -280,7 +280,7 @@ fn draw_names<DB: DrawingBackend>(
                         && !placed.iter().any(|q| overlaps(*b, *q))
                 });
             if let Some(b) = free {
-                area.draw(&Text::new(s.primitive.clone(), (b.0, b.1), font.clone()))?;
+                crate::text::draw_text(area, &s.primitive, (b.0, b.1), 11.0, RGBColor(60, 60, 60))?;
                 placed.push(b);
             }
         }
@@ -394,7 +394,7 @@ pub fn rgb<P: Picture + ?Sized>(
     let mut buf = vec![0u8; size.0 as usize * size.1 as usize * 3];
     {
         let root = BitMapBackend::with_buffer(&mut buf, size).into_drawing_area();
-        draw_all(root, (rows, cols), picture)?;
+        crate::text::rasterised(|| draw_all(root, (rows, cols), picture))?;
     }
     Ok((buf, size))
 }
