@@ -62,9 +62,35 @@ struct Scratch {
 #[derive(Clone, Copy)]
 enum Answer {
     /// The fit, accepted or not.
-    Fitted(SegmentFit),
+    Fitted(Kept),
     /// Known to fail the stop test without a fit (it leaves the area of focus).
     Fails,
+}
+
+/// A fit as the cache keeps it: what [`SegmentFit`] holds but the segment's ends (the key), its
+/// dimension and its frame, which follow from the ends and the choice (`FitContext::frame`).
+/// About a third of the size, which is what a long input's million cached fits take.
+#[derive(Clone, Copy)]
+struct Kept {
+    choice: Choice,
+    sse: f64,
+    worst: f64,
+    pme: usize,
+    out_of_focus: bool,
+    needs_work: bool,
+}
+
+impl Kept {
+    fn of(f: &SegmentFit) -> Self {
+        Kept {
+            choice: f.choice,
+            sse: f.sse,
+            worst: f.worst,
+            pme: f.pme,
+            out_of_focus: f.out_of_focus,
+            needs_work: f.needs_work,
+        }
+    }
 }
 
 /// Per-trajectory fitting: the context, scratch buffers and the cache of answers.
@@ -125,11 +151,11 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
 
     /// The best primitive on [a, b] (a < b), whether it passes the stop test or not; cached.
     pub(crate) fn fit(&mut self, a: usize, b: usize) -> SegmentFit {
-        if let Some(Answer::Fitted(f)) = self.cache.get(&(a, b)) {
-            return *f;
+        if let Some(Answer::Fitted(k)) = self.cache.get(&(a, b)) {
+            return self.context.restore(a, b, k);
         }
         let f = self.context.fit(&mut self.scratch, a, b);
-        self.cache.insert((a, b), Answer::Fitted(f));
+        self.cache.insert((a, b), Answer::Fitted(Kept::of(&f)));
         f
     }
 
@@ -138,7 +164,9 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
     /// a rejected segment is never fitted again.
     pub(crate) fn passing(&mut self, a: usize, b: usize) -> Option<SegmentFit> {
         match self.cache.get(&(a, b)) {
-            Some(Answer::Fitted(f)) => return (!f.needs_work).then_some(*f),
+            Some(Answer::Fitted(k)) => {
+                return (!k.needs_work).then(|| self.context.restore(a, b, k));
+            }
             Some(Answer::Fails) => return None,
             None => {}
         }
@@ -167,6 +195,29 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
 }
 
 impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
+    /// The fit of [a, b] from what the cache kept: the frame is rebuilt as the fit built it.
+    fn restore(&self, a: usize, b: usize, k: &Kept) -> SegmentFit {
+        SegmentFit {
+            start: a,
+            end: b,
+            dim: self.traj.dim(),
+            choice: k.choice,
+            frame: self.frame(a, b, &k.choice),
+            sse: k.sse,
+            worst: k.worst,
+            pme: k.pme,
+            out_of_focus: k.out_of_focus,
+            needs_work: k.needs_work,
+        }
+    }
+
+    /// The placement of `choice` on [a, b]: the chord frame rolled and mirrored as chosen;
+    /// `None` for a dwell.
+    fn frame(&self, a: usize, b: usize, choice: &Choice) -> Option<ChordFrame> {
+        self.base_frame(a, b)
+            .map(|f| f.rolled(choice.roll).mirror(choice.mirrored))
+    }
+
     /// The chord frame of [a, b], or `None` when the chord is (nearly) zero.
     fn base_frame(&self, a: usize, b: usize) -> Option<ChordFrame> {
         let (pa, pb) = (self.traj.point(a), self.traj.point(b));
@@ -306,6 +357,7 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
             &*u
         };
         *hint = choice.primitive;
+        // As `frame` rebuilds it for the cache.
         let frame = frame.rolled(choice.roll).mirror(choice.mirrored);
         self.place(&choice, u, s, c);
         self.evaluate(a, b, choice, frame, c, errors)
