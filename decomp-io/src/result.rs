@@ -90,11 +90,12 @@ impl ResultFile {
             }
             records.push(record);
         }
-        if let Some(last) = records.last().cloned() {
-            for d in dots {
-                records.push(dot_record(&last, d));
-            }
-        }
+        // Dots after the last stroke take its settings (borrowed: the record is large).
+        let tail: Vec<DecompositionRecord> = match records.last() {
+            Some(last) => dots.map(|d| dot_record(last, d)).collect(),
+            None => Vec::new(),
+        };
+        records.extend(tail);
         if records.len() == 1 {
             ResultFile::Single(Box::new(records.remove(0)))
         } else {
