@@ -79,8 +79,10 @@ pub struct Dot {
     pub before: usize,
     /// Where it is (z = 0 in 2D).
     pub point: Vec3,
-    /// The 1-based line (CSV) or stroke (JSON) it was read from.
+    /// Where it was read: the 1-based line (CSV) or stroke (JSON), as `unit` says.
     pub at: usize,
+    /// `"line"` or `"stroke"`: what `at` counts.
+    pub unit: &'static str,
 }
 
 /// A stroke as read: a movement, or a single sample.
@@ -100,7 +102,7 @@ impl Demonstration {
     }
 
     /// Splits read pieces into strokes and dots; at least one stroke is needed.
-    fn from_pieces(label: &str, pieces: Vec<(Piece, usize)>, unit: &str) -> Result<Self> {
+    fn from_pieces(label: &str, pieces: Vec<(Piece, usize)>, unit: &'static str) -> Result<Self> {
         let mut strokes = Vec::new();
         let mut dots = Vec::new();
         for (piece, at) in pieces {
@@ -110,6 +112,7 @@ impl Demonstration {
                     before: strokes.len(),
                     point,
                     at,
+                    unit,
                 }),
             }
         }
