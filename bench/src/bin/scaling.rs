@@ -34,6 +34,8 @@ struct Case {
     segments: usize,
     seconds: f64,
     peak_mb: Option<f64>,
+    /// How the run ended (`converged`, `cycle`, `iteration-cap`).
+    termination: String,
 }
 
 /// The process's peak resident memory in MB (`VmHWM` of `/proc/self/status`).
@@ -62,7 +64,8 @@ fn run_case(file: &Path, strategy: &str, brush: &str) -> Result<(), BoxError> {
     let segments: usize = results.iter().map(|r| r.segments.len()).sum();
     let samples: usize = demo.strokes.iter().map(|s| s.len()).sum();
     let peak = peak_mb().map_or("-".to_string(), |m| format!("{m:.1}"));
-    println!("{samples} {segments} {seconds} {peak}");
+    let termination = results.first().map_or("-".to_string(), |r| r.termination.to_string());
+    println!("{samples} {segments} {seconds} {peak} {termination}");
     Ok(())
 }
 
@@ -84,7 +87,7 @@ fn measure(file: &Path, strategy: Strategy, brush: &str, series: &str) -> Result
     }
     let text = String::from_utf8(out.stdout)?;
     let f: Vec<&str> = text.split_whitespace().collect();
-    let [samples, segments, seconds, peak] = f.as_slice() else {
+    let [samples, segments, seconds, peak, termination] = f.as_slice() else {
         return Err(format!("unexpected answer from the child: {text}").into());
     };
     Ok(Case {
@@ -93,6 +96,7 @@ fn measure(file: &Path, strategy: Strategy, brush: &str, series: &str) -> Result
         segments: segments.parse()?,
         seconds: seconds.parse()?,
         peak_mb: peak.parse().ok(),
+        termination: termination.to_string(),
     })
 }
 
@@ -186,15 +190,20 @@ fn report(cases: &[Case], fixed: f64, csv: &str) {
          below) and writes the result's JSON; peak memory is that process's peak resident set.\n"
     );
     println!("![time against samples](scaling.svg)\n");
-    println!("| series | samples | segments | seconds | peak MB |");
-    println!("|---|---|---|---|---|");
+    println!("| series | samples | segments | seconds | peak MB | termination |");
+    println!("|---|---|---|---|---|---|");
     for c in cases {
         let peak = c.peak_mb.map_or("-".to_string(), |m| format!("{m:.0}"));
         println!(
-            "| {} | {} | {} | {:.3} | {peak} |",
-            c.series, c.samples, c.segments, c.seconds
+            "| {} | {} | {} | {:.3} | {peak} | {} |",
+            c.series, c.samples, c.segments, c.seconds, c.termination
         );
     }
+    println!(
+        "\n`cycle`: the paper's literal loop returned to a decomposition it had already reached \
+         and stopped there (docs/algorithm.md Section 6), so it reads fewer segments than the \
+         other strategies."
+    );
     println!("\nFitted exponents (least-squares slope of log time against log samples):\n");
     println!("| series | 10^3 to 10^6 | 10^4 to 10^6 |");
     println!("|---|---|---|");
