@@ -64,7 +64,9 @@ fn run_case(file: &Path, strategy: &str, brush: &str) -> Result<(), BoxError> {
     let segments: usize = results.iter().map(|r| r.segments.len()).sum();
     let samples: usize = demo.strokes.iter().map(|s| s.len()).sum();
     let peak = peak_mb().map_or("-".to_string(), |m| format!("{m:.1}"));
-    let termination = results.first().map_or("-".to_string(), |r| r.termination.to_string());
+    let termination = results
+        .first()
+        .map_or("-".to_string(), |r| r.termination.to_string());
     println!("{samples} {segments} {seconds} {peak} {termination}");
     Ok(())
 }
