@@ -1,7 +1,8 @@
 //! Text in pictures. SVG gets `<text>` elements (plotters'); PNG and GIF frames get glyphs
-//! rasterised here with ab_glyph, each placed on one baseline. plotters 0.3.7 places each glyph
-//! of a bitmap by its own pixel bounds, truncated towards zero, so small glyphs such as `.` sat a
-//! pixel or two above the baseline of the digits around them ("0·50").
+//! rasterised here with ab_glyph, each placed on one baseline. With plotters 0.3.7's bitmap text,
+//! the names in decomp's PNGs showed `.` raised above the digits around them ("0·50"); plotters
+//! positions each glyph from its own pixel bounds (`style/font/ab_glyph.rs`), which is the
+//! likely cause.
 
 use std::cell::Cell;
 
