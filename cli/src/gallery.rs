@@ -4,7 +4,7 @@ use decomp_core::PrimitiveSource;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use crate::render::{PALETTE, Picture, View};
+use crate::render::{PALETTE, Picture, View, polyline};
 
 /// Points drawn per primitive.
 const SAMPLES: usize = 101;
@@ -78,15 +78,17 @@ impl Picture for Gallery {
             18,
             6,
         );
-        area.draw(&PathElement::new(
-            vec![view.px(&[0.0, 0.0]), view.px(&[1.0, 0.0])],
+        polyline(
+            area,
+            vec![view.exact(&[0.0, 0.0]), view.exact(&[1.0, 0.0])],
             RGBColor(210, 210, 210).stroke_width(1),
-        ))
+        )
         .map_err(e)?;
-        area.draw(&PathElement::new(
-            pts.iter().map(|p| view.px(p)).collect::<Vec<_>>(),
+        polyline(
+            area,
+            pts.iter().map(|p| view.exact(p)).collect::<Vec<_>>(),
             PALETTE[0].stroke_width(2),
-        ))
+        )
         .map_err(e)?;
         for end in [[0.0, 0.0], [1.0, 0.0]] {
             area.draw(&Circle::new(view.px(&end), 2, BLACK.filled()))

@@ -3,6 +3,7 @@
 //! plotters into SVG, PNG or GIF; text uses the font shipped in `cli/assets`, so no system font
 //! library is needed.
 
+use std::cell::RefCell;
 use std::sync::Once;
 
 use decomp_core::DecompositionRecord;
@@ -120,15 +121,112 @@ impl View {
         self.scale
     }
 
-    /// The pixel of an input point.
-    pub fn px(&self, p: &[f64]) -> (i32, i32) {
+    /// The exact pixel position of an input point (fractions of a pixel kept).
+    pub fn exact(&self, p: &[f64]) -> (f64, f64) {
         let x = self.offset.0 + (p[0] - self.min.0) * self.scale;
         let y = self.offset.1 + self.height - (p[1] - self.min.1) * self.scale;
+        (x, y)
+    }
+
+    /// The pixel of an input point.
+    pub fn px(&self, p: &[f64]) -> (i32, i32) {
+        let (x, y) = self.exact(p);
         (x.round() as i32, y.round() as i32)
     }
 }
 
 type DrawResult = Result<(), String>;
+
+thread_local! {
+    /// While [`svg`] draws: the exact pixel positions of every [`polyline`], in drawing order.
+    static EXACT: RefCell<Option<Vec<Vec<(f64, f64)>>>> = const { RefCell::new(None) };
+}
+
+/// Draws a polyline through pixel positions that keep their fractions. plotters places points
+/// on whole pixels; in an SVG, [`svg`] afterwards writes these exact positions (to 1/100 pixel)
+/// into the polyline, so that a dense, slightly noisy trajectory draws as a smooth line rather
+/// than a staircase. Bitmaps are drawn on whole pixels anyway.
+pub fn polyline<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    points: Vec<(f64, f64)>,
+    style: ShapeStyle,
+) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    let rounded: Vec<(i32, i32)> = points
+        .iter()
+        .map(|&(x, y)| (x.round() as i32, y.round() as i32))
+        .collect();
+    EXACT.with(|exact| {
+        if let Some(list) = exact.borrow_mut().as_mut() {
+            let (bx, by) = area.get_base_pixel();
+            let (bx, by) = (f64::from(bx), f64::from(by));
+            list.push(points.iter().map(|&(x, y)| (x + bx, y + by)).collect());
+        }
+    });
+    area.draw(&PathElement::new(rounded, style))
+}
+
+/// A pixel position with at most two decimals and no trailing zeros.
+fn decimal(v: f64) -> String {
+    let s = format!("{v:.2}");
+    let s = s.trim_end_matches('0').trim_end_matches('.');
+    if s == "-0" {
+        "0".to_string()
+    } else {
+        s.to_string()
+    }
+}
+
+/// The whole-pixel point list of one `points="..."` attribute.
+fn whole_points(attr: &str) -> Option<Vec<(i64, i64)>> {
+    attr.split_whitespace()
+        .map(|p| {
+            let (x, y) = p.split_once(',')?;
+            Some((x.parse().ok()?, y.parse().ok()?))
+        })
+        .collect()
+}
+
+/// Rewrites the polylines of an SVG drawn by plotters with the exact positions recorded by
+/// [`polyline`]: each recorded line replaces the next polyline whose whole-pixel points are
+/// exactly its points rounded (so a polyline drawn otherwise is never touched).
+fn exact_polylines(svg: &str, exact: &[Vec<(f64, f64)>]) -> String {
+    const KEY: &str = " points=\"";
+    let mut out = String::with_capacity(svg.len() + svg.len() / 2);
+    let mut rest = svg;
+    let mut lines = exact.iter().peekable();
+    while let Some(at) = rest.find(KEY) {
+        let start = at + KEY.len();
+        let Some(len) = rest[start..].find('"') else {
+            break;
+        };
+        out.push_str(&rest[..start]);
+        let attr = &rest[start..start + len];
+        let matches = |line: &Vec<(f64, f64)>| {
+            whole_points(attr).is_some_and(|whole| {
+                whole.len() == line.len()
+                    && whole
+                        .iter()
+                        .zip(line)
+                        .all(|(w, p)| w.0 == p.0.round() as i64 && w.1 == p.1.round() as i64)
+            })
+        };
+        match lines.peek() {
+            Some(line) if matches(line) => {
+                for (x, y) in line.iter() {
+                    out.push_str(&decimal(*x));
+                    out.push(',');
+                    out.push_str(&decimal(*y));
+                    out.push(' ');
+                }
+                lines.next();
+            }
+            _ => out.push_str(attr),
+        }
+        rest = &rest[start + len..];
+    }
+    out.push_str(rest);
+    out
+}
 
 fn draw_panel<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, panel: &Panel<'_>) -> DrawResult {
     let size = area.dim_in_pixel();
@@ -140,21 +238,23 @@ fn draw_panel<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, panel: &Panel<'
     });
     let view = View::fit(all, size, 28, 16);
     let e = |e: DrawingAreaErrorKind<DB::ErrorType>| e.to_string();
-    let line = |pts: &[Vec<f64>]| pts.iter().map(|p| view.px(p)).collect::<Vec<_>>();
+    let line = |pts: &[Vec<f64>]| pts.iter().map(|p| view.exact(p)).collect::<Vec<_>>();
     for r in panel.strokes {
-        area.draw(&PathElement::new(
+        polyline(
+            area,
             line(&r.demonstration),
             RGBColor(200, 200, 200).stroke_width(DEMONSTRATION_WIDTH),
-        ))
+        )
         .map_err(e)?;
     }
     if panel.style.brush {
         for r in panel.strokes {
             let width = ((r.brush * view.scale()).round() as u32).clamp(1, 400);
-            area.draw(&PathElement::new(
+            polyline(
+                area,
                 line(&r.reproduction),
                 RGBColor(255, 221, 120).mix(0.5).stroke_width(width),
-            ))
+            )
             .map_err(e)?;
         }
     }
@@ -173,10 +273,11 @@ fn draw_panel<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, panel: &Panel<'
             }
             let end = s.end.min(r.reproduction.len().saturating_sub(1));
             let pts = line(&r.reproduction[s.start.min(end)..=end]);
-            area.draw(&PathElement::new(
+            polyline(
+                area,
                 pts,
                 PALETTE[colour % PALETTE.len()].stroke_width(SEGMENT_WIDTH),
-            ))
+            )
             .map_err(e)?;
             colour += 1;
         }
@@ -376,11 +477,16 @@ pub fn svg<P: Picture + ?Sized>(
     register_font();
     let (rows, cols, size) = grid(picture.panels(), cols, panel_size)?;
     let mut out = String::new();
-    {
+    EXACT.with(|exact| *exact.borrow_mut() = Some(Vec::new()));
+    let drawn = {
         let root = SVGBackend::with_string(&mut out, size).into_drawing_area();
-        draw_all(root, (rows, cols), picture)?;
-    }
-    Ok(out)
+        draw_all(root, (rows, cols), picture)
+    };
+    let exact = EXACT
+        .with(|exact| exact.borrow_mut().take())
+        .unwrap_or_default();
+    drawn?;
+    Ok(exact_polylines(&out, &exact))
 }
 
 /// Draws `picture` like [`svg`] into an RGB buffer; returns it with its size.
@@ -445,4 +551,35 @@ pub fn encode_gif(frames: &[Vec<u8>], size: (u32, u32), delay_ms: u32) -> CliRes
         }
     }
     Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn polylines_get_their_exact_positions() {
+        let svg = r#"<svg><polyline fill="none" points="10,20 11,21 "/><polyline points="1,1 2,2 "/><circle cx="3" cy="4"/></svg>"#;
+        let exact = vec![vec![(10.25, 19.5), (11.0, 21.126)]];
+        let out = exact_polylines(svg, &exact);
+        assert!(out.contains(r#"points="10.25,19.5 11,21.13 ""#), "{out}");
+        // The second polyline was not recorded: untouched.
+        assert!(out.contains(r#"points="1,1 2,2 ""#), "{out}");
+        assert!(out.ends_with(r#"<circle cx="3" cy="4"/></svg>"#));
+    }
+
+    #[test]
+    fn a_polyline_that_does_not_round_to_the_record_is_left_alone() {
+        let svg = r#"<polyline points="10,20 11,21 "/>"#;
+        let exact = vec![vec![(12.2, 19.5), (11.0, 21.0)]];
+        assert_eq!(exact_polylines(svg, &exact), svg);
+    }
+
+    #[test]
+    fn decimals_are_short() {
+        assert_eq!(decimal(3.0), "3");
+        assert_eq!(decimal(3.10), "3.1");
+        assert_eq!(decimal(-0.001), "0");
+        assert_eq!(decimal(12.346), "12.35");
+    }
 }

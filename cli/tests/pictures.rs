@@ -238,7 +238,7 @@ fn a_3d_input_is_drawn_in_three_labelled_views_and_2d_can_be_flipped() {
     let text = std::fs::read_to_string(&svg).unwrap();
     assert!(text.contains("xz view") && !text.contains("yz view"));
     // 2D with y downwards: labelled, and the drawing is mirrored top to bottom.
-    let first_y = |svg: &str| -> i32 {
+    let first_y = |svg: &str| -> f64 {
         let p = svg.split("points=\"").nth(1).unwrap();
         p.split([' ', ',']).nth(1).unwrap().parse().unwrap()
     };
@@ -303,4 +303,40 @@ fn names_stay_inside_the_picture_and_never_share_a_place() {
             assert!((x - x2).abs() >= 4 || (y - y2).abs() >= 4, "{labels:?}");
         }
     }
+}
+
+#[test]
+fn svg_lines_keep_fractions_of_a_pixel() {
+    let dir = scratch("subpixel");
+    // 4000 samples of a gentle wave: about 10 samples per pixel of the 400-pixel-wide picture.
+    let input = dir.join("dense.csv");
+    let mut csv = String::from("x,y\n");
+    for k in 0..4000 {
+        let x = k as f64 / 3999.0;
+        csv += &format!("{x},{}\n", 0.2 * (6.0 * x).sin());
+    }
+    std::fs::write(&input, csv).unwrap();
+    let svg = dir.join("dense.svg");
+    let o = decomp(&[
+        "decompose",
+        input.to_str().unwrap(),
+        "--svg",
+        svg.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = std::fs::read_to_string(&svg).unwrap();
+    // The first polyline is the demonstration: its x positions grow with every sample, which
+    // whole pixels (ten samples to a pixel) could not show.
+    let points = text.split("points=\"").nth(1).unwrap();
+    let points = &points[..points.find('"').unwrap()];
+    let xs: Vec<f64> = points
+        .split_whitespace()
+        .map(|p| p.split(',').next().unwrap().parse().unwrap())
+        .collect();
+    assert_eq!(xs.len(), 4000);
+    let grows = xs.windows(2).filter(|w| w[1] > w[0]).count();
+    assert!(grows > 3900, "x grows at {grows} of 3999 steps");
+    // The picture still parses, with one path per segment.
+    let (paths, _) = inspect_svg(&text, SEGMENT_WIDTH);
+    assert!(paths >= 1);
 }
