@@ -137,9 +137,12 @@ impl View {
 
 type DrawResult = Result<(), String>;
 
+/// A polyline's points in exact pixel positions.
+type ExactLine = Vec<(f64, f64)>;
+
 thread_local! {
     /// While [`svg`] draws: the exact pixel positions of every [`polyline`], in drawing order.
-    static EXACT: RefCell<Option<Vec<Vec<(f64, f64)>>>> = const { RefCell::new(None) };
+    static EXACT: RefCell<Option<Vec<ExactLine>>> = const { RefCell::new(None) };
 }
 
 /// Draws a polyline through pixel positions that keep their fractions. plotters places points
@@ -189,7 +192,7 @@ fn whole_points(attr: &str) -> Option<Vec<(i64, i64)>> {
 /// Rewrites the polylines of an SVG drawn by plotters with the exact positions recorded by
 /// [`polyline`]: each recorded line replaces the next polyline whose whole-pixel points are
 /// exactly its points rounded (so a polyline drawn otherwise is never touched).
-fn exact_polylines(svg: &str, exact: &[Vec<(f64, f64)>]) -> String {
+fn exact_polylines(svg: &str, exact: &[ExactLine]) -> String {
     const KEY: &str = " points=\"";
     let mut out = String::with_capacity(svg.len() + svg.len() / 2);
     let mut rest = svg;
@@ -201,7 +204,7 @@ fn exact_polylines(svg: &str, exact: &[Vec<(f64, f64)>]) -> String {
         };
         out.push_str(&rest[..start]);
         let attr = &rest[start..start + len];
-        let matches = |line: &Vec<(f64, f64)>| {
+        let matches = |line: &ExactLine| {
             whole_points(attr).is_some_and(|whole| {
                 whole.len() == line.len()
                     && whole
