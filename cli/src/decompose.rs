@@ -62,7 +62,7 @@ pub fn csv_field(s: &str) -> String {
 /// The segments of every stroke as CSV, one row per segment.
 pub fn segments_csv(file: &ResultFile) -> String {
     let mut out = String::from(
-        "stroke,segment,start,end,primitive,primitive_index,origin_x,origin_y,origin_z,scale,angle,mirrored,max_error,mse,accepted,t_start,t_end\n",
+        "stroke,segment,start,end,primitive,primitive_index,origin_x,origin_y,origin_z,scale,angle,mirrored,max_error,mse,accepted,t_start,t_end,kind\n",
     );
     for (k, r) in file.strokes().iter().enumerate() {
         for (i, s) in r.segments.iter().enumerate() {
@@ -70,7 +70,7 @@ pub fn segments_csv(file: &ResultFile) -> String {
             let c = |j: usize| o.get(j).copied().unwrap_or(0.0);
             let t = |v: Option<f64>| v.map_or(String::new(), |v| v.to_string());
             out += &format!(
-                "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
+                "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
                 k + 1,
                 i + 1,
                 s.start,
@@ -87,7 +87,14 @@ pub fn segments_csv(file: &ResultFile) -> String {
                 s.mse,
                 s.accepted,
                 t(s.t_start),
-                t(s.t_end)
+                t(s.t_end),
+                if s.rest {
+                    "rest"
+                } else if s.dot {
+                    "dot"
+                } else {
+                    "movement"
+                }
             );
         }
     }

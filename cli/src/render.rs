@@ -38,6 +38,9 @@ pub const PALETTE: [RGBColor; 10] = [
     RGBColor(23, 190, 207),
 ];
 
+/// Colour of the ring drawn at a rest.
+const REST: RGBColor = RGBColor(90, 90, 90);
+
 /// Stroke width of a segment's reproduction, pixels. Tests find segments by it.
 pub const SEGMENT_WIDTH: u32 = 2;
 /// Stroke width of the demonstration, pixels.
@@ -275,6 +278,14 @@ fn draw_panel<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, panel: &Panel<'
                 continue;
             }
             let end = s.end.min(r.reproduction.len().saturating_sub(1));
+            if s.rest {
+                // A rest: a grey ring where the trajectory stays still.
+                if let Some(p) = r.reproduction.get(s.start) {
+                    area.draw(&Circle::new(view.px(p), 7, REST.stroke_width(2)))
+                        .map_err(e)?;
+                }
+                continue;
+            }
             let pts = line(&r.reproduction[s.start.min(end)..=end]);
             polyline(
                 area,

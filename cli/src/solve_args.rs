@@ -1,12 +1,13 @@
 //! The solver flags shared by every command that decomposes: set, strategy, alignment, stop
-//! test, brush, noise and anchors.
+//! test, brush, noise, anchors and rests.
 
 use std::str::FromStr;
 
 use clap::Args;
 use clap::builder::{PossibleValue, PossibleValuesParser, TypedValueParser};
 use decomp_core::{
-    Alignment, Anchors, Brush, Decomposer, Decomposition, Options, StopRule, Strategy, Trajectory,
+    Alignment, Anchors, Brush, Decomposer, Decomposition, Options, RestRule, StopRule, Strategy,
+    Trajectory,
 };
 
 use crate::error::{CliError, CliResult};
@@ -91,6 +92,36 @@ pub struct TuneArgs {
     /// optimal].
     #[arg(long, value_parser = values(&Anchors::ALL, |a| a.as_str(), |a| a.about()))]
     pub anchors: Option<Anchors>,
+    /// Shortest rest (the trajectory still within 4 sigma of its noise): `0.5s` for inputs with
+    /// times, `80` samples for inputs without, both as `0.5s,80`, or `off` to read every
+    /// sample as movement [default: 0.25s,50].
+    #[arg(long, value_name = "SECONDSs|SAMPLES|off", allow_hyphen_values = true)]
+    pub min_rest: Option<String>,
+}
+
+/// Parses `--min-rest`: `off`, or a comma-separated duration (`0.5s`) and/or sample count.
+pub fn rest_rule(text: &str) -> CliResult<Option<RestRule>> {
+    let text = text.trim();
+    if text.eq_ignore_ascii_case("off") {
+        return Ok(None);
+    }
+    let fail = || {
+        CliError::input(format!(
+            "--min-rest must be `off`, seconds with an `s` (0.5s), a number of samples (80) or \
+             both (0.5s,80), got `{text}`"
+        ))
+    };
+    let mut rule = RestRule::default();
+    for part in text.split(',').map(str::trim) {
+        if let Some(seconds) = part.strip_suffix('s') {
+            rule.min_seconds = seconds.trim().parse().map_err(|_| fail())?;
+        } else {
+            rule.min_samples = part.parse().map_err(|_| fail())?;
+        }
+    }
+    rule.validate()
+        .map_err(|e| CliError::input(format!("--min-rest: {e}")))?;
+    Ok(Some(rule))
 }
 
 impl SolveArgs {
@@ -141,6 +172,9 @@ impl TuneArgs {
             },
         };
         o.anchors = self.anchors;
+        if let Some(text) = &self.min_rest {
+            o.rests = rest_rule(text)?;
+        }
         Ok(o)
     }
 }

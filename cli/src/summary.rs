@@ -26,9 +26,15 @@ pub fn summary(label: &str, r: &Decomposition) -> String {
     } else {
         0.0
     };
+    let rests = r.segments.iter().filter(|seg| seg.rest).count();
     s += &format!(
-        "  {} segments, max error {:.4} ({:.2} brush), rmse {:.4}, {} iterations, {}\n",
+        "  {} segments{}, max error {:.4} ({:.2} brush), rmse {:.4}, {} iterations, {}\n",
         r.segments.len(),
+        match rests {
+            0 => String::new(),
+            1 => " (1 rest)".to_string(),
+            k => format!(" ({k} rests)"),
+        },
         r.max_error,
         ratio,
         r.rmse,
@@ -49,7 +55,9 @@ pub fn summary(label: &str, r: &Decomposition) -> String {
             format!("{}..{}", seg.start, seg.end),
             seg.primitive_name,
             seg.max_error,
-            if seg.accepted {
+            if seg.rest {
+                "  (still: no primitive fitted)"
+            } else if seg.accepted {
                 ""
             } else {
                 "  (not accepted by the stop test)"

@@ -10,13 +10,13 @@ use crate::refined::RefinedLoop;
 use crate::search::{Given, Run, Search};
 use crate::{
     Acceptance, Alignment, Anchors, Brush, Decomposition, Error, PreparedSet, PrimitiveSource,
-    Result, Segment, StopRule, Strategy, Trajectory,
+    RestRule, Result, Segment, StopRule, Strategy, Trajectory,
 };
 
 /// Options of a decomposition. `Default` is the refined strategy with its own stop test and
 /// alignment ([`Strategy::default_stop_rule`], [`Strategy::default_alignment`]) and the
 /// automatic brush.
-#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
 #[non_exhaustive]
 pub struct Options {
@@ -40,6 +40,28 @@ pub struct Options {
     /// Where the primitives' ends are placed; `None`: the strategy's default
     /// ([`Strategy::default_anchors`]).
     pub anchors: Option<Anchors>,
+    /// How rests (the trajectory still within its noise, [`Trajectory::rests`]) are found;
+    /// the movements between them are decomposed and each rest becomes a segment with
+    /// [`Segment::rest`] set. `None` reads the whole trajectory as movement. Default
+    /// [`RestRule::default`]. Decompositions at given points ([`Decomposer::decompose_at`])
+    /// ignore it.
+    pub rests: Option<RestRule>,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        Options {
+            strategy: Strategy::default(),
+            alignment: None,
+            stop_rule: None,
+            brush: Brush::default(),
+            precision: None,
+            max_iterations: None,
+            noise: None,
+            anchors: None,
+            rests: Some(RestRule::default()),
+        }
+    }
 }
 
 /// Decomposes trajectories with one primitive set; reuses the set's tables across calls.
@@ -228,6 +250,13 @@ impl<'s, S: PrimitiveSource + ?Sized> Decomposer<'s, S> {
         o: &Options,
     ) -> Result<Decomposition> {
         let r = self.resolve(trajectory, o)?;
+        if let (None, Some(rule)) = (given, &o.rests) {
+            rule.validate()?;
+            let rests = trajectory.rests(rule, r.noise);
+            if !rests.is_empty() {
+                return self.around_rests(trajectory, &rests, o, &r);
+            }
+        }
         let mut fitter = Fitter::new(
             self.source,
             &self.prepared,
@@ -315,6 +344,7 @@ impl<'s, S: PrimitiveSource + ?Sized> Decomposer<'s, S> {
                 max_error: f.max_distance(),
                 out_of_focus: f.out_of_focus,
                 accepted: !f.needs_work,
+                rest: false,
             });
         }
         reproduction.push(trajectory.point(trajectory.len() - 1));
@@ -356,13 +386,13 @@ impl<'s, S: PrimitiveSource + ?Sized> Decomposer<'s, S> {
 }
 
 /// The options of one decomposition, made concrete for its trajectory.
-struct Resolved<'a> {
-    precision: f64,
-    brush: f64,
-    acceptance: &'a dyn Acceptance,
-    alignment: Alignment,
-    noise: f64,
-    anchors: Anchors,
+pub(crate) struct Resolved<'a> {
+    pub(crate) precision: f64,
+    pub(crate) brush: f64,
+    pub(crate) acceptance: &'a dyn Acceptance,
+    pub(crate) alignment: Alignment,
+    pub(crate) noise: f64,
+    pub(crate) anchors: Anchors,
 }
 
 /// Decomposes `trajectory` with `source` under `options`: [`Decomposer`] in one call.

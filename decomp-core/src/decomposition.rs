@@ -31,6 +31,10 @@ pub struct Segment {
     /// Whether the stop test accepted this segment (false when the solver stopped on a cap,
     /// a cycle, or a split that did not improve).
     pub accepted: bool,
+    /// A rest ([`crate::Trajectory::rests`]): no primitive was fitted (`primitive` is 0,
+    /// `primitive_name` `rest`, `frame` `None`); the reproduction holds the mean of its
+    /// samples between the ends of the movements on either side.
+    pub rest: bool,
 }
 
 /// Why the solver stopped.
@@ -116,6 +120,11 @@ impl Decomposition {
         let mut p: Vec<usize> = self.segments.iter().map(|s| s.start).collect();
         p.extend(self.segments.last().map(|s| s.end));
         p
+    }
+
+    /// Number of segments drawn by a primitive: every segment but the rests.
+    pub fn fitted_segments(&self) -> usize {
+        self.segments.iter().filter(|s| !s.rest).count()
     }
 
     /// Number of samples of the input.

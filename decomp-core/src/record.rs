@@ -52,6 +52,10 @@ pub struct SegmentRecord {
     /// fitted (`primitive` is `dot`, `primitive_index` 0) and `start` = `end` = 0.
     #[serde(default, skip_serializing_if = "std::ops::Not::not")]
     pub dot: bool,
+    /// A rest (the trajectory still within its noise): no primitive is fitted (`primitive` is
+    /// `rest`, `primitive_index` 0, scale 0); see [`crate::Trajectory::rests`].
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub rest: bool,
 }
 
 /// A [`Decomposition`] as plain numbers; fields may be added in later versions, never renamed.
@@ -186,6 +190,7 @@ impl Decomposition {
                     t_start: None,
                     t_end: None,
                     dot: false,
+                    rest: s.rest,
                 })
                 .collect(),
             reproduction: self.reproduction.iter().map(|p| coords(p, dim)).collect(),

@@ -120,7 +120,7 @@ pub fn evaluate<S: PrimitiveSource + Sync + ?Sized>(
                         .as_ref()
                         .and_then(|t| d.decompose_at(&item.trajectory, t).ok());
                     Some(Outcome {
-                        segments: r.segments.len(),
+                        segments: r.fitted_segments(),
                         exact: item.truth.as_ref().map(|t| exact_recovery(&r, t)),
                         error_per_brush: if r.brush > 0.0 {
                             r.max_error / r.brush
@@ -139,7 +139,7 @@ pub fn evaluate<S: PrimitiveSource + Sync + ?Sized>(
                                 < rmse_between(item.trajectory.points(), c.points())
                         }),
                         near_clean: clean_run
-                            .map(|c| c.segments.len().abs_diff(r.segments.len()) <= 1),
+                            .map(|c| c.fitted_segments().abs_diff(r.fitted_segments()) <= 1),
                         truth_error: truth_run.as_ref().map(|t| {
                             if t.brush > 0.0 {
                                 t.max_error / t.brush

@@ -66,6 +66,7 @@ fn dot_record(like: &DecompositionRecord, d: &crate::Dot) -> DecompositionRecord
             t_start: None,
             t_end: None,
             dot: true,
+            rest: false,
         }],
         reproduction: vec![p.clone()],
         history: Vec::new(),

@@ -284,7 +284,7 @@ fn refine(
     let mut rounds = vec![];
     for round in 0..=options.rounds {
         let results = read_with(corpus, options, dim, &centres)?;
-        let segments: usize = results.iter().map(|(_, r)| r.segments.len()).sum();
+        let segments: usize = results.iter().map(|(_, r)| r.fitted_segments()).sum();
         let step = Round {
             reading,
             round,
@@ -360,7 +360,7 @@ fn join_pairs(
         let mut usage = vec![0usize; best.centres.len()];
         let mut pairs: std::collections::BTreeMap<(usize, usize), Vec<Span>> = Default::default();
         for (t, r) in &results {
-            for s in &r.segments {
+            for s in r.segments.iter().filter(|s| !s.rest) {
                 usage[s.primitive] += 1;
             }
             for w in r.segments.windows(2) {

@@ -35,7 +35,7 @@ fn main() -> Result<(), BoxError> {
     let mut segments = 0;
     for _ in 0..runs {
         let r = decomp_io::decompose_drawing(&d, o, &demo)?;
-        segments = r.iter().map(|r| r.segments.len()).sum();
+        segments = r.iter().map(|r| r.fitted_segments()).sum();
     }
     let each = start.elapsed().as_secs_f64() / runs.max(1) as f64;
     println!("{segments} segments, {:.3} ms per run", each * 1e3);

@@ -101,7 +101,7 @@ fn main() -> Result<(), BoxError> {
                 o.strategy = strategy;
                 let (t, r) = fastest(|| decomp_io::decompose_drawing(&d, o, &demo));
                 let r = r?;
-                let segments: usize = r.iter().map(|r| r.segments.len()).sum();
+                let segments: usize = r.iter().map(|r| r.fitted_segments()).sum();
                 let err = r.iter().map(|r| r.max_error / r.brush).fold(0.0, f64::max);
                 println!(
                     "| {} | {strategy} | {segments} | {err:.2} | {} | {:.0} |",

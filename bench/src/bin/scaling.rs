@@ -61,7 +61,7 @@ fn run_case(file: &Path, strategy: &str, brush: &str) -> Result<(), BoxError> {
     let results = decomp_io::decompose_drawing(&d, o, &demo)?;
     let seconds = start.elapsed().as_secs_f64();
     decomp_io::ResultFile::new(&demo, &results).write_json(std::io::sink())?;
-    let segments: usize = results.iter().map(|r| r.segments.len()).sum();
+    let segments: usize = results.iter().map(|r| r.fitted_segments()).sum();
     let samples: usize = demo.strokes.iter().map(|s| s.len()).sum();
     let peak = peak_mb().map_or("-".to_string(), |m| format!("{m:.1}"));
     let termination = results

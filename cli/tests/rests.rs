@@ -1,0 +1,169 @@
+//! Rests: a robot log that holds its pose between moves reads as moves and rests.
+
+mod common;
+
+use common::{decomp, scratch, stderr, stdout};
+
+/// A deterministic standard normal sequence (a linear congruential generator and Box-Muller).
+fn normals(n: usize, mut state: u64) -> Vec<f64> {
+    let mut uniform = move || {
+        state = state
+            .wrapping_mul(6_364_136_223_846_793_005)
+            .wrapping_add(1_442_695_040_888_963_407);
+        ((state >> 11) as f64 + 0.5) / (1u64 << 53) as f64
+    };
+    (0..n)
+        .map(|_| {
+            let (u, v) = (uniform(), uniform());
+            (-2.0 * u.ln()).sqrt() * (std::f64::consts::TAU * v).cos()
+        })
+        .collect()
+}
+
+/// Minimum-jerk progress from 0 to 1.
+fn min_jerk(u: f64) -> f64 {
+    let u = u.clamp(0.0, 1.0);
+    u * u * u * (10.0 - 15.0 * u + 6.0 * u * u)
+}
+
+/// A 500 Hz log `time,px,py,pz,effort` (metres), noise sigma 0.2 mm: three one-second moves
+/// between poses, with rests of 0.6 s and 0.8 s between them. Returns the text and the rests'
+/// true times.
+fn robot_log() -> (String, Vec<(f64, f64)>) {
+    let poses = [
+        [0.40, 0.00, 0.30],
+        [0.55, 0.15, 0.25],
+        [0.45, 0.30, 0.40],
+        [0.30, 0.10, 0.30],
+    ];
+    // (start time, end time, from pose) of each move; rests between.
+    let moves = [(0.0, 1.0, 0), (1.6, 2.6, 1), (3.4, 4.4, 2)];
+    let rests = vec![(1.0, 1.6), (2.6, 3.4)];
+    let n = 2200;
+    let noise = normals(3 * n, 11);
+    let mut text = String::from("time,px,py,pz,effort\n");
+    for k in 0..n {
+        let t = k as f64 / 500.0;
+        let (t0, t1, from) = *moves.iter().rev().find(|m| t >= m.0).unwrap();
+        let u = min_jerk((t - t0) / (t1 - t0));
+        let (a, b) = (poses[from], poses[from + 1]);
+        let p: Vec<f64> = (0..3)
+            .map(|c| a[c] + (b[c] - a[c]) * u + 2e-4 * noise[3 * k + c])
+            .collect();
+        text += &format!(
+            "{t:.3},{:.6},{:.6},{:.6},{:.2}\n",
+            p[0],
+            p[1],
+            p[2],
+            1.5 + u
+        );
+    }
+    (text, rests)
+}
+
+const COLUMNS: &str = "x=px,y=py,z=pz,t=time";
+
+#[test]
+fn a_robot_log_reads_as_moves_and_rests() {
+    let dir = scratch("rests");
+    let (text, truth) = robot_log();
+    let input = dir.join("log.csv");
+    std::fs::write(&input, text).unwrap();
+    let i = input.to_str().unwrap();
+    let json = dir.join("log.json");
+    let o = decomp(&[
+        "decompose",
+        i,
+        "--columns",
+        COLUMNS,
+        "--json",
+        json.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stdout(&o).contains("(2 rests)"), "{}", stdout(&o));
+    assert!(stdout(&o).contains("still: no primitive fitted"));
+    let r: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    let segments = r["segments"].as_array().unwrap();
+    let rests: Vec<&serde_json::Value> = segments
+        .iter()
+        .filter(|s| s["rest"].as_bool() == Some(true))
+        .collect();
+    assert_eq!(rests.len(), 2, "{segments:#?}");
+    for (s, (t0, t1)) in rests.iter().zip(&truth) {
+        assert_eq!(s["primitive"], "rest");
+        assert_eq!(s["transform"]["scale"], 0.0);
+        // Found within 0.15 s of the true rest (the moves start and end slowly).
+        let (a, b) = (s["t_start"].as_f64().unwrap(), s["t_end"].as_f64().unwrap());
+        assert!(
+            (a - t0).abs() < 0.15 && (b - t1).abs() < 0.15,
+            "{a}..{b} vs {t0}..{t1}"
+        );
+        // A rest's samples lie in a box of side 8 sigma (1.6 mm), reproduced by their mean:
+        // within the box's diagonal of it.
+        assert!(
+            s["max_error"].as_f64().unwrap() < 8.0 * 3f64.sqrt() * 2e-4,
+            "{s}"
+        );
+    }
+    // The segments cover the samples, contiguous; each move is read by primitives.
+    assert_eq!(segments[0]["start"], 0);
+    for w in segments.windows(2) {
+        assert_eq!(w[0]["end"], w[1]["start"]);
+    }
+    assert!(segments.iter().filter(|s| s["rest"].is_null()).count() >= 3);
+    // CSV rows name the rests.
+    let o = decomp(&["decompose", i, "--columns", COLUMNS, "--format", "csv"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let csv = stdout(&o);
+    assert!(csv.lines().next().unwrap().ends_with(",kind"));
+    assert_eq!(csv.lines().filter(|l| l.ends_with(",rest")).count(), 2);
+    // The picture draws a ring at each rest.
+    let svg = dir.join("log.svg");
+    let o = decomp(&[
+        "decompose",
+        i,
+        "--columns",
+        COLUMNS,
+        "--svg",
+        svg.to_str().unwrap(),
+        "--view",
+        "xy",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let svg = std::fs::read_to_string(&svg).unwrap();
+    assert_eq!(svg.matches("stroke=\"#5A5A5A\"").count(), 2, "rest rings");
+}
+
+#[test]
+fn min_rest_sets_the_shortest_rest_or_turns_rests_off() {
+    let dir = scratch("min-rest");
+    let (text, _) = robot_log();
+    let input = dir.join("log.csv");
+    std::fs::write(&input, text).unwrap();
+    let i = input.to_str().unwrap();
+    let rests = |flag: &str| {
+        let o = decomp(&[
+            "decompose",
+            i,
+            "--columns",
+            COLUMNS,
+            "--min-rest",
+            flag,
+            "--format",
+            "csv",
+        ]);
+        assert!(o.status.success(), "{flag}: {}", stderr(&o));
+        stdout(&o).lines().filter(|l| l.ends_with(",rest")).count()
+    };
+    assert_eq!(rests("off"), 0);
+    // The rests of 0.6 s and 0.8 s read about 0.15 s longer (the moves end and start slowly,
+    // within the noise): only the second lasts 0.9 s, neither 1.2 s.
+    assert_eq!(rests("0.9s"), 1);
+    assert_eq!(rests("1.2s"), 0);
+    for bad in ["0s", "-1s", "fast", "1"] {
+        let o = decomp(&["decompose", i, "--columns", COLUMNS, "--min-rest", bad]);
+        assert_eq!(o.status.code(), Some(2), "{bad}");
+        assert!(stderr(&o).contains("--min-rest"), "{bad}: {}", stderr(&o));
+    }
+}

@@ -1,0 +1,471 @@
+//! Rests: stretches where a demonstration stays still, within its measurement noise, for a
+//! while (a robot arm holding a pose, a pen pausing). A rest is no movement, so no primitive
+//! is fitted to it: the solver reads the movements between rests and marks each rest as a
+//! segment of its own ([`Segment::rest`]).
+
+use std::collections::VecDeque;
+
+use serde::{Deserialize, Serialize};
+
+use crate::decomposer::Resolved;
+use crate::{
+    Anchors, Brush, Decomposer, Decomposition, Error, Options, PrimitiveSource, Result, Segment,
+    Termination, Trajectory, Vec3,
+};
+
+/// Half-width of a rest's box in noise standard deviations: a rest's samples lie in an
+/// axis-aligned box of side at most 2 `REST_NOISE` sigma. The largest of 10^4 normal samples is
+/// about 3.9 sigma from their mean, so a still stretch of up to that many samples fits.
+pub const REST_NOISE: f64 = 4.0;
+
+/// Largest variance of a rest's samples about their mean, in noise variances (sigma^2 per
+/// coordinate): a still stretch of m samples has s^2 / sigma^2 near 1 (chi-square with
+/// (m - 1) dim degrees of freedom over those; above 1.5 for m = 50 in 2D once in a thousand),
+/// while a slow movement that stays in the box adds the variance of its own trend.
+pub const REST_VARIANCE: f64 = 2.0;
+
+/// Smallest half-width of a rest's box, as a fraction of the trajectory's bounding-box diagonal:
+/// for exact data (sigma 0) only repeated samples, up to rounding, are still.
+const REST_FLOOR: f64 = 1e-9;
+
+/// How a rest is recognised: samples that stay within a box of side 2 [`REST_NOISE`] sigma
+/// (sigma the measurement noise per coordinate, [`Trajectory::noise_sigma`] or the one given)
+/// for at least `min_seconds` (a trajectory with times) or `min_samples` (one without).
+///
+/// ```
+/// use decomp_core::RestRule;
+/// let rule = RestRule::default();
+/// assert_eq!((rule.min_seconds, rule.min_samples), (0.25, 50));
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct RestRule {
+    /// Shortest rest of a trajectory with times, seconds (> 0).
+    pub min_seconds: f64,
+    /// Shortest rest of a trajectory without times, samples (at least 2).
+    pub min_samples: usize,
+}
+
+impl Default for RestRule {
+    /// 0.25 s, or 50 samples (0.25 s at 200 Hz, the UCI characters' rate).
+    fn default() -> Self {
+        RestRule {
+            min_seconds: 0.25,
+            min_samples: 50,
+        }
+    }
+}
+
+impl RestRule {
+    /// Checks the rule: a finite positive duration and at least 2 samples.
+    pub fn validate(&self) -> Result<()> {
+        if !(self.min_seconds.is_finite() && self.min_seconds > 0.0) {
+            return Err(Error::InvalidOption {
+                name: "rests",
+                message: format!(
+                    "the shortest rest must be a positive number of seconds, got {}",
+                    self.min_seconds
+                ),
+            });
+        }
+        if self.min_samples < 2 {
+            return Err(Error::InvalidOption {
+                name: "rests",
+                message: format!(
+                    "the shortest rest must be at least 2 samples, got {}",
+                    self.min_samples
+                ),
+            });
+        }
+        Ok(())
+    }
+}
+
+/// A rest: samples `start..=end` of a trajectory.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Rest {
+    /// First sample.
+    pub start: usize,
+    /// Last sample.
+    pub end: usize,
+}
+
+/// Running minimum and maximum of one coordinate over a sliding window (monotone queues).
+#[derive(Default)]
+struct Extremes {
+    low: VecDeque<usize>,
+    high: VecDeque<usize>,
+}
+
+impl Extremes {
+    fn push(&mut self, k: usize, v: &impl Fn(usize) -> f64) {
+        while self.low.back().is_some_and(|&j| v(j) >= v(k)) {
+            self.low.pop_back();
+        }
+        self.low.push_back(k);
+        while self.high.back().is_some_and(|&j| v(j) <= v(k)) {
+            self.high.pop_back();
+        }
+        self.high.push_back(k);
+    }
+
+    fn drop_before(&mut self, a: usize) {
+        while self.low.front().is_some_and(|&j| j < a) {
+            self.low.pop_front();
+        }
+        while self.high.front().is_some_and(|&j| j < a) {
+            self.high.pop_front();
+        }
+    }
+
+    fn range(&self, v: &impl Fn(usize) -> f64) -> f64 {
+        match (self.low.front(), self.high.front()) {
+            (Some(&l), Some(&h)) => v(h) - v(l),
+            _ => 0.0,
+        }
+    }
+}
+
+impl Trajectory {
+    /// The rests of this trajectory under `rule`, for measurement noise `sigma` per coordinate,
+    /// in order and disjoint (two rests may share a sample).
+    ///
+    /// Scanning from the start, a rest is the longest stretch from the earliest sample whose
+    /// samples fit a box of side 2 h, h = max([`REST_NOISE`] sigma, 10^-9 of the bounding-box
+    /// diagonal), whose variance about their mean is at most [`REST_VARIANCE`] dim sigma^2 (a drift
+    /// inside the box is movement), and that lasts long enough; the scan goes on after it. Work O(n): each sample enters and leaves the window once.
+    ///
+    /// ```
+    /// use decomp_core::{RestRule, Trajectory};
+    /// // Up a line, 60 samples still, on along the line.
+    /// let mut pts: Vec<[f64; 2]> = (0..20).map(|k| [k as f64, 0.0]).collect();
+    /// pts.extend(std::iter::repeat_n([19.0, 0.0], 60));
+    /// pts.extend((20..40).map(|k| [k as f64, 0.0]));
+    /// let rests = Trajectory::from_xy(&pts)?.rests(&RestRule::default(), 0.0);
+    /// assert_eq!((rests.len(), rests[0].start, rests[0].end), (1, 19, 79));
+    /// # Ok::<(), decomp_core::Error>(())
+    /// ```
+    pub fn rests(&self, rule: &RestRule, sigma: f64) -> Vec<Rest> {
+        let n = self.len();
+        let diagonal = self.bounding_box().diagonal();
+        let floor = REST_FLOOR * diagonal;
+        // Prefix sums lose about 1e-16 of diagonal^2 to rounding; a variance below 1e-12 of it is
+        // none (the box test alone decides for exact data).
+        let rounding = 1e-12 * diagonal * diagonal;
+        let h = (REST_NOISE * sigma.max(0.0)).max(floor);
+        let long = |a: usize, b: usize| match self.times() {
+            Some(t) => b > a && t[b] - t[a] >= rule.min_seconds,
+            None => b + 1 >= a + rule.min_samples.max(2),
+        };
+        let dim = self.dim();
+        let coord = |c: usize| move |k: usize| self.points()[k][c];
+        let values = [coord(0), coord(1), coord(2)];
+        let mut windows: Vec<Extremes> = (0..dim).map(|_| Extremes::default()).collect();
+        let fits = |w: &[Extremes]| w.iter().zip(&values).all(|(e, v)| e.range(v) <= 2.0 * h);
+        // Prefix sums of the samples (about the first) and of their squares: a window's variance
+        // in O(1).
+        let origin = self.points()[0];
+        let mut sum = vec![Vec3::zeros(); n + 1];
+        let mut squares = vec![0.0; n + 1];
+        for (k, p) in self.points().iter().enumerate() {
+            let d = p - origin;
+            sum[k + 1] = sum[k] + d;
+            squares[k + 1] = squares[k] + d.norm_squared();
+        }
+        let still = |a: usize, b: usize| {
+            let m = (b - a + 1) as f64;
+            let mean = (sum[b + 1] - sum[a]) / m;
+            let variance = ((squares[b + 1] - squares[a]) / m - mean.norm_squared()).max(0.0);
+            variance <= REST_VARIANCE * dim as f64 * sigma.max(0.0).powi(2) + rounding
+        };
+        let mut rests = Vec::new();
+        let mut a = 0;
+        for b in 0..n {
+            for (w, v) in windows.iter_mut().zip(&values) {
+                w.push(b, v);
+            }
+            // [a, b - 1] fits; move a until [a, b] does ([b, b] always does).
+            while !fits(&windows) {
+                if long(a, b - 1) && still(a, b - 1) {
+                    rests.push(Rest {
+                        start: a,
+                        end: b - 1,
+                    });
+                    a = b - 1;
+                } else {
+                    a += 1;
+                }
+                for w in &mut windows {
+                    w.drop_before(a);
+                }
+            }
+        }
+        if long(a, n - 1) && still(a, n - 1) {
+            rests.push(Rest {
+                start: a,
+                end: n - 1,
+            });
+        }
+        rests
+    }
+
+    /// Samples `start..=end` (at least two) as a trajectory of their own, with their times.
+    pub(crate) fn section(&self, start: usize, end: usize) -> Trajectory {
+        let points = self.points()[start..=end].to_vec();
+        let times = self.times().map(|t| t[start..=end].to_vec());
+        let mut section = Trajectory::new(self.dim(), points)
+            .expect("a section of a valid trajectory with two samples is valid");
+        if let Some(times) = times {
+            section = section
+                .with_times(times)
+                .expect("a section of increasing times increases");
+        }
+        section
+    }
+}
+
+/// A movement between rests, decomposed: its first sample in the whole trajectory.
+struct Movement {
+    start: usize,
+    result: Decomposition,
+}
+
+impl<S: PrimitiveSource + ?Sized> Decomposer<'_, S> {
+    /// Decomposes `trajectory` around its `rests`: every movement between them under `options`
+    /// with the brush and noise of the whole trajectory, the rests as segments of their own.
+    /// A rest is reproduced by the mean of its samples (the still pose), its first and last
+    /// sample by the ends of the movements beside it (the samples themselves where there is
+    /// none), so the reproduction stays continuous at every decomposition point.
+    pub(crate) fn around_rests(
+        &self,
+        trajectory: &Trajectory,
+        rests: &[Rest],
+        options: &Options,
+        resolved: &Resolved<'_>,
+    ) -> Result<Decomposition> {
+        let (brush, noise) = (resolved.brush, resolved.noise);
+        let piece_options = Options {
+            brush: Brush::Width(brush),
+            noise: Some(noise),
+            precision: Some(resolved.precision),
+            rests: None,
+            ..*options
+        };
+        let n = trajectory.len();
+        // Movements: the stretches between rests (sharing their end samples with them).
+        let mut movements = Vec::new();
+        let mut from = 0;
+        for r in rests.iter().chain(std::iter::once(&Rest {
+            start: n - 1,
+            end: n - 1,
+        })) {
+            if r.start > from {
+                let piece = trajectory.section(from, r.start);
+                movements.push(Movement {
+                    start: from,
+                    result: self.decompose_with(&piece, &piece_options)?,
+                });
+            }
+            from = r.end;
+        }
+        let mut segments: Vec<Segment> = Vec::new();
+        let mut reproduction: Vec<Vec3> = vec![Vec3::zeros(); n];
+        let mut iterations = 0;
+        let mut termination = Termination::Converged;
+        // Least-squares anchors when any movement kept them.
+        let mut anchors = Anchors::Samples;
+        for m in &movements {
+            for s in &m.result.segments {
+                let mut s = s.clone();
+                s.start += m.start;
+                s.end += m.start;
+                segments.push(s);
+            }
+            reproduction[m.start..m.start + m.result.samples()]
+                .copy_from_slice(&m.result.reproduction);
+            iterations += m.result.iterations;
+            if termination == Termination::Converged {
+                termination = m.result.termination;
+            }
+            if m.result.anchors == Anchors::LeastSquares {
+                anchors = Anchors::LeastSquares;
+            }
+        }
+        for r in rests {
+            // The ends of the neighbouring movements, or the samples where none is.
+            let before = movements
+                .iter()
+                .any(|m| m.start + m.result.samples() - 1 == r.start);
+            let after = movements.iter().any(|m| m.start == r.end);
+            let p = if before {
+                reproduction[r.start]
+            } else {
+                trajectory.point(r.start)
+            };
+            let q = if after {
+                reproduction[r.end]
+            } else {
+                trajectory.point(r.end)
+            };
+            // Inside, the still pose: the mean of the rest's samples.
+            let mean = trajectory.points()[r.start..=r.end]
+                .iter()
+                .fold(Vec3::zeros(), |acc, x| acc + x)
+                / (r.end - r.start + 1) as f64;
+            reproduction[r.start] = p;
+            for x in &mut reproduction[r.start + 1..r.end] {
+                *x = mean;
+            }
+            reproduction[r.end] = q;
+            let mut s = Segment {
+                start: r.start,
+                end: r.end,
+                primitive: 0,
+                primitive_name: "rest".to_string(),
+                frame: None,
+                mse: 0.0,
+                me: 0.0,
+                max_error: 0.0,
+                out_of_focus: false,
+                accepted: true,
+                rest: true,
+            };
+            s.measure(trajectory, &reproduction);
+            segments.push(s);
+        }
+        segments.sort_by_key(|s| s.start);
+        let sse: f64 = trajectory
+            .points()
+            .iter()
+            .zip(&reproduction)
+            .map(|(p, q)| (p - q).norm_squared())
+            .sum();
+        let max_error = segments.iter().map(|s| s.max_error).fold(0.0, f64::max);
+        let history = history(n, rests, &movements);
+        Ok(Decomposition {
+            set: self.source().name().to_string(),
+            strategy: options.strategy,
+            alignment: resolved.alignment,
+            stop_rule: resolved.acceptance.label(),
+            precision: resolved.precision,
+            brush,
+            noise,
+            anchors,
+            dim: trajectory.dim(),
+            segments,
+            reproduction,
+            history,
+            iterations,
+            termination,
+            max_error,
+            rmse: (sse / n as f64).sqrt(),
+        })
+    }
+}
+
+/// The decomposition points after each step: one segment (as every history starts), the rests'
+/// ends, then each movement's steps in turn, the movements before it at their final points.
+fn history(n: usize, rests: &[Rest], movements: &[Movement]) -> Vec<Vec<usize>> {
+    let mut fixed: Vec<usize> = vec![0, n - 1];
+    fixed.extend(rests.iter().flat_map(|r| [r.start, r.end]));
+    let points = |done: usize, current: Option<&[usize]>| {
+        let mut p = fixed.clone();
+        for (i, m) in movements.iter().enumerate() {
+            let own = if i < done {
+                m.result.decomposition_points()
+            } else if i == done {
+                current.map_or_else(Vec::new, <[usize]>::to_vec)
+            } else {
+                Vec::new()
+            };
+            p.extend(own.iter().map(|k| k + m.start));
+        }
+        p.sort_unstable();
+        p.dedup();
+        p
+    };
+    let mut out = vec![vec![0, n - 1], points(0, None)];
+    out.dedup();
+    for (i, m) in movements.iter().enumerate() {
+        for step in m.result.history.iter().skip(1) {
+            out.push(points(i, Some(step)));
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn line_with_pause(pause: usize, jitter: f64) -> Trajectory {
+        let mut pts: Vec<[f64; 2]> = (0..40).map(|k| [k as f64 / 10.0, 0.0]).collect();
+        pts.extend((0..pause).map(|k| {
+            let j = if k % 2 == 0 { jitter } else { -jitter };
+            [3.9 + j, j]
+        }));
+        pts.extend((40..80).map(|k| [k as f64 / 10.0, (k - 40) as f64 / 10.0]));
+        Trajectory::from_xy(&pts).unwrap()
+    }
+
+    #[test]
+    fn a_pause_shorter_than_the_rule_is_no_rest() {
+        let t = line_with_pause(30, 0.0);
+        assert!(t.rests(&RestRule::default(), 0.0).is_empty());
+    }
+
+    #[test]
+    fn a_noisy_pause_is_one_rest_within_its_noise() {
+        let t = line_with_pause(100, 0.01);
+        let none = t.rests(&RestRule::default(), 0.0);
+        assert!(none.is_empty(), "exact data: jitter is movement, {none:?}");
+        let rests = t.rests(&RestRule::default(), 0.01);
+        assert_eq!(rests.len(), 1, "{rests:?}");
+        // The rest covers the pause (samples 40..140) and at most its two neighbours.
+        assert!(rests[0].start >= 38 && rests[0].start <= 40, "{rests:?}");
+        assert!(rests[0].end >= 139 && rests[0].end <= 141, "{rests:?}");
+    }
+
+    #[test]
+    fn times_measure_a_rest_in_seconds() {
+        let t = line_with_pause(100, 0.0);
+        let times: Vec<f64> = (0..t.len()).map(|k| k as f64 * 0.002).collect();
+        let timed = t.clone().with_times(times).unwrap();
+        // 100 samples at 500 Hz: 0.2 s, shorter than the default 0.25 s.
+        assert!(timed.rests(&RestRule::default(), 0.0).is_empty());
+        let rule = RestRule {
+            min_seconds: 0.1,
+            ..RestRule::default()
+        };
+        assert_eq!(timed.rests(&rule, 0.0).len(), 1);
+    }
+
+    #[test]
+    fn a_still_trajectory_is_one_rest() {
+        let t = Trajectory::from_xy(&[[1.0, 2.0]; 60]).unwrap();
+        assert_eq!(
+            t.rests(&RestRule::default(), 0.0),
+            vec![Rest { start: 0, end: 59 }]
+        );
+    }
+
+    #[test]
+    fn invalid_rules_are_refused() {
+        for rule in [
+            RestRule {
+                min_seconds: 0.0,
+                ..RestRule::default()
+            },
+            RestRule {
+                min_seconds: f64::NAN,
+                ..RestRule::default()
+            },
+            RestRule {
+                min_samples: 1,
+                ..RestRule::default()
+            },
+        ] {
+            assert!(rule.validate().is_err(), "{rule:?}");
+        }
+    }
+}
