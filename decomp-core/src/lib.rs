@@ -86,7 +86,7 @@ pub use noise::{MIN_NOISE_SAMPLES, NOISE_ALLOWANCE};
 pub(crate) use prepared::PreparedSet;
 pub use primitive::PrimitiveSource;
 pub use record::{DecompositionRecord, SegmentRecord, TransformRecord};
-pub use rest::{REST_NOISE, Rest, RestRule};
+pub use rest::{REST_NOISE, REST_VARIANCE, Rest, RestRule};
 pub use spline::{CubicSpline, hermite};
 pub use strategy::Strategy;
 pub use trajectory::{BoundingBox, MAX_COORDINATE, Trajectory};

@@ -18,24 +18,26 @@ use crate::{
 /// about 3.9 sigma from their mean, so a still stretch of up to that many samples fits.
 pub const REST_NOISE: f64 = 4.0;
 
-/// Largest variance of a rest's samples about their mean, in noise variances (sigma^2 per
-/// coordinate): a still stretch of m samples has s^2 / sigma^2 near 1 (chi-square with
-/// (m - 1) dim degrees of freedom over those; above 1.5 for m = 50 in 2D once in a thousand),
-/// while a slow movement that stays in the box adds the variance of its own trend.
-pub const REST_VARIANCE: f64 = 2.0;
+/// Default largest variance of a rest's samples about their mean, in noise variances (sigma^2
+/// per coordinate, [`RestRule::variance`]): a still stretch of m samples has s^2 / sigma^2
+/// near 1 (chi-square with (m - 1) dim degrees of freedom over those; above 1.5 for m = 50 in
+/// 2D once in a thousand), while a slow movement that stays in the box adds the variance of its
+/// own trend. Chosen by measurement (`docs/algorithm.md`, Section 15).
+pub const REST_VARIANCE: f64 = 1.5;
 
 /// Smallest half-width of a rest's box, as a fraction of the trajectory's bounding-box diagonal:
 /// for exact data (sigma 0) only repeated samples, up to rounding, are still.
 const REST_FLOOR: f64 = 1e-9;
 
 /// How a rest is recognised: samples that stay within a box of side 2 [`REST_NOISE`] sigma
-/// (sigma the measurement noise per coordinate, [`Trajectory::noise_sigma`] or the one given)
-/// for at least `min_seconds` (a trajectory with times) or `min_samples` (one without).
+/// (sigma the measurement noise per coordinate, [`Trajectory::noise_sigma`] or the one given),
+/// scatter about their mean by at most `variance` sigma^2 per coordinate, and last at least
+/// `min_seconds` (a trajectory with times) or `min_samples` (one without).
 ///
 /// ```
 /// use decomp_core::RestRule;
 /// let rule = RestRule::default();
-/// assert_eq!((rule.min_seconds, rule.min_samples), (0.25, 50));
+/// assert_eq!((rule.min_seconds, rule.min_samples, rule.variance), (0.25, 50, 1.5));
 /// ```
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default)]
@@ -44,21 +46,34 @@ pub struct RestRule {
     pub min_seconds: f64,
     /// Shortest rest of a trajectory without times, samples (at least 2).
     pub min_samples: usize,
+    /// Largest variance of a rest's samples about their mean, in sigma^2 per coordinate (> 0;
+    /// default [`REST_VARIANCE`]).
+    pub variance: f64,
 }
 
 impl Default for RestRule {
-    /// 0.25 s, or 50 samples (0.25 s at 200 Hz, the UCI characters' rate).
+    /// 0.25 s, or 50 samples (0.25 s at 200 Hz, the UCI characters' rate); [`REST_VARIANCE`].
     fn default() -> Self {
         RestRule {
             min_seconds: 0.25,
             min_samples: 50,
+            variance: REST_VARIANCE,
         }
     }
 }
 
 impl RestRule {
-    /// Checks the rule: a finite positive duration and at least 2 samples.
+    /// Checks the rule: a finite positive duration and variance, and at least 2 samples.
     pub fn validate(&self) -> Result<()> {
+        if !(self.variance.is_finite() && self.variance > 0.0) {
+            return Err(Error::InvalidOption {
+                name: "rests",
+                message: format!(
+                    "a rest's variance must be a positive number of sigma^2, got {}",
+                    self.variance
+                ),
+            });
+        }
         if !(self.min_seconds.is_finite() && self.min_seconds > 0.0) {
             return Err(Error::InvalidOption {
                 name: "rests",
@@ -132,7 +147,7 @@ impl Trajectory {
     ///
     /// Scanning from the start, a rest is the longest stretch from the earliest sample whose
     /// samples fit a box of side 2 h, h = max([`REST_NOISE`] sigma, 10^-9 of the bounding-box
-    /// diagonal), whose variance about their mean is at most [`REST_VARIANCE`] dim sigma^2 (a drift
+    /// diagonal), whose variance about their mean is at most [`RestRule::variance`] dim sigma^2 (a drift
     /// inside the box is movement), and that lasts long enough; the scan goes on after it. Work O(n): each sample enters and leaves the window once.
     ///
     /// ```
@@ -176,7 +191,7 @@ impl Trajectory {
             let m = (b - a + 1) as f64;
             let mean = (sum[b + 1] - sum[a]) / m;
             let variance = ((squares[b + 1] - squares[a]) / m - mean.norm_squared()).max(0.0);
-            variance <= REST_VARIANCE * dim as f64 * sigma.max(0.0).powi(2) + rounding
+            variance <= rule.variance * dim as f64 * sigma.max(0.0).powi(2) + rounding
         };
         let mut rests = Vec::new();
         let mut a = 0;
