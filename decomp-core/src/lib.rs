@@ -84,7 +84,7 @@ pub(crate) use focus::FocusArea;
 pub use frame::ChordFrame;
 pub use noise::{MIN_NOISE_SAMPLES, NOISE_ALLOWANCE};
 pub(crate) use prepared::PreparedSet;
-pub use primitive::PrimitiveSource;
+pub use primitive::{MAX_PRIMITIVES, PrimitiveSource};
 pub use record::{DecompositionRecord, SegmentRecord, TransformRecord};
 pub use rest::{REST_NOISE, REST_VARIANCE, Rest, RestRule};
 pub use spline::{CubicSpline, hermite};

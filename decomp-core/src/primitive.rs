@@ -4,6 +4,11 @@ use std::sync::Arc;
 
 use crate::{Error, Result, Vec3};
 
+/// Most primitives a set may have. Tables cost about 100 kB per primitive (a set of this many
+/// takes about 100 MB), and every fit tries each primitive, so larger sets are refused rather
+/// than left to run out of memory or time; the paper's largest set has 51.
+pub const MAX_PRIMITIVES: usize = 1000;
+
 /// A set of movement primitives, each a curve c_i(s), s in [0, 1], in the **chord frame**:
 /// c_i(0) = 0 and c_i(1) = e_x = (1, 0, 0). Fitting a primitive to a segment of a demonstration
 /// rotates and scales this frame onto the segment's chord (see [`ChordFrame`](crate::ChordFrame)).
@@ -111,6 +116,12 @@ pub trait PrimitiveSource {
         };
         if self.is_empty() {
             return Err(bad("the set has no primitive".into()));
+        }
+        if self.len() > MAX_PRIMITIVES {
+            return Err(bad(format!(
+                "{} primitives: a set has at most {MAX_PRIMITIVES}",
+                self.len()
+            )));
         }
         let p = self.precision();
         if !(p.is_finite() && p > 0.0) {

@@ -46,6 +46,13 @@ impl DmpSet {
             set: name.clone(),
             message,
         };
+        if primitives.len() > decomp_core::MAX_PRIMITIVES {
+            return Err(invalid(format!(
+                "{} primitives: a set has at most {}",
+                primitives.len(),
+                decomp_core::MAX_PRIMITIVES
+            )));
+        }
         let dim = primitives.first().map_or(2, |(_, d)| d.dim());
         let mut names: Vec<String> = Vec::with_capacity(primitives.len());
         let mut dmps = Vec::with_capacity(primitives.len());

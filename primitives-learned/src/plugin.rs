@@ -13,7 +13,7 @@ use crate::{BoxedSet, Error, Result, SampledSet};
 /// Times at which each plugin primitive is sampled once, at load.
 pub const PLUGIN_SAMPLES: usize = 4097;
 /// Most primitives a plugin may declare (each is tabulated at load: 98 kB apiece).
-const MAX_PRIMITIVES: u64 = 1000;
+const MAX_PRIMITIVES: u64 = decomp_core::MAX_PRIMITIVES as u64;
 
 /// A set loaded from a plugin. Every primitive was sampled at [`PLUGIN_SAMPLES`] uniform times
 /// when the plugin was loaded, each sample checked, and is evaluated from then on by the

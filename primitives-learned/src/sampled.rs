@@ -129,6 +129,13 @@ impl SampledSet {
         if dim != 2 && dim != 3 {
             return Err(invalid(format!("dimension must be 2 or 3, got {dim}")));
         }
+        if primitives.len() > decomp_core::MAX_PRIMITIVES {
+            return Err(invalid(format!(
+                "{} primitives: a set has at most {}",
+                primitives.len(),
+                decomp_core::MAX_PRIMITIVES
+            )));
+        }
         let mut names: Vec<String> = vec![];
         let mut built = vec![];
         for (n, points) in primitives {

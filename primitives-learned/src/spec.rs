@@ -252,13 +252,21 @@ fn unique_names<'de, D: Deserializer<'de>>(
     if entries.is_empty() {
         return Err(de::Error::custom("primitives: the set has no primitive"));
     }
+    if entries.len() > decomp_core::MAX_PRIMITIVES {
+        return Err(de::Error::custom(format!(
+            "primitives: {} primitives, a set has at most {}",
+            entries.len(),
+            decomp_core::MAX_PRIMITIVES
+        )));
+    }
+    let mut seen = std::collections::HashSet::new();
     for (k, e) in entries.iter().enumerate() {
         if e.name.trim().is_empty() {
             return Err(de::Error::custom(format!(
                 "primitives: primitive {k} has an empty name"
             )));
         }
-        if entries[..k].iter().any(|o| o.name == e.name) {
+        if !seen.insert(e.name.as_str()) {
             return Err(de::Error::custom(format!(
                 "primitives: two primitives are called `{}`",
                 e.name

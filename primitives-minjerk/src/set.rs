@@ -118,6 +118,19 @@ impl MinJerkSet {
             set: spec.name.clone(),
             message,
         };
+        let count = usize::from(spec.straight)
+            .saturating_add(spec.via_points.len())
+            .saturating_add(
+                spec.grid
+                    .as_ref()
+                    .map_or(0, |g| g.x.len().saturating_mul(g.y.len())),
+            );
+        if count > decomp_core::MAX_PRIMITIVES {
+            return Err(invalid(format!(
+                "{count} primitives: a set has at most {}",
+                decomp_core::MAX_PRIMITIVES
+            )));
+        }
         let mut vias = Vec::new();
         if spec.straight {
             vias.push(ViaPoint {
