@@ -337,9 +337,12 @@ fn field_before(text: &str, line: usize, column: usize) -> Option<&str> {
     let mut search = before;
     while let Some(colon) = search.rfind(':') {
         let head = search[..colon].trim_end();
+        // Just after the last character that cannot be in an identifier (which may be wider
+        // than a byte).
         let ident_start = head
-            .rfind(|c: char| !(c.is_ascii_alphanumeric() || c == '_'))
-            .map_or(0, |i| i + 1);
+            .char_indices()
+            .rfind(|&(_, c)| !(c.is_ascii_alphanumeric() || c == '_'))
+            .map_or(0, |(i, c)| i + c.len_utf8());
         let ident = &head[ident_start..];
         if !ident.is_empty() && !ident.starts_with(|c: char| c.is_ascii_digit()) {
             return Some(ident);
