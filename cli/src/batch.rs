@@ -236,18 +236,29 @@ impl Row {
                 let rmse = (sse / samples.max(1) as f64).sqrt();
                 let brush = s.first().map_or(0.0, |r| r.brush);
                 format!(
-                    "{},ok,{},{samples},{segments},{max_error},{per_brush},{rmse},{brush},\n",
+                    "{},ok,{},{samples},{segments},{max_error},{per_brush},{rmse},{brush},,{}\n",
                     csv_field(&self.file),
-                    s.len()
+                    s.len(),
+                    termination(f)
                 )
             }
             Err(e) => format!(
-                "{},failed,,,,,,,,{}\n",
+                "{},failed,,,,,,,,{},\n",
                 csv_field(&self.file),
                 csv_field(&e.message)
             ),
         }
     }
+}
+
+/// Why the solver stopped on a result: `converged`, or the first other reason of its strokes
+/// (`timeout`, `cycle`, `iteration-cap`).
+pub fn termination(f: &ResultFile) -> decomp_core::Termination {
+    f.strokes()
+        .iter()
+        .map(|r| r.termination)
+        .find(|t| *t != decomp_core::Termination::Converged)
+        .unwrap_or(decomp_core::Termination::Converged)
 }
 
 fn process(
@@ -331,8 +342,12 @@ pub fn run(args: &BatchArgs) -> CliResult {
                 let file = display(input);
                 let line = match &outcome {
                     Ok(f) => format!(
-                        "ok {file}: {} segments",
-                        f.strokes().iter().map(|r| r.segments.len()).sum::<usize>()
+                        "ok {file}: {} segments{}",
+                        f.strokes().iter().map(|r| r.segments.len()).sum::<usize>(),
+                        match termination(f) {
+                            decomp_core::Termination::Converged => String::new(),
+                            t => format!(" (stopped: {t})"),
+                        }
                     ),
                     Err(e) => format!("FAILED {}", e.message),
                 };
@@ -353,7 +368,7 @@ pub fn run(args: &BatchArgs) -> CliResult {
         b.finish_and_clear();
     }
     let mut table = format!(
-        "{},max_error,max_error_per_brush,rmse,brush,error\n",
+        "{},max_error,max_error_per_brush,rmse,brush,error,termination\n",
         decomp_io::SUMMARY_HEADER
     );
     for r in &rows {

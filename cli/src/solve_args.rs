@@ -97,6 +97,10 @@ pub struct TuneArgs {
     /// sample as movement [default: 0.25s,50].
     #[arg(long, value_name = "SECONDSs|SAMPLES|off", allow_hyphen_values = true)]
     pub min_rest: Option<String>,
+    /// Time limit per trajectory (each stroke of an input), seconds: a run that runs out keeps
+    /// the decomposition it has, marked `termination: timeout` in the result and the summary.
+    #[arg(long, value_name = "SECONDS", allow_negative_numbers = true)]
+    pub timeout: Option<f64>,
 }
 
 /// Parses `--min-rest`: `off`, or a comma-separated duration (`0.5s`) and/or sample count.
@@ -174,6 +178,14 @@ impl TuneArgs {
         o.anchors = self.anchors;
         if let Some(text) = &self.min_rest {
             o.rests = rest_rule(text)?;
+        }
+        if let Some(t) = self.timeout {
+            if !(t.is_finite() && t > 0.0) {
+                return Err(CliError::input(format!(
+                    "--timeout must be a finite number of seconds > 0, got {t}"
+                )));
+            }
+            o.time_limit = Some(t);
         }
         Ok(o)
     }

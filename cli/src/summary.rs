@@ -41,8 +41,14 @@ pub fn summary(label: &str, r: &Decomposition) -> String {
         r.iterations,
         r.termination
     );
-    if r.termination != Termination::Converged {
-        s += "  warning: the solver stopped before converging; the result is its last state\n";
+    match r.termination {
+        Termination::Converged => {}
+        Termination::Timeout => {
+            s += "  warning: the time limit (--timeout) ran out; the result is the solver's last state\n";
+        }
+        _ => {
+            s += "  warning: the solver stopped before converging; the result is its last state\n";
+        }
     }
     s += &format!(
         "  {:>3}  {:>11}  {:<22} {:>10}\n",

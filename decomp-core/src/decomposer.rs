@@ -2,7 +2,10 @@
 
 use serde::{Deserialize, Serialize};
 
+use std::time::{Duration, Instant};
+
 use crate::anchors::fit_anchors;
+use crate::clock::Clock;
 use crate::fitter::Fitter;
 use crate::optimal::Optimum;
 use crate::paper::PaperLoop;
@@ -10,7 +13,7 @@ use crate::refined::RefinedLoop;
 use crate::search::{Given, Run, Search};
 use crate::{
     Acceptance, Alignment, Anchors, Brush, Decomposition, Error, PreparedSet, PrimitiveSource,
-    RestRule, Result, Segment, StopRule, Strategy, Trajectory,
+    RestRule, Result, Segment, StopRule, Strategy, Termination, Trajectory,
 };
 
 /// Options of a decomposition. `Default` is the refined strategy with its own stop test and
@@ -46,6 +49,12 @@ pub struct Options {
     /// [`RestRule::default`]. Decompositions at given points ([`Decomposer::decompose_at`])
     /// ignore it.
     pub rests: Option<RestRule>,
+    /// A time limit for one decomposition, seconds (finite, > 0); `None`: none. When it runs
+    /// out, the strategy stops at its next unit of work and the result is the decomposition it
+    /// has (contiguous segments over all samples, some perhaps failing the stop test), with
+    /// termination [`Termination::Timeout`](crate::Termination::Timeout). The clock is read
+    /// between fits, so a run overshoots by at most one fit of the longest segment.
+    pub time_limit: Option<f64>,
 }
 
 impl Default for Options {
@@ -60,6 +69,7 @@ impl Default for Options {
             noise: None,
             anchors: None,
             rests: Some(RestRule::default()),
+            time_limit: None,
         }
     }
 }
@@ -177,7 +187,7 @@ impl<'s, S: PrimitiveSource + ?Sized> Decomposer<'s, S> {
 
     /// Decomposes `trajectory` into a sequence of the set's primitives.
     pub fn decompose(&self, trajectory: &Trajectory) -> Result<Decomposition> {
-        self.solve(trajectory, None, &self.options)
+        self.solve(trajectory, None, &self.options, None)
     }
 
     /// The reading of `trajectory` with the given decomposition points (strictly increasing,
@@ -215,7 +225,7 @@ impl<'s, S: PrimitiveSource + ?Sized> Decomposer<'s, S> {
         trajectory: &Trajectory,
         options: &Options,
     ) -> Result<Decomposition> {
-        self.solve(trajectory, None, options)
+        self.solve(trajectory, None, options, None)
     }
 
     /// [`Decomposer::decompose_at`] under other options than this decomposer's.
@@ -239,22 +249,28 @@ impl<'s, S: PrimitiveSource + ?Sized> Decomposer<'s, S> {
                 ),
             });
         }
-        self.solve(trajectory, Some(points), options)
+        self.solve(trajectory, Some(points), options, None)
     }
 
-    /// Resolve the options, search, assemble the result.
-    fn solve(
+    /// Resolve the options, search, assemble the result; `clock` is the run's time limit when
+    /// this is part of a larger run (a movement between rests), else it starts now.
+    pub(crate) fn solve(
         &self,
         trajectory: &Trajectory,
         given: Option<&[usize]>,
         o: &Options,
+        clock: Option<&Clock>,
     ) -> Result<Decomposition> {
         let r = self.resolve(trajectory, o)?;
+        let clock = match clock {
+            Some(c) => c.clone(),
+            None => Clock::until(time_limit(o)?.map(|t| Instant::now() + t)),
+        };
         if let (None, Some(rule)) = (given, &o.rests) {
             rule.validate()?;
             let rests = trajectory.rests(rule, r.noise);
             if !rests.is_empty() {
-                return self.around_rests(trajectory, &rests, o, &r);
+                return self.around_rests(trajectory, &rests, o, &r, &clock);
             }
         }
         let mut fitter = Fitter::new(
@@ -265,7 +281,8 @@ impl<'s, S: PrimitiveSource + ?Sized> Decomposer<'s, S> {
             r.acceptance,
             r.brush,
             r.noise,
-        );
+        )
+        .with_clock(clock);
         let cap = o.max_iterations.unwrap_or(4 * trajectory.len() + 100);
         let run = match (given, o.strategy) {
             (Some(points), _) => Given { points }.search(&mut fitter),
@@ -273,6 +290,11 @@ impl<'s, S: PrimitiveSource + ?Sized> Decomposer<'s, S> {
             (None, Strategy::Refined) => RefinedLoop { cap }.search(&mut fitter),
             (None, Strategy::Optimal) => Optimum { cap }.search(&mut fitter),
         };
+        let mut run = run;
+        if fitter.timed_out() {
+            run.termination = Termination::Timeout;
+            run.record();
+        }
         Ok(self.assemble(&mut fitter, run, &r, o))
     }
 
@@ -382,6 +404,18 @@ impl<'s, S: PrimitiveSource + ?Sized> Decomposer<'s, S> {
             max_error,
             rmse,
         }
+    }
+}
+
+/// The time limit of `o` as a duration, checked.
+fn time_limit(o: &Options) -> Result<Option<Duration>> {
+    match o.time_limit {
+        None => Ok(None),
+        Some(t) if t.is_finite() && t > 0.0 => Ok(Some(Duration::from_secs_f64(t.min(1e9)))),
+        Some(t) => Err(Error::InvalidOption {
+            name: "time_limit",
+            message: format!("must be a finite number of seconds > 0, got {t}"),
+        }),
     }
 }
 

@@ -47,6 +47,8 @@ pub enum Termination {
     Cycle,
     /// The iteration cap was reached.
     IterationCap,
+    /// The time limit ([`crate::Options::time_limit`]) ran out: the result is the last state.
+    Timeout,
 }
 
 impl Segment {
@@ -70,6 +72,7 @@ named_enum!(Termination, "termination", {
     Converged => "converged", "No segment is left that needs work and can be improved";
     Cycle => "cycle", "A configuration of decomposition points repeated";
     IterationCap => "iteration-cap", "The iteration cap was reached";
+    Timeout => "timeout", "The time limit ran out";
 });
 
 /// A demonstration read as a sequence of primitives.

@@ -1,6 +1,7 @@
 //! Fitting the best primitive of a set to segments [a, b] of one demonstration: the context
 //! (configuration, fixed for a run), scratch buffers, and a cache of answers.
 
+use crate::clock::Clock;
 use std::collections::HashMap;
 use std::hash::{BuildHasherDefault, Hasher};
 
@@ -98,6 +99,7 @@ pub(crate) struct Fitter<'a, S: ?Sized> {
     context: FitContext<'a, S>,
     scratch: Scratch,
     cache: HashMap<(usize, usize), Answer, BuildHasherDefault<PairHasher>>,
+    clock: Clock,
 }
 
 impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
@@ -125,7 +127,25 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
             },
             scratch: Scratch::default(),
             cache: HashMap::default(),
+            clock: Clock::default(),
         }
+    }
+
+    /// This fitter with the run's time limit.
+    pub(crate) fn with_clock(mut self, clock: Clock) -> Self {
+        self.clock = clock;
+        self
+    }
+
+    /// Whether the run's time limit has passed: the strategies' loops stop at the next unit
+    /// of work and return the decomposition they have.
+    pub(crate) fn out_of_time(&self) -> bool {
+        self.clock.out_of_time()
+    }
+
+    /// Whether a loop stopped on the time limit.
+    pub(crate) fn timed_out(&self) -> bool {
+        self.clock.expired()
     }
 
     pub(crate) fn trajectory(&self) -> &'a Trajectory {
@@ -147,6 +167,7 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
             c.brush,
             c.noise,
         )
+        .with_clock(self.clock.clone())
     }
 
     /// The best primitive on [a, b] (a < b), whether it passes the stop test or not; cached.

@@ -49,6 +49,7 @@ mod alignment;
 mod anchors;
 mod anchors3d;
 mod brush;
+mod clock;
 mod decomposer;
 mod decomposition;
 mod error;

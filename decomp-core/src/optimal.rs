@@ -83,6 +83,10 @@ impl Search for Optimum {
                 termination = Termination::IterationCap;
                 break;
             }
+            if fitter.out_of_time() {
+                termination = Termination::Timeout;
+                break;
+            }
             iterations += 1;
             for j in i + 1..k.min(i + window + 1) {
                 let accepted = if cand[j] == cand[i] + 1 {
@@ -100,7 +104,8 @@ impl Search for Optimum {
             }
         }
         if cost[k - 1].0 == usize::MAX {
-            // Stopped by the cap before reaching the end: one segment from the farthest reached.
+            // Stopped by the cap or the clock before reaching the end: one segment from the
+            // farthest reached.
             let reached = (0..k - 1)
                 .rev()
                 .find(|&j| cost[j].0 != usize::MAX)

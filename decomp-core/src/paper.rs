@@ -34,6 +34,9 @@ impl Search for PaperLoop {
             if run.iterations >= self.cap {
                 break Termination::IterationCap;
             }
+            if fitter.out_of_time() {
+                break Termination::Timeout;
+            }
             run.iterations += 1;
             let seg = *run.partition.fit(i);
             let p = seg.pme;

@@ -104,6 +104,9 @@ pub(crate) fn shift_points<S: PrimitiveSource + ?Sized>(
             if !dirty[j] {
                 continue;
             }
+            if fitter.out_of_time() {
+                return tried;
+            }
             let (lo, p, hi) = (part.point(j - 1), part.point(j), part.point(j + 1));
             // The window reaches at least half-way into the shorter neighbouring segment.
             let window = window.max((p - lo).min(hi - p) / 2);
@@ -143,6 +146,9 @@ pub(crate) fn shift_pairs<S: PrimitiveSource + ?Sized>(
     for _ in 0..8 {
         let mut moved = false;
         for j in 1..part.segments().saturating_sub(1) {
+            if fitter.out_of_time() {
+                return tried;
+            }
             let (lo, p1, p2, hi) = (
                 part.point(j - 1),
                 part.point(j),

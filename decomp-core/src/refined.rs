@@ -137,6 +137,10 @@ fn solve<S: PrimitiveSource + ?Sized>(fitter: &mut Fitter<'_, S>, cap: usize) ->
             run.termination = Termination::IterationCap;
             break;
         }
+        if fitter.out_of_time() {
+            run.record();
+            return run;
+        }
         run.iterations += 1;
         if try_split(fitter, &mut run.partition, i) {
             run.history.push(run.partition.points());
@@ -151,6 +155,10 @@ fn solve<S: PrimitiveSource + ?Sized>(fitter: &mut Fitter<'_, S>, cap: usize) ->
     for _ in 0..ROUNDS {
         if run.iterations >= cap {
             run.termination = Termination::IterationCap;
+            return run;
+        }
+        if fitter.out_of_time() {
+            run.record();
             return run;
         }
         let before = run.partition.points();
@@ -209,7 +217,7 @@ const MERGE_RUN: usize = 16;
 /// [p_i, p_j] passes, the one that removes the most points (then of smallest maximum error)
 /// first, until none is left. Answers are cached, so a rescan after a merge refits nothing.
 fn merge<S: PrimitiveSource + ?Sized>(fitter: &mut Fitter<'_, S>, part: &mut Partition) {
-    loop {
+    while !fitter.out_of_time() {
         let k = part.segments() + 1;
         let run = if k <= MERGE_ALL { k } else { MERGE_RUN };
         let mut best: Option<(usize, f64, usize, usize)> = None;
@@ -237,7 +245,7 @@ fn merge<S: PrimitiveSource + ?Sized>(fitter: &mut Fitter<'_, S>, part: &mut Par
 /// Splits every segment that fails the stop test, as in the top-down pass.
 fn split_failing<S: PrimitiveSource + ?Sized>(fitter: &mut Fitter<'_, S>, part: &mut Partition) {
     let mut i = 0;
-    while i < part.segments() {
+    while i < part.segments() && !fitter.out_of_time() {
         if !(part.fit(i).needs_work && try_split(fitter, part, i)) {
             i += 1;
         }

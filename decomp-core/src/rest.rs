@@ -7,6 +7,7 @@ use std::collections::VecDeque;
 
 use serde::{Deserialize, Serialize};
 
+use crate::clock::Clock;
 use crate::decomposer::Resolved;
 use crate::{
     Anchors, Brush, Decomposer, Decomposition, Error, Options, PrimitiveSource, Result, Segment,
@@ -257,6 +258,7 @@ impl<S: PrimitiveSource + ?Sized> Decomposer<'_, S> {
         rests: &[Rest],
         options: &Options,
         resolved: &Resolved<'_>,
+        clock: &Clock,
     ) -> Result<Decomposition> {
         let (brush, noise) = (resolved.brush, resolved.noise);
         let piece_options = Options {
@@ -278,7 +280,7 @@ impl<S: PrimitiveSource + ?Sized> Decomposer<'_, S> {
                 let piece = trajectory.section(from, r.start);
                 movements.push(Movement {
                     start: from,
-                    result: self.decompose_with(&piece, &piece_options)?,
+                    result: self.solve(&piece, None, &piece_options, Some(clock))?,
                 });
             }
             from = r.end;
