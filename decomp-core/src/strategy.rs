@@ -10,6 +10,16 @@ use crate::{Alignment, Anchors, StopRule};
 /// main loop, which [`Options::max_iterations`](crate::Options::max_iterations) caps: a split
 /// tried (`paper`), a split tried or a round of moves, merges and splits (`refined`), a
 /// candidate decomposition point expanded by the dynamic programme (`optimal`).
+///
+/// Work, for n samples and P primitives: a fit of a segment of L samples evaluates at most
+/// L P samples (fewer: primitives are screened and their scores cut short). `paper` fits two
+/// segments per iteration and two more for each point Algorithm 2 removes; `refined` solves a copy of at most 100 samples first, then
+/// places the points at finer and finer resolution (each level a tenth of the step before),
+/// where each pass tries O(points) moves of O(log n) positions and merges runs of at most 16
+/// segments; `optimal` expands at most 120 candidates plus the refined points, each against at
+/// most 32 beyond 242 of them. The default cap of 4 n + 100 iterations bounds every loop, and
+/// [`Options::time_limit`](crate::Options::time_limit) bounds the time (`docs/scaling.md`
+/// measures time against n: exponents of at most 1.1 per decade).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
 #[non_exhaustive]
 pub enum Strategy {
