@@ -332,11 +332,15 @@ pub fn run(args: &BatchArgs) -> CliResult {
         None
     };
     let started = Instant::now();
-    let rows: Vec<Row> = pool.install(|| {
+    crate::interrupt::install();
+    let rows: Vec<Option<Row>> = pool.install(|| {
         inputs
             .par_iter()
             .zip(&names)
             .map(|(input, name)| {
+                if crate::interrupt::interrupted() {
+                    return None;
+                }
                 let out = args.out.join(format!("{name}.json"));
                 let outcome = process(args, input, &out, &shared);
                 let file = display(input);
@@ -360,13 +364,28 @@ pub fn run(args: &BatchArgs) -> CliResult {
                     }
                     None => eprintln!("{line}"),
                 }
-                Row { file, outcome }
+                Some(Row { file, outcome })
             })
             .collect()
     });
     if let Some(b) = &bar {
         b.finish_and_clear();
     }
+    if crate::interrupt::interrupted() {
+        // Every result written is whole; the summary is left as it was.
+        let done = rows.iter().flatten().filter(|r| r.outcome.is_ok()).count();
+        return Err(CliError {
+            message: format!(
+                "interrupted: {done} of {} inputs decomposed into {}; the summary was not \
+                 written",
+                rows.len(),
+                display(&args.out)
+            ),
+            hint: Some("run the same command with --resume to finish the rest".into()),
+            code: crate::interrupt::EXIT_INTERRUPTED,
+        });
+    }
+    let rows: Vec<Row> = rows.into_iter().flatten().collect();
     let mut table = format!(
         "{},max_error,max_error_per_brush,rmse,brush,error,termination\n",
         decomp_io::SUMMARY_HEADER

@@ -11,6 +11,7 @@ mod eval;
 mod gallery;
 mod generate;
 mod input;
+mod interrupt;
 mod io;
 mod learn;
 mod picture;
