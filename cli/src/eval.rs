@@ -182,6 +182,22 @@ pub fn run(args: &EvalArgs) -> CliResult {
             table += &format!("- {u}\n");
         }
     }
+    let stopped: Vec<String> = report
+        .rows
+        .iter()
+        .filter(|r| r.timeouts > 0)
+        .map(|r| {
+            format!(
+                "- {} | {} | {}: {} of {}\n",
+                r.dataset, r.set, r.strategy, r.timeouts, r.trajectories
+            )
+        })
+        .collect();
+    if !stopped.is_empty() {
+        // Counted in the table as they are (the decomposition each had when time ran out).
+        table += "\nStopped by --timeout (kept with the decomposition they had):\n\n";
+        table += &stopped.concat();
+    }
     out!("{table}");
     if let Some(path) = &args.markdown {
         write_atomic(path, table.as_bytes())?;

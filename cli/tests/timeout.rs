@@ -67,6 +67,22 @@ fn a_run_out_of_time_is_kept_and_marked_timeout() {
         .find(|l| l.contains("synthetic-0000"))
         .unwrap();
     assert!(row.ends_with(",timeout"), "{row}");
+    // So does eval, under its table.
+    let o = decomp(&[
+        "eval",
+        data.to_str().unwrap(),
+        "--strategies",
+        "optimal",
+        "--timeout",
+        "0.001",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(
+        stdout(&o).contains("Stopped by --timeout"),
+        "{}",
+        stdout(&o)
+    );
+    assert!(stdout(&o).contains("optimal: 1 of 1"), "{}", stdout(&o));
     // A limit that cannot be one is refused.
     for bad in ["0", "-1", "nan"] {
         let o = decomp(&["decompose", i, "--timeout", bad]);

@@ -59,6 +59,10 @@ pub struct Row {
     pub accuracy_reproduction: Option<f64>,
     /// Labelled data: accuracy_reproduction / accuracy_original.
     pub retention: Option<f64>,
+    /// Trajectories whose run stopped on the time limit (`Options::time_limit`), kept with
+    /// the decomposition they had.
+    #[serde(default)]
+    pub timeouts: usize,
 }
 
 /// All rows of one evaluation.
@@ -81,6 +85,7 @@ struct Outcome {
     truth_ok: Option<bool>,
     reproduction: Vec<decomp_core::Vec3>,
     labels: (String, String),
+    timed_out: bool,
 }
 
 fn mean(v: impl Iterator<Item = f64>) -> f64 {
@@ -151,6 +156,7 @@ pub fn evaluate<S: PrimitiveSource + Sync + ?Sized>(
                             .as_ref()
                             .map(|t| t.segments.iter().all(|s| s.accepted)),
                         labels: (r.stop_rule.clone(), r.alignment.to_string()),
+                        timed_out: r.termination == decomp_core::Termination::Timeout,
                         reproduction: r.reproduction,
                     })
                 })
@@ -218,6 +224,7 @@ pub fn evaluate<S: PrimitiveSource + Sync + ?Sized>(
                 accuracy_original: a0,
                 accuracy_reproduction: a1,
                 retention: ret,
+                timeouts: ok.iter().filter(|o| o.timed_out).count(),
             });
         }
     }
