@@ -103,29 +103,9 @@ pub struct TuneArgs {
     pub timeout: Option<f64>,
 }
 
-/// Parses `--min-rest`: `off`, or a comma-separated duration (`0.5s`) and/or sample count.
+/// Parses `--min-rest` ([`RestRule::parse`]).
 pub fn rest_rule(text: &str) -> CliResult<Option<RestRule>> {
-    let text = text.trim();
-    if text.eq_ignore_ascii_case("off") {
-        return Ok(None);
-    }
-    let fail = || {
-        CliError::input(format!(
-            "--min-rest must be `off`, seconds with an `s` (0.5s), a number of samples (80) or \
-             both (0.5s,80), got `{text}`"
-        ))
-    };
-    let mut rule = RestRule::default();
-    for part in text.split(',').map(str::trim) {
-        if let Some(seconds) = part.strip_suffix('s') {
-            rule.min_seconds = seconds.trim().parse().map_err(|_| fail())?;
-        } else {
-            rule.min_samples = part.parse().map_err(|_| fail())?;
-        }
-    }
-    rule.validate()
-        .map_err(|e| CliError::input(format!("--min-rest: {e}")))?;
-    Ok(Some(rule))
+    RestRule::parse(text).map_err(|e| CliError::input(format!("--min-rest: {e}")))
 }
 
 impl SolveArgs {

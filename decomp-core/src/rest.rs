@@ -97,6 +97,44 @@ impl RestRule {
     }
 }
 
+impl RestRule {
+    /// Reads a rule as the command line writes it: `off` (no rests: `None`), or seconds with
+    /// an `s` and/or a number of samples, comma-separated (`0.5s`, `80`, `0.5s,80`); what is
+    /// not given keeps its default. The rule is validated.
+    ///
+    /// ```
+    /// use decomp_core::RestRule;
+    /// let rule = RestRule::parse("0.5s,80")?.unwrap();
+    /// assert_eq!((rule.min_seconds, rule.min_samples), (0.5, 80));
+    /// assert_eq!(RestRule::parse("off")?, None);
+    /// assert!(RestRule::parse("soon").is_err());
+    /// # Ok::<(), decomp_core::Error>(())
+    /// ```
+    pub fn parse(text: &str) -> Result<Option<RestRule>> {
+        let text = text.trim();
+        if text.eq_ignore_ascii_case("off") {
+            return Ok(None);
+        }
+        let fail = || Error::InvalidOption {
+            name: "rests",
+            message: format!(
+                "expected `off`, seconds with an `s` (0.5s), a number of samples (80) or both \
+                 (0.5s,80), got `{text}`"
+            ),
+        };
+        let mut rule = RestRule::default();
+        for part in text.split(',').map(str::trim) {
+            if let Some(seconds) = part.strip_suffix('s') {
+                rule.min_seconds = seconds.trim().parse().map_err(|_| fail())?;
+            } else {
+                rule.min_samples = part.parse().map_err(|_| fail())?;
+            }
+        }
+        rule.validate()?;
+        Ok(Some(rule))
+    }
+}
+
 /// A rest: samples `start..=end` of a trajectory.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Rest {

@@ -1,0 +1,127 @@
+//! `decomp` for Python: the solver on numpy arrays, primitive sets by name or RON file, and
+//! corpora decomposed in parallel with the GIL released. The Python package (`python/decomp`)
+//! re-exports this extension module, `decomp._decomp`.
+
+mod options;
+mod points;
+mod result;
+mod set;
+
+use pyo3::create_exception;
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use rayon::prelude::*;
+
+use crate::options::solver_options;
+use crate::points::trajectory;
+use crate::result::{DecompResult, Segment};
+use crate::set::{Set, decomposer, set_of};
+
+create_exception!(
+    _decomp,
+    DecompError,
+    PyValueError,
+    "A demonstration, a set or an option decomp cannot use; the message says which and why."
+);
+
+/// An error of the solver or a set, as the command line words it.
+pub(crate) fn error(e: impl std::fmt::Display) -> PyErr {
+    DecompError::new_err(e.to_string())
+}
+
+/// Decomposes one demonstration, an `(n, 2)` or `(n, 3)` array-like of samples, into a sequence
+/// of the set's primitives. Every solver option of `decomp decompose` is a keyword argument
+/// (`align`, `stop_rule`, `tolerance`, `precision`, `drawing_area`, `brush`, `area_floor`,
+/// `noise`, `anchors`, `min_rest`, `timeout`, `max_iterations`).
+#[pyfunction]
+#[pyo3(signature = (points, set = None, strategy = "refined", *, allow_plugins = false, **options))]
+fn decompose(
+    py: Python<'_>,
+    points: &Bound<'_, PyAny>,
+    set: Option<&Bound<'_, PyAny>>,
+    strategy: &str,
+    allow_plugins: bool,
+    options: Option<&Bound<'_, PyDict>>,
+) -> PyResult<DecompResult> {
+    let set = set_of(set, allow_plugins)?;
+    let o = solver_options(strategy, options)?;
+    let t = trajectory(points)?;
+    let decomposer = decomposer(&set)?;
+    let r = py
+        .detach(|| decomposer.decompose_with(&t, &o))
+        .map_err(error)?;
+    Ok(DecompResult::new(r.to_record().with_demonstration(&t)))
+}
+
+/// Decomposes every demonstration of a list with one set and one set of options, `jobs`
+/// threads at a time (default: one per core), with the GIL released; the results are in the
+/// order of the inputs and the same whatever `jobs` is.
+#[pyfunction]
+#[pyo3(signature = (demonstrations, set = None, strategy = "refined", *, jobs = None, allow_plugins = false, **options))]
+fn decompose_many(
+    py: Python<'_>,
+    demonstrations: &Bound<'_, PyAny>,
+    set: Option<&Bound<'_, PyAny>>,
+    strategy: &str,
+    jobs: Option<usize>,
+    allow_plugins: bool,
+    options: Option<&Bound<'_, PyDict>>,
+) -> PyResult<Vec<DecompResult>> {
+    let set = set_of(set, allow_plugins)?;
+    let o = solver_options(strategy, options)?;
+    let trajectories = demonstrations
+        .try_iter()?
+        .enumerate()
+        .map(|(k, item)| {
+            trajectory(&item?).map_err(|e| DecompError::new_err(format!("demonstration {k}: {e}")))
+        })
+        .collect::<PyResult<Vec<_>>>()?;
+    if jobs == Some(0) {
+        return Err(DecompError::new_err("jobs must be at least 1"));
+    }
+    let decomposer = decomposer(&set)?;
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(jobs.unwrap_or(0))
+        .build()
+        .map_err(error)?;
+    let results = py.detach(|| {
+        pool.install(|| {
+            trajectories
+                .par_iter()
+                .enumerate()
+                .map(|(k, t)| {
+                    decomposer
+                        .decompose_with(t, &o)
+                        .map(|r| r.to_record().with_demonstration(t))
+                        .map_err(|e| format!("demonstration {k}: {e}"))
+                })
+                .collect::<Vec<_>>()
+        })
+    });
+    results
+        .into_iter()
+        .map(|r| r.map(DecompResult::new).map_err(DecompError::new_err))
+        .collect()
+}
+
+/// A primitive set by built-in name (`minjerk-51`, `minjerk-7`) or RON file. A set file that
+/// names a plugin library loads it only with `allow_plugins=True`: a plugin runs code of its own.
+#[pyfunction]
+#[pyo3(signature = (name, allow_plugins = false))]
+fn load_set(name: &str, allow_plugins: bool) -> PyResult<Set> {
+    Set::load(name, allow_plugins)
+}
+
+#[pymodule]
+fn _decomp(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    m.add("DecompError", m.py().get_type::<DecompError>())?;
+    m.add_class::<DecompResult>()?;
+    m.add_class::<Segment>()?;
+    m.add_class::<Set>()?;
+    m.add_function(wrap_pyfunction!(decompose, m)?)?;
+    m.add_function(wrap_pyfunction!(decompose_many, m)?)?;
+    m.add_function(wrap_pyfunction!(load_set, m)?)?;
+    Ok(())
+}

@@ -1,0 +1,28 @@
+//! Demonstrations from Python: any `(n, 2)` or `(n, 3)` array-like of numbers.
+
+use decomp_core::Trajectory;
+use numpy::{AllowTypeChange, PyArrayLike2, PyUntypedArrayMethods};
+use pyo3::prelude::*;
+
+use crate::error;
+
+/// The trajectory of an array-like of samples, one row each: float64 arrays are read in place
+/// (any layout), integer arrays and nested lists converted; NaN, infinity, too few samples and
+/// other shapes are refused with the solver's message.
+pub(crate) fn trajectory(points: &Bound<'_, PyAny>) -> PyResult<Trajectory> {
+    let array: PyArrayLike2<'_, f64, AllowTypeChange> = points.extract().map_err(|e| {
+        error(format!(
+            "points must be an (n, 2) or (n, 3) array of numbers: {e}"
+        ))
+    })?;
+    let shape = array.shape();
+    if shape[1] != 2 && shape[1] != 3 {
+        return Err(error(format!(
+            "points must be an (n, 2) or (n, 3) array, got shape ({}, {})",
+            shape[0], shape[1]
+        )));
+    }
+    let view = array.as_array();
+    let rows: Vec<Vec<f64>> = view.rows().into_iter().map(|r| r.to_vec()).collect();
+    Trajectory::from_rows(&rows).map_err(error)
+}

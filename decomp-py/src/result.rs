@@ -1,0 +1,254 @@
+//! Results in Python: the decomposition points, the segments (which primitive, where, turned
+//! and scaled how), the reproduction, the errors, and the same JSON as the command line.
+
+use decomp_core::{DecompositionRecord, SegmentRecord};
+use decomp_io::ResultFile;
+use numpy::PyArray2;
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+
+use crate::error;
+
+/// A decomposition of one demonstration.
+#[pyclass(module = "decomp", name = "Result", frozen)]
+pub struct DecompResult {
+    record: DecompositionRecord,
+}
+
+impl DecompResult {
+    pub(crate) fn new(record: DecompositionRecord) -> Self {
+        DecompResult { record }
+    }
+}
+
+fn array<'py>(py: Python<'py>, rows: &[Vec<f64>]) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    PyArray2::from_vec2(py, rows).map_err(error)
+}
+
+#[pymethods]
+impl DecompResult {
+    /// Reads a result from the JSON that `to_json` and `decomp decompose --json` write.
+    #[staticmethod]
+    fn from_json(text: &str) -> PyResult<Self> {
+        match ResultFile::from_json(text).map_err(error)? {
+            ResultFile::Single(r) => Ok(DecompResult { record: *r }),
+            ResultFile::Strokes(_) => Err(error(
+                "the JSON holds several strokes; a Result is one stroke's",
+            )),
+        }
+    }
+
+    /// The decomposition points: 0, every segment boundary, n - 1.
+    #[getter]
+    fn decomposition_points(&self) -> Vec<usize> {
+        self.record.decomposition_points.clone()
+    }
+
+    /// The segments, in order.
+    #[getter]
+    fn segments(&self) -> Vec<Segment> {
+        self.record
+            .segments
+            .iter()
+            .map(|s| Segment { record: s.clone() })
+            .collect()
+    }
+
+    /// The reproduction, one point per sample: an `(n, dim)` float64 array.
+    #[getter]
+    fn reproduction<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        array(py, &self.record.reproduction)
+    }
+
+    /// The demonstration's samples, an `(n, dim)` float64 array.
+    #[getter]
+    fn demonstration<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        array(py, &self.record.demonstration)
+    }
+
+    /// Largest distance between a sample and its reproduction, input units.
+    #[getter]
+    fn max_error(&self) -> f64 {
+        self.record.max_error
+    }
+
+    /// Root mean squared distance over all samples, input units.
+    #[getter]
+    fn rmse(&self) -> f64 {
+        self.record.rmse
+    }
+
+    /// The brush width, input units.
+    #[getter]
+    fn brush(&self) -> f64 {
+        self.record.brush
+    }
+
+    /// The measurement noise the stop test allowed for, input units.
+    #[getter]
+    fn noise(&self) -> f64 {
+        self.record.noise
+    }
+
+    /// The set's precision (after any override).
+    #[getter]
+    fn precision(&self) -> f64 {
+        self.record.precision
+    }
+
+    /// The primitive set's name.
+    #[getter]
+    fn set(&self) -> String {
+        self.record.set.clone()
+    }
+
+    /// The strategy (`paper`, `refined`, `optimal`).
+    #[getter]
+    fn strategy(&self) -> String {
+        self.record.strategy.to_string()
+    }
+
+    /// Why the solver stopped (`converged`, `cycle`, `iteration-cap`, `timeout`).
+    #[getter]
+    fn termination(&self) -> String {
+        self.record.termination.to_string()
+    }
+
+    /// Number of samples.
+    #[getter]
+    fn samples(&self) -> usize {
+        self.record.samples
+    }
+
+    /// Dimension of the input (2 or 3).
+    #[getter]
+    fn dim(&self) -> usize {
+        self.record.dim
+    }
+
+    /// The same JSON as `decomp decompose --json` writes for this demonstration.
+    fn to_json(&self) -> PyResult<String> {
+        ResultFile::Single(Box::new(self.record.clone()))
+            .to_json()
+            .map_err(error)
+    }
+
+    fn __len__(&self) -> usize {
+        self.record.segments.len()
+    }
+
+    fn __repr__(&self) -> String {
+        let r = &self.record;
+        let ratio = if r.brush > 0.0 {
+            r.max_error / r.brush
+        } else {
+            0.0
+        };
+        format!(
+            "<decomp.Result: {} segments of {} ({}), {} samples, max error {:.4} ({:.2} brush), {}>",
+            r.segments.len(),
+            r.set,
+            r.strategy,
+            r.samples,
+            r.max_error,
+            ratio,
+            r.termination
+        )
+    }
+
+    /// Pickled as its JSON.
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, (String,))> {
+        let from_json = slf.getattr("from_json")?;
+        Ok((from_json, (slf.get().to_json()?,)))
+    }
+}
+
+/// One segment: the samples `start..=end` drawn by one primitive (or a rest, or a dot).
+#[pyclass(module = "decomp", name = "Segment", frozen)]
+#[derive(Clone)]
+pub struct Segment {
+    record: SegmentRecord,
+}
+
+#[pymethods]
+impl Segment {
+    /// First sample index.
+    #[getter]
+    fn start(&self) -> usize {
+        self.record.start
+    }
+
+    /// Last sample index.
+    #[getter]
+    fn end(&self) -> usize {
+        self.record.end
+    }
+
+    /// The primitive's name (`rest` for a rest).
+    #[getter]
+    fn primitive(&self) -> String {
+        self.record.primitive.clone()
+    }
+
+    /// The primitive's index in its set.
+    #[getter]
+    fn primitive_index(&self) -> usize {
+        self.record.primitive_index
+    }
+
+    /// Largest distance between a sample and its reproduction, input units.
+    #[getter]
+    fn max_error(&self) -> f64 {
+        self.record.max_error
+    }
+
+    /// Mean squared error (the paper's Eq. 1).
+    #[getter]
+    fn mse(&self) -> f64 {
+        self.record.mse
+    }
+
+    /// Whether the stop test accepted the segment.
+    #[getter]
+    fn accepted(&self) -> bool {
+        self.record.accepted
+    }
+
+    /// Whether the segment is a rest (the demonstration still within its noise).
+    #[getter]
+    fn rest(&self) -> bool {
+        self.record.rest
+    }
+
+    /// Times of the first and last sample, when the input had times.
+    #[getter]
+    fn times(&self) -> Option<(f64, f64)> {
+        self.record.t_start.zip(self.record.t_end)
+    }
+
+    /// The placement x = origin + scale * rotation * M * c: a dict of `origin` (list), `scale`,
+    /// `angle` (radians, in the xy plane), `rotation` (rows) and `mirrored`.
+    #[getter]
+    fn transform<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let t = &self.record.transform;
+        let d = PyDict::new(py);
+        d.set_item("origin", t.origin.clone())?;
+        d.set_item("scale", t.scale)?;
+        d.set_item("angle", t.angle)?;
+        d.set_item("rotation", t.rotation.clone())?;
+        d.set_item("mirrored", t.mirrored)?;
+        Ok(d)
+    }
+
+    fn __repr__(&self) -> String {
+        let s = &self.record;
+        format!(
+            "<decomp.Segment {}..{} {} (max error {:.4}{})>",
+            s.start,
+            s.end,
+            s.primitive,
+            s.max_error,
+            if s.accepted { "" } else { ", not accepted" }
+        )
+    }
+}

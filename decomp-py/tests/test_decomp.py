@@ -1,0 +1,156 @@
+"""The Python package: the API, agreement with the command line, parallel runs, pickling and
+every bad input."""
+
+import json
+import os
+import pathlib
+import pickle
+import subprocess
+
+import numpy as np
+import pytest
+
+import decomp
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+FIXTURES = ROOT / "tests" / "fixtures"
+
+
+def letter(name="uci/a_01.csv"):
+    return np.loadtxt(FIXTURES / name, delimiter=",", skiprows=1)
+
+
+def cli():
+    """The decomp binary: $DECOMP_BIN, or the workspace's debug or release build."""
+    for candidate in [os.environ.get("DECOMP_BIN"), ROOT / "target/debug/decomp", ROOT / "target/release/decomp"]:
+        if candidate and pathlib.Path(candidate).is_file():
+            return str(candidate)
+    pytest.fail("no decomp binary: build it with `cargo build -p decomp-cli` or set DECOMP_BIN")
+
+
+def test_a_letter_reads_as_contiguous_segments_with_a_reproduction():
+    points = letter()
+    r = decomp.decompose(points, set="minjerk-51", strategy="refined")
+    n = len(points)
+    assert r.decomposition_points[0] == 0 and r.decomposition_points[-1] == n - 1
+    segments = r.segments
+    assert [s.start for s in segments] == r.decomposition_points[:-1]
+    assert all(a.end == b.start for a, b in zip(segments, segments[1:]))
+    assert r.reproduction.shape == (n, 2) and r.reproduction.dtype == np.float64
+    assert np.array_equal(r.demonstration, points)
+    worst = np.max(np.linalg.norm(r.reproduction - points, axis=1))
+    assert abs(worst - r.max_error) <= 1e-9 * (1 + worst)
+    assert 0 < r.rmse <= r.max_error and r.brush > 0
+    assert r.termination == "converged" and r.set == "minjerk-51" and r.strategy == "refined"
+    t = segments[0].transform
+    assert set(t) == {"origin", "scale", "angle", "rotation", "mirrored"}
+    assert "segments of minjerk-51" in repr(r)
+
+
+@pytest.mark.parametrize("name", ["uci/a_01.csv", "uci/h_02.csv", "pbdlib/W_demo01.csv"])
+@pytest.mark.parametrize("strategy", ["paper", "refined", "optimal"])
+def test_to_json_is_the_command_lines_json_byte_for_byte(name, strategy):
+    out = subprocess.run(
+        [cli(), "decompose", str(FIXTURES / name), "--strategy", strategy, "--set", "minjerk-7", "--format", "json"],
+        check=True,
+        capture_output=True,
+        text=True,
+    ).stdout
+    r = decomp.decompose(letter(name), set="minjerk-7", strategy=strategy)
+    assert r.to_json() == out
+
+
+def test_options_are_keyword_arguments_checked_like_the_flags():
+    points = letter()
+    coarse = decomp.decompose(points, set="minjerk-7", precision=0.2)
+    fine = decomp.decompose(points, set="minjerk-7", precision=0.02)
+    assert len(coarse.segments) < len(fine.segments)
+    r = decomp.decompose(points, strategy="paper", align="time", stop_rule="crossing", anchors="samples", noise=0)
+    assert r.strategy == "paper" and r.noise == 0
+    assert decomp.decompose(points, brush=0.5).brush == 0.5
+    assert decomp.decompose(points, min_rest=False).termination == "converged"
+    with pytest.raises(decomp.DecompError, match="unknown option `colour`"):
+        decomp.decompose(points, colour="red")
+    with pytest.raises(decomp.DecompError, match="strategy"):
+        decomp.decompose(points, strategy="fastest")
+    with pytest.raises(decomp.DecompError, match="tolerance"):
+        decomp.decompose(points, stop_rule="within", tolerance=-1)
+    with pytest.raises(decomp.DecompError, match="rests"):
+        decomp.decompose(points, min_rest="soon")
+    with pytest.raises(decomp.DecompError, match="time_limit"):
+        decomp.decompose(points, timeout=0)
+
+
+def test_decompose_many_equals_one_at_a_time_for_any_number_of_jobs():
+    names = sorted(p.name for p in (FIXTURES / "uci").glob("*.csv") if not p.name.startswith("_"))[:12]
+    arrays = [letter("uci/" + n) for n in names]
+    one = [decomp.decompose(a).to_json() for a in arrays]
+    for jobs in (1, 2):
+        many = decomp.decompose_many(arrays, jobs=jobs)
+        assert [r.to_json() for r in many] == one
+    with pytest.raises(decomp.DecompError, match="demonstration 1"):
+        decomp.decompose_many([arrays[0], np.zeros((1, 2))])
+    with pytest.raises(decomp.DecompError, match="jobs"):
+        decomp.decompose_many(arrays, jobs=0)
+
+
+def test_sets_by_name_or_file_with_their_primitives():
+    s = decomp.load_set("minjerk-7")
+    assert (s.name, s.precision, len(s), s.dim) == ("minjerk-7", 0.05, 7, 2)
+    assert s.names[0] == "straight"
+    curve = s.sample(1, 11)
+    assert curve.shape == (11, 2)
+    assert np.allclose(curve[0], [0, 0]) and np.allclose(curve[-1], [1, 0])
+    arcs = decomp.load_set(str(ROOT / "sets" / "arcs.ron"))
+    r = decomp.decompose(letter(), set=arcs)
+    assert r.set == arcs.name
+    with pytest.raises(decomp.DecompError, match="no primitive set `minjerk-8`"):
+        decomp.load_set("minjerk-8")
+    with pytest.raises(decomp.DecompError, match="plugin"):
+        decomp.load_set(str(ROOT / "sets" / "plugin-arcs.ron"))
+    with pytest.raises(decomp.DecompError, match="does not exist"):
+        s.sample(7)
+
+
+def test_results_and_sets_pickle():
+    r = decomp.decompose(letter())
+    again = pickle.loads(pickle.dumps(r))
+    assert again.to_json() == r.to_json()
+    assert np.array_equal(again.reproduction, r.reproduction)
+    s = pickle.loads(pickle.dumps(decomp.load_set("minjerk-7")))
+    assert s.names == decomp.load_set("minjerk-7").names
+    assert json.loads(r.to_json())["set"] == "minjerk-51"
+
+
+def test_array_likes_are_converted_and_bad_ones_refused():
+    points = letter()
+    base = decomp.decompose(points).to_json()
+    # Lists, integer arrays, other layouts and strides read the same samples.
+    assert decomp.decompose(points.tolist()).to_json() == base
+    assert decomp.decompose(np.asfortranarray(points)).to_json() == base
+    wide = np.zeros((len(points), 4))
+    wide[:, ::2] = points
+    assert decomp.decompose(wide[:, ::2]).to_json() == base
+    ints = np.array([[0, 0], [1, 1], [2, 0], [3, 1]])
+    assert decomp.decompose(ints).samples == 4
+    three = np.column_stack([points, np.linspace(0, 1, len(points))])
+    assert decomp.decompose(three).dim == 3
+    bad = points.copy()
+    bad[5, 1] = np.nan
+    with pytest.raises(decomp.DecompError, match="sample 5: y is not a finite number"):
+        decomp.decompose(bad)
+    bad[5, 1] = np.inf
+    with pytest.raises(decomp.DecompError, match="not a finite number"):
+        decomp.decompose(bad)
+    with pytest.raises(decomp.DecompError, match=r"shape \(10, 4\)"):
+        decomp.decompose(np.zeros((10, 4)))
+    with pytest.raises(decomp.DecompError, match="array of numbers"):
+        decomp.decompose(np.zeros(10))
+    with pytest.raises(decomp.DecompError, match="array of numbers"):
+        decomp.decompose([["a", "b"], ["c", "d"]])
+    with pytest.raises(decomp.DecompError, match="at least 2 samples"):
+        decomp.decompose(np.zeros((1, 2)))
+    with pytest.raises(ValueError):
+        decomp.decompose(np.zeros((0, 2)))
+    with pytest.raises(decomp.DecompError, match="set must be"):
+        decomp.decompose(points, set=51)
