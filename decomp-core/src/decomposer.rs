@@ -2,6 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use std::sync::Arc;
 use std::time::{Duration, Instant};
 
 use crate::anchors::fit_anchors;
@@ -104,7 +105,8 @@ impl Default for Options {
 /// ```
 pub struct Decomposer<'s, S: ?Sized> {
     source: &'s S,
-    prepared: PreparedSet,
+    prepared: Arc<PreparedSet>,
+    fingerprint: Arc<Fingerprint>,
     options: Options,
     acceptance: Option<Box<dyn Acceptance + Send + Sync + 's>>,
 }
@@ -113,7 +115,61 @@ impl<'s, S: PrimitiveSource + ?Sized> Decomposer<'s, S> {
     /// Validates and tabulates `source`; default [`Options`].
     pub fn new(source: &'s S) -> Result<Self> {
         Ok(Decomposer {
-            prepared: PreparedSet::new(source)?,
+            prepared: Arc::new(PreparedSet::new(source)?),
+            fingerprint: Arc::new(Fingerprint::of(source)),
+            source,
+            options: Options::default(),
+            acceptance: None,
+        })
+    }
+
+    /// The set's tables, to build further decomposers of the same set without tabulating it
+    /// again ([`Decomposer::with_tables`]): for callers that cannot keep one decomposer, such as
+    /// bindings that own the set elsewhere.
+    pub fn tables(&self) -> Tables {
+        Tables {
+            prepared: self.prepared.clone(),
+            fingerprint: self.fingerprint.clone(),
+        }
+    }
+
+    /// A decomposer for `source` with tables built before ([`Decomposer::tables`]), default
+    /// [`Options`]. Cheap: the tables are shared. The tables must be `source`'s: its name,
+    /// size, dimension, mirroring and a point of every primitive are compared, and a mismatch
+    /// is an error.
+    ///
+    /// ```
+    /// # use decomp_core::{Decomposer, PrimitiveSource, Trajectory, Vec3};
+    /// # struct Line;
+    /// # impl PrimitiveSource for Line {
+    /// #     fn name(&self) -> &str { "line" }
+    /// #     fn precision(&self) -> f64 { 0.05 }
+    /// #     fn len(&self) -> usize { 1 }
+    /// #     fn primitive_name(&self, _: usize) -> &str { "straight" }
+    /// #     fn eval_into(&self, _: usize, s: &[f64], out: &mut [Vec3]) {
+    /// #         for (o, &s) in out.iter_mut().zip(s) { *o = Vec3::new(s, 0.0, 0.0); }
+    /// #     }
+    /// # }
+    /// let tables = Decomposer::new(&Line)?.tables();
+    /// let t = Trajectory::from_xy(&[[0.0, 0.0], [1.0, 1.0], [2.0, 2.0]])?;
+    /// let again = Decomposer::with_tables(&Line, &tables)?;
+    /// assert_eq!(again.decompose(&t)?.segments.len(), 1);
+    /// # Ok::<(), decomp_core::Error>(())
+    /// ```
+    pub fn with_tables(source: &'s S, tables: &Tables) -> Result<Self> {
+        if *tables.fingerprint != Fingerprint::of(source) {
+            return Err(Error::InvalidOption {
+                name: "tables",
+                message: format!(
+                    "the tables were built for set `{}`, not for this `{}`",
+                    tables.fingerprint.name,
+                    source.name()
+                ),
+            });
+        }
+        Ok(Decomposer {
+            prepared: tables.prepared.clone(),
+            fingerprint: tables.fingerprint.clone(),
             source,
             options: Options::default(),
             acceptance: None,
@@ -403,6 +459,38 @@ impl<'s, S: PrimitiveSource + ?Sized> Decomposer<'s, S> {
             termination: run.termination,
             max_error,
             rmse,
+        }
+    }
+}
+
+/// A primitive set's tables, as [`Decomposer::new`] builds them (the set validated, sampled,
+/// its areas of focus and arc-length tables), shared between decomposers of that set
+/// ([`Decomposer::with_tables`]).
+#[derive(Debug, Clone)]
+pub struct Tables {
+    prepared: Arc<PreparedSet>,
+    fingerprint: Arc<Fingerprint>,
+}
+
+/// What identifies a set for its tables: name, size, dimension, mirroring and each primitive at
+/// one parameter.
+#[derive(Debug, Clone, PartialEq)]
+struct Fingerprint {
+    name: String,
+    len: usize,
+    dim: usize,
+    mirror: bool,
+    points: Vec<crate::Vec3>,
+}
+
+impl Fingerprint {
+    fn of<S: PrimitiveSource + ?Sized>(source: &S) -> Self {
+        Fingerprint {
+            name: source.name().to_string(),
+            len: source.len(),
+            dim: source.dim(),
+            mirror: source.allows_mirror(),
+            points: (0..source.len()).map(|i| source.eval(i, 0.371)).collect(),
         }
     }
 }

@@ -78,7 +78,7 @@ pub use acceptance::{Acceptance, Outside, SegmentEvidence, StopRule};
 pub use alignment::Alignment;
 pub use anchors::Anchors;
 pub use brush::{Brush, SHORT_SIDE_FLOOR};
-pub use decomposer::{Decomposer, Options, decompose};
+pub use decomposer::{Decomposer, Options, Tables, decompose};
 pub use decomposition::{Decomposition, Segment, Termination};
 pub use error::{Error, Result};
 pub(crate) use focus::FocusArea;

@@ -16,7 +16,7 @@ use rayon::prelude::*;
 use crate::options::solver_options;
 use crate::points::trajectory;
 use crate::result::{DecompResult, Segment};
-use crate::set::{Set, decomposer, set_of};
+use crate::set::{Set, set_of};
 
 create_exception!(
     _decomp,
@@ -47,7 +47,7 @@ fn decompose(
     let set = set_of(set, allow_plugins)?;
     let o = solver_options(strategy, options)?;
     let t = trajectory(points)?;
-    let decomposer = decomposer(&set)?;
+    let decomposer = set.decomposer()?;
     let r = py
         .detach(|| decomposer.decompose_with(&t, &o))
         .map_err(error)?;
@@ -80,7 +80,7 @@ fn decompose_many(
     if jobs == Some(0) {
         return Err(DecompError::new_err("jobs must be at least 1"));
     }
-    let decomposer = decomposer(&set)?;
+    let decomposer = set.decomposer()?;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(jobs.unwrap_or(0))
         .build()
@@ -113,6 +113,13 @@ fn load_set(name: &str, allow_plugins: bool) -> PyResult<Set> {
     Set::load(name, allow_plugins)
 }
 
+/// Tabulates a primitive set written in Python (a `decomp.PrimitiveSet`) into a `Set` that
+/// can be reused without calling back into Python.
+#[pyfunction]
+fn tabulate(set: &Bound<'_, PyAny>) -> PyResult<Set> {
+    Set::tabulate(set)
+}
+
 #[pymodule]
 fn _decomp(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
@@ -123,5 +130,6 @@ fn _decomp(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(decompose, m)?)?;
     m.add_function(wrap_pyfunction!(decompose_many, m)?)?;
     m.add_function(wrap_pyfunction!(load_set, m)?)?;
+    m.add_function(wrap_pyfunction!(tabulate, m)?)?;
     Ok(())
 }

@@ -1,6 +1,6 @@
 //! Demonstrations from Python: any `(n, 2)` or `(n, 3)` array-like of numbers.
 
-use decomp_core::Trajectory;
+use decomp_core::{Trajectory, Vec3};
 use numpy::{AllowTypeChange, PyArrayLike2, PyUntypedArrayMethods};
 use pyo3::prelude::*;
 
@@ -25,4 +25,24 @@ pub(crate) fn trajectory(points: &Bound<'_, PyAny>) -> PyResult<Trajectory> {
     let view = array.as_array();
     let rows: Vec<Vec<f64>> = view.rows().into_iter().map(|r| r.to_vec()).collect();
     Trajectory::from_rows(&rows).map_err(error)
+}
+
+/// The points an `eval` returned: an `(n, dim)` array-like of finite numbers, as `Vec3`s.
+pub(crate) fn rows(value: &Bound<'_, PyAny>, dim: usize) -> Result<Vec<Vec3>, String> {
+    let array: PyArrayLike2<'_, f64, AllowTypeChange> = value
+        .extract()
+        .map_err(|e| format!("expected an (n, {dim}) array of numbers: {e}"))?;
+    let shape = array.shape();
+    if shape[1] != dim {
+        return Err(format!(
+            "expected an array of shape (n, {dim}), got ({}, {})",
+            shape[0], shape[1]
+        ));
+    }
+    Ok(array
+        .as_array()
+        .rows()
+        .into_iter()
+        .map(|r| Vec3::new(r[0], r[1], if dim == 3 { r[2] } else { 0.0 }))
+        .collect())
 }

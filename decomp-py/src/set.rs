@@ -1,8 +1,8 @@
 //! Primitive sets from Python: by name or RON file, shared by reference between calls.
 
-use std::sync::Arc;
+use std::sync::{Arc, Mutex, OnceLock};
 
-use decomp_core::{Decomposer, PrimitiveSource};
+use decomp_core::{Decomposer, PrimitiveSource, Tables};
 use numpy::{PyArray2, PyArrayMethods};
 use primitives_learned::{BoxedSet, Registry};
 use pyo3::prelude::*;
@@ -14,8 +14,18 @@ use crate::error;
 #[pyclass(module = "decomp", name = "Set", frozen)]
 pub struct Set {
     pub(crate) inner: Arc<BoxedSet>,
-    /// What it was loaded from (for `repr` and pickling).
-    pub(crate) source: (String, bool),
+    /// Its tables, built by the first decomposition and shared by the later ones.
+    tables: Arc<OnceLock<Tables>>,
+    /// What it was made from (for pickling).
+    source: Source,
+}
+
+/// Where a [`Set`] came from.
+enum Source {
+    /// A built-in name or a set file, and whether plugins were allowed.
+    Loaded(String, bool),
+    /// A `decomp.PrimitiveSet` written in Python, tabulated.
+    Python(Py<PyAny>),
 }
 
 impl Set {
@@ -27,7 +37,67 @@ impl Set {
             .map_err(error)?;
         Ok(Set {
             inner: Arc::new(set),
-            source: (name.to_string(), allow_plugins),
+            tables: Arc::default(),
+            source: Source::Loaded(name.to_string(), allow_plugins),
+        })
+    }
+
+    /// Tabulates a set written in Python (a `decomp.PrimitiveSet`): each primitive's `eval` is
+    /// called once, at `samples` uniform times, and the points become a sampled set (a C2
+    /// spline through them; see `SampledSet`), validated like any other set. An exception
+    /// raised by `eval` reaches the caller unchanged.
+    pub(crate) fn tabulate(object: &Bound<'_, PyAny>) -> PyResult<Set> {
+        let py = object.py();
+        let attr = |name: &str| object.getattr(name);
+        let name: String = attr("name")?
+            .extract()
+            .map_err(|_| error("a PrimitiveSet's `name` must be a string"))?;
+        let precision: f64 = attr("precision")?
+            .extract()
+            .map_err(|_| error(format!("set {name}: `precision` must be a number")))?;
+        let names: Vec<String> = attr("names")?
+            .extract()
+            .map_err(|_| error(format!("set {name}: `names` must be a list of strings")))?;
+        let dim: usize = attr("dim")?
+            .extract()
+            .map_err(|_| error(format!("set {name}: `dim` must be 2 or 3")))?;
+        let mirror: bool = attr("mirror")?
+            .extract()
+            .map_err(|_| error(format!("set {name}: `mirror` must be True or False")))?;
+        let samples: usize = attr("samples")?
+            .extract()
+            .map_err(|_| error(format!("set {name}: `samples` must be a whole number")))?;
+        if !(primitives_learned::MIN_POINTS..=100_000).contains(&samples) {
+            return Err(error(format!(
+                "set {name}: `samples` must lie in {}..=100000, got {samples}",
+                primitives_learned::MIN_POINTS
+            )));
+        }
+        if names.is_empty() || names.len() > decomp_core::MAX_PRIMITIVES {
+            return Err(error(format!(
+                "set {name}: `names` must name 1 to {} primitives, got {}",
+                decomp_core::MAX_PRIMITIVES,
+                names.len()
+            )));
+        }
+        let s: Vec<f64> = (0..samples)
+            .map(|k| k as f64 / (samples - 1) as f64)
+            .collect();
+        let times = numpy::PyArray1::from_vec(py, s);
+        let mut primitives = Vec::with_capacity(names.len());
+        for (i, n) in names.iter().enumerate() {
+            let value = object.call_method1("eval", (i, times.clone()))?;
+            let points = crate::points::rows(&value, dim)
+                .map_err(|e| error(format!("set {name}: eval({i}, s) of `{n}`: {e}")))?;
+            primitives.push((n.clone(), points));
+        }
+        let set = primitives_learned::SampledSet::new(name, precision, dim, primitives, true)
+            .map_err(error)?
+            .with_mirror(mirror);
+        Ok(Set {
+            inner: Arc::new(Box::new(set)),
+            tables: Arc::default(),
+            source: Source::Python(object.clone().unbind()),
         })
     }
 }
@@ -108,33 +178,91 @@ impl Set {
         )
     }
 
-    /// Pickled as what it was loaded from, and loaded again when unpickled.
-    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, (String, bool))> {
-        let load = slf.py().import("decomp")?.getattr("load_set")?;
-        Ok((load, slf.get().source.clone()))
-    }
-}
-
-/// The set a call names: a `Set`, a name or a path (default `minjerk-51`).
-pub(crate) fn set_of(
-    set: Option<&Bound<'_, PyAny>>,
-    allow_plugins: bool,
-) -> PyResult<Arc<BoxedSet>> {
-    match set {
-        None => Ok(Set::load("minjerk-51", allow_plugins)?.inner),
-        Some(s) => {
-            if let Ok(set) = s.cast::<Set>() {
-                return Ok(set.get().inner.clone());
-            }
-            let name: String = s.extract().map_err(|_| {
-                error("set must be a decomp.Set, a set's name or a RON file's path")
-            })?;
-            Ok(Set::load(&name, allow_plugins)?.inner)
+    /// Pickled as what it was made from (a name or file, or the Python set), and made again
+    /// when unpickled.
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>)> {
+        let py = slf.py();
+        let module = py.import("decomp")?;
+        match &slf.get().source {
+            Source::Loaded(name, allow) => Ok((
+                module.getattr("load_set")?,
+                (name.clone(), *allow).into_pyobject(py)?.into_any(),
+            )),
+            Source::Python(object) => Ok((
+                module.getattr("_decomp")?.getattr("tabulate")?,
+                (object.clone_ref(py),).into_pyobject(py)?.into_any(),
+            )),
         }
     }
 }
 
-/// A decomposer for `set` (its tables built now).
-pub(crate) fn decomposer(set: &BoxedSet) -> PyResult<Decomposer<'_, BoxedSet>> {
-    Decomposer::new(set).map_err(|e| error(format!("set {}: {e}", set.name())))
+/// A set as a call uses it: the set and its tables, once built.
+#[derive(Clone)]
+pub(crate) struct Handle {
+    set: Arc<BoxedSet>,
+    tables: Arc<OnceLock<Tables>>,
+}
+
+impl Handle {
+    fn of(set: &Set) -> Self {
+        Handle {
+            set: set.inner.clone(),
+            tables: set.tables.clone(),
+        }
+    }
+
+    /// A decomposer for the set: its tables built on first use, shared afterwards.
+    pub(crate) fn decomposer(&self) -> PyResult<Decomposer<'_, BoxedSet>> {
+        let fail = |e: decomp_core::Error| error(format!("set {}: {e}", self.set.name()));
+        match self.tables.get() {
+            Some(t) => Decomposer::with_tables(&*self.set, t).map_err(fail),
+            None => {
+                let d = Decomposer::new(&*self.set).map_err(fail)?;
+                let _ = self.tables.set(d.tables());
+                Ok(d)
+            }
+        }
+    }
+}
+
+/// Built-in sets loaded by name, kept for later calls (files are read again each time: they
+/// may change).
+static BUILTIN: Mutex<Vec<(String, bool, Handle)>> = Mutex::new(Vec::new());
+
+/// The set a call names: a `Set`, a `PrimitiveSet`, a name or a path (default `minjerk-51`).
+pub(crate) fn set_of(set: Option<&Bound<'_, PyAny>>, allow_plugins: bool) -> PyResult<Handle> {
+    let by_name = |name: &str| -> PyResult<Handle> {
+        let builtin = primitives_learned::BUILTIN_NAMES.contains(&name);
+        if builtin
+            && let Ok(cache) = BUILTIN.lock()
+            && let Some((_, _, h)) = cache
+                .iter()
+                .find(|(n, a, _)| n == name && *a == allow_plugins)
+        {
+            return Ok(h.clone());
+        }
+        let h = Handle::of(&Set::load(name, allow_plugins)?);
+        if builtin && let Ok(mut cache) = BUILTIN.lock() {
+            cache.push((name.to_string(), allow_plugins, h.clone()));
+        }
+        Ok(h)
+    };
+    match set {
+        None => by_name("minjerk-51"),
+        Some(s) => {
+            if let Ok(set) = s.cast::<Set>() {
+                return Ok(Handle::of(set.get()));
+            }
+            if s.hasattr("eval")? && !s.is_instance_of::<pyo3::types::PyString>() {
+                return Ok(Handle::of(&Set::tabulate(s)?));
+            }
+            let name: String = s.extract().map_err(|_| {
+                error(
+                    "set must be a decomp.Set, a decomp.PrimitiveSet, a set's name or a RON \
+                     file's path",
+                )
+            })?;
+            by_name(&name)
+        }
+    }
 }

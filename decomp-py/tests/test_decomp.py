@@ -154,3 +154,103 @@ def test_array_likes_are_converted_and_bad_ones_refused():
         decomp.decompose(np.zeros((0, 2)))
     with pytest.raises(decomp.DecompError, match="set must be"):
         decomp.decompose(points, set=51)
+
+
+class Arcs(decomp.PrimitiveSet):
+    """Circular arcs through (0, 0) and (1, 0) of heights +-0.1 .. +-0.4, and the line."""
+
+    name = "python-arcs"
+    precision = 0.025
+    heights = [0.0, 0.1, -0.1, 0.2, -0.2, 0.3, -0.3, 0.4, -0.4]
+    names = ["straight" if h == 0 else f"arc({h:+.1f})" for h in heights]
+    calls = 0
+
+    def eval(self, index, s):
+        Arcs.calls += 1
+        h = self.heights[index]
+        if h == 0:
+            return np.column_stack([s, np.zeros_like(s)])
+        r = (0.25 + h * h) / (2 * abs(h))
+        half = np.arcsin(0.5 / r)
+        a = -half + 2 * half * s
+        x = 0.5 + r * np.sin(a)
+        y = np.sign(h) * (r * np.cos(a) - (r - abs(h)))
+        x[0], y[0], x[-1], y[-1] = 0.0, 0.0, 1.0, 0.0
+        return np.column_stack([x, y])
+
+
+def test_a_set_written_in_python_reads_what_it_drew():
+    arcs = Arcs()
+    table = arcs.tabulated()
+    assert table.names == Arcs.names and table.precision == 0.025
+    # Two arcs placed end to end: read back as those two arcs.
+    s = np.linspace(0, 1, 120)
+    first = arcs.eval(3, s) * 2.0
+    second = arcs.eval(6, s)
+    second = np.column_stack([first[-1, 0] + second[:, 1], first[-1, 1] - second[:, 0]])
+    points = np.vstack([first, second[1:]])
+    before = Arcs.calls
+    r = decomp.decompose(points, set=arcs, strategy="optimal", anchors="samples")
+    # Tabulated once per call: one eval per primitive, none per sample.
+    assert Arcs.calls - before == len(Arcs.names)
+    assert [s.primitive for s in r.segments] == ["arc(+0.2)", "arc(-0.3)"]
+    assert r.decomposition_points == [0, 119, 238]
+    many = decomp.decompose_many([points, points[::-1]], set=table)
+    assert len(many) == 2 and many[0].set == "python-arcs"
+    assert pickle.loads(pickle.dumps(table)).names == table.names
+
+
+def test_a_python_set_that_fails_reports_why():
+    class Broken(Arcs):
+        def eval(self, index, s):
+            raise KeyError("no such arc")
+
+    with pytest.raises(KeyError, match="no such arc"):
+        decomp.decompose(letter(), set=Broken())
+
+    class Unanchored(Arcs):
+        def eval(self, index, s):
+            return np.column_stack([s, np.ones_like(s)])
+
+    with pytest.raises(decomp.DecompError, match="start at"):
+        decomp.decompose(letter(), set=Unanchored())
+
+    class NotFinite(Arcs):
+        def eval(self, index, s):
+            return np.column_stack([s, np.full_like(s, np.nan)])
+
+    with pytest.raises(decomp.DecompError, match="not finite"):
+        decomp.decompose(letter(), set=NotFinite())
+
+    class WrongShape(Arcs):
+        def eval(self, index, s):
+            return np.zeros((len(s), 3))
+
+    with pytest.raises(decomp.DecompError, match=r"shape \(n, 2\)"):
+        decomp.decompose(letter(), set=WrongShape())
+
+    class Nameless(Arcs):
+        names = []
+
+    with pytest.raises(decomp.DecompError, match="1 to 1000 primitives"):
+        decomp.decompose(letter(), set=Nameless())
+
+    with pytest.raises(NotImplementedError):
+        decomp.PrimitiveSet().eval(0, np.zeros(3))
+
+
+def test_a_dask_cluster_of_two_processes_gives_the_results_of_decompose_many():
+    from distributed import Client, LocalCluster
+
+    names = sorted(p.name for p in (FIXTURES / "uci").glob("*.csv") if not p.name.startswith("_"))
+    arrays = [letter("uci/" + n) for n in names[:20]]
+    with LocalCluster(
+        n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1", dashboard_address=None
+    ) as cluster, Client(cluster) as client:
+        futures = client.map(lambda a: decomp.decompose(a, set="minjerk-7"), arrays, pure=False)
+        remote = client.gather(futures)
+        # The workers are other processes: results came back pickled.
+        pids = set(client.run(lambda: __import__("os").getpid()).values())
+        assert len(pids) == 2 and os.getpid() not in pids
+    local = decomp.decompose_many(arrays, set="minjerk-7", jobs=2)
+    assert [r.to_json() for r in remote] == [r.to_json() for r in local]

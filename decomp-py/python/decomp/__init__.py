@@ -23,7 +23,45 @@ from ._decomp import (
     decompose,
     decompose_many,
     load_set,
+    tabulate,
 )
+
+
+class PrimitiveSet:
+    """A primitive set written in Python: subclass it, set ``name``, ``precision`` (the brush
+    as a fraction of the drawing area) and ``names``, and define ``eval(index, s)``, which
+    returns primitive ``index`` at the normalised times ``s`` (a float64 array in [0, 1]) as a
+    ``(len(s), dim)`` array in the chord frame: from (0, 0) at s = 0 to (1, 0) at s = 1.
+
+    It is accepted wherever a set is (``decompose``, ``decompose_many``). Each call tabulates
+    it once - ``eval`` runs once per primitive at ``samples`` times, never per sample of a
+    decomposition - and validates it like any other set (finite points, ends on the chord);
+    ``tabulated()`` gives the table as a ``decomp.Set`` to reuse. An exception raised in
+    ``eval`` reaches the caller unchanged.
+
+    >>> import numpy as np
+    >>> class Bumps(PrimitiveSet):
+    ...     name, precision, names = "bumps", 0.05, ["flat", "bump"]
+    ...     def eval(self, index, s):
+    ...         return np.column_stack([s, 0.3 * index * np.sin(np.pi * s)])
+    >>> Bumps().tabulated().names
+    ['flat', 'bump']
+    """
+
+    name = "python"
+    precision = 0.05
+    names = []
+    dim = 2
+    mirror = False
+    samples = 257
+
+    def eval(self, index, s):
+        raise NotImplementedError("a PrimitiveSet defines eval(index, s)")
+
+    def tabulated(self):
+        """The set tabulated once, as a ``decomp.Set``."""
+        return tabulate(self)
+
 
 __all__ = [
     "DecompError",
@@ -34,4 +72,6 @@ __all__ = [
     "decompose",
     "decompose_many",
     "load_set",
+    "PrimitiveSet",
+    "tabulate",
 ]
