@@ -51,7 +51,7 @@ fn decompose(
     let r = py
         .detach(|| decomposer.decompose_with(&t, &o))
         .map_err(error)?;
-    Ok(DecompResult::new(r.to_record().with_demonstration(&t)))
+    Ok(DecompResult::new(r, t))
 }
 
 /// Decomposes every demonstration of a list with one set and one set of options, `jobs`
@@ -88,12 +88,12 @@ fn decompose_many(
     let results = py.detach(|| {
         pool.install(|| {
             trajectories
-                .par_iter()
+                .into_par_iter()
                 .enumerate()
                 .map(|(k, t)| {
                     decomposer
-                        .decompose_with(t, &o)
-                        .map(|r| r.to_record().with_demonstration(t))
+                        .decompose_with(&t, &o)
+                        .map(|r| (r, t))
                         .map_err(|e| format!("demonstration {k}: {e}"))
                 })
                 .collect::<Vec<_>>()
@@ -101,7 +101,10 @@ fn decompose_many(
     });
     results
         .into_iter()
-        .map(|r| r.map(DecompResult::new).map_err(DecompError::new_err))
+        .map(|r| {
+            r.map(|(d, t)| DecompResult::new(d, t))
+                .map_err(DecompError::new_err)
+        })
         .collect()
 }
 

@@ -22,9 +22,14 @@ pub(crate) fn trajectory(points: &Bound<'_, PyAny>) -> PyResult<Trajectory> {
             shape[0], shape[1]
         )));
     }
-    let view = array.as_array();
-    let rows: Vec<Vec<f64>> = view.rows().into_iter().map(|r| r.to_vec()).collect();
-    Trajectory::from_rows(&rows).map_err(error)
+    let dim = shape[1];
+    let points: Vec<Vec3> = array
+        .as_array()
+        .rows()
+        .into_iter()
+        .map(|r| Vec3::new(r[0], r[1], if dim == 3 { r[2] } else { 0.0 }))
+        .collect();
+    Trajectory::new(dim, points).map_err(error)
 }
 
 /// The points an `eval` returned: an `(n, dim)` array-like of finite numbers, as `Vec3`s.

@@ -1,7 +1,9 @@
 //! Results in Python: the decomposition points, the segments (which primitive, where, turned
 //! and scaled how), the reproduction, the errors, and the same JSON as the command line.
 
-use decomp_core::{DecompositionRecord, SegmentRecord};
+use std::sync::OnceLock;
+
+use decomp_core::{Decomposition, DecompositionRecord, SegmentRecord, Trajectory};
 use decomp_io::ResultFile;
 use numpy::PyArray2;
 use pyo3::prelude::*;
@@ -10,14 +12,37 @@ use pyo3::types::PyDict;
 use crate::error;
 
 /// A decomposition of one demonstration.
+///
+/// The plain record (what the JSON holds) is made on first use, so a call that only needs a
+/// few numbers does not convert every point.
 #[pyclass(module = "decomp", name = "Result", frozen)]
 pub struct DecompResult {
-    record: DecompositionRecord,
+    /// The solver's result and its input, until the record is made from them.
+    solved: Option<(Decomposition, Trajectory)>,
+    record: OnceLock<DecompositionRecord>,
 }
 
 impl DecompResult {
-    pub(crate) fn new(record: DecompositionRecord) -> Self {
-        DecompResult { record }
+    pub(crate) fn new(decomposition: Decomposition, trajectory: Trajectory) -> Self {
+        DecompResult {
+            solved: Some((decomposition, trajectory)),
+            record: OnceLock::new(),
+        }
+    }
+
+    fn of_record(record: DecompositionRecord) -> Self {
+        DecompResult {
+            solved: None,
+            record: OnceLock::from(record),
+        }
+    }
+
+    fn record(&self) -> &DecompositionRecord {
+        self.record.get_or_init(|| match &self.solved {
+            Some((d, t)) => d.to_record().with_demonstration(t),
+            // A result made from a record has it from the start.
+            None => unreachable!("a DecompResult holds its record or what makes it"),
+        })
     }
 }
 
@@ -31,7 +56,7 @@ impl DecompResult {
     #[staticmethod]
     fn from_json(text: &str) -> PyResult<Self> {
         match ResultFile::from_json(text).map_err(error)? {
-            ResultFile::Single(r) => Ok(DecompResult { record: *r }),
+            ResultFile::Single(r) => Ok(DecompResult::of_record(*r)),
             ResultFile::Strokes(_) => Err(error(
                 "the JSON holds several strokes; a Result is one stroke's",
             )),
@@ -41,13 +66,13 @@ impl DecompResult {
     /// The decomposition points: 0, every segment boundary, n - 1.
     #[getter]
     fn decomposition_points(&self) -> Vec<usize> {
-        self.record.decomposition_points.clone()
+        self.record().decomposition_points.clone()
     }
 
     /// The segments, in order.
     #[getter]
     fn segments(&self) -> Vec<Segment> {
-        self.record
+        self.record()
             .segments
             .iter()
             .map(|s| Segment { record: s.clone() })
@@ -57,88 +82,88 @@ impl DecompResult {
     /// The reproduction, one point per sample: an `(n, dim)` float64 array.
     #[getter]
     fn reproduction<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        array(py, &self.record.reproduction)
+        array(py, &self.record().reproduction)
     }
 
     /// The demonstration's samples, an `(n, dim)` float64 array.
     #[getter]
     fn demonstration<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        array(py, &self.record.demonstration)
+        array(py, &self.record().demonstration)
     }
 
     /// Largest distance between a sample and its reproduction, input units.
     #[getter]
     fn max_error(&self) -> f64 {
-        self.record.max_error
+        self.record().max_error
     }
 
     /// Root mean squared distance over all samples, input units.
     #[getter]
     fn rmse(&self) -> f64 {
-        self.record.rmse
+        self.record().rmse
     }
 
     /// The brush width, input units.
     #[getter]
     fn brush(&self) -> f64 {
-        self.record.brush
+        self.record().brush
     }
 
     /// The measurement noise the stop test allowed for, input units.
     #[getter]
     fn noise(&self) -> f64 {
-        self.record.noise
+        self.record().noise
     }
 
     /// The set's precision (after any override).
     #[getter]
     fn precision(&self) -> f64 {
-        self.record.precision
+        self.record().precision
     }
 
     /// The primitive set's name.
     #[getter]
     fn set(&self) -> String {
-        self.record.set.clone()
+        self.record().set.clone()
     }
 
     /// The strategy (`paper`, `refined`, `optimal`).
     #[getter]
     fn strategy(&self) -> String {
-        self.record.strategy.to_string()
+        self.record().strategy.to_string()
     }
 
     /// Why the solver stopped (`converged`, `cycle`, `iteration-cap`, `timeout`).
     #[getter]
     fn termination(&self) -> String {
-        self.record.termination.to_string()
+        self.record().termination.to_string()
     }
 
     /// Number of samples.
     #[getter]
     fn samples(&self) -> usize {
-        self.record.samples
+        self.record().samples
     }
 
     /// Dimension of the input (2 or 3).
     #[getter]
     fn dim(&self) -> usize {
-        self.record.dim
+        self.record().dim
     }
 
     /// The same JSON as `decomp decompose --json` writes for this demonstration.
     fn to_json(&self) -> PyResult<String> {
-        ResultFile::Single(Box::new(self.record.clone()))
+        ResultFile::Single(Box::new(self.record().clone()))
             .to_json()
             .map_err(error)
     }
 
     fn __len__(&self) -> usize {
-        self.record.segments.len()
+        self.record().segments.len()
     }
 
     fn __repr__(&self) -> String {
-        let r = &self.record;
+        let r = self.record();
         let ratio = if r.brush > 0.0 {
             r.max_error / r.brush
         } else {

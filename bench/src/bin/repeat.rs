@@ -5,7 +5,8 @@
 //! perf record -g target/release/repeat letter-1000 minjerk-51 refined 200
 //! ```
 //!
-//! Prints the segments and the mean time per run.
+//! INPUT is one of the bench inputs or the path of a CSV or JSON file. Prints the segments and
+//! the mean and fastest time per run.
 
 use std::time::Instant;
 
@@ -17,10 +18,16 @@ fn main() -> Result<(), BoxError> {
     let [input, set, strategy, runs] = args.as_slice() else {
         return Err("usage: repeat INPUT SET STRATEGY RUNS".into());
     };
-    let input = inputs()?
-        .into_iter()
-        .find(|i| i.name == input)
-        .ok_or_else(|| format!("no input `{input}`"))?;
+    let path = std::path::Path::new(input);
+    let demo = if path.is_file() {
+        decomp_io::read_demonstration(path, &decomp_io::ReadOptions::default())?
+    } else {
+        inputs()?
+            .into_iter()
+            .find(|i| &i.name == input)
+            .ok_or_else(|| format!("no input `{input}`"))?
+            .demonstration()
+    };
     let (sets, _) = sets()?;
     let set = sets
         .iter()
@@ -30,14 +37,19 @@ fn main() -> Result<(), BoxError> {
     o.strategy = strategy.parse::<Strategy>()?;
     let runs: usize = runs.parse()?;
     let d = Decomposer::new(&set.set)?;
-    let demo = input.demonstration();
     let start = Instant::now();
-    let mut segments = 0;
+    let (mut segments, mut fastest) = (0, f64::INFINITY);
     for _ in 0..runs {
+        let t0 = Instant::now();
         let r = decomp_io::decompose_drawing(&d, o, &demo)?;
+        fastest = fastest.min(t0.elapsed().as_secs_f64());
         segments = r.iter().map(|r| r.fitted_segments()).sum();
     }
     let each = start.elapsed().as_secs_f64() / runs.max(1) as f64;
-    println!("{segments} segments, {:.3} ms per run", each * 1e3);
+    println!(
+        "{segments} segments, {:.3} ms per run, fastest {:.3} ms",
+        each * 1e3,
+        fastest * 1e3
+    );
     Ok(())
 }

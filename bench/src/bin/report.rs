@@ -58,7 +58,8 @@ fn main() -> Result<(), BoxError> {
     );
     println!(
         "Time and memory against the number of samples (10^3 to 10^6): `docs/scaling.md`, \
-         written by `target/release/scaling` (see there).\n"
+         written by `target/release/scaling` (see there). The Python package against the \
+         command line: `docs/python-benchmarks.md`.\n"
     );
     for m in &missing {
         println!("Not measured: {m}\n");
