@@ -24,7 +24,7 @@ fn main() -> Result<(), BoxError> {
     } else {
         inputs()?
             .into_iter()
-            .find(|i| &i.name == input)
+            .find(|i| i.name == *input)
             .ok_or_else(|| format!("no input `{input}`"))?
             .demonstration()
     };
