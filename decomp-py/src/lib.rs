@@ -6,6 +6,7 @@ mod options;
 mod points;
 mod result;
 mod set;
+mod svg;
 
 use pyo3::create_exception;
 use pyo3::exceptions::PyValueError;

@@ -162,6 +162,11 @@ impl DecompResult {
         self.record().segments.len()
     }
 
+    /// The decomposition drawn as SVG (the xy plane), shown by notebooks.
+    fn _repr_svg_(&self) -> String {
+        crate::svg::draw(self.record(), 400.0, 300.0)
+    }
+
     fn __repr__(&self) -> String {
         let r = self.record();
         let ratio = if r.brush > 0.0 {

@@ -254,3 +254,17 @@ def test_a_dask_cluster_of_two_processes_gives_the_results_of_decompose_many():
         assert len(pids) == 2 and os.getpid() not in pids
     local = decomp.decompose_many(arrays, set="minjerk-7", jobs=2)
     assert [r.to_json() for r in remote] == [r.to_json() for r in local]
+
+
+def test_a_notebook_draws_the_result():
+    import xml.etree.ElementTree as ET
+
+    r = decomp.decompose(letter())
+    svg = ET.fromstring(r._repr_svg_())
+    ns = "{http://www.w3.org/2000/svg}"
+    lines = svg.findall(f"{ns}polyline")
+    # The demonstration, then one line per segment named by its primitive.
+    assert len(lines) == 1 + len(r.segments)
+    assert [line.find(f"{ns}title").text for line in lines[1:]] == [s.primitive for s in r.segments]
+    assert len(svg.findall(f"{ns}circle")) == len(r.decomposition_points)
+    assert all(len(line.get("points").split()) >= 2 for line in lines)
