@@ -1,0 +1,90 @@
+//! A first measurement for recognition from the decomposition (issue 16): leave-one-out
+//! 1-nearest-neighbour over labelled demonstrations, on the raw samples and on the curve drawn
+//! from the decomposition's symbols alone - each segment's primitive (sampled at 33 points in its
+//! chord frame) placed by the segment's transform, the raw samples never used. Both curves are
+//! compared as shape descriptors (64 points at uniform arc length, centred, unit RMS), by
+//! Euclidean distance and by dynamic time warping (band of 10 points; squared point distances
+//! summed along the path).
+//!
+//! ```text
+//! cargo run --release -p decomp-eval --example classify_probe -- ../shared/data/uci_chartraj minjerk-51 refined
+//! ```
+
+use decomp_core::{Decomposer, PrimitiveSource, Strategy, Vec3};
+use decomp_eval::{Dataset, descriptor};
+
+fn euclid(a: &[Vec3], b: &[Vec3]) -> f64 {
+    a.iter().zip(b).map(|(p, q)| (p - q).norm_squared()).sum()
+}
+
+fn dtw(a: &[Vec3], b: &[Vec3], band: usize) -> f64 {
+    let n = a.len();
+    let mut cost = vec![vec![f64::INFINITY; n + 1]; n + 1];
+    cost[0][0] = 0.0;
+    for i in 1..=n {
+        for j in i.saturating_sub(band).max(1)..=(i + band).min(n) {
+            let best = cost[i - 1][j].min(cost[i][j - 1]).min(cost[i - 1][j - 1]);
+            cost[i][j] = (a[i - 1] - b[j - 1]).norm_squared() + best;
+        }
+    }
+    cost[n][n]
+}
+
+/// Leave-one-out 1-NN accuracy under `distance`.
+fn accuracy(x: &[Vec<Vec3>], labels: &[String], distance: impl Fn(&[Vec3], &[Vec3]) -> f64) -> f64 {
+    let right = (0..x.len())
+        .filter(|&i| {
+            let nearest = (0..x.len())
+                .filter(|&j| j != i)
+                .min_by(|&j, &k| distance(&x[i], &x[j]).total_cmp(&distance(&x[i], &x[k])));
+            nearest.is_some_and(|j| labels[j] == labels[i])
+        })
+        .count();
+    right as f64 / x.len().max(1) as f64
+}
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let folder = args
+        .first()
+        .ok_or("usage: classify_probe FOLDER [SET] [STRATEGY]")?;
+    let set = primitives_minjerk::builtin(args.get(1).map_or("minjerk-51", String::as_str))?;
+    let strategy: Strategy = args.get(2).map_or("refined", String::as_str).parse()?;
+    let data = Dataset::load(std::path::Path::new(folder))?;
+    let d = Decomposer::new(&set)?.strategy(strategy);
+    let (mut raw, mut symbols, mut labels) = (vec![], vec![], vec![]);
+    for item in &data.items {
+        let label = item
+            .label
+            .clone()
+            .ok_or("every demonstration needs a label (_index.csv)")?;
+        let r = d.decompose(&item.trajectory)?;
+        let mut drawn: Vec<Vec3> = vec![];
+        for s in &r.segments {
+            match s.frame {
+                Some(frame) if !s.rest => drawn.extend(
+                    set.sample(s.primitive, 33)
+                        .into_iter()
+                        .map(|c| frame.to_world(c)),
+                ),
+                // A rest or a dwell: the point it holds.
+                _ => drawn.push(s.frame.map_or(r.reproduction[s.start], |f| f.origin)),
+            }
+        }
+        raw.push(descriptor(item.trajectory.points()));
+        symbols.push(descriptor(&drawn));
+        labels.push(label);
+    }
+    let band = |a: &[Vec3], b: &[Vec3]| dtw(a, b, 10);
+    println!(
+        "{} demonstrations, {} {}: raw samples: Euclidean {:.1} %, DTW {:.1} % | drawn from the symbols: Euclidean {:.1} %, DTW {:.1} %",
+        labels.len(),
+        set.name(),
+        strategy,
+        100.0 * accuracy(&raw, &labels, euclid),
+        100.0 * accuracy(&raw, &labels, band),
+        100.0 * accuracy(&symbols, &labels, euclid),
+        100.0 * accuracy(&symbols, &labels, band),
+    );
+    Ok(())
+}
