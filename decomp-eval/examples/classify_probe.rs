@@ -1,7 +1,7 @@
 //! A first measurement for recognition from the decomposition (issue 16): leave-one-out
 //! 1-nearest-neighbour over labelled demonstrations, on the raw samples and on the curve drawn
-//! from the decomposition's symbols alone - each segment's primitive (sampled at 33 points in its
-//! chord frame) placed by the segment's transform, the raw samples never used. Both curves are
+//! from the decomposition's symbols alone ([`decomp_eval::drawn`]: each segment's primitive
+//! placed by the segment's transform, the raw samples never used). Both curves are
 //! compared as shape descriptors (64 points at uniform arc length, centred, unit RMS), by
 //! Euclidean distance and by dynamic time warping (band of 10 points; squared point distances
 //! summed along the path).
@@ -11,23 +11,10 @@
 //! ```
 
 use decomp_core::{Decomposer, PrimitiveSource, Strategy, Vec3};
-use decomp_eval::{Dataset, descriptor};
+use decomp_eval::{DTW_BAND, Dataset, descriptor, drawn, dtw};
 
 fn euclid(a: &[Vec3], b: &[Vec3]) -> f64 {
     a.iter().zip(b).map(|(p, q)| (p - q).norm_squared()).sum()
-}
-
-fn dtw(a: &[Vec3], b: &[Vec3], band: usize) -> f64 {
-    let n = a.len();
-    let mut cost = vec![vec![f64::INFINITY; n + 1]; n + 1];
-    cost[0][0] = 0.0;
-    for i in 1..=n {
-        for j in i.saturating_sub(band).max(1)..=(i + band).min(n) {
-            let best = cost[i - 1][j].min(cost[i][j - 1]).min(cost[i - 1][j - 1]);
-            cost[i][j] = (a[i - 1] - b[j - 1]).norm_squared() + best;
-        }
-    }
-    cost[n][n]
 }
 
 /// Leave-one-out 1-NN accuracy under `distance`.
@@ -59,23 +46,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             .clone()
             .ok_or("every demonstration needs a label (_index.csv)")?;
         let r = d.decompose(&item.trajectory)?;
-        let mut drawn: Vec<Vec3> = vec![];
-        for s in &r.segments {
-            match s.frame {
-                Some(frame) if !s.rest => drawn.extend(
-                    set.sample(s.primitive, 33)
-                        .into_iter()
-                        .map(|c| frame.to_world(c)),
-                ),
-                // A rest or a dwell: the point it holds.
-                _ => drawn.push(s.frame.map_or(r.reproduction[s.start], |f| f.origin)),
-            }
-        }
+        let drawn = drawn(&set, &r);
         raw.push(descriptor(item.trajectory.points()));
         symbols.push(descriptor(&drawn));
         labels.push(label);
     }
-    let band = |a: &[Vec3], b: &[Vec3]| dtw(a, b, 10);
+    let band = |a: &[Vec3], b: &[Vec3]| dtw(a, b, DTW_BAND);
     println!(
         "{} demonstrations, {} {}: raw samples: Euclidean {:.1} %, DTW {:.1} % | drawn from the symbols: Euclidean {:.1} %, DTW {:.1} %",
         labels.len(),

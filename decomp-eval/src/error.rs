@@ -17,6 +17,9 @@ pub enum Error {
     /// A synthetic series cannot be drawn with these settings.
     #[error("synthetic data: {0}")]
     Spec(String),
+    /// A classifier cannot be trained or used as asked.
+    #[error("classifier: {0}")]
+    Classifier(String),
     /// The solver failed.
     #[error(transparent)]
     Core(#[from] decomp_core::Error),

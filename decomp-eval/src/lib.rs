@@ -3,6 +3,7 @@
 //! Measuring decompositions: synthetic trajectories with known truth (the paper's Section III-B),
 //! datasets on disk, and the quality measures that `decomp eval` reports.
 
+mod classify;
 mod dataset;
 mod error;
 mod evaluate;
@@ -10,6 +11,9 @@ mod metrics;
 mod retention;
 mod synthetic;
 
+pub use classify::{
+    DTW_BAND, MODEL_VERSION, Model, POINTS_PER_SEGMENT, Prediction, Reference, drawn, dtw,
+};
 pub use dataset::{Dataset, INDEX_FILE, Item, NotRead, TRUTH_FILE, TruthEntry, TruthFile};
 pub use error::{Error, Result};
 pub use evaluate::{Report, Row, evaluate};
