@@ -3,6 +3,7 @@
 mod animate;
 mod batch;
 mod chart;
+mod classify;
 mod decompose;
 mod demo;
 mod dmp;
@@ -83,6 +84,9 @@ enum Command {
     /// Dynamic Movement Primitives: learns DMP sets from demonstrations.
     #[command(subcommand)]
     Dmp(dmp::DmpCommand),
+    /// Recognition from the decomposition: trains a model on labelled data, labels new inputs.
+    #[command(subcommand)]
+    Classify(classify::ClassifyCommand),
 }
 
 #[derive(Debug, Subcommand)]
@@ -174,6 +178,7 @@ fn run(cli: Cli) -> CliResult {
         Command::Eval(args) => eval::run(&args),
         Command::Dmp(command) => dmp::run(&command),
         Command::Learn(args) => learn::run(&args),
+        Command::Classify(command) => classify::run(&command),
         Command::Sets(SetsCommand::List) => {
             out!("{}", sets::list()?);
             Ok(())

@@ -69,7 +69,9 @@ fn all_examples() -> Vec<String> {
 fn rank(example: &str) -> u8 {
     if example.contains("generate") {
         0
-    } else if example.contains(".ron") && (example.contains(" learn ")) {
+    } else if (example.contains(".ron") && example.contains(" learn "))
+        || example.contains("classify train")
+    {
         1
     } else if example.contains(" batch ") || example.contains("--json result.json") {
         2

@@ -1,0 +1,191 @@
+//! `decomp classify`: recognition from the decomposition. `train` decomposes labelled data and
+//! keeps what its symbols draw; `predict` labels new inputs by the nearest of those
+//! ([`decomp_eval::Model`], docs/algorithm.md Section 16).
+
+use std::path::PathBuf;
+
+use clap::{Args, Subcommand};
+use decomp_eval::Model;
+use rayon::prelude::*;
+
+use crate::error::{CliError, CliResult, display};
+use crate::input::{ReadArgs, read_demonstration};
+use crate::io::{check_writable, outln, read_text, write_atomic};
+use crate::result::decomposer;
+use crate::sets::resolve;
+use crate::solve_args::SolveArgs;
+
+/// `decomp classify` subcommands.
+#[derive(Debug, Subcommand)]
+pub enum ClassifyCommand {
+    /// Decomposes labelled data (folders with `_index.csv`, or of files named `LABEL_...`, as
+    /// `eval` reads them) into a model.
+    #[command(after_help = "Examples:
+  decomp classify train ../shared/data/uci_chartraj --out uci.model.json
+  decomp classify train ../shared/data/uci_chartraj --set minjerk-7 --strategy optimal --out uci7.model.json")]
+    Train(TrainArgs),
+    /// Labels inputs (files, folders, globs) with a trained model.
+    #[command(after_help = "Examples:
+  decomp classify predict uci.model.json a.csv b.csv
+  decomp classify predict uci.model.json letters/ --json predictions.json")]
+    Predict(PredictArgs),
+}
+
+/// `decomp classify train` arguments.
+#[derive(Debug, Clone, Args)]
+pub struct TrainArgs {
+    /// Labelled folders (each with an `_index.csv` of `file` and `label` or `char`, or of files
+    /// all named `LABEL_...`).
+    #[arg(required = true, value_name = "DATA")]
+    pub data: Vec<PathBuf>,
+    /// Where to write the model (JSON).
+    #[arg(long, value_name = "PATH")]
+    pub out: PathBuf,
+    #[command(flatten)]
+    pub solve: SolveArgs,
+}
+
+/// `decomp classify predict` arguments.
+#[derive(Debug, Clone, Args)]
+pub struct PredictArgs {
+    /// The model `classify train` wrote.
+    pub model: PathBuf,
+    /// Inputs: files, folders (walked recursively) and glob patterns, as `batch` takes them.
+    #[arg(required = true, value_name = "INPUTS")]
+    pub inputs: Vec<String>,
+    /// The model's set, when it is a set file (built-in sets are found by the model's name).
+    #[arg(long, value_name = "NAME|PATH")]
+    pub set: Option<String>,
+    /// Writes `{"predictions": [...]}` to this path (`-` for stdout).
+    #[arg(long, value_name = "PATH")]
+    pub json: Option<PathBuf>,
+    #[command(flatten)]
+    pub read: ReadArgs,
+}
+
+/// Runs `decomp classify`.
+pub fn run(command: &ClassifyCommand) -> CliResult {
+    match command {
+        ClassifyCommand::Train(args) => train(args),
+        ClassifyCommand::Predict(args) => predict(args),
+    }
+}
+
+fn train(args: &TrainArgs) -> CliResult {
+    check_writable(&args.out)?;
+    let set = args.solve.set()?;
+    let options = args.solve.options()?;
+    let mut items = Vec::new();
+    for folder in &args.data {
+        let data = crate::eval::load(&folder.display().to_string())?;
+        if let Some(u) = data.unreadable.first() {
+            return Err(CliError::input(format!(
+                "{}: {}",
+                display(&folder.join(&u.file)),
+                u.reason
+            )));
+        }
+        for item in data.items {
+            let label = item.label.ok_or_else(|| {
+                CliError::input(format!(
+                    "{}: {} has no label (the folder needs an _index.csv with a `label` or \
+                     `char` column, or every file named LABEL_..., like A_demo01.csv)",
+                    display(folder),
+                    item.name
+                ))
+            })?;
+            items.push((item.name, label, item.trajectory));
+        }
+    }
+    let model = Model::train(&set, &options, &items)
+        .map_err(|e| CliError::input(format!("classify train: {e}")))?;
+    let mut classes: Vec<&str> = model.references.iter().map(|r| r.label.as_str()).collect();
+    classes.sort_unstable();
+    classes.dedup();
+    write_atomic(&args.out, (model.to_json() + "\n").as_bytes())?;
+    outln!(
+        "{} references of {} classes, set {}: model {}",
+        model.references.len(),
+        classes.len(),
+        model.set,
+        display(&args.out)
+    );
+    Ok(())
+}
+
+fn predict(args: &PredictArgs) -> CliResult {
+    if let Some(path) = &args.json {
+        check_writable(path)?;
+    }
+    let text = read_text(&args.model)?;
+    let model = Model::from_json(&text).map_err(|e| CliError::in_file(&args.model, e))?;
+    let set = resolve(args.set.as_deref().unwrap_or(&model.set))?;
+    let d = decomposer(&set)?;
+    let read = args.read.options()?;
+    let inputs = crate::batch::expand(&args.inputs, None)?;
+    let predictions: Vec<CliResult<serde_json::Value>> = inputs
+        .par_iter()
+        .map(|input| {
+            let demo = read_demonstration(input, &read)?;
+            let t = demo.strokes.first().ok_or_else(|| {
+                CliError::in_file(input, "no stroke of two or more samples to classify")
+            })?;
+            let p = model
+                .predict_with(&d, t)
+                .map_err(|e| CliError::in_file(input, e))?;
+            Ok(serde_json::json!({
+                "file": display(input),
+                "label": p.label,
+                "distance": p.distance,
+                "runner_up": p.runner_up.as_ref().map(|r| &r.0),
+                "runner_up_distance": p.runner_up.as_ref().map(|r| r.1),
+            }))
+        })
+        .collect();
+    let mut rows = Vec::new();
+    let mut failed = 0;
+    for p in predictions {
+        match p {
+            Ok(v) => {
+                let line = match (&v["runner_up"], &v["runner_up_distance"]) {
+                    (serde_json::Value::String(r), d) => format!(
+                        "{}: {} (distance {:.3}; next {} at {:.3})",
+                        v["file"].as_str().unwrap_or(""),
+                        v["label"].as_str().unwrap_or(""),
+                        v["distance"].as_f64().unwrap_or(f64::NAN),
+                        r,
+                        d.as_f64().unwrap_or(f64::NAN)
+                    ),
+                    _ => format!(
+                        "{}: {} (distance {:.3})",
+                        v["file"].as_str().unwrap_or(""),
+                        v["label"].as_str().unwrap_or(""),
+                        v["distance"].as_f64().unwrap_or(f64::NAN)
+                    ),
+                };
+                if args.json.as_deref() == Some(std::path::Path::new("-")) {
+                    eprintln!("{line}");
+                } else {
+                    outln!("{line}");
+                }
+                rows.push(v);
+            }
+            Err(e) => {
+                eprintln!("FAILED {}", e.message);
+                failed += 1;
+            }
+        }
+    }
+    if let Some(path) = &args.json {
+        let text = serde_json::to_string_pretty(&serde_json::json!({ "predictions": rows }))
+            .map_err(|e| CliError::runtime(e.to_string()))?;
+        write_atomic(path, (text + "\n").as_bytes())?;
+    }
+    if failed > 0 {
+        return Err(CliError::input(format!(
+            "{failed} of {} inputs could not be classified",
+            inputs.len()
+        )));
+    }
+    Ok(())
+}
