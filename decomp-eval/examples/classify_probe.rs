@@ -10,8 +10,8 @@
 //! cargo run --release -p decomp-eval --example classify_probe -- ../shared/data/uci_chartraj minjerk-51 refined
 //! ```
 
-use decomp_core::{Decomposer, PrimitiveSource, Strategy, Vec3};
-use decomp_eval::{DTW_BAND, Dataset, descriptor, drawn, dtw};
+use decomp_core::{Decomposer, Options, PrimitiveSource, Strategy, Vec3};
+use decomp_eval::{DTW_BAND, Dataset, MODEL_VERSION, Model, Reference, descriptor, drawn, dtw};
 
 fn euclid(a: &[Vec3], b: &[Vec3]) -> f64 {
     a.iter().zip(b).map(|(p, q)| (p - q).norm_squared()).sum()
@@ -52,8 +52,38 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         labels.push(label);
     }
     let band = |a: &[Vec3], b: &[Vec3]| dtw(a, b, DTW_BAND);
+    // What classifying one demonstration costs once it is decomposed: the model's search of
+    // the other references (`Model::nearest`, fastest of 5 passes over all queries).
+    let model = Model {
+        version: MODEL_VERSION,
+        set: set.name().to_string(),
+        options: Options::default(),
+        band: DTW_BAND,
+        references: symbols
+            .iter()
+            .zip(&labels)
+            .enumerate()
+            .map(|(k, (d, l))| Reference {
+                name: k.to_string(),
+                label: l.clone(),
+                descriptor: d.iter().map(|p| [p.x, p.y, p.z]).collect(),
+            })
+            .collect(),
+    };
+    let mut fastest = f64::INFINITY;
+    for _ in 0..5 {
+        let mut spent = 0.0;
+        for (k, query) in symbols.iter().enumerate() {
+            let mut others = model.clone();
+            others.references.remove(k);
+            let t0 = std::time::Instant::now();
+            std::hint::black_box(others.nearest(query)?);
+            spent += t0.elapsed().as_secs_f64();
+        }
+        fastest = fastest.min(spent / symbols.len().max(1) as f64);
+    }
     println!(
-        "{} demonstrations, {} {}: raw samples: Euclidean {:.1} %, DTW {:.1} % | drawn from the symbols: Euclidean {:.1} %, DTW {:.1} %",
+        "{} demonstrations, {} {}: raw samples: Euclidean {:.1} %, DTW {:.1} % | drawn from the symbols: Euclidean {:.1} %, DTW {:.1} % | {:.3} ms per classification against the other {}",
         labels.len(),
         set.name(),
         strategy,
@@ -61,6 +91,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         100.0 * accuracy(&raw, &labels, band),
         100.0 * accuracy(&symbols, &labels, euclid),
         100.0 * accuracy(&symbols, &labels, band),
+        fastest * 1e3,
+        symbols.len().saturating_sub(1),
     );
     Ok(())
 }

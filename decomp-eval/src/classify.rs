@@ -53,22 +53,36 @@ pub fn drawn<S: PrimitiveSource + ?Sized>(set: &S, r: &Decomposition) -> Vec<Vec
 /// assert!(dtw(&a, &b, 2) < plain);
 /// ```
 pub fn dtw(a: &[Vec3], b: &[Vec3], band: usize) -> f64 {
+    dtw_within(a, b, band, f64::INFINITY)
+}
+
+/// [`dtw`], abandoned as soon as every path is longer than `bound` (then the answer is
+/// infinity): the nearest-neighbour search passes the distance of the nearest reference so far.
+/// Two rows of the band are kept, so a call allocates O(n).
+pub fn dtw_within(a: &[Vec3], b: &[Vec3], band: usize, bound: f64) -> f64 {
     let n = a.len().min(b.len());
     if n == 0 {
         return 0.0;
     }
-    let width = n + 1;
-    let mut cost = vec![f64::INFINITY; width * width];
-    cost[0] = 0.0;
+    let mut prev = vec![f64::INFINITY; n + 2];
+    let mut cur = vec![f64::INFINITY; n + 2];
+    prev[0] = 0.0;
     for i in 1..=n {
-        for j in i.saturating_sub(band).max(1)..=(i + band).min(n) {
-            let best = cost[(i - 1) * width + j]
-                .min(cost[i * width + j - 1])
-                .min(cost[(i - 1) * width + j - 1]);
-            cost[i * width + j] = (a[i - 1] - b[j - 1]).norm_squared() + best;
+        let (lo, hi) = (i.saturating_sub(band).max(1), (i + band).min(n));
+        cur[lo - 1..=hi + 1].fill(f64::INFINITY);
+        let mut row_min = f64::INFINITY;
+        for j in lo..=hi {
+            let best = prev[j].min(cur[j - 1]).min(prev[j - 1]);
+            let c = (a[i - 1] - b[j - 1]).norm_squared() + best;
+            cur[j] = c;
+            row_min = row_min.min(c);
         }
+        if row_min > bound {
+            return f64::INFINITY;
+        }
+        std::mem::swap(&mut prev, &mut cur);
     }
-    cost[n * width + n]
+    prev[n]
 }
 
 /// One labelled reference of a model.
@@ -180,26 +194,37 @@ impl Model {
             )));
         }
         let r = decomposer.decompose_with(trajectory, &self.options)?;
-        let query = descriptor(&drawn(set, &r));
-        let mut scored: Vec<(f64, &str)> = self
-            .references
-            .iter()
-            .map(|reference| {
-                (
-                    dtw(&query, &vectors(&reference.descriptor), self.band),
-                    reference.label.as_str(),
-                )
-            })
-            .collect();
-        // Ties go to the earlier reference, so predictions are deterministic.
-        scored.sort_by(|a, b| a.0.total_cmp(&b.0));
-        let (distance, label) = *scored
+        self.nearest(&descriptor(&drawn(set, &r)))
+    }
+
+    /// The prediction for a descriptor ([`descriptor`] of a [`drawn`] curve): the nearest
+    /// reference's class and distance, and the nearest other class's.
+    pub fn nearest(&self, query: &[Vec3]) -> Result<Prediction> {
+        // The nearest reference of each class, each search abandoned once it cannot beat the
+        // second nearest class so far (all that a prediction reports).
+        let mut best: Vec<(f64, &str)> = Vec::new();
+        for reference in &self.references {
+            let label = reference.label.as_str();
+            let bound = match (best.iter().position(|b| b.1 == label), best.len()) {
+                (Some(k), _) => best[k].0.max(best.get(1).map_or(f64::INFINITY, |b| b.0)),
+                (None, 0 | 1) => f64::INFINITY,
+                (None, _) => best[1].0,
+            };
+            let d = dtw_within(query, &vectors(&reference.descriptor), self.band, bound);
+            match best.iter().position(|b| b.1 == label) {
+                // Ties go to the earlier reference, so predictions are deterministic.
+                Some(k) if d < best[k].0 => best[k].0 = d,
+                Some(_) => {}
+                // A class abandoned beyond the second nearest cannot be among the first two.
+                None if d.is_finite() || best.len() < 2 => best.push((d, label)),
+                None => {}
+            }
+            best.sort_by(|a, b| a.0.total_cmp(&b.0));
+        }
+        let (distance, label) = *best
             .first()
             .ok_or_else(|| Error::Classifier("the model has no reference".into()))?;
-        let runner_up = scored
-            .iter()
-            .find(|(_, l)| *l != label)
-            .map(|(d, l)| (l.to_string(), *d));
+        let runner_up = best.get(1).map(|(d, l)| (l.to_string(), *d));
         Ok(Prediction {
             label: label.to_string(),
             distance,

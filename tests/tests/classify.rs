@@ -118,3 +118,43 @@ fn bad_training_data_and_foreign_models_are_clear_errors() {
         "{e}"
     );
 }
+
+#[test]
+fn the_pruned_search_finds_what_comparing_every_reference_finds() {
+    let set = primitives_minjerk::builtin("minjerk-7").unwrap();
+    let items = fixtures();
+    let model = Model::train(&set, &Options::default(), &items).unwrap();
+    let d = decomp_core::Decomposer::new(&set).unwrap();
+    for (k, (name, _, t)) in items.iter().enumerate() {
+        // Leave the item out, as a new demonstration would be.
+        let mut others = model.clone();
+        others.references.remove(k);
+        let r = d.decompose(t).unwrap();
+        let query = decomp_eval::descriptor(&decomp_eval::drawn(&set, &r));
+        let p = others.nearest(&query).unwrap();
+        let mut all: Vec<(f64, &str)> = others
+            .references
+            .iter()
+            .map(|r| {
+                let v: Vec<Vec3> = r
+                    .descriptor
+                    .iter()
+                    .map(|p| Vec3::new(p[0], p[1], p[2]))
+                    .collect();
+                (decomp_eval::dtw(&query, &v, others.band), r.label.as_str())
+            })
+            .collect();
+        all.sort_by(|a, b| a.0.total_cmp(&b.0));
+        assert_eq!(
+            (p.label.as_str(), p.distance),
+            (all[0].1, all[0].0),
+            "{name}"
+        );
+        let second = all.iter().find(|(_, l)| *l != all[0].1).unwrap();
+        assert_eq!(
+            p.runner_up,
+            Some((second.1.to_string(), second.0)),
+            "{name}"
+        );
+    }
+}
