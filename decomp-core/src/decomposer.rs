@@ -106,7 +106,6 @@ impl Default for Options {
 pub struct Decomposer<'s, S: ?Sized> {
     source: &'s S,
     prepared: Arc<PreparedSet>,
-    fingerprint: Arc<Fingerprint>,
     options: Options,
     acceptance: Option<Box<dyn Acceptance + Send + Sync + 's>>,
 }
@@ -116,7 +115,6 @@ impl<'s, S: PrimitiveSource + ?Sized> Decomposer<'s, S> {
     pub fn new(source: &'s S) -> Result<Self> {
         Ok(Decomposer {
             prepared: Arc::new(PreparedSet::new(source)?),
-            fingerprint: Arc::new(Fingerprint::of(source)),
             source,
             options: Options::default(),
             acceptance: None,
@@ -129,7 +127,7 @@ impl<'s, S: PrimitiveSource + ?Sized> Decomposer<'s, S> {
     pub fn tables(&self) -> Tables {
         Tables {
             prepared: self.prepared.clone(),
-            fingerprint: self.fingerprint.clone(),
+            fingerprint: Arc::new(Fingerprint::of(self.source)),
         }
     }
 
@@ -169,7 +167,6 @@ impl<'s, S: PrimitiveSource + ?Sized> Decomposer<'s, S> {
         }
         Ok(Decomposer {
             prepared: tables.prepared.clone(),
-            fingerprint: tables.fingerprint.clone(),
             source,
             options: Options::default(),
             acceptance: None,

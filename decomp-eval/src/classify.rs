@@ -60,7 +60,13 @@ pub fn dtw(a: &[Vec3], b: &[Vec3], band: usize) -> f64 {
 /// infinity): the nearest-neighbour search passes the distance of the nearest reference so far.
 /// Two rows of the band are kept, so a call allocates O(n).
 pub fn dtw_within(a: &[Vec3], b: &[Vec3], band: usize, bound: f64) -> f64 {
-    let n = a.len().min(b.len());
+    warp(a, |j| b[j], b.len(), band, bound)
+}
+
+/// [`dtw_within`] against a curve of `m` points given by `b` (so that a model's stored
+/// descriptors are read in place).
+fn warp(a: &[Vec3], b: impl Fn(usize) -> Vec3, m: usize, band: usize, bound: f64) -> f64 {
+    let n = a.len().min(m);
     if n == 0 {
         return 0.0;
     }
@@ -73,7 +79,7 @@ pub fn dtw_within(a: &[Vec3], b: &[Vec3], band: usize, bound: f64) -> f64 {
         let mut row_min = f64::INFINITY;
         for j in lo..=hi {
             let best = prev[j].min(cur[j - 1]).min(prev[j - 1]);
-            let c = (a[i - 1] - b[j - 1]).norm_squared() + best;
+            let c = (a[i - 1] - b(j - 1)).norm_squared() + best;
             cur[j] = c;
             row_min = row_min.min(c);
         }
@@ -124,10 +130,6 @@ pub struct Prediction {
 
 fn points(d: &[Vec3]) -> Vec<[f64; 3]> {
     d.iter().map(|p| [p.x, p.y, p.z]).collect()
-}
-
-fn vectors(d: &[[f64; 3]]) -> Vec<Vec3> {
-    d.iter().map(|p| Vec3::new(p[0], p[1], p[2])).collect()
 }
 
 impl Model {
@@ -210,7 +212,9 @@ impl Model {
                 (None, 0 | 1) => f64::INFINITY,
                 (None, _) => best[1].0,
             };
-            let d = dtw_within(query, &vectors(&reference.descriptor), self.band, bound);
+            let stored = &reference.descriptor;
+            let point = |j: usize| Vec3::new(stored[j][0], stored[j][1], stored[j][2]);
+            let d = warp(query, point, stored.len(), self.band, bound);
             match best.iter().position(|b| b.1 == label) {
                 // Ties go to the earlier reference, so predictions are deterministic.
                 Some(k) if d < best[k].0 => best[k].0 = d,
