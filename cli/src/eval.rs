@@ -4,7 +4,7 @@ use std::path::{Path, PathBuf};
 
 use clap::Args;
 use decomp_core::{Options, PrimitiveSource, Strategy};
-use decomp_eval::{Dataset, Report, SyntheticSpec, evaluate};
+use decomp_eval::{Dataset, Noise, Recognition, Report, SyntheticSpec, evaluate, recognition};
 
 use crate::chart::{SizePoint, sizes_svg};
 use crate::error::{CliError, CliResult, display};
@@ -18,7 +18,8 @@ use crate::solve_args::{TuneArgs, strategy_values};
   decomp eval synthetic:100:1 --strategy paper,refined,optimal
   decomp eval synthetic:100:1:0.01 --strategy refined         # +-1 % noise
   decomp eval ../shared/data/uci_chartraj --sets minjerk-7,minjerk-51 --json uci.json
-  decomp eval ../shared/data/uci_chartraj --sets minjerk-7,uci15.ron --train-fraction 0.5 --split-seed 1")]
+  decomp eval ../shared/data/uci_chartraj --sets minjerk-7,uci15.ron --train-fraction 0.5 --split-seed 1
+  decomp eval ../shared/data/uci_chartraj --classify --add-noise 0.01 # recognition, leave-one-out")]
 pub struct EvalArgs {
     /// Datasets: folders of CSV files (with truth.json or _index.csv when present), or
     /// `synthetic:N:SEED[:NOISE]` (N trajectories of the paper's test drawn from minjerk-51).
@@ -59,6 +60,21 @@ pub struct EvalArgs {
     pub jobs: Option<usize>,
     #[command(flatten)]
     pub split: SplitArgs,
+    /// Reports recognition instead of the decomposition table: 1-NN accuracy of the classifier
+    /// that reads only the decomposition's symbols (`decomp classify`) and of the segment edit
+    /// distance, per set and strategy, beside baselines on the raw samples (Euclidean and DTW):
+    /// leave-one-out, or references from the training part and queries from the rest with
+    /// `--train-fraction`. Needs labelled data.
+    #[arg(long)]
+    pub classify: bool,
+    /// With --classify: measures each accuracy again with uniform noise of +-F x the bounding
+    /// box's longest side added to the demonstrations being classified (0.01 = +-1 %, the
+    /// model of `decomp generate --noise`).
+    #[arg(long, value_name = "F", requires = "classify")]
+    pub add_noise: Option<f64>,
+    /// Seed of --add-noise.
+    #[arg(long, default_value_t = 1, value_name = "S", requires = "add_noise")]
+    pub noise_seed: u64,
 }
 
 /// Splitting a dataset into a part to learn from and a part to judge on.
@@ -74,6 +90,16 @@ pub struct SplitArgs {
 }
 
 impl SplitArgs {
+    /// Both parts of `data`: (training part, test part), or (all of it, None) without
+    /// `--train-fraction`.
+    pub fn parts(&self, data: Dataset) -> CliResult<(Dataset, Option<Dataset>)> {
+        if self.train_fraction.is_none() {
+            return Ok((data, None));
+        }
+        let test = self.part(data.clone(), false)?;
+        Ok((self.part(data, true)?, Some(test)))
+    }
+
     /// The part of `data` a command reads: the training part for `learn`, the test part for
     /// `eval`, or all of it without `--train-fraction`.
     pub fn part(&self, data: Dataset, training: bool) -> CliResult<Dataset> {
@@ -151,6 +177,21 @@ pub fn run(args: &EvalArgs) -> CliResult {
             .build_global()
             .map_err(|e| CliError::runtime(e.to_string()))?;
     }
+    if args.classify {
+        if let Some(p) = &args.plot {
+            return Err(CliError::input(format!(
+                "--plot {} draws the decomposition table; it does not go with --classify",
+                display(p)
+            )));
+        }
+        if let Some(n) = args.add_noise
+            && !(n.is_finite() && n >= 0.0)
+        {
+            return Err(CliError::input(format!(
+                "--add-noise must be a finite number >= 0, got {n}"
+            )));
+        }
+    }
     let strategies = &args.strategies;
     let sets: Vec<BoxedSet> = args
         .sets
@@ -159,6 +200,9 @@ pub fn run(args: &EvalArgs) -> CliResult {
         .collect::<CliResult<_>>()?;
     let refs: Vec<&(dyn PrimitiveSource + Send + Sync)> = sets.iter().map(|s| s.as_ref()).collect();
     let base: Options = args.tune.options()?;
+    if args.classify {
+        return classify(args, &refs, &base);
+    }
     let mut rows = Vec::new();
     let mut unreadable = Vec::new();
     for spec in &args.datasets {
@@ -240,6 +284,52 @@ pub fn run(args: &EvalArgs) -> CliResult {
             "{} input files could not be read (listed under the table)",
             unreadable.len()
         )));
+    }
+    Ok(())
+}
+
+/// `decomp eval --classify`: the recognition table of every dataset.
+fn classify(
+    args: &EvalArgs,
+    sets: &[&(dyn PrimitiveSource + Send + Sync)],
+    base: &Options,
+) -> CliResult {
+    let noise = args.add_noise.map(|amplitude| Noise {
+        amplitude,
+        seed: args.noise_seed,
+    });
+    let mut rows = Vec::new();
+    for spec in &args.datasets {
+        let data = load(spec)?;
+        if let Some(u) = data.unreadable.first() {
+            return Err(CliError::input(format!(
+                "{}: {} (recognition needs every labelled file)",
+                display(&Path::new(spec).join(&u.file)),
+                u.reason
+            )));
+        }
+        let (references, queries) = args.split.parts(data)?;
+        let report = recognition(
+            &references,
+            queries.as_ref(),
+            sets,
+            &args.strategies,
+            base,
+            noise,
+        )
+        .map_err(|e| CliError::input(format!("{spec}: {e}")))?;
+        rows.extend(report.rows);
+    }
+    let report = Recognition { rows };
+    let table = report.markdown();
+    out!("{table}");
+    if let Some(path) = &args.markdown {
+        write_atomic(path, table.as_bytes())?;
+    }
+    if let Some(path) = &args.json {
+        let json =
+            serde_json::to_string_pretty(&report).map_err(|e| CliError::runtime(e.to_string()))?;
+        write_atomic(path, (json + "\n").as_bytes())?;
     }
     Ok(())
 }

@@ -90,3 +90,145 @@ fn unlabelled_data_and_foreign_models_are_refused() {
         stderr(&o)
     );
 }
+
+fn recognition(args: &[&str]) -> serde_json::Value {
+    let dir = scratch("eval-classify");
+    let json = dir.join(format!("r{}.json", args.join("_").replace(['/', '.'], "")));
+    let mut all = vec!["eval", "--classify"];
+    all.extend_from_slice(args);
+    all.extend(["--json", json.to_str().unwrap()]);
+    let o = decomp(&all);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stdout(&o).contains("| symbols, drawn curve DTW | minjerk-7 | refined |"));
+    serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap()
+}
+
+#[test]
+fn eval_classify_reports_the_symbols_beside_the_raw_baselines() {
+    let uci = fixture("uci");
+    let r = recognition(&[&uci, "--sets", "minjerk-7", "--add-noise", "0.01"]);
+    let rows = r["rows"].as_array().unwrap();
+    let methods: Vec<&str> = rows.iter().map(|r| r["method"].as_str().unwrap()).collect();
+    assert_eq!(
+        methods,
+        ["raw-euclidean", "raw-dtw", "symbols-dtw", "symbols-edit"]
+    );
+    for row in rows {
+        // Two letters of each of 20 classes: each is classified among the other 39.
+        assert_eq!(row["protocol"], "leave-one-out");
+        assert_eq!(
+            (row["references"].as_u64(), row["queries"].as_u64()),
+            (Some(40), Some(40))
+        );
+        let (a, n) = (
+            row["accuracy"].as_f64().unwrap(),
+            row["accuracy_noisy"].as_f64().unwrap(),
+        );
+        // With one other letter per class to find, far better than chance (1/20), with and
+        // without noise; accuracies are whole letters of 40.
+        assert!(a > 0.25 && n > 0.25, "{row}");
+        assert!((a * 40.0 - (a * 40.0).round()).abs() < 1e-9, "{row}");
+    }
+    // The drawn-curve DTW is the classifier `decomp classify` uses: its leave-one-out accuracy
+    // is what training on 39 letters and predicting the 40th gives.
+    let symbols = &rows[2];
+    let dir = scratch("eval-classify-loo");
+    let letters: Vec<std::path::PathBuf> = std::fs::read_dir(&uci)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "csv") && !p.ends_with("_index.csv"))
+        .collect();
+    let mut right = 0;
+    let mut sorted = letters.clone();
+    sorted.sort();
+    for (k, held) in sorted.iter().enumerate().take(6) {
+        let train = dir.join(format!("train{k}"));
+        std::fs::create_dir_all(&train).unwrap();
+        for l in sorted.iter().filter(|l| *l != held) {
+            std::fs::copy(l, train.join(l.file_name().unwrap())).unwrap();
+        }
+        let m = dir.join(format!("m{k}.json"));
+        let o = decomp(&[
+            "classify",
+            "train",
+            train.to_str().unwrap(),
+            "--set",
+            "minjerk-7",
+            "--out",
+            m.to_str().unwrap(),
+        ]);
+        assert!(o.status.success(), "{}", stderr(&o));
+        let o = decomp(&[
+            "classify",
+            "predict",
+            m.to_str().unwrap(),
+            held.to_str().unwrap(),
+            "--json",
+            "-",
+        ]);
+        let p: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+        let label = held
+            .file_name()
+            .unwrap()
+            .to_str()
+            .unwrap()
+            .split('_')
+            .next()
+            .unwrap();
+        right += usize::from(p["predictions"][0]["label"] == label);
+    }
+    // The first six letters alone cannot give the whole accuracy, but they bound it.
+    let wrong_elsewhere = 40 - (symbols["accuracy"].as_f64().unwrap() * 40.0).round() as usize;
+    assert!(
+        6 - right <= wrong_elsewhere,
+        "{right} of 6 right, {symbols}"
+    );
+}
+
+#[test]
+fn eval_classify_is_the_same_for_any_thread_count_and_splits_on_request() {
+    let uci = fixture("uci");
+    let strip = |mut v: serde_json::Value| {
+        for row in v["rows"].as_array_mut().unwrap() {
+            row["ms_per_query"] = serde_json::Value::Null;
+        }
+        v
+    };
+    let one = strip(recognition(&[&uci, "--sets", "minjerk-7", "--jobs", "1"]));
+    let two = strip(recognition(&[&uci, "--sets", "minjerk-7", "--jobs", "2"]));
+    assert_eq!(one, two);
+    let held = recognition(&[&uci, "--sets", "minjerk-7", "--train-fraction", "0.5"]);
+    for row in held["rows"].as_array().unwrap() {
+        assert_eq!(row["protocol"], "held out");
+        assert_eq!(
+            (row["references"].as_u64(), row["queries"].as_u64()),
+            (Some(20), Some(20))
+        );
+        assert!(row["accuracy_noisy"].is_null());
+    }
+}
+
+#[test]
+fn eval_classify_refuses_what_it_cannot_do() {
+    let dir = scratch("eval-classify-errors");
+    let data = dir.join("unlabelled");
+    std::fs::create_dir_all(&data).unwrap();
+    for name in ["one.csv", "two.csv"] {
+        std::fs::copy(fixture("uci/a_01.csv"), data.join(name)).unwrap();
+    }
+    let o = decomp(&["eval", "--classify", data.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("has no label"), "{}", stderr(&o));
+    let uci = fixture("uci");
+    // Noise is for the demonstrations being classified.
+    let o = decomp(&["eval", &uci, "--add-noise", "0.01"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("--classify"), "{}", stderr(&o));
+    let o = decomp(&["eval", &uci, "--classify", "--add-noise", "-1"]);
+    assert_eq!(o.status.code(), Some(2));
+    let svg = dir.join("p.svg");
+    let o = decomp(&["eval", &uci, "--classify", "--plot", svg.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("--plot"), "{}", stderr(&o));
+    assert!(!svg.exists());
+}

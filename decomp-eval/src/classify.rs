@@ -202,10 +202,24 @@ impl Model {
     /// The prediction for a descriptor ([`descriptor`] of a [`drawn`] curve): the nearest
     /// reference's class and distance, and the nearest other class's.
     pub fn nearest(&self, query: &[Vec3]) -> Result<Prediction> {
+        self.search(query, None)
+    }
+
+    /// [`Model::nearest`] among all references but reference `index`: the leave-one-out
+    /// prediction for a reference's own demonstration (how `decomp eval --classify` judges a
+    /// model without a separate test set).
+    pub fn nearest_excluding(&self, query: &[Vec3], index: usize) -> Result<Prediction> {
+        self.search(query, Some(index))
+    }
+
+    fn search(&self, query: &[Vec3], skip: Option<usize>) -> Result<Prediction> {
         // The nearest reference of each class, each search abandoned once it cannot beat the
         // second nearest class so far (all that a prediction reports).
         let mut best: Vec<(f64, &str)> = Vec::new();
-        for reference in &self.references {
+        for (k, reference) in self.references.iter().enumerate() {
+            if skip == Some(k) {
+                continue;
+            }
             let label = reference.label.as_str();
             let bound = match (best.iter().position(|b| b.1 == label), best.len()) {
                 (Some(k), _) => best[k].0.max(best.get(1).map_or(f64::INFINITY, |b| b.0)),

@@ -8,7 +8,28 @@ pub const DESCRIPTOR_POINTS: usize = 64;
 /// A shape descriptor: the curve resampled to `DESCRIPTOR_POINTS` points uniformly in arc
 /// length, centred on its mean and scaled to unit RMS distance from it.
 pub fn descriptor(points: &[Vec3]) -> Vec<Vec3> {
-    let n = DESCRIPTOR_POINTS;
+    let out = resample_by_arc_length(points, DESCRIPTOR_POINTS);
+    let (mean, scale) = normalisation(&out);
+    out.iter().map(|p| (p - mean) * scale).collect()
+}
+
+/// The centre (mean) of `points` and the factor that scales their RMS distance from it to 1
+/// (1 when they all coincide): `descriptor` maps p to (p - centre) x factor.
+pub fn normalisation(points: &[Vec3]) -> (Vec3, f64) {
+    let n = points.len().max(1) as f64;
+    let mean = points.iter().sum::<Vec3>() / n;
+    let rms = (points
+        .iter()
+        .map(|p| (p - mean).norm_squared())
+        .sum::<f64>()
+        / n)
+        .sqrt();
+    (mean, if rms > 0.0 { 1.0 / rms } else { 1.0 })
+}
+
+/// `n` points at uniform arc length along the polyline `points`, its first and last included
+/// (all at the first point when the polyline has no length; `n` zeros when it is empty).
+pub fn resample_by_arc_length(points: &[Vec3], n: usize) -> Vec<Vec3> {
     if points.is_empty() {
         return vec![Vec3::zeros(); n];
     }
@@ -22,7 +43,7 @@ pub fn descriptor(points: &[Vec3]) -> Vec<Vec3> {
     let mut out = Vec::with_capacity(n);
     let mut j = 0;
     for k in 0..n {
-        let target = acc * k as f64 / (n - 1) as f64;
+        let target = acc * k as f64 / (n.max(2) - 1) as f64;
         while j + 1 < cum.len() - 1 && cum[j + 1] < target {
             j += 1;
         }
@@ -39,10 +60,7 @@ pub fn descriptor(points: &[Vec3]) -> Vec<Vec3> {
         };
         out.push(p);
     }
-    let mean = out.iter().sum::<Vec3>() / n as f64;
-    let rms = (out.iter().map(|p| (p - mean).norm_squared()).sum::<f64>() / n as f64).sqrt();
-    let scale = if rms > 0.0 { 1.0 / rms } else { 1.0 };
-    out.iter().map(|p| (p - mean) * scale).collect()
+    out
 }
 
 fn distance2(a: &[Vec3], b: &[Vec3]) -> f64 {

@@ -107,11 +107,12 @@ pub fn synthetic_case<S: PrimitiveSource + ?Sized>(
     let clean =
         Trajectory::new(2, pts.clone()).unwrap_or_else(|_| unreachable!("finite, >= 2 samples"));
     let trajectory = if spec.noise > 0.0 {
-        let amp = spec.noise * clean.bounding_box().longest_side(2);
-        for p in &mut pts {
-            p.x += rng.random_range(-amp..=amp);
-            p.y += rng.random_range(-amp..=amp);
-        }
+        jitter(
+            &mut pts,
+            2,
+            spec.noise * clean.bounding_box().longest_side(2),
+            &mut rng,
+        );
         Trajectory::new(2, pts)?
     } else {
         clean.clone()
@@ -121,6 +122,60 @@ pub fn synthetic_case<S: PrimitiveSource + ?Sized>(
         clean,
         breakpoints,
         primitives,
+    })
+}
+
+/// Adds uniform noise of +-`amplitude` to each of the first `dim` coordinates of every point.
+fn jitter(points: &mut [Vec3], dim: usize, amplitude: f64, rng: &mut ChaCha8Rng) {
+    if amplitude > 0.0 {
+        for p in points {
+            for c in 0..dim {
+                p[c] += rng.random_range(-amplitude..=amplitude);
+            }
+        }
+    }
+}
+
+/// `trajectory` with the synthetic series' noise model added: uniform noise of
+/// +-`noise` x (the bounding box's longest side) on every coordinate of every sample (0.01 is
+/// the paper's +-1 %), drawn from ChaCha8 stream `index` of `seed`, so that each item of a
+/// dataset gets its own reproducible noise. Times are kept.
+///
+/// ```
+/// use decomp_core::Trajectory;
+/// use decomp_eval::with_noise;
+/// let t = Trajectory::from_xy(&[[0.0, 0.0], [1.0, 0.5], [2.0, 0.0]])?;
+/// let noisy = with_noise(&t, 0.01, 7, 0)?;
+/// let moved = t.points().iter().zip(noisy.points()).map(|(a, b)| (a - b).amax());
+/// assert!(moved.fold(0.0, f64::max) <= 0.02);
+/// assert_eq!(noisy, with_noise(&t, 0.01, 7, 0)?);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+pub fn with_noise(
+    trajectory: &Trajectory,
+    noise: f64,
+    seed: u64,
+    index: u64,
+) -> Result<Trajectory> {
+    if !(noise.is_finite() && noise >= 0.0) {
+        return Err(Error::Spec(format!(
+            "noise must be finite and >= 0, got {noise}"
+        )));
+    }
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    rng.set_stream(index);
+    let dim = trajectory.dim();
+    let mut pts = trajectory.points().to_vec();
+    jitter(
+        &mut pts,
+        dim,
+        noise * trajectory.bounding_box().longest_side(dim),
+        &mut rng,
+    );
+    let t = Trajectory::new(dim, pts)?;
+    Ok(match trajectory.times() {
+        Some(times) => t.with_times(times.to_vec())?,
+        None => t,
     })
 }
 

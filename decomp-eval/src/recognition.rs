@@ -1,0 +1,463 @@
+//! Judging recognition (`decomp eval --classify`): every classifier of issue 16 on the same
+//! labelled data in one run - the baselines on the raw samples and the classifiers that read
+//! only the decomposition's symbols - by leave-one-out or on a held-out part, optionally with
+//! noise added to the demonstrations being classified.
+
+use std::time::Instant;
+
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+
+use decomp_core::{Decomposer, Options, PrimitiveSource, Strategy, Trajectory, Vec3};
+
+use crate::{
+    DTW_BAND, Dataset, Error, MODEL_VERSION, Model, Reference, Result, SegmentSequence, descriptor,
+    drawn, dtw, segment_edit_distance, with_noise,
+};
+
+/// A classifier `recognition` judges; all are 1-nearest-neighbour.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+#[non_exhaustive]
+pub enum Method {
+    /// Baseline: Euclidean distance between the raw samples' descriptors.
+    RawEuclidean,
+    /// Baseline: [`dtw`] between the raw samples' descriptors.
+    RawDtw,
+    /// [`Model`]'s classifier: [`dtw`] between the descriptors of the curves the symbols draw.
+    SymbolsDtw,
+    /// [`segment_edit_distance`] between the sequences of segments.
+    SymbolsEdit,
+}
+
+impl Method {
+    /// How reports name it.
+    pub fn describe(self) -> &'static str {
+        match self {
+            Method::RawEuclidean => "raw samples, Euclidean",
+            Method::RawDtw => "raw samples, DTW",
+            Method::SymbolsDtw => "symbols, drawn curve DTW",
+            Method::SymbolsEdit => "symbols, segment edit distance",
+        }
+    }
+}
+
+/// Noise added to the demonstrations being classified (never to the references): the
+/// synthetic series' model ([`with_noise`]), item k of the query part drawn from stream k.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Noise {
+    /// +-amplitude x the bounding box's longest side per coordinate (0.01 = +-1 %).
+    pub amplitude: f64,
+    /// The noise seed.
+    pub seed: u64,
+}
+
+/// The accuracy of one classifier on one dataset.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RecognitionRow {
+    /// The dataset (the query part's name when split).
+    pub dataset: String,
+    /// The classifier.
+    pub method: Method,
+    /// The primitive set, for the classifiers that read a decomposition.
+    pub set: Option<String>,
+    /// The strategy, likewise.
+    pub strategy: Option<String>,
+    /// `leave-one-out`, or `held out` (references and queries from the two parts of a split).
+    pub protocol: String,
+    /// Labelled references.
+    pub references: usize,
+    /// Demonstrations classified.
+    pub queries: usize,
+    /// Demonstrations whose decomposition failed (a failed query counts as wrong, a failed
+    /// reference is left out).
+    pub failures: usize,
+    /// Share classified right.
+    pub accuracy: f64,
+    /// The noise added to the queries for `accuracy_noisy`.
+    pub noise: Option<f64>,
+    /// Share classified right with the noise added.
+    pub accuracy_noisy: Option<f64>,
+    /// Mean time of the nearest-reference search per query, milliseconds, after the
+    /// decomposition and the descriptor (one thread per query).
+    pub ms_per_query: f64,
+}
+
+/// All rows of one recognition run.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Recognition {
+    /// Baselines first, then one row per set, strategy and symbolic classifier.
+    pub rows: Vec<RecognitionRow>,
+}
+
+/// What one classifier needs of one demonstration.
+#[derive(Debug, Clone)]
+enum Reading {
+    Curve(Vec<Vec3>),
+    Sequence(SegmentSequence),
+    Failed,
+}
+
+fn labels(data: &Dataset) -> Result<Vec<String>> {
+    data.items
+        .iter()
+        .map(|i| {
+            i.label
+                .clone()
+                .filter(|l| !l.trim().is_empty())
+                .ok_or_else(|| {
+                    Error::Classifier(format!(
+                        "{}: {} has no label (recognition needs labelled data)",
+                        data.name, i.name
+                    ))
+                })
+        })
+        .collect()
+}
+
+/// 1-NN predictions of `queries` among `references` under `distance` (ties to the earlier
+/// reference; reference `k` skipped for query `k` when `leave_one_out`), and the mean search
+/// time in milliseconds.
+fn predict(
+    queries: &[Reading],
+    references: &[Reading],
+    labels: &[String],
+    leave_one_out: bool,
+    distance: &(dyn Fn(&Reading, &Reading) -> Option<f64> + Sync),
+) -> (Vec<Option<String>>, f64) {
+    let found: Vec<(Option<String>, f64)> = queries
+        .par_iter()
+        .enumerate()
+        .map(|(i, q)| {
+            let t0 = Instant::now();
+            let mut best: Option<(f64, usize)> = None;
+            for (j, r) in references.iter().enumerate() {
+                if leave_one_out && i == j {
+                    continue;
+                }
+                if let Some(d) = distance(q, r)
+                    && best.is_none_or(|(b, _)| d < b)
+                {
+                    best = Some((d, j));
+                }
+            }
+            let ms = t0.elapsed().as_secs_f64() * 1e3;
+            (best.map(|(_, j)| labels[j].clone()), ms)
+        })
+        .collect();
+    let ms = found.iter().map(|f| f.1).sum::<f64>() / found.len().max(1) as f64;
+    (found.into_iter().map(|f| f.0).collect(), ms)
+}
+
+fn share_right(predicted: &[Option<String>], truth: &[String]) -> f64 {
+    let right = predicted
+        .iter()
+        .zip(truth)
+        .filter(|(p, t)| p.as_deref() == Some(t.as_str()))
+        .count();
+    right as f64 / truth.len().max(1) as f64
+}
+
+fn euclid(a: &Reading, b: &Reading) -> Option<f64> {
+    match (a, b) {
+        (Reading::Curve(a), Reading::Curve(b)) => {
+            Some(a.iter().zip(b).map(|(p, q)| (p - q).norm_squared()).sum())
+        }
+        _ => None,
+    }
+}
+
+fn warped(a: &Reading, b: &Reading) -> Option<f64> {
+    match (a, b) {
+        (Reading::Curve(a), Reading::Curve(b)) => Some(dtw(a, b, DTW_BAND)),
+        _ => None,
+    }
+}
+
+fn edited(a: &Reading, b: &Reading) -> Option<f64> {
+    match (a, b) {
+        (Reading::Sequence(a), Reading::Sequence(b)) => Some(segment_edit_distance(a, b)),
+        _ => None,
+    }
+}
+
+/// The query demonstrations, clean and (with `noise`) noisy.
+fn query_trajectories(queries: &Dataset, noise: Option<Noise>) -> Result<Vec<Trajectory>> {
+    match noise {
+        None => Ok(Vec::new()),
+        Some(n) => queries
+            .items
+            .iter()
+            .enumerate()
+            .map(|(k, i)| with_noise(&i.trajectory, n.amplitude, n.seed, k as u64))
+            .collect(),
+    }
+}
+
+/// Judges every classifier on labelled data: with `queries` = None, leave-one-out over
+/// `references` (each demonstration classified among all the others); otherwise each of
+/// `queries` classified among `references`. The baselines ([`Method::RawEuclidean`],
+/// [`Method::RawDtw`]) read the raw samples; for every set and strategy the symbolic
+/// classifiers ([`Method::SymbolsDtw`], [`Method::SymbolsEdit`]) read only the decompositions
+/// (other options from `base`). With `noise`, each accuracy is measured again with noise added
+/// to the queries. Work runs on rayon's pool; accuracies do not depend on the thread count.
+///
+/// ```
+/// use decomp_core::{Options, Strategy, Trajectory};
+/// use decomp_eval::{Dataset, Item, Method, recognition};
+/// let stroke = |points: &[[f64; 2]], label: &str| Item {
+///     name: label.into(),
+///     trajectory: Trajectory::from_xy(points).unwrap(),
+///     truth: None,
+///     clean: None,
+///     label: Some(label.into()),
+/// };
+/// let data = Dataset {
+///     name: "strokes".into(),
+///     items: vec![
+///         stroke(&[[0.0, 0.0], [1.0, 0.0], [2.0, 0.0]], "-"),
+///         stroke(&[[0.0, 0.1], [1.0, 0.1], [2.1, 0.1]], "-"),
+///         stroke(&[[0.0, 0.0], [0.0, 1.0], [0.0, 2.0]], "|"),
+///         stroke(&[[0.2, 0.0], [0.2, 1.0], [0.2, 2.2]], "|"),
+///     ],
+///     unreadable: vec![],
+///     skipped: vec![],
+/// };
+/// let set = primitives_minjerk::builtin("minjerk-7")?;
+/// let r = recognition(&data, None, &[&set], &[Strategy::Refined], &Options::default(), None)?;
+/// assert!(r.rows.iter().all(|row| row.accuracy == 1.0));
+/// assert_eq!(r.rows[2].method, Method::SymbolsDtw);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+pub fn recognition<S: PrimitiveSource + Sync + ?Sized>(
+    references: &Dataset,
+    queries: Option<&Dataset>,
+    sets: &[&S],
+    strategies: &[Strategy],
+    base: &Options,
+    noise: Option<Noise>,
+) -> Result<Recognition> {
+    let leave_one_out = queries.is_none();
+    let queries = queries.unwrap_or(references);
+    let reference_labels = labels(references)?;
+    let truth = labels(queries)?;
+    if reference_labels.is_empty() || (leave_one_out && reference_labels.len() < 2) {
+        return Err(Error::Classifier(format!(
+            "{}: too few labelled demonstrations to classify ({})",
+            references.name,
+            reference_labels.len()
+        )));
+    }
+    let noisy = query_trajectories(queries, noise)?;
+    let protocol = if leave_one_out {
+        "leave-one-out"
+    } else {
+        "held out"
+    };
+    let row = |method: Method, set: Option<&str>, strategy: Option<Strategy>| RecognitionRow {
+        dataset: queries.name.clone(),
+        method,
+        set: set.map(str::to_string),
+        strategy: strategy.map(|s| s.as_str().to_string()),
+        protocol: protocol.to_string(),
+        references: reference_labels.len(),
+        queries: truth.len(),
+        failures: 0,
+        accuracy: 0.0,
+        noise: noise.map(|n| n.amplitude),
+        accuracy_noisy: None,
+        ms_per_query: 0.0,
+    };
+    let mut rows = Vec::new();
+    // The baselines.
+    let raw = |t: &[Trajectory]| -> Vec<Reading> {
+        t.par_iter()
+            .map(|t| Reading::Curve(descriptor(t.points())))
+            .collect()
+    };
+    let traj =
+        |d: &Dataset| -> Vec<Trajectory> { d.items.iter().map(|i| i.trajectory.clone()).collect() };
+    let (raw_refs, raw_queries, raw_noisy) =
+        (raw(&traj(references)), raw(&traj(queries)), raw(&noisy));
+    type Distance = fn(&Reading, &Reading) -> Option<f64>;
+    for (method, distance) in [
+        (Method::RawEuclidean, euclid as Distance),
+        (Method::RawDtw, warped as Distance),
+    ] {
+        let (p, ms) = predict(
+            &raw_queries,
+            &raw_refs,
+            &reference_labels,
+            leave_one_out,
+            &distance,
+        );
+        let mut r = row(method, None, None);
+        r.accuracy = share_right(&p, &truth);
+        r.ms_per_query = ms;
+        if noise.is_some() {
+            let (p, _) = predict(
+                &raw_noisy,
+                &raw_refs,
+                &reference_labels,
+                leave_one_out,
+                &distance,
+            );
+            r.accuracy_noisy = Some(share_right(&p, &truth));
+        }
+        rows.push(r);
+    }
+    // The symbolic classifiers.
+    for set in sets {
+        for &strategy in strategies {
+            let mut o = *base;
+            o.strategy = strategy;
+            let d = Decomposer::new(*set)?.options(o);
+            let read = |t: &[Trajectory]| -> Vec<(Reading, Reading)> {
+                t.par_iter()
+                    .map(|t| match d.decompose(t) {
+                        Ok(r) => (
+                            Reading::Curve(descriptor(&drawn(*set, &r))),
+                            Reading::Sequence(SegmentSequence::of(*set, &r)),
+                        ),
+                        Err(_) => (Reading::Failed, Reading::Failed),
+                    })
+                    .collect()
+            };
+            let (curves_r, sequences_r): (Vec<_>, Vec<_>) =
+                read(&traj(references)).into_iter().unzip();
+            let (curves_q, sequences_q): (Vec<_>, Vec<_>) = if leave_one_out {
+                (curves_r.clone(), sequences_r.clone())
+            } else {
+                read(&traj(queries)).into_iter().unzip()
+            };
+            let (curves_n, sequences_n): (Vec<_>, Vec<_>) = read(&noisy).into_iter().unzip();
+            let failed = |v: &[Reading]| v.iter().filter(|r| matches!(r, Reading::Failed)).count();
+            let failures = if leave_one_out {
+                failed(&curves_r)
+            } else {
+                failed(&curves_r) + failed(&curves_q)
+            };
+            // The drawn-curve DTW is judged through the model `decomp classify` uses, so that
+            // its figures (and its pruned search's time) are the command's.
+            let model = Model {
+                version: MODEL_VERSION,
+                set: set.name().to_string(),
+                options: o,
+                band: DTW_BAND,
+                references: curves_r
+                    .iter()
+                    .zip(&reference_labels)
+                    .enumerate()
+                    .filter_map(|(k, (c, l))| match c {
+                        Reading::Curve(c) => Some(Reference {
+                            name: k.to_string(),
+                            label: l.clone(),
+                            descriptor: c.iter().map(|p| [p.x, p.y, p.z]).collect(),
+                        }),
+                        _ => None,
+                    })
+                    .collect(),
+            };
+            // Model indices of the references (failed ones are not in the model).
+            let mut index = vec![None; curves_r.len()];
+            for (m, r) in model.references.iter().enumerate() {
+                if let Ok(k) = r.name.parse::<usize>() {
+                    index[k] = Some(m);
+                }
+            }
+            let by_model = |q: &[Reading]| -> (Vec<Option<String>>, f64) {
+                let found: Vec<(Option<String>, f64)> = q
+                    .par_iter()
+                    .enumerate()
+                    .map(|(i, q)| {
+                        let Reading::Curve(q) = q else {
+                            return (None, 0.0);
+                        };
+                        let t0 = Instant::now();
+                        let p = match index.get(i).copied().flatten() {
+                            Some(m) if leave_one_out => model.nearest_excluding(q, m),
+                            _ => model.nearest(q),
+                        };
+                        (p.ok().map(|p| p.label), t0.elapsed().as_secs_f64() * 1e3)
+                    })
+                    .collect();
+                let ms = found.iter().map(|f| f.1).sum::<f64>() / found.len().max(1) as f64;
+                (found.into_iter().map(|f| f.0).collect(), ms)
+            };
+            let mut r = row(Method::SymbolsDtw, Some(set.name()), Some(strategy));
+            let (p, ms) = by_model(&curves_q);
+            r.accuracy = share_right(&p, &truth);
+            r.ms_per_query = ms;
+            r.failures = failures;
+            if noise.is_some() {
+                r.accuracy_noisy = Some(share_right(&by_model(&curves_n).0, &truth));
+            }
+            rows.push(r);
+            let mut r = row(Method::SymbolsEdit, Some(set.name()), Some(strategy));
+            let (p, ms) = predict(
+                &sequences_q,
+                &sequences_r,
+                &reference_labels,
+                leave_one_out,
+                &edited,
+            );
+            r.accuracy = share_right(&p, &truth);
+            r.ms_per_query = ms;
+            r.failures = failures;
+            if noise.is_some() {
+                let (p, _) = predict(
+                    &sequences_n,
+                    &sequences_r,
+                    &reference_labels,
+                    leave_one_out,
+                    &edited,
+                );
+                r.accuracy_noisy = Some(share_right(&p, &truth));
+            }
+            rows.push(r);
+        }
+    }
+    Ok(Recognition { rows })
+}
+
+impl Recognition {
+    /// The rows as a markdown table (the noise column only when noise was added).
+    pub fn markdown(&self) -> String {
+        let noisy = self.rows.iter().any(|r| r.accuracy_noisy.is_some());
+        let mut s = String::from(
+            "| dataset | classifier | set | strategy | protocol | references / queries | accuracy |",
+        );
+        if noisy {
+            let amp = self.rows.iter().find_map(|r| r.noise).unwrap_or(0.0);
+            s += &format!(" with +-{:.1} % noise |", 100.0 * amp);
+        }
+        s += " ms / query |\n|---|---|---|---|---|---|---|";
+        s += if noisy { "---|---|\n" } else { "---|\n" };
+        for r in &self.rows {
+            let failed = if r.failures > 0 {
+                format!(" ({} failed)", r.failures)
+            } else {
+                String::new()
+            };
+            s += &format!(
+                "| {} | {} | {} | {} | {} | {} / {}{failed} | {:.1} % |",
+                r.dataset,
+                r.method.describe(),
+                r.set.as_deref().unwrap_or("-"),
+                r.strategy.as_deref().unwrap_or("-"),
+                r.protocol,
+                r.references,
+                r.queries,
+                100.0 * r.accuracy
+            );
+            if noisy {
+                s += &match r.accuracy_noisy {
+                    Some(a) => format!(" {:.1} % |", 100.0 * a),
+                    None => " - |".into(),
+                };
+            }
+            s += &format!(" {:.3} |\n", r.ms_per_query);
+        }
+        s
+    }
+}
