@@ -72,6 +72,9 @@ pub struct RecognitionRow {
     /// Demonstrations whose decomposition failed (a failed query counts as wrong, a failed
     /// reference is left out).
     pub failures: usize,
+    /// Queries of a class that has no reference (a split can leave a class out): no
+    /// nearest-neighbour classifier can get them right.
+    pub without_reference: usize,
     /// Share classified right.
     pub accuracy: f64,
     /// The noise added to the queries for `accuracy_noisy`.
@@ -254,6 +257,10 @@ pub fn recognition<S: PrimitiveSource + Sync + ?Sized>(
     } else {
         "held out"
     };
+    let without_reference = truth
+        .iter()
+        .filter(|t| !reference_labels.contains(t))
+        .count();
     let row = |method: Method, set: Option<&str>, strategy: Option<Strategy>| RecognitionRow {
         dataset: queries.name.clone(),
         method,
@@ -263,6 +270,7 @@ pub fn recognition<S: PrimitiveSource + Sync + ?Sized>(
         references: reference_labels.len(),
         queries: truth.len(),
         failures: 0,
+        without_reference,
         accuracy: 0.0,
         noise: noise.map(|n| n.amplitude),
         accuracy_noisy: None,
@@ -434,11 +442,13 @@ impl Recognition {
         s += " ms / query |\n|---|---|---|---|---|---|---|";
         s += if noisy { "---|---|\n" } else { "---|\n" };
         for r in &self.rows {
-            let failed = if r.failures > 0 {
-                format!(" ({} failed)", r.failures)
-            } else {
-                String::new()
-            };
+            let mut failed = String::new();
+            if r.failures > 0 {
+                failed += &format!(" ({} failed)", r.failures);
+            }
+            if r.without_reference > 0 {
+                failed += &format!(" ({} of a class with no reference)", r.without_reference);
+            }
             s += &format!(
                 "| {} | {} | {} | {} | {} | {} / {}{failed} | {:.1} % |",
                 r.dataset,
