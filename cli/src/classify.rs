@@ -43,6 +43,9 @@ pub struct TrainArgs {
     pub out: PathBuf,
     #[command(flatten)]
     pub solve: SolveArgs,
+    /// Worker threads (default: one per core); the model is the same for any number.
+    #[arg(long, value_name = "N")]
+    pub jobs: Option<usize>,
 }
 
 /// `decomp classify predict` arguments.
@@ -61,6 +64,9 @@ pub struct PredictArgs {
     pub json: Option<PathBuf>,
     #[command(flatten)]
     pub read: ReadArgs,
+    /// Worker threads (default: one per core); predictions are the same for any number.
+    #[arg(long, value_name = "N")]
+    pub jobs: Option<usize>,
 }
 
 /// Runs `decomp classify`.
@@ -73,6 +79,7 @@ pub fn run(command: &ClassifyCommand) -> CliResult {
 
 fn train(args: &TrainArgs) -> CliResult {
     check_writable(&args.out)?;
+    crate::io::threads(args.jobs)?;
     let set = args.solve.set()?;
     let options = args.solve.options()?;
     let mut items = Vec::new();
@@ -117,6 +124,7 @@ fn predict(args: &PredictArgs) -> CliResult {
     if let Some(path) = &args.json {
         check_writable(path)?;
     }
+    crate::io::threads(args.jobs)?;
     let text = read_text(&args.model)?;
     let model = Model::from_json(&text).map_err(|e| CliError::in_file(&args.model, e))?;
     let set = resolve(args.set.as_deref().unwrap_or(&model.set))?;
@@ -127,9 +135,26 @@ fn predict(args: &PredictArgs) -> CliResult {
         .par_iter()
         .map(|input| {
             let demo = read_demonstration(input, &read)?;
-            let t = demo.strokes.first().ok_or_else(|| {
-                CliError::in_file(input, "no stroke of two or more samples to classify")
-            })?;
+            let t = match demo.strokes.as_slice() {
+                [t] => t,
+                [] => {
+                    return Err(CliError::in_file(
+                        input,
+                        "no stroke of two or more samples to classify",
+                    ));
+                }
+                more => {
+                    // Training reads one stroke per file; a part of a drawing would be
+                    // labelled as if it were the whole.
+                    return Err(CliError::in_file(
+                        input,
+                        format!(
+                            "{} strokes; the classifier labels single-stroke demonstrations, as it is trained on",
+                            more.len()
+                        ),
+                    ));
+                }
+            };
             let p = model
                 .predict_with(&d, t)
                 .map_err(|e| CliError::in_file(input, e))?;

@@ -171,12 +171,7 @@ pub fn run(args: &EvalArgs) -> CliResult {
     {
         check_writable(p)?;
     }
-    if let Some(j) = args.jobs {
-        rayon::ThreadPoolBuilder::new()
-            .num_threads(j.max(1))
-            .build_global()
-            .map_err(|e| CliError::runtime(e.to_string()))?;
-    }
+    crate::io::threads(args.jobs)?;
     if args.classify {
         if let Some(p) = &args.plot {
             return Err(CliError::input(format!(

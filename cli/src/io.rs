@@ -13,6 +13,18 @@ pub fn read_text(path: &Path) -> CliResult<String> {
     })
 }
 
+/// Sizes rayon's global pool to `--jobs N` (one thread per core without it); 0 is refused.
+pub fn threads(jobs: Option<usize>) -> CliResult {
+    match jobs {
+        Some(0) => Err(CliError::input("--jobs must be at least 1")),
+        Some(j) => rayon::ThreadPoolBuilder::new()
+            .num_threads(j)
+            .build_global()
+            .map_err(|e| CliError::runtime(e.to_string())),
+        None => Ok(()),
+    }
+}
+
 /// Checks, before any work, that `path` can be written: its folder exists (`-`, standard
 /// output, always can). Catches a mistyped folder before a long run rather than after it.
 pub fn check_writable(path: &Path) -> CliResult {

@@ -62,12 +62,7 @@ pub struct LearnArgs {
 /// Runs `decomp learn`.
 pub fn run(args: &LearnArgs) -> CliResult {
     check_writable(&args.out)?;
-    if let Some(j) = args.jobs {
-        rayon::ThreadPoolBuilder::new()
-            .num_threads(j.max(1))
-            .build_global()
-            .map_err(|e| CliError::runtime(e.to_string()))?;
-    }
+    crate::io::threads(args.jobs)?;
     let mut corpus = vec![];
     for spec in &args.data {
         let data = args.split.part(load(spec)?, true)?;

@@ -89,6 +89,30 @@ fn unlabelled_data_and_foreign_models_are_refused() {
         "{}",
         stderr(&o)
     );
+    // A drawing of two strokes is not labelled by its first alone.
+    let good = dir.join("good.json");
+    let o = decomp(&[
+        "classify",
+        "train",
+        &fixture("uci"),
+        "--out",
+        good.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let two = dir.join("two.csv");
+    std::fs::write(
+        &two,
+        "x,y\r\n0,0\r\n1,1\r\n2,0\r\n\r\n5,5\r\n6,6\r\n7,5\r\n",
+    )
+    .unwrap();
+    let o = decomp(&[
+        "classify",
+        "predict",
+        good.to_str().unwrap(),
+        two.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("two.csv: 2 strokes"), "{}", stderr(&o));
 }
 
 fn recognition(args: &[&str]) -> serde_json::Value {
@@ -231,4 +255,51 @@ fn eval_classify_refuses_what_it_cannot_do() {
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("--plot"), "{}", stderr(&o));
     assert!(!svg.exists());
+}
+
+#[test]
+fn models_and_predictions_are_the_same_for_any_number_of_jobs() {
+    let dir = scratch("classify-jobs");
+    let uci = fixture("uci");
+    let mut outputs = Vec::new();
+    for jobs in ["1", "2", "3"] {
+        let m = dir.join(format!("m{jobs}.json"));
+        let p = dir.join(format!("p{jobs}.json"));
+        let o = decomp(&[
+            "classify",
+            "train",
+            &uci,
+            "--set",
+            "minjerk-7",
+            "--jobs",
+            jobs,
+            "--out",
+            m.to_str().unwrap(),
+        ]);
+        assert!(o.status.success(), "{}", stderr(&o));
+        let o = decomp(&[
+            "classify",
+            "predict",
+            m.to_str().unwrap(),
+            &uci,
+            "--jobs",
+            jobs,
+            "--json",
+            p.to_str().unwrap(),
+        ]);
+        assert!(o.status.success(), "{}", stderr(&o));
+        outputs.push((std::fs::read(&m).unwrap(), std::fs::read(&p).unwrap()));
+    }
+    assert!(outputs.windows(2).all(|w| w[0] == w[1]));
+    let o = decomp(&[
+        "classify",
+        "train",
+        &uci,
+        "--jobs",
+        "0",
+        "--out",
+        dir.join("z.json").to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("--jobs"), "{}", stderr(&o));
 }
