@@ -7,7 +7,7 @@ use std::hash::{BuildHasherDefault, Hasher};
 
 use crate::alignment::normalised;
 use crate::fit::{Choice, SegmentFit};
-use crate::prepared::TablePos;
+use crate::prepared::{Lateral, TablePos};
 use crate::{
     Acceptance, Alignment, ChordFrame, Outside, PreparedSet, PrimitiveSource, SegmentEvidence,
     Trajectory, Vec3,
@@ -665,12 +665,13 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
             planar: self.traj.dim() == 2,
             noise: self.noise,
         });
+        let mut lateral = Lateral::new(self.prepared, i);
         for (j, &e) in errors.iter().enumerate() {
             if e <= reach {
                 continue;
             }
             let q = frame.to_chord(self.traj.point(a + j));
-            let (offset, side) = self.prepared.lateral(i, q);
+            let (offset, side) = lateral.nearest(q);
             let distance = offset.norm() * frame.scale;
             if distance <= reach {
                 continue;

@@ -150,40 +150,97 @@ impl PreparedSet {
 
     /// Nearest point of primitive `i`'s dense polyline to the chord-frame point `q`: returns the
     /// offset q - nearest and, for a planar curve, the side (+1 left of the direction of travel,
-    /// -1 right, 0 on the curve).
-    ///
-    /// Exact for the dense polyline, in two passes: distances to a coarse polyline (every
-    /// `COARSE`-th point), whose points all lie within `sagitta[i]` of the dense one, bound which
-    /// coarse spans can hold the nearest dense point; only those spans are searched densely.
+    /// -1 right, 0 on the curve). One query; a run of queries along a segment goes faster
+    /// through a [`Lateral`] search, which finds the same nearest point.
+    #[cfg(test)]
     pub(crate) fn lateral(&self, i: usize, q: Vec3) -> (Vec3, f64) {
-        let pts = &self.dense[i];
-        let spans = (DENSE - 1) / COARSE;
-        let mut coarse = [0.0f64; (DENSE - 1) / COARSE];
-        for (j, c) in coarse.iter_mut().enumerate() {
-            let d2 = seg_dist2(pts[j * COARSE], pts[(j + 1) * COARSE], q).0;
-            *c = d2.sqrt();
+        Lateral::new(self, i).nearest(q)
+    }
+}
+
+/// Spans of `COARSE` dense points.
+const SPANS: usize = (DENSE - 1) / COARSE;
+
+/// Nearest points of one primitive's dense polyline to a run of chord-frame points, exact for
+/// the dense polyline: distances to a coarse polyline (every `COARSE`-th point), whose spans
+/// all lie within `sagitta[i]` of the dense ones, bound which coarse spans can hold the nearest
+/// dense point, and only those are searched densely. Between queries the coarse distances are
+/// kept as lower bounds, lowered by how far the query moved (a distance changes by at most
+/// that), so that along a segment - whose samples are close to each other - most coarse spans
+/// are ruled out without being measured again, and the previous nearest span is searched
+/// first.
+pub(crate) struct Lateral<'p> {
+    pts: &'p [Vec3],
+    slack: f64,
+    /// Lower bounds of each coarse span's distance to the last query.
+    bound: [f64; SPANS],
+    /// The last query and the span its nearest point was in.
+    last: Option<(Vec3, usize)>,
+}
+
+impl<'p> Lateral<'p> {
+    /// A search of primitive `i` of `set`.
+    pub(crate) fn new(set: &'p PreparedSet, i: usize) -> Self {
+        Lateral {
+            pts: &set.dense[i],
+            slack: set.sagitta[i],
+            bound: [0.0; SPANS],
+            last: None,
         }
-        let slack = self.sagitta[i];
-        let search = |j: usize, best: &mut (f64, Vec3, Vec3)| {
-            for k in j * COARSE..(j + 1) * COARSE {
-                let (d2, o, d) = seg_dist2(pts[k], pts[k + 1], q);
-                if d2 < best.0 {
-                    *best = (d2, o, d);
+    }
+
+    fn coarse(&self, j: usize, q: Vec3) -> f64 {
+        seg_dist2(self.pts[j * COARSE], self.pts[(j + 1) * COARSE], q)
+            .0
+            .sqrt()
+    }
+
+    fn search(&self, j: usize, q: Vec3, best: &mut (f64, Vec3, Vec3, usize)) {
+        for k in j * COARSE..(j + 1) * COARSE {
+            let (d2, o, d) = seg_dist2(self.pts[k], self.pts[k + 1], q);
+            if d2 < best.0 {
+                *best = (d2, o, d, j);
+            }
+        }
+    }
+
+    /// The offset from the nearest point to `q` and the side of `q` (see
+    /// [`PreparedSet::lateral`]).
+    pub(crate) fn nearest(&mut self, q: Vec3) -> (Vec3, f64) {
+        let first = match self.last {
+            Some((prev, span)) => {
+                let moved = (q - prev).norm();
+                for b in &mut self.bound {
+                    *b -= moved;
                 }
+                span
+            }
+            None => {
+                for j in 0..SPANS {
+                    self.bound[j] = self.coarse(j, q);
+                }
+                (0..SPANS)
+                    .min_by(|&x, &y| self.bound[x].total_cmp(&self.bound[y]))
+                    .unwrap_or(0)
             }
         };
-        // The nearest coarse span first gives a bound; then only spans that can beat it.
-        let first = (0..spans)
-            .min_by(|&x, &y| coarse[x].total_cmp(&coarse[y]))
-            .unwrap_or(0);
-        let mut best = (f64::INFINITY, Vec3::zeros(), Vec3::x());
-        search(first, &mut best);
-        for (j, &c) in coarse.iter().enumerate() {
-            if j != first && c - slack <= best.0.sqrt() {
-                search(j, &mut best);
+        let mut best = (f64::INFINITY, Vec3::zeros(), Vec3::x(), first);
+        self.search(first, q, &mut best);
+        for j in 0..SPANS {
+            // A dense point of span j is at least (coarse distance - slack) away.
+            if j == first || self.bound[j] - self.slack > best.0.sqrt() {
+                continue;
             }
+            if self.last.is_some() {
+                self.bound[j] = self.coarse(j, q);
+                if self.bound[j] - self.slack > best.0.sqrt() {
+                    continue;
+                }
+            }
+            self.search(j, q, &mut best);
         }
-        let (_, o, d) = best;
+        let (_, o, d, span) = best;
+        self.last = Some((q, span));
         let side = (d.x * o.y - d.y * o.x).signum();
         (o, if o.norm_squared() > 0.0 { side } else { 0.0 })
     }
@@ -334,6 +391,27 @@ mod tests {
                 "q {q:?}: {} vs {brute}",
                 o.norm()
             );
+        }
+    }
+
+    #[test]
+    fn a_run_of_queries_finds_what_single_queries_find() {
+        let p = PreparedSet::new(&Bump).unwrap();
+        let mut run = Lateral::new(&p, 0);
+        // A walk along and around the curve with small steps, some jumps, and a repeat.
+        let mut q = Vec3::new(-0.1, 0.05, 0.0);
+        for k in 0..600 {
+            let t = k as f64 * 0.013;
+            q = if k % 97 == 0 {
+                Vec3::new(1.2 - t * 0.1, -0.4 + (t * 3.0).sin(), 0.0)
+            } else if k % 50 == 0 {
+                q
+            } else {
+                q + Vec3::new(0.004 + 0.01 * t.cos(), 0.012 * (5.0 * t).sin(), 0.0)
+            };
+            let (one, side) = p.lateral(0, q);
+            let (o, s) = run.nearest(q);
+            assert_eq!((o.norm(), s), (one.norm(), side), "query {k} at {q:?}");
         }
     }
 

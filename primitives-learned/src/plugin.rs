@@ -11,7 +11,7 @@ use decomp_plugin::{
 use crate::{BoxedSet, Error, Result, SampledSet};
 
 /// Times at which each plugin primitive is sampled once, at load.
-pub const PLUGIN_SAMPLES: usize = 4097;
+pub const PLUGIN_SAMPLES: usize = 1025;
 /// Most primitives a plugin may declare (each is tabulated at load: 98 kB apiece).
 const MAX_PRIMITIVES: u64 = decomp_core::MAX_PRIMITIVES as u64;
 

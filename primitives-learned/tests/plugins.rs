@@ -44,6 +44,15 @@ fn a_plugin_set_is_loaded_validated_and_used() {
     assert_eq!(set.primitive_name(2), "arc-0.30");
     set.validate().unwrap();
     assert!((set.eval(1, 0.5).y - 0.2).abs() < 1e-12);
+    // Between its samples the set is the spline through them: off every sample it stays on
+    // the plugin's own arcs to far below any brush.
+    let arcs = plugin_arcs::make("0.2, -0.3").unwrap();
+    let worst = (0..1000)
+        .map(|k| (k as f64 + 0.37) / 1000.0)
+        .flat_map(|s| (0..3).map(move |i| (i, s)))
+        .map(|(i, s)| (set.eval(i, s) - arcs.eval(i, s)).norm())
+        .fold(0.0, f64::max);
+    assert!(worst < 1e-11, "{worst:e}");
     // A drawing of two arcs, turned and scaled, reads as those two.
     let place = |i: usize, a: Vec3, b: Vec3| -> Vec<Vec3> {
         let f = decomp_core::ChordFrame::between(2, a, b).unwrap();
