@@ -547,18 +547,24 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
         let p = self.prepared;
         if self.traj.dim() == 2 {
             let mirror = self.source.allows_mirror();
+            let ramps = p.ramps(i, by_arc);
+            let m = q.len().min(at.len());
+            let (q, at) = (&q[..m], &at[..m]);
             let (mut plain, mut mirrored) = (0.0, 0.0);
-            for (qs, ats) in q.chunks(CHUNK).zip(at.chunks(CHUNK)) {
-                for (q, &at) in qs.iter().zip(ats) {
-                    let c = p.tabulated(i, at, by_arc);
-                    let dx = (q.x - c.x).powi(2);
-                    plain += dx + (q.y - c.y).powi(2);
-                    mirrored += dx + (q.y + c.y).powi(2);
+            let mut k = 0;
+            while k < m {
+                let end = (k + CHUNK).min(m);
+                for (q, at) in q[k..end].iter().zip(&at[k..end]) {
+                    let (cx, cy) = at.planar(ramps);
+                    let dx = (q.x - cx).powi(2);
+                    plain += dx + (q.y - cy).powi(2);
+                    mirrored += dx + (q.y + cy).powi(2);
                 }
                 let least = if mirror { plain.min(mirrored) } else { plain };
                 if least > bound {
                     return None;
                 }
+                k = end;
             }
             Some(if mirror && mirrored < plain {
                 (mirrored, true, 0.0)

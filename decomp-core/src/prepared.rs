@@ -130,6 +130,20 @@ impl PreparedSet {
         point + step * at.f
     }
 
+    /// Primitive `i`'s table (uniform time, or with `by_arc` uniform arc length) as
+    /// (point, step to the next point) pairs, one per interval.
+    #[inline]
+    pub(crate) fn ramps(&self, i: usize, by_arc: bool) -> &[[Vec3; 2]; DENSE - 1] {
+        let ramps = if by_arc {
+            &self.ramp_arc
+        } else {
+            &self.ramp_time
+        };
+        ramps[i * (DENSE - 1)..(i + 1) * (DENSE - 1)]
+            .try_into()
+            .unwrap_or_else(|_| unreachable!("DENSE - 1 intervals per primitive"))
+    }
+
     /// The parameter s at which primitive `i` has covered the fraction `u` of its arc length
     /// (linear interpolation in a table of `INVERSE` uniform fractions).
     #[cfg(test)]
@@ -307,6 +321,16 @@ fn seg_dist2(a: Vec3, b: Vec3, q: Vec3) -> (f64, Vec3, Vec3) {
 pub(crate) struct TablePos {
     j: usize,
     f: f64,
+}
+
+impl TablePos {
+    /// The point at this position of a table from [`PreparedSet::ramps`], x and y only (the
+    /// same arithmetic as [`PreparedSet::tabulated`] for those coordinates).
+    #[inline]
+    pub(crate) fn planar(self, ramps: &[[Vec3; 2]; DENSE - 1]) -> (f64, f64) {
+        let [point, step] = ramps[self.j.min(DENSE - 2)];
+        (point.x + step.x * self.f, point.y + step.y * self.f)
+    }
 }
 
 impl TablePos {
