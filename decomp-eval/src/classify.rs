@@ -141,6 +141,16 @@ impl Model {
         options: &Options,
         items: &[(String, String, Trajectory)],
     ) -> Result<Model> {
+        Model::train_with(&Decomposer::new(set)?, options, items)
+    }
+
+    /// [`Model::train`] with a decomposer of the set (whose tables are then not built again).
+    pub fn train_with<S: PrimitiveSource + Sync + ?Sized>(
+        decomposer: &Decomposer<'_, S>,
+        options: &Options,
+        items: &[(String, String, Trajectory)],
+    ) -> Result<Model> {
+        let set = decomposer.source();
         if items.is_empty() {
             return Err(Error::Classifier(
                 "no labelled demonstration to train on".into(),
@@ -149,11 +159,10 @@ impl Model {
         if let Some((name, _, _)) = items.iter().find(|(_, label, _)| label.trim().is_empty()) {
             return Err(Error::Classifier(format!("{name} has an empty label")));
         }
-        let d = Decomposer::new(set)?.options(*options);
         let references = items
             .par_iter()
             .map(|(name, label, t)| {
-                let r = d.decompose(t)?;
+                let r = decomposer.decompose_with(t, options)?;
                 Ok(Reference {
                     name: name.clone(),
                     label: label.clone(),

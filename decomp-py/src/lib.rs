@@ -2,6 +2,7 @@
 //! corpora decomposed in parallel with the GIL released. The Python package (`python/decomp`)
 //! re-exports this extension module, `decomp._decomp`.
 
+mod classify;
 mod options;
 mod points;
 mod result;
@@ -129,6 +130,8 @@ fn _decomp(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add("DecompError", m.py().get_type::<DecompError>())?;
     m.add_class::<DecompResult>()?;
+    m.add_class::<classify::Classifier>()?;
+    m.add_class::<classify::Prediction>()?;
     m.add_class::<Segment>()?;
     m.add_class::<Set>()?;
     m.add_function(wrap_pyfunction!(decompose, m)?)?;

@@ -211,6 +211,11 @@ impl Handle {
         }
     }
 
+    /// The set's name.
+    pub(crate) fn name(&self) -> &str {
+        self.set.name()
+    }
+
     /// A decomposer for the set: its tables built on first use, shared afterwards.
     pub(crate) fn decomposer(&self) -> PyResult<Decomposer<'_, BoxedSet>> {
         let fail = |e: decomp_core::Error| error(format!("set {}: {e}", self.set.name()));

@@ -268,3 +268,79 @@ def test_a_notebook_draws_the_result():
     assert [line.find(f"{ns}title").text for line in lines[1:]] == [s.primitive for s in r.segments]
     assert len(svg.findall(f"{ns}circle")) == len(r.decomposition_points)
     assert all(len(line.get("points").split()) >= 2 for line in lines)
+
+
+def uci_letters():
+    """The fixture's 40 UCI letters and their labels (the file names' first letter)."""
+    files = sorted(p for p in (FIXTURES / "uci").glob("*.csv") if not p.name.startswith("_"))
+    return files, [np.loadtxt(p, delimiter=",", skiprows=1) for p in files], [p.name.split("_")[0] for p in files]
+
+
+def test_a_classifier_labels_letters_as_the_command_line_does():
+    files, letters, labels = uci_letters()
+    model = decomp.Classifier.train(letters, labels, set="minjerk-7")
+    assert len(model) == 40 and len(model.labels) == 20 and model.set_name == "minjerk-7"
+    # A training letter is its own nearest reference.
+    p = model.predict(letters[0])
+    assert p.label == labels[0] and p.distance == 0.0 and p.runner_up != labels[0]
+    assert p.runner_up_distance > 0.0 and "decomp.Prediction" in repr(p)
+    # The command line's model, read here, predicts as the command line does.
+    tmp = ROOT / "target" / "py-classify"
+    tmp.mkdir(parents=True, exist_ok=True)
+    subprocess.run(
+        [cli(), "classify", "train", str(FIXTURES / "uci"), "--set", "minjerk-7", "--out", str(tmp / "m.json")],
+        check=True,
+        capture_output=True,
+    )
+    out = subprocess.run(
+        [cli(), "classify", "predict", str(tmp / "m.json"), *map(str, files), "--json", "-"],
+        check=True,
+        capture_output=True,
+        text=True,
+    ).stdout
+    theirs = json.loads(out)["predictions"]
+    ours = decomp.Classifier.from_json((tmp / "m.json").read_text()).predict_many(letters)
+    assert [p.label for p in ours] == [p["label"] for p in theirs]
+    assert [p.distance for p in ours] == [p["distance"] for p in theirs]
+    assert [p.runner_up for p in ours] == [p["runner_up"] for p in theirs]
+    # And a model written here is one the command line reads.
+    (tmp / "py.json").write_text(model.to_json())
+    out = subprocess.run(
+        [cli(), "classify", "predict", str(tmp / "py.json"), *map(str, files), "--json", "-"],
+        check=True,
+        capture_output=True,
+        text=True,
+    ).stdout
+    assert [p["label"] for p in json.loads(out)["predictions"]] == [p.label for p in ours]
+
+
+def test_a_classifier_is_the_same_for_any_number_of_jobs_and_pickles():
+    _, letters, labels = uci_letters()
+    one = decomp.Classifier.train(letters, labels, set="minjerk-7", jobs=1)
+    two = decomp.Classifier.train(letters, labels, set="minjerk-7", jobs=2)
+    assert one.to_json() == two.to_json()
+    a = [(p.label, p.distance) for p in one.predict_many(letters, jobs=1)]
+    b = [(p.label, p.distance) for p in two.predict_many(letters, jobs=2)]
+    assert a == b
+    again = pickle.loads(pickle.dumps(one))
+    assert again.to_json() == one.to_json()
+    assert [(p.label, p.distance) for p in again.predict_many(letters)] == a
+
+
+def test_a_classifier_refuses_what_it_cannot_use():
+    _, letters, labels = uci_letters()
+    with pytest.raises(decomp.DecompError, match="2 demonstrations but 1 labels"):
+        decomp.Classifier.train(letters[:2], labels[:1])
+    with pytest.raises(decomp.DecompError, match="no labelled demonstration"):
+        decomp.Classifier.train([], [])
+    with pytest.raises(decomp.DecompError, match="empty label"):
+        decomp.Classifier.train(letters[:2], ["a", " "])
+    with pytest.raises(decomp.DecompError, match="demonstration 1"):
+        decomp.Classifier.train([letters[0], np.zeros((1, 2))], ["a", "b"])
+    model = decomp.Classifier.train(letters[:4], labels[:4], set="minjerk-7")
+    with pytest.raises(decomp.DecompError, match="trained with set `minjerk-7`, not `minjerk-51`"):
+        decomp.Classifier.from_json(model.to_json(), set="minjerk-51")
+    with pytest.raises(decomp.DecompError, match="train it again"):
+        decomp.Classifier.from_json(model.to_json().replace('"version": 1', '"version": 7'))
+    with pytest.raises(decomp.DecompError, match="jobs must be at least 1"):
+        model.predict_many(letters, jobs=0)

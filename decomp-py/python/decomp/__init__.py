@@ -12,10 +12,21 @@ of them in parallel, ``load_set`` a primitive set by name or RON file. Every sol
 ``tolerance``, ``precision``, ``drawing_area``, ``brush``, ``area_floor``, ``noise``,
 ``anchors``, ``min_rest``, ``timeout``, ``max_iterations``). Errors raise ``DecompError``, a
 ``ValueError``.
+
+``Classifier.train`` learns to recognise labelled demonstrations from their decompositions
+alone (the model ``decomp classify`` reads and writes):
+
+>>> strokes = [np.column_stack([t, 0.1 * k * t]) for k in range(3)]
+>>> hooks = [np.column_stack([t, 0.3 * np.sin(3.0 * t + 0.1 * k)]) for k in range(3)]
+>>> model = decomp.Classifier.train(strokes + hooks, ["line"] * 3 + ["hook"] * 3)
+>>> model.predict(np.column_stack([t, 0.3 * np.sin(3.0 * t + 0.15)])).label
+'hook'
 """
 
 from ._decomp import (
+    Classifier,
     DecompError,
+    Prediction,
     Result,
     Segment,
     Set,
@@ -64,7 +75,9 @@ class PrimitiveSet:
 
 
 __all__ = [
+    "Classifier",
     "DecompError",
+    "Prediction",
     "Result",
     "Segment",
     "Set",
