@@ -8,9 +8,9 @@ use pyo3::types::PyDict;
 use rayon::prelude::*;
 
 use crate::options::solver_options;
-use crate::points::trajectory;
+use crate::points::{trajectories, trajectory};
 use crate::set::{Handle, set_of};
-use crate::{DecompError, error};
+use crate::{DecompError, error, pool};
 
 /// The label a `Classifier` gives a demonstration.
 #[pyclass(module = "decomp", name = "Prediction", frozen, get_all)]
@@ -70,16 +70,6 @@ pub struct Classifier {
     allow_plugins: bool,
 }
 
-fn pool(jobs: Option<usize>) -> PyResult<rayon::ThreadPool> {
-    if jobs == Some(0) {
-        return Err(DecompError::new_err("jobs must be at least 1"));
-    }
-    rayon::ThreadPoolBuilder::new()
-        .num_threads(jobs.unwrap_or(0))
-        .build()
-        .map_err(error)
-}
-
 impl Classifier {
     fn label_all(
         &self,
@@ -87,14 +77,7 @@ impl Classifier {
         demonstrations: &Bound<'_, PyAny>,
         jobs: Option<usize>,
     ) -> PyResult<Vec<Prediction>> {
-        let trajectories = demonstrations
-            .try_iter()?
-            .enumerate()
-            .map(|(k, item)| {
-                trajectory(&item?)
-                    .map_err(|e| DecompError::new_err(format!("demonstration {k}: {e}")))
-            })
-            .collect::<PyResult<Vec<_>>>()?;
+        let trajectories = trajectories(demonstrations)?;
         let decomposer = self.set.decomposer()?;
         let pool = pool(jobs)?;
         let found = py.detach(|| {
@@ -139,14 +122,7 @@ impl Classifier {
         let set_arg = set;
         let handle = set_of(set, allow_plugins)?;
         let o = solver_options(strategy, options)?;
-        let trajectories = demonstrations
-            .try_iter()?
-            .enumerate()
-            .map(|(k, item)| {
-                trajectory(&item?)
-                    .map_err(|e| DecompError::new_err(format!("demonstration {k}: {e}")))
-            })
-            .collect::<PyResult<Vec<_>>>()?;
+        let trajectories = trajectories(demonstrations)?;
         if labels.len() != trajectories.len() {
             return Err(error(format!(
                 "{} demonstrations but {} labels",

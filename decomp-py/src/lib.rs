@@ -16,7 +16,7 @@ use pyo3::types::PyDict;
 use rayon::prelude::*;
 
 use crate::options::solver_options;
-use crate::points::trajectory;
+use crate::points::{trajectories, trajectory};
 use crate::result::{DecompResult, Segment};
 use crate::set::{Set, set_of};
 
@@ -26,6 +26,17 @@ create_exception!(
     PyValueError,
     "A demonstration, a set or an option decomp cannot use; the message says which and why."
 );
+
+/// A pool of `jobs` threads (default: one per core); 0 is refused.
+pub(crate) fn pool(jobs: Option<usize>) -> PyResult<rayon::ThreadPool> {
+    if jobs == Some(0) {
+        return Err(DecompError::new_err("jobs must be at least 1"));
+    }
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(jobs.unwrap_or(0))
+        .build()
+        .map_err(error)
+}
 
 /// An error of the solver or a set, as the command line words it.
 pub(crate) fn error(e: impl std::fmt::Display) -> PyErr {
@@ -72,21 +83,9 @@ fn decompose_many(
 ) -> PyResult<Vec<DecompResult>> {
     let set = set_of(set, allow_plugins)?;
     let o = solver_options(strategy, options)?;
-    let trajectories = demonstrations
-        .try_iter()?
-        .enumerate()
-        .map(|(k, item)| {
-            trajectory(&item?).map_err(|e| DecompError::new_err(format!("demonstration {k}: {e}")))
-        })
-        .collect::<PyResult<Vec<_>>>()?;
-    if jobs == Some(0) {
-        return Err(DecompError::new_err("jobs must be at least 1"));
-    }
+    let trajectories = trajectories(demonstrations)?;
+    let pool = pool(jobs)?;
     let decomposer = set.decomposer()?;
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(jobs.unwrap_or(0))
-        .build()
-        .map_err(error)?;
     let results = py.detach(|| {
         pool.install(|| {
             trajectories

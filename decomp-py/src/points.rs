@@ -4,7 +4,7 @@ use decomp_core::{Trajectory, Vec3};
 use numpy::{AllowTypeChange, PyArrayLike2, PyUntypedArrayMethods};
 use pyo3::prelude::*;
 
-use crate::error;
+use crate::{DecompError, error};
 
 /// The trajectory of an array-like of samples, one row each: float64 arrays are read in place
 /// (any layout), integer arrays and nested lists converted; NaN, infinity, too few samples and
@@ -50,4 +50,16 @@ pub(crate) fn rows(value: &Bound<'_, PyAny>, dim: usize) -> Result<Vec<Vec3>, St
         .into_iter()
         .map(|r| Vec3::new(r[0], r[1], if dim == 3 { r[2] } else { 0.0 }))
         .collect())
+}
+
+/// Every demonstration of an iterable, each as [`trajectory`] reads it; an error names the
+/// demonstration by its place in the list.
+pub(crate) fn trajectories(demonstrations: &Bound<'_, PyAny>) -> PyResult<Vec<Trajectory>> {
+    demonstrations
+        .try_iter()?
+        .enumerate()
+        .map(|(k, item)| {
+            trajectory(&item?).map_err(|e| DecompError::new_err(format!("demonstration {k}: {e}")))
+        })
+        .collect()
 }
