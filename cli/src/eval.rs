@@ -64,7 +64,8 @@ pub struct EvalArgs {
     /// that reads only the decomposition's symbols (`decomp classify`) and of the segment edit
     /// distance, per set and strategy, beside baselines on the raw samples (Euclidean and DTW):
     /// leave-one-out, or references from the training part and queries from the rest with
-    /// `--train-fraction`. Needs labelled data.
+    /// `--train-fraction`. Needs labelled data. `--json` lists each classifier's mistakes
+    /// (true class, class given, count).
     #[arg(long)]
     pub classify: bool,
     /// With --classify: measures each accuracy again with uniform noise of +-F x the bounding

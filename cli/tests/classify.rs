@@ -152,6 +152,14 @@ fn eval_classify_reports_the_symbols_beside_the_raw_baselines() {
         // without noise; accuracies are whole letters of 40.
         assert!(a > 0.25 && n > 0.25, "{row}");
         assert!((a * 40.0 - (a * 40.0).round()).abs() < 1e-9, "{row}");
+        // The mistakes listed are the ones the accuracy counts.
+        let wrong: u64 = row["confusions"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|c| c[2].as_u64().unwrap())
+            .sum();
+        assert_eq!(wrong, 40 - (a * 40.0).round() as u64, "{row}");
     }
     // The drawn-curve DTW is the classifier `decomp classify` uses: its leave-one-out accuracy
     // is what training on 39 letters and predicting the 40th gives.

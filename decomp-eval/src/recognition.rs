@@ -81,6 +81,10 @@ pub struct RecognitionRow {
     pub noise: Option<f64>,
     /// Share classified right with the noise added.
     pub accuracy_noisy: Option<f64>,
+    /// The mistakes on the clean queries: (true class, class given, how many times), most
+    /// frequent first, then by name; a failed decomposition is given the class `(failed)`.
+    #[serde(default)]
+    pub confusions: Vec<(String, String, usize)>,
     /// Mean time of the nearest-reference search per query, milliseconds, after the
     /// decomposition and the descriptor (one thread per query).
     pub ms_per_query: f64,
@@ -159,6 +163,22 @@ fn share_right(predicted: &[Option<String>], truth: &[String]) -> f64 {
         .filter(|(p, t)| p.as_deref() == Some(t.as_str()))
         .count();
     right as f64 / truth.len().max(1) as f64
+}
+
+fn confusions(predicted: &[Option<String>], truth: &[String]) -> Vec<(String, String, usize)> {
+    let mut count: std::collections::BTreeMap<(&str, &str), usize> = Default::default();
+    for (p, t) in predicted.iter().zip(truth) {
+        let given = p.as_deref().unwrap_or("(failed)");
+        if given != t {
+            *count.entry((t.as_str(), given)).or_default() += 1;
+        }
+    }
+    let mut out: Vec<(String, String, usize)> = count
+        .into_iter()
+        .map(|((t, g), n)| (t.to_string(), g.to_string(), n))
+        .collect();
+    out.sort_by(|a, b| b.2.cmp(&a.2).then_with(|| (&a.0, &a.1).cmp(&(&b.0, &b.1))));
+    out
 }
 
 fn euclid(a: &Reading, b: &Reading) -> Option<f64> {
@@ -274,6 +294,7 @@ pub fn recognition<S: PrimitiveSource + Sync + ?Sized>(
         accuracy: 0.0,
         noise: noise.map(|n| n.amplitude),
         accuracy_noisy: None,
+        confusions: Vec::new(),
         ms_per_query: 0.0,
     };
     let mut rows = Vec::new();
@@ -301,6 +322,7 @@ pub fn recognition<S: PrimitiveSource + Sync + ?Sized>(
         );
         let mut r = row(method, None, None);
         r.accuracy = share_right(&p, &truth);
+        r.confusions = confusions(&p, &truth);
         r.ms_per_query = ms;
         if noise.is_some() {
             let (p, _) = predict(
@@ -395,6 +417,8 @@ pub fn recognition<S: PrimitiveSource + Sync + ?Sized>(
             let mut r = row(Method::SymbolsDtw, Some(set.name()), Some(strategy));
             let (p, ms) = by_model(&curves_q);
             r.accuracy = share_right(&p, &truth);
+            r.confusions = confusions(&p, &truth);
+            r.confusions = confusions(&p, &truth);
             r.ms_per_query = ms;
             r.failures = failures;
             if noise.is_some() {
@@ -410,6 +434,8 @@ pub fn recognition<S: PrimitiveSource + Sync + ?Sized>(
                 &edited,
             );
             r.accuracy = share_right(&p, &truth);
+            r.confusions = confusions(&p, &truth);
+            r.confusions = confusions(&p, &truth);
             r.ms_per_query = ms;
             r.failures = failures;
             if noise.is_some() {
