@@ -29,6 +29,32 @@ pub enum ClassifyCommand {
   decomp classify predict uci.model.json a.csv b.csv
   decomp classify predict uci.model.json letters/ --json predictions.json")]
     Predict(PredictArgs),
+    /// Labels labelled data (folders as `train` reads them) with a trained model and reports
+    /// the accuracy and the mistakes: a model judged on data it was not trained on.
+    #[command(after_help = "Examples:
+  decomp classify test uci.model.json ../shared/data/uci_chartraj --json report.json")]
+    Test(TestArgs),
+}
+
+/// `decomp classify test` arguments.
+#[derive(Debug, Clone, Args)]
+pub struct TestArgs {
+    /// The model `classify train` wrote.
+    pub model: PathBuf,
+    /// Labelled folders (each with an `_index.csv` of `file` and `label` or `char`, or of files
+    /// all named `LABEL_...`).
+    #[arg(required = true, value_name = "DATA")]
+    pub data: Vec<PathBuf>,
+    /// The model's set, when it is a set file (built-in sets are found by the model's name).
+    #[arg(long, value_name = "NAME|PATH")]
+    pub set: Option<String>,
+    /// Writes `{"accuracy", "right", "total", "confusions", "predictions"}` to this path (`-`
+    /// for stdout).
+    #[arg(long, value_name = "PATH")]
+    pub json: Option<PathBuf>,
+    /// Worker threads (default: one per core); the report is the same for any number.
+    #[arg(long, value_name = "N")]
+    pub jobs: Option<usize>,
 }
 
 /// `decomp classify train` arguments.
@@ -74,16 +100,18 @@ pub fn run(command: &ClassifyCommand) -> CliResult {
     match command {
         ClassifyCommand::Train(args) => train(args),
         ClassifyCommand::Predict(args) => predict(args),
+        ClassifyCommand::Test(args) => test(args),
     }
 }
 
-fn train(args: &TrainArgs) -> CliResult {
-    check_writable(&args.out)?;
-    crate::io::threads(args.jobs)?;
-    let set = args.solve.set()?;
-    let options = args.solve.options()?;
+/// A labelled demonstration: its name in its folder, its path, its label and the trajectory.
+type Labelled = (String, String, String, decomp_core::Trajectory);
+
+/// The labelled demonstrations of `folders`; a file that cannot be read or has no label is an
+/// error naming it.
+fn labelled(folders: &[PathBuf]) -> CliResult<Vec<Labelled>> {
     let mut items = Vec::new();
-    for folder in &args.data {
+    for folder in folders {
         let data = crate::eval::load(&folder.display().to_string())?;
         if let Some(u) = data.unreadable.first() {
             return Err(CliError::input(format!(
@@ -101,9 +129,22 @@ fn train(args: &TrainArgs) -> CliResult {
                     item.name
                 ))
             })?;
-            items.push((item.name, label, item.trajectory));
+            let path = display(&folder.join(&item.name));
+            items.push((item.name, path, label, item.trajectory));
         }
     }
+    Ok(items)
+}
+
+fn train(args: &TrainArgs) -> CliResult {
+    check_writable(&args.out)?;
+    crate::io::threads(args.jobs)?;
+    let set = args.solve.set()?;
+    let options = args.solve.options()?;
+    let items: Vec<(String, String, decomp_core::Trajectory)> = labelled(&args.data)?
+        .into_iter()
+        .map(|(name, _, label, t)| (name, label, t))
+        .collect();
     let model = Model::train(&set, &options, &items)
         .map_err(|e| CliError::input(format!("classify train: {e}")))?;
     let mut classes: Vec<&str> = model.references.iter().map(|r| r.label.as_str()).collect();
@@ -211,6 +252,82 @@ fn predict(args: &PredictArgs) -> CliResult {
             "{failed} of {} inputs could not be classified",
             inputs.len()
         )));
+    }
+    Ok(())
+}
+
+fn test(args: &TestArgs) -> CliResult {
+    if let Some(path) = &args.json {
+        check_writable(path)?;
+    }
+    crate::io::threads(args.jobs)?;
+    let text = read_text(&args.model)?;
+    let model = Model::from_json(&text).map_err(|e| CliError::in_file(&args.model, e))?;
+    let set = resolve(args.set.as_deref().unwrap_or(&model.set))?;
+    let d = decomposer(&set)?;
+    let items = labelled(&args.data)?;
+    if items.is_empty() {
+        return Err(CliError::input("no labelled demonstration to test on"));
+    }
+    let found: Vec<CliResult<decomp_eval::Prediction>> = items
+        .par_iter()
+        .map(|(_, file, _, t)| {
+            model
+                .predict_with(&d, t)
+                .map_err(|e| CliError::input(format!("{file}: {e}")))
+        })
+        .collect();
+    let mut given = Vec::with_capacity(items.len());
+    let mut rows = Vec::with_capacity(items.len());
+    for ((_, file, truth, _), p) in items.iter().zip(found) {
+        let p = p?;
+        given.push(Some(p.label.clone()));
+        rows.push(serde_json::json!({
+            "file": file,
+            "truth": truth,
+            "label": p.label,
+            "distance": p.distance,
+            "runner_up": p.runner_up.as_ref().map(|r| &r.0),
+            "runner_up_distance": p.runner_up.as_ref().map(|r| r.1),
+        }));
+    }
+    let truth: Vec<String> = items.iter().map(|i| i.2.clone()).collect();
+    let mistakes = decomp_eval::confusions(&given, &truth);
+    let wrong: usize = mistakes.iter().map(|m| m.2).sum();
+    let right = items.len() - wrong;
+    let accuracy = right as f64 / items.len() as f64;
+    let mut report = format!(
+        "{right} of {} right ({:.1} %), model {} ({} references, set {})\n",
+        items.len(),
+        100.0 * accuracy,
+        display(&args.model),
+        model.references.len(),
+        model.set
+    );
+    if !mistakes.is_empty() {
+        report += "mistakes (true -> given):";
+        for (t, g, n) in &mistakes {
+            report += &format!(" {t} -> {g} x{n};");
+        }
+        report.pop();
+        report.push('\n');
+    }
+    if args.json.as_deref() == Some(std::path::Path::new("-")) {
+        eprint!("{report}");
+    } else {
+        crate::io::out!("{report}");
+    }
+    if let Some(path) = &args.json {
+        let json = serde_json::json!({
+            "accuracy": accuracy,
+            "right": right,
+            "total": items.len(),
+            "confusions": mistakes,
+            "predictions": rows,
+        });
+        let text =
+            serde_json::to_string_pretty(&json).map_err(|e| CliError::runtime(e.to_string()))?;
+        write_atomic(path, (text + "\n").as_bytes())?;
     }
     Ok(())
 }

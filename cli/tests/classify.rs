@@ -311,3 +311,90 @@ fn models_and_predictions_are_the_same_for_any_number_of_jobs() {
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("--jobs"), "{}", stderr(&o));
 }
+
+#[test]
+fn classify_test_judges_a_model_on_data_it_was_not_trained_on() {
+    let dir = scratch("classify-test");
+    let (train, test) = (dir.join("train"), dir.join("test"));
+    for d in [&train, &test] {
+        std::fs::create_dir_all(d).unwrap();
+    }
+    // The first letter of each class to train on, the second to test on.
+    for entry in std::fs::read_dir(fixture("uci")).unwrap() {
+        let path = entry.unwrap().path();
+        let name = path.file_name().unwrap().to_str().unwrap().to_string();
+        if name.ends_with("_01.csv") {
+            std::fs::copy(&path, train.join(&name)).unwrap();
+        } else if name.ends_with("_02.csv") {
+            std::fs::copy(&path, test.join(&name)).unwrap();
+        }
+    }
+    let model = dir.join("m.json");
+    let o = decomp(&[
+        "classify",
+        "train",
+        train.to_str().unwrap(),
+        "--out",
+        model.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let report = dir.join("r.json");
+    let o = decomp(&[
+        "classify",
+        "test",
+        model.to_str().unwrap(),
+        test.to_str().unwrap(),
+        "--json",
+        report.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let r: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&report).unwrap()).unwrap();
+    let (right, total) = (r["right"].as_u64().unwrap(), r["total"].as_u64().unwrap());
+    assert_eq!(total, 20);
+    assert!(
+        stdout(&o).starts_with(&format!("{right} of 20 right")),
+        "{}",
+        stdout(&o)
+    );
+    let predictions = r["predictions"].as_array().unwrap();
+    let agree = predictions
+        .iter()
+        .filter(|p| p["label"] == p["truth"])
+        .count() as u64;
+    let wrong: u64 = r["confusions"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|c| c[2].as_u64().unwrap())
+        .sum();
+    assert_eq!((agree, wrong), (right, total - right));
+    // One reference per class: far better than chance (1 in 20).
+    assert!(right >= 8, "{right} of 20");
+    // The same as predicting each file.
+    let one = &predictions[0];
+    let o = decomp(&[
+        "classify",
+        "predict",
+        model.to_str().unwrap(),
+        one["file"].as_str().unwrap(),
+        "--json",
+        "-",
+    ]);
+    let p: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(p["predictions"][0]["label"], one["label"]);
+    assert_eq!(p["predictions"][0]["distance"], one["distance"]);
+    // Unlabelled data is refused.
+    let bare = dir.join("bare");
+    std::fs::create_dir_all(&bare).unwrap();
+    std::fs::copy(fixture("uci/a_01.csv"), bare.join("one.csv")).unwrap();
+    std::fs::copy(fixture("uci/a_02.csv"), bare.join("two.csv")).unwrap();
+    let o = decomp(&[
+        "classify",
+        "test",
+        model.to_str().unwrap(),
+        bare.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("has no label"), "{}", stderr(&o));
+}

@@ -165,7 +165,18 @@ fn share_right(predicted: &[Option<String>], truth: &[String]) -> f64 {
     right as f64 / truth.len().max(1) as f64
 }
 
-fn confusions(predicted: &[Option<String>], truth: &[String]) -> Vec<(String, String, usize)> {
+/// The mistakes of `predicted` against `truth`: (true class, class given, count) for every pair
+/// that differs, most frequent first, then by name; `None` (no prediction) counts as
+/// `(failed)`.
+///
+/// ```
+/// let truth = ["a", "a", "b", "b"].map(String::from);
+/// let given = [Some("a"), Some("b"), Some("a"), None].map(|g| g.map(String::from));
+/// let c = decomp_eval::confusions(&given, &truth);
+/// assert_eq!(c[0], ("a".into(), "b".into(), 1));
+/// assert_eq!(c.len(), 3);
+/// ```
+pub fn confusions(predicted: &[Option<String>], truth: &[String]) -> Vec<(String, String, usize)> {
     let mut count: std::collections::BTreeMap<(&str, &str), usize> = Default::default();
     for (p, t) in predicted.iter().zip(truth) {
         let given = p.as_deref().unwrap_or("(failed)");
