@@ -110,6 +110,22 @@ pub fn inputs() -> Result<Vec<Input>, BoxError> {
     ])
 }
 
+/// The repository's 40 UCI characters (`tests/fixtures/uci`, two of each of 20 letters), one
+/// input each, in file order.
+pub fn uci_letters() -> Result<Vec<(String, Trajectory)>, BoxError> {
+    let dir = root().join("tests/fixtures/uci");
+    let mut names: Vec<String> = std::fs::read_dir(&dir)?
+        .filter_map(|e| e.ok())
+        .map(|e| e.file_name().to_string_lossy().into_owned())
+        .filter(|n| n.ends_with(".csv") && !n.starts_with('_'))
+        .collect();
+    names.sort();
+    names
+        .into_iter()
+        .map(|n| Ok((n.clone(), letter(&n)?)))
+        .collect()
+}
+
 /// A set of the benchmarks: its label and the set.
 pub struct BenchSet {
     /// Label in the report.

@@ -127,5 +127,82 @@ fn main() -> Result<(), BoxError> {
         }
         println!();
     }
+    characters(&sets)?;
+    Ok(())
+}
+
+/// Mean segments and time per character over the repository's 40 UCI characters, for the two
+/// minimum-jerk sets with `refined` and the peers at half each character's brush, and each
+/// time over kurbo's optimize level on the same characters (issue 12's comparison).
+fn characters(sets: &[decomp_bench::BenchSet]) -> Result<(), BoxError> {
+    let letters = decomp_bench::uci_letters()?;
+    let n = letters.len() as f64;
+    println!(
+        "## UCI characters ({} of them, `tests/fixtures/uci`)\n",
+        letters.len()
+    );
+    println!(
+        "Per character: mean segments and mean of the fastest times; `x kurbo optimize` is the \
+         summed time over kurbo optimize's on the same characters.\n"
+    );
+    println!(
+        "| set or peer | strategy | segments per character | ms per character | x kurbo optimize |"
+    );
+    println!("|---|---|---|---|---|");
+    let mut rows: Vec<(String, String, f64, f64)> = Vec::new();
+    for s in sets.iter().filter(|s| s.label.starts_with("minjerk")) {
+        let d = Decomposer::new(&s.set)?;
+        for strategy in [Strategy::Paper, Strategy::Refined] {
+            let mut o = Options::default();
+            o.strategy = strategy;
+            let (mut segments, mut time) = (0.0, 0.0);
+            for (_, t) in &letters {
+                let (dt, r) = fastest(|| d.decompose_with(t, &o));
+                segments += r?.fitted_segments() as f64;
+                time += dt.as_secs_f64();
+            }
+            rows.push((s.label.clone(), strategy.to_string(), segments, time));
+        }
+    }
+    let (mut rdp_n, mut rdp_t) = (0.0, 0.0);
+    let mut kurbo = [(0.0, 0.0); 2];
+    for (_, t) in &letters {
+        let input = decomp_bench::Input {
+            name: "character",
+            strokes: vec![t.clone()],
+        };
+        let eps = brush(&input)? / 2.0;
+        let (dt, k) = fastest(|| rdp(&input.strokes, eps));
+        rdp_n += k as f64;
+        rdp_t += dt.as_secs_f64();
+        for (slot, optimize) in kurbo.iter_mut().zip([false, true]) {
+            let (dt, (c, l)) = fastest(|| kurbo_segments(&input.strokes, eps, optimize));
+            slot.0 += (c + l) as f64;
+            slot.1 += dt.as_secs_f64();
+        }
+    }
+    rows.push(("geo RDP".into(), "eps = brush / 2".into(), rdp_n, rdp_t));
+    rows.push((
+        "kurbo subdivide".into(),
+        "accuracy = brush / 2".into(),
+        kurbo[0].0,
+        kurbo[0].1,
+    ));
+    rows.push((
+        "kurbo optimize".into(),
+        "accuracy = brush / 2".into(),
+        kurbo[1].0,
+        kurbo[1].1,
+    ));
+    let reference = kurbo[1].1;
+    for (name, how, segments, time) in rows {
+        println!(
+            "| {name} | {how} | {:.2} | {} | {:.4} |",
+            segments / n,
+            ms(Duration::from_secs_f64(time / n)),
+            time / reference
+        );
+    }
+    println!();
     Ok(())
 }
