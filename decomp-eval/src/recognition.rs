@@ -308,6 +308,18 @@ pub fn recognition<S: PrimitiveSource + Sync + ?Sized>(
         confusions: Vec::new(),
         ms_per_query: 0.0,
     };
+    // A row with the accuracy of `clean` predictions (and their search time), of `noisy` ones.
+    let judged = |mut r: RecognitionRow,
+                  (clean, ms): (Vec<Option<String>>, f64),
+                  noisy: Option<Vec<Option<String>>>,
+                  failures: usize| {
+        r.accuracy = share_right(&clean, &truth);
+        r.confusions = confusions(&clean, &truth);
+        r.ms_per_query = ms;
+        r.failures = failures;
+        r.accuracy_noisy = noisy.map(|p| share_right(&p, &truth));
+        r
+    };
     let mut rows = Vec::new();
     // The baselines.
     let raw = |t: &[Trajectory]| -> Vec<Reading> {
@@ -324,28 +336,24 @@ pub fn recognition<S: PrimitiveSource + Sync + ?Sized>(
         (Method::RawEuclidean, euclid as Distance),
         (Method::RawDtw, warped as Distance),
     ] {
-        let (p, ms) = predict(
+        let clean = predict(
             &raw_queries,
             &raw_refs,
             &reference_labels,
             leave_one_out,
             &distance,
         );
-        let mut r = row(method, None, None);
-        r.accuracy = share_right(&p, &truth);
-        r.confusions = confusions(&p, &truth);
-        r.ms_per_query = ms;
-        if noise.is_some() {
-            let (p, _) = predict(
+        let noisy = noise.map(|_| {
+            predict(
                 &raw_noisy,
                 &raw_refs,
                 &reference_labels,
                 leave_one_out,
                 &distance,
-            );
-            r.accuracy_noisy = Some(share_right(&p, &truth));
-        }
-        rows.push(r);
+            )
+            .0
+        });
+        rows.push(judged(row(method, None, None), clean, noisy, 0));
     }
     // The symbolic classifiers.
     for set in sets {
@@ -425,41 +433,32 @@ pub fn recognition<S: PrimitiveSource + Sync + ?Sized>(
                 let ms = found.iter().map(|f| f.1).sum::<f64>() / found.len().max(1) as f64;
                 (found.into_iter().map(|f| f.0).collect(), ms)
             };
-            let mut r = row(Method::SymbolsDtw, Some(set.name()), Some(strategy));
-            let (p, ms) = by_model(&curves_q);
-            r.accuracy = share_right(&p, &truth);
-            r.confusions = confusions(&p, &truth);
-            r.confusions = confusions(&p, &truth);
-            r.ms_per_query = ms;
-            r.failures = failures;
-            if noise.is_some() {
-                r.accuracy_noisy = Some(share_right(&by_model(&curves_n).0, &truth));
-            }
-            rows.push(r);
-            let mut r = row(Method::SymbolsEdit, Some(set.name()), Some(strategy));
-            let (p, ms) = predict(
+            let symbols = |m: Method| row(m, Some(set.name()), Some(strategy));
+            let noisy = noise.map(|_| by_model(&curves_n).0);
+            rows.push(judged(
+                symbols(Method::SymbolsDtw),
+                by_model(&curves_q),
+                noisy,
+                failures,
+            ));
+            let clean = predict(
                 &sequences_q,
                 &sequences_r,
                 &reference_labels,
                 leave_one_out,
                 &edited,
             );
-            r.accuracy = share_right(&p, &truth);
-            r.confusions = confusions(&p, &truth);
-            r.confusions = confusions(&p, &truth);
-            r.ms_per_query = ms;
-            r.failures = failures;
-            if noise.is_some() {
-                let (p, _) = predict(
+            let noisy = noise.map(|_| {
+                predict(
                     &sequences_n,
                     &sequences_r,
                     &reference_labels,
                     leave_one_out,
                     &edited,
-                );
-                r.accuracy_noisy = Some(share_right(&p, &truth));
-            }
-            rows.push(r);
+                )
+                .0
+            });
+            rows.push(judged(symbols(Method::SymbolsEdit), clean, noisy, failures));
         }
     }
     Ok(Recognition { rows })
