@@ -36,18 +36,35 @@ pub enum ClassifyCommand {
     Test(TestArgs),
 }
 
+/// A trained model and the set it decomposes with.
+#[derive(Debug, Clone, Args)]
+pub struct ModelArgs {
+    /// The model `classify train` wrote.
+    pub model: PathBuf,
+    /// The model's set, when it is a set file (built-in sets are found by the model's name).
+    #[arg(long, value_name = "NAME|PATH")]
+    pub set: Option<String>,
+}
+
+impl ModelArgs {
+    /// The model, read and checked, and its set.
+    fn load(&self) -> CliResult<(Model, crate::sets::BoxedSet)> {
+        let text = read_text(&self.model)?;
+        let model = Model::from_json(&text).map_err(|e| CliError::in_file(&self.model, e))?;
+        let set = resolve(self.set.as_deref().unwrap_or(&model.set))?;
+        Ok((model, set))
+    }
+}
+
 /// `decomp classify test` arguments.
 #[derive(Debug, Clone, Args)]
 pub struct TestArgs {
-    /// The model `classify train` wrote.
-    pub model: PathBuf,
+    #[command(flatten)]
+    pub model: ModelArgs,
     /// Labelled folders (each with an `_index.csv` of `file` and `label` or `char`, or of files
     /// all named `LABEL_...`).
     #[arg(required = true, value_name = "DATA")]
     pub data: Vec<PathBuf>,
-    /// The model's set, when it is a set file (built-in sets are found by the model's name).
-    #[arg(long, value_name = "NAME|PATH")]
-    pub set: Option<String>,
     /// Writes `{"accuracy", "right", "total", "confusions", "predictions"}` to this path (`-`
     /// for stdout).
     #[arg(long, value_name = "PATH")]
@@ -77,14 +94,11 @@ pub struct TrainArgs {
 /// `decomp classify predict` arguments.
 #[derive(Debug, Clone, Args)]
 pub struct PredictArgs {
-    /// The model `classify train` wrote.
-    pub model: PathBuf,
+    #[command(flatten)]
+    pub model: ModelArgs,
     /// Inputs: files, folders (walked recursively) and glob patterns, as `batch` takes them.
     #[arg(required = true, value_name = "INPUTS")]
     pub inputs: Vec<String>,
-    /// The model's set, when it is a set file (built-in sets are found by the model's name).
-    #[arg(long, value_name = "NAME|PATH")]
-    pub set: Option<String>,
     /// Writes `{"predictions": [...]}` to this path (`-` for stdout).
     #[arg(long, value_name = "PATH")]
     pub json: Option<PathBuf>,
@@ -166,9 +180,7 @@ fn predict(args: &PredictArgs) -> CliResult {
         check_writable(path)?;
     }
     crate::io::threads(args.jobs)?;
-    let text = read_text(&args.model)?;
-    let model = Model::from_json(&text).map_err(|e| CliError::in_file(&args.model, e))?;
-    let set = resolve(args.set.as_deref().unwrap_or(&model.set))?;
+    let (model, set) = args.model.load()?;
     let d = decomposer(&set)?;
     let read = args.read.options()?;
     let inputs = crate::batch::expand(&args.inputs, None)?;
@@ -261,9 +273,7 @@ fn test(args: &TestArgs) -> CliResult {
         check_writable(path)?;
     }
     crate::io::threads(args.jobs)?;
-    let text = read_text(&args.model)?;
-    let model = Model::from_json(&text).map_err(|e| CliError::in_file(&args.model, e))?;
-    let set = resolve(args.set.as_deref().unwrap_or(&model.set))?;
+    let (model, set) = args.model.load()?;
     let d = decomposer(&set)?;
     let items = labelled(&args.data)?;
     if items.is_empty() {
@@ -300,7 +310,7 @@ fn test(args: &TestArgs) -> CliResult {
         "{right} of {} right ({:.1} %), model {} ({} references, set {})\n",
         items.len(),
         100.0 * accuracy,
-        display(&args.model),
+        display(&args.model.model),
         model.references.len(),
         model.set
     );
