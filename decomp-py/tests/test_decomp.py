@@ -344,3 +344,14 @@ def test_a_classifier_refuses_what_it_cannot_use():
         decomp.Classifier.from_json(model.to_json().replace('"version": 1', '"version": 7'))
     with pytest.raises(decomp.DecompError, match="jobs must be at least 1"):
         model.predict_many(letters, jobs=0)
+
+
+def test_the_classify_example_runs_and_beats_chance():
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("classify_letters", ROOT / "decomp-py/examples/classify_letters.py")
+    example = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(example)
+    right, total = example.main()
+    # One reference per letter, 20 letters: chance is 1 in 20.
+    assert total == 20 and right >= 8
