@@ -152,6 +152,12 @@ fn eval_classify_reports_the_symbols_beside_the_raw_baselines() {
         // without noise; accuracies are whole letters of 40.
         assert!(a > 0.25 && n > 0.25, "{row}");
         assert!((a * 40.0 - (a * 40.0).round()).abs() < 1e-9, "{row}");
+        // The accuracy lies inside its 95 % interval, which is not degenerate with 40 letters.
+        let (lo, hi) = (
+            row["accuracy_interval"][0].as_f64().unwrap(),
+            row["accuracy_interval"][1].as_f64().unwrap(),
+        );
+        assert!(lo < a && a < hi && hi - lo > 0.1, "{row}");
         // The mistakes listed are the ones the accuracy counts.
         let wrong: u64 = row["confusions"]
             .as_array()

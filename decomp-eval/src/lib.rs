@@ -21,7 +21,9 @@ pub use edit::{SEGMENT_POINTS, SegmentSequence, segment_edit_distance};
 pub use error::{Error, Result};
 pub use evaluate::{Report, Row, evaluate};
 pub use metrics::{exact_recovery, relative_rmse, rmse_between};
-pub use recognition::{Method, Noise, Recognition, RecognitionRow, confusions, recognition};
+pub use recognition::{
+    Method, Noise, Recognition, RecognitionRow, confusions, recognition, wilson,
+};
 pub use retention::{
     DESCRIPTOR_POINTS, descriptor, nearest_neighbour_accuracy, normalisation,
     resample_by_arc_length, retention,

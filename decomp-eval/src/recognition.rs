@@ -77,6 +77,9 @@ pub struct RecognitionRow {
     pub without_reference: usize,
     /// Share classified right.
     pub accuracy: f64,
+    /// The 95 % Wilson score interval of `accuracy` ([`wilson`]).
+    #[serde(default)]
+    pub accuracy_interval: (f64, f64),
     /// The noise added to the queries for `accuracy_noisy`.
     pub noise: Option<f64>,
     /// Share classified right with the noise added.
@@ -163,6 +166,27 @@ fn share_right(predicted: &[Option<String>], truth: &[String]) -> f64 {
         .filter(|(p, t)| p.as_deref() == Some(t.as_str()))
         .count();
     right as f64 / truth.len().max(1) as f64
+}
+
+/// The 95 % Wilson score interval of a share of `right` out of `n` (z = 1.96): the range of
+/// true accuracies that the observed one does not reject, which stays inside [0, 1] and is
+/// sensible near 100 % where the normal approximation is not; (0, 1) when n = 0.
+///
+/// ```
+/// let (lo, hi) = decomp_eval::wilson(194, 200);
+/// assert!(lo > 0.93 && lo < 0.94 && hi > 0.98 && hi < 0.99);
+/// assert_eq!(decomp_eval::wilson(0, 0), (0.0, 1.0));
+/// ```
+pub fn wilson(right: usize, n: usize) -> (f64, f64) {
+    if n == 0 {
+        return (0.0, 1.0);
+    }
+    let (z, n) = (1.959_963_984_540_054, n as f64);
+    let p = right as f64 / n;
+    let denominator = 1.0 + z * z / n;
+    let centre = (p + z * z / (2.0 * n)) / denominator;
+    let half = z * (p * (1.0 - p) / n + z * z / (4.0 * n * n)).sqrt() / denominator;
+    ((centre - half).max(0.0), (centre + half).min(1.0))
 }
 
 /// The mistakes of `predicted` against `truth`: (true class, class given, count) for every pair
@@ -303,6 +327,7 @@ pub fn recognition<S: PrimitiveSource + Sync + ?Sized>(
         failures: 0,
         without_reference,
         accuracy: 0.0,
+        accuracy_interval: (0.0, 1.0),
         noise: noise.map(|n| n.amplitude),
         accuracy_noisy: None,
         confusions: Vec::new(),
@@ -315,6 +340,8 @@ pub fn recognition<S: PrimitiveSource + Sync + ?Sized>(
                   failures: usize| {
         r.accuracy = share_right(&clean, &truth);
         r.confusions = confusions(&clean, &truth);
+        let wrong: usize = r.confusions.iter().map(|c| c.2).sum();
+        r.accuracy_interval = wilson(truth.len() - wrong, truth.len());
         r.ms_per_query = ms;
         r.failures = failures;
         r.accuracy_noisy = noisy.map(|p| share_right(&p, &truth));
@@ -469,7 +496,7 @@ impl Recognition {
     pub fn markdown(&self) -> String {
         let noisy = self.rows.iter().any(|r| r.accuracy_noisy.is_some());
         let mut s = String::from(
-            "| dataset | classifier | set | strategy | protocol | references / queries | accuracy |",
+            "| dataset | classifier | set | strategy | protocol | references / queries | accuracy (95 % interval) |",
         );
         if noisy {
             let amp = self.rows.iter().find_map(|r| r.noise).unwrap_or(0.0);
@@ -486,7 +513,7 @@ impl Recognition {
                 failed += &format!(" ({} of a class with no reference)", r.without_reference);
             }
             s += &format!(
-                "| {} | {} | {} | {} | {} | {} / {}{failed} | {:.1} % |",
+                "| {} | {} | {} | {} | {} | {} / {}{failed} | {:.1} % ({:.1}-{:.1}) |",
                 r.dataset,
                 r.method.describe(),
                 r.set.as_deref().unwrap_or("-"),
@@ -494,7 +521,9 @@ impl Recognition {
                 r.protocol,
                 r.references,
                 r.queries,
-                100.0 * r.accuracy
+                100.0 * r.accuracy,
+                100.0 * r.accuracy_interval.0,
+                100.0 * r.accuracy_interval.1
             );
             if noisy {
                 s += &match r.accuracy_noisy {
