@@ -356,8 +356,12 @@ pub fn recognition<S: PrimitiveSource + Sync + ?Sized>(
     };
     let traj =
         |d: &Dataset| -> Vec<Trajectory> { d.items.iter().map(|i| i.trajectory.clone()).collect() };
-    let (raw_refs, raw_queries, raw_noisy) =
-        (raw(&traj(references)), raw(&traj(queries)), raw(&noisy));
+    let (reference_trajectories, query_trajectories) = (traj(references), traj(queries));
+    let (raw_refs, raw_queries, raw_noisy) = (
+        raw(&reference_trajectories),
+        raw(&query_trajectories),
+        raw(&noisy),
+    );
     type Distance = fn(&Reading, &Reading) -> Option<f64>;
     for (method, distance) in [
         (Method::RawEuclidean, euclid as Distance),
@@ -400,18 +404,24 @@ pub fn recognition<S: PrimitiveSource + Sync + ?Sized>(
                     .collect()
             };
             let (curves_r, sequences_r): (Vec<_>, Vec<_>) =
-                read(&traj(references)).into_iter().unzip();
-            let (curves_q, sequences_q): (Vec<_>, Vec<_>) = if leave_one_out {
-                (curves_r.clone(), sequences_r.clone())
+                read(&reference_trajectories).into_iter().unzip();
+            // Leave-one-out classifies the references themselves.
+            let held_out: (Vec<_>, Vec<_>) = if leave_one_out {
+                (Vec::new(), Vec::new())
             } else {
-                read(&traj(queries)).into_iter().unzip()
+                read(&query_trajectories).into_iter().unzip()
+            };
+            let (curves_q, sequences_q): (&[Reading], &[Reading]) = if leave_one_out {
+                (&curves_r, &sequences_r)
+            } else {
+                (&held_out.0, &held_out.1)
             };
             let (curves_n, sequences_n): (Vec<_>, Vec<_>) = read(&noisy).into_iter().unzip();
             let failed = |v: &[Reading]| v.iter().filter(|r| matches!(r, Reading::Failed)).count();
             let failures = if leave_one_out {
                 failed(&curves_r)
             } else {
-                failed(&curves_r) + failed(&curves_q)
+                failed(&curves_r) + failed(curves_q)
             };
             // The drawn-curve DTW is judged through the model `decomp classify` uses, so that
             // its figures (and its pruned search's time) are the command's.
@@ -464,12 +474,12 @@ pub fn recognition<S: PrimitiveSource + Sync + ?Sized>(
             let noisy = noise.map(|_| by_model(&curves_n).0);
             rows.push(judged(
                 symbols(Method::SymbolsDtw),
-                by_model(&curves_q),
+                by_model(curves_q),
                 noisy,
                 failures,
             ));
             let clean = predict(
-                &sequences_q,
+                sequences_q,
                 &sequences_r,
                 &reference_labels,
                 leave_one_out,
