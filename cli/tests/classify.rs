@@ -116,8 +116,14 @@ fn unlabelled_data_and_foreign_models_are_refused() {
 }
 
 fn recognition(args: &[&str]) -> serde_json::Value {
-    let dir = scratch("eval-classify");
-    let json = dir.join(format!("r{}.json", args.join("_").replace(['/', '.'], "")));
+    // A folder per call: tests run in parallel, and `scratch` empties the folder it makes.
+    let tag: String = args
+        .join("_")
+        .chars()
+        .filter(|c| c.is_ascii_alphanumeric() || *c == '_')
+        .collect();
+    let dir = scratch(&format!("eval-classify-{tag}"));
+    let json = dir.join("r.json");
     let mut all = vec!["eval", "--classify"];
     all.extend_from_slice(args);
     all.extend(["--json", json.to_str().unwrap()]);
