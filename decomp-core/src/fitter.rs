@@ -64,6 +64,9 @@ struct Scratch {
 enum Answer {
     /// The fit, accepted or not.
     Fitted(Kept),
+    /// The primitive chosen, not yet evaluated exactly, and a floor on the fit's squared error
+    /// ([`Fitter::floor`]).
+    Chosen(Choice, f64),
     /// Known to fail the stop test without a fit (it leaves the area of focus).
     Fails,
 }
@@ -172,12 +175,42 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
 
     /// The best primitive on [a, b] (a < b), whether it passes the stop test or not; cached.
     pub(crate) fn fit(&mut self, a: usize, b: usize) -> SegmentFit {
-        if let Some(Answer::Fitted(k)) = self.cache.get(&(a, b)) {
-            return self.context.restore(a, b, k);
-        }
-        let f = self.context.fit(&mut self.scratch, a, b);
+        let f = match self.cache.get(&(a, b)) {
+            Some(Answer::Fitted(k)) => return self.context.restore(a, b, k),
+            Some(&Answer::Chosen(choice, _)) => {
+                self.context.fit_chosen(&mut self.scratch, a, b, choice)
+            }
+            _ => self.context.fit(&mut self.scratch, a, b),
+        };
         self.cache.insert((a, b), Answer::Fitted(Kept::of(&f)));
         f
+    }
+
+    /// A floor under the fit of [a, b] as a ranking key (failing, squared error): the fit
+    /// never fails fewer times (0 or 1) and never has a smaller `sse` than this. Exact when
+    /// the fit is known; otherwise only the choice of primitive is made (cached, so that the
+    /// fit does not repeat it) and its table score turned into a floor on the exact squared
+    /// error ([`PreparedSet::deviation`]) - skipping the exact evaluation, the area of focus
+    /// and the stop test, about half of a fit, where the floor already shows that a candidate
+    /// cannot win.
+    pub(crate) fn floor(&mut self, a: usize, b: usize) -> (u8, f64) {
+        match self.cache.get(&(a, b)) {
+            Some(Answer::Fitted(k)) => return (u8::from(k.needs_work), k.sse),
+            Some(&Answer::Chosen(_, floor)) => return (0, floor),
+            Some(Answer::Fails) => return (1, 0.0),
+            None => {}
+        }
+        match self.context.base_frame(a, b) {
+            Some(frame) => {
+                let (choice, floor) = self.context.choose_on(&mut self.scratch, a, b, &frame);
+                self.cache.insert((a, b), Answer::Chosen(choice, floor));
+                (0, floor)
+            }
+            None => {
+                let f = self.fit(a, b);
+                (u8::from(f.needs_work), f.sse)
+            }
+        }
     }
 
     /// The fit of [a, b] when it passes the stop test, `None` when it does not. Segments that
@@ -189,7 +222,7 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
                 return (!k.needs_work).then(|| self.context.restore(a, b, k));
             }
             Some(Answer::Fails) => return None,
-            None => {}
+            Some(Answer::Chosen(..)) | None => {}
         }
         if self.context.surely_fails(a, b) {
             self.cache.insert((a, b), Answer::Fails);
@@ -343,16 +376,76 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
         b: usize,
         frame: ChordFrame,
     ) -> SegmentFit {
+        let (choice, _) = self.choose_on(scratch, a, b, &frame);
+        let Scratch {
+            u,
+            time_u,
+            s,
+            c,
+            errors,
+            ..
+        } = scratch;
+        let u = if choice.pairing == Alignment::Time && self.alignment == Alignment::Best {
+            &*time_u
+        } else {
+            &*u
+        };
+        self.finish(a, b, frame, choice, u, s, c, errors)
+    }
+
+    /// The fit of [a, b] with the primitive already chosen (by [`FitContext::choose_on`]): the
+    /// same evaluation as [`FitContext::fit_chord`] makes after choosing.
+    fn fit_chosen(&self, scratch: &mut Scratch, a: usize, b: usize, choice: Choice) -> SegmentFit {
+        let Some(frame) = self.base_frame(a, b) else {
+            return self.fit_dwell(a, b);
+        };
+        let Scratch {
+            u, s, c, errors, ..
+        } = scratch;
+        self.align(choice.pairing, a, b, u);
+        self.finish(a, b, frame, choice, u, s, c, errors)
+    }
+
+    /// The exact evaluation of `choice` on [a, b] at the alignment parameters `u` of its
+    /// pairing; `s`, `c` and `errors` are scratch.
+    #[allow(clippy::too_many_arguments)]
+    fn finish(
+        &self,
+        a: usize,
+        b: usize,
+        frame: ChordFrame,
+        choice: Choice,
+        u: &[f64],
+        s: &mut Vec<f64>,
+        c: &mut Vec<Vec3>,
+        errors: &mut Vec<f64>,
+    ) -> SegmentFit {
+        // As `frame` rebuilds it for the cache.
+        let frame = frame.rolled(choice.roll).mirror(choice.mirrored);
+        self.place(&choice, u, s, c);
+        self.evaluate(a, b, choice, frame, c, errors)
+    }
+
+    /// The primitive of least table score on [a, b] (Eq. 1, [`FitContext::choose`]) with a
+    /// floor on the exact squared error its fit will have: scale^2 (sqrt(T) - sqrt(m) delta)^2
+    /// for table score T over m samples and table deviation delta, less 1e-9 of it for
+    /// rounding, and 0 when that is negative. Leaves the alignment parameters in the scratch
+    /// buffers (`u`, and `time_u` under alignment `Best`) for the fit.
+    fn choose_on(
+        &self,
+        scratch: &mut Scratch,
+        a: usize,
+        b: usize,
+        frame: &ChordFrame,
+    ) -> (Choice, f64) {
         let Scratch {
             u,
             time_u,
             at,
             time_at,
-            s,
             q,
-            c,
-            errors,
             hint,
+            ..
         } = scratch;
         q.clear();
         q.extend((a..=b).map(|k| frame.to_chord(self.traj.point(k))));
@@ -361,7 +454,7 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
             at.clear();
             at.extend(u.iter().map(|&u| TablePos::of(u)));
         };
-        let choice = if self.alignment == Alignment::Best {
+        let (choice, score) = if self.alignment == Alignment::Best {
             self.align(Alignment::Time, a, b, time_u);
             self.align(Alignment::ArcLength, a, b, u);
             positions(time_u, time_at);
@@ -372,16 +465,17 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
             positions(u, at);
             self.choose(q, at, None, chord, *hint)
         };
-        let u = if choice.pairing == Alignment::Time && self.alignment == Alignment::Best {
-            &*time_u
-        } else {
-            &*u
-        };
         *hint = choice.primitive;
-        // As `frame` rebuilds it for the cache.
-        let frame = frame.rolled(choice.roll).mirror(choice.mirrored);
-        self.place(&choice, u, s, c);
-        self.evaluate(a, b, choice, frame, c, errors)
+        // Rounding of the chord frame's maps, in chord lengths: a few ulps of the coordinates.
+        let rounding = 1e-14 * (1.0 + self.traj.point(a).norm() / chord);
+        let delta = self.prepared.deviation(self.source, choice.primitive) + rounding;
+        let root = score.max(0.0).sqrt() - (q.len() as f64).sqrt() * delta;
+        let floor = if root > 0.0 {
+            root * root * chord * chord * (1.0 - 1e-9)
+        } else {
+            0.0
+        };
+        (choice, floor)
     }
 
     /// The primitive (with mirror flag, roll and pairing) of least squared error on the
@@ -401,7 +495,7 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
         time_at: Option<&[TablePos]>,
         chord: f64,
         hint: usize,
-    ) -> Choice {
+    ) -> (Choice, f64) {
         let m = q.len();
         let all = self.source.len();
         let pairing = self.default_pairing();
@@ -420,6 +514,7 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
                         roll: e.2,
                         pairing,
                     },
+                    e.3,
                 )
             })
         };
@@ -431,8 +526,9 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
                 roll: 0.0,
                 pairing,
             },
+            0.0,
         );
-        let better = |e: f64, i: usize, best: &(f64, Choice)| {
+        let better = |e: f64, i: usize, best: &(f64, Choice, f64)| {
             e < best.0 || (e == best.0 && i < best.1.primitive)
         };
         let mut shortlist: Vec<usize> = Vec::new();
@@ -443,7 +539,7 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
             let mut least = f64::INFINITY;
             let mut scores: Vec<(f64, usize)> = Vec::with_capacity(all);
             for i in order() {
-                if let Some((e, _)) = scored(i, &qs, &ats, pairing, 1.5 * least) {
+                if let Some((e, _, _)) = scored(i, &qs, &ats, pairing, 1.5 * least) {
                     least = least.min(e);
                     scores.push((e, i));
                 }
@@ -459,10 +555,10 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
                 .count();
             shortlist.extend(scores[..keep].iter().map(|&(_, i)| i));
             for &(_, i) in &scores[..keep] {
-                if let Some((e, ch)) = scored(i, q, at, pairing, best.0)
+                if let Some((e, ch, floor)) = scored(i, q, at, pairing, best.0)
                     && better(e, i, &best)
                 {
-                    best = (e, ch);
+                    best = (e, ch, floor);
                 }
             }
         } else {
@@ -472,10 +568,10 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
             let mut cut = Vec::new();
             for i in order() {
                 match scored(i, q, at, pairing, best.0) {
-                    Some((e, ch)) => {
+                    Some((e, ch, floor)) => {
                         done.push((e, i));
                         if better(e, i, &best) {
-                            best = (e, ch);
+                            best = (e, ch, floor);
                         }
                     }
                     None => cut.push(i),
@@ -492,7 +588,7 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
                     } else {
                         done[SHORTLIST_MAX - 1].0
                     };
-                    if let Some((e, _)) = scored(i, q, at, pairing, bound) {
+                    if let Some((e, _, _)) = scored(i, q, at, pairing, bound) {
                         let at = done.partition_point(|&(f, j)| (f, j) < (e, i));
                         done.insert(at, (e, i));
                         done.truncate(SHORTLIST_MAX);
@@ -504,14 +600,14 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
         if let Some(tu) = time_at.filter(|_| !self.good(best.0, m, chord)) {
             // The best few under arc-length pairing, once more under time pairing.
             for i in shortlist {
-                if let Some((e, ch)) = scored(i, q, tu, Alignment::Time, best.0)
+                if let Some((e, ch, floor)) = scored(i, q, tu, Alignment::Time, best.0)
                     && e < best.0
                 {
-                    best = (e, ch);
+                    best = (e, ch, floor);
                 }
             }
         }
-        best.1
+        (best.1, best.2)
     }
 
     /// Whether a least squared error `sse` over `m` chord-frame samples (of a chord of length
@@ -540,7 +636,7 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
         at: &[TablePos],
         pairing: Alignment,
         bound: f64,
-    ) -> Option<(f64, bool, f64)> {
+    ) -> Option<(f64, bool, f64, f64)> {
         /// Samples between two checks of the bound.
         const CHUNK: usize = 4;
         let by_arc = pairing == Alignment::ArcLength;
@@ -567,9 +663,9 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
                 k = end;
             }
             Some(if mirror && mirrored < plain {
-                (mirrored, true, 0.0)
+                (mirrored, true, 0.0, mirrored)
             } else {
-                (plain, false, 0.0)
+                (plain, false, 0.0, plain)
             })
         } else {
             let (mut sx, mut syz, mut dot, mut cross) = (0.0, 0.0, 0.0, 0.0);
@@ -587,7 +683,8 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
                     return None;
                 }
             }
-            Some((sx + syz - 2.0 * dot.hypot(cross), false, cross.atan2(dot)))
+            let least = sx + syz - 2.0 * dot.hypot(cross);
+            Some((least, false, cross.atan2(dot), least - 1e-9 * (sx + syz)))
         }
     }
 
@@ -827,6 +924,62 @@ mod tests {
             "{} of {asked}",
             fitter.fits_done()
         );
+    }
+
+    #[test]
+    fn a_floor_is_never_above_its_fit_and_a_chosen_fit_is_the_fit() {
+        let prepared = PreparedSet::new(&Heights::new()).unwrap();
+        let rule = StopRule::Crossing;
+        let (mut tight, mut total) = (0, 0);
+        for traj in [wandering(), wandering_3d()] {
+            for alignment in [Alignment::Time, Alignment::ArcLength, Alignment::Best] {
+                let set = Heights::new();
+                let mut floors = Fitter::new(&set, &prepared, &traj, alignment, &rule, 0.3, 0.0);
+                let mut direct = Fitter::new(&set, &prepared, &traj, alignment, &rule, 0.3, 0.0);
+                for a in (0..110).step_by(3) {
+                    for b in (a + 2..120).step_by(4) {
+                        let (fails, sse) = floors.floor(a, b);
+                        // The fit resumed from the cached choice, bit for bit the direct one.
+                        let fit = floors.fit(a, b);
+                        assert_eq!(fit, direct.fit(a, b), "[{a}, {b}] {alignment:?}");
+                        assert!(fails <= u8::from(fit.needs_work));
+                        assert!(sse <= fit.sse, "[{a}, {b}]: floor {sse} above {}", fit.sse);
+                        // Once fitted, the floor is the fit's own key.
+                        assert_eq!(floors.floor(a, b), (u8::from(fit.needs_work), fit.sse));
+                        total += 1;
+                        if sse >= 0.95 * fit.sse {
+                            tight += 1;
+                        }
+                    }
+                }
+            }
+        }
+        // Floors far below their fits would prune nothing.
+        assert!(
+            tight > total * 3 / 4,
+            "{tight} of {total} floors within 5 %"
+        );
+    }
+
+    #[test]
+    fn the_tables_lie_within_their_deviation() {
+        let set = Heights::new();
+        let prepared = PreparedSet::new(&set).unwrap();
+        for i in 0..set.len() {
+            let delta = prepared.deviation(&set, i);
+            assert!(delta > 0.0 && delta < 1e-3, "{i}: {delta}");
+            let u: Vec<f64> = (0..=5000).map(|k| k as f64 / 5000.0).collect();
+            let mut s = Vec::new();
+            prepared.params_at_arc(i, &u, &mut s);
+            for (by_arc, s) in [(false, &u), (true, &s)] {
+                let mut exact = vec![Vec3::zeros(); u.len()];
+                set.eval_into(i, s, &mut exact);
+                for (&u, e) in u.iter().zip(&exact) {
+                    let off = (prepared.tabulated(i, TablePos::of(u), by_arc) - e).norm();
+                    assert!(off <= delta, "{i} at {u} ({by_arc}): {off} > {delta}");
+                }
+            }
+        }
     }
 
     /// The wandering curve lifted into 3D (a helix-like climb), 120 samples.

@@ -38,6 +38,9 @@ pub struct PreparedSet {
     mirror: bool,
     /// Per primitive: the largest distance of a dense point from the coarse polyline.
     sagitta: Vec<f64>,
+    /// Per primitive: how far its tables may lie from the curve a fit evaluates
+    /// ([`PreparedSet::deviation`]), measured when first asked for.
+    deviation: Vec<OnceLock<f64>>,
 }
 
 impl PreparedSet {
@@ -101,6 +104,7 @@ impl PreparedSet {
             ramp_arc: ramps(&by_arc),
             dense,
             inverse: arc.iter().map(|_| OnceLock::new()).collect(),
+            deviation: arc.iter().map(|_| OnceLock::new()).collect(),
             arc,
             sagitta,
         })
@@ -155,6 +159,50 @@ impl PreparedSet {
     pub(crate) fn params_at_arc(&self, i: usize, u: &[f64], out: &mut Vec<f64>) {
         let table = self.inverse(i);
         out.extend(u.iter().map(|&u| lerp(table, u)));
+    }
+
+    /// How far, in chord lengths, primitive `i`'s tables (either pairing) may lie from the
+    /// curve a fit evaluates exactly at the same alignment parameter u: delta_i >=
+    /// |table(u) - x_i(s(u))| for every u, and >= the tables' distance from the chord's ends at
+    /// u = 0 and 1. Measured on first use at the middle of every interval of the tables (where
+    /// linear interpolation of a smooth curve is farthest off: the error of a chord is about
+    /// t (1 - t) h^2 |x''| / 2 at fraction t of an interval of length h) and doubled.
+    ///
+    /// It turns a table score into a floor on the exact one: with T the table score of m
+    /// chord-frame samples and E the exact squared error (ends pinned), the triangle inequality
+    /// in R^(dim m) gives sqrt(E) >= sqrt(T) - sqrt(m) delta_i.
+    pub(crate) fn deviation<S: PrimitiveSource + ?Sized>(&self, source: &S, i: usize) -> f64 {
+        *self.deviation[i].get_or_init(|| self.measure_deviation(source, i))
+    }
+
+    fn measure_deviation<S: PrimitiveSource + ?Sized>(&self, source: &S, i: usize) -> f64 {
+        let intervals = (DENSE - 1) as f64;
+        let u: Vec<f64> = (0..DENSE - 1)
+            .map(|j| (j as f64 + 0.5) / intervals)
+            .collect();
+        let mut exact = vec![Vec3::zeros(); u.len()];
+        let mut worst = 0.0f64;
+        let mut s = Vec::with_capacity(u.len());
+        for by_arc in [false, true] {
+            s.clear();
+            if by_arc {
+                self.params_at_arc(i, &u, &mut s);
+            } else {
+                s.extend_from_slice(&u);
+            }
+            source.eval_into(i, &s, &mut exact);
+            for (&u, e) in u.iter().zip(&exact) {
+                worst = worst.max((self.tabulated(i, TablePos::of(u), by_arc) - e).norm());
+            }
+            let start = self.tabulated(i, TablePos::of(0.0), by_arc);
+            let end = self.tabulated(i, TablePos::of(1.0), by_arc) - Vec3::x();
+            worst = worst.max(start.norm()).max(end.norm());
+        }
+        if worst.is_finite() {
+            2.0 * worst + 1e-12
+        } else {
+            f64::INFINITY
+        }
     }
 
     /// Primitive `i`'s inverse arc-length table, computed on first use.

@@ -35,6 +35,16 @@ fn split_key<S: PrimitiveSource + ?Sized>(
     hi: usize,
     best: Key,
 ) -> Key {
+    // Floors first: a position whose floors already rank no better than the best is left
+    // without the exact evaluation of either segment.
+    let left = fitter.floor(lo, q);
+    if !less(left, best) {
+        return BEATEN;
+    }
+    let right = fitter.floor(q, hi);
+    if !less((left.0 + right.0, left.1 + right.1), best) {
+        return BEATEN;
+    }
     let left = fitter.fit(lo, q);
     if !less((u8::from(left.needs_work), left.sse), best) {
         return BEATEN;
@@ -169,18 +179,32 @@ pub(crate) fn shift_pairs<S: PrimitiveSource + ?Sized>(
                     }
                     // Keys only add up segment by segment, so a pair whose first segments
                     // already rank no better than the best is left there.
+                    // The floors first, as in `split_key`.
                     tried += 1;
+                    let fa = fitter.floor(lo, q1);
+                    if !less(fa, best.0) {
+                        continue;
+                    }
+                    tried += 1;
+                    let fb = fitter.floor(q1, q2);
+                    let fab = (fa.0 + fb.0, fa.1 + fb.1);
+                    if !less(fab, best.0) {
+                        continue;
+                    }
+                    tried += 1;
+                    let fc = fitter.floor(q2, hi);
+                    if !less((fab.0 + fc.0, fab.1 + fc.1), best.0) {
+                        continue;
+                    }
                     let a = fitter.fit(lo, q1);
                     if !less((u8::from(a.needs_work), a.sse), best.0) {
                         continue;
                     }
-                    tried += 1;
                     let b = fitter.fit(q1, q2);
                     let ab = pair_key(&a, &b);
                     if !less(ab, best.0) {
                         continue;
                     }
-                    tried += 1;
                     let c = fitter.fit(q2, hi);
                     let key = (ab.0 + u8::from(c.needs_work), ab.1 + c.sse);
                     if less(key, best.0) {
