@@ -8,13 +8,12 @@ use std::hash::{BuildHasherDefault, Hasher};
 use crate::alignment::normalised;
 use crate::fit::{Choice, SegmentFit};
 use crate::prepared::{Lateral, TablePos};
+use crate::screen::{SCREEN, resample};
 use crate::{
     Acceptance, Alignment, ChordFrame, Outside, PreparedSet, PrimitiveSource, SegmentEvidence,
     Trajectory, Vec3,
 };
 
-/// Samples scored per primitive when screening a long segment.
-const SCREEN: usize = 16;
 /// Fewest primitives kept after screening.
 const SHORTLIST_MIN: usize = 1;
 /// Most primitives kept after screening.
@@ -51,12 +50,25 @@ struct Scratch {
     s: Vec<f64>,
     /// The segment's samples in its chord frame.
     q: Vec<Vec3>,
-    /// The primitive of the previous fit: scored first by the next one.
-    hint: usize,
     /// The primitive's points.
     c: Vec<Vec3>,
     /// Each sample's aligned Euclidean error.
     errors: Vec<f64>,
+    /// What ranking the primitives keeps from fit to fit.
+    ranking: Ranking,
+}
+
+/// What ranking the primitives keeps from fit to fit: the previous winner, and the buffers of a
+/// long segment's screening ([`ScreenTable`](crate::screen::ScreenTable)).
+#[derive(Default)]
+struct Ranking {
+    /// The primitive of the previous fit: scored first by the next one.
+    hint: usize,
+    /// The segment's chord-frame samples at the grid parameters.
+    grid: [Vec3; SCREEN + 1],
+    dots: Vec<f64>,
+    /// (screening score, primitive) for every primitive.
+    scores: Vec<(f64, usize)>,
 }
 
 /// A cached answer for a segment.
@@ -444,7 +456,7 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
             at,
             time_at,
             q,
-            hint,
+            ranking,
             ..
         } = scratch;
         q.clear();
@@ -459,13 +471,13 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
             self.align(Alignment::ArcLength, a, b, u);
             positions(time_u, time_at);
             positions(u, at);
-            self.choose(q, at, Some(time_at), chord, *hint)
+            self.choose(q, u, at, Some(time_at), chord, ranking)
         } else {
             self.align(self.default_pairing(), a, b, u);
             positions(u, at);
-            self.choose(q, at, None, chord, *hint)
+            self.choose(q, u, at, None, chord, ranking)
         };
-        *hint = choice.primitive;
+        ranking.hint = choice.primitive;
         // Rounding of the chord frame's maps, in chord lengths: a few ulps of the coordinates.
         let rounding = 1e-14 * (1.0 + self.traj.point(a).norm() / chord);
         let delta = self.prepared.deviation(self.source, choice.primitive) + rounding;
@@ -479,11 +491,13 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
     }
 
     /// The primitive (with mirror flag, roll and pairing) of least squared error on the
-    /// chord-frame samples `q` at the table positions `at` of the arc-length or configured
-    /// parameters (Eq. 1).
+    /// chord-frame samples `q` at the arc-length or configured parameters `u` (table positions
+    /// `at`) (Eq. 1), and its table score.
     ///
-    /// Long segments are screened first: every primitive is scored on `SCREEN + 1` evenly spread
-    /// samples, and only a shortlist (those within 1.5 times the best screening score, at least
+    /// Segments of more than 2 `SCREEN` samples are screened first: every primitive is compared
+    /// with the segment at the `SCREEN + 1` grid parameters u = j / `SCREEN` (the samples
+    /// interpolated there; one dot product per primitive, [`ScreenTable`](crate::screen::ScreenTable)),
+    /// and only a shortlist (those within 1.5 times the best screening score, at least
     /// `SHORTLIST_MIN` and at most `SHORTLIST_MAX`) is scored on all samples.
     ///
     /// With `time_at` (alignment `Best`), each shortlisted primitive is also scored under time
@@ -491,10 +505,11 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
     fn choose(
         &self,
         q: &[Vec3],
+        u: &[f64],
         at: &[TablePos],
         time_at: Option<&[TablePos]>,
         chord: f64,
-        hint: usize,
+        ranking: &mut Ranking,
     ) -> (Choice, f64) {
         let m = q.len();
         let all = self.source.len();
@@ -502,7 +517,7 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
         // The hint (the previous fit's primitive, often the best again) first, so that the
         // bounds below cut the others' scores short; ties go to the lower index whatever the
         // order, so the order changes no result.
-        let hint = hint.min(all - 1);
+        let hint = ranking.hint.min(all - 1);
         let order = || std::iter::once(hint).chain((0..all).filter(move |&i| i != hint));
         let scored = |i: usize, q: &[Vec3], at: &[TablePos], pairing: Alignment, bound: f64| {
             self.score(i, q, at, pairing, bound).map(|e| {
@@ -533,28 +548,38 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
         };
         let mut shortlist: Vec<usize> = Vec::new();
         if m > 2 * SCREEN && all > SHORTLIST_MAX {
-            let idx = (0..=SCREEN).map(|j| j * (m - 1) / SCREEN);
-            let (qs, ats): (Vec<Vec3>, Vec<TablePos>) = idx.map(|k| (q[k], at[k])).unzip();
-            // Screening scores above 1.5 times the best so far can never make the shortlist.
-            let mut least = f64::INFINITY;
-            let mut scores: Vec<(f64, usize)> = Vec::with_capacity(all);
-            for i in order() {
-                if let Some((e, _, _)) = scored(i, &qs, &ats, pairing, 1.5 * least) {
-                    least = least.min(e);
-                    scores.push((e, i));
+            let Ranking {
+                grid, dots, scores, ..
+            } = ranking;
+            resample(q, u, grid);
+            let table = self.prepared.screen(pairing == Alignment::ArcLength);
+            table.scores(
+                grid,
+                self.source.allows_mirror(),
+                self.traj.dim() == 3,
+                dots,
+                scores,
+            );
+            // The `SHORTLIST_MAX` least scores, by (score, index), by insertion.
+            let mut top = [(f64::INFINITY, usize::MAX); SHORTLIST_MAX];
+            for &(e, i) in scores.iter() {
+                let e = e.max(0.0);
+                if (e, i) < top[SHORTLIST_MAX - 1] {
+                    let at = top.partition_point(|&t| t < (e, i));
+                    top.copy_within(at..SHORTLIST_MAX - 1, at + 1);
+                    top[at] = (e, i);
                 }
             }
-            scores.sort_unstable_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
-            let bound = 1.5 * scores[0].0;
-            let keep = scores
+            let bound = 1.5 * top[0].0;
+            let keep = top
                 .iter()
                 .enumerate()
                 .take_while(|(rank, (e, _))| {
                     *rank < SHORTLIST_MIN || (*e <= bound && *rank < SHORTLIST_MAX)
                 })
                 .count();
-            shortlist.extend(scores[..keep].iter().map(|&(_, i)| i));
-            for &(_, i) in &scores[..keep] {
+            shortlist.extend(top[..keep].iter().map(|&(_, i)| i));
+            for &(_, i) in &top[..keep] {
                 if let Some((e, ch, floor)) = scored(i, q, at, pairing, best.0)
                     && better(e, i, &best)
                 {
@@ -1077,7 +1102,7 @@ mod tests {
                     for b in (a + 2..120).step_by(11) {
                         let fits: Vec<SegmentFit> = (0..set.len())
                             .map(|hint| {
-                                scratch.hint = hint;
+                                scratch.ranking.hint = hint;
                                 fitter.context.fit(&mut scratch, a, b)
                             })
                             .collect();

@@ -68,6 +68,7 @@ mod record;
 mod refine;
 mod refined;
 mod rest;
+mod screen;
 mod search;
 mod spline;
 mod strategy;

@@ -2,6 +2,7 @@
 
 use std::sync::OnceLock;
 
+use crate::screen::{SCREEN, ScreenTable};
 use crate::{FocusArea, PrimitiveSource, Result, Vec3};
 
 /// Number of uniform parameters at which each primitive is tabulated.
@@ -38,6 +39,9 @@ pub struct PreparedSet {
     mirror: bool,
     /// Per primitive: the largest distance of a dense point from the coarse polyline.
     sagitta: Vec<f64>,
+    /// Screening tables at uniform time and at uniform arc length ([`ScreenTable`]).
+    screen_time: ScreenTable,
+    screen_arc: ScreenTable,
     /// Per primitive: how far its tables may lie from the curve a fit evaluates
     /// ([`PreparedSet::deviation`]), measured when first asked for.
     deviation: Vec<OnceLock<f64>>,
@@ -96,7 +100,14 @@ impl PreparedSet {
                 .flat_map(|t| t.windows(2).map(|w| [w[0], w[1] - w[0]]))
                 .collect()
         };
+        // The screening grid u = j / SCREEN falls on every ((DENSE - 1) / SCREEN)-th entry.
+        const { assert!((DENSE - 1).is_multiple_of(SCREEN)) };
+        let every = (DENSE - 1) / SCREEN;
+        let screen_time = ScreenTable::new(dense.len(), |i, j| dense[i][j * every]);
+        let screen_arc = ScreenTable::new(by_arc.len(), |i, j| by_arc[i][j * every]);
         Ok(PreparedSet {
+            screen_time,
+            screen_arc,
             planar: OnceLock::new(),
             radial: OnceLock::new(),
             mirror: source.allows_mirror(),
@@ -132,6 +143,15 @@ impl PreparedSet {
         };
         let [point, step] = ramps[i * (DENSE - 1) + at.j];
         point + step * at.f
+    }
+
+    /// The screening table of uniform time, or with `by_arc` of uniform arc length.
+    pub(crate) fn screen(&self, by_arc: bool) -> &ScreenTable {
+        if by_arc {
+            &self.screen_arc
+        } else {
+            &self.screen_time
+        }
     }
 
     /// Primitive `i`'s table (uniform time, or with `by_arc` uniform arc length) as
