@@ -179,20 +179,23 @@ pub(crate) fn shift_pairs<S: PrimitiveSource + ?Sized>(
                     }
                     // Keys only add up segment by segment, so a pair whose first segments
                     // already rank no better than the best is left there.
-                    // The floors first, as in `split_key`.
+                    // The floors first, as in `split_key`, the outer segments' (five of each
+                    // per pair) before the middle one's (one of 25): a sum of non-negative
+                    // terms never falls below any part of it, so fa + fc ranks no better than
+                    // (a + b) + c.
                     tried += 1;
                     let fa = fitter.floor(lo, q1);
                     if !less(fa, best.0) {
                         continue;
                     }
                     tried += 1;
-                    let fb = fitter.floor(q1, q2);
-                    let fab = (fa.0 + fb.0, fa.1 + fb.1);
-                    if !less(fab, best.0) {
+                    let fc = fitter.floor(q2, hi);
+                    if !less((fa.0 + fc.0, fa.1 + fc.1), best.0) {
                         continue;
                     }
                     tried += 1;
-                    let fc = fitter.floor(q2, hi);
+                    let fb = fitter.floor(q1, q2);
+                    let fab = (fa.0 + fb.0, fa.1 + fb.1);
                     if !less((fab.0 + fc.0, fab.1 + fc.1), best.0) {
                         continue;
                     }
