@@ -69,6 +69,9 @@ struct Ranking {
     dots: Vec<f64>,
     /// (screening score, primitive) for every primitive.
     scores: Vec<(f64, usize)>,
+    /// Every primitive's planar score, plain and mirrored, on a short segment.
+    plain: Vec<f64>,
+    mirrored: Vec<f64>,
 }
 
 /// A cached answer for a segment.
@@ -585,6 +588,39 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
                 {
                     best = (e, ch, floor);
                 }
+            }
+        } else if self.traj.dim() == 2 {
+            // Every primitive at once, both mirror flags: the same sums as `score` gives.
+            let Ranking {
+                plain, mirrored, ..
+            } = ranking;
+            let table = self.prepared.sweep(pairing == Alignment::ArcLength);
+            table.scores(q, at, plain, mirrored);
+            let mirror = self.source.allows_mirror();
+            let mut top = [(f64::INFINITY, usize::MAX); SHORTLIST_MAX];
+            for (i, (&p, &r)) in plain.iter().zip(mirrored.iter()).enumerate() {
+                let (e, flip) = if mirror && r < p {
+                    (r, true)
+                } else {
+                    (p, false)
+                };
+                if better(e, i, &best) {
+                    let choice = Choice {
+                        primitive: i,
+                        mirrored: flip,
+                        roll: 0.0,
+                        pairing,
+                    };
+                    best = (e, choice, e);
+                }
+                if (e, i) < top[SHORTLIST_MAX - 1] {
+                    let at = top.partition_point(|&t| t < (e, i));
+                    top.copy_within(at..SHORTLIST_MAX - 1, at + 1);
+                    top[at] = (e, i);
+                }
+            }
+            if time_at.is_some() && !self.good(best.0, m, chord) {
+                shortlist.extend(top.iter().filter(|t| t.1 < all).map(|&(_, i)| i));
             }
         } else {
             // Scores above the best so far are cut short; the best `SHORTLIST_MAX` are only

@@ -72,6 +72,7 @@ mod screen;
 mod search;
 mod spline;
 mod strategy;
+mod sweep;
 mod trajectory;
 mod verdict;
 

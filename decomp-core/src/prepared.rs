@@ -3,6 +3,7 @@
 use std::sync::OnceLock;
 
 use crate::screen::{SCREEN, ScreenTable};
+use crate::sweep::PlanarSweep;
 use crate::{FocusArea, PrimitiveSource, Result, Vec3};
 
 /// Number of uniform parameters at which each primitive is tabulated.
@@ -39,6 +40,9 @@ pub struct PreparedSet {
     mirror: bool,
     /// Per primitive: the largest distance of a dense point from the coarse polyline.
     sagitta: Vec<f64>,
+    /// The tables entry by entry, for scoring every primitive at once ([`PlanarSweep`]).
+    sweep_time: PlanarSweep,
+    sweep_arc: PlanarSweep,
     /// Screening tables at uniform time and at uniform arc length ([`ScreenTable`]).
     screen_time: ScreenTable,
     screen_arc: ScreenTable,
@@ -105,14 +109,19 @@ impl PreparedSet {
         let every = (DENSE - 1) / SCREEN;
         let screen_time = ScreenTable::new(dense.len(), |i, j| dense[i][j * every]);
         let screen_arc = ScreenTable::new(by_arc.len(), |i, j| by_arc[i][j * every]);
+        let (ramp_time, ramp_arc) = (ramps(&dense), ramps(&by_arc));
+        let sweep_time = PlanarSweep::new(dense.len(), &ramp_time);
+        let sweep_arc = PlanarSweep::new(dense.len(), &ramp_arc);
         Ok(PreparedSet {
+            sweep_time,
+            sweep_arc,
             screen_time,
             screen_arc,
             planar: OnceLock::new(),
             radial: OnceLock::new(),
             mirror: source.allows_mirror(),
-            ramp_time: ramps(&dense),
-            ramp_arc: ramps(&by_arc),
+            ramp_time,
+            ramp_arc,
             dense,
             inverse: arc.iter().map(|_| OnceLock::new()).collect(),
             deviation: arc.iter().map(|_| OnceLock::new()).collect(),
@@ -143,6 +152,15 @@ impl PreparedSet {
         };
         let [point, step] = ramps[i * (DENSE - 1) + at.j];
         point + step * at.f
+    }
+
+    /// The sweep table of uniform time, or with `by_arc` of uniform arc length.
+    pub(crate) fn sweep(&self, by_arc: bool) -> &PlanarSweep {
+        if by_arc {
+            &self.sweep_arc
+        } else {
+            &self.sweep_time
+        }
     }
 
     /// The screening table of uniform time, or with `by_arc` of uniform arc length.
@@ -398,6 +416,12 @@ impl TablePos {
     pub(crate) fn planar(self, ramps: &[[Vec3; 2]; DENSE - 1]) -> (f64, f64) {
         let [point, step] = ramps[self.j.min(DENSE - 2)];
         (point.x + step.x * self.f, point.y + step.y * self.f)
+    }
+
+    /// The entry (at most `DENSE - 2`, as [`TablePos::planar`] reads it) and the fraction.
+    #[inline]
+    pub(crate) fn entry(self) -> (usize, f64) {
+        (self.j.min(DENSE - 2), self.f)
     }
 }
 
