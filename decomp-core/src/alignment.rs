@@ -29,17 +29,20 @@ named_enum!(Alignment, "alignment", {
     Best => "best", "Per segment, time or arc length, whichever fits the best primitive better";
 });
 
-/// Writes u_k = (v_k - v_a) / (v_b - v_a) for k = a..=b into `out`, where `v` is the time or
-/// cumulative arc length of each sample; falls back to uniform u when v_b == v_a.
-pub(crate) fn normalised(v: impl Fn(usize) -> f64, a: usize, b: usize, out: &mut Vec<f64>) {
+/// Writes u_k = (v_k - v_a) / (v_b - v_a) into `out` for the values `v` = v_a ..= v_b of a
+/// segment's samples (their time or cumulative arc length); falls back to uniform u when
+/// v_b == v_a.
+pub(crate) fn normalised(v: &[f64], out: &mut Vec<f64>) {
     out.clear();
-    let (va, vb) = (v(a), v(b));
+    let (Some(&va), Some(&vb)) = (v.first(), v.last()) else {
+        return;
+    };
     let span = vb - va;
     if span > 0.0 {
-        out.extend((a..=b).map(|k| ((v(k) - va) / span).clamp(0.0, 1.0)));
+        out.extend(v.iter().map(|&x| ((x - va) / span).clamp(0.0, 1.0)));
     } else {
-        let m = (b - a) as f64;
-        out.extend((a..=b).map(|k| (k - a) as f64 / m));
+        let m = (v.len() - 1) as f64;
+        out.extend((0..v.len()).map(|k| k as f64 / m));
     }
     // Exact ends, whatever the rounding.
     out[0] = 0.0;

@@ -32,6 +32,8 @@ pub(crate) struct FitContext<'a, S: ?Sized> {
     noise: f64,
     /// Cumulative arc length at each sample.
     arc: Vec<f64>,
+    /// Time of each sample ([`Trajectory::time`]).
+    times: Vec<f64>,
     /// Chords shorter than this (1e-9 of the extent) are dwells.
     tiny: f64,
 }
@@ -141,6 +143,7 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
                 brush,
                 noise,
                 arc: traj.cumulative_arc_length(),
+                times: (0..traj.len()).map(|k| traj.time(k)).collect(),
                 tiny: 1e-9 * extent,
             },
             scratch: Scratch::default(),
@@ -296,10 +299,8 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
     /// Normalised alignment parameters u_k of [a, b] under `pairing`, into `u`.
     fn align(&self, pairing: Alignment, a: usize, b: usize, u: &mut Vec<f64>) {
         match pairing {
-            Alignment::ArcLength if self.arc[b] > self.arc[a] => {
-                normalised(|k| self.arc[k], a, b, u)
-            }
-            _ => normalised(|k| self.traj.time(k), a, b, u),
+            Alignment::ArcLength if self.arc[b] > self.arc[a] => normalised(&self.arc[a..=b], u),
+            _ => normalised(&self.times[a..=b], u),
         }
     }
 

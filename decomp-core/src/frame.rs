@@ -119,7 +119,14 @@ impl ChordFrame {
 
     /// Maps an input-space point to the chord frame (the inverse of [`ChordFrame::to_world`]).
     pub fn to_chord(&self, p: Vec3) -> Vec3 {
-        let c = self.rotation.transpose() * (p - self.origin) / self.scale;
+        // R^T d, written out: the products summed in the order a matrix product sums them.
+        let d = p - self.origin;
+        let r = &self.rotation;
+        let c = Vec3::new(
+            r[(0, 0)] * d.x + r[(1, 0)] * d.y + r[(2, 0)] * d.z,
+            r[(0, 1)] * d.x + r[(1, 1)] * d.y + r[(2, 1)] * d.z,
+            r[(0, 2)] * d.x + r[(1, 2)] * d.y + r[(2, 2)] * d.z,
+        ) / self.scale;
         if self.mirrored {
             Vec3::new(c.x, -c.y, c.z)
         } else {
@@ -153,6 +160,36 @@ mod tests {
         let r = f.rotation;
         assert!((r.transpose() * r - Mat3::identity()).norm() < 1e-12);
         assert!((r.determinant() - 1.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn to_chord_is_the_transposed_product_bit_for_bit() {
+        let mut x = 0.123_f64;
+        let mut next = || {
+            // A plain linear congruential walk over [-5, 5), with exact zeros now and then.
+            x = (x * 9301.0 + 49297.0) % 233280.0;
+            if x < 20000.0 { 0.0 } else { x / 23328.0 - 5.0 }
+        };
+        for k in 0..20000 {
+            let dim = 2 + k % 2;
+            let z = |v: f64| if dim == 2 { 0.0 } else { v };
+            let a = Vec3::new(next(), next(), z(next()));
+            let b = Vec3::new(next(), next(), z(next()));
+            let Some(f) = ChordFrame::between(dim, a, b) else {
+                continue;
+            };
+            let f = if dim == 3 { f.rolled(next()) } else { f };
+            let p = Vec3::new(next(), next(), z(next()));
+            let product = f.rotation.transpose() * (p - f.origin) / f.scale;
+            let c = f.to_chord(p);
+            for i in 0..3 {
+                assert_eq!(
+                    c[i].to_bits(),
+                    product[i].to_bits(),
+                    "{k}: {c:?} vs {product:?}"
+                );
+            }
+        }
     }
 
     #[test]
