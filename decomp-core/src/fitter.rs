@@ -68,7 +68,6 @@ struct Ranking {
     hint: usize,
     /// The segment's chord-frame samples at the grid parameters.
     grid: [Vec3; SCREEN + 1],
-    dots: Vec<f64>,
     /// (screening score, primitive) for every primitive.
     scores: Vec<(f64, usize)>,
     /// Every primitive's planar score, plain and mirrored, on a short segment.
@@ -552,16 +551,13 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
         };
         let mut shortlist: Vec<usize> = Vec::new();
         if m > 2 * SCREEN && all > SHORTLIST_MAX {
-            let Ranking {
-                grid, dots, scores, ..
-            } = ranking;
+            let Ranking { grid, scores, .. } = ranking;
             resample(q, u, grid);
             let table = self.prepared.screen(pairing == Alignment::ArcLength);
             table.scores(
                 grid,
                 self.source.allows_mirror(),
                 self.traj.dim() == 3,
-                dots,
                 scores,
             );
             // The `SHORTLIST_MAX` least scores, by (score, index), by insertion.

@@ -6,10 +6,14 @@ use crate::Vec3;
 /// Intervals of the screening grid: primitives are compared at u = j / SCREEN, j = 0..=SCREEN.
 pub(crate) const SCREEN: usize = 16;
 
+/// Primitives whose screening sums are accumulated together, in registers.
+const LANES: usize = 8;
+
 /// One pairing's screening table: each primitive's point at the grid parameters u_j = j /
-/// `SCREEN`, stored grid point by grid point (for grid point j, the x of every primitive, then
-/// the y, then the z), so that one grid point's contribution to every primitive's score is a
-/// run of multiply-adds over contiguous memory; and each primitive's sum of squared norms.
+/// `SCREEN`, stored in blocks of `LANES` primitives (the set padded with zero curves to a
+/// multiple of it), grid point by grid point within a block (the x of the block's primitives,
+/// then their y, then their z), so that a block's sums stay in registers while the grid is
+/// read in order; and each primitive's sum of squared norms.
 ///
 /// With q~_j the segment's chord-frame samples at the same u_j (interpolated between samples),
 /// primitive i's screening score is
@@ -22,7 +26,8 @@ pub(crate) const SCREEN: usize = 16;
 #[derive(Debug, Clone)]
 pub(crate) struct ScreenTable {
     primitives: usize,
-    /// For grid point j: x of every primitive at `3 j n`, then y, then z (n primitives).
+    /// Block b, grid point j: x, y and z of the block's primitives at `3 LANES (b (SCREEN + 1)
+    /// + j)`.
     points: Vec<f64>,
     /// Per primitive: C_i over x and y (what a planar score reads), and over z.
     planar_norms: Vec<f64>,
@@ -33,14 +38,16 @@ impl ScreenTable {
     /// The table of `primitives` curves given by `at(i, j)`, primitive i at grid point j.
     pub(crate) fn new(primitives: usize, at: impl Fn(usize, usize) -> Vec3) -> Self {
         let n = primitives;
-        let mut points = vec![0.0; 3 * n * (SCREEN + 1)];
+        let blocks = n.div_ceil(LANES);
+        let mut points = vec![0.0; 3 * LANES * (SCREEN + 1) * blocks];
         let (mut planar_norms, mut z_norms) = (vec![0.0; n], vec![0.0; n]);
         for j in 0..=SCREEN {
             for i in 0..n {
                 let c = at(i, j);
-                points[3 * j * n + i] = c.x;
-                points[3 * j * n + n + i] = c.y;
-                points[3 * j * n + 2 * n + i] = c.z;
+                let row = 3 * LANES * ((i / LANES) * (SCREEN + 1) + j);
+                points[row + i % LANES] = c.x;
+                points[row + LANES + i % LANES] = c.y;
+                points[row + 2 * LANES + i % LANES] = c.z;
                 planar_norms[i] += c.x * c.x + c.y * c.y;
                 z_norms[i] += c.z * c.z;
             }
@@ -56,54 +63,52 @@ impl ScreenTable {
     /// Every primitive's screening score against the grid samples `grid`, into `out` as
     /// (score, primitive): in the plane (x and y only, as a planar fit scores), the least over
     /// the mirror image when `mirror`; with `spatial` (3D) in space, the least over the roll
-    /// about the chord. `dots` is scratch.
+    /// about the chord.
     pub(crate) fn scores(
         &self,
         grid: &[Vec3; SCREEN + 1],
         mirror: bool,
         spatial: bool,
-        dots: &mut Vec<f64>,
         out: &mut Vec<(f64, usize)>,
     ) {
         let n = self.primitives;
-        // Per primitive: sum q.x c.x, sum q.y c.y (+ q.z c.z in 3D), and in 3D
-        // sum (q.z c.y - q.y c.z); one simple loop per sum and grid point, which vectorises.
-        dots.clear();
-        dots.resize(3 * n, 0.0);
-        let (along, rest) = dots.split_at_mut(n);
-        let (across, twist) = rest.split_at_mut(n);
-        let mut q2 = 0.0;
-        for (j, q) in grid.iter().enumerate() {
-            q2 += q.x * q.x + q.y * q.y + if spatial { q.z * q.z } else { 0.0 };
-            let row = &self.points[3 * j * n..3 * (j + 1) * n];
-            let (xs, ys, zs) = (&row[..n], &row[n..2 * n], &row[2 * n..]);
-            let (along, across, twist) = (&mut along[..n], &mut across[..n], &mut twist[..n]);
-            for i in 0..n {
-                along[i] += q.x * xs[i];
-            }
-            for i in 0..n {
-                across[i] += q.y * ys[i];
-            }
-            if spatial {
-                for i in 0..n {
-                    across[i] += q.z * zs[i];
-                    twist[i] += q.z * ys[i] - q.y * zs[i];
+        let q2: f64 = grid
+            .iter()
+            .map(|q| q.x * q.x + q.y * q.y + if spatial { q.z * q.z } else { 0.0 })
+            .sum();
+        out.clear();
+        let block_len = 3 * LANES * (SCREEN + 1);
+        for (b, block) in self.points.chunks_exact(block_len).enumerate() {
+            // Per primitive of the block: sum q.x c.x, sum q.y c.y (+ q.z c.z in 3D), and in
+            // 3D sum (q.z c.y - q.y c.z), over the grid in order.
+            let (mut along, mut across, mut twist) = ([0.0; LANES], [0.0; LANES], [0.0; LANES]);
+            for (q, row) in grid.iter().zip(block.chunks_exact(3 * LANES)) {
+                let (xs, ys, zs) = (&row[..LANES], &row[LANES..2 * LANES], &row[2 * LANES..]);
+                for l in 0..LANES {
+                    along[l] += q.x * xs[l];
+                    across[l] += q.y * ys[l];
+                }
+                if spatial {
+                    for l in 0..LANES {
+                        across[l] += q.z * zs[l];
+                        twist[l] += q.z * ys[l] - q.y * zs[l];
+                    }
                 }
             }
+            for l in 0..LANES.min(n - b * LANES) {
+                let i = b * LANES + l;
+                let norm = self.planar_norms[i] + if spatial { self.z_norms[i] } else { 0.0 };
+                let base = q2 + norm - 2.0 * along[l];
+                let score = if spatial {
+                    base - 2.0 * across[l].hypot(twist[l])
+                } else if mirror {
+                    base - 2.0 * across[l].abs()
+                } else {
+                    base - 2.0 * across[l]
+                };
+                out.push((score, i));
+            }
         }
-        out.clear();
-        out.extend((0..n).map(|i| {
-            let norm = self.planar_norms[i] + if spatial { self.z_norms[i] } else { 0.0 };
-            let base = q2 + norm - 2.0 * along[i];
-            let score = if spatial {
-                base - 2.0 * across[i].hypot(twist[i])
-            } else if mirror {
-                base - 2.0 * across[i].abs()
-            } else {
-                base - 2.0 * across[i]
-            };
-            (score, i)
-        }));
     }
 }
 
@@ -188,9 +193,9 @@ mod tests {
             let u = j as f64 / SCREEN as f64;
             *g = Vec3::new(u, 0.25 * (3.0 * u).sin(), 0.1 * u * u);
         }
-        let (mut dots, mut out) = (Vec::new(), Vec::new());
+        let mut out = Vec::new();
         for (mirror, spatial) in [(false, false), (true, false), (false, true)] {
-            table.scores(&grid, mirror, spatial, &mut dots, &mut out);
+            table.scores(&grid, mirror, spatial, &mut out);
             for &(s, i) in &out {
                 let b = brute(i, &grid, mirror, spatial);
                 let tolerance = if spatial { 1e-5 } else { 1e-12 };
@@ -203,7 +208,7 @@ mod tests {
         // Mirroring lets the arc up fit a sample set drawn below the chord.
         grid.iter_mut()
             .for_each(|g| *g = Vec3::new(g.x, -g.y.abs(), 0.0));
-        table.scores(&grid, true, false, &mut dots, &mut out);
+        table.scores(&grid, true, false, &mut out);
         assert!((out[1].0 - out[2].0).abs() < 1e-12);
     }
 
