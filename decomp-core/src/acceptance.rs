@@ -130,6 +130,15 @@ pub trait Acceptance {
         false
     }
 
+    /// An aligned error (input units) beyond which this test rejects every segment: a segment
+    /// with a sample's [`SegmentEvidence::errors`] above it needs work, whatever else the
+    /// evidence says. `None` (the default) when there is no such level. Lets a search rank a
+    /// candidate segment as failing from a lower bound on its errors, without evaluating it.
+    fn rejects_beyond(&self, brush: f64, noise: f64) -> Option<f64> {
+        let _ = (brush, noise);
+        None
+    }
+
     /// A verdict from partial evidence, to save work: called after each sample found outside the
     /// band, with `outside` holding those found so far (`errors` and `out_of_focus` are complete).
     /// `Some(v)` ends the search and `v` is the verdict; `None` (the default) asks for the rest.
@@ -159,6 +168,9 @@ macro_rules! forward_acceptance {
             fn reach(&self) -> f64 { (**self).reach() }
             fn focus_margin(&self) -> f64 { (**self).focus_margin() }
             fn rejects_out_of_focus(&self) -> bool { (**self).rejects_out_of_focus() }
+            fn rejects_beyond(&self, brush: f64, noise: f64) -> Option<f64> {
+                (**self).rejects_beyond(brush, noise)
+            }
             fn label(&self) -> String { (**self).label() }
             fn verdict<'e>(&'e self, evidence: SegmentEvidence<'e>) -> Box<dyn Verdict + 'e> {
                 (**self).verdict(evidence)
@@ -313,6 +325,15 @@ impl Acceptance for StopRule {
         true
     }
 
+    fn rejects_beyond(&self, brush: f64, noise: f64) -> Option<f64> {
+        match self {
+            StopRule::Within(f) => Some(f * brush + NOISE_ALLOWANCE * noise),
+            // The band and crossing rules look at distances to the curve, which an aligned
+            // error only bounds from above.
+            _ => None,
+        }
+    }
+
     fn early_verdict(&self, partial: &SegmentEvidence<'_>) -> Option<bool> {
         // More samples outside the band never turn a rejection into an acceptance.
         (!self.accepts(partial)).then_some(false)
@@ -322,5 +343,37 @@ impl Acceptance for StopRule {
     /// `within` is decided from the aligned errors before any push.
     fn verdict<'e>(&'e self, evidence: SegmentEvidence<'e>) -> Box<dyn Verdict + 'e> {
         Box::new(RuleVerdict::new(*self, &evidence))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_rule_rejects_every_segment_with_an_error_beyond_its_level() {
+        for (rule, noise) in [(StopRule::WITHIN, 0.0), (StopRule::Within(0.5), 0.01)] {
+            let level = rule.rejects_beyond(0.2, noise).unwrap();
+            for (error, accepted) in [(level * (1.0 - 1e-9), true), (level * (1.0 + 1e-9), false)] {
+                let errors = [0.0, 0.5 * level, error, 0.0];
+                let e = SegmentEvidence {
+                    brush: 0.2,
+                    reach: 0.1,
+                    chord: 1.0,
+                    errors: &errors,
+                    outside: &[],
+                    out_of_focus: false,
+                    planar: true,
+                    noise,
+                };
+                assert_eq!(rule.accepts(&e), accepted, "{rule} at {error}");
+                // Through the forwarding impls too.
+                let boxed: Box<dyn Acceptance> = Box::new(rule);
+                assert_eq!(boxed.rejects_beyond(0.2, noise), Some(level));
+            }
+        }
+        // Distances to the curve decide the band and crossing rules: no such level.
+        assert_eq!(StopRule::Band.rejects_beyond(0.2, 0.0), None);
+        assert_eq!(StopRule::Crossing.rejects_beyond(0.2, 0.0), None);
     }
 }

@@ -211,22 +211,29 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
     /// and the stop test, about half of a fit, where the floor already shows that a candidate
     /// cannot win.
     pub(crate) fn floor(&mut self, a: usize, b: usize) -> (u8, f64) {
-        match self.cache.get(&(a, b)) {
-            Some(Answer::Fitted(k)) => return (u8::from(k.needs_work), k.sse),
-            Some(&Answer::Chosen(_, floor)) => return (0, floor),
-            Some(Answer::Fails) => return (1, 0.0),
-            None => {}
+        if let Some(known) = self.known_floor(a, b) {
+            return known;
         }
         match self.context.base_frame(a, b) {
             Some(frame) => {
                 let (choice, floor) = self.context.choose_on(&mut self.scratch, a, b, &frame);
                 self.cache.insert((a, b), Answer::Chosen(choice, floor));
-                (0, floor)
+                (self.context.surely_rejected(a, b, floor), floor)
             }
             None => {
                 let f = self.fit(a, b);
                 (u8::from(f.needs_work), f.sse)
             }
+        }
+    }
+
+    /// The [`Fitter::floor`] of [a, b] when it costs nothing: the segment was fitted, chosen
+    /// or turned away before.
+    pub(crate) fn known_floor(&self, a: usize, b: usize) -> Option<(u8, f64)> {
+        match self.cache.get(&(a, b))? {
+            Answer::Fitted(k) => Some((u8::from(k.needs_work), k.sse)),
+            &Answer::Chosen(_, floor) => Some((self.context.surely_rejected(a, b, floor), floor)),
+            Answer::Fails => Some((1, 0.0)),
         }
     }
 
@@ -287,6 +294,18 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
     fn frame(&self, a: usize, b: usize, choice: &Choice) -> Option<ChordFrame> {
         self.base_frame(a, b)
             .map(|f| f.rolled(choice.roll).mirror(choice.mirrored))
+    }
+
+    /// 1 when a fit of [a, b] whose squared error is at least `floor` is surely rejected, else
+    /// 0: the largest aligned error of the m - 2 inner samples (the ends are exact) is at least
+    /// their RMS, sqrt(sse / (m - 2)), so the fit fails when that exceeds the level beyond which
+    /// the stop test rejects every segment ([`Acceptance::rejects_beyond`]).
+    fn surely_rejected(&self, a: usize, b: usize, floor: f64) -> u8 {
+        let inner = (b - a).saturating_sub(1) as f64;
+        match self.acceptance.rejects_beyond(self.brush, self.noise) {
+            Some(level) if inner > 0.0 => u8::from(floor / inner > level * level * (1.0 + 1e-12)),
+            _ => 0,
+        }
     }
 
     /// The chord frame of [a, b], or `None` when the chord is (nearly) zero.
@@ -987,9 +1006,11 @@ mod tests {
     #[test]
     fn a_floor_is_never_above_its_fit_and_a_chosen_fit_is_the_fit() {
         let prepared = PreparedSet::new(&Heights::new()).unwrap();
-        let rule = StopRule::Crossing;
-        let (mut tight, mut total) = (0, 0);
-        for traj in [wandering(), wandering_3d()] {
+        let (mut tight, mut total, mut surely_failing) = (0, 0, 0);
+        let cases = [StopRule::Crossing, StopRule::Within(0.5)]
+            .into_iter()
+            .flat_map(|rule| [(wandering(), rule), (wandering_3d(), rule)]);
+        for (traj, rule) in cases {
             for alignment in [Alignment::Time, Alignment::ArcLength, Alignment::Best] {
                 let set = Heights::new();
                 let mut floors = Fitter::new(&set, &prepared, &traj, alignment, &rule, 0.3, 0.0);
@@ -1000,7 +1021,8 @@ mod tests {
                         // The fit resumed from the cached choice, bit for bit the direct one.
                         let fit = floors.fit(a, b);
                         assert_eq!(fit, direct.fit(a, b), "[{a}, {b}] {alignment:?}");
-                        assert!(fails <= u8::from(fit.needs_work));
+                        assert!(fails <= u8::from(fit.needs_work), "[{a}, {b}] fails");
+                        surely_failing += usize::from(fails);
                         assert!(sse <= fit.sse, "[{a}, {b}]: floor {sse} above {}", fit.sse);
                         // Once fitted, the floor is the fit's own key.
                         assert_eq!(floors.floor(a, b), (u8::from(fit.needs_work), fit.sse));
@@ -1012,10 +1034,15 @@ mod tests {
                 }
             }
         }
-        // Floors far below their fits would prune nothing.
+        // Floors far below their fits would prune nothing; under a rule with a level beyond
+        // which it rejects, long failing segments are known to fail from their floor.
         assert!(
             tight > total * 3 / 4,
             "{tight} of {total} floors within 5 %"
+        );
+        assert!(
+            surely_failing > total / 10,
+            "{surely_failing} of {total} known to fail"
         );
     }
 

@@ -224,7 +224,10 @@ impl PreparedSet {
         for by_arc in [false, true] {
             s.clear();
             if by_arc {
-                self.params_at_arc(i, &u, &mut s);
+                // The middle of an interval is an entry of the inverse table (its spacing
+                // divides the tables'), so the parameter is that entry's, computed alone as
+                // `inverse_table` computes it, without building the table.
+                s.extend(u.iter().map(|&u| invert(&self.arc[i], u)));
             } else {
                 s.extend_from_slice(&u);
             }
@@ -555,6 +558,20 @@ mod tests {
                     0.0,
                 );
             }
+        }
+    }
+
+    #[test]
+    fn the_middle_of_every_interval_is_an_entry_of_the_inverse_table() {
+        // What `measure_deviation` relies on to skip building the inverse table.
+        const { assert!((INVERSE - 1).is_multiple_of(2 * (DENSE - 1))) };
+        let p = PreparedSet::new(&Bump).unwrap();
+        for j in 0..DENSE - 1 {
+            let u = (j as f64 + 0.5) / (DENSE - 1) as f64;
+            assert_eq!(
+                invert(&p.arc[0], u).to_bits(),
+                p.param_at_arc(0, u).to_bits()
+            );
         }
     }
 

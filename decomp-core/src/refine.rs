@@ -36,12 +36,18 @@ fn split_key<S: PrimitiveSource + ?Sized>(
     best: Key,
 ) -> Key {
     // Floors first: a position whose floors already rank no better than the best is left
-    // without the exact evaluation of either segment.
+    // without the exact evaluation of either segment. A side whose floor is known (when a
+    // neighbouring point moved, the other side is often the same as before) is looked at
+    // first: the pair never ranks below either side alone.
+    let known = fitter.known_floor(q, hi);
+    if known.is_some_and(|right| !less(right, best)) {
+        return BEATEN;
+    }
     let left = fitter.floor(lo, q);
     if !less(left, best) {
         return BEATEN;
     }
-    let right = fitter.floor(q, hi);
+    let right = known.unwrap_or_else(|| fitter.floor(q, hi));
     if !less((left.0 + right.0, left.1 + right.1), best) {
         return BEATEN;
     }
