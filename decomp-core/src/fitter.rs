@@ -568,7 +568,15 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
         let better = |e: f64, i: usize, best: &(f64, Choice, f64)| {
             e < best.0 || (e == best.0 && i < best.1.primitive)
         };
-        let mut shortlist: Vec<usize> = Vec::new();
+        // At most `SHORTLIST_MAX` primitives, in a fixed array (a fit allocates nothing here).
+        let mut shortlist = [usize::MAX; SHORTLIST_MAX];
+        let mut listed = 0;
+        let mut list = |i: usize| {
+            if listed < SHORTLIST_MAX {
+                shortlist[listed] = i;
+                listed += 1;
+            }
+        };
         if m > 2 * SCREEN && all > SHORTLIST_MAX {
             let Ranking { grid, scores, .. } = ranking;
             resample(q, u, grid);
@@ -597,7 +605,7 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
                     *rank < SHORTLIST_MIN || (*e <= bound && *rank < SHORTLIST_MAX)
                 })
                 .count();
-            shortlist.extend(top[..keep].iter().map(|&(_, i)| i));
+            top[..keep].iter().for_each(|&(_, i)| list(i));
             for &(_, i) in &top[..keep] {
                 if let Some((e, ch, floor)) = scored(i, q, at, pairing, best.0)
                     && better(e, i, &best)
@@ -636,7 +644,7 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
                 }
             }
             if time_at.is_some() && !self.good(best.0, m, chord) {
-                shortlist.extend(top.iter().filter(|t| t.1 < all).map(|&(_, i)| i));
+                top.iter().filter(|t| t.1 < all).for_each(|&(_, i)| list(i));
             }
         } else {
             // Scores above the best so far are cut short; the best `SHORTLIST_MAX` are only
@@ -671,12 +679,12 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
                         done.truncate(SHORTLIST_MAX);
                     }
                 }
-                shortlist.extend(done.iter().map(|&(_, i)| i));
+                done.iter().for_each(|&(_, i)| list(i));
             }
         }
         if let Some(tu) = time_at.filter(|_| !self.good(best.0, m, chord)) {
             // The best few under arc-length pairing, once more under time pairing.
-            for i in shortlist {
+            for &i in &shortlist[..listed] {
                 if let Some((e, ch, floor)) = scored(i, q, tu, Alignment::Time, best.0)
                     && e < best.0
                 {

@@ -108,6 +108,7 @@ impl ChordFrame {
     }
 
     /// Maps a chord-frame point to input space.
+    #[inline]
     pub fn to_world(&self, c: Vec3) -> Vec3 {
         let m = if self.mirrored {
             Vec3::new(c.x, -c.y, c.z)
@@ -118,6 +119,7 @@ impl ChordFrame {
     }
 
     /// Maps an input-space point to the chord frame (the inverse of [`ChordFrame::to_world`]).
+    #[inline]
     pub fn to_chord(&self, p: Vec3) -> Vec3 {
         // R^T d, written out: the products summed in the order a matrix product sums them.
         let d = p - self.origin;

@@ -52,7 +52,8 @@ fn split_key<S: PrimitiveSource + ?Sized>(
         return BEATEN;
     }
     let left = fitter.fit(lo, q);
-    if !less((u8::from(left.needs_work), left.sse), best) {
+    let exact = (u8::from(left.needs_work), left.sse);
+    if !less((exact.0 + right.0, exact.1 + right.1), best) {
         return BEATEN;
     }
     pair_key(&left, &fitter.fit(q, hi))
@@ -205,13 +206,15 @@ pub(crate) fn shift_pairs<S: PrimitiveSource + ?Sized>(
                     if !less((fab.0 + fc.0, fab.1 + fc.1), best.0) {
                         continue;
                     }
+                    // Then exact fits one by one, with the floors of those still to come.
                     let a = fitter.fit(lo, q1);
-                    if !less((u8::from(a.needs_work), a.sse), best.0) {
+                    let ea = (u8::from(a.needs_work), a.sse);
+                    if !less((ea.0 + fb.0 + fc.0, ea.1 + fb.1 + fc.1), best.0) {
                         continue;
                     }
                     let b = fitter.fit(q1, q2);
                     let ab = pair_key(&a, &b);
-                    if !less(ab, best.0) {
+                    if !less((ab.0 + fc.0, ab.1 + fc.1), best.0) {
                         continue;
                     }
                     let c = fitter.fit(q2, hi);
