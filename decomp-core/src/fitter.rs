@@ -8,12 +8,13 @@ use std::hash::{BuildHasherDefault, Hasher};
 use crate::alignment::normalised;
 use crate::fit::{Choice, SegmentFit};
 use crate::prepared::{Lateral, TablePos};
-use crate::screen::{SCREEN, resample};
 use crate::{
     Acceptance, Alignment, ChordFrame, Outside, PreparedSet, PrimitiveSource, SegmentEvidence,
     Trajectory, Vec3,
 };
 
+/// Samples scored per primitive when screening a long segment (and one more).
+const SCREEN: usize = 16;
 /// Fewest primitives kept after screening.
 const SHORTLIST_MIN: usize = 1;
 /// Most primitives kept after screening.
@@ -60,17 +61,19 @@ struct Scratch {
     ranking: Ranking,
 }
 
-/// What ranking the primitives keeps from fit to fit: the previous winner, and the buffers of a
-/// long segment's screening ([`ScreenTable`](crate::screen::ScreenTable)).
+/// What ranking the primitives keeps from fit to fit: the previous winner, and buffers for the
+/// screening of long segments and the scores of every primitive at once.
 #[derive(Default)]
 struct Ranking {
     /// The primitive of the previous fit: scored first by the next one.
     hint: usize,
-    /// The segment's chord-frame samples at the grid parameters.
-    grid: [Vec3; SCREEN + 1],
+    /// A long segment's screening samples and their table positions.
+    screen_q: [Vec3; SCREEN + 1],
+    screen_at: [TablePos; SCREEN + 1],
     /// (screening score, primitive) for every primitive.
     scores: Vec<(f64, usize)>,
-    /// Every primitive's planar score, plain and mirrored, on a short segment.
+    /// Every primitive's planar score, plain and mirrored (screening samples, or a short
+    /// segment's samples).
     plain: Vec<f64>,
     mirrored: Vec<f64>,
 }
@@ -493,11 +496,11 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
             self.align(Alignment::ArcLength, a, b, u);
             positions(time_u, time_at);
             positions(u, at);
-            self.choose(q, u, at, Some(time_at), chord, ranking)
+            self.choose(q, at, Some(time_at), chord, ranking)
         } else {
             self.align(self.default_pairing(), a, b, u);
             positions(u, at);
-            self.choose(q, u, at, None, chord, ranking)
+            self.choose(q, at, None, chord, ranking)
         };
         ranking.hint = choice.primitive;
         // Rounding of the chord frame's maps, in chord lengths: a few ulps of the coordinates.
@@ -513,12 +516,11 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
     }
 
     /// The primitive (with mirror flag, roll and pairing) of least squared error on the
-    /// chord-frame samples `q` at the arc-length or configured parameters `u` (table positions
-    /// `at`) (Eq. 1), and its table score.
+    /// chord-frame samples `q` at the table positions `at` of the arc-length or configured
+    /// parameters (Eq. 1), and its table score.
     ///
-    /// Segments of more than 2 `SCREEN` samples are screened first: every primitive is compared
-    /// with the segment at the `SCREEN + 1` grid parameters u = j / `SCREEN` (the samples
-    /// interpolated there; one dot product per primitive, [`ScreenTable`](crate::screen::ScreenTable)),
+    /// Segments of more than 2 `SCREEN` samples are screened first: every primitive is scored
+    /// on `SCREEN + 1` evenly spread samples (in 2D all at once, [`PlanarSweep`](crate::sweep::PlanarSweep)),
     /// and only a shortlist (those within 1.5 times the best screening score, at least
     /// `SHORTLIST_MIN` and at most `SHORTLIST_MAX`) is scored on all samples.
     ///
@@ -527,7 +529,6 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
     fn choose(
         &self,
         q: &[Vec3],
-        u: &[f64],
         at: &[TablePos],
         time_at: Option<&[TablePos]>,
         chord: f64,
@@ -578,19 +579,47 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
             }
         };
         if m > 2 * SCREEN && all > SHORTLIST_MAX {
-            let Ranking { grid, scores, .. } = ranking;
-            resample(q, u, grid);
-            let table = self.prepared.screen(pairing == Alignment::ArcLength);
-            table.scores(
-                grid,
-                self.source.allows_mirror(),
-                self.traj.dim() == 3,
+            // The screening samples: SCREEN + 1 evenly spread, the ends included.
+            let Ranking {
+                screen_q,
+                screen_at,
                 scores,
-            );
+                plain,
+                mirrored,
+                ..
+            } = ranking;
+            for j in 0..=SCREEN {
+                let k = j * (m - 1) / SCREEN;
+                (screen_q[j], screen_at[j]) = (q[k], at[k]);
+            }
+            scores.clear();
+            if self.traj.dim() == 2 {
+                // Every primitive at once: the same sums as `score` gives each.
+                let table = self.prepared.sweep(pairing == Alignment::ArcLength);
+                table.scores(&screen_q[..], &screen_at[..], plain, mirrored);
+                let mirror = self.source.allows_mirror();
+                scores.extend(
+                    plain
+                        .iter()
+                        .zip(mirrored.iter())
+                        .enumerate()
+                        .map(|(i, (&p, &r))| (if mirror && r < p { r } else { p }, i)),
+                );
+            } else {
+                // Screening scores above 1.5 times the best so far never make the shortlist.
+                let mut least = f64::INFINITY;
+                for i in order() {
+                    if let Some((e, _, _)) =
+                        scored(i, &screen_q[..], &screen_at[..], pairing, 1.5 * least)
+                    {
+                        least = least.min(e);
+                        scores.push((e, i));
+                    }
+                }
+            }
             // The `SHORTLIST_MAX` least scores, by (score, index), by insertion.
             let mut top = [(f64::INFINITY, usize::MAX); SHORTLIST_MAX];
             for &(e, i) in scores.iter() {
-                let e = e.max(0.0);
                 if (e, i) < top[SHORTLIST_MAX - 1] {
                     let at = top.partition_point(|&t| t < (e, i));
                     top.copy_within(at..SHORTLIST_MAX - 1, at + 1);
@@ -1052,6 +1081,67 @@ mod tests {
             surely_failing > total / 10,
             "{surely_failing} of {total} known to fail"
         );
+    }
+
+    #[test]
+    fn every_primitive_at_once_scores_what_each_scores_alone() {
+        let (heights, mirrored) = (Heights::new(), MirroredHeights(Heights::new()));
+        for set in [&heights as &dyn PrimitiveSource, &mirrored] {
+            sweep_agrees(set);
+        }
+    }
+
+    /// The heights, mirror images allowed.
+    struct MirroredHeights(Heights);
+    impl PrimitiveSource for MirroredHeights {
+        fn name(&self) -> &str {
+            "mirrored heights"
+        }
+        fn precision(&self) -> f64 {
+            self.0.precision()
+        }
+        fn len(&self) -> usize {
+            self.0.len()
+        }
+        fn primitive_name(&self, index: usize) -> &str {
+            self.0.primitive_name(index)
+        }
+        fn eval_into(&self, index: usize, s: &[f64], out: &mut [Vec3]) {
+            self.0.eval_into(index, s, out);
+        }
+        fn allows_mirror(&self) -> bool {
+            true
+        }
+    }
+
+    fn sweep_agrees(set: &dyn PrimitiveSource) {
+        let prepared = PreparedSet::new(set).unwrap();
+        let traj = wandering();
+        let rule = StopRule::WITHIN;
+        let fitter = Fitter::new(set, &prepared, &traj, Alignment::Best, &rule, 0.3, 0.0);
+        let c = &fitter.context;
+        let (mut u, mut plain, mut mirrored) = (Vec::new(), Vec::new(), Vec::new());
+        for a in (0..110).step_by(5) {
+            for b in (a + 2..120).step_by(9) {
+                let frame = c.base_frame(a, b).unwrap();
+                let q: Vec<Vec3> = (a..=b).map(|k| frame.to_chord(traj.point(k))).collect();
+                for pairing in [Alignment::ArcLength, Alignment::Time] {
+                    c.align(pairing, a, b, &mut u);
+                    let at: Vec<TablePos> = u.iter().map(|&u| TablePos::of(u)).collect();
+                    let by_arc = pairing == Alignment::ArcLength;
+                    prepared
+                        .sweep(by_arc)
+                        .scores(&q, &at, &mut plain, &mut mirrored);
+                    for i in 0..set.len() {
+                        let (e, flip, _, _) = c.score(i, &q, &at, pairing, f64::INFINITY).unwrap();
+                        let flipped = set.allows_mirror() && mirrored[i] < plain[i];
+                        let swept = if flipped { mirrored[i] } else { plain[i] };
+                        assert_eq!(swept.to_bits(), e.to_bits(), "[{a}, {b}] {i} {pairing}");
+                        assert_eq!(flipped, flip);
+                    }
+                }
+            }
+        }
     }
 
     #[test]

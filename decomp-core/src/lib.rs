@@ -68,7 +68,6 @@ mod record;
 mod refine;
 mod refined;
 mod rest;
-mod screen;
 mod search;
 mod spline;
 mod strategy;

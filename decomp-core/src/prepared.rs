@@ -2,7 +2,6 @@
 
 use std::sync::OnceLock;
 
-use crate::screen::{SCREEN, ScreenTable};
 use crate::sweep::PlanarSweep;
 use crate::{FocusArea, PrimitiveSource, Result, Vec3};
 
@@ -43,9 +42,6 @@ pub struct PreparedSet {
     /// The tables entry by entry, for scoring every primitive at once ([`PlanarSweep`]).
     sweep_time: PlanarSweep,
     sweep_arc: PlanarSweep,
-    /// Screening tables at uniform time and at uniform arc length ([`ScreenTable`]).
-    screen_time: ScreenTable,
-    screen_arc: ScreenTable,
     /// Per primitive: how far its tables may lie from the curve a fit evaluates
     /// ([`PreparedSet::deviation`]), measured when first asked for.
     deviation: Vec<OnceLock<f64>>,
@@ -104,19 +100,12 @@ impl PreparedSet {
                 .flat_map(|t| t.windows(2).map(|w| [w[0], w[1] - w[0]]))
                 .collect()
         };
-        // The screening grid u = j / SCREEN falls on every ((DENSE - 1) / SCREEN)-th entry.
-        const { assert!((DENSE - 1).is_multiple_of(SCREEN)) };
-        let every = (DENSE - 1) / SCREEN;
-        let screen_time = ScreenTable::new(dense.len(), |i, j| dense[i][j * every]);
-        let screen_arc = ScreenTable::new(by_arc.len(), |i, j| by_arc[i][j * every]);
         let (ramp_time, ramp_arc) = (ramps(&dense), ramps(&by_arc));
         let sweep_time = PlanarSweep::new(dense.len(), &ramp_time);
         let sweep_arc = PlanarSweep::new(dense.len(), &ramp_arc);
         Ok(PreparedSet {
             sweep_time,
             sweep_arc,
-            screen_time,
-            screen_arc,
             planar: OnceLock::new(),
             radial: OnceLock::new(),
             mirror: source.allows_mirror(),
@@ -160,15 +149,6 @@ impl PreparedSet {
             &self.sweep_arc
         } else {
             &self.sweep_time
-        }
-    }
-
-    /// The screening table of uniform time, or with `by_arc` of uniform arc length.
-    pub(crate) fn screen(&self, by_arc: bool) -> &ScreenTable {
-        if by_arc {
-            &self.screen_arc
-        } else {
-            &self.screen_time
         }
     }
 
