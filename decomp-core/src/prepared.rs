@@ -39,9 +39,10 @@ pub struct PreparedSet {
     mirror: bool,
     /// Per primitive: the largest distance of a dense point from the coarse polyline.
     sagitta: Vec<f64>,
-    /// The tables entry by entry, for scoring every primitive at once ([`PlanarSweep`]).
-    sweep_time: PlanarSweep,
-    sweep_arc: PlanarSweep,
+    /// The tables entry by entry, for scoring every primitive at once ([`PlanarSweep`]), built
+    /// when first asked for (a 3D or tiny input never needs them).
+    sweep_time: OnceLock<PlanarSweep>,
+    sweep_arc: OnceLock<PlanarSweep>,
     /// Per primitive: how far its tables may lie from the curve a fit evaluates
     /// ([`PreparedSet::deviation`]), measured when first asked for.
     deviation: Vec<OnceLock<f64>>,
@@ -101,11 +102,9 @@ impl PreparedSet {
                 .collect()
         };
         let (ramp_time, ramp_arc) = (ramps(&dense), ramps(&by_arc));
-        let sweep_time = PlanarSweep::new(dense.len(), &ramp_time);
-        let sweep_arc = PlanarSweep::new(dense.len(), &ramp_arc);
         Ok(PreparedSet {
-            sweep_time,
-            sweep_arc,
+            sweep_time: OnceLock::new(),
+            sweep_arc: OnceLock::new(),
             planar: OnceLock::new(),
             radial: OnceLock::new(),
             mirror: source.allows_mirror(),
@@ -145,11 +144,12 @@ impl PreparedSet {
 
     /// The sweep table of uniform time, or with `by_arc` of uniform arc length.
     pub(crate) fn sweep(&self, by_arc: bool) -> &PlanarSweep {
-        if by_arc {
-            &self.sweep_arc
+        let (table, ramps) = if by_arc {
+            (&self.sweep_arc, &self.ramp_arc)
         } else {
-            &self.sweep_time
-        }
+            (&self.sweep_time, &self.ramp_time)
+        };
+        table.get_or_init(|| PlanarSweep::new(self.dense.len(), ramps))
     }
 
     /// Primitive `i`'s table (uniform time, or with `by_arc` uniform arc length) as
