@@ -126,7 +126,6 @@ impl<'t> Records<'t> {
                     .has_headers(false)
                     .flexible(true)
                     .delimiter(b)
-                    .trim(csv::Trim::All)
                     .comment(Some(b'#'))
                     .from_reader(text.as_bytes()),
                 record: csv::StringRecord::new(),
@@ -190,12 +189,14 @@ impl Iterator for Records<'_> {
                     None => (0, false),
                 };
                 blank |= skipped_blank;
-                if record.len() == 1 && record[0].is_empty() {
+                // Fields are trimmed here, as `str::trim` trims (the reader's own trimming,
+                // which does the same, builds a new record per line).
+                if record.len() == 1 && record[0].trim().is_empty() {
                     // A line of white space only.
                     blank = true;
                     continue;
                 }
-                if record.get(0).is_some_and(|f| f.starts_with('#')) {
+                if record.get(0).is_some_and(|f| f.trim().starts_with('#')) {
                     // A comment after leading white space (the reader takes `#` in the first
                     // column only).
                     continue;
@@ -203,7 +204,7 @@ impl Iterator for Records<'_> {
                 return Some(Ok(Record {
                     line,
                     blank_before: blank,
-                    fields: record.iter().map(str::to_string).collect(),
+                    fields: record.iter().map(|f| f.trim().to_string()).collect(),
                 }));
             },
         }
