@@ -101,8 +101,7 @@ fn descend(
 /// Moves each inner decomposition point to the position, within +-`window` samples (or half the
 /// shorter of its two segments, if more) and strictly between its neighbours, whose two segments
 /// rank best by [`pair_key`], searched coarse to fine ([`descend`]). Sweeps until no point moves
-/// (at most 8 sweeps), revisiting only points whose neighbourhood changed. Returns the number
-/// of fits tried.
+/// (at most 8 sweeps), revisiting only points whose neighbourhood changed.
 ///
 /// A move never raises the number of failing segments of the pair, and never raises their summed
 /// squared error, so sweeps terminate.
@@ -110,8 +109,7 @@ pub(crate) fn shift_points<S: PrimitiveSource + ?Sized>(
     fitter: &mut Fitter<'_, S>,
     part: &mut Partition,
     window: usize,
-) -> usize {
-    let mut tried = 0;
+) {
     let count = part.segments() + 1;
     let mut dirty = vec![true; count];
     for _ in 0..8 {
@@ -122,7 +120,7 @@ pub(crate) fn shift_points<S: PrimitiveSource + ?Sized>(
                 continue;
             }
             if fitter.out_of_time() {
-                return tried;
+                return;
             }
             let (lo, p, hi) = (part.point(j - 1), part.point(j), part.point(j + 1));
             // The window reaches at least half-way into the shorter neighbouring segment.
@@ -131,7 +129,6 @@ pub(crate) fn shift_points<S: PrimitiveSource + ?Sized>(
             let to = (p + window).min(hi - 1);
             let start = (pair_key(part.fit(j - 1), part.fit(j)), p);
             let (_, q) = descend(from, to, start, |q, best| {
-                tried += 2;
                 split_key(fitter, lo, q, hi, best)
             });
             if q != p {
@@ -147,24 +144,22 @@ pub(crate) fn shift_points<S: PrimitiveSource + ?Sized>(
         }
         dirty = next;
     }
-    tried
 }
 
 /// Moves neighbouring pairs of inner decomposition points together, each within +-`window`
 /// samples, where moving either alone does not help (both ends of the segment between them are
 /// off). Ranks the three segments involved like [`pair_key`]; sweeps until nothing moves (at most
-/// 8 sweeps). Returns the number of fits tried.
+/// 8 sweeps).
 pub(crate) fn shift_pairs<S: PrimitiveSource + ?Sized>(
     fitter: &mut Fitter<'_, S>,
     part: &mut Partition,
     window: usize,
-) -> usize {
-    let mut tried = 0;
+) {
     for _ in 0..8 {
         let mut moved = false;
         for j in 1..part.segments().saturating_sub(1) {
             if fitter.out_of_time() {
-                return tried;
+                return;
             }
             let (lo, p1, p2, hi) = (
                 part.point(j - 1),
@@ -184,23 +179,19 @@ pub(crate) fn shift_pairs<S: PrimitiveSource + ?Sized>(
                     if (q1, q2) == (p1, p2) {
                         continue;
                     }
-                    // Keys only add up segment by segment, so a pair whose first segments
-                    // already rank no better than the best is left there.
-                    // The floors first, as in `split_key`, the outer segments' (five of each
-                    // per pair) before the middle one's (one of 25): a sum of non-negative
-                    // terms never falls below any part of it, so fa + fc ranks no better than
-                    // (a + b) + c.
-                    tried += 1;
+                    // Keys only add up segment by segment, so a position whose segments'
+                    // floors already rank no better than the best is left there - the outer
+                    // segments' first (five of each per pair, against 25 middles): a sum of
+                    // non-negative terms never falls below a part of it, so fa + fc ranks no
+                    // better than (a + b) + c.
                     let fa = fitter.floor(lo, q1);
                     if !less(fa, best.0) {
                         continue;
                     }
-                    tried += 1;
                     let fc = fitter.floor(q2, hi);
                     if !less((fa.0 + fc.0, fa.1 + fc.1), best.0) {
                         continue;
                     }
-                    tried += 1;
                     let fb = fitter.floor(q1, q2);
                     let fab = (fa.0 + fb.0, fa.1 + fb.1);
                     if !less((fab.0 + fc.0, fab.1 + fc.1), best.0) {
@@ -235,27 +226,23 @@ pub(crate) fn shift_pairs<S: PrimitiveSource + ?Sized>(
             break;
         }
     }
-    tried
 }
 
 /// The split point of [a, b] whose two segments rank best by [`pair_key`], searched coarse to
-/// fine over the whole segment ([`descend`]) after trying `hint`. Returns the point and the
-/// number of fits tried; `None` when b - a < 2.
+/// fine over the whole segment ([`descend`]) after trying `hint`; `None` when b - a < 2.
 pub(crate) fn best_split<S: PrimitiveSource + ?Sized>(
     fitter: &mut Fitter<'_, S>,
     a: usize,
     b: usize,
     hint: usize,
-) -> Option<(usize, usize)> {
+) -> Option<usize> {
     if b < a + 2 {
         return None;
     }
     let hint = hint.clamp(a + 1, b - 1);
-    let mut tried = 2;
     let start = (pair_key(&fitter.fit(a, hint), &fitter.fit(hint, b)), hint);
     let (_, q) = descend(a + 1, b - 1, start, |q, best| {
-        tried += 2;
         split_key(fitter, a, q, b, best)
     });
-    Some((q, tried))
+    Some(q)
 }

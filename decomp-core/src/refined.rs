@@ -189,7 +189,7 @@ fn try_split<S: PrimitiveSource + ?Sized>(
     i: usize,
 ) -> bool {
     let f = *part.fit(i);
-    let Some((q, _)) = best_split(fitter, f.start, f.end, f.pme) else {
+    let Some(q) = best_split(fitter, f.start, f.end, f.pme) else {
         return false;
     };
     let (l, r) = (fitter.fit(f.start, q), fitter.fit(q, f.end));
