@@ -336,6 +336,10 @@ pub fn run(args: &BatchArgs) -> CliResult {
     let rows: Vec<Option<Row>> = pool.install(|| {
         inputs
             .par_iter()
+            // One input per piece of work: inputs differ in length, and rayon splits a piece
+            // further only once it has been stolen, so coarse pieces leave a worker idle at
+            // the end (with two workers, about a quarter of the run here).
+            .with_max_len(1)
             .zip(&names)
             .map(|(input, name)| {
                 if crate::interrupt::interrupted() {

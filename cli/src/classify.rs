@@ -186,6 +186,7 @@ fn predict(args: &PredictArgs) -> CliResult {
     let inputs = crate::batch::expand(&args.inputs, None)?;
     let predictions: Vec<CliResult<serde_json::Value>> = inputs
         .par_iter()
+        .with_max_len(1) // one item per piece of work, so that no worker idles at the end
         .map(|input| {
             let demo = read_demonstration(input, &read)?;
             let t = match demo.strokes.as_slice() {
@@ -281,6 +282,7 @@ fn test(args: &TestArgs) -> CliResult {
     }
     let found: Vec<CliResult<decomp_eval::Prediction>> = items
         .par_iter()
+        .with_max_len(1) // one item per piece of work, so that no worker idles at the end
         .map(|(_, file, _, t)| {
             model
                 .predict_with(&d, t)

@@ -161,6 +161,7 @@ impl Model {
         }
         let references = items
             .par_iter()
+            .with_max_len(1) // one item per piece of work, so that no worker idles at the end
             .map(|(name, label, t)| {
                 let r = decomposer.decompose_with(t, options)?;
                 Ok(Reference {

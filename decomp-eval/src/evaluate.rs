@@ -115,6 +115,7 @@ pub fn evaluate<S: PrimitiveSource + Sync + ?Sized>(
             let outcomes: Vec<Option<Outcome>> = dataset
                 .items
                 .par_iter()
+                .with_max_len(1) // one item per piece of work, so that no worker idles at the end
                 .map(|item| {
                     let t0 = Instant::now();
                     let r = d.decompose(&item.trajectory).ok()?;

@@ -137,6 +137,7 @@ fn predict(
 ) -> (Vec<Option<String>>, f64) {
     let found: Vec<(Option<String>, f64)> = queries
         .par_iter()
+        .with_max_len(1) // one item per piece of work, so that no worker idles at the end
         .enumerate()
         .map(|(i, q)| {
             let t0 = Instant::now();
@@ -351,6 +352,7 @@ pub fn recognition<S: PrimitiveSource + Sync + ?Sized>(
     // The baselines.
     let raw = |t: &[Trajectory]| -> Vec<Reading> {
         t.par_iter()
+            .with_max_len(1) // one item per piece of work, so that no worker idles at the end
             .map(|t| Reading::Curve(descriptor(t.points())))
             .collect()
     };
@@ -394,6 +396,7 @@ pub fn recognition<S: PrimitiveSource + Sync + ?Sized>(
             let d = Decomposer::new(*set)?.options(o);
             let read = |t: &[Trajectory]| -> Vec<(Reading, Reading)> {
                 t.par_iter()
+                    .with_max_len(1) // one item per piece of work, so that no worker idles at the end
                     .map(|t| match d.decompose(t) {
                         Ok(r) => (
                             Reading::Curve(descriptor(&drawn(*set, &r))),
@@ -454,6 +457,7 @@ pub fn recognition<S: PrimitiveSource + Sync + ?Sized>(
             let by_model = |q: &[Reading]| -> (Vec<Option<String>>, f64) {
                 let found: Vec<(Option<String>, f64)> = q
                     .par_iter()
+                    .with_max_len(1) // one item per piece of work, so that no worker idles at the end
                     .enumerate()
                     .map(|(i, q)| {
                         let Reading::Curve(q) = q else {

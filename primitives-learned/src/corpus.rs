@@ -444,6 +444,7 @@ fn read<S: PrimitiveSource + Sync + ?Sized>(
 ) -> Result<Vec<(usize, decomp_core::Decomposition)>> {
     corpus
         .par_iter()
+        .with_max_len(1) // one item per piece of work, so that no worker idles at the end
         .enumerate()
         .map(|(t, traj)| {
             decomposer
