@@ -49,8 +49,14 @@ pub struct LearnArgs {
     /// whose set reads the corpus with fewest segments is kept.
     #[arg(long, value_delimiter = ',', default_values_t = primitives_learned::FIRST_READINGS, value_name = "F,...")]
     pub first_readings: Vec<f64>,
-    /// Refinement rounds at most.
-    #[arg(long, default_value_t = 8, value_name = "N")]
+    /// How segments are resampled into shapes: by normalised time, by normalised arc length, or
+    /// both, each giving its candidate sets; the one that reads the corpus with fewest segments
+    /// is kept.
+    #[arg(long, value_delimiter = ',', default_values_t = primitives_learned::SHAPE_PAIRINGS, value_name = "PAIRING,...",
+          value_parser = crate::solve_args::values(&primitives_learned::SHAPE_PAIRINGS, |a| a.as_str(), |a| a.about()))]
+    pub pairings: Vec<decomp_core::Alignment>,
+    /// Refinement rounds (each reads the corpus once; the round of fewest segments is kept).
+    #[arg(long, default_value_t = 16, value_name = "N")]
     pub rounds: usize,
     /// Worker threads (default: one per core); the set is the same for any number.
     #[arg(long, value_name = "N")]
@@ -90,14 +96,16 @@ pub fn run(args: &LearnArgs) -> CliResult {
         rounds: args.rounds,
         dmp: args.dmp.then(DmpConfig::default),
         first_readings: args.first_readings.clone(),
+        pairings: args.pairings.clone(),
         mirror: args.mirror,
         ..RepertoireOptions::default()
     };
     let readings = &args.first_readings;
+    let candidates = readings.len() * args.pairings.len();
     let bar = std::io::stderr().is_terminal().then(|| {
-        let b = ProgressBar::new(readings.len() as u64);
+        let b = ProgressBar::new(candidates as u64);
         if let Ok(style) =
-            ProgressStyle::with_template("{bar:40} reading {pos}/{len} {elapsed} {msg}")
+            ProgressStyle::with_template("{bar:40} candidate {pos}/{len} {elapsed} {msg}")
         {
             b.set_style(style);
         }
@@ -106,14 +114,19 @@ pub fn run(args: &LearnArgs) -> CliResult {
     });
     let report = |r: Round| {
         let scale = readings[r.reading];
+        let pairing = args
+            .pairings
+            .iter()
+            .position(|&p| p == r.pairing)
+            .unwrap_or(0);
         match &bar {
             Some(b) => {
-                b.set_position(r.reading as u64);
+                b.set_position((r.reading * args.pairings.len() + pairing) as u64);
                 b.set_message(format!("round {}: {} segments", r.round, r.segments));
             }
             None => eprintln!(
-                "first reading at {scale} x precision, round {}: {} segments",
-                r.round, r.segments
+                "first reading at {scale} x precision, {} shapes, round {}: {} segments",
+                r.pairing, r.round, r.segments
             ),
         }
     };
@@ -125,10 +138,11 @@ pub fn run(args: &LearnArgs) -> CliResult {
     write_atomic(&args.out, learned.spec.to_ron().as_bytes())?;
     let kept = learned.rounds.first().map_or(0, |r| r.reading);
     outln!(
-        "{} demonstrations; kept the first reading at {} x precision ({} segments)",
+        "{} demonstrations; kept the first reading at {} x precision ({} segments), {} shapes",
         corpus.len(),
         readings[kept],
-        learned.fine_segments
+        learned.fine_segments,
+        learned.pairing
     );
     for r in &learned.rounds {
         outln!("round {}: {} segments", r.round, r.segments);

@@ -84,6 +84,10 @@ fn bad_learning_requests_exit_2_and_write_nothing() {
             "--train-fraction",
         ),
         (vec!["no/such/folder", "--size", "5"], "no/such/folder"),
+        (
+            vec!["synthetic:4:1", "--size", "5", "--pairings", "best"],
+            "possible values: time, arclength",
+        ),
     ] {
         let mut all = vec!["learn"];
         all.extend(args);

@@ -1,6 +1,6 @@
 //! Learning a primitive repertoire from a corpus of demonstrations: [`learn_repertoire`].
 
-use decomp_core::{Anchors, Decomposer, PrimitiveSource, Trajectory, Vec3};
+use decomp_core::{Alignment, Anchors, Decomposer, PrimitiveSource, Trajectory, Vec3};
 use primitives_dmp::{DmpConfig, DmpSet, Learner, Method};
 use rayon::prelude::*;
 
@@ -27,6 +27,11 @@ pub struct RepertoireOptions {
     pub straight: bool,
     /// Refinement rounds at most (each decomposes the corpus once).
     pub rounds: usize,
+    /// How segments are resampled into shapes: at uniform normalised time
+    /// ([`Alignment::Time`]) or normalised arc length ([`Alignment::ArcLength`]); each gives
+    /// one candidate set per first reading (default [`SHAPE_PAIRINGS`]). `Best` is refused: the
+    /// solver chooses it per segment, a shape needs one.
+    pub pairings: Vec<Alignment>,
     /// k-means++ restarts; the clustering with the least within-cluster error is kept.
     pub restarts: usize,
     /// Write the primitives as DMPs with this configuration instead of sampled curves.
@@ -48,8 +53,9 @@ impl Default for RepertoireOptions {
             precision: 0.05,
             seed: 1,
             straight: true,
-            rounds: 8,
+            rounds: 16,
             restarts: 4,
+            pairings: SHAPE_PAIRINGS.to_vec(),
             dmp: None,
             first_readings: FIRST_READINGS.to_vec(),
             mirror: false,
@@ -63,6 +69,8 @@ pub struct Round {
     /// Which first reading the set came from: an index into
     /// [`RepertoireOptions::first_readings`].
     pub reading: usize,
+    /// How its shapes were resampled (one of [`RepertoireOptions::pairings`]).
+    pub pairing: Alignment,
     /// 0 for the set from clustering, then 1, 2, ...
     pub round: usize,
     /// Segments of the whole corpus.
@@ -78,6 +86,8 @@ pub struct Repertoire {
     pub set: SampledSet,
     /// Segments of the first reading the kept set's clusters came from.
     pub fine_segments: usize,
+    /// How the kept set's shapes were resampled.
+    pub pairing: Alignment,
     /// Each round's segment count, for the first reading kept; the set is that of the round with
     /// the fewest.
     pub rounds: Vec<Round>,
@@ -87,20 +97,21 @@ pub struct Repertoire {
 ///
 /// 1. read every demonstration with the paper's 51-set (refined strategy, anchors on the samples)
 ///    at each precision of `first_readings` ([`FIRST_READINGS`]: half to twice the target's);
-///    each reading gives
-///    one candidate set through steps 2-4, and the candidate that reads the corpus with the
-///    fewest segments is kept;
+///    each reading and each of `pairings` gives one candidate set through steps 2-4, and the
+///    candidate that reads the corpus with the fewest segments is kept;
 /// 2. map every segment to its chord frame (the similarity of its end samples, so the shape
-///    distance below is invariant to it) and resample it at [`SHAPE_POINTS`] uniform normalised
-///    times (linear between samples);
+///    distance below is invariant to it) and resample it at [`SHAPE_POINTS`] uniform values of
+///    the pairing's parameter: normalised time, or normalised arc length (the pairing the
+///    solver's `Best` alignment keeps on most handwriting), linear between samples;
 /// 3. cluster the shapes by k-means++ (mean squared distance between corresponding points;
 ///    `restarts` seeded restarts, the least within-cluster error kept) into K primitives, or
 ///    K - 1 and the straight line; with `mirror`, a shape and its reflection about the chord
 ///    count as one (the distance is the smaller of the two), so a cluster gathers both;
 /// 4. refine: read the corpus with the set (refined strategy at the target precision) and move
 ///    each primitive to the mean of the segments it was fitted to (in its own chord frame, mirror
-///    images unfolded), while the corpus's segment count does not rise and the primitives still
-///    move, for at most `rounds` rounds; the last round of fewest segments is kept;
+///    images unfolded), for `rounds` rounds or until the primitives stop moving; the last round
+///    of fewest segments is kept (the count does not fall steadily: a round that reads worse is
+///    often followed by one that reads better);
 /// 5. join (for the kept candidate): pairs of primitives that often follow each other are tried
 ///    as one longer primitive in place of the least used one, kept when the refined set then
 ///    reads the corpus with fewer segments.
@@ -148,6 +159,16 @@ pub fn learn_repertoire(
             options.first_readings
         )));
     }
+    if options.pairings.is_empty() || options.pairings.contains(&Alignment::Best) {
+        return Err(invalid(format!(
+            "shapes are resampled by `time` or `arclength` (`best` is the solver's choice per segment), got {:?}",
+            options
+                .pairings
+                .iter()
+                .map(|p| p.as_str())
+                .collect::<Vec<_>>()
+        )));
+    }
     let dim = corpus[0].dim();
     if let Some(t) = corpus.iter().position(|t| t.dim() != dim) {
         return Err(invalid(format!(
@@ -168,43 +189,42 @@ pub fn learn_repertoire(
         let first = Decomposer::new(&first_set)?
             .precision(options.precision * scale)
             .anchors(Anchors::Samples);
-        let shapes: Vec<Shape> = read(&first, corpus)?
-            .into_iter()
-            .flat_map(|(t, r)| {
-                r.segments
-                    .iter()
-                    .filter_map(|s| shape(&corpus[t], s.start, s.end, s.frame.as_ref()))
-                    .collect::<Vec<_>>()
-            })
-            .collect();
-        if shapes.len() < clusters {
-            if best.is_some() {
-                continue;
+        let reading = read(&first, corpus)?;
+        for &pairing in &options.pairings {
+            let shapes: Vec<Shape> = reading
+                .iter()
+                .flat_map(|(t, r)| {
+                    r.segments.iter().filter_map(|s| {
+                        shape(&corpus[*t], s.start, s.end, s.frame.as_ref(), pairing)
+                    })
+                })
+                .collect();
+            if shapes.len() < clusters {
+                if best.is_some() {
+                    continue;
+                }
+                return Err(invalid(format!(
+                    "the corpus reads as {} segments, fewer than the {clusters} primitives to learn from them",
+                    shapes.len()
+                )));
             }
-            return Err(invalid(format!(
-                "the corpus reads as {} segments, fewer than the {clusters} primitives to learn from them",
-                shapes.len()
-            )));
-        }
-        let fold = Fold::new(options.mirror, dim);
-        let mut centres = kmeans(&shapes, clusters, options.seed, options.restarts, fold);
-        if options.straight {
-            centres.insert(0, straight(dim));
-        }
-        let candidate = refine(
-            corpus,
-            options,
-            dim,
-            centres,
-            scale_index,
-            shapes.len(),
-            progress,
-        )?;
-        if best
-            .as_ref()
-            .is_none_or(|b| candidate.segments < b.segments)
-        {
-            best = Some(candidate);
+            let fold = Fold::new(options.mirror, dim);
+            let mut centres = kmeans(&shapes, clusters, options.seed, options.restarts, fold);
+            if options.straight {
+                centres.insert(0, straight(dim));
+            }
+            let origin = Origin {
+                reading: scale_index,
+                pairing,
+                first_segments: shapes.len(),
+            };
+            let candidate = refine(corpus, options, dim, centres, origin, progress)?;
+            if best
+                .as_ref()
+                .is_none_or(|b| candidate.segments < b.segments)
+            {
+                best = Some(candidate);
+            }
         }
     }
     let Some(best) = best else {
@@ -213,7 +233,7 @@ pub fn learn_repertoire(
     let Candidate {
         centres,
         rounds,
-        first_segments: fine_segments,
+        origin,
         ..
     } = join_pairs(corpus, options, dim, best, progress)?;
     let set = sampled(options, dim, &centres)?;
@@ -252,7 +272,8 @@ pub fn learn_repertoire(
     Ok(Repertoire {
         spec,
         set,
-        fine_segments,
+        fine_segments: origin.first_segments,
+        pairing: origin.pairing,
         rounds,
     })
 }
@@ -261,23 +282,39 @@ pub fn learn_repertoire(
 /// `docs/algorithm.md`: readings coarser than the target give longer, more telling segments).
 pub const FIRST_READINGS: [f64; 4] = [0.5, 1.0, 1.5, 2.0];
 
-/// A set learned from one first reading.
+/// How segments are resampled into shapes, each giving its candidate sets: by normalised time
+/// (the paper's pairing, robust to noise) and by normalised arc length (the pairing the solver
+/// keeps on clean handwriting); Section 14 of `docs/algorithm.md`.
+pub const SHAPE_PAIRINGS: [Alignment; 2] = [Alignment::Time, Alignment::ArcLength];
+
+/// Where a candidate's clusters came from.
+#[derive(Debug, Clone, Copy)]
+struct Origin {
+    /// Index of its first reading.
+    reading: usize,
+    /// How its shapes are resampled.
+    pairing: Alignment,
+    /// Segments of that first reading.
+    first_segments: usize,
+}
+
+/// A set learned from one first reading and one pairing.
 struct Candidate {
     centres: Vec<Shape>,
     segments: usize,
     rounds: Vec<Round>,
-    first_segments: usize,
+    origin: Origin,
 }
 
 /// Refinement from `centres`: read the corpus with the set, move each primitive to the mean of
-/// the segments it was fitted to, while the segment count falls; the best round's set.
+/// the segments it was fitted to, for `options.rounds` rounds or until nothing moves; the set of
+/// the last round with the fewest segments.
 fn refine(
     corpus: &[Trajectory],
     options: &RepertoireOptions,
     dim: usize,
     mut centres: Vec<Shape>,
-    reading: usize,
-    first_segments: usize,
+    origin: Origin,
     progress: &(dyn Fn(Round) + Sync),
 ) -> Result<Candidate> {
     let mut best: Option<(usize, Vec<Shape>)> = None;
@@ -286,23 +323,30 @@ fn refine(
         let results = read_with(corpus, options, dim, &centres)?;
         let segments: usize = results.iter().map(|(_, r)| r.fitted_segments()).sum();
         let step = Round {
-            reading,
+            reading: origin.reading,
+            pairing: origin.pairing,
             round,
             segments,
         };
         progress(step);
         rounds.push(step);
-        // More segments than the best round: stop. As few: keep this one, whose primitives sit
-        // closer to the segments they read.
-        if best.as_ref().is_some_and(|(n, _)| segments > *n) {
-            break;
+        // As few segments as the best round: keep this one, whose primitives sit closer to the
+        // segments they read. More: go on all the same (Section 14 of docs/algorithm.md: the
+        // count wanders before it settles).
+        if best.as_ref().is_none_or(|(n, _)| segments <= *n) {
+            best = Some((segments, centres.clone()));
         }
-        best = Some((segments, centres.clone()));
         let mut sums = vec![vec![0.0; centres[0].len()]; centres.len()];
         let mut counts = vec![0usize; centres.len()];
         for (t, r) in &results {
             for s in &r.segments {
-                if let Some(v) = shape(&corpus[*t], s.start, s.end, s.frame.as_ref()) {
+                if let Some(v) = shape(
+                    &corpus[*t],
+                    s.start,
+                    s.end,
+                    s.frame.as_ref(),
+                    origin.pairing,
+                ) {
                     sums[s.primitive]
                         .iter_mut()
                         .zip(&v)
@@ -328,7 +372,7 @@ fn refine(
         centres,
         segments,
         rounds,
-        first_segments,
+        origin,
     })
 }
 
@@ -386,7 +430,7 @@ fn join_pairs(
                 .filter_map(|&(t, a, b)| {
                     let traj = &corpus[t];
                     let frame = decomp_core::ChordFrame::of_curve(dim, &traj.points()[a..=b])?;
-                    shape(traj, a, b, Some(&frame))
+                    shape(traj, a, b, Some(&frame), best.origin.pairing)
                 })
                 .collect();
             let Some(mean) = Fold::new(options.mirror, dim).mean(&shapes) else {
@@ -394,16 +438,7 @@ fn join_pairs(
             };
             let mut trial = best.centres.clone();
             trial[victim] = mean;
-            let reading = best.rounds.first().map_or(0, |r| r.reading);
-            let candidate = refine(
-                corpus,
-                options,
-                dim,
-                trial,
-                reading,
-                best.first_segments,
-                progress,
-            )?;
+            let candidate = refine(corpus, options, dim, trial, best.origin, progress)?;
             if candidate.segments < best.segments {
                 let mut rounds = std::mem::take(&mut best.rounds);
                 rounds.extend(candidate.rounds.iter().copied());
@@ -456,24 +491,39 @@ fn read<S: PrimitiveSource + Sync + ?Sized>(
 }
 
 /// Samples `start..=end` of `traj` in the chord frame `frame` (un-mirrored), at `SHAPE_POINTS`
-/// uniform normalised times by linear interpolation; `None` for a dwell (no frame).
+/// uniform values of `pairing`'s parameter - normalised time, or normalised arc length in the
+/// chord frame (time when the segment has no length) - by linear interpolation; `None` for a
+/// dwell (no frame).
 fn shape(
     traj: &Trajectory,
     start: usize,
     end: usize,
     frame: Option<&decomp_core::ChordFrame>,
+    pairing: Alignment,
 ) -> Option<Shape> {
     let frame = frame?;
     if end <= start {
         return None;
     }
-    let (t0, t1) = (traj.time(start), traj.time(end));
-    let s: Vec<f64> = (start..=end)
-        .map(|k| (traj.time(k) - t0) / (t1 - t0))
-        .collect();
     let q: Vec<Vec3> = (start..=end)
         .map(|k| frame.to_chord(traj.point(k)))
         .collect();
+    let (t0, t1) = (traj.time(start), traj.time(end));
+    let mut s: Vec<f64> = (start..=end)
+        .map(|k| (traj.time(k) - t0) / (t1 - t0))
+        .collect();
+    if pairing == Alignment::ArcLength {
+        let mut length = 0.0;
+        let arc: Vec<f64> = std::iter::once(0.0)
+            .chain(q.windows(2).map(|w| {
+                length += (w[1] - w[0]).norm();
+                length
+            }))
+            .collect();
+        if length > 0.0 {
+            s = arc.into_iter().map(|a| a / length).collect();
+        }
+    }
     let dim = traj.dim();
     let mut out = Vec::with_capacity(SHAPE_POINTS * dim);
     let mut j = 0;
@@ -540,4 +590,49 @@ pub fn shape_distance(a: &dyn PrimitiveSource, i: usize, b: &dyn PrimitiveSource
         .map(|(x, y)| (x - y).norm_squared())
         .sum::<f64>()
         / n as f64
+}
+
+/// The mean squared distance between two primitives' chord-frame paths at 257 uniform
+/// normalised arc lengths: [`shape_distance`] blind to the speed along the path, as the solver's
+/// arc-length pairing is (a set learned from arc-length shapes is compared with its sources by
+/// this one).
+pub fn path_distance(a: &dyn PrimitiveSource, i: usize, b: &dyn PrimitiveSource, j: usize) -> f64 {
+    let n = 257;
+    let (p, q) = (
+        by_arc_length(&a.sample(i, 4 * n), n),
+        by_arc_length(&b.sample(j, 4 * n), n),
+    );
+    p.iter()
+        .zip(&q)
+        .map(|(x, y)| (x - y).norm_squared())
+        .sum::<f64>()
+        / n as f64
+}
+
+/// `n` points at uniform normalised arc length along the polyline `points` (linear between
+/// them); the points themselves, spread evenly, when the polyline has no length.
+fn by_arc_length(points: &[Vec3], n: usize) -> Vec<Vec3> {
+    let mut length = 0.0;
+    let arc: Vec<f64> = std::iter::once(0.0)
+        .chain(points.windows(2).map(|w| {
+            length += (w[1] - w[0]).norm();
+            length
+        }))
+        .collect();
+    let mut j = 0;
+    (0..n)
+        .map(|k| {
+            let target = k as f64 / (n - 1) as f64 * length;
+            while j + 2 < points.len() && arc[j + 1] < target {
+                j += 1;
+            }
+            let span = arc[j + 1] - arc[j];
+            let w = if span > 0.0 {
+                ((target - arc[j]) / span).clamp(0.0, 1.0)
+            } else {
+                0.0
+            };
+            points[j] * (1.0 - w) + points[j + 1] * w
+        })
+        .collect()
 }

@@ -41,8 +41,8 @@ mod sampled;
 mod spec;
 
 pub use corpus::{
-    FIRST_READINGS, Repertoire, RepertoireOptions, Round, SHAPE_POINTS, learn_repertoire,
-    shape_distance,
+    FIRST_READINGS, Repertoire, RepertoireOptions, Round, SHAPE_PAIRINGS, SHAPE_POINTS,
+    learn_repertoire, path_distance, shape_distance,
 };
 pub use error::{Error, Result};
 pub use plugin::{PLUGIN_SAMPLES, PluginSet};

@@ -1,9 +1,11 @@
 //! Learning a repertoire from a corpus: a known set is recovered, the result depends only on the
 //! seed, and bad requests are refused.
 
-use decomp_core::{PrimitiveSource, Trajectory, Vec3};
+use decomp_core::{Alignment, PrimitiveSource, Trajectory, Vec3};
 use decomp_eval::{SyntheticSpec, synthetic_case};
-use primitives_learned::{RepertoireOptions, SampledSet, learn_repertoire, shape_distance};
+use primitives_learned::{
+    RepertoireOptions, SampledSet, learn_repertoire, path_distance, shape_distance,
+};
 
 /// Six primitives far apart: the straight line, two arcs, a flat arc (or, `with_s`, an S - two
 /// bumps, which the paper's 51-set reads as two segments), a bump late in time and one early.
@@ -46,39 +48,59 @@ fn options(size: usize) -> RepertoireOptions {
     }
 }
 
-/// The nearest learned primitive to each of `truth`'s, as a mean squared distance between the
-/// chord-frame curves (chord lengths; 1e-3 is an RMS gap of 3 % of the chord).
-fn recovery(truth: &SampledSet) -> Vec<f64> {
+/// The nearest learned primitive to each of `truth`'s (shapes resampled by `pairings`), as a
+/// mean squared distance between the chord-frame curves in chord lengths (1e-3 is an RMS gap of
+/// 3 % of the chord): at equal times when the kept set's shapes were resampled by time, at equal
+/// arc lengths ([`path_distance`]) when by arc length, since such a set keeps the paths and
+/// not the speed along them.
+fn recovery(truth: &SampledSet, pairings: &[Alignment]) -> (Alignment, Vec<f64>) {
     let data = corpus(truth, 40);
-    let learned = learn_repertoire(&data, &options(6), &|_| {}).unwrap();
+    let o = RepertoireOptions {
+        pairings: pairings.to_vec(),
+        ..options(6)
+    };
+    let learned = learn_repertoire(&data, &o, &|_| {}).unwrap();
     let set = &learned.set;
     assert_eq!(set.len(), 6);
-    (0..truth.len())
+    assert!(pairings.contains(&learned.pairing));
+    let distance = match learned.pairing {
+        Alignment::Time => shape_distance,
+        _ => path_distance,
+    };
+    let nearest: Vec<f64> = (0..truth.len())
         .map(|i| {
             (0..set.len())
-                .map(|j| shape_distance(truth, i, set, j))
+                .map(|j| distance(truth, i, set, j))
                 .fold(f64::INFINITY, f64::min)
         })
-        .collect()
+        .collect();
+    (learned.pairing, nearest)
 }
 
 #[test]
 fn learning_recovers_a_known_set() {
-    let nearest = recovery(&known(false));
+    let (_, nearest) = recovery(&known(false), &primitives_learned::SHAPE_PAIRINGS);
     assert!(nearest.iter().all(|&d| d < 1e-3), "{nearest:?}");
 }
 
-/// An S is recovered too - found by joining the two arcs the first reading splits it into - but
-/// then one other primitive comes back less well (measured: 6.7e-3).
+/// Shapes resampled by time alone recover the primitives' timing too; by arc length alone,
+/// their paths.
+#[test]
+fn either_pairing_alone_recovers_a_known_set() {
+    for pairing in primitives_learned::SHAPE_PAIRINGS {
+        let (kept, nearest) = recovery(&known(false), &[pairing]);
+        assert_eq!(kept, pairing);
+        assert!(nearest.iter().all(|&d| d < 1e-3), "{pairing}: {nearest:?}");
+    }
+}
+
+/// An S is recovered too - found by joining the two arcs the first reading splits it into -
+/// and the other five with it (measured: the S within 1e-8, the rest within 3e-5).
 #[test]
 fn learning_recovers_an_s_by_joining_its_halves() {
-    let nearest = recovery(&known(true));
+    let (_, nearest) = recovery(&known(true), &primitives_learned::SHAPE_PAIRINGS);
     assert!(nearest[3] < 1e-4, "the S: {nearest:?}");
-    assert!(
-        nearest.iter().filter(|&&d| d < 1e-3).count() >= 5,
-        "{nearest:?}"
-    );
-    assert!(nearest.iter().all(|&d| d < 1e-2), "{nearest:?}");
+    assert!(nearest.iter().all(|&d| d < 1e-3), "{nearest:?}");
 }
 
 /// Four shapes, three of them with their mirror images (straight; arc, late bump and flat arc,
@@ -179,6 +201,13 @@ fn bad_requests_are_refused() {
         ..options(4)
     };
     assert!(err(bad, &data).contains("precision"));
+    for pairings in [vec![], vec![Alignment::Best]] {
+        let bad = RepertoireOptions {
+            pairings,
+            ..options(4)
+        };
+        assert!(err(bad, &data).contains("resampled by `time` or `arclength`"));
+    }
     let flat = |t: &Trajectory| {
         let pts: Vec<Vec3> = t.points().to_vec();
         Trajectory::new(3, pts).unwrap()
