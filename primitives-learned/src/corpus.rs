@@ -118,6 +118,30 @@ pub struct Repertoire {
 ///
 /// `progress` is told of every round. Deterministic for a seed: demonstrations are read in
 /// parallel but collected in order, and the clustering is sequential.
+///
+/// ```
+/// use decomp_core::{Alignment, PrimitiveSource};
+/// use decomp_eval::{SyntheticSpec, synthetic_case};
+/// use primitives_learned::{RepertoireOptions, learn_repertoire};
+///
+/// // Ten demonstrations drawn from the paper's 7-set, learned as four primitives.
+/// let truth = primitives_minjerk::builtin("minjerk-7")?;
+/// let corpus: Vec<_> = (0..10)
+///     .map(|i| synthetic_case(&truth, &SyntheticSpec::default(), 1, i).map(|c| c.trajectory))
+///     .collect::<Result<_, _>>()?;
+/// let options = RepertoireOptions {
+///     size: 4,
+///     first_readings: vec![1.0],
+///     pairings: vec![Alignment::ArcLength],
+///     rounds: 2,
+///     ..RepertoireOptions::default()
+/// };
+/// let learned = learn_repertoire(&corpus, &options, &|round| println!("{round:?}"))?;
+/// assert_eq!(learned.set.len(), 4);
+/// assert_eq!(learned.pairing, Alignment::ArcLength);
+/// assert!(learned.spec.to_ron().contains("Sampled"));
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
 pub fn learn_repertoire(
     corpus: &[Trajectory],
     options: &RepertoireOptions,
@@ -596,6 +620,26 @@ pub fn shape_distance(a: &dyn PrimitiveSource, i: usize, b: &dyn PrimitiveSource
 /// normalised arc lengths: [`shape_distance`] blind to the speed along the path, as the solver's
 /// arc-length pairing is (a set learned from arc-length shapes is compared with its sources by
 /// this one).
+///
+/// ```
+/// use decomp_core::PrimitiveSource;
+/// use primitives_learned::{SampledSet, path_distance, shape_distance};
+///
+/// // One path drawn at two speeds: far apart in time, the same path.
+/// let pts = |f: fn(f64) -> f64| {
+///     (0..=64)
+///         .map(|k| {
+///             let s = f(k as f64 / 64.0);
+///             decomp_core::Vec3::new(s, 0.3 * (std::f64::consts::PI * s).sin(), 0.0)
+///         })
+///         .collect()
+/// };
+/// let primitives = vec![("even".into(), pts(|u| u)), ("late".into(), pts(|u| u * u))];
+/// let set = SampledSet::new("two", 0.05, 2, primitives, true)?;
+/// assert!(shape_distance(&set, 0, &set, 1) > 1e-2);
+/// assert!(path_distance(&set, 0, &set, 1) < 1e-5);
+/// # Ok::<(), primitives_learned::Error>(())
+/// ```
 pub fn path_distance(a: &dyn PrimitiveSource, i: usize, b: &dyn PrimitiveSource, j: usize) -> f64 {
     let n = 257;
     let (p, q) = (
