@@ -74,7 +74,17 @@ fn recovery(truth: &SampledSet, pairings: &[Alignment]) -> (Alignment, Vec<f64>)
                 .fold(f64::INFINITY, f64::min)
         })
         .collect();
+    eprintln!(
+        "{pairings:?}: kept {} shapes, nearest learned primitive {}",
+        learned.pairing,
+        scientific(&nearest)
+    );
     (learned.pairing, nearest)
+}
+
+fn scientific(v: &[f64]) -> String {
+    let each: Vec<String> = v.iter().map(|d| format!("{d:.1e}")).collect();
+    each.join(", ")
 }
 
 #[test]
@@ -161,6 +171,11 @@ fn learning_with_mirror_images_folds_reflections_together() {
                 .fold(f64::INFINITY, f64::min)
         })
         .collect();
+    eprintln!(
+        "mirror images: kept {} shapes, nearest learned primitive {}",
+        learned.pairing,
+        scientific(&nearest)
+    );
     assert!(nearest.iter().all(|&d| d < 1e-3), "{nearest:?}");
 }
 
