@@ -1,16 +1,13 @@
 //! Learning a primitive repertoire from a corpus of demonstrations: [`learn_repertoire`].
 
-use decomp_core::{Alignment, Anchors, Decomposer, PrimitiveSource, Trajectory, Vec3};
+use decomp_core::{Alignment, Anchors, Decomposer, PrimitiveSource, Trajectory};
 use primitives_dmp::{DmpConfig, DmpSet, Learner, Method};
 use rayon::prelude::*;
 
 use crate::cluster::{Fold, Shape, distance2, kmeans};
+use crate::shape::{points, shape, straight};
 use crate::spec::{Points, SampledEntry, SetSpec, Source};
 use crate::{Error, Result, SampledSet};
-
-/// Points per primitive of a learned set: every segment is resampled at this many uniform
-/// normalised times in its chord frame.
-pub const SHAPE_POINTS: usize = 33;
 
 /// How a repertoire is learned ([`learn_repertoire`]).
 #[derive(Debug, Clone, PartialEq)]
@@ -100,7 +97,7 @@ pub struct Repertoire {
 ///    each reading and each of `pairings` gives one candidate set through steps 2-4, and the
 ///    candidate that reads the corpus with the fewest segments is kept;
 /// 2. map every segment to its chord frame (the similarity of its end samples, so the shape
-///    distance below is invariant to it) and resample it at [`SHAPE_POINTS`] uniform values of
+///    distance below is invariant to it) and resample it at [`SHAPE_POINTS`](crate::SHAPE_POINTS) uniform values of
 ///    the pairing's parameter: normalised time, or normalised arc length (the pairing the
 ///    solver's `Best` alignment keeps on most handwriting), linear between samples;
 /// 3. cluster the shapes by k-means++ (mean squared distance between corresponding points;
@@ -514,76 +511,6 @@ fn read<S: PrimitiveSource + Sync + ?Sized>(
         .collect()
 }
 
-/// Samples `start..=end` of `traj` in the chord frame `frame` (un-mirrored), at `SHAPE_POINTS`
-/// uniform values of `pairing`'s parameter - normalised time, or normalised arc length in the
-/// chord frame (time when the segment has no length) - by linear interpolation; `None` for a
-/// dwell (no frame).
-fn shape(
-    traj: &Trajectory,
-    start: usize,
-    end: usize,
-    frame: Option<&decomp_core::ChordFrame>,
-    pairing: Alignment,
-) -> Option<Shape> {
-    let frame = frame?;
-    if end <= start {
-        return None;
-    }
-    let q: Vec<Vec3> = (start..=end)
-        .map(|k| frame.to_chord(traj.point(k)))
-        .collect();
-    let (t0, t1) = (traj.time(start), traj.time(end));
-    let mut s: Vec<f64> = (start..=end)
-        .map(|k| (traj.time(k) - t0) / (t1 - t0))
-        .collect();
-    if pairing == Alignment::ArcLength {
-        let mut length = 0.0;
-        let arc: Vec<f64> = std::iter::once(0.0)
-            .chain(q.windows(2).map(|w| {
-                length += (w[1] - w[0]).norm();
-                length
-            }))
-            .collect();
-        if length > 0.0 {
-            s = arc.into_iter().map(|a| a / length).collect();
-        }
-    }
-    let dim = traj.dim();
-    let mut out = Vec::with_capacity(SHAPE_POINTS * dim);
-    let mut j = 0;
-    for k in 0..SHAPE_POINTS {
-        let u = k as f64 / (SHAPE_POINTS - 1) as f64;
-        while j + 2 < s.len() && s[j + 1] < u {
-            j += 1;
-        }
-        let w = ((u - s[j]) / (s[j + 1] - s[j])).clamp(0.0, 1.0);
-        let p = q[j] * (1.0 - w) + q[j + 1] * w;
-        out.extend_from_slice(&p.as_slice()[..dim]);
-    }
-    // The ends are the chord's by construction; rounding aside.
-    out[..dim].fill(0.0);
-    out[(SHAPE_POINTS - 1) * dim..].fill(0.0);
-    out[(SHAPE_POINTS - 1) * dim] = 1.0;
-    Some(out)
-}
-
-fn straight(dim: usize) -> Shape {
-    (0..SHAPE_POINTS)
-        .flat_map(|k| {
-            let mut p = vec![0.0; dim];
-            p[0] = k as f64 / (SHAPE_POINTS - 1) as f64;
-            p
-        })
-        .collect()
-}
-
-fn points(shape: &[f64], dim: usize) -> Vec<Vec3> {
-    shape
-        .chunks_exact(dim)
-        .map(|c| Vec3::new(c[0], c[1], if dim == 3 { c[2] } else { 0.0 }))
-        .collect()
-}
-
 fn sampled(options: &RepertoireOptions, dim: usize, centres: &[Shape]) -> Result<SampledSet> {
     let straight = options.straight;
     let named = centres
@@ -602,81 +529,4 @@ fn sampled(options: &RepertoireOptions, dim: usize, centres: &[Shape]) -> Result
         SampledSet::new(&options.name, options.precision, dim, named, true)?
             .with_mirror(options.mirror),
     )
-}
-
-/// The mean squared distance between two primitives' chord-frame curves at 257 uniform times:
-/// the shape distance of the clustering, for comparing sets.
-pub fn shape_distance(a: &dyn PrimitiveSource, i: usize, b: &dyn PrimitiveSource, j: usize) -> f64 {
-    let n = 257;
-    let (p, q) = (a.sample(i, n), b.sample(j, n));
-    p.iter()
-        .zip(&q)
-        .map(|(x, y)| (x - y).norm_squared())
-        .sum::<f64>()
-        / n as f64
-}
-
-/// The mean squared distance between two primitives' chord-frame paths at 257 uniform
-/// normalised arc lengths: [`shape_distance`] blind to the speed along the path, as the solver's
-/// arc-length pairing is (a set learned from arc-length shapes is compared with its sources by
-/// this one).
-///
-/// ```
-/// use decomp_core::PrimitiveSource;
-/// use primitives_learned::{SampledSet, path_distance, shape_distance};
-///
-/// // One path drawn at two speeds: far apart in time, the same path.
-/// let pts = |f: fn(f64) -> f64| {
-///     (0..=64)
-///         .map(|k| {
-///             let s = f(k as f64 / 64.0);
-///             decomp_core::Vec3::new(s, 0.3 * (std::f64::consts::PI * s).sin(), 0.0)
-///         })
-///         .collect()
-/// };
-/// let primitives = vec![("even".into(), pts(|u| u)), ("late".into(), pts(|u| u * u))];
-/// let set = SampledSet::new("two", 0.05, 2, primitives, true)?;
-/// assert!(shape_distance(&set, 0, &set, 1) > 1e-2);
-/// assert!(path_distance(&set, 0, &set, 1) < 1e-5);
-/// # Ok::<(), primitives_learned::Error>(())
-/// ```
-pub fn path_distance(a: &dyn PrimitiveSource, i: usize, b: &dyn PrimitiveSource, j: usize) -> f64 {
-    let n = 257;
-    let (p, q) = (
-        by_arc_length(&a.sample(i, 4 * n), n),
-        by_arc_length(&b.sample(j, 4 * n), n),
-    );
-    p.iter()
-        .zip(&q)
-        .map(|(x, y)| (x - y).norm_squared())
-        .sum::<f64>()
-        / n as f64
-}
-
-/// `n` points at uniform normalised arc length along the polyline `points` (linear between
-/// them); the points themselves, spread evenly, when the polyline has no length.
-fn by_arc_length(points: &[Vec3], n: usize) -> Vec<Vec3> {
-    let mut length = 0.0;
-    let arc: Vec<f64> = std::iter::once(0.0)
-        .chain(points.windows(2).map(|w| {
-            length += (w[1] - w[0]).norm();
-            length
-        }))
-        .collect();
-    let mut j = 0;
-    (0..n)
-        .map(|k| {
-            let target = k as f64 / (n - 1) as f64 * length;
-            while j + 2 < points.len() && arc[j + 1] < target {
-                j += 1;
-            }
-            let span = arc[j + 1] - arc[j];
-            let w = if span > 0.0 {
-                ((target - arc[j]) / span).clamp(0.0, 1.0)
-            } else {
-                0.0
-            };
-            points[j] * (1.0 - w) + points[j + 1] * w
-        })
-        .collect()
 }

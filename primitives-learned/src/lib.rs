@@ -38,16 +38,17 @@ mod error;
 mod plugin;
 mod registry;
 mod sampled;
+mod shape;
 mod spec;
 
 pub use corpus::{
-    FIRST_READINGS, Repertoire, RepertoireOptions, Round, SHAPE_PAIRINGS, SHAPE_POINTS,
-    learn_repertoire, path_distance, shape_distance,
+    FIRST_READINGS, Repertoire, RepertoireOptions, Round, SHAPE_PAIRINGS, learn_repertoire,
 };
 pub use error::{Error, Result};
 pub use plugin::{PLUGIN_SAMPLES, PluginSet};
 pub use registry::{BUILTIN_NAMES, BoxedSet, MAX_NESTING, Registry, top_level_name};
 pub use sampled::{MIN_POINTS, SampledPrimitive, SampledSet, check_points};
+pub use shape::{SHAPE_POINTS, path_distance, shape_distance};
 pub use spec::{DEFAULT_PRECISION, Points, SampledEntry, SetSpec, Source};
 
 /// The set called `name` (built-in) or described in the file `name`, plugins refused.

@@ -1,0 +1,198 @@
+//! Segments as shapes: resampled in their chord frame by normalised time or arc length, and the
+//! distances between primitives' curves and paths.
+
+use decomp_core::{Alignment, PrimitiveSource, Trajectory, Vec3};
+
+use crate::cluster::Shape;
+
+/// Points per primitive of a learned set: every segment is resampled at this many uniform values
+/// of its pairing parameter (normalised time or arc length) in its chord frame.
+pub const SHAPE_POINTS: usize = 33;
+
+/// Samples `start..=end` of `traj` in the chord frame `frame` (un-mirrored), at `SHAPE_POINTS`
+/// uniform values of `pairing`'s parameter - normalised time, or normalised arc length in the
+/// chord frame (time when the segment has no length) - by linear interpolation; `None` for a
+/// dwell (no frame).
+pub(crate) fn shape(
+    traj: &Trajectory,
+    start: usize,
+    end: usize,
+    frame: Option<&decomp_core::ChordFrame>,
+    pairing: Alignment,
+) -> Option<Shape> {
+    let frame = frame?;
+    if end <= start {
+        return None;
+    }
+    let q: Vec<Vec3> = (start..=end)
+        .map(|k| frame.to_chord(traj.point(k)))
+        .collect();
+    let (t0, t1) = (traj.time(start), traj.time(end));
+    let mut s: Vec<f64> = (start..=end)
+        .map(|k| (traj.time(k) - t0) / (t1 - t0))
+        .collect();
+    if pairing == Alignment::ArcLength {
+        let mut length = 0.0;
+        let arc: Vec<f64> = std::iter::once(0.0)
+            .chain(q.windows(2).map(|w| {
+                length += (w[1] - w[0]).norm();
+                length
+            }))
+            .collect();
+        if length > 0.0 {
+            s = arc.into_iter().map(|a| a / length).collect();
+        }
+    }
+    let dim = traj.dim();
+    let mut out = Vec::with_capacity(SHAPE_POINTS * dim);
+    let mut j = 0;
+    for k in 0..SHAPE_POINTS {
+        let u = k as f64 / (SHAPE_POINTS - 1) as f64;
+        while j + 2 < s.len() && s[j + 1] < u {
+            j += 1;
+        }
+        let w = ((u - s[j]) / (s[j + 1] - s[j])).clamp(0.0, 1.0);
+        let p = q[j] * (1.0 - w) + q[j + 1] * w;
+        out.extend_from_slice(&p.as_slice()[..dim]);
+    }
+    // The ends are the chord's by construction; rounding aside.
+    out[..dim].fill(0.0);
+    out[(SHAPE_POINTS - 1) * dim..].fill(0.0);
+    out[(SHAPE_POINTS - 1) * dim] = 1.0;
+    Some(out)
+}
+
+pub(crate) fn straight(dim: usize) -> Shape {
+    (0..SHAPE_POINTS)
+        .flat_map(|k| {
+            let mut p = vec![0.0; dim];
+            p[0] = k as f64 / (SHAPE_POINTS - 1) as f64;
+            p
+        })
+        .collect()
+}
+
+pub(crate) fn points(shape: &[f64], dim: usize) -> Vec<Vec3> {
+    shape
+        .chunks_exact(dim)
+        .map(|c| Vec3::new(c[0], c[1], if dim == 3 { c[2] } else { 0.0 }))
+        .collect()
+}
+
+/// The mean squared distance between two primitives' chord-frame curves at 257 uniform times:
+/// the shape distance of the clustering, for comparing sets.
+pub fn shape_distance(a: &dyn PrimitiveSource, i: usize, b: &dyn PrimitiveSource, j: usize) -> f64 {
+    let n = 257;
+    let (p, q) = (a.sample(i, n), b.sample(j, n));
+    p.iter()
+        .zip(&q)
+        .map(|(x, y)| (x - y).norm_squared())
+        .sum::<f64>()
+        / n as f64
+}
+
+/// The mean squared distance between two primitives' chord-frame paths at 257 uniform
+/// normalised arc lengths: [`shape_distance`] blind to the speed along the path, as the solver's
+/// arc-length pairing is (a set learned from arc-length shapes is compared with its sources by
+/// this one).
+///
+/// ```
+/// use decomp_core::PrimitiveSource;
+/// use primitives_learned::{SampledSet, path_distance, shape_distance};
+///
+/// // One path drawn at two speeds: far apart in time, the same path.
+/// let pts = |f: fn(f64) -> f64| {
+///     (0..=64)
+///         .map(|k| {
+///             let s = f(k as f64 / 64.0);
+///             decomp_core::Vec3::new(s, 0.3 * (std::f64::consts::PI * s).sin(), 0.0)
+///         })
+///         .collect()
+/// };
+/// let primitives = vec![("even".into(), pts(|u| u)), ("late".into(), pts(|u| u * u))];
+/// let set = SampledSet::new("two", 0.05, 2, primitives, true)?;
+/// assert!(shape_distance(&set, 0, &set, 1) > 1e-2);
+/// assert!(path_distance(&set, 0, &set, 1) < 1e-5);
+/// # Ok::<(), primitives_learned::Error>(())
+/// ```
+pub fn path_distance(a: &dyn PrimitiveSource, i: usize, b: &dyn PrimitiveSource, j: usize) -> f64 {
+    let n = 257;
+    let (p, q) = (
+        by_arc_length(&a.sample(i, 4 * n), n),
+        by_arc_length(&b.sample(j, 4 * n), n),
+    );
+    p.iter()
+        .zip(&q)
+        .map(|(x, y)| (x - y).norm_squared())
+        .sum::<f64>()
+        / n as f64
+}
+
+/// `n` points at uniform normalised arc length along the polyline `points` (linear between
+/// them); the points themselves, spread evenly, when the polyline has no length.
+fn by_arc_length(points: &[Vec3], n: usize) -> Vec<Vec3> {
+    let mut length = 0.0;
+    let arc: Vec<f64> = std::iter::once(0.0)
+        .chain(points.windows(2).map(|w| {
+            length += (w[1] - w[0]).norm();
+            length
+        }))
+        .collect();
+    let mut j = 0;
+    (0..n)
+        .map(|k| {
+            let target = k as f64 / (n - 1) as f64 * length;
+            while j + 2 < points.len() && arc[j + 1] < target {
+                j += 1;
+            }
+            let span = arc[j + 1] - arc[j];
+            let w = if span > 0.0 {
+                ((target - arc[j]) / span).clamp(0.0, 1.0)
+            } else {
+                0.0
+            };
+            points[j] * (1.0 - w) + points[j + 1] * w
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A straight stroke from (0, 0) to (1, 0) drawn slowly, then fast: sample k at x = (k/n)^2.
+    fn accelerating(n: usize) -> (Trajectory, decomp_core::ChordFrame) {
+        let pts: Vec<Vec3> = (0..=n)
+            .map(|k| Vec3::new((k as f64 / n as f64).powi(2), 0.0, 0.0))
+            .collect();
+        let frame = decomp_core::ChordFrame::of_curve(2, &pts).unwrap();
+        (Trajectory::new(2, pts).unwrap(), frame)
+    }
+
+    #[test]
+    fn arc_length_shapes_ignore_the_speed_and_time_shapes_keep_it() {
+        let (traj, frame) = accelerating(400);
+        let n = traj.len() - 1;
+        let by_arc = shape(&traj, 0, n, Some(&frame), Alignment::ArcLength).unwrap();
+        let by_time = shape(&traj, 0, n, Some(&frame), Alignment::Time).unwrap();
+        assert_eq!(by_arc.len(), 2 * SHAPE_POINTS);
+        for k in 0..SHAPE_POINTS {
+            let u = k as f64 / (SHAPE_POINTS - 1) as f64;
+            assert!((by_arc[2 * k] - u).abs() < 1e-12, "{k}: {}", by_arc[2 * k]);
+            // Linear between samples of a parabola: within the chord sag of one sample step.
+            assert!(
+                (by_time[2 * k] - u * u).abs() < 1e-5,
+                "{k}: {}",
+                by_time[2 * k]
+            );
+            assert_eq!(by_arc[2 * k + 1], 0.0);
+        }
+    }
+
+    #[test]
+    fn a_dwell_has_no_shape() {
+        let (traj, frame) = accelerating(10);
+        assert!(shape(&traj, 0, 10, None, Alignment::Time).is_none());
+        assert!(shape(&traj, 4, 4, Some(&frame), Alignment::ArcLength).is_none());
+    }
+}
