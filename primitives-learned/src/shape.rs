@@ -28,33 +28,20 @@ pub(crate) fn shape(
         .map(|k| frame.to_chord(traj.point(k)))
         .collect();
     let (t0, t1) = (traj.time(start), traj.time(end));
-    let mut s: Vec<f64> = (start..=end)
-        .map(|k| (traj.time(k) - t0) / (t1 - t0))
-        .collect();
-    if pairing == Alignment::ArcLength {
-        let mut length = 0.0;
-        let arc: Vec<f64> = std::iter::once(0.0)
-            .chain(q.windows(2).map(|w| {
-                length += (w[1] - w[0]).norm();
-                length
-            }))
-            .collect();
-        if length > 0.0 {
-            s = arc.into_iter().map(|a| a / length).collect();
-        }
-    }
+    let times = || {
+        (start..=end)
+            .map(|k| (traj.time(k) - t0) / (t1 - t0))
+            .collect()
+    };
+    let s = match pairing {
+        Alignment::ArcLength => arc_fractions(&q).unwrap_or_else(times),
+        _ => times(),
+    };
     let dim = traj.dim();
-    let mut out = Vec::with_capacity(SHAPE_POINTS * dim);
-    let mut j = 0;
-    for k in 0..SHAPE_POINTS {
-        let u = k as f64 / (SHAPE_POINTS - 1) as f64;
-        while j + 2 < s.len() && s[j + 1] < u {
-            j += 1;
-        }
-        let w = ((u - s[j]) / (s[j + 1] - s[j])).clamp(0.0, 1.0);
-        let p = q[j] * (1.0 - w) + q[j + 1] * w;
-        out.extend_from_slice(&p.as_slice()[..dim]);
-    }
+    let mut out: Vec<f64> = resample(&q, &s, SHAPE_POINTS)
+        .iter()
+        .flat_map(|p| p.as_slice()[..dim].to_vec())
+        .collect();
     // The ends are the chord's by construction; rounding aside.
     out[..dim].fill(0.0);
     out[(SHAPE_POINTS - 1) * dim..].fill(0.0);
@@ -62,6 +49,7 @@ pub(crate) fn shape(
     Some(out)
 }
 
+/// The straight line from (0, 0) to (1, 0) as a shape, drawn at constant speed.
 pub(crate) fn straight(dim: usize) -> Shape {
     (0..SHAPE_POINTS)
         .flat_map(|k| {
@@ -72,6 +60,7 @@ pub(crate) fn straight(dim: usize) -> Shape {
         .collect()
 }
 
+/// A flattened shape as points (z = 0 in 2D).
 pub(crate) fn points(shape: &[f64], dim: usize) -> Vec<Vec3> {
     shape
         .chunks_exact(dim)
@@ -131,27 +120,44 @@ pub fn path_distance(a: &dyn PrimitiveSource, i: usize, b: &dyn PrimitiveSource,
 /// `n` points at uniform normalised arc length along the polyline `points` (linear between
 /// them); the points themselves, spread evenly, when the polyline has no length.
 fn by_arc_length(points: &[Vec3], n: usize) -> Vec<Vec3> {
+    let even = || {
+        let m = (points.len() - 1).max(1) as f64;
+        (0..points.len()).map(|k| k as f64 / m).collect()
+    };
+    resample(points, &arc_fractions(points).unwrap_or_else(even), n)
+}
+
+/// The normalised cumulative arc length at each point of the polyline `q`, from 0 to 1; `None`
+/// when it has no length.
+fn arc_fractions(q: &[Vec3]) -> Option<Vec<f64>> {
     let mut length = 0.0;
     let arc: Vec<f64> = std::iter::once(0.0)
-        .chain(points.windows(2).map(|w| {
+        .chain(q.windows(2).map(|w| {
             length += (w[1] - w[0]).norm();
             length
         }))
         .collect();
+    (length > 0.0).then(|| arc.into_iter().map(|a| a / length).collect())
+}
+
+/// The polyline `q` with parameter `s` (non-decreasing, 0 to 1, one value per point) evaluated
+/// at `n` uniform parameters, linear between points (at least two of each).
+fn resample(q: &[Vec3], s: &[f64], n: usize) -> Vec<Vec3> {
     let mut j = 0;
     (0..n)
         .map(|k| {
-            let target = k as f64 / (n - 1) as f64 * length;
-            while j + 2 < points.len() && arc[j + 1] < target {
+            let u = k as f64 / (n - 1) as f64;
+            while j + 2 < s.len() && s[j + 1] < u {
                 j += 1;
             }
-            let span = arc[j + 1] - arc[j];
+            let span = s[j + 1] - s[j];
+            // A span of zero joins two equal points (arc length) - either end will do.
             let w = if span > 0.0 {
-                ((target - arc[j]) / span).clamp(0.0, 1.0)
+                ((u - s[j]) / span).clamp(0.0, 1.0)
             } else {
                 0.0
             };
-            points[j] * (1.0 - w) + points[j + 1] * w
+            q[j] * (1.0 - w) + q[j + 1] * w
         })
         .collect()
 }
@@ -186,6 +192,23 @@ mod tests {
                 by_time[2 * k]
             );
             assert_eq!(by_arc[2 * k + 1], 0.0);
+        }
+    }
+
+    #[test]
+    fn repeated_samples_give_a_finite_shape() {
+        // A pen resting at the start, in the middle and at the end: spans of zero arc length.
+        let mut pts = vec![Vec3::zeros(); 3];
+        pts.extend((0..=8).map(|k| Vec3::new(k as f64 / 16.0, 0.1, 0.0)));
+        pts.extend(vec![Vec3::new(0.5, 0.1, 0.0); 4]);
+        pts.extend((8..=16).map(|k| Vec3::new(k as f64 / 16.0, 0.1, 0.0)));
+        pts.extend(vec![Vec3::new(1.0, 0.0, 0.0); 3]);
+        let frame = decomp_core::ChordFrame::of_curve(2, &pts).unwrap();
+        let n = pts.len() - 1;
+        let traj = Trajectory::new(2, pts).unwrap();
+        for pairing in [Alignment::Time, Alignment::ArcLength] {
+            let s = shape(&traj, 0, n, Some(&frame), pairing).unwrap();
+            assert!(s.iter().all(|v| v.is_finite()), "{pairing}: {s:?}");
         }
     }
 
