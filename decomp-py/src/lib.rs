@@ -3,6 +3,7 @@
 //! re-exports this extension module, `decomp._decomp`.
 
 mod classify;
+mod learn;
 mod options;
 mod points;
 mod result;
@@ -133,9 +134,11 @@ fn _decomp(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<classify::Prediction>()?;
     m.add_class::<Segment>()?;
     m.add_class::<Set>()?;
+    m.add_class::<learn::Repertoire>()?;
     m.add_function(wrap_pyfunction!(decompose, m)?)?;
     m.add_function(wrap_pyfunction!(decompose_many, m)?)?;
     m.add_function(wrap_pyfunction!(load_set, m)?)?;
+    m.add_function(wrap_pyfunction!(learn::learn, m)?)?;
     m.add_function(wrap_pyfunction!(tabulate, m)?)?;
     Ok(())
 }

@@ -26,6 +26,9 @@ enum Source {
     Loaded(String, bool),
     /// A `decomp.PrimitiveSet` written in Python, tabulated.
     Python(Py<PyAny>),
+    /// A set file's text (a learned repertoire, or `Set.from_ron`), and whether plugins were
+    /// allowed.
+    Ron(String, bool),
 }
 
 impl Set {
@@ -39,6 +42,20 @@ impl Set {
             inner: Arc::new(set),
             tables: Arc::default(),
             source: Source::Loaded(name.to_string(), allow_plugins),
+        })
+    }
+
+    /// Builds the set a RON text describes (the format of set files, `docs/sets.md`); file
+    /// names in it are relative to the working directory.
+    pub(crate) fn from_ron(text: &str, allow_plugins: bool) -> PyResult<Set> {
+        let set = Registry::new()
+            .allow_plugins(allow_plugins)
+            .from_ron_str(text, std::path::Path::new("."))
+            .map_err(error)?;
+        Ok(Set {
+            inner: Arc::new(set),
+            tables: Arc::default(),
+            source: Source::Ron(text.to_string(), allow_plugins),
         })
     }
 
@@ -104,6 +121,15 @@ impl Set {
 
 #[pymethods]
 impl Set {
+    /// The set a RON text describes, in the format of set files (`docs/sets.md`; what
+    /// `Repertoire.ron` holds). A text that names a plugin library loads it only with
+    /// `allow_plugins=True`.
+    #[staticmethod]
+    #[pyo3(name = "from_ron", signature = (text, allow_plugins = false))]
+    fn py_from_ron(text: &str, allow_plugins: bool) -> PyResult<Set> {
+        Set::from_ron(text, allow_plugins)
+    }
+
     /// The set's name.
     #[getter]
     fn name(&self) -> String {
@@ -191,6 +217,10 @@ impl Set {
             Source::Python(object) => Ok((
                 module.getattr("_decomp")?.getattr("tabulate")?,
                 (object.clone_ref(py),).into_pyobject(py)?.into_any(),
+            )),
+            Source::Ron(text, allow) => Ok((
+                module.getattr("Set")?.getattr("from_ron")?,
+                (text.clone(), *allow).into_pyobject(py)?.into_any(),
             )),
         }
     }

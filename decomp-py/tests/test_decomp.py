@@ -355,3 +355,59 @@ def test_the_classify_example_runs_and_beats_chance():
     right, total = example.main()
     # One reference per letter, 20 letters: chance is 1 in 20.
     assert total == 20 and right >= 8
+
+
+def test_learn_gives_the_command_lines_set_byte_for_byte():
+    files, letters, _ = uci_letters()
+    tmp = ROOT / "target" / "py-learn"
+    tmp.mkdir(parents=True, exist_ok=True)
+    out = tmp / "fixture5.ron"
+    subprocess.run(
+        [cli(), "learn", str(FIXTURES / "uci"), "--size", "5", "--first-readings", "1", "--rounds", "4", "--out", str(out)],
+        check=True,
+        capture_output=True,
+    )
+    learned = decomp.learn(letters, 5, first_readings=[1.0], rounds=4, name="fixture5")
+    assert learned.ron == out.read_text()
+    assert len(learned.set) == 5 and learned.set.name == "fixture5" and learned.set.mirror is False
+    assert learned.pairing in ("time", "arclength") and learned.first_reading == 1.0
+    rounds = learned.rounds
+    assert [r["round"] for r in rounds][:5] == [0, 1, 2, 3, 4]
+    assert learned.segments == min(r["segments"] for r in rounds)
+    assert all(r["pairing"] == learned.pairing and r["first_reading"] == 1.0 for r in rounds)
+    assert "decomp.Repertoire fixture5 (5 primitives" in repr(learned)
+    # The set reads like the file the command line wrote, and pickles as its text.
+    a = decomp.decompose(letters[0], learned.set).to_json()
+    assert a == decomp.decompose(letters[0], str(out)).to_json()
+    again = pickle.loads(pickle.dumps(learned.set))
+    assert decomp.decompose(letters[0], again).to_json() == a
+    assert decomp.decompose(letters[0], decomp.Set.from_ron(learned.ron)).to_json() == a
+
+
+def test_learn_is_the_same_for_any_number_of_jobs_and_with_mirror_images():
+    _, letters, _ = uci_letters()
+    kw = dict(first_readings=[1.5], rounds=2, mirror=True, pairings=["arclength"])
+    one = decomp.learn(letters, 4, jobs=1, **kw)
+    assert one.ron == decomp.learn(letters, 4, jobs=2, **kw).ron
+    assert one.set.mirror is True and one.pairing == "arclength"
+
+
+def test_learn_refuses_what_it_cannot_use():
+    _, letters, _ = uci_letters()
+    for kwargs, needle in [
+        (dict(size=0), "--size 0"),
+        (dict(size=5, pairings=["best"]), "resampled by `time` or `arclength`"),
+        (dict(size=5, pairings=["sideways"]), "sideways"),
+        (dict(size=5, precision=-1.0), "precision"),
+        (dict(size=5, first_readings=[]), "first readings"),
+        (dict(size=500), "fewer than the 499 primitives"),
+        (dict(size=5, jobs=0), "jobs"),
+    ]:
+        with pytest.raises(decomp.DecompError, match=needle):
+            decomp.learn(letters[:3] if kwargs["size"] == 500 else letters, **kwargs)
+    with pytest.raises(decomp.DecompError, match="corpus is empty"):
+        decomp.learn([], 5)
+    with pytest.raises(decomp.DecompError, match="mirror images apply to 2D"):
+        decomp.learn([np.column_stack([letters[0], np.zeros(len(letters[0]))])], 3, mirror=True)
+    with pytest.raises(decomp.DecompError):
+        decomp.Set.from_ron("(name: broken")

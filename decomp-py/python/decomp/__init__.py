@@ -13,6 +13,14 @@ of them in parallel, ``load_set`` a primitive set by name or RON file. Every sol
 ``anchors``, ``min_rest``, ``timeout``, ``max_iterations``). Errors raise ``DecompError``, a
 ``ValueError``.
 
+``learn`` learns a primitive repertoire from demonstrations, as ``decomp learn`` does; its
+``set`` decomposes like any other and its ``ron`` text is a set file:
+
+>>> bumps = [np.column_stack([t, 0.2 * k * np.sin(np.pi * t)]) for k in (-2, -1, 1, 2)]
+>>> learned = decomp.learn(bumps * 3, 3, first_readings=[1.0], rounds=2)
+>>> len(learned.set), learned.pairing in ("time", "arclength"), "Sampled" in learned.ron
+(3, True, True)
+
 ``Classifier.train`` learns to recognise labelled demonstrations from their decompositions
 alone (the model ``decomp classify`` reads and writes):
 
@@ -27,12 +35,14 @@ from ._decomp import (
     Classifier,
     DecompError,
     Prediction,
+    Repertoire,
     Result,
     Segment,
     Set,
     __version__,
     decompose,
     decompose_many,
+    learn,
     load_set,
     tabulate,
 )
@@ -78,12 +88,14 @@ __all__ = [
     "Classifier",
     "DecompError",
     "Prediction",
+    "Repertoire",
     "Result",
     "Segment",
     "Set",
     "__version__",
     "decompose",
     "decompose_many",
+    "learn",
     "load_set",
     "PrimitiveSet",
     "tabulate",
