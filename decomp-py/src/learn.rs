@@ -70,6 +70,49 @@ impl Repertoire {
             .collect()
     }
 
+    /// Made again from its text and learning record when unpickled.
+    #[staticmethod]
+    fn _restore(
+        py: Python<'_>,
+        ron: String,
+        pairing: &str,
+        first_reading: f64,
+        rounds: Vec<(f64, String, usize, usize)>,
+    ) -> PyResult<Repertoire> {
+        let alignment = |name: &str| name.parse::<Alignment>().map_err(error);
+        Ok(Repertoire {
+            set: Py::new(py, Set::from_ron(&ron, false)?)?,
+            pairing: alignment(pairing)?,
+            first_reading,
+            rounds: rounds
+                .into_iter()
+                .map(|(f, p, r, n)| Ok((f, alignment(&p)?, r, n)))
+                .collect::<PyResult<_>>()?,
+            ron,
+        })
+    }
+
+    /// Pickled as its RON text and learning record.
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>)> {
+        let py = slf.py();
+        let this = slf.get();
+        let rounds: Vec<(f64, &str, usize, usize)> = this
+            .rounds
+            .iter()
+            .map(|&(f, p, r, n)| (f, p.as_str(), r, n))
+            .collect();
+        let args = (
+            this.ron.clone(),
+            this.pairing.as_str(),
+            this.first_reading,
+            rounds,
+        );
+        Ok((
+            py.get_type::<Repertoire>().getattr("_restore")?,
+            args.into_pyobject(py)?.into_any(),
+        ))
+    }
+
     fn __repr__(&self) -> String {
         let set = self.set.get();
         format!(

@@ -382,6 +382,14 @@ def test_learn_gives_the_command_lines_set_byte_for_byte():
     again = pickle.loads(pickle.dumps(learned.set))
     assert decomp.decompose(letters[0], again).to_json() == a
     assert decomp.decompose(letters[0], decomp.Set.from_ron(learned.ron)).to_json() == a
+    copy = pickle.loads(pickle.dumps(learned))
+    assert (copy.ron, copy.pairing, copy.first_reading, copy.rounds) == (
+        learned.ron,
+        learned.pairing,
+        learned.first_reading,
+        learned.rounds,
+    )
+    assert decomp.decompose(letters[0], copy.set).to_json() == a
 
 
 def test_learn_is_the_same_for_any_number_of_jobs_and_with_mirror_images():
