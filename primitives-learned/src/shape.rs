@@ -38,10 +38,10 @@ pub(crate) fn shape(
         _ => times(),
     };
     let dim = traj.dim();
-    let mut out: Vec<f64> = resample(&q, &s, SHAPE_POINTS)
-        .iter()
-        .flat_map(|p| p.as_slice()[..dim].to_vec())
-        .collect();
+    let mut out = Vec::with_capacity(SHAPE_POINTS * dim);
+    for p in resample(&q, &s, SHAPE_POINTS) {
+        out.extend_from_slice(&p.as_slice()[..dim]);
+    }
     // The ends are the chord's by construction; rounding aside.
     out[..dim].fill(0.0);
     out[(SHAPE_POINTS - 1) * dim..].fill(0.0);
@@ -72,12 +72,7 @@ pub(crate) fn points(shape: &[f64], dim: usize) -> Vec<Vec3> {
 /// the shape distance of the clustering, for comparing sets.
 pub fn shape_distance(a: &dyn PrimitiveSource, i: usize, b: &dyn PrimitiveSource, j: usize) -> f64 {
     let n = 257;
-    let (p, q) = (a.sample(i, n), b.sample(j, n));
-    p.iter()
-        .zip(&q)
-        .map(|(x, y)| (x - y).norm_squared())
-        .sum::<f64>()
-        / n as f64
+    mean_squared_gap(&a.sample(i, n), &b.sample(j, n))
 }
 
 /// The mean squared distance between two primitives' chord-frame paths at 257 uniform
@@ -106,15 +101,16 @@ pub fn shape_distance(a: &dyn PrimitiveSource, i: usize, b: &dyn PrimitiveSource
 /// ```
 pub fn path_distance(a: &dyn PrimitiveSource, i: usize, b: &dyn PrimitiveSource, j: usize) -> f64 {
     let n = 257;
-    let (p, q) = (
-        by_arc_length(&a.sample(i, 4 * n), n),
-        by_arc_length(&b.sample(j, 4 * n), n),
-    );
-    p.iter()
-        .zip(&q)
-        .map(|(x, y)| (x - y).norm_squared())
-        .sum::<f64>()
-        / n as f64
+    mean_squared_gap(
+        &by_arc_length(&a.sample(i, 4 * n), n),
+        &by_arc_length(&b.sample(j, 4 * n), n),
+    )
+}
+
+/// The mean over corresponding points of |p_k - q_k|^2.
+fn mean_squared_gap(p: &[Vec3], q: &[Vec3]) -> f64 {
+    let sum: f64 = p.iter().zip(q).map(|(x, y)| (x - y).norm_squared()).sum();
+    sum / p.len().max(1) as f64
 }
 
 /// `n` points at uniform normalised arc length along the polyline `points` (linear between
