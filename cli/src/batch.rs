@@ -219,7 +219,7 @@ impl Row {
         match &self.outcome {
             Ok(f) => {
                 let s = f.strokes();
-                let segments: usize = s.iter().map(|r| r.segments.len()).sum();
+                let segments: usize = s.iter().map(|r| r.movements()).sum();
                 let samples: usize = s.iter().map(|r| r.samples).sum();
                 let max_error = s.iter().map(|r| r.max_error).fold(0.0, f64::max);
                 let per_brush = s
@@ -351,7 +351,7 @@ pub fn run(args: &BatchArgs) -> CliResult {
                 let line = match &outcome {
                     Ok(f) => format!(
                         "ok {file}: {} segments{}",
-                        f.strokes().iter().map(|r| r.segments.len()).sum::<usize>(),
+                        f.strokes().iter().map(|r| r.movements()).sum::<usize>(),
                         match termination(f) {
                             decomp_core::Termination::Converged => String::new(),
                             t => format!(" (stopped: {t})"),

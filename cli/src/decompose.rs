@@ -88,13 +88,7 @@ pub fn segments_csv(file: &ResultFile) -> String {
                 s.accepted,
                 t(s.t_start),
                 t(s.t_end),
-                if s.rest {
-                    "rest"
-                } else if s.dot {
-                    "dot"
-                } else {
-                    "movement"
-                }
+                s.kind()
             );
         }
     }
@@ -103,7 +97,7 @@ pub fn segments_csv(file: &ResultFile) -> String {
 
 /// The panel title of a result.
 pub fn title(label: &str, strokes: &[decomp_core::DecompositionRecord]) -> String {
-    let segments: usize = strokes.iter().map(|r| r.segments.len()).sum();
+    let segments: usize = strokes.iter().map(|r| r.movements()).sum();
     let set = strokes.first().map_or("", |r| r.set.as_str());
     let strategy = strokes.first().map_or("", |r| r.strategy.as_str());
     let s = if strokes.len() > 1 {

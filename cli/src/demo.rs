@@ -67,7 +67,7 @@ pub fn run(args: &DemoArgs) -> CliResult {
                 "{label} | {} | {} | {} segments",
                 r.set,
                 r.strategy.as_str(),
-                r.segments.len()
+                r.fitted_segments()
             );
             (title, [r.to_record().with_demonstration(traj)])
         })

@@ -48,7 +48,7 @@ pub struct LearnArgs {
     #[arg(long)]
     pub from_rest: bool,
     /// The set's precision (brush width as a fraction of the drawing area).
-    #[arg(long, default_value_t = primitives_dmp::DEFAULT_PRECISION, value_name = "P")]
+    #[arg(long, default_value_t = decomp_core::DEFAULT_PRECISION, value_name = "P")]
     pub precision: f64,
     /// Leaves out (with a warning) demonstrations whose start and end nearly coincide, instead of
     /// stopping at the first.

@@ -120,6 +120,17 @@ enum SetsCommand {
         #[arg(long, default_value_t = 100)]
         samples: usize,
     },
+    /// Rewrites a set file of an older dialect (`MinJerkSpec(...)`, `DmpSet(...)`) in the one format.
+    #[command(after_help = "Examples:
+  decomp sets convert old-set.ron --out new-set.ron")]
+    Convert {
+        /// The set file to convert.
+        #[arg(value_name = "OLD.ron")]
+        set: std::path::PathBuf,
+        /// The file to write (`-` for standard output).
+        #[arg(long, value_name = "NEW.ron")]
+        out: std::path::PathBuf,
+    },
 }
 
 /// Picture flags of `sets show`.
@@ -181,6 +192,10 @@ fn run(cli: Cli) -> CliResult {
         Command::Classify(command) => classify::run(&command),
         Command::Sets(SetsCommand::List) => {
             out!("{}", sets::list()?);
+            Ok(())
+        }
+        Command::Sets(SetsCommand::Convert { set, out }) => {
+            eprint!("{}", sets::convert(&set, &out)?);
             Ok(())
         }
         Command::Sets(SetsCommand::Sample { set, samples }) => {

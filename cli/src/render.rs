@@ -267,7 +267,7 @@ fn draw_panel<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, panel: &Panel<'
     let mut colour = 0;
     for r in panel.strokes {
         for s in &r.segments {
-            if s.dot {
+            if s.kind() == decomp_core::KindLabel::Dot {
                 // A stroke of one sample: a dot of the segment's colour.
                 if let Some(p) = r.reproduction.first() {
                     let c = PALETTE[colour % PALETTE.len()];
@@ -278,7 +278,7 @@ fn draw_panel<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, panel: &Panel<'
                 continue;
             }
             let end = s.end.min(r.reproduction.len().saturating_sub(1));
-            if s.rest {
+            if s.kind() == decomp_core::KindLabel::Rest {
                 // A rest: a grey ring where the trajectory stays still.
                 if let Some(p) = r.reproduction.get(s.start) {
                     area.draw(&Circle::new(view.px(p), 7, REST.stroke_width(2)))

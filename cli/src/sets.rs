@@ -3,7 +3,9 @@
 use std::sync::atomic::{AtomicBool, Ordering};
 
 use decomp_core::PrimitiveSource;
-use primitives_learned::{BUILTIN_NAMES, Error, Registry};
+use std::path::Path;
+
+use primitives_learned::{Error, Registry, builtin_names, read_description};
 use serde::Serialize;
 
 use crate::error::{CliError, CliResult};
@@ -19,38 +21,42 @@ pub fn allow_plugins() {
     ALLOW_PLUGINS.store(true, Ordering::Relaxed);
 }
 
-/// A built-in set by name, or a set described in a RON file of any kind (the one format of
-/// `docs/sets.md`, or `MinJerkSpec(...)` and `DmpSet(...)` files), through the registry of
-/// `primitives-learned`.
-pub fn resolve(name_or_path: &str) -> CliResult<BoxedSet> {
+/// The registry of `primitives-learned` as the command line uses it: plugins as the user said,
+/// and a note on standard error for each file in an older dialect.
+fn registry() -> Registry {
     Registry::new()
         .allow_plugins(ALLOW_PLUGINS.load(Ordering::Relaxed))
-        .resolve(name_or_path)
-        .map_err(|e| {
-            let hint = match &e {
-                Error::UnknownSet { builtins, .. } => Some(format!(
-                    "built-in sets: {builtins}; or give the path of a .ron file"
-                )),
-                Error::InFile { source, .. } if matches!(**source, Error::Plugin { .. }) => Some(
-                    "plugins run code of their own: pass --allow-plugins only for libraries you \
+        .on_note(|note| eprintln!("decomp: note: {note}"))
+}
+
+/// A built-in set by name, or a set described in a RON file (the one format of `docs/sets.md`;
+/// files in the older `MinJerkSpec(...)` and `DmpSet(...)` dialects read alike, with a note).
+pub fn resolve(name_or_path: &str) -> CliResult<BoxedSet> {
+    registry().resolve(name_or_path).map_err(|e| {
+        let hint = match &e {
+            Error::UnknownSet { builtins, .. } => Some(format!(
+                "built-in sets: {builtins}; or give the path of a .ron file"
+            )),
+            Error::InFile { source, .. } if matches!(**source, Error::Plugin { .. }) => Some(
+                "plugins run code of their own: pass --allow-plugins only for libraries you \
                      trust"
-                        .to_string(),
-                ),
-                _ => None,
-            };
-            let error = CliError::input(e.to_string());
-            match hint {
-                Some(h) => error.hint(h),
-                None => error,
-            }
-        })
+                    .to_string(),
+            ),
+            _ => None,
+        };
+        let error = CliError::input(e.to_string());
+        match hint {
+            Some(h) => error.hint(h),
+            None => error,
+        }
+    })
 }
 
 /// `decomp sets list`: one line per built-in set.
 pub fn list() -> CliResult<String> {
     let mut out = String::new();
-    for name in BUILTIN_NAMES {
-        let set = resolve(name)?;
+    for name in builtin_names() {
+        let set = resolve(&name)?;
         out += &format!(
             "{:<14} {:>3} primitives  precision {:<6} {}D\n",
             name,
@@ -63,6 +69,69 @@ pub fn list() -> CliResult<String> {
             minimum-jerk, DMP (e.g. from `decomp dmp learn`), sampled from data, or a plugin \
             (with --allow-plugins).\n";
     Ok(out)
+}
+
+/// `decomp sets convert OLD --out NEW`: a set file in an older dialect rewritten in the one
+/// format, its leading comments kept. The set is built first, so nothing is written for a file
+/// that does not load; a file already in the one format is copied unchanged.
+pub fn convert(old: &Path, out: &Path) -> CliResult<String> {
+    let shown = crate::error::display(old);
+    let text =
+        std::fs::read_to_string(old).map_err(|e| CliError::input(format!("{shown}: {e}")))?;
+    let (spec, dialect) =
+        read_description(&text).map_err(|e| CliError::input(format!("{shown}: {e}")))?;
+    // Whatever the file names (other sets, demonstrations) must load as well.
+    registry()
+        .on_note(|_| {})
+        .load_file(old)
+        .map_err(|e| CliError::input(e.to_string()))?;
+    let Some(dialect) = dialect else {
+        crate::io::write_atomic(out, text.as_bytes())?;
+        return Ok(format!(
+            "{shown} is already in the one format; copied unchanged to {}\n",
+            crate::error::display(out)
+        ));
+    };
+    let body = text.strip_prefix('\u{feff}').unwrap_or(&text);
+    let comments: String = body
+        .lines()
+        .take_while(|l| l.trim_start().starts_with("//"))
+        .map(|l| format!("{l}\n"))
+        .collect();
+    let written = format!(
+        "{comments}// Converted from the {dialect} format by `decomp sets convert`.\n{}",
+        spec.to_ron()
+    );
+    crate::io::write_atomic(out, written.as_bytes())?;
+    let mut note = format!(
+        "{shown} ({dialect}) rewritten in the one format: {}\n",
+        crate::error::display(out)
+    );
+    let folder = |p: &Path| {
+        std::fs::canonicalize(
+            p.parent()
+                .filter(|f| !f.as_os_str().is_empty())
+                .unwrap_or(Path::new(".")),
+        )
+        .ok()
+    };
+    if folder(old) != folder(out) && text.contains('"') && names_files(&spec) {
+        note += "note: the file names other files, relative to its own folder; the new file is in \
+                 another folder, so check those paths\n";
+    }
+    Ok(note)
+}
+
+/// Whether a description names other files (demonstrations, sets by path, CSV primitives).
+fn names_files(spec: &primitives_learned::SetSpec) -> bool {
+    use primitives_dmp::DmpSource;
+    use primitives_learned::Source;
+    match &spec.source {
+        Source::Dmp(DmpSource::Demonstrations { .. }) | Source::Plugin { .. } => true,
+        Source::Dmp(DmpSource::Imitate { set, .. }) => !primitives_learned::is_builtin(set),
+        Source::Sampled { primitives, .. } => primitives.iter().any(|p| p.file.is_some()),
+        _ => false,
+    }
 }
 
 /// The head of `decomp sets show`: name, size, precision, dimension, mirror images.

@@ -26,10 +26,10 @@ pub fn summary(label: &str, r: &Decomposition) -> String {
     } else {
         0.0
     };
-    let rests = r.segments.iter().filter(|seg| seg.rest).count();
+    let rests = r.segments.len() - r.fitted_segments();
     s += &format!(
         "  {} segments{}, max error {:.4} ({:.2} brush), rmse {:.4}, {} iterations, {}\n",
-        r.segments.len(),
+        r.fitted_segments(),
         match rests {
             0 => String::new(),
             1 => " (1 rest)".to_string(),
@@ -59,9 +59,9 @@ pub fn summary(label: &str, r: &Decomposition) -> String {
             "  {:>3}  {:>11}  {:<22} {:>10.4}{}\n",
             i + 1,
             format!("{}..{}", seg.start, seg.end),
-            seg.primitive_name,
+            seg.name(),
             seg.max_error,
-            if seg.rest {
+            if !seg.is_movement() {
                 "  (still: no primitive fitted)"
             } else if seg.accepted {
                 ""

@@ -23,7 +23,11 @@ fn learned_set_decomposes_its_own_letter() {
     }
     assert!(table.contains("4 DMPs"), "{table}");
     let text = std::fs::read_to_string(&out).unwrap();
-    assert!(text.starts_with("DmpSet("), "{text}");
+    // The one set format, as every set file.
+    assert!(
+        text.starts_with("(") && text.contains("source: Dmp(Weights("),
+        "{text}"
+    );
 
     // The set loads wherever a set is accepted: a letter it learned reads as that one DMP.
     let o = decomp(&[
@@ -77,16 +81,56 @@ fn an_imitating_set_file_resolves_the_set_it_names() {
     .unwrap();
     let o = decomp(&["sets", "show", file.to_str().unwrap()]);
     assert!(o.status.success(), "{}", stderr(&o));
+    let shown = stdout(&o);
     assert!(
-        stdout(&o).starts_with("seven: 7 primitives, precision 0.05"),
-        "{}",
-        stdout(&o)
+        shown.starts_with("seven: 7 primitives, precision 0.05"),
+        "{shown}"
     );
+    // The older dialect reads, with a note naming the file and the command that rewrites it.
+    assert!(
+        stderr(&o).contains("note: ")
+            && stderr(&o).contains(file.to_str().unwrap())
+            && stderr(&o).contains("decomp sets convert"),
+        "{}",
+        stderr(&o)
+    );
+    // Converted, it is the same set in the one format, its comment kept, and reads without a note.
+    let new = dir.join("seven-new.ron");
+    let o = decomp(&[
+        "sets",
+        "convert",
+        file.to_str().unwrap(),
+        "--out",
+        new.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = std::fs::read_to_string(&new).unwrap();
+    assert!(text.starts_with("// the 7-set as DMPs\n"), "{text}");
+    assert!(text.contains("source: Dmp(Imitate("), "{text}");
+    let o = decomp(&["sets", "show", new.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(stdout(&o), shown);
+    assert!(!stderr(&o).contains("note"), "{}", stderr(&o));
     // A file that imitates itself is stopped, with the file named.
-    std::fs::write(&file, "DmpSet(source: Imitate(set: \"seven.ron\"))").unwrap();
+    std::fs::write(&file, "(source: Dmp(Imitate(set: \"seven.ron\")))").unwrap();
     let o = decomp(&["sets", "show", file.to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(2));
-    assert!(stderr(&o).contains("more than 8 deep"), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("in a cycle") && stderr(&o).contains("seven.ron -> "),
+        "{}",
+        stderr(&o)
+    );
+    // Converting a file that does not load writes nothing.
+    let none = dir.join("none.ron");
+    let o = decomp(&[
+        "sets",
+        "convert",
+        file.to_str().unwrap(),
+        "--out",
+        none.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(!none.exists());
 }
 
 #[test]
@@ -131,7 +175,7 @@ fn bad_demonstrations_and_files_exit_2_and_write_nothing() {
     let bad = dir.join("bad.ron");
     std::fs::write(
         &bad,
-        "DmpSet(\n  precision: 0.02,\n  source: Weights(primitives: 3),\n)",
+        "(\n  precision: 0.02,\n  source: Dmp(Weights(primitives: 3)),\n)",
     )
     .unwrap();
     let o = decomp(&["decompose", &letter, "--set", bad.to_str().unwrap()]);

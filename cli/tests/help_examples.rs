@@ -114,6 +114,12 @@ fn every_help_example_runs() {
     std::fs::write(dir.join("tablet.csv"), word.join("\n") + "\n").unwrap();
     let sets = Path::new(env!("CARGO_MANIFEST_DIR")).join("../sets");
     std::fs::copy(sets.join("arcs.ron"), dir.join("my-set.ron")).unwrap();
+    // A set file in the older minimum-jerk dialect, for `sets convert`.
+    std::fs::write(
+        dir.join("old-set.ron"),
+        "MinJerkSpec(name: \"old\", precision: 0.05, via_points: [(x: 0.5, y: 0.2)])\n",
+    )
+    .unwrap();
     std::fs::create_dir_all(dir.join("docs")).unwrap();
     std::fs::write(
         dir.join("docs/scaling.csv"),

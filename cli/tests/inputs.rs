@@ -327,6 +327,8 @@ fn a_stroke_of_one_sample_is_kept_as_a_dot_in_its_place() {
         let dot = &strokes[1];
         assert_eq!(dot["samples"], 1);
         assert_eq!(dot["segments"][0]["dot"], true);
+        assert_eq!(dot["segments"][0]["kind"], "dot");
+        assert_eq!(strokes[0]["segments"][0]["kind"], "movement");
         assert_eq!(dot["demonstration"][0][1].as_f64(), Some(3.0));
         assert!(strokes[0]["segments"][0].get("dot").is_none());
         // The result draws again on its own.

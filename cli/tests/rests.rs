@@ -112,6 +112,18 @@ fn a_robot_log_reads_as_moves_and_rests() {
         assert_eq!(w[0]["end"], w[1]["start"]);
     }
     assert!(segments.iter().filter(|s| s["rest"].is_null()).count() >= 3);
+    // Every segment says its kind; the flag stays for older readers and agrees.
+    for s in segments {
+        let rest = s["rest"].as_bool() == Some(true);
+        assert_eq!(s["kind"], if rest { "rest" } else { "movement" }, "{s}");
+    }
+    // The summary counts the movements (what every table calls segments) and names the rests.
+    let movements = segments.iter().filter(|s| s["kind"] == "movement").count();
+    assert!(
+        stdout(&o).contains(&format!("{movements} segments (2 rests)")),
+        "{}",
+        stdout(&o)
+    );
     // CSV rows name the rests.
     let o = decomp(&["decompose", i, "--columns", COLUMNS, "--format", "csv"]);
     assert!(o.status.success(), "{}", stderr(&o));

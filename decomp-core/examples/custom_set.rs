@@ -109,10 +109,7 @@ fn main() -> Result<(), decomp_core::Error> {
             result.brush
         );
         for s in &result.segments {
-            println!(
-                "  samples {:>3}..{:<3} {}",
-                s.start, s.end, s.primitive_name
-            );
+            println!("  samples {:>3}..{:<3} {}", s.start, s.end, s.name());
         }
     }
     Ok(())

@@ -61,7 +61,7 @@ pub(crate) fn fit_anchors(
     unknown.push(0usize);
     for s in segments.iter() {
         let last = *unknown.last().unwrap_or(&0);
-        unknown.push(if s.frame.is_some() { last + 1 } else { last });
+        unknown.push(if s.frame().is_some() { last + 1 } else { last });
     }
     if trajectory.dim() == 3 {
         return crate::anchors3d::fit_anchors_3d(trajectory, segments, reproduction, &unknown);
@@ -71,7 +71,7 @@ pub(crate) fn fit_anchors(
     let n = trajectory.len();
     let mut z = vec![Complex::new(0.0, 0.0); n];
     for s in segments.iter() {
-        if s.frame.is_none() {
+        if s.frame().is_none() {
             continue;
         }
         // The frame exists, so the chord d is not zero.
@@ -115,7 +115,7 @@ pub(crate) fn fit_anchors(
     let mut frames = Vec::with_capacity(segments.len());
     for (k, s) in segments.iter().enumerate() {
         let (a, b) = (p[unknown[k]], p[unknown[k + 1]]);
-        frames.push(match s.frame {
+        frames.push(match s.frame().copied() {
             Some(old) => {
                 let f =
                     ChordFrame::between(2, Vec3::new(a.re, a.im, 0.0), Vec3::new(b.re, b.im, 0.0));
@@ -136,14 +136,14 @@ pub(crate) fn fit_anchors(
             } else {
                 z[i]
             };
-            let x_hat = if s.frame.is_some() {
+            let x_hat = if s.frame().is_some() {
                 (Complex::new(1.0, 0.0) - zi) * a + zi * b
             } else {
                 a
             };
             reproduction[i] = Vec3::new(x_hat.re, x_hat.im, 0.0);
         }
-        s.frame = frame;
+        s.set_frame(frame);
         s.measure(trajectory, reproduction);
     }
     true

@@ -88,7 +88,7 @@ pub(crate) fn fit_anchors_3d(
     let m = unknown[segments.len()] + 1;
     let mut placements = Vec::with_capacity(segments.len());
     for s in segments.iter() {
-        placements.push(s.frame.map(|f| {
+        placements.push(s.frame().copied().map(|f| {
             Placement {
                 d0: f.rotation.column(0).into_owned(),
                 v: (s.start..=s.end)
@@ -225,13 +225,13 @@ pub(crate) fn fit_anchors_3d(
                 _ => a,
             };
         }
-        if let (Some(old), Some((q, len))) = (s.frame, qs) {
-            s.frame = Some(crate::ChordFrame {
+        if let (Some(old), Some((q, len))) = (s.frame().copied(), qs) {
+            s.set_frame(Some(crate::ChordFrame {
                 origin: a,
                 scale: len,
                 rotation: q * old.rotation,
                 mirrored: old.mirrored,
-            });
+            }));
         }
         s.measure(trajectory, reproduction);
     }

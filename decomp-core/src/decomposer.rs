@@ -14,7 +14,7 @@ use crate::refined::RefinedLoop;
 use crate::search::{Given, Run, Search};
 use crate::{
     Acceptance, Alignment, Anchors, Brush, Decomposition, Error, PreparedSet, PrimitiveSource,
-    RestRule, Result, Segment, StopRule, Strategy, Termination, Trajectory,
+    RestRule, Result, Segment, SegmentKind, StopRule, Strategy, Termination, Trajectory,
 };
 
 /// Options of a decomposition. `Default` is the refined strategy with its own stop test and
@@ -45,8 +45,8 @@ pub struct Options {
     /// ([`Strategy::default_anchors`]).
     pub anchors: Option<Anchors>,
     /// How rests (the trajectory still within its noise, [`Trajectory::rests`]) are found;
-    /// the movements between them are decomposed and each rest becomes a segment with
-    /// [`Segment::rest`] set. `None` reads the whole trajectory as movement. Default
+    /// the movements between them are decomposed and each rest becomes a segment of kind
+    /// [`SegmentKind::Rest`]. `None` reads the whole trajectory as movement. Default
     /// [`RestRule::default`]. Decompositions at given points ([`Decomposer::decompose_at`])
     /// ignore it.
     pub rests: Option<RestRule>,
@@ -411,15 +411,16 @@ impl<'s, S: PrimitiveSource + ?Sized> Decomposer<'s, S> {
             segments.push(Segment {
                 start: f.start,
                 end: f.end,
-                primitive: f.primitive(),
-                primitive_name: self.source.primitive_name(f.primitive()).to_string(),
-                frame: f.frame,
+                kind: SegmentKind::Movement {
+                    primitive: f.primitive(),
+                    name: self.source.primitive_name(f.primitive()).to_string(),
+                    frame: f.frame,
+                },
                 mse: f.mse(),
                 me: f.me(),
                 max_error: f.max_distance(),
                 out_of_focus: f.out_of_focus,
                 accepted: !f.needs_work,
-                rest: false,
             });
         }
         reproduction.push(trajectory.point(trajectory.len() - 1));

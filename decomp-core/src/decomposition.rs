@@ -3,7 +3,58 @@
 use crate::names::named_enum;
 use crate::{Alignment, Anchors, ChordFrame, Strategy, Trajectory, Vec3};
 
-/// One segment of a decomposition: the samples start..=end drawn by one primitive.
+/// What drew a segment: a primitive of the set, a rest, or a dot.
+#[derive(Debug, Clone, PartialEq)]
+pub enum SegmentKind {
+    /// A primitive of the set, placed on the segment's chord.
+    Movement {
+        /// Index of the primitive in its set.
+        primitive: usize,
+        /// Name of the primitive.
+        name: String,
+        /// The primitive's placement; `None` for a dwell (a zero-length chord drawn as one
+        /// point).
+        frame: Option<ChordFrame>,
+    },
+    /// A rest ([`crate::Trajectory::rests`]): the trajectory still within its noise, no primitive
+    /// fitted; the reproduction holds the mean of its samples between the ends of the movements
+    /// on either side.
+    Rest,
+    /// A stroke of a single sample (the dot of an i, a tap): nothing to fit. Made by readers of
+    /// drawings (`decomp-io`), never by the solver, which needs two samples.
+    Dot,
+}
+
+impl SegmentKind {
+    /// The kind's name as results write it: `movement`, `rest` or `dot`.
+    pub fn label(&self) -> KindLabel {
+        match self {
+            SegmentKind::Movement { .. } => KindLabel::Movement,
+            SegmentKind::Rest => KindLabel::Rest,
+            SegmentKind::Dot => KindLabel::Dot,
+        }
+    }
+}
+
+/// A [`SegmentKind`] without its data: what the `kind` field of a result's segment says.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum KindLabel {
+    /// Drawn by a primitive.
+    #[default]
+    Movement,
+    /// A rest.
+    Rest,
+    /// A dot.
+    Dot,
+}
+
+named_enum!(KindLabel, "segment kind", {
+    Movement => "movement", "Drawn by a primitive of the set";
+    Rest => "rest", "The trajectory rests: no primitive";
+    Dot => "dot", "A stroke of one sample: no primitive";
+});
+
+/// One segment of a decomposition: the samples start..=end, drawn by one primitive, or a rest.
 ///
 /// The errors are measured on the final reproduction: with least-squares anchors
 /// ([`Anchors::LeastSquares`]) the primitive's ends move after the search, and the errors are
@@ -14,12 +65,8 @@ pub struct Segment {
     pub start: usize,
     /// Last sample index (a decomposition point, or n - 1).
     pub end: usize,
-    /// Index of the primitive in its set.
-    pub primitive: usize,
-    /// Name of the primitive.
-    pub primitive_name: String,
-    /// The primitive's placement; `None` for a dwell (a zero-length chord drawn as one point).
-    pub frame: Option<ChordFrame>,
+    /// What drew it.
+    pub kind: SegmentKind,
     /// Mean squared error (Eq. 1), input units squared.
     pub mse: f64,
     /// Maximum error (Eq. 2), input units squared.
@@ -31,10 +78,6 @@ pub struct Segment {
     /// Whether the stop test accepted this segment (false when the solver stopped on a cap,
     /// a cycle, or a split that did not improve).
     pub accepted: bool,
-    /// A rest ([`crate::Trajectory::rests`]): no primitive was fitted (`primitive` is 0,
-    /// `primitive_name` `rest`, `frame` `None`); the reproduction holds the mean of its
-    /// samples between the ends of the movements on either side.
-    pub rest: bool,
 }
 
 /// Why the solver stopped.
@@ -52,6 +95,43 @@ pub enum Termination {
 }
 
 impl Segment {
+    /// The primitive's index in its set, for a movement.
+    pub fn primitive(&self) -> Option<usize> {
+        match self.kind {
+            SegmentKind::Movement { primitive, .. } => Some(primitive),
+            _ => None,
+        }
+    }
+
+    /// The primitive's name for a movement; `rest` or `dot` for the others.
+    pub fn name(&self) -> &str {
+        match &self.kind {
+            SegmentKind::Movement { name, .. } => name,
+            SegmentKind::Rest => "rest",
+            SegmentKind::Dot => "dot",
+        }
+    }
+
+    /// The primitive's placement, for a movement that is not a dwell.
+    pub fn frame(&self) -> Option<&ChordFrame> {
+        match &self.kind {
+            SegmentKind::Movement { frame, .. } => frame.as_ref(),
+            _ => None,
+        }
+    }
+
+    /// Places a movement's primitive anew (least-squares anchors); other kinds have no frame.
+    pub(crate) fn set_frame(&mut self, placed: Option<ChordFrame>) {
+        if let SegmentKind::Movement { frame, .. } = &mut self.kind {
+            *frame = placed;
+        }
+    }
+
+    /// Whether a primitive drew it.
+    pub fn is_movement(&self) -> bool {
+        matches!(self.kind, SegmentKind::Movement { .. })
+    }
+
     /// Recomputes the segment's MSE (Eq. 1), ME (Eq. 2) and largest distance from its stretch
     /// of `reproduction` against `trajectory` (after the anchors moved).
     pub(crate) fn measure(&mut self, trajectory: &Trajectory, reproduction: &[Vec3]) {
@@ -125,9 +205,10 @@ impl Decomposition {
         p
     }
 
-    /// Number of segments drawn by a primitive: every segment but the rests.
+    /// Number of segments drawn by a primitive (movements): every segment but the rests. This
+    /// is the count every table of decomp reports as "segments".
     pub fn fitted_segments(&self) -> usize {
-        self.segments.iter().filter(|s| !s.rest).count()
+        self.segments.iter().filter(|s| s.is_movement()).count()
     }
 
     /// Number of samples of the input.

@@ -2,7 +2,10 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::{Alignment, Anchors, ChordFrame, Decomposition, Strategy, Termination, Vec3};
+use crate::{
+    Alignment, Anchors, ChordFrame, Decomposition, KindLabel, SegmentKind, Strategy, Termination,
+    Vec3,
+};
 
 /// A primitive's placement as plain numbers: x = origin + scale * rotation * M * c (see
 /// [`ChordFrame`]).
@@ -48,14 +51,69 @@ pub struct SegmentRecord {
     /// Time of the last sample, when the input has times.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub t_end: Option<f64>,
-    /// A stroke of a single sample (the dot of an i, a tap), kept as a dot: no primitive is
-    /// fitted (`primitive` is `dot`, `primitive_index` 0) and `start` = `end` = 0.
+    /// What drew the segment: `movement`, `rest` or `dot`. Records written before this field
+    /// existed read as the `rest` and `dot` flags say ([`SegmentRecord::kind`]).
+    #[serde(default, rename = "kind", skip_serializing_if = "Option::is_none")]
+    pub kind_label: Option<KindLabel>,
+    /// Kept for readers of older results: the same as `kind: dot` (`primitive` is `dot`,
+    /// `primitive_index` 0, `start` = `end` = 0).
     #[serde(default, skip_serializing_if = "std::ops::Not::not")]
     pub dot: bool,
-    /// A rest (the trajectory still within its noise): no primitive is fitted (`primitive` is
-    /// `rest`, `primitive_index` 0, scale 0); see [`crate::Trajectory::rests`].
+    /// Kept for readers of older results: the same as `kind: rest` (`primitive` is `rest`,
+    /// `primitive_index` 0, scale 0); see [`crate::Trajectory::rests`].
     #[serde(default, skip_serializing_if = "std::ops::Not::not")]
     pub rest: bool,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Records written before the `kind` field read their kind from the flags; new ones write
+    /// both, and the field wins.
+    #[test]
+    fn a_segments_kind_reads_from_old_and_new_records() {
+        let base = r#""start":0,"end":4,"primitive":"rest","primitive_index":0,"mse":0.0,"me":0.0,"max_error":0.0,"transform":{"origin":[0.0,0.0],"scale":0.0,"angle":0.0,"rotation":[[1.0,0.0],[0.0,1.0]],"mirrored":false},"accepted":true"#;
+        let read = |extra: &str| -> SegmentRecord {
+            serde_json::from_str(&format!("{{{base}{extra}}}")).unwrap()
+        };
+        assert_eq!(read("").kind(), KindLabel::Movement);
+        assert_eq!(read(r#","rest":true"#).kind(), KindLabel::Rest);
+        assert_eq!(read(r#","dot":true"#).kind(), KindLabel::Dot);
+        assert_eq!(
+            read(r#","kind":"rest","rest":true"#).kind(),
+            KindLabel::Rest
+        );
+        assert!(
+            serde_json::from_str::<SegmentRecord>(&format!(r#"{{{base},"kind":"jump"}}"#)).is_err()
+        );
+        let mut r = read(r#","rest":true"#);
+        r.kind_label = Some(r.kind());
+        let written = serde_json::to_string(&r).unwrap();
+        assert!(
+            written.contains(r#""kind":"rest""#) && written.contains(r#""rest":true"#),
+            "{written}"
+        );
+    }
+}
+
+impl SegmentRecord {
+    /// What drew the segment: the `kind` field, or for records without one, what the `rest` and
+    /// `dot` flags say.
+    pub fn kind(&self) -> KindLabel {
+        self.kind_label.unwrap_or(if self.dot {
+            KindLabel::Dot
+        } else if self.rest {
+            KindLabel::Rest
+        } else {
+            KindLabel::Movement
+        })
+    }
+
+    /// Whether a primitive drew the segment.
+    pub fn is_movement(&self) -> bool {
+        self.kind() == KindLabel::Movement
+    }
 }
 
 /// A [`Decomposition`] as plain numbers; fields may be added in later versions, never renamed.
@@ -111,6 +169,12 @@ pub struct DecompositionRecord {
 }
 
 impl DecompositionRecord {
+    /// Number of segments drawn by a primitive (`kind: movement`): the count every table of
+    /// decomp reports as "segments", as [`Decomposition::fitted_segments`] does.
+    pub fn movements(&self) -> usize {
+        self.segments.iter().filter(|s| s.is_movement()).count()
+    }
+
     /// This record with the input samples included, so that it can be drawn on its own, and,
     /// when the input has times, those times and each segment's first and last.
     pub fn with_demonstration(mut self, trajectory: &crate::Trajectory) -> Self {
@@ -180,17 +244,18 @@ impl Decomposition {
                 .map(|s| SegmentRecord {
                     start: s.start,
                     end: s.end,
-                    primitive: s.primitive_name.clone(),
-                    primitive_index: s.primitive,
+                    primitive: s.name().to_string(),
+                    primitive_index: s.primitive().unwrap_or(0),
                     mse: s.mse,
                     me: s.me,
                     max_error: s.max_error,
-                    transform: transform(s.frame.as_ref(), self.reproduction[s.start], dim),
+                    transform: transform(s.frame(), self.reproduction[s.start], dim),
                     accepted: s.accepted,
                     t_start: None,
                     t_end: None,
-                    dot: false,
-                    rest: s.rest,
+                    kind_label: Some(s.kind.label()),
+                    dot: matches!(s.kind, SegmentKind::Dot),
+                    rest: matches!(s.kind, SegmentKind::Rest),
                 })
                 .collect(),
             reproduction: self.reproduction.iter().map(|p| coords(p, dim)).collect(),

@@ -11,7 +11,7 @@ use crate::clock::Clock;
 use crate::decomposer::Resolved;
 use crate::{
     Anchors, Brush, Decomposer, Decomposition, Error, Options, PrimitiveSource, Result, Segment,
-    Termination, Trajectory, Vec3,
+    SegmentKind, Termination, Trajectory, Vec3,
 };
 
 /// Half-width of a rest's box in noise standard deviations: a rest's samples lie in an
@@ -375,15 +375,12 @@ impl<S: PrimitiveSource + ?Sized> Decomposer<'_, S> {
             let mut s = Segment {
                 start: r.start,
                 end: r.end,
-                primitive: 0,
-                primitive_name: "rest".to_string(),
-                frame: None,
+                kind: SegmentKind::Rest,
                 mse: 0.0,
                 me: 0.0,
                 max_error: 0.0,
                 out_of_focus: false,
                 accepted: true,
-                rest: true,
             };
             s.measure(trajectory, &reproduction);
             segments.push(s);

@@ -25,9 +25,9 @@ pub const DTW_BAND: usize = 10;
 pub fn drawn<S: PrimitiveSource + ?Sized>(set: &S, r: &Decomposition) -> Vec<Vec3> {
     let mut out = Vec::new();
     for s in &r.segments {
-        match s.frame {
-            Some(frame) if !s.rest && s.primitive < set.len() => out.extend(
-                set.sample(s.primitive, POINTS_PER_SEGMENT)
+        match (s.primitive(), s.frame()) {
+            (Some(primitive), Some(frame)) if primitive < set.len() => out.extend(
+                set.sample(primitive, POINTS_PER_SEGMENT)
                     .into_iter()
                     .map(|c| frame.to_world(c)),
             ),

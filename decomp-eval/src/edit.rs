@@ -59,11 +59,11 @@ impl SegmentSequence {
         let raw: Vec<Vec<Vec3>> = r
             .segments
             .iter()
-            .filter(|s| !s.rest && s.primitive < set.len())
             .filter_map(|s| {
-                let frame = s.frame?;
+                let (primitive, frame) = (s.primitive()?, s.frame()?);
+                (primitive < set.len()).then_some(())?;
                 Some(
-                    set.sample(s.primitive, POINTS_PER_SEGMENT)
+                    set.sample(primitive, POINTS_PER_SEGMENT)
                         .into_iter()
                         .map(|c| frame.to_world(c))
                         .collect(),

@@ -65,6 +65,7 @@ fn dot_record(like: &DecompositionRecord, d: &crate::Dot) -> DecompositionRecord
             accepted: true,
             t_start: None,
             t_end: None,
+            kind_label: Some(decomp_core::KindLabel::Dot),
             dot: true,
             rest: false,
         }],
@@ -180,7 +181,9 @@ impl ResultFile {
                 return Err(fail("a point has fewer than 2 finite coordinates".into()));
             }
             let outside = |s: &&SegmentRecord| {
-                s.end >= n || (s.start >= s.end && !(s.dot && s.start == s.end))
+                s.end >= n
+                    || (s.start >= s.end
+                        && !(s.kind() == decomp_core::KindLabel::Dot && s.start == s.end))
             };
             if let Some(s) = r.segments.iter().find(outside) {
                 return Err(fail(format!(

@@ -3,15 +3,19 @@
 //! The C ABI through which a shared library hands decomp a primitive set, and the exporter that
 //! lets a Rust author write only a [`PrimitiveSource`] and one macro line.
 //!
-//! A plugin exports one symbol, [`CREATE_SYMBOL`] (`decomp_plugin_create`):
+//! A plugin exports two symbols, [`VERSION_SYMBOL`] and [`CREATE_SYMBOL`]:
 //!
 //! ```c
-//! const DecompPluginV1 *decomp_plugin_create(const char *config, size_t config_len);
+//! uint32_t decomp_plugin_abi_version(void);
+//! DecompPluginTable *decomp_plugin_create(const char *config, size_t config_len);
 //! ```
 //!
-//! It returns a [`PluginTable`] (version [`ABI_VERSION`]) or null, and the host calls the table's
-//! `destroy` once when it is done with it. `include/decomp_plugin.h` is the same ABI for authors
-//! in C, C++ or anything that speaks C.
+//! The host asks the version first and constructs nothing from a library of another version;
+//! then the constructor returns a [`DecompPluginTable`] (version [`ABI_VERSION`]) or null, and
+//! the host calls the table's `destroy` once when it is done with it. `include/decomp_plugin.h`
+//! is the same ABI, with the same names, for authors in C, C++ or anything that speaks C (a test
+//! holds its sizes and offsets against this crate's struct; `examples/plugin-c` is a plugin
+//! written from the header alone).
 //!
 //! ```no_run
 //! use decomp_core::{PrimitiveSource, Vec3};
@@ -45,8 +49,10 @@ use decomp_core::{PrimitiveSource, Vec3};
 
 /// The ABI version this crate speaks; a table with another version is refused.
 pub const ABI_VERSION: u32 = 1;
-/// The symbol a plugin library exports.
+/// The symbol of a plugin's constructor ([`CreateFn`]).
 pub const CREATE_SYMBOL: &[u8] = b"decomp_plugin_create\0";
+/// The symbol of a plugin's version function ([`VersionFn`]), called before anything else.
+pub const VERSION_SYMBOL: &[u8] = b"decomp_plugin_abi_version\0";
 /// `eval` succeeded.
 pub const STATUS_OK: i32 = 0;
 /// `eval` was given a primitive index out of range.
@@ -66,15 +72,18 @@ pub type EvalFn = unsafe extern "C" fn(
     out: *mut f64,
 ) -> i32;
 /// Frees the table and everything it points to.
-pub type DestroyFn = unsafe extern "C" fn(table: *mut PluginTable);
+pub type DestroyFn = unsafe extern "C" fn(table: *mut DecompPluginTable);
+/// The version function a plugin exports as [`VERSION_SYMBOL`]: returns the ABI version the
+/// library speaks, runs no other code of the plugin's.
+pub type VersionFn = unsafe extern "C" fn() -> u32;
 /// The constructor a plugin exports as [`CREATE_SYMBOL`].
 pub type CreateFn =
-    unsafe extern "C" fn(config: *const c_char, config_len: usize) -> *mut PluginTable;
+    unsafe extern "C" fn(config: *const c_char, config_len: usize) -> *mut DecompPluginTable;
 
 /// What a plugin hands over: version 1 of the table. Every pointer stays valid until `destroy`.
 #[repr(C)]
 #[derive(Debug)]
-pub struct PluginTable {
+pub struct DecompPluginTable {
     /// [`ABI_VERSION`]; first, so that a host can read it from any version.
     pub abi_version: u32,
     /// Dimension of the primitives, 2 or 3.
@@ -157,7 +166,7 @@ unsafe extern "C" fn eval_trampoline(
     }
 }
 
-unsafe extern "C" fn destroy_trampoline(table: *mut PluginTable) {
+unsafe extern "C" fn destroy_trampoline(table: *mut DecompPluginTable) {
     if table.is_null() {
         return;
     }
@@ -170,9 +179,9 @@ unsafe extern "C" fn destroy_trampoline(table: *mut PluginTable) {
     }
 }
 
-fn table_of(owned: Box<Owned>, error: *const c_char) -> *mut PluginTable {
+fn table_of(owned: Box<Owned>, error: *const c_char) -> *mut DecompPluginTable {
     let source = &owned.source;
-    let table = PluginTable {
+    let table = DecompPluginTable {
         abi_version: ABI_VERSION,
         dim: source.dim() as u32,
         name: owned._name.as_ptr(),
@@ -194,7 +203,11 @@ fn table_of(owned: Box<Owned>, error: *const c_char) -> *mut PluginTable {
 /// # Safety
 /// `config` points to `config_len` readable bytes, or is null with `config_len` 0.
 #[doc(hidden)]
-pub unsafe fn create<S, F>(config: *const c_char, config_len: usize, make: F) -> *mut PluginTable
+pub unsafe fn create<S, F>(
+    config: *const c_char,
+    config_len: usize,
+    make: F,
+) -> *mut DecompPluginTable
 where
     S: PrimitiveSource + Send + Sync + 'static,
     F: FnOnce(&str) -> Result<S, String>,
@@ -284,10 +297,18 @@ pub unsafe fn read_str<'a>(p: *const c_char) -> Option<&'a str> {
 
 /// Exports a primitive set from a plugin library: `export_set!(make)` with
 /// `fn make(config: &str) -> Result<impl PrimitiveSource + Send + Sync + 'static, String>`
-/// defines `decomp_plugin_create`. The library's crate type must include `cdylib`.
+/// defines `decomp_plugin_abi_version` and `decomp_plugin_create`. The library's crate type must
+/// include `cdylib`.
 #[macro_export]
 macro_rules! export_set {
     ($make:path) => {
+        /// The plugin ABI version this library speaks.
+        #[allow(unsafe_code)]
+        #[unsafe(no_mangle)]
+        pub extern "C" fn decomp_plugin_abi_version() -> u32 {
+            $crate::ABI_VERSION
+        }
+
         /// The plugin's constructor (decomp plugin ABI version 1).
         ///
         /// # Safety
@@ -297,7 +318,7 @@ macro_rules! export_set {
         pub unsafe extern "C" fn decomp_plugin_create(
             config: *const ::std::ffi::c_char,
             config_len: usize,
-        ) -> *mut $crate::PluginTable {
+        ) -> *mut $crate::DecompPluginTable {
             // SAFETY: forwarded from the host, which keeps the ABI's contract.
             unsafe { $crate::create(config, config_len, $make) }
         }

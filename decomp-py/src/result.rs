@@ -176,7 +176,7 @@ impl DecompResult {
         };
         format!(
             "<decomp.Result: {} segments of {} ({}), {} samples, max error {:.4} ({:.2} brush), {}>",
-            r.segments.len(),
+            r.movements(),
             r.set,
             r.strategy,
             r.samples,
@@ -244,10 +244,17 @@ impl Segment {
         self.record.accepted
     }
 
-    /// Whether the segment is a rest (the demonstration still within its noise).
+    /// What drew the segment: `"movement"` (a primitive), `"rest"` (the demonstration still
+    /// within its noise) or `"dot"` (a stroke of one sample), as the JSON's `kind`.
+    #[getter]
+    fn kind(&self) -> &'static str {
+        self.record.kind().as_str()
+    }
+
+    /// Whether the segment is a rest (the same as `kind == "rest"`).
     #[getter]
     fn rest(&self) -> bool {
-        self.record.rest
+        self.record.kind() == decomp_core::KindLabel::Rest
     }
 
     /// Times of the first and last sample, when the input had times.

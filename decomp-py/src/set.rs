@@ -31,13 +31,25 @@ enum Source {
     Ron(String, bool),
 }
 
+/// The registry as Python uses it: plugins as the caller said, and a `UserWarning` for each set
+/// file written in an older dialect (it reads as before; `decomp sets convert` rewrites it).
+fn registry(allow_plugins: bool) -> Registry {
+    Registry::new()
+        .allow_plugins(allow_plugins)
+        .on_note(|note| {
+            Python::attach(|py| {
+                let message = std::ffi::CString::new(note.to_string()).unwrap_or_default();
+                let category = py.get_type::<pyo3::exceptions::PyUserWarning>();
+                // A warning filter set to "error" raises; the set still loads, as documented.
+                let _ = PyErr::warn(py, &category, &message, 1);
+            })
+        })
+}
+
 impl Set {
     /// Loads a built-in set or a set file.
     pub(crate) fn load(name: &str, allow_plugins: bool) -> PyResult<Set> {
-        let set = Registry::new()
-            .allow_plugins(allow_plugins)
-            .resolve(name)
-            .map_err(error)?;
+        let set = registry(allow_plugins).resolve(name).map_err(error)?;
         Ok(Set {
             inner: Arc::new(set),
             tables: Arc::default(),
@@ -48,8 +60,7 @@ impl Set {
     /// Builds the set a RON text describes (the format of set files, `docs/sets.md`); file
     /// names in it are relative to the working directory.
     pub(crate) fn from_ron(text: &str, allow_plugins: bool) -> PyResult<Set> {
-        let set = Registry::new()
-            .allow_plugins(allow_plugins)
+        let set = registry(allow_plugins)
             .from_ron_str(text, std::path::Path::new("."))
             .map_err(error)?;
         Ok(Set {
@@ -267,7 +278,7 @@ static BUILTIN: Mutex<Vec<(String, bool, Handle)>> = Mutex::new(Vec::new());
 /// The set a call names: a `Set`, a `PrimitiveSet`, a name or a path (default `minjerk-51`).
 pub(crate) fn set_of(set: Option<&Bound<'_, PyAny>>, allow_plugins: bool) -> PyResult<Handle> {
     let by_name = |name: &str| -> PyResult<Handle> {
-        let builtin = primitives_learned::BUILTIN_NAMES.contains(&name);
+        let builtin = primitives_learned::is_builtin(name);
         if builtin
             && let Ok(cache) = BUILTIN.lock()
             && let Some((_, _, h)) = cache

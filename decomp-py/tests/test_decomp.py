@@ -47,6 +47,24 @@ def test_a_letter_reads_as_contiguous_segments_with_a_reproduction():
     assert "segments of minjerk-51" in repr(r)
 
 
+def test_a_segments_kind_says_what_drew_it():
+    # Two minimum-jerk moves in 3D with a still pose between them (noise 0.2 mm), as a robot logs it.
+    rng = np.random.default_rng(3)
+    u = np.linspace(0, 1, 500)
+    s = u**3 * (10 - 15 * u + 6 * u**2)
+    a, b, c = np.array([0.40, 0.0, 0.30]), np.array([0.55, 0.15, 0.25]), np.array([0.45, 0.30, 0.40])
+    path = np.vstack([a + np.outer(s, b - a), np.tile(b, (400, 1)), b + np.outer(s, c - b)])
+    path += 2e-4 * rng.standard_normal(path.shape)
+    r = decomp.decompose(path, set="minjerk-51", min_rest=200)
+    kinds = [seg.kind for seg in r.segments]
+    assert set(kinds) <= {"movement", "rest"} and "movement" in kinds
+    assert kinds.count("rest") == 1, kinds
+    assert all(seg.rest == (seg.kind == "rest") for seg in r.segments)
+    written = json.loads(r.to_json())
+    assert [seg["kind"] for seg in written["segments"]] == kinds
+    assert f"{kinds.count('movement')} segments of" in repr(r)
+
+
 @pytest.mark.parametrize("name", ["uci/a_01.csv", "uci/h_02.csv", "pbdlib/W_demo01.csv"])
 @pytest.mark.parametrize("strategy", ["paper", "refined", "optimal"])
 def test_to_json_is_the_command_lines_json_byte_for_byte(name, strategy):

@@ -60,11 +60,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             .skip(1),
     );
     let result = decompose(&set, &Trajectory::new(2, drawing)?, &Default::default())?;
-    let names: Vec<&str> = result
-        .segments
-        .iter()
-        .map(|s| s.primitive_name.as_str())
-        .collect();
+    let names: Vec<&str> = result.segments.iter().map(|s| s.name()).collect();
     println!(
         "the drawing reads as {names:?} (decomposition points {:?})",
         result.decomposition_points()

@@ -43,15 +43,8 @@ pub enum Error {
     #[error("the least-squares system is singular: {0}")]
     Singular(String),
     /// A RON set description could not be parsed; line and column are 1-based.
-    #[error("line {line}, column {column}: {message}")]
-    Ron {
-        /// 1-based line.
-        line: usize,
-        /// 1-based column.
-        column: usize,
-        /// What the parser says.
-        message: String,
-    },
+    #[error(transparent)]
+    Ron(#[from] decomp_core::RonError),
     /// A set description parses but is not a valid set.
     #[error("set `{set}`: {message}")]
     InvalidSpec {
@@ -77,12 +70,12 @@ pub enum Error {
         message: String,
     },
     /// The set to imitate could not be had.
-    #[error("imitate `{set}`: {message}")]
+    #[error("imitate `{set}`: {source}")]
     Imitate {
         /// The set's name or path.
         set: String,
-        /// What went wrong.
-        message: String,
+        /// What went wrong, as the resolver said it.
+        source: crate::ResolveError,
     },
     /// A trajectory or set breaks a contract of decomp-core.
     #[error(transparent)]

@@ -67,6 +67,6 @@ pub use learn::{
 };
 pub use set::DmpSet;
 pub use spec::{
-    DEFAULT_PRECISION, DmpSetSpec, DmpSource, Dynamics, LearnSpec, NoResolver, Resolver,
+    DmpSetSource, DmpSetSpec, DmpSource, Dynamics, LearnSpec, NoResolver, ResolveError, Resolver,
     WeightsSpec,
 };

@@ -1,15 +1,58 @@
-//! DMP sets as RON: [`DmpSetSpec`] and its three sources - weights, demonstrations, another set.
+//! DMP sets in the one set format: [`DmpSetSpec`] and its three sources - weights,
+//! demonstrations, another set.
 
 use std::path::Path;
 
-use decomp_core::{PrimitiveSource, Trajectory, Vec3};
+use std::sync::Arc;
+
+use decomp_core::{PrimitiveSource, SetSpec, Trajectory, Vec3};
 use serde::{Deserialize, Deserializer, Serialize};
 
 use crate::{DEFAULT_BASIS, DmpConfig, DmpSet, Error, LearnOptions, Learner, Method, Result};
 
-/// Precision of a set learned from demonstrations or given by weights when the description
-/// names none: the paper's finer brush (its 51-set).
-pub const DEFAULT_PRECISION: f64 = 0.025;
+/// What a [`Resolver`] could not do: the resolver's own error, kept whole so that its caller can
+/// look inside (`primitives_learned::Registry` finds its cycles there).
+#[derive(Debug, Clone)]
+pub struct ResolveError(pub Arc<dyn std::error::Error + Send + Sync>);
+
+impl ResolveError {
+    /// An error that is only a message.
+    pub fn message(message: impl Into<String>) -> Self {
+        #[derive(Debug)]
+        struct Message(String);
+        impl std::fmt::Display for Message {
+            fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+                f.write_str(&self.0)
+            }
+        }
+        impl std::error::Error for Message {}
+        ResolveError(Arc::new(Message(message.into())))
+    }
+
+    /// The resolver's error as the type it was made as, if it is a `T`.
+    pub fn downcast_ref<T: std::error::Error + 'static>(&self) -> Option<&T> {
+        self.0.downcast_ref::<T>()
+    }
+}
+
+impl std::fmt::Display for ResolveError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        self.0.fmt(f)
+    }
+}
+
+impl std::error::Error for ResolveError {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        self.0.source()
+    }
+}
+
+/// Two errors are equal when they say the same.
+impl PartialEq for ResolveError {
+    fn eq(&self, other: &Self) -> bool {
+        self.to_string() == other.to_string()
+    }
+}
 
 /// What building a description needs from outside this crate: the set a
 /// [`DmpSource::Imitate`] names and the demonstrations a [`DmpSource::Demonstrations`] lists.
@@ -18,24 +61,25 @@ pub const DEFAULT_PRECISION: f64 = 0.025;
 /// `decomp-io`.
 pub trait Resolver {
     /// The set named `name` (as written in the description), relative to the description's
-    /// folder `base`; a message when there is none.
+    /// folder `base`.
     fn set(
         &self,
         name: &str,
         base: &Path,
-    ) -> std::result::Result<Box<dyn PrimitiveSource + Send + Sync>, String> {
+    ) -> std::result::Result<Box<dyn PrimitiveSource + Send + Sync>, ResolveError> {
         let _ = (name, base);
-        Err("this loader cannot resolve other sets".into())
+        Err(ResolveError::message(
+            "this loader cannot resolve other sets",
+        ))
     }
 
-    /// The one-stroke demonstration in the file `path`; a message when it cannot be read.
-    fn demonstration(&self, path: &Path) -> std::result::Result<Trajectory, String> {
+    /// The one-stroke demonstration in the file `path`.
+    fn demonstration(&self, path: &Path) -> std::result::Result<Trajectory, ResolveError> {
         let _ = path;
-        Err(
+        Err(ResolveError::message(
             "this loader cannot read demonstration files (load the set through \
-             primitives_learned::Registry)"
-                .into(),
-        )
+             primitives_learned::Registry)",
+        ))
     }
 }
 
@@ -45,18 +89,18 @@ pub struct NoResolver;
 
 impl Resolver for NoResolver {}
 
-/// A DMP set as written in a RON file. The top-level name `DmpSet` tells it from other set files.
+/// The DMP family's source in the one set format: `source: Dmp(...)`.
 ///
 /// ```ron
-/// DmpSet(
+/// (
 ///     name: "letters",           // default "dmp", or "dmp-<set>" when imitating
 ///     precision: 0.025,          // default 0.025, or the imitated set's
 ///     mirror: false,             // default false, or the imitated set's
-///     source: Demonstrations(files: ["a.csv", "b.csv"], basis: 30, learn: (method: Positions)),
+///     source: Dmp(Demonstrations(files: ["a.csv", "b.csv"], basis: 30, learn: (method: Positions))),
 /// )
 /// ```
 ///
-/// `source` is one of:
+/// The [`DmpSource`] inside is one of:
 /// - `Weights(dynamics: (...), primitives: [(name: "a", weights: [[...], [...]])])`: learned
 ///   weights, one row per dimension (what [`DmpSet::to_ron`] writes; reloads bit for bit);
 /// - `Demonstrations(files: [...], basis: 30, dynamics: (...), learn: (method: Positions))`: one
@@ -65,28 +109,17 @@ impl Resolver for NoResolver {}
 ///
 /// `dynamics: (alpha_z: 25.0, beta_z: 6.25, alpha_x: 4.605, overlap: 0.7788, steps: 1000)` and
 /// `learn: (method: Positions, regularization: 1e-9, start_velocity: true)` are optional, every
-/// field with its default ([`DmpConfig`], [`LearnOptions`]). Unknown fields, wrong types and bad values are errors with
-/// line and column.
+/// field with its default ([`DmpConfig`], [`LearnOptions`]). Unknown fields, wrong types and bad
+/// values are errors with line and column.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(rename = "DmpSet", deny_unknown_fields)]
-pub struct DmpSetSpec {
-    /// The set's name.
-    #[serde(default, with = "plain", skip_serializing_if = "Option::is_none")]
-    pub name: Option<String>,
-    /// Brush width as a fraction of the drawing area's shortest side (Section II-B of the paper).
-    #[serde(
-        default,
-        deserialize_with = "positive_opt",
-        serialize_with = "plain::serialize",
-        skip_serializing_if = "Option::is_none"
-    )]
-    pub precision: Option<f64>,
-    /// Whether mirror images about the chord are members too.
-    #[serde(default, with = "plain", skip_serializing_if = "Option::is_none")]
-    pub mirror: Option<bool>,
-    /// Where the DMPs come from.
-    pub source: DmpSource,
+#[serde(deny_unknown_fields)]
+pub enum DmpSetSource {
+    /// Dynamic Movement Primitives.
+    Dmp(DmpSource),
 }
+
+/// A DMP set as written in a RON file: the one set format with a [`DmpSetSource`].
+pub type DmpSetSpec = SetSpec<DmpSetSource>;
 
 /// Where the DMPs of a [`DmpSetSpec`] come from.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -141,7 +174,7 @@ pub struct LearnSpec {
     #[serde(
         default,
         deserialize_with = "non_negative_opt",
-        serialize_with = "plain::serialize",
+        serialize_with = "decomp_core::bare::serialize",
         skip_serializing_if = "Option::is_none"
     )]
     pub regularization: Option<f64>,
@@ -189,7 +222,7 @@ pub struct Dynamics {
     #[serde(
         default,
         deserialize_with = "positive_opt",
-        serialize_with = "plain::serialize",
+        serialize_with = "decomp_core::bare::serialize",
         skip_serializing_if = "Option::is_none"
     )]
     pub beta_z: Option<f64>,
@@ -251,27 +284,6 @@ fn default_overlap() -> f64 {
     crate::DEFAULT_OVERLAP
 }
 
-/// Optional values written as the bare value (`precision: 0.025`, not `Some(0.025)`).
-mod plain {
-    use serde::{Deserialize, Deserializer, Serialize, Serializer};
-
-    pub(super) fn serialize<T: Serialize, S: Serializer>(
-        value: &Option<T>,
-        s: S,
-    ) -> Result<S::Ok, S::Error> {
-        match value {
-            Some(v) => v.serialize(s),
-            None => s.serialize_none(),
-        }
-    }
-
-    pub(super) fn deserialize<'de, T: Deserialize<'de>, D: Deserializer<'de>>(
-        d: D,
-    ) -> Result<Option<T>, D::Error> {
-        T::deserialize(d).map(Some)
-    }
-}
-
 fn positive<'de, D: Deserializer<'de>>(d: D) -> std::result::Result<f64, D::Error> {
     let v = f64::deserialize(d)?;
     if v.is_finite() && v > 0.0 {
@@ -318,30 +330,70 @@ fn finite_rows<'de, D: Deserializer<'de>>(d: D) -> std::result::Result<Vec<Vec<f
     Ok(rows)
 }
 
-impl DmpSetSpec {
-    /// Parses a RON description.
-    pub fn from_ron_str(text: &str) -> Result<Self> {
-        ron::from_str(text.strip_prefix('\u{feff}').unwrap_or(text)).map_err(|e| Error::Ron {
-            line: e.span.start.line,
-            column: e.span.start.col,
-            message: e.code.to_string(),
-        })
+fn learner(config: DmpConfig, options: &LearnSpec) -> Result<Learner> {
+    Learner::with_options(
+        config,
+        LearnOptions {
+            method: options.method,
+            regularization: options.regularization,
+            start_velocity: options.start_velocity,
+            ..LearnOptions::default()
+        },
+    )
+}
+
+impl DmpSet {
+    /// The set as a description with its weights (reloads bit for bit).
+    pub fn to_spec(&self) -> DmpSetSpec {
+        let config = self.dmps().first().map(|d| *d.config()).unwrap_or_default();
+        DmpSetSpec {
+            name: Some(self.name().to_string()),
+            precision: Some(self.precision()),
+            mirror: Some(self.allows_mirror()),
+            source: DmpSetSource::Dmp(DmpSource::Weights {
+                dynamics: Dynamics::of(&config),
+                primitives: (0..self.len())
+                    .map(|i| {
+                        let dmp = self.dmp(i);
+                        let v0 = dmp.start_velocity();
+                        WeightsSpec {
+                            name: self.primitive_name(i).to_string(),
+                            weights: dmp.weights().to_vec(),
+                            start_velocity: if v0 == Vec3::zeros() {
+                                vec![]
+                            } else {
+                                v0.as_slice()[..dmp.dim()].to_vec()
+                            },
+                        }
+                    })
+                    .collect(),
+            }),
+        }
     }
 
-    /// The description as RON, with the top-level name `DmpSet`.
+    /// The set as RON in the one set format (`source: Dmp(Weights(...))`).
     pub fn to_ron(&self) -> String {
-        let config = ron::ser::PrettyConfig::new().depth_limit(5);
-        // Serialising plain data with finite numbers cannot fail.
-        let body = ron::ser::to_string_pretty(self, config).unwrap_or_default();
-        format!("DmpSet{body}\n")
+        self.to_spec().to_ron()
+    }
+
+    /// Parses and builds a description given by weights; `Demonstrations` and `Imitate` need
+    /// [`DmpSet::from_ron_with`] and a [`Resolver`]. `base` is the description's folder.
+    pub fn from_ron_str(text: &str, base: &Path) -> Result<Self> {
+        Self::from_ron_with(text, base, &NoResolver)
+    }
+
+    /// Parses and builds a description, finding what it names with `resolver`.
+    pub fn from_ron_with(text: &str, base: &Path, resolver: &dyn Resolver) -> Result<Self> {
+        Self::from_spec(&DmpSetSpec::from_ron_str(text)?, base, resolver)
     }
 
     /// Builds the set. Demonstration files and imitated set files are found relative to `base`
     /// (the description's folder) by `resolver`.
-    pub fn build(&self, base: &Path, resolver: &dyn Resolver) -> Result<DmpSet> {
-        let set_name = self.name.clone().unwrap_or_else(|| "dmp".into());
-        let precision = self.precision.unwrap_or(DEFAULT_PRECISION);
-        let set = match &self.source {
+    pub fn from_spec(spec: &DmpSetSpec, base: &Path, resolver: &dyn Resolver) -> Result<Self> {
+        let DmpSetSource::Dmp(source) = &spec.source;
+        let set_name = spec.name.clone().unwrap_or_else(|| "dmp".into());
+        let precision = spec.precision_or_default();
+        let set = match source {
             DmpSource::Weights {
                 dynamics,
                 primitives,
@@ -356,7 +408,7 @@ impl DmpSetSpec {
                         message: "no primitives".into(),
                     });
                 }
-                DmpSet::from_weights(set_name, precision, dynamics.config(basis), primitives)?
+                Self::from_weights(set_name, precision, dynamics.config(basis), primitives)?
             }
             DmpSource::Demonstrations {
                 files,
@@ -381,13 +433,13 @@ impl DmpSetSpec {
                         resolver
                             .demonstration(&path)
                             .map(|t| (name, t))
-                            .map_err(|message| Error::Demonstration {
+                            .map_err(|e| Error::Demonstration {
                                 path: path.display().to_string(),
-                                message,
+                                message: e.to_string(),
                             })
                     })
                     .collect::<Result<Vec<_>>>()?;
-                DmpSet::from_demonstrations(set_name, precision, &demos, &learner)?.0
+                Self::from_demonstrations(set_name, precision, &demos, &learner)?.0
             }
             DmpSource::Imitate {
                 set,
@@ -395,79 +447,25 @@ impl DmpSetSpec {
                 dynamics,
                 learn,
             } => {
-                let imitate_error = |message: String| Error::Imitate {
+                let source = resolver.set(set, base).map_err(|source| Error::Imitate {
                     set: set.clone(),
-                    message,
-                };
-                let source = resolver.set(set, base).map_err(imitate_error)?;
+                    source,
+                })?;
                 let learner = learner(dynamics.config(*basis), learn)?;
-                let mut out = DmpSet::imitate(&source, &learner)?;
-                if let Some(name) = &self.name {
+                let mut out = Self::imitate(&source, &learner)?;
+                if let Some(name) = &spec.name {
                     out = out.with_name(name.clone());
                 }
-                if let Some(p) = self.precision {
+                if let Some(p) = spec.precision {
                     out = out.with_precision(p)?;
                 }
                 out
             }
         };
-        Ok(match self.mirror {
+        Ok(match spec.mirror {
             Some(m) => set.with_mirror(m),
             None => set,
         })
-    }
-}
-
-fn learner(config: DmpConfig, options: &LearnSpec) -> Result<Learner> {
-    Learner::with_options(
-        config,
-        LearnOptions {
-            method: options.method,
-            regularization: options.regularization,
-            start_velocity: options.start_velocity,
-            ..LearnOptions::default()
-        },
-    )
-}
-
-impl DmpSet {
-    /// The set as a description with its weights (reloads bit for bit).
-    pub fn to_spec(&self) -> DmpSetSpec {
-        let config = self.dmps().first().map(|d| *d.config()).unwrap_or_default();
-        DmpSetSpec {
-            name: Some(self.name().to_string()),
-            precision: Some(self.precision()),
-            mirror: Some(self.allows_mirror()),
-            source: DmpSource::Weights {
-                dynamics: Dynamics::of(&config),
-                primitives: (0..self.len())
-                    .map(|i| {
-                        let dmp = self.dmp(i);
-                        let v0 = dmp.start_velocity();
-                        WeightsSpec {
-                            name: self.primitive_name(i).to_string(),
-                            weights: dmp.weights().to_vec(),
-                            start_velocity: if v0 == Vec3::zeros() {
-                                vec![]
-                            } else {
-                                v0.as_slice()[..dmp.dim()].to_vec()
-                            },
-                        }
-                    })
-                    .collect(),
-            },
-        }
-    }
-
-    /// The set as RON ([`DmpSetSpec`], `Weights` source).
-    pub fn to_ron(&self) -> String {
-        self.to_spec().to_ron()
-    }
-
-    /// Parses and builds a description given by weights; `Demonstrations` and `Imitate` need
-    /// [`DmpSetSpec::build`] with a [`Resolver`]. `base` is the description's folder.
-    pub fn from_ron_str(text: &str, base: &Path) -> Result<Self> {
-        DmpSetSpec::from_ron_str(text)?.build(base, &NoResolver)
     }
 
     /// Reads, parses and builds the description in `path`, finding what it names with
@@ -478,6 +476,6 @@ impl DmpSet {
             message: e.to_string(),
         })?;
         let base = path.parent().unwrap_or(Path::new("."));
-        DmpSetSpec::from_ron_str(&text)?.build(base, resolver)
+        Self::from_ron_with(&text, base, resolver)
     }
 }

@@ -4,8 +4,8 @@ use std::path::{Path, PathBuf};
 
 use decomp_core::{ChordFrame, Mat3, PrimitiveSource, Trajectory, Vec3};
 use primitives_dmp::{
-    Dmp, DmpConfig, DmpSet, DmpSetSpec, Error, LearnOptions, Learner, Method, Resolver,
-    demonstration_frame,
+    Dmp, DmpConfig, DmpSet, DmpSetSpec, Error, LearnOptions, Learner, Method, ResolveError,
+    Resolver, demonstration_frame,
 };
 
 /// A one-stroke CSV demonstration, named after its file.
@@ -20,8 +20,10 @@ fn read_demonstration(path: &Path) -> Result<(String, Trajectory), String> {
 struct Files;
 
 impl Resolver for Files {
-    fn demonstration(&self, path: &Path) -> Result<Trajectory, String> {
-        read_demonstration(path).map(|(_, t)| t)
+    fn demonstration(&self, path: &Path) -> Result<Trajectory, ResolveError> {
+        read_demonstration(path)
+            .map(|(_, t)| t)
+            .map_err(ResolveError::message)
     }
 }
 
@@ -269,7 +271,10 @@ fn ron_round_trip_is_exact() {
     let (set, fits) = DmpSet::from_demonstrations("four", 0.04, &demos, &learner).unwrap();
     assert_eq!(fits.len(), 4);
     let text = set.to_ron();
-    assert!(text.starts_with("DmpSet("), "{text}");
+    assert!(
+        text.starts_with("(") && text.contains("source: Dmp(Weights("),
+        "{text}"
+    );
     let again = DmpSet::from_ron_str(&text, Path::new(".")).unwrap();
     assert_eq!(
         (again.name(), again.precision(), again.len()),
@@ -287,19 +292,19 @@ fn ron_round_trip_is_exact() {
 #[test]
 fn demonstrations_are_learned_from_files_relative_to_the_description() {
     let base = Path::new(env!("CARGO_MANIFEST_DIR")).join("../tests/fixtures");
-    let text = r#"DmpSet(
+    let text = r#"(
         name: "three",
-        source: Demonstrations(
+        source: Dmp(Demonstrations(
             files: ["pbdlib/S_demo01.csv", "pbdlib/C_demo01.csv", "uci/a_01.csv"],
             basis: 25,
             learn: (method: Ridge),
-        ),
+        )),
     )"#;
-    let build = |text: &str| DmpSetSpec::from_ron_str(text).and_then(|s| s.build(&base, &Files));
+    let build = |text: &str| DmpSet::from_ron_with(text, &base, &Files);
     let set = build(text).unwrap();
     assert_eq!(set.len(), 3);
     assert_eq!(set.primitive_name(2), "a_01");
-    assert_eq!(set.precision(), primitives_dmp::DEFAULT_PRECISION);
+    assert_eq!(set.precision(), decomp_core::DEFAULT_PRECISION);
     assert_eq!(set.dmp(0).config().basis, 25);
     let missing = build(&text.replace("uci/a_01", "uci/nope")).unwrap_err();
     assert!(
@@ -312,35 +317,35 @@ fn demonstrations_are_learned_from_files_relative_to_the_description() {
 fn bad_descriptions_name_line_and_column() {
     let cases = [
         (
-            "DmpSet(\n  precision: -1.0,\n  source: Imitate(set: \"x\"))",
+            "(\n  precision: -1.0,\n  source: Dmp(Imitate(set: \"x\")))",
             2,
             "> 0",
         ),
         (
-            "DmpSet(\n  source: Imitate(set: \"x\", basis: 1))",
+            "(\n  source: Dmp(Imitate(set: \"x\", basis: 1)))",
             2,
             "basis",
         ),
         (
-            "DmpSet(\n  colour: 3,\n  source: Imitate(set: \"x\"))",
+            "(\n  colour: 3,\n  source: Dmp(Imitate(set: \"x\")))",
             2,
             "colour",
         ),
         (
-            "DmpSet(source: Weights(primitives: [\n (name: \"a\", weights: [[1.0, inf]])]))",
+            "(source: Dmp(Weights(primitives: [\n (name: \"a\", weights: [[1.0, inf]])])))",
             2,
             "not finite",
         ),
-        ("DmpSet(source: Nothing())", 1, "Nothing"),
+        ("(source: Dmp(Nothing()))", 1, "Nothing"),
         (
-            "DmpSet(source: Imitate(set: \"x\",\n dynamics: (alpha_z: 0.0)))",
+            "(source: Dmp(Imitate(set: \"x\",\n dynamics: (alpha_z: 0.0))))",
             2,
             "> 0",
         ),
     ];
     for (text, line, needle) in cases {
         match DmpSetSpec::from_ron_str(text) {
-            Err(Error::Ron {
+            Err(decomp_core::RonError {
                 line: l, message, ..
             }) => {
                 assert_eq!(l, line, "{text}: {message}");
@@ -350,23 +355,23 @@ fn bad_descriptions_name_line_and_column() {
         }
     }
     // Well-formed but invalid: the set and primitive are named.
-    let short = "DmpSet(name: \"s\", source: Weights(primitives: [(name: \"a\", weights: [[0.0, 0.0], [0.0]])]))";
+    let short = "(name: \"s\", source: Dmp(Weights(primitives: [(name: \"a\", weights: [[0.0, 0.0], [0.0]])])))";
     let e = DmpSet::from_ron_str(short, Path::new(".")).unwrap_err();
     assert!(
         e.to_string().contains("`a`") && e.to_string().contains("row 1"),
         "{e}"
     );
-    let twice = "DmpSet(source: Weights(primitives: [(name: \"a\", weights: [[0.0, 0.0], [0.0, 0.0]]), (name: \"a\", weights: [[0.0, 0.0], [0.0, 0.0]])]))";
+    let twice = "(source: Dmp(Weights(primitives: [(name: \"a\", weights: [[0.0, 0.0], [0.0, 0.0]]), (name: \"a\", weights: [[0.0, 0.0], [0.0, 0.0]])])))";
     let e = DmpSet::from_ron_str(twice, Path::new(".")).unwrap_err();
     assert!(e.to_string().contains("two primitives"), "{e}");
     // Weights whose rollout does not reach the goal.
     let far =
-        "DmpSet(source: Weights(primitives: [(name: \"a\", weights: [[0.0, 5e4], [0.0, 0.0]])]))";
+        "(source: Dmp(Weights(primitives: [(name: \"a\", weights: [[0.0, 5e4], [0.0, 0.0]])])))";
     let e = DmpSet::from_ron_str(far, Path::new(".")).unwrap_err();
     assert!(e.to_string().contains("from its goal"), "{e}");
     // Imitating needs a resolver; the error says which set.
     let e = DmpSet::from_ron_str(
-        "DmpSet(source: Imitate(set: \"minjerk-51\"))",
+        "(source: Dmp(Imitate(set: \"minjerk-51\")))",
         Path::new("."),
     )
     .unwrap_err();
@@ -398,11 +403,7 @@ fn a_learned_set_decomposes_what_it_was_learned_from() {
     drawing.extend(b.iter().skip(1).map(|p| frame_b.to_world(p / chord_b)));
     let traj = Trajectory::new(2, drawing).unwrap();
     let result = decomp_core::decompose(&set, &traj, &decomp_core::Options::default()).unwrap();
-    let names: Vec<&str> = result
-        .segments
-        .iter()
-        .map(|s| s.primitive_name.as_str())
-        .collect();
+    let names: Vec<&str> = result.segments.iter().map(|s| s.name()).collect();
     assert_eq!(names, ["s", "arc"]);
     assert_eq!(result.decomposition_points(), vec![0, 199, 398]);
     assert!(

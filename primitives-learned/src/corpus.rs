@@ -215,9 +215,9 @@ pub fn learn_repertoire(
             let shapes: Vec<Shape> = reading
                 .iter()
                 .flat_map(|(t, r)| {
-                    r.segments.iter().filter_map(|s| {
-                        shape(&corpus[*t], s.start, s.end, s.frame.as_ref(), pairing)
-                    })
+                    r.segments
+                        .iter()
+                        .filter_map(|s| shape(&corpus[*t], s.start, s.end, s.frame(), pairing))
                 })
                 .collect();
             if shapes.len() < clusters {
@@ -282,11 +282,12 @@ pub fn learn_repertoire(
             let learner = Learner::new(*config, Method::Positions)?;
             let dmps = DmpSet::imitate(&set, &learner)?.with_name(options.name.clone());
             let written = dmps.to_spec();
+            let primitives_dmp::DmpSetSource::Dmp(source) = written.source;
             SetSpec {
                 name: written.name,
                 precision: written.precision,
                 mirror,
-                source: Source::Dmp(written.source),
+                source: Source::Dmp(source),
             }
         }
     };
@@ -361,18 +362,15 @@ fn refine(
         let mut counts = vec![0usize; centres.len()];
         for (t, r) in &results {
             for s in &r.segments {
-                if let Some(v) = shape(
-                    &corpus[*t],
-                    s.start,
-                    s.end,
-                    s.frame.as_ref(),
-                    origin.pairing,
-                ) {
-                    sums[s.primitive]
+                let Some(primitive) = s.primitive() else {
+                    continue;
+                };
+                if let Some(v) = shape(&corpus[*t], s.start, s.end, s.frame(), origin.pairing) {
+                    sums[primitive]
                         .iter_mut()
                         .zip(&v)
                         .for_each(|(a, b)| *a += b);
-                    counts[s.primitive] += 1;
+                    counts[primitive] += 1;
                 }
             }
         }
@@ -425,12 +423,16 @@ fn join_pairs(
         let mut usage = vec![0usize; best.centres.len()];
         let mut pairs: std::collections::BTreeMap<(usize, usize), Vec<Span>> = Default::default();
         for (t, r) in &results {
-            for s in r.segments.iter().filter(|s| !s.rest) {
-                usage[s.primitive] += 1;
+            for p in r.segments.iter().filter_map(|s| s.primitive()) {
+                usage[p] += 1;
             }
             for w in r.segments.windows(2) {
-                if w[0].frame.is_some() && w[1].frame.is_some() {
-                    let key = (w[0].primitive, w[1].primitive);
+                if let (Some(a), Some(b), true) = (
+                    w[0].primitive(),
+                    w[1].primitive(),
+                    w[0].frame().is_some() && w[1].frame().is_some(),
+                ) {
+                    let key = (a, b);
                     pairs
                         .entry(key)
                         .or_default()

@@ -7,15 +7,8 @@ use thiserror::Error;
 #[non_exhaustive]
 pub enum Error {
     /// A RON set description could not be parsed or holds a bad value; 1-based line and column.
-    #[error("line {line}, column {column}: {message}")]
-    Ron {
-        /// 1-based line.
-        line: usize,
-        /// 1-based column.
-        column: usize,
-        /// What is wrong, naming the field where the parser knows it.
-        message: String,
-    },
+    #[error(transparent)]
+    Ron(#[from] decomp_core::RonError),
     /// A set description parses but does not make a valid set.
     #[error("set `{set}`: {message}")]
     InvalidSet {
@@ -43,9 +36,16 @@ pub enum Error {
         /// The built-in names, comma-separated.
         builtins: String,
     },
-    /// Set files name each other too deep (a cycle).
-    #[error("set files name each other more than {0} deep (a cycle?)")]
+    /// Set files name each other more than [`MAX_NESTING`](crate::MAX_NESTING) deep.
+    #[error("set files name each other more than {0} deep")]
     TooDeep(usize),
+    /// Set files name each other in a cycle; the files by their resolved paths, the first again
+    /// at the end.
+    #[error("set files name each other in a cycle: {}", files.join(" -> "))]
+    Cycle {
+        /// The files of the cycle, outermost first, the first repeated at the end.
+        files: Vec<String>,
+    },
     /// A plugin was refused, failed to load or broke its contract.
     #[error("plugin {plugin}: {message}")]
     Plugin {

@@ -34,6 +34,7 @@
 
 mod cluster;
 mod corpus;
+mod dialect;
 mod error;
 mod plugin;
 mod registry;
@@ -44,12 +45,13 @@ mod spec;
 pub use corpus::{
     FIRST_READINGS, Repertoire, RepertoireOptions, Round, SHAPE_PAIRINGS, learn_repertoire,
 };
+pub use dialect::{Dialect, Note, read_description};
 pub use error::{Error, Result};
 pub use plugin::{PLUGIN_SAMPLES, PluginSet};
-pub use registry::{BUILTIN_NAMES, BoxedSet, MAX_NESTING, Registry, top_level_name};
+pub use registry::{BoxedSet, MAX_NESTING, Registry, builtin_names, is_builtin, top_level_name};
 pub use sampled::{MIN_POINTS, SampledPrimitive, SampledSet, check_points};
 pub use shape::{SHAPE_POINTS, path_distance, shape_distance};
-pub use spec::{DEFAULT_PRECISION, Points, SampledEntry, SetSpec, Source};
+pub use spec::{Points, SampledEntry, SetSpec, Source};
 
 /// The set called `name` (built-in) or described in the file `name`, plugins refused.
 pub fn load(name: &str) -> Result<BoxedSet> {

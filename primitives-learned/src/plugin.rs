@@ -5,7 +5,8 @@ use std::path::Path;
 
 use decomp_core::{PrimitiveSource, Vec3};
 use decomp_plugin::{
-    ABI_VERSION, CREATE_SYMBOL, CreateFn, DestroyFn, PluginTable, STATUS_OK, read_str,
+    ABI_VERSION, CREATE_SYMBOL, CreateFn, DecompPluginTable, DestroyFn, STATUS_OK, VERSION_SYMBOL,
+    VersionFn, read_str,
 };
 
 use crate::{BoxedSet, Error, Result, SampledSet};
@@ -37,7 +38,7 @@ struct Handle {
 
 #[derive(Debug)]
 struct Table {
-    ptr: *mut PluginTable,
+    ptr: *mut DecompPluginTable,
     destroy: Option<DestroyFn>,
 }
 
@@ -73,12 +74,38 @@ pub fn load(
     precision: Option<f64>,
     mirror: Option<bool>,
 ) -> Result<BoxedSet> {
+    // An absolute path, so that the loader opens this file rather than searching its own path
+    // for a bare file name (which a set file in the working folder would give).
+    let absolute = std::path::absolute(library).unwrap_or_else(|_| library.to_path_buf());
+    let library = absolute.as_path();
     if !library.is_file() {
         return Err(refuse(library, "no such file"));
     }
     // SAFETY: loading a library runs its initialisers: the user allowed this plugin.
     let lib = unsafe { libloading::Library::new(library) }
         .map_err(|e| refuse(library, format!("cannot be loaded: {e}")))?;
+    // The version first: nothing of a library of another version is called.
+    // SAFETY: the symbol's type is the ABI's version function type.
+    let version: VersionFn = unsafe { lib.get::<VersionFn>(VERSION_SYMBOL) }
+        .map(|s| *s)
+        .map_err(|_| {
+            refuse(
+                library,
+                "has no symbol `decomp_plugin_abi_version`: not a decomp plugin, or one built \
+                 before plugins declared their version (rebuild it against decomp-plugin)",
+            )
+        })?;
+    // SAFETY: the version function takes nothing and returns a number (the ABI).
+    let version = unsafe { version() };
+    if version != ABI_VERSION {
+        return Err(refuse(
+            library,
+            format!(
+                "speaks plugin ABI version {version}; this decomp speaks version {ABI_VERSION} \
+                 (nothing of the plugin was run)"
+            ),
+        ));
+    }
     // SAFETY: the symbol's type is the ABI's constructor type.
     let create: CreateFn = unsafe { lib.get::<CreateFn>(CREATE_SYMBOL) }
         .map(|s| *s)
@@ -93,17 +120,6 @@ pub fn load(
     if ptr.is_null() {
         return Err(refuse(library, "the constructor returned no table (null)"));
     }
-    // SAFETY: a non-null table; its first field is the version in every ABI version.
-    let version = unsafe { std::ptr::read(ptr.cast::<u32>()) };
-    if version != ABI_VERSION {
-        // Another version's layout is unknown, so its destroy cannot be found: the table leaks.
-        return Err(refuse(
-            library,
-            format!(
-                "speaks plugin ABI version {version}; this decomp speaks version {ABI_VERSION}"
-            ),
-        ));
-    }
     // SAFETY: a version-1 table, valid until destroyed.
     let t = unsafe { &*ptr };
     let table = Table {
@@ -115,6 +131,13 @@ pub fn load(
         _library: lib,
     };
     let bad = |m: String| refuse(library, m);
+    // The library said version 1, so the table is laid out as version 1 and destroyed as such.
+    if t.abi_version != ABI_VERSION {
+        return Err(bad(format!(
+            "its table says plugin ABI version {}, its library {ABI_VERSION}",
+            t.abi_version
+        )));
+    }
     if handle.table.destroy.is_none() {
         return Err(bad("the table has no destroy function".into()));
     }

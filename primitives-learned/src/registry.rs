@@ -1,33 +1,61 @@
 //! [`Registry`]: every set - built-in names and RON files of every kind - behind one call.
 
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
 use decomp_core::{PrimitiveSource, Trajectory};
-use primitives_dmp::{DmpConfig, DmpSet, DmpSetSpec, Learner, Method};
+use primitives_dmp::{DmpConfig, DmpSet, DmpSetSource, Learner, Method, ResolveError, Resolver};
 use primitives_minjerk::{MinJerkSet, MinJerkSpec};
 
-use crate::spec::{DEFAULT_PRECISION, SetSpec, Source};
+use crate::dialect::{Note, read_description};
+use crate::spec::{SetSpec, Source};
 use crate::{Error, Result, SampledSet};
 
 /// A primitive set chosen at run time.
 pub type BoxedSet = Box<dyn PrimitiveSource + Send + Sync>;
 
-/// How deep set files may name each other (a file imitating itself would never end).
+/// How deep set files may name each other (a chain of files, each imitating the next).
 pub const MAX_NESTING: usize = 8;
 
 /// Basis functions of the built-in DMP imitations.
 const BUILTIN_DMP_BASIS: usize = 30;
 
-/// The built-in sets: the paper's minimum-jerk sets and their DMP imitations.
-pub const BUILTIN_NAMES: [&str; 4] = ["minjerk-7", "minjerk-51", "dmp-minjerk-7", "dmp-minjerk-51"];
+/// Prefix of the built-in DMP imitations' names (`dmp-minjerk-7`).
+const DMP_PREFIX: &str = "dmp-";
+
+/// The built-in sets, in order: the paper's minimum-jerk sets (`primitives_minjerk::BUILTIN`, the
+/// one list) and their imitations by DMPs with 30 basis functions (`dmp-` before each name).
+///
+/// ```
+/// assert_eq!(primitives_learned::builtin_names(), ["minjerk-7", "minjerk-51", "dmp-minjerk-7", "dmp-minjerk-51"]);
+/// ```
+pub fn builtin_names() -> Vec<String> {
+    let minjerk = primitives_minjerk::BUILTIN.iter().map(|(name, _)| *name);
+    minjerk
+        .clone()
+        .map(str::to_string)
+        .chain(minjerk.map(|name| format!("{DMP_PREFIX}{name}")))
+        .collect()
+}
+
+/// Whether `name` is a built-in set's name.
+pub fn is_builtin(name: &str) -> bool {
+    let minjerk = |n: &str| primitives_minjerk::BUILTIN.iter().any(|(b, _)| *b == n);
+    minjerk(name) || name.strip_prefix(DMP_PREFIX).is_some_and(minjerk)
+}
+
+/// Where a registry sends its [`Note`]s.
+type NoteSink = Arc<dyn Fn(&Note) + Send + Sync>;
 
 /// Resolves set names and set files. Built-in names come first; anything else is a path to a RON
-/// file: the one format of [`SetSpec`] (`(name: ..., source: ...)`), or the older
-/// `MinJerkSpec(...)` and `DmpSet(...)` files, told apart by their top-level name.
+/// file in the one format of [`SetSpec`] (`(name: ..., source: ...)`). Files in the older
+/// dialects (`MinJerkSpec(...)`, `DmpSet(...)`) read as before, through one conversion
+/// ([`read_description`]), and are reported to [`Registry::on_note`].
 ///
 /// A file that names a plugin is refused unless plugins are allowed
 /// ([`Registry::allow_plugins`]): a set file downloaded from elsewhere must not run code by
-/// itself.
+/// itself. Files that name each other in a cycle are refused ([`Error::Cycle`]), found by their
+/// resolved paths.
 ///
 /// ```
 /// use decomp_core::PrimitiveSource;
@@ -41,9 +69,19 @@ pub const BUILTIN_NAMES: [&str; 4] = ["minjerk-7", "minjerk-51", "dmp-minjerk-7"
 /// assert_eq!((arcs.name(), arcs.precision()), ("arc", 0.025));
 /// # Ok::<(), primitives_learned::Error>(())
 /// ```
-#[derive(Debug, Clone, Default)]
+#[derive(Clone, Default)]
 pub struct Registry {
     allow_plugins: bool,
+    on_note: Option<NoteSink>,
+}
+
+impl std::fmt::Debug for Registry {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Registry")
+            .field("allow_plugins", &self.allow_plugins)
+            .field("on_note", &self.on_note.is_some())
+            .finish()
+    }
 }
 
 impl Registry {
@@ -63,34 +101,41 @@ impl Registry {
         self.allow_plugins
     }
 
-    /// The built-in set called `name`, if any.
+    /// Calls `f` with each [`Note`] while loading (a file in an older dialect); without it,
+    /// notes are dropped.
+    pub fn on_note(mut self, f: impl Fn(&Note) + Send + Sync + 'static) -> Self {
+        self.on_note = Some(Arc::new(f));
+        self
+    }
+
+    /// The built-in set called `name`, if any ([`builtin_names`]).
     pub fn builtin(&self, name: &str) -> Option<Result<BoxedSet>> {
-        let boxed = |s: MinJerkSet| -> BoxedSet { Box::new(s) };
-        match name {
-            "minjerk-7" | "minjerk-51" => Some(
-                primitives_minjerk::builtin(name)
-                    .map(boxed)
-                    .map_err(Into::into),
-            ),
-            "dmp-minjerk-7" | "dmp-minjerk-51" => Some((|| {
-                let source = primitives_minjerk::builtin(&name[4..])?;
+        if !is_builtin(name) {
+            return None;
+        }
+        Some(match name.strip_prefix(DMP_PREFIX) {
+            Some(imitated) if is_builtin(imitated) => (|| {
+                let source = primitives_minjerk::builtin(imitated)?;
                 let learner =
                     Learner::new(DmpConfig::with_basis(BUILTIN_DMP_BASIS), Method::Positions)?;
                 let set: BoxedSet = Box::new(DmpSet::imitate(&source, &learner)?);
                 Ok(set)
-            })()),
-            _ => None,
-        }
+            })(),
+            _ => primitives_minjerk::builtin(name)
+                .map(|s| -> BoxedSet { Box::new(s) })
+                .map_err(Into::into),
+        })
     }
 
     /// A built-in name, or the path of a set file.
     pub fn resolve(&self, name_or_path: &str) -> Result<BoxedSet> {
-        self.resolve_at(name_or_path, Path::new(""), 0)
+        self.resolve_at(name_or_path, Path::new(""), &[])
+            .map_err(collapse_cycle)
     }
 
-    /// [`Registry::resolve`] for a name written in a set file in folder `base`, `depth` files
-    /// deep.
-    fn resolve_at(&self, name_or_path: &str, base: &Path, depth: usize) -> Result<BoxedSet> {
+    /// [`Registry::resolve`] for a name written in a set file in folder `base`; `chain` holds
+    /// the resolved paths of the files being loaded, outermost first.
+    fn resolve_at(&self, name_or_path: &str, base: &Path, chain: &[PathBuf]) -> Result<BoxedSet> {
         if let Some(set) = self.builtin(name_or_path) {
             return set;
         }
@@ -98,21 +143,29 @@ impl Registry {
         if !path.is_file() {
             return Err(Error::UnknownSet {
                 name: name_or_path.to_string(),
-                builtins: BUILTIN_NAMES.join(", "),
+                builtins: builtin_names().join(", "),
             });
         }
-        if depth >= MAX_NESTING {
-            return Err(Error::TooDeep(MAX_NESTING).in_file(&path));
-        }
-        self.load_file_at(&path, depth)
+        self.load_file_at(&path, chain)
     }
 
     /// Reads and builds the set described in `path`.
     pub fn load_file(&self, path: &Path) -> Result<BoxedSet> {
-        self.load_file_at(path, 0)
+        self.load_file_at(path, &[]).map_err(collapse_cycle)
     }
 
-    fn load_file_at(&self, path: &Path, depth: usize) -> Result<BoxedSet> {
+    fn load_file_at(&self, path: &Path, chain: &[PathBuf]) -> Result<BoxedSet> {
+        let resolved = std::fs::canonicalize(path).unwrap_or_else(|_| path.to_path_buf());
+        if chain.contains(&resolved) {
+            let mut files: Vec<String> = chain.iter().map(|p| p.display().to_string()).collect();
+            files.push(resolved.display().to_string());
+            return Err(Error::Cycle { files });
+        }
+        if chain.len() >= MAX_NESTING {
+            return Err(Error::TooDeep(MAX_NESTING).in_file(path));
+        }
+        let mut chain = chain.to_vec();
+        chain.push(resolved);
         let text =
             std::fs::read_to_string(path).map_err(|e| Error::Io(e.to_string()).in_file(path))?;
         let base = path.parent().unwrap_or(Path::new("")).to_path_buf();
@@ -120,55 +173,36 @@ impl Registry {
             .file_stem()
             .map(|s| s.to_string_lossy().into_owned())
             .unwrap_or_else(|| "set".into());
-        self.parse(&text, &base, &stem, depth).map_err(|e| match e {
-            // A cycle is reported once, at the first file, not once per file of the chain.
-            e if too_deep(&e) => Error::TooDeep(MAX_NESTING).in_file(path),
-            // Errors in files the description names carry their own path already.
-            e @ Error::InFile { .. } => e,
+        let built = read_description(&text).and_then(|(spec, dialect)| {
+            if let (Some(dialect), Some(f)) = (dialect, &self.on_note) {
+                f(&Note {
+                    path: path.to_path_buf(),
+                    dialect,
+                });
+            }
+            self.build_at(&spec, &base, &stem, &chain)
+        });
+        built.map_err(|e| match e {
+            // Errors in files the description names carry their own path already, and a cycle
+            // names every file of it.
+            e @ (Error::InFile { .. } | Error::Cycle { .. }) => e,
             e => e.in_file(path),
         })
     }
 
-    /// Builds the set a description describes; files it names are found relative to `base`.
+    /// Builds the set a description describes (in the one format or an older dialect); files it
+    /// names are found relative to `base`.
     pub fn from_ron_str(&self, text: &str, base: &Path) -> Result<BoxedSet> {
-        self.parse(text, base, "set", 0)
-    }
-
-    fn parse(&self, text: &str, base: &Path, default_name: &str, depth: usize) -> Result<BoxedSet> {
-        let text = text.strip_prefix('\u{feff}').unwrap_or(text);
-        match top_level_name(text) {
-            Some("MinJerkSpec") => return Ok(Box::new(MinJerkSet::from_ron_str(text)?)),
-            Some("DmpSet") => {
-                let spec = DmpSetSpec::from_ron_str(text)?;
-                return Ok(Box::new(self.build_dmp(spec, base, depth)?));
-            }
-            _ => {}
-        }
-        match SetSpec::from_ron_str(text) {
-            Ok(spec) => self.build_at(&spec, base, default_name, depth),
-            // An unnamed description without a source is the older minimum-jerk form.
-            Err(e) if !text.contains("source") => match MinJerkSet::from_ron_str(text) {
-                Ok(set) => Ok(Box::new(set)),
-                Err(_) => Err(e),
-            },
-            Err(e) => Err(e),
-        }
-    }
-
-    fn build_dmp(&self, spec: DmpSetSpec, base: &Path, depth: usize) -> Result<DmpSet> {
-        Ok(spec.build(
-            base,
-            &DmpResolver {
-                registry: self,
-                depth,
-            },
-        )?)
+        let (spec, _) = read_description(text)?;
+        self.build_at(&spec, base, "set", &[])
+            .map_err(collapse_cycle)
     }
 
     /// Builds a parsed description; files it names are found relative to `base`, and a set without
     /// a name is called `default_name`.
     pub fn build(&self, spec: &SetSpec, base: &Path, default_name: &str) -> Result<BoxedSet> {
-        self.build_at(spec, base, default_name, 0)
+        self.build_at(spec, base, default_name, &[])
+            .map_err(collapse_cycle)
     }
 
     fn build_at(
@@ -176,13 +210,13 @@ impl Registry {
         spec: &SetSpec,
         base: &Path,
         default_name: &str,
-        depth: usize,
+        chain: &[PathBuf],
     ) -> Result<BoxedSet> {
         let name = spec
             .name
             .clone()
             .unwrap_or_else(|| default_name.to_string());
-        let precision = spec.precision.unwrap_or(DEFAULT_PRECISION);
+        let precision = spec.precision_or_default();
         let mirror = spec.mirror.unwrap_or(false);
         Ok(match &spec.source {
             Source::MinJerk {
@@ -198,13 +232,12 @@ impl Registry {
                 grid: grid.clone(),
             })?),
             Source::Dmp(source) => {
-                let dmp = DmpSetSpec {
-                    name: spec.name.clone(),
-                    precision: spec.precision,
-                    mirror: spec.mirror,
-                    source: source.clone(),
+                let dmp = spec.with_source(DmpSetSource::Dmp(source.clone()));
+                let resolver = DmpResolver {
+                    registry: self,
+                    chain,
                 };
-                let mut set = self.build_dmp(dmp, base, depth)?;
+                let mut set = DmpSet::from_spec(&dmp, base, &resolver)?;
                 if spec.name.is_none()
                     && !matches!(source, primitives_dmp::DmpSource::Imitate { .. })
                 {
@@ -279,17 +312,20 @@ impl Registry {
     }
 }
 
-/// Whether `e` says that set files name each other too deep (directly, in a file, or handed
-/// through a DMP set's imitation).
-fn too_deep(e: &Error) -> bool {
-    match e {
-        Error::TooDeep(_) => true,
-        Error::InFile { source, .. } => too_deep(source),
-        Error::Dmp(primitives_dmp::Error::Imitate { message, .. }) => {
-            *message == Error::TooDeep(MAX_NESTING).to_string()
+/// A cycle found deep inside `e` (handed through DMP imitations and files), reported alone: it
+/// names every file of the cycle.
+fn collapse_cycle(e: Error) -> Error {
+    fn find(e: &Error) -> Option<&Error> {
+        match e {
+            Error::Cycle { .. } => Some(e),
+            Error::InFile { source, .. } => find(source),
+            Error::Dmp(primitives_dmp::Error::Imitate { source, .. }) => {
+                source.downcast_ref::<Error>().and_then(find)
+            }
+            _ => None,
         }
-        _ => false,
     }
+    find(&e).cloned().unwrap_or(e)
 }
 
 /// The name before the first `(` of a RON text (`MinJerkSpec`, `DmpSet`, `Set`), after a
@@ -321,32 +357,26 @@ pub fn top_level_name(text: &str) -> Option<&str> {
     (!name.is_empty() && after.trim_start().starts_with('(')).then_some(name)
 }
 
-/// What a DMP description names, found by the registry: sets one level deeper (so that cycles
-/// end at [`MAX_NESTING`]), demonstrations read with `decomp-io`.
+/// What a DMP description names, found by the registry: sets (with the chain of files being
+/// loaded, so that cycles are found), demonstrations read with `decomp-io`.
 struct DmpResolver<'r> {
     registry: &'r Registry,
-    depth: usize,
+    chain: &'r [PathBuf],
 }
 
-impl primitives_dmp::Resolver for DmpResolver<'_> {
+impl Resolver for DmpResolver<'_> {
     fn set(
         &self,
         name: &str,
         base: &Path,
-    ) -> std::result::Result<Box<dyn PrimitiveSource + Send + Sync>, String> {
+    ) -> std::result::Result<Box<dyn PrimitiveSource + Send + Sync>, ResolveError> {
         self.registry
-            .resolve_at(name, base, self.depth + 1)
-            .map_err(|e| {
-                if too_deep(&e) {
-                    Error::TooDeep(MAX_NESTING).to_string()
-                } else {
-                    e.to_string()
-                }
-            })
+            .resolve_at(name, base, self.chain)
+            .map_err(|e| ResolveError(Arc::new(e)))
     }
 
-    fn demonstration(&self, path: &Path) -> std::result::Result<Trajectory, String> {
-        read_one_stroke(path)
+    fn demonstration(&self, path: &Path) -> std::result::Result<Trajectory, ResolveError> {
+        read_one_stroke(path).map_err(ResolveError::message)
     }
 }
 

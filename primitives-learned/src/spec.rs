@@ -8,13 +8,8 @@ use serde::ser::{SerializeSeq, SerializeTuple, Serializer};
 use serde::{Deserialize, Serialize};
 
 use crate::sampled::check_points;
-use crate::{Error, Result};
 
-/// Precision of a set whose description names none (and whose source gives none): the paper's
-/// finer brush, its 51-set's.
-pub const DEFAULT_PRECISION: f64 = 0.025;
-
-/// A primitive set as written in a RON file:
+/// A primitive set as written in a RON file, in the one format of every family:
 ///
 /// ```ron
 /// (
@@ -27,37 +22,9 @@ pub const DEFAULT_PRECISION: f64 = 0.025;
 ///
 /// `source` is one of `MinJerk(...)`, `Dmp(...)`, `Sampled(...)`, `Plugin(...)` ([`Source`];
 /// `docs/sets.md` has an example of each). The top-level name `Set` may be written or left out.
-/// Unknown fields, wrong types and bad values are errors with line, column and the field.
-#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
-#[serde(rename = "Set", deny_unknown_fields)]
-pub struct SetSpec {
-    /// The set's name.
-    #[serde(
-        default,
-        deserialize_with = "plain",
-        serialize_with = "bare",
-        skip_serializing_if = "Option::is_none"
-    )]
-    pub name: Option<String>,
-    /// Brush width as a fraction of the drawing area's shortest side (Section II-B).
-    #[serde(
-        default,
-        deserialize_with = "positive",
-        serialize_with = "bare",
-        skip_serializing_if = "Option::is_none"
-    )]
-    pub precision: Option<f64>,
-    /// Whether mirror images about the chord are members too.
-    #[serde(
-        default,
-        deserialize_with = "plain",
-        serialize_with = "bare",
-        skip_serializing_if = "Option::is_none"
-    )]
-    pub mirror: Option<bool>,
-    /// Where the primitives come from.
-    pub source: Source,
-}
+/// Unknown fields, wrong types and bad values are errors with line, column and the field
+/// ([`decomp_core::SetSpec::from_ron_str`]); [`decomp_core::SetSpec::to_ron`] writes it back.
+pub type SetSpec = decomp_core::SetSpec<Source>;
 
 /// Where a [`SetSpec`]'s primitives come from.
 #[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
@@ -74,8 +41,7 @@ pub enum Source {
         /// A grid of via-points `(x: [...], y: [...][, t: 0.5])`, every combination.
         #[serde(
             default,
-            deserialize_with = "plain",
-            serialize_with = "bare",
+            with = "decomp_core::bare",
             skip_serializing_if = "Option::is_none"
         )]
         grid: Option<ViaGrid>,
@@ -112,16 +78,14 @@ pub struct SampledEntry {
     /// Points `(x, y)` or `(x, y, z)`, at uniform normalised times.
     #[serde(
         default,
-        deserialize_with = "plain",
-        serialize_with = "bare",
+        with = "decomp_core::bare",
         skip_serializing_if = "Option::is_none"
     )]
     pub points: Option<Points>,
     /// A CSV file of the points, read as `decomp decompose` reads inputs.
     #[serde(
         default,
-        deserialize_with = "plain",
-        serialize_with = "bare",
+        with = "decomp_core::bare",
         skip_serializing_if = "Option::is_none"
     )]
     pub file: Option<String>,
@@ -213,36 +177,8 @@ impl Serialize for Points {
     }
 }
 
-/// Writes an optional value as the bare value (only called when present).
-fn bare<S: Serializer, T: Serialize>(
-    value: &Option<T>,
-    s: S,
-) -> std::result::Result<S::Ok, S::Error> {
-    match value {
-        Some(v) => v.serialize(s),
-        None => s.serialize_none(),
-    }
-}
-
 fn yes() -> bool {
     true
-}
-
-fn plain<'de, D: Deserializer<'de>, T: Deserialize<'de>>(
-    d: D,
-) -> std::result::Result<Option<T>, D::Error> {
-    T::deserialize(d).map(Some)
-}
-
-fn positive<'de, D: Deserializer<'de>>(d: D) -> std::result::Result<Option<f64>, D::Error> {
-    let v = f64::deserialize(d).map_err(|e| de::Error::custom(format!("precision: {e}")))?;
-    if v.is_finite() && v > 0.0 {
-        Ok(Some(v))
-    } else {
-        Err(de::Error::custom(format!(
-            "precision must be a finite number > 0, got {v}"
-        )))
-    }
 }
 
 fn unique_names<'de, D: Deserializer<'de>>(
@@ -289,65 +225,4 @@ fn unique_names<'de, D: Deserializer<'de>>(
         }
     }
     Ok(entries)
-}
-
-impl SetSpec {
-    /// The description as RON (parses back to an equal description).
-    pub fn to_ron(&self) -> String {
-        let config = ron::ser::PrettyConfig::new().depth_limit(4);
-        // Plain data with finite numbers always serialises.
-        ron::ser::to_string_pretty(self, config).unwrap_or_default() + "\n"
-    }
-
-    /// Parses a description (a leading byte-order mark is skipped).
-    pub fn from_ron_str(text: &str) -> Result<Self> {
-        let text = text.strip_prefix('\u{feff}').unwrap_or(text);
-        ron::from_str(text).map_err(|e| {
-            let (line, column) = (e.span.start.line, e.span.start.col);
-            let mut message = e.code.to_string();
-            // The parser's own words ("Expected float") do not say which field; the text does.
-            if !message.contains('`')
-                && let Some(field) = field_before(text, line, column)
-            {
-                message = format!("{field}: {message}");
-            }
-            Error::Ron {
-                line,
-                column,
-                message,
-            }
-        })
-    }
-}
-
-/// The name of the field whose value starts before 1-based (`line`, `column`) of `text`: the
-/// last `identifier:` before that place.
-fn field_before(text: &str, line: usize, column: usize) -> Option<&str> {
-    let start: usize = text
-        .split_inclusive('\n')
-        .take(line.saturating_sub(1))
-        .map(str::len)
-        .sum();
-    let rest = text.get(start..)?;
-    let offset = rest
-        .char_indices()
-        .nth(column.saturating_sub(1))
-        .map_or(rest.len(), |(i, _)| i);
-    let before = &text[..start + offset];
-    let mut search = before;
-    while let Some(colon) = search.rfind(':') {
-        let head = search[..colon].trim_end();
-        // Just after the last character that cannot be in an identifier (which may be wider
-        // than a byte).
-        let ident_start = head
-            .char_indices()
-            .rfind(|&(_, c)| !(c.is_ascii_alphanumeric() || c == '_'))
-            .map_or(0, |(i, c)| i + c.len_utf8());
-        let ident = &head[ident_start..];
-        if !ident.is_empty() && !ident.starts_with(|c: char| c.is_ascii_digit()) {
-            return Some(ident);
-        }
-        search = &search[..colon];
-    }
-    None
 }

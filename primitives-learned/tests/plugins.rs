@@ -71,11 +71,7 @@ fn a_plugin_set_is_loaded_validated_and_used() {
         .unwrap()
         .decompose(&Trajectory::new(2, pts).unwrap())
         .unwrap();
-    let names: Vec<&str> = r
-        .segments
-        .iter()
-        .map(|s| s.primitive_name.as_str())
-        .collect();
+    let names: Vec<&str> = r.segments.iter().map(|s| s.name()).collect();
     assert_eq!(names, ["arc+0.20", "arc-0.30"]);
     // Loaded twice, dropped in any order: each set keeps its library.
     let other = registry
@@ -119,7 +115,7 @@ fn broken_plugins_are_refused_with_the_reason() {
             .is_ok()
     );
     for (config, needle) in [
-        ("version", "ABI version 99"),
+        ("version", "its table says plugin ABI version 99"),
         ("null", "returned no table"),
         ("error", "constructor failed: asked to fail"),
         ("no-eval", "no eval function"),
@@ -146,6 +142,6 @@ fn broken_plugins_are_refused_with_the_reason() {
     .find(|p| p.is_file());
     if let Some(libc) = libc {
         let e = load(libc, "");
-        assert!(e.contains("no symbol `decomp_plugin_create`"), "{e}");
+        assert!(e.contains("no symbol `decomp_plugin_abi_version`"), "{e}");
     }
 }

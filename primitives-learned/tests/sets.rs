@@ -42,7 +42,7 @@ fn every_source_kind_builds() {
         (4, true, 0.04)
     );
     // A minimum-jerk set in the new format is the same set as in the old one.
-    let old = primitives_minjerk::MinJerkSet::from_ron_str(
+    let old = build(
         "MinJerkSpec(name: \"m\", precision: 0.04, mirror: true, via_points: [(x: 0.5, y: 0.2)], grid: Some((x: [0.3], y: [0.1, -0.1])))",
     )
     .unwrap();
@@ -119,7 +119,7 @@ fn bad_values_name_line_column_and_field() {
     ];
     for (text, line, needle) in cases {
         match SetSpec::from_ron_str(&text) {
-            Err(Error::Ron {
+            Err(decomp_core::RonError {
                 line: l,
                 column,
                 message,
@@ -180,8 +180,8 @@ fn every_file_in_sets_loads() {
 
 #[test]
 fn built_in_names_resolve_through_the_registry() {
-    for name in primitives_learned::BUILTIN_NAMES {
-        let set = load(name).unwrap();
+    for name in primitives_learned::builtin_names() {
+        let set = load(&name).unwrap();
         assert_eq!(set.name(), name);
         set.validate().unwrap();
     }
@@ -212,4 +212,137 @@ fn descriptions_round_trip() {
         .from_ron_str(&spec.to_ron(), Path::new("."))
         .unwrap();
     assert_eq!(a.sample(3, 101), b.sample(3, 101));
+}
+
+/// The older dialects read as they did, through the conversion, and each file read in one is
+/// reported once, naming the file and the command that rewrites it.
+#[test]
+fn older_dialects_read_alike_and_are_noted() {
+    let dir = std::env::temp_dir().join(format!("decomp-dialects-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let cases = [
+        (
+            "MinJerkSpec(name: \"m\", precision: 0.04, mirror: true, via_points: [(x: 0.5, y: 0.2)], grid: Some((x: [0.3], y: [0.1, -0.1])))",
+            "(name: \"m\", precision: 0.04, mirror: true, source: MinJerk(via_points: [(x: 0.5, y: 0.2)], grid: (x: [0.3], y: [0.1, -0.1])))",
+        ),
+        // The same fields without the top-level name.
+        (
+            "(name: \"m\", precision: 0.05, straight: false, via_points: [(x: 0.4, y: -0.2, t: 0.45)])",
+            "(name: \"m\", precision: 0.05, mirror: false, source: MinJerk(straight: false, via_points: [(x: 0.4, y: -0.2, t: 0.45)]))",
+        ),
+        // Unnamed weights were called `dmp`.
+        (
+            "DmpSet(precision: 0.03, source: Weights(primitives: [(name: \"w\", weights: [[0.0, 1.5], [-2.0, 0.25]])]))",
+            "(name: \"dmp\", precision: 0.03, source: Dmp(Weights(primitives: [(name: \"w\", weights: [[0.0, 1.5], [-2.0, 0.25]])])))",
+        ),
+        (
+            "DmpSet(source: Imitate(set: \"minjerk-7\", basis: 12))",
+            "(source: Dmp(Imitate(set: \"minjerk-7\", basis: 12)))",
+        ),
+    ];
+    for (k, (old, new)) in cases.iter().enumerate() {
+        let file = dir.join(format!("old{k}.ron"));
+        std::fs::write(&file, old).unwrap();
+        let notes = std::sync::Arc::new(std::sync::Mutex::new(Vec::new()));
+        let sink = notes.clone();
+        let registry = Registry::new().on_note(move |n| sink.lock().unwrap().push(n.to_string()));
+        let a = registry.load_file(&file).unwrap();
+        let b = build(new).unwrap();
+        assert_eq!(
+            (a.name(), a.precision(), a.len()),
+            (b.name(), b.precision(), b.len()),
+            "{old}"
+        );
+        assert_eq!(a.allows_mirror(), b.allows_mirror(), "{old}");
+        for i in 0..a.len() {
+            assert_eq!(a.primitive_name(i), b.primitive_name(i));
+            assert_eq!(a.sample(i, 64), b.sample(i, 64), "{old}: primitive {i}");
+        }
+        let notes = notes.lock().unwrap();
+        assert_eq!(notes.len(), 1, "{notes:?}");
+        assert!(
+            notes[0].contains(&file.display().to_string())
+                && notes[0].contains("decomp sets convert"),
+            "{}",
+            notes[0]
+        );
+        // The conversion is the description in the one format.
+        let (spec, dialect) = primitives_learned::read_description(old).unwrap();
+        assert!(dialect.is_some());
+        assert_eq!(spec, SetSpec::from_ron_str(new).unwrap(), "{old}");
+    }
+    // A file in the one format is not noted.
+    let file = dir.join("new.ron");
+    std::fs::write(&file, cases[0].1).unwrap();
+    let noted = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false));
+    let flag = noted.clone();
+    Registry::new()
+        .on_note(move |_| flag.store(true, std::sync::atomic::Ordering::SeqCst))
+        .load_file(&file)
+        .unwrap();
+    assert!(!noted.load(std::sync::atomic::Ordering::SeqCst));
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+/// Files that imitate each other in a cycle are refused by their resolved paths, however they
+/// are spelled, and the error names the files; a long chain without a cycle is refused too.
+#[test]
+fn cycles_are_found_by_resolved_path() {
+    let dir = std::env::temp_dir().join(format!("decomp-cycles-{}", std::process::id()));
+    std::fs::create_dir_all(dir.join("sub")).unwrap();
+    std::fs::write(
+        dir.join("a.ron"),
+        "(source: Dmp(Imitate(set: \"sub/../sub/b.ron\")))",
+    )
+    .unwrap();
+    std::fs::write(
+        dir.join("sub/b.ron"),
+        "(source: Dmp(Imitate(set: \"./../a.ron\")))",
+    )
+    .unwrap();
+    let e = Registry::new().load_file(&dir.join("a.ron")).err().unwrap();
+    match &e {
+        Error::Cycle { files } => {
+            assert_eq!(files.len(), 3, "{e}");
+            assert!(
+                files[0].ends_with("a.ron") && files[1].ends_with("b.ron"),
+                "{e}"
+            );
+            assert_eq!(files[0], files[2]);
+        }
+        other => panic!("{other}"),
+    }
+    // A file imitating itself.
+    std::fs::write(
+        dir.join("self.ron"),
+        "(source: Dmp(Imitate(set: \"self.ron\")))",
+    )
+    .unwrap();
+    let e = Registry::new()
+        .load_file(&dir.join("self.ron"))
+        .err()
+        .unwrap();
+    assert!(
+        matches!(e, Error::Cycle { ref files } if files.len() == 2),
+        "{e}"
+    );
+    // Ten files in a row, each imitating the next: no cycle, but deeper than allowed.
+    for k in 0..10 {
+        let next = if k == 9 {
+            "minjerk-7".to_string()
+        } else {
+            format!("c{}.ron", k + 1)
+        };
+        std::fs::write(
+            dir.join(format!("c{k}.ron")),
+            format!("(source: Dmp(Imitate(set: \"{next}\", basis: 5)))"),
+        )
+        .unwrap();
+    }
+    let e = Registry::new()
+        .load_file(&dir.join("c0.ron"))
+        .err()
+        .unwrap();
+    assert!(e.to_string().contains("more than 8 deep"), "{e}");
+    std::fs::remove_dir_all(&dir).ok();
 }

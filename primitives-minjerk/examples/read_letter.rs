@@ -26,12 +26,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             result.max_error / result.brush
         );
         for s in &result.segments {
-            let f = s.frame.as_ref();
+            let f = s.frame();
             println!(
                 "  {:>4}..{:<4} {:<18} chord {:>7.3}, heading {:>6.1} deg",
                 s.start,
                 s.end,
-                s.primitive_name,
+                s.name(),
                 f.map_or(0.0, |f| f.scale),
                 f.map_or(0.0, |f| f.angle().to_degrees())
             );

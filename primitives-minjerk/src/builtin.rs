@@ -69,28 +69,37 @@ mod tests {
 
     #[test]
     fn bad_descriptions_are_reported() {
-        let e =
-            MinJerkSet::from_ron_str("(name: \"x\", precision: 0.1,\n  via_points: [(x: 0.5)])")
-                .unwrap_err();
-        assert!(matches!(e, Error::Ron { line: 2, .. }), "{e}");
         let e = MinJerkSet::from_ron_str(
-            "(name: \"x\", precision: 0.1, via_points: [(x: 0.5, y: 0.1, t: 1.0)])",
+            "(name: \"x\", precision: 0.1,\n  source: MinJerk(via_points: [(x: 0.5)]))",
+        )
+        .unwrap_err();
+        assert!(
+            matches!(e, Error::Ron(decomp_core::RonError { line: 2, .. })),
+            "{e}"
+        );
+        let e = MinJerkSet::from_ron_str(
+            "(name: \"x\", precision: 0.1, source: MinJerk(via_points: [(x: 0.5, y: 0.1, t: 1.0)]))",
         )
         .unwrap_err();
         assert!(e.to_string().contains("via time"), "{e}");
-        let e = MinJerkSet::from_ron_str("(name: \"x\", precision: 0.0)").unwrap_err();
+        let e = MinJerkSet::from_ron_str("(name: \"x\", precision: 0.0, source: MinJerk())")
+            .unwrap_err();
         assert!(e.to_string().contains("precision"), "{e}");
-        let e =
-            MinJerkSet::from_ron_str("(name: \"x\", precision: 0.1, straight: false)").unwrap_err();
+        let e = MinJerkSet::from_ron_str(
+            "(name: \"x\", precision: 0.1, source: MinJerk(straight: false))",
+        )
+        .unwrap_err();
         assert!(e.to_string().contains("no primitives"), "{e}");
-        let e = MinJerkSet::from_ron_str("(name: \"x\", precision: 0.1, colour: 3)").unwrap_err();
+        let e =
+            MinJerkSet::from_ron_str("(name: \"x\", precision: 0.1, colour: 3, source: MinJerk())")
+                .unwrap_err();
         assert!(matches!(e, Error::Ron { .. }), "{e}");
     }
 
     #[test]
     fn three_d_via_points_make_a_3d_set() {
         let s = MinJerkSet::from_ron_str(
-            "(name: \"helix\", precision: 0.05, via_points: [(x: 0.5, y: 0.2, z: 0.2)])",
+            "(name: \"helix\", precision: 0.05, source: MinJerk(via_points: [(x: 0.5, y: 0.2, z: 0.2)]))",
         )
         .unwrap();
         assert_eq!(s.dim(), 3);

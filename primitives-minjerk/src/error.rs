@@ -7,15 +7,8 @@ use thiserror::Error;
 #[non_exhaustive]
 pub enum Error {
     /// A RON set description could not be parsed; line and column are 1-based.
-    #[error("line {line}, column {column}: {message}")]
-    Ron {
-        /// 1-based line.
-        line: usize,
-        /// 1-based column.
-        column: usize,
-        /// What the parser says.
-        message: String,
-    },
+    #[error(transparent)]
+    Ron(#[from] decomp_core::RonError),
     /// A set description parses but is not a valid set.
     #[error("set `{set}`: {message}")]
     InvalidSpec {
@@ -25,7 +18,7 @@ pub enum Error {
         message: String,
     },
     /// No built-in set has this name.
-    #[error("no built-in set `{0}` (built-in: minjerk-7, minjerk-51)")]
+    #[error("no built-in set `{0}` (built-in: {names})", names = crate::BUILTIN.map(|(name, _)| name).join(", "))]
     UnknownSet(String),
     /// A set file could not be read.
     #[error("{path}: {message}")]

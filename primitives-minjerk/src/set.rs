@@ -5,7 +5,7 @@ use std::path::Path;
 use serde::{Deserialize, Serialize};
 
 use crate::{Error, MinJerkCurve, Result};
-use decomp_core::{PrimitiveSource, Vec3};
+use decomp_core::{PrimitiveSource, SetSpec, Vec3};
 
 fn default_time() -> f64 {
     0.5
@@ -44,37 +44,77 @@ pub struct ViaGrid {
     pub t: f64,
 }
 
-/// A minimum-jerk set as written in a RON file.
+/// The minimum-jerk family's source in the one set format ([`SetSpec`]):
 ///
 /// ```ron
-/// MinJerkSpec(
+/// (
 ///     name: "my-set",
 ///     precision: 0.04,
-///     straight: true,            // include the straight line (default true)
 ///     mirror: false,             // also allow reflections about the chord (default false)
-///     via_points: [(x: 0.5, y: 0.3), (x: 0.4, y: -0.2, t: 0.45)],
-///     grid: Some((x: [0.3, 0.7], y: [0.15])),
+///     source: MinJerk(
+///         straight: true,        // include the straight line (default true)
+///         via_points: [(x: 0.5, y: 0.3), (x: 0.4, y: -0.2, t: 0.45)],
+///         grid: (x: [0.3, 0.7], y: [0.15]),
+///     ),
 /// )
 /// ```
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
+pub enum MinJerkSource {
+    /// Minimum-jerk via-point curves (the paper's Appendix A).
+    MinJerk {
+        /// Whether the straight line (via-point (0.5, 0) at t = 0.5) is the first primitive.
+        #[serde(default = "default_true")]
+        straight: bool,
+        /// Explicit via-points `(x: 0.5, y: 0.3[, z: 0.1][, t: 0.45])`.
+        #[serde(default)]
+        via_points: Vec<ViaPoint>,
+        /// A grid of via-points `(x: [...], y: [...][, t: 0.5])`, every combination, added after
+        /// the explicit ones.
+        #[serde(
+            default,
+            with = "decomp_core::bare",
+            skip_serializing_if = "Option::is_none"
+        )]
+        grid: Option<ViaGrid>,
+    },
+}
+
+/// Everything a minimum-jerk set is built from, every default resolved.
+#[derive(Debug, Clone, PartialEq)]
 pub struct MinJerkSpec {
     /// The set's name.
     pub name: String,
     /// Brush width as a fraction of the drawing area (Section II-B).
     pub precision: f64,
     /// Whether the straight line (via-point (0.5, 0) at t = 0.5) is the first primitive.
-    #[serde(default = "default_true")]
     pub straight: bool,
     /// Whether mirror images about the chord are members too.
-    #[serde(default)]
     pub mirror: bool,
     /// Explicit via-points.
-    #[serde(default)]
     pub via_points: Vec<ViaPoint>,
     /// A grid of via-points, added after the explicit ones.
-    #[serde(default)]
     pub grid: Option<ViaGrid>,
+}
+
+impl MinJerkSpec {
+    /// The set a description in the one format asks for; a set without a name is called
+    /// `default_name`, one without a precision gets [`decomp_core::DEFAULT_PRECISION`].
+    pub fn from_set_spec(spec: &SetSpec<MinJerkSource>, default_name: &str) -> Self {
+        let MinJerkSource::MinJerk {
+            straight,
+            via_points,
+            grid,
+        } = &spec.source;
+        MinJerkSpec {
+            name: spec.name.clone().unwrap_or_else(|| default_name.into()),
+            precision: spec.precision_or_default(),
+            straight: *straight,
+            mirror: spec.mirror.unwrap_or(false),
+            via_points: via_points.clone(),
+            grid: grid.clone(),
+        }
+    }
 }
 
 /// A set of minimum-jerk via-point primitives (the paper's Appendix A).
@@ -85,7 +125,7 @@ pub struct MinJerkSpec {
 /// assert_eq!((set.len(), set.precision()), (7, 0.05));
 /// assert_eq!(set.primitive_name(0), "straight");
 /// let custom = primitives_minjerk::MinJerkSet::from_ron_str(
-///     r#"(name: "two", precision: 0.1, via_points: [(x: 0.5, y: 0.2)])"#)?;
+///     r#"(name: "two", precision: 0.1, source: MinJerk(via_points: [(x: 0.5, y: 0.2)]))"#)?;
 /// assert_eq!(custom.primitive_name(1), "via(0.50,+0.20)");
 /// # Ok::<(), primitives_minjerk::Error>(())
 /// ```
@@ -193,14 +233,11 @@ impl MinJerkSet {
         Ok(set)
     }
 
-    /// Parses a RON description ([`MinJerkSpec`]) and builds the set.
+    /// Parses a description in the one set format ([`SetSpec`] with a [`MinJerkSource`]) and
+    /// builds the set; a set without a name is called `minjerk`.
     pub fn from_ron_str(text: &str) -> Result<Self> {
-        let spec: MinJerkSpec = ron::from_str(text).map_err(|e| Error::Ron {
-            line: e.span.start.line,
-            column: e.span.start.col,
-            message: e.code.to_string(),
-        })?;
-        Self::from_spec(&spec)
+        let spec = SetSpec::<MinJerkSource>::from_ron_str(text)?;
+        Self::from_spec(&MinJerkSpec::from_set_spec(&spec, "minjerk"))
     }
 
     /// Reads and builds the set described in a RON file.

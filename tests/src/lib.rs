@@ -52,7 +52,7 @@ pub fn assert_well_formed(traj: &Trajectory, r: &Decomposition) {
     assert_eq!(r.reproduction.len(), n);
     let scale = traj.bounding_box().diagonal().max(1e-300);
     for s in &r.segments {
-        if let Some(f) = s.frame {
+        if let Some(&f) = s.frame() {
             let (a, b) = (f.to_world(Vec3::zeros()), f.to_world(Vec3::x()));
             assert!((a - r.reproduction[s.start]).norm() <= 1e-9 * scale);
             assert!((b - r.reproduction[s.end]).norm() <= 1e-9 * scale);

@@ -49,7 +49,7 @@ fn three_known_primitives_give_a_well_formed_result() {
             "{strategy:?}: {:?}",
             r.decomposition_points()
         );
-        let prims: Vec<usize> = r.segments.iter().map(|s| s.primitive).collect();
+        let prims: Vec<usize> = r.segments.iter().filter_map(|s| s.primitive()).collect();
         assert_eq!(prims, vec![7, 33, 0], "{strategy:?}");
     }
 }
@@ -74,7 +74,7 @@ fn a_single_primitive_is_recovered_exactly_in_any_pose() {
                     1,
                     "primitive {i} angle {angle} scale {scale}"
                 );
-                assert_eq!(r.segments[0].primitive, i);
+                assert_eq!(r.segments[0].primitive(), Some(i));
                 // Time alignment is exact on data sampled in the primitive's own time; arc length
                 // compares polylines of different resolution, exact to a small fraction of a brush.
                 let tol = match align {
@@ -111,9 +111,9 @@ fn three_d_input_fits_the_roll_about_the_chord() {
     assert_well_formed(&traj, &r);
     assert_eq!(r.dim, 3);
     assert_eq!(r.segments.len(), 1);
-    assert_eq!(r.segments[0].primitive, 23);
+    assert_eq!(r.segments[0].primitive(), Some(23));
     assert!(r.max_error < 1e-9, "max error {}", r.max_error);
-    let f = r.segments[0].frame.unwrap();
+    let f = *r.segments[0].frame().unwrap();
     assert!((f.rotation - frame.rotation).norm() < 1e-9);
 }
 
@@ -138,7 +138,7 @@ fn closed_loop_is_split_not_divided_by_zero() {
                 .unwrap();
             assert_well_formed(&traj, &r);
             assert!(r.segments.len() >= 2);
-            assert!(r.segments.iter().all(|s| s.frame.is_some()));
+            assert!(r.segments.iter().all(|s| s.frame().is_some()));
             // A circle is drawn by a few arcs: no segment is far from the demonstration.
             assert!(
                 r.max_error < 0.5,
@@ -222,7 +222,7 @@ fn iteration_cap_is_reported() {
 #[test]
 fn a_3d_set_refuses_a_2d_trajectory() {
     let set = primitives_minjerk::MinJerkSet::from_ron_str(
-        "(name: \"tilted\", precision: 0.05, via_points: [(x: 0.5, y: 0.1, z: 0.2)])",
+        "(name: \"tilted\", precision: 0.05, source: MinJerk(via_points: [(x: 0.5, y: 0.1, z: 0.2)]))",
     )
     .unwrap();
     let traj = Trajectory::from_xy(&[[0.0, 0.0], [1.0, 1.0]]).unwrap();

@@ -28,7 +28,7 @@ fn a_dmp_imitation_of_minjerk_51_reads_the_synthetic_test_as_the_original_does()
         let names = |r: &decomp_core::Decomposition| {
             r.segments
                 .iter()
-                .map(|s| s.primitive_name.clone())
+                .map(|s| s.name().to_string())
                 .collect::<Vec<_>>()
         };
         // The same primitives, meeting within 1 % of the samples of each other.

@@ -33,7 +33,7 @@ fn reading(
         .unwrap();
     (
         r.decomposition_points(),
-        r.segments.iter().map(|s| s.primitive).collect(),
+        r.segments.iter().filter_map(|s| s.primitive()).collect(),
     )
 }
 

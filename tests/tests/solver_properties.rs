@@ -118,7 +118,7 @@ proptest! {
             let b = d.decompose_with(&moved, &o).unwrap();
             prop_assert_eq!(a.decomposition_points(), b.decomposition_points(), "{:?}", strategy);
             let primitives = |r: &decomp_core::Decomposition| -> Vec<usize> {
-                r.segments.iter().map(|s| s.primitive).collect()
+                r.segments.iter().filter_map(|s| s.primitive()).collect()
             };
             prop_assert_eq!(primitives(&a), primitives(&b), "{:?}", strategy);
             // The same input, decomposed again by a new decomposer: the same bytes.

@@ -1,12 +1,12 @@
 //! A plugin written against the raw ABI that breaks it in the way its config string names, so
-//! that the loader's refusals can be tested: `version` (ABI version 99), `null` (no table),
+//! that the loader's refusals can be tested: `version` (a table that says ABI version 99), `null` (no table),
 //! `error` (the constructor fails), `no-eval`, `nan` (non-finite samples), `status` (eval fails),
 //! `unanchored` (a primitive that does not end at (1, 0)), `utf8` (a name that is not UTF-8),
 //! `zero` (no primitives). Anything else gives a valid set of one straight line.
 
 use std::ffi::{c_char, c_void};
 
-use decomp_plugin::{ABI_VERSION, PluginTable, STATUS_OK, STATUS_PANIC};
+use decomp_plugin::{ABI_VERSION, DecompPluginTable, STATUS_OK, STATUS_PANIC};
 
 static SET_NAME: &[u8] = b"faulty\0";
 static LINE: &[u8] = b"line\0";
@@ -57,12 +57,18 @@ unsafe extern "C" fn eval(
     STATUS_OK
 }
 
-unsafe extern "C" fn destroy(table: *mut PluginTable) {
+unsafe extern "C" fn destroy(table: *mut DecompPluginTable) {
     // SAFETY: both were boxed by `decomp_plugin_create` and are freed once.
     unsafe {
         let table = Box::from_raw(table);
         drop(Box::from_raw(table.state as *mut Fault));
     }
+}
+
+/// The ABI version the library speaks (its tables may still say otherwise: `version`).
+#[unsafe(no_mangle)]
+pub extern "C" fn decomp_plugin_abi_version() -> u32 {
+    ABI_VERSION
 }
 
 /// The constructor (ABI version 1, or the fault asked for).
@@ -73,7 +79,7 @@ unsafe extern "C" fn destroy(table: *mut PluginTable) {
 pub unsafe extern "C" fn decomp_plugin_create(
     config: *const c_char,
     config_len: usize,
-) -> *mut PluginTable {
+) -> *mut DecompPluginTable {
     // SAFETY: the caller's contract.
     let config = unsafe { std::slice::from_raw_parts(config as *const u8, config_len) };
     let fault = match config {
@@ -85,7 +91,7 @@ pub unsafe extern "C" fn decomp_plugin_create(
     if config == b"null" {
         return std::ptr::null_mut();
     }
-    let table = PluginTable {
+    let table = DecompPluginTable {
         abi_version: if config == b"version" {
             99
         } else {
