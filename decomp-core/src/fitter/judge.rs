@@ -1,0 +1,113 @@
+//! Judging a fit: its errors against the demonstration (Eq. 1 and 2), whether it leaves the area
+//! of focus (the boxFlag), and the stop test's verdict.
+
+use super::FitContext;
+use crate::fit::{Choice, SegmentFit};
+use crate::prepared::Lateral;
+use crate::{ChordFrame, Outside, PrimitiveSource, SegmentEvidence, Vec3};
+
+impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
+    /// Errors, focus and stop test of `choice` placed by `frame` on [a, b], with `c` the
+    /// primitive at the segment's parameters; `errors` is scratch.
+    pub(super) fn evaluate(
+        &self,
+        a: usize,
+        b: usize,
+        choice: Choice,
+        frame: ChordFrame,
+        c: &[Vec3],
+        errors: &mut Vec<f64>,
+    ) -> SegmentFit {
+        let (mut sse, mut worst, mut pme) = (0.0, 0.0, a);
+        errors.clear();
+        for (j, k) in (a..=b).enumerate() {
+            let p = self.traj.point(k);
+            let x_hat = if k == a || k == b {
+                p
+            } else {
+                frame.to_world(c[j])
+            };
+            let e = (p - x_hat).norm_squared();
+            sse += e;
+            if e > worst {
+                worst = e;
+                pme = k;
+            }
+            errors.push(e.sqrt());
+        }
+        let out_of_focus = self.leaves_focus(a, &frame, errors);
+        let accepted = self.judge(a, choice.primitive, &frame, errors, out_of_focus);
+        SegmentFit {
+            start: a,
+            end: b,
+            dim: self.traj.dim(),
+            choice,
+            frame: Some(frame),
+            sse,
+            worst,
+            pme,
+            out_of_focus,
+            needs_work: !accepted,
+        }
+    }
+
+    /// The boxFlag: whether a sample of the segment starting at `a` lies outside the area of
+    /// focus widened by the stop test's margin. The area contains the curve, so only a sample
+    /// whose aligned error exceeds the margin can leave it; those are checked, in the primitive's
+    /// own frame (roll and mirror undone).
+    fn leaves_focus(&self, a: usize, frame: &ChordFrame, errors: &[f64]) -> bool {
+        let focus = self.prepared.focus(self.traj.dim());
+        let margin = self.acceptance.focus_margin() * self.brush / frame.scale;
+        errors.iter().enumerate().any(|(j, &e)| {
+            e > margin * frame.scale
+                && !focus.contains(frame.to_chord(self.traj.point(a + j)), margin)
+        })
+    }
+
+    /// The stop test's verdict on primitive `i` placed by `frame` on the segment starting at `a`:
+    /// the samples farther from the curve than the test's reach are pushed in order, until the
+    /// verdict is known. The distance to the curve is at most the aligned error, so only samples
+    /// whose error exceeds the reach are measured.
+    fn judge(
+        &self,
+        a: usize,
+        i: usize,
+        frame: &ChordFrame,
+        errors: &[f64],
+        out_of_focus: bool,
+    ) -> bool {
+        let reach = self.acceptance.reach() * self.brush;
+        let mut verdict = self.acceptance.verdict(SegmentEvidence {
+            brush: self.brush,
+            reach,
+            chord: frame.scale,
+            errors,
+            outside: &[],
+            out_of_focus,
+            planar: self.traj.dim() == 2,
+            noise: self.noise,
+        });
+        let mut lateral = Lateral::new(self.prepared, i);
+        for (j, &e) in errors.iter().enumerate() {
+            if e <= reach {
+                continue;
+            }
+            let q = frame.to_chord(self.traj.point(a + j));
+            let (offset, side) = lateral.nearest(q);
+            let distance = offset.norm() * frame.scale;
+            if distance <= reach {
+                continue;
+            }
+            let known = verdict.push(Outside {
+                offset_index: j,
+                distance,
+                side,
+                offset: offset * frame.scale,
+            });
+            if let Some(v) = known {
+                return v;
+            }
+        }
+        verdict.finish()
+    }
+}

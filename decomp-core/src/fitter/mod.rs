@@ -1,0 +1,485 @@
+//! Fitting the best primitive of a set to segments [a, b] of one demonstration: the context
+//! (configuration, fixed for a run), scratch buffers, and the cache of answers. Choosing the
+//! primitive is in `choose.rs`, judging its fit (errors, focus, stop test) in `judge.rs`.
+
+mod choose;
+mod judge;
+#[cfg(test)]
+mod tests;
+
+use crate::clock::Clock;
+use std::collections::HashMap;
+use std::hash::{BuildHasherDefault, Hasher};
+
+use crate::alignment::normalised;
+use crate::fit::{Choice, SegmentFit};
+use crate::prepared::TablePos;
+use crate::{Acceptance, Alignment, ChordFrame, PreparedSet, PrimitiveSource, Trajectory, Vec3};
+use choose::Ranking;
+
+/// What fitting needs and never changes during a run: the set and its tables, the stop test,
+/// the brush and noise, and the demonstration with its arc length.
+pub(crate) struct FitContext<'a, S: ?Sized> {
+    source: &'a S,
+    prepared: &'a PreparedSet,
+    traj: &'a Trajectory,
+    alignment: Alignment,
+    acceptance: &'a dyn Acceptance,
+    brush: f64,
+    /// Measurement noise sigma, input units.
+    noise: f64,
+    /// Cumulative arc length at each sample.
+    arc: Vec<f64>,
+    /// Time of each sample ([`Trajectory::time`]).
+    times: Vec<f64>,
+    /// Chords shorter than this (1e-9 of the extent) are dwells.
+    tiny: f64,
+}
+
+/// Buffers reused from fit to fit; nothing in them outlives a call.
+#[derive(Default)]
+struct Scratch {
+    /// Alignment parameters of the pairing in use.
+    u: Vec<f64>,
+    /// Time parameters, when alignment `Best` compares both pairings.
+    time_u: Vec<f64>,
+    /// Where `u` and `time_u` fall in the primitives' tables.
+    at: Vec<TablePos>,
+    time_at: Vec<TablePos>,
+    /// Primitive parameters.
+    s: Vec<f64>,
+    /// The segment's samples in its chord frame.
+    q: Vec<Vec3>,
+    /// The primitive's points.
+    c: Vec<Vec3>,
+    /// Each sample's aligned Euclidean error.
+    errors: Vec<f64>,
+    /// What ranking the primitives keeps from fit to fit.
+    ranking: Ranking,
+}
+
+/// A cached answer for a segment.
+#[derive(Clone, Copy)]
+enum Answer {
+    /// The fit, accepted or not.
+    Fitted(Kept),
+    /// The primitive chosen, not yet evaluated exactly, and a floor on the fit's squared error
+    /// ([`Fitter::floor`]).
+    Chosen(Choice, f64),
+    /// Known to fail the stop test without a fit (it leaves the area of focus).
+    Fails,
+}
+
+/// A fit as the cache keeps it: what [`SegmentFit`] holds but the segment's ends (the key), its
+/// dimension and its frame, which follow from the ends and the choice (`FitContext::frame`).
+/// About a third of the size, which is what a long input's million cached fits take.
+#[derive(Clone, Copy)]
+struct Kept {
+    choice: Choice,
+    sse: f64,
+    worst: f64,
+    pme: usize,
+    out_of_focus: bool,
+    needs_work: bool,
+}
+
+impl Kept {
+    fn of(f: &SegmentFit) -> Self {
+        Kept {
+            choice: f.choice,
+            sse: f.sse,
+            worst: f.worst,
+            pme: f.pme,
+            out_of_focus: f.out_of_focus,
+            needs_work: f.needs_work,
+        }
+    }
+}
+
+/// Per-trajectory fitting: the context, scratch buffers and the cache of answers.
+pub(crate) struct Fitter<'a, S: ?Sized> {
+    context: FitContext<'a, S>,
+    scratch: Scratch,
+    cache: HashMap<(usize, usize), Answer, BuildHasherDefault<PairHasher>>,
+    clock: Clock,
+}
+
+impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
+    pub(crate) fn new(
+        source: &'a S,
+        prepared: &'a PreparedSet,
+        traj: &'a Trajectory,
+        alignment: Alignment,
+        acceptance: &'a dyn Acceptance,
+        brush: f64,
+        noise: f64,
+    ) -> Self {
+        let extent = traj.bounding_box().diagonal();
+        Fitter {
+            context: FitContext {
+                source,
+                prepared,
+                traj,
+                alignment,
+                acceptance,
+                brush,
+                noise,
+                arc: traj.cumulative_arc_length(),
+                times: (0..traj.len()).map(|k| traj.time(k)).collect(),
+                tiny: 1e-9 * extent,
+            },
+            scratch: Scratch::default(),
+            cache: HashMap::default(),
+            clock: Clock::default(),
+        }
+    }
+
+    /// This fitter with the run's time limit.
+    pub(crate) fn with_clock(mut self, clock: Clock) -> Self {
+        self.clock = clock;
+        self
+    }
+
+    /// Whether the run's time limit has passed: the strategies' loops stop at the next unit
+    /// of work and return the decomposition they have.
+    pub(crate) fn out_of_time(&self) -> bool {
+        self.clock.out_of_time()
+    }
+
+    /// Whether a loop stopped on the time limit.
+    pub(crate) fn timed_out(&self) -> bool {
+        self.clock.expired()
+    }
+
+    pub(crate) fn trajectory(&self) -> &'a Trajectory {
+        self.context.traj
+    }
+
+    /// A fitting context for another trajectory with the same set, options and brush.
+    pub(crate) fn for_trajectory<'b>(&self, traj: &'b Trajectory) -> Fitter<'b, S>
+    where
+        'a: 'b,
+    {
+        let c = &self.context;
+        Fitter::new(
+            c.source,
+            c.prepared,
+            traj,
+            c.alignment,
+            c.acceptance,
+            c.brush,
+            c.noise,
+        )
+        .with_clock(self.clock.clone())
+    }
+
+    /// The best primitive on [a, b] (a < b), whether it passes the stop test or not; cached.
+    pub(crate) fn fit(&mut self, a: usize, b: usize) -> SegmentFit {
+        let f = match self.cache.get(&(a, b)) {
+            Some(Answer::Fitted(k)) => return self.context.restore(a, b, k),
+            Some(&Answer::Chosen(choice, _)) => {
+                self.context.fit_chosen(&mut self.scratch, a, b, choice)
+            }
+            _ => self.context.fit(&mut self.scratch, a, b),
+        };
+        self.cache.insert((a, b), Answer::Fitted(Kept::of(&f)));
+        f
+    }
+
+    /// A floor under the fit of [a, b] as a ranking key (failing, squared error): the fit
+    /// never fails fewer times (0 or 1) and never has a smaller `sse` than this. Exact when
+    /// the fit is known; otherwise only the choice of primitive is made (cached, so that the
+    /// fit does not repeat it) and its table score turned into a floor on the exact squared
+    /// error ([`PreparedSet::deviation`]) - skipping the exact evaluation, the area of focus
+    /// and the stop test, about half of a fit, where the floor already shows that a candidate
+    /// cannot win.
+    pub(crate) fn floor(&mut self, a: usize, b: usize) -> (u8, f64) {
+        if let Some(known) = self.known_floor(a, b) {
+            return known;
+        }
+        match self.context.base_frame(a, b) {
+            Some(frame) => {
+                let (choice, floor) = self.context.choose_on(&mut self.scratch, a, b, &frame);
+                self.cache.insert((a, b), Answer::Chosen(choice, floor));
+                (self.context.surely_rejected(a, b, floor), floor)
+            }
+            None => {
+                let f = self.fit(a, b);
+                (u8::from(f.needs_work), f.sse)
+            }
+        }
+    }
+
+    /// The [`Fitter::floor`] of [a, b] when it costs nothing: the segment was fitted, chosen
+    /// or turned away before.
+    pub(crate) fn known_floor(&self, a: usize, b: usize) -> Option<(u8, f64)> {
+        match self.cache.get(&(a, b))? {
+            Answer::Fitted(k) => Some((u8::from(k.needs_work), k.sse)),
+            &Answer::Chosen(_, floor) => Some((self.context.surely_rejected(a, b, floor), floor)),
+            Answer::Fails => Some((1, 0.0)),
+        }
+    }
+
+    /// The fit of [a, b] when it passes the stop test, `None` when it does not. Segments that
+    /// surely fail ([`FitContext::surely_fails`]) are not fitted; both answers are cached, so
+    /// a rejected segment is never fitted again.
+    pub(crate) fn passing(&mut self, a: usize, b: usize) -> Option<SegmentFit> {
+        match self.cache.get(&(a, b)) {
+            Some(Answer::Fitted(k)) => {
+                return (!k.needs_work).then(|| self.context.restore(a, b, k));
+            }
+            Some(Answer::Fails) => return None,
+            Some(Answer::Chosen(..)) | None => {}
+        }
+        if self.context.surely_fails(a, b) {
+            self.cache.insert((a, b), Answer::Fails);
+            return None;
+        }
+        let f = self.fit(a, b);
+        (!f.needs_work).then_some(f)
+    }
+
+    /// Appends the reproduction of `fit` for samples start..end (the last sample excluded) to
+    /// `out`; the first point is exactly p_start.
+    pub(crate) fn reproduce(&mut self, fit: &SegmentFit, out: &mut Vec<Vec3>) {
+        self.context.reproduce(&mut self.scratch, fit, out);
+    }
+
+    /// Fits done so far (cached answers that are fits), for tests.
+    #[cfg(test)]
+    pub(crate) fn fits_done(&self) -> usize {
+        self.cache
+            .values()
+            .filter(|a| matches!(a, Answer::Fitted(_)))
+            .count()
+    }
+}
+
+impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
+    /// The fit of [a, b] from what the cache kept: the frame is rebuilt as the fit built it.
+    fn restore(&self, a: usize, b: usize, k: &Kept) -> SegmentFit {
+        SegmentFit {
+            start: a,
+            end: b,
+            dim: self.traj.dim(),
+            choice: k.choice,
+            frame: self.frame(a, b, &k.choice),
+            sse: k.sse,
+            worst: k.worst,
+            pme: k.pme,
+            out_of_focus: k.out_of_focus,
+            needs_work: k.needs_work,
+        }
+    }
+
+    /// The placement of `choice` on [a, b]: the chord frame rolled and mirrored as chosen;
+    /// `None` for a dwell.
+    fn frame(&self, a: usize, b: usize, choice: &Choice) -> Option<ChordFrame> {
+        self.base_frame(a, b)
+            .map(|f| f.rolled(choice.roll).mirror(choice.mirrored))
+    }
+
+    /// 1 when a fit of [a, b] whose squared error is at least `floor` is surely rejected, else
+    /// 0: the largest aligned error of the m - 2 inner samples (the ends are exact) is at least
+    /// their RMS, sqrt(sse / (m - 2)), so the fit fails when that exceeds the level beyond which
+    /// the stop test rejects every segment ([`Acceptance::rejects_beyond`]).
+    fn surely_rejected(&self, a: usize, b: usize, floor: f64) -> u8 {
+        let inner = (b - a).saturating_sub(1) as f64;
+        match self.acceptance.rejects_beyond(self.brush, self.noise) {
+            Some(level) if inner > 0.0 => u8::from(floor / inner > level * level * (1.0 + 1e-12)),
+            _ => 0,
+        }
+    }
+
+    /// The chord frame of [a, b], or `None` when the chord is (nearly) zero.
+    fn base_frame(&self, a: usize, b: usize) -> Option<ChordFrame> {
+        let (pa, pb) = (self.traj.point(a), self.traj.point(b));
+        ChordFrame::between(self.traj.dim(), pa, pb).filter(|f| f.scale > self.tiny)
+    }
+
+    /// Normalised alignment parameters u_k of [a, b] under `pairing`, into `u`.
+    fn align(&self, pairing: Alignment, a: usize, b: usize, u: &mut Vec<f64>) {
+        match pairing {
+            Alignment::ArcLength if self.arc[b] > self.arc[a] => normalised(&self.arc[a..=b], u),
+            _ => normalised(&self.times[a..=b], u),
+        }
+    }
+
+    /// Primitive `choice.primitive` at the segment's alignment parameters `u`, into `c` (with
+    /// `s` for the primitive parameters).
+    fn place(&self, choice: &Choice, u: &[f64], s: &mut Vec<f64>, c: &mut Vec<Vec3>) {
+        let i = choice.primitive;
+        s.clear();
+        match choice.pairing {
+            Alignment::ArcLength => self.prepared.params_at_arc(i, u, s),
+            _ => s.extend_from_slice(u),
+        }
+        c.resize(s.len(), Vec3::zeros());
+        self.source.eval_into(i, s, c);
+    }
+
+    /// Whether [a, b] certainly fails the stop test, known without a fit: the test rejects
+    /// segments that leave the area of focus, and a sample of [a, b] mapped into the chord frame
+    /// of (a, b) lies beyond the area's bounding box widened by the test's margin. A fit would
+    /// raise the boxFlag for that sample (the area holds every primitive, and mirror images when
+    /// the set allows them), so skipping such segments changes no result. The bounding box keeps
+    /// the check to a few operations per sample; segments that leave the area only between box
+    /// and hull are left to the fit.
+    fn surely_fails(&self, a: usize, b: usize) -> bool {
+        if !self.acceptance.rejects_out_of_focus() {
+            return false;
+        }
+        let Some(frame) = self.base_frame(a, b) else {
+            return false;
+        };
+        let focus = self.prepared.focus(self.traj.dim());
+        let margin = self.acceptance.focus_margin() * self.brush / frame.scale;
+        (a..=b).any(|k| focus.clearly_outside(frame.to_chord(self.traj.point(k)), margin))
+    }
+
+    /// The best primitive on [a, b] (a < b) and its verdict.
+    fn fit(&self, scratch: &mut Scratch, a: usize, b: usize) -> SegmentFit {
+        match self.base_frame(a, b) {
+            Some(frame) => self.fit_chord(scratch, a, b, frame),
+            None => self.fit_dwell(a, b),
+        }
+    }
+
+    /// A segment whose chord is (nearly) zero, drawn as one point: p_start.
+    fn fit_dwell(&self, a: usize, b: usize) -> SegmentFit {
+        let pa = self.traj.point(a);
+        let (mut sse, mut worst, mut pme) = (0.0, 0.0, a);
+        for k in a..=b {
+            let e = (self.traj.point(k) - pa).norm_squared();
+            sse += e;
+            if e > worst {
+                worst = e;
+                pme = k;
+            }
+        }
+        let fails = worst.sqrt() > self.brush / 2.0;
+        SegmentFit {
+            start: a,
+            end: b,
+            dim: self.traj.dim(),
+            choice: Choice {
+                primitive: 0,
+                mirrored: false,
+                roll: 0.0,
+                pairing: self.default_pairing(),
+            },
+            frame: None,
+            sse,
+            worst,
+            pme,
+            out_of_focus: fails,
+            needs_work: fails,
+        }
+    }
+
+    /// The pairing a fit starts from: time for `Time`, arc length otherwise.
+    fn default_pairing(&self) -> Alignment {
+        if self.alignment == Alignment::Time {
+            Alignment::Time
+        } else {
+            Alignment::ArcLength
+        }
+    }
+
+    fn fit_chord(
+        &self,
+        scratch: &mut Scratch,
+        a: usize,
+        b: usize,
+        frame: ChordFrame,
+    ) -> SegmentFit {
+        let (choice, _) = self.choose_on(scratch, a, b, &frame);
+        let Scratch {
+            u,
+            time_u,
+            s,
+            c,
+            errors,
+            ..
+        } = scratch;
+        let u = if choice.pairing == Alignment::Time && self.alignment == Alignment::Best {
+            &*time_u
+        } else {
+            &*u
+        };
+        self.finish(a, b, frame, choice, u, s, c, errors)
+    }
+
+    /// The fit of [a, b] with the primitive already chosen (by [`FitContext::choose_on`]): the
+    /// same evaluation as [`FitContext::fit_chord`] makes after choosing.
+    fn fit_chosen(&self, scratch: &mut Scratch, a: usize, b: usize, choice: Choice) -> SegmentFit {
+        let Some(frame) = self.base_frame(a, b) else {
+            return self.fit_dwell(a, b);
+        };
+        let Scratch {
+            u, s, c, errors, ..
+        } = scratch;
+        self.align(choice.pairing, a, b, u);
+        self.finish(a, b, frame, choice, u, s, c, errors)
+    }
+
+    /// The exact evaluation of `choice` on [a, b] at the alignment parameters `u` of its
+    /// pairing; `s`, `c` and `errors` are scratch.
+    #[allow(clippy::too_many_arguments)]
+    fn finish(
+        &self,
+        a: usize,
+        b: usize,
+        frame: ChordFrame,
+        choice: Choice,
+        u: &[f64],
+        s: &mut Vec<f64>,
+        c: &mut Vec<Vec3>,
+        errors: &mut Vec<f64>,
+    ) -> SegmentFit {
+        // As `frame` rebuilds it for the cache.
+        let frame = frame.rolled(choice.roll).mirror(choice.mirrored);
+        self.place(&choice, u, s, c);
+        self.evaluate(a, b, choice, frame, c, errors)
+    }
+
+    /// Appends the reproduction of `fit` for samples start..end (the last sample excluded) to
+    /// `out`; the first point is exactly p_start.
+    fn reproduce(&self, scratch: &mut Scratch, fit: &SegmentFit, out: &mut Vec<Vec3>) {
+        let (a, b) = (fit.start, fit.end);
+        let Some(frame) = fit.frame else {
+            out.extend(std::iter::repeat_n(self.traj.point(a), b - a));
+            return;
+        };
+        let Scratch { u, s, c, .. } = scratch;
+        self.align(fit.choice.pairing, a, b, u);
+        self.place(&fit.choice, u, s, c);
+        out.push(self.traj.point(a));
+        out.extend(c[1..b - a].iter().map(|&c| frame.to_world(c)));
+    }
+}
+
+/// A fast hasher for the fit cache's (start, end) keys (multiplicative mixing; the keys are
+/// sample indices, not attacker-controlled).
+#[derive(Default)]
+struct PairHasher(u64);
+
+impl Hasher for PairHasher {
+    fn finish(&self) -> u64 {
+        self.0
+    }
+
+    fn write(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.write_u64(u64::from(b));
+        }
+    }
+
+    fn write_usize(&mut self, v: usize) {
+        self.write_u64(v as u64);
+    }
+
+    fn write_u64(&mut self, v: u64) {
+        self.0 = (self.0.rotate_left(5) ^ v).wrapping_mul(0x9E37_79B9_7F4A_7C15);
+    }
+}
