@@ -78,7 +78,7 @@ pub fn animated_svg(frames: &[String], delay_ms: u32) -> CliResult<String> {
 }
 
 /// Runs `decomp animate`.
-pub fn run(args: &AnimateArgs) -> CliResult {
+pub fn run(registry: &primitives_learned::Registry, args: &AnimateArgs) -> CliResult {
     let ext = args
         .out
         .extension()
@@ -96,7 +96,7 @@ pub fn run(args: &AnimateArgs) -> CliResult {
     };
     check_writable(&args.out)?;
     let demo = read_demonstration(&args.input, &args.read.options()?)?;
-    let set = args.solve.set()?;
+    let set = args.solve.set(registry)?;
     let options = args.solve.options()?;
     let d = decomposer(&set)?;
     let results = solve_demonstration(&d, options, &demo)?;

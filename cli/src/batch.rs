@@ -298,12 +298,12 @@ fn process(
 }
 
 /// Runs `decomp batch`.
-pub fn run(args: &BatchArgs) -> CliResult {
+pub fn run(registry: &primitives_learned::Registry, args: &BatchArgs) -> CliResult {
     // The output folder may lie inside an input folder: its results are not inputs.
     let skip = args.out.canonicalize().ok();
     let inputs = expand(&args.inputs, skip.as_deref())?;
     let names = result_names(&inputs);
-    let set = args.solve.set()?;
+    let set = args.solve.set(registry)?;
     let shared = Shared {
         decomposer: decomposer(&set)?,
         options: args.solve.options()?,

@@ -14,6 +14,7 @@ use crate::io::{check_writable, outln, read_text, write_atomic};
 use crate::result::decomposer;
 use crate::sets::resolve;
 use crate::solve_args::SolveArgs;
+use primitives_learned::Registry;
 
 /// `decomp classify` subcommands.
 #[derive(Debug, Subcommand)]
@@ -48,10 +49,10 @@ pub struct ModelArgs {
 
 impl ModelArgs {
     /// The model, read and checked, and its set.
-    fn load(&self) -> CliResult<(Model, crate::sets::BoxedSet)> {
+    fn load(&self, registry: &Registry) -> CliResult<(Model, crate::sets::BoxedSet)> {
         let text = read_text(&self.model)?;
         let model = Model::from_json(&text).map_err(|e| CliError::in_file(&self.model, e))?;
-        let set = resolve(self.set.as_deref().unwrap_or(&model.set))?;
+        let set = resolve(registry, self.set.as_deref().unwrap_or(&model.set))?;
         Ok((model, set))
     }
 }
@@ -110,11 +111,11 @@ pub struct PredictArgs {
 }
 
 /// Runs `decomp classify`.
-pub fn run(command: &ClassifyCommand) -> CliResult {
+pub fn run(registry: &Registry, command: &ClassifyCommand) -> CliResult {
     match command {
-        ClassifyCommand::Train(args) => train(args),
-        ClassifyCommand::Predict(args) => predict(args),
-        ClassifyCommand::Test(args) => test(args),
+        ClassifyCommand::Train(args) => train(registry, args),
+        ClassifyCommand::Predict(args) => predict(registry, args),
+        ClassifyCommand::Test(args) => test(registry, args),
     }
 }
 
@@ -150,10 +151,10 @@ fn labelled(folders: &[PathBuf]) -> CliResult<Vec<Labelled>> {
     Ok(items)
 }
 
-fn train(args: &TrainArgs) -> CliResult {
+fn train(registry: &Registry, args: &TrainArgs) -> CliResult {
     check_writable(&args.out)?;
     crate::io::threads(args.jobs)?;
-    let set = args.solve.set()?;
+    let set = args.solve.set(registry)?;
     let options = args.solve.options()?;
     let items: Vec<(String, String, decomp_core::Trajectory)> = labelled(&args.data)?
         .into_iter()
@@ -175,12 +176,12 @@ fn train(args: &TrainArgs) -> CliResult {
     Ok(())
 }
 
-fn predict(args: &PredictArgs) -> CliResult {
+fn predict(registry: &Registry, args: &PredictArgs) -> CliResult {
     if let Some(path) = &args.json {
         check_writable(path)?;
     }
     crate::io::threads(args.jobs)?;
-    let (model, set) = args.model.load()?;
+    let (model, set) = args.model.load(registry)?;
     let d = decomposer(&set)?;
     let read = args.read.options()?;
     let inputs = crate::batch::expand(&args.inputs, None)?;
@@ -269,12 +270,12 @@ fn predict(args: &PredictArgs) -> CliResult {
     Ok(())
 }
 
-fn test(args: &TestArgs) -> CliResult {
+fn test(registry: &Registry, args: &TestArgs) -> CliResult {
     if let Some(path) = &args.json {
         check_writable(path)?;
     }
     crate::io::threads(args.jobs)?;
-    let (model, set) = args.model.load()?;
+    let (model, set) = args.model.load(registry)?;
     let d = decomposer(&set)?;
     let items = labelled(&args.data)?;
     if items.is_empty() {

@@ -109,13 +109,13 @@ pub fn title(label: &str, strokes: &[decomp_core::DecompositionRecord]) -> Strin
 }
 
 /// Runs `decomp decompose`.
-pub fn run(args: &DecomposeArgs) -> CliResult {
+pub fn run(registry: &primitives_learned::Registry, args: &DecomposeArgs) -> CliResult {
     if let Some(p) = &args.json {
         check_writable(p)?;
     }
     args.picture.check()?;
     let demo = read_demonstration(&args.input, &args.read.options()?)?;
-    let set = args.solve.set()?;
+    let set = args.solve.set(registry)?;
     let results = solve_demonstration(&decomposer(&set)?, args.solve.options()?, &demo)?;
     let file = ResultFile::new(&demo, &results);
     // Render the pictures before writing anything, so an error leaves no file behind; the JSON

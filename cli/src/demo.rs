@@ -8,7 +8,7 @@ use decomp_core::{DecompositionRecord, Options, Strategy};
 use crate::error::{CliError, CliResult, display};
 use crate::io::{check_writable, out, outln, write_atomic};
 use crate::render::{Panel, Style, svg};
-use crate::sets::resolve;
+use crate::sets::builtin;
 use crate::solve_args::{solve, strategy_values};
 use crate::summary::summary;
 
@@ -51,7 +51,7 @@ pub fn run(args: &DemoArgs) -> CliResult {
             .map_err(|e| CliError::runtime(format!("built-in sample {label}: {e}")))?;
         trajectories.push((label, t));
     }
-    let sets = [resolve("minjerk-7")?, resolve("minjerk-51")?];
+    let sets = [builtin("minjerk-7")?, builtin("minjerk-51")?];
     let mut results = Vec::new();
     for (label, traj) in &trajectories {
         for set in &sets {

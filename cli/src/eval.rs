@@ -150,7 +150,7 @@ fn synthetic(spec: &str) -> CliResult<Option<(usize, u64, f64)>> {
 /// Loads one dataset argument.
 pub fn load(spec: &str) -> CliResult<Dataset> {
     if let Some((n, seed, noise)) = synthetic(spec)? {
-        let set = resolve("minjerk-51")?;
+        let set = crate::sets::builtin("minjerk-51")?;
         let s = SyntheticSpec {
             noise,
             ..SyntheticSpec::default()
@@ -165,7 +165,7 @@ pub fn load(spec: &str) -> CliResult<Dataset> {
 }
 
 /// Runs `decomp eval`.
-pub fn run(args: &EvalArgs) -> CliResult {
+pub fn run(registry: &primitives_learned::Registry, args: &EvalArgs) -> CliResult {
     for p in [&args.json, &args.markdown, &args.plot]
         .into_iter()
         .flatten()
@@ -192,7 +192,7 @@ pub fn run(args: &EvalArgs) -> CliResult {
     let sets: Vec<BoxedSet> = args
         .sets
         .iter()
-        .map(|s| resolve(s))
+        .map(|s| resolve(registry, s))
         .collect::<CliResult<_>>()?;
     let refs: Vec<&(dyn PrimitiveSource + Send + Sync)> = sets.iter().map(|s| s.as_ref()).collect();
     let base: Options = args.tune.options()?;

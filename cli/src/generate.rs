@@ -46,8 +46,8 @@ pub struct GenerateArgs {
 }
 
 /// Runs `decomp generate`.
-pub fn run(args: &GenerateArgs) -> CliResult {
-    let set = resolve(&args.set)?;
+pub fn run(registry: &primitives_learned::Registry, args: &GenerateArgs) -> CliResult {
+    let set = resolve(registry, &args.set)?;
     let spec = SyntheticSpec {
         parts: args.parts,
         noise: args.noise,

@@ -53,8 +53,8 @@ pub struct LearnArgs {
     /// both, each giving its candidate sets; the one that reads the corpus with fewest segments
     /// is kept.
     #[arg(long, value_delimiter = ',', default_values_t = primitives_learned::SHAPE_PAIRINGS, value_name = "PAIRING,...",
-          value_parser = crate::solve_args::values(&primitives_learned::SHAPE_PAIRINGS, |a| a.as_str(), |a| a.about()))]
-    pub pairings: Vec<decomp_core::Alignment>,
+          value_parser = crate::solve_args::values(&decomp_core::Pairing::ALL, |a| a.as_str(), |a| a.about()))]
+    pub pairings: Vec<decomp_core::Pairing>,
     /// Refinement rounds (each reads the corpus once; the round of fewest segments is kept).
     #[arg(long, default_value_t = 16, value_name = "N")]
     pub rounds: usize,

@@ -164,17 +164,16 @@ impl GalleryArgs {
 }
 
 fn run(cli: Cli) -> CliResult {
-    if cli.allow_plugins {
-        sets::allow_plugins();
-    }
+    let registry = sets::registry(cli.allow_plugins);
+    let registry = &registry;
     match cli.command {
-        Command::Decompose(args) => decompose::run(&args),
-        Command::Batch(args) => batch::run(&args),
+        Command::Decompose(args) => decompose::run(registry, &args),
+        Command::Batch(args) => batch::run(registry, &args),
         Command::Plot(args) => plot::run(&args),
         Command::Chart(args) => table_chart::run(&args),
-        Command::Animate(args) => animate::run(&args),
+        Command::Animate(args) => animate::run(registry, &args),
         Command::Sets(SetsCommand::Show { set, picture }) => {
-            let s = sets::resolve(&set)?;
+            let s = sets::resolve(registry, &set)?;
             out!("{}", sets::describe(&s));
             let gallery = gallery::Gallery::new(&s);
             out!("{}", gallery.table());
@@ -185,21 +184,21 @@ fn run(cli: Cli) -> CliResult {
             Ok(())
         }
         Command::Demo(args) => demo::run(&args),
-        Command::Generate(args) => generate::run(&args),
-        Command::Eval(args) => eval::run(&args),
+        Command::Generate(args) => generate::run(registry, &args),
+        Command::Eval(args) => eval::run(registry, &args),
         Command::Dmp(command) => dmp::run(&command),
         Command::Learn(args) => learn::run(&args),
-        Command::Classify(command) => classify::run(&command),
+        Command::Classify(command) => classify::run(registry, &command),
         Command::Sets(SetsCommand::List) => {
             out!("{}", sets::list()?);
             Ok(())
         }
         Command::Sets(SetsCommand::Convert { set, out }) => {
-            eprint!("{}", sets::convert(&set, &out)?);
+            eprint!("{}", sets::convert(registry, &set, &out)?);
             Ok(())
         }
         Command::Sets(SetsCommand::Sample { set, samples }) => {
-            let s = sets::resolve(&set)?;
+            let s = sets::resolve(registry, &set)?;
             out!("{}", sets::sample(&s, samples)?);
             Ok(())
         }

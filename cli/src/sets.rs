@@ -1,7 +1,5 @@
 //! Choosing primitive sets by name or file, and the `sets` commands.
 
-use std::sync::atomic::{AtomicBool, Ordering};
-
 use decomp_core::PrimitiveSource;
 use std::path::Path;
 
@@ -13,26 +11,24 @@ use crate::error::{CliError, CliResult};
 /// A primitive set chosen on the command line.
 pub type BoxedSet = primitives_learned::BoxedSet;
 
-/// Whether the user passed `--allow-plugins`.
-static ALLOW_PLUGINS: AtomicBool = AtomicBool::new(false);
-
-/// Lets set files load plugins from now on (the `--allow-plugins` flag).
-pub fn allow_plugins() {
-    ALLOW_PLUGINS.store(true, Ordering::Relaxed);
+/// The registry of `primitives-learned` as the command line uses it: plugins only with
+/// `--allow-plugins`, and a note on standard error for each file in an older dialect. Made once
+/// in `main` and handed to every command that resolves a set.
+pub fn registry(allow_plugins: bool) -> Registry {
+    Registry::new()
+        .allow_plugins(allow_plugins)
+        .on_note(|note| eprintln!("decomp: note: {note}"))
 }
 
-/// The registry of `primitives-learned` as the command line uses it: plugins as the user said,
-/// and a note on standard error for each file in an older dialect.
-fn registry() -> Registry {
-    Registry::new()
-        .allow_plugins(ALLOW_PLUGINS.load(Ordering::Relaxed))
-        .on_note(|note| eprintln!("decomp: note: {note}"))
+/// A built-in set (the paper's sets need no permission and name no file).
+pub fn builtin(name: &str) -> CliResult<BoxedSet> {
+    resolve(&registry(false), name)
 }
 
 /// A built-in set by name, or a set described in a RON file (the one format of `docs/sets.md`;
 /// files in the older `MinJerkSpec(...)` and `DmpSet(...)` dialects read alike, with a note).
-pub fn resolve(name_or_path: &str) -> CliResult<BoxedSet> {
-    registry().resolve(name_or_path).map_err(|e| {
+pub fn resolve(registry: &Registry, name_or_path: &str) -> CliResult<BoxedSet> {
+    registry.resolve(name_or_path).map_err(|e| {
         let hint = match &e {
             Error::UnknownSet { builtins, .. } => Some(format!(
                 "built-in sets: {builtins}; or give the path of a .ron file"
@@ -56,7 +52,7 @@ pub fn resolve(name_or_path: &str) -> CliResult<BoxedSet> {
 pub fn list() -> CliResult<String> {
     let mut out = String::new();
     for name in builtin_names() {
-        let set = resolve(&name)?;
+        let set = builtin(&name)?;
         out += &format!(
             "{:<14} {:>3} primitives  precision {:<6} {}D\n",
             name,
@@ -74,14 +70,15 @@ pub fn list() -> CliResult<String> {
 /// `decomp sets convert OLD --out NEW`: a set file in an older dialect rewritten in the one
 /// format, its leading comments kept. The set is built first, so nothing is written for a file
 /// that does not load; a file already in the one format is copied unchanged.
-pub fn convert(old: &Path, out: &Path) -> CliResult<String> {
+pub fn convert(registry: &Registry, old: &Path, out: &Path) -> CliResult<String> {
     let shown = crate::error::display(old);
     let text =
         std::fs::read_to_string(old).map_err(|e| CliError::input(format!("{shown}: {e}")))?;
     let (spec, dialect) =
         read_description(&text).map_err(|e| CliError::input(format!("{shown}: {e}")))?;
     // Whatever the file names (other sets, demonstrations) must load as well.
-    registry()
+    registry
+        .clone()
         .on_note(|_| {})
         .load_file(old)
         .map_err(|e| CliError::input(e.to_string()))?;

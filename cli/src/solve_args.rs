@@ -116,9 +116,9 @@ impl SolveArgs {
         Ok(o)
     }
 
-    /// The chosen set.
-    pub fn set(&self) -> CliResult<BoxedSet> {
-        resolve(&self.set)
+    /// The chosen set, through the command's registry.
+    pub fn set(&self, registry: &primitives_learned::Registry) -> CliResult<BoxedSet> {
+        resolve(registry, &self.set)
     }
 }
 

@@ -1,6 +1,6 @@
 //! One segment's fit as a value: which primitive, placed how, and how well.
 
-use crate::{Alignment, ChordFrame};
+use crate::{ChordFrame, Pairing};
 
 /// The primitive chosen for a segment and how it is laid on the chord: the outcome of Eq. 1's
 /// least squares over the set, the mirror image (2D) or the roll about the chord (3D), and the
@@ -14,7 +14,7 @@ pub(crate) struct Choice {
     /// Roll about the chord, radians (3D).
     pub(crate) roll: f64,
     /// How samples were paired with the primitive: `Time` or `ArcLength`.
-    pub(crate) pairing: Alignment,
+    pub(crate) pairing: Pairing,
 }
 
 /// The best primitive of a set on the segment [start, end] and how well it does.

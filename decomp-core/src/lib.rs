@@ -77,7 +77,7 @@ mod trajectory;
 mod verdict;
 
 pub use acceptance::{Acceptance, Outside, SegmentEvidence, StopRule};
-pub use alignment::Alignment;
+pub use alignment::{Alignment, Pairing};
 pub use anchors::Anchors;
 pub use brush::{Brush, SHORT_SIDE_FLOOR};
 pub use decomposer::{Decomposer, Options, Tables, decompose};

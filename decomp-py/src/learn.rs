@@ -1,6 +1,6 @@
 //! `decomp.learn`: a primitive repertoire learned from demonstrations, as `decomp learn` does.
 
-use decomp_core::Alignment;
+use decomp_core::Pairing;
 use primitives_learned::{FIRST_READINGS, RepertoireOptions, SHAPE_PAIRINGS, learn_repertoire};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -16,9 +16,9 @@ use crate::{error, pool};
 pub struct Repertoire {
     set: Py<Set>,
     ron: String,
-    pairing: Alignment,
+    pairing: Pairing,
     first_reading: f64,
-    rounds: Vec<(f64, Alignment, usize, usize)>,
+    rounds: Vec<(f64, Pairing, usize, usize)>,
 }
 
 #[pymethods]
@@ -79,7 +79,7 @@ impl Repertoire {
         first_reading: f64,
         rounds: Vec<(f64, String, usize, usize)>,
     ) -> PyResult<Repertoire> {
-        let alignment = |name: &str| name.parse::<Alignment>().map_err(error);
+        let alignment = |name: &str| name.parse::<Pairing>().map_err(error);
         Ok(Repertoire {
             set: Py::new(py, Set::from_ron(&ron, false)?)?,
             pairing: alignment(pairing)?,
@@ -156,7 +156,7 @@ pub(crate) fn learn(
         None => SHAPE_PAIRINGS.to_vec(),
         Some(names) => names
             .iter()
-            .map(|n| n.parse::<Alignment>().map_err(error))
+            .map(|n| n.parse::<Pairing>().map_err(error))
             .collect::<PyResult<_>>()?,
     };
     let options = RepertoireOptions {

@@ -422,7 +422,8 @@ def test_learn_refuses_what_it_cannot_use():
     _, letters, _ = uci_letters()
     for kwargs, needle in [
         (dict(size=0), "--size 0"),
-        (dict(size=5, pairings=["best"]), "resampled by `time` or `arclength`"),
+        (dict(size=5, pairings=["best"]), "unknown pairing `best`; expected one of: time, arclength"),
+        (dict(size=5, pairings=[]), "no pairing was given"),
         (dict(size=5, pairings=["sideways"]), "sideways"),
         (dict(size=5, precision=-1.0), "precision"),
         (dict(size=5, first_readings=[]), "first readings"),

@@ -1,6 +1,6 @@
 //! Learning a primitive repertoire from a corpus of demonstrations: [`learn_repertoire`].
 
-use decomp_core::{Alignment, Anchors, Decomposer, PrimitiveSource, Trajectory};
+use decomp_core::{Anchors, Decomposer, Pairing, PrimitiveSource, Trajectory};
 use primitives_dmp::{DmpConfig, DmpSet, Learner, Method};
 use rayon::prelude::*;
 
@@ -25,10 +25,10 @@ pub struct RepertoireOptions {
     /// Refinement rounds at most (each decomposes the corpus once).
     pub rounds: usize,
     /// How segments are resampled into shapes: at uniform normalised time
-    /// ([`Alignment::Time`]) or normalised arc length ([`Alignment::ArcLength`]); each gives
+    /// ([`Pairing::Time`]) or normalised arc length ([`Pairing::ArcLength`]); each gives
     /// one candidate set per first reading (default [`SHAPE_PAIRINGS`]). `Best` is refused: the
     /// solver chooses it per segment, a shape needs one.
-    pub pairings: Vec<Alignment>,
+    pub pairings: Vec<Pairing>,
     /// k-means++ restarts; the clustering with the least within-cluster error is kept.
     pub restarts: usize,
     /// Write the primitives as DMPs with this configuration instead of sampled curves.
@@ -67,7 +67,7 @@ pub struct Round {
     /// [`RepertoireOptions::first_readings`].
     pub reading: usize,
     /// How its shapes were resampled (one of [`RepertoireOptions::pairings`]).
-    pub pairing: Alignment,
+    pub pairing: Pairing,
     /// 0 for the set from clustering, then 1, 2, ...
     pub round: usize,
     /// Segments of the whole corpus.
@@ -84,7 +84,7 @@ pub struct Repertoire {
     /// Segments of the first reading the kept set's clusters came from.
     pub fine_segments: usize,
     /// How the kept set's shapes were resampled.
-    pub pairing: Alignment,
+    pub pairing: Pairing,
     /// Each round's segment count, for the first reading kept; the set is that of the round with
     /// the fewest.
     pub rounds: Vec<Round>,
@@ -117,7 +117,7 @@ pub struct Repertoire {
 /// parallel but collected in order, and the clustering is sequential.
 ///
 /// ```
-/// use decomp_core::{Alignment, PrimitiveSource};
+/// use decomp_core::{Pairing, PrimitiveSource};
 /// use decomp_eval::{SyntheticSpec, synthetic_case};
 /// use primitives_learned::{RepertoireOptions, learn_repertoire};
 ///
@@ -129,13 +129,13 @@ pub struct Repertoire {
 /// let options = RepertoireOptions {
 ///     size: 4,
 ///     first_readings: vec![1.0],
-///     pairings: vec![Alignment::ArcLength],
+///     pairings: vec![Pairing::ArcLength],
 ///     rounds: 2,
 ///     ..RepertoireOptions::default()
 /// };
 /// let learned = learn_repertoire(&corpus, &options, &|round| println!("{round:?}"))?;
 /// assert_eq!(learned.set.len(), 4);
-/// assert_eq!(learned.pairing, Alignment::ArcLength);
+/// assert_eq!(learned.pairing, Pairing::ArcLength);
 /// assert!(learned.spec.to_ron().contains("Sampled"));
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
@@ -180,15 +180,10 @@ pub fn learn_repertoire(
             options.first_readings
         )));
     }
-    if options.pairings.is_empty() || options.pairings.contains(&Alignment::Best) {
-        return Err(invalid(format!(
-            "shapes are resampled by `time` or `arclength` (`best` is the solver's choice per segment), got {:?}",
-            options
-                .pairings
-                .iter()
-                .map(|p| p.as_str())
-                .collect::<Vec<_>>()
-        )));
+    if options.pairings.is_empty() {
+        return Err(invalid(
+            "shapes are resampled by `time`, `arclength` or both; no pairing was given".into(),
+        ));
     }
     let dim = corpus[0].dim();
     if let Some(t) = corpus.iter().position(|t| t.dim() != dim) {
@@ -307,7 +302,7 @@ pub const FIRST_READINGS: [f64; 4] = [0.5, 1.0, 1.5, 2.0];
 /// How segments are resampled into shapes, each giving its candidate sets: by normalised time
 /// (the paper's pairing, robust to noise) and by normalised arc length (the pairing the solver
 /// keeps on clean handwriting); Section 14 of `docs/algorithm.md`.
-pub const SHAPE_PAIRINGS: [Alignment; 2] = [Alignment::Time, Alignment::ArcLength];
+pub const SHAPE_PAIRINGS: [Pairing; 2] = [Pairing::Time, Pairing::ArcLength];
 
 /// Where a candidate's clusters came from.
 #[derive(Debug, Clone, Copy)]
@@ -315,7 +310,7 @@ struct Origin {
     /// Index of its first reading.
     reading: usize,
     /// How its shapes are resampled.
-    pairing: Alignment,
+    pairing: Pairing,
     /// Segments of that first reading.
     first_segments: usize,
 }

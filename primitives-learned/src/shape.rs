@@ -1,7 +1,7 @@
 //! Segments as shapes: resampled in their chord frame by normalised time or arc length, and the
 //! distances between primitives' curves and paths.
 
-use decomp_core::{Alignment, PrimitiveSource, Trajectory, Vec3};
+use decomp_core::{Pairing, PrimitiveSource, Trajectory, Vec3};
 
 use crate::cluster::Shape;
 
@@ -18,7 +18,7 @@ pub(crate) fn shape(
     start: usize,
     end: usize,
     frame: Option<&decomp_core::ChordFrame>,
-    pairing: Alignment,
+    pairing: Pairing,
 ) -> Option<Shape> {
     let frame = frame?;
     if end <= start {
@@ -34,7 +34,7 @@ pub(crate) fn shape(
             .collect()
     };
     let s = match pairing {
-        Alignment::ArcLength => arc_fractions(&q).unwrap_or_else(times),
+        Pairing::ArcLength => arc_fractions(&q).unwrap_or_else(times),
         _ => times(),
     };
     let dim = traj.dim();
@@ -175,8 +175,8 @@ mod tests {
     fn arc_length_shapes_ignore_the_speed_and_time_shapes_keep_it() {
         let (traj, frame) = accelerating(400);
         let n = traj.len() - 1;
-        let by_arc = shape(&traj, 0, n, Some(&frame), Alignment::ArcLength).unwrap();
-        let by_time = shape(&traj, 0, n, Some(&frame), Alignment::Time).unwrap();
+        let by_arc = shape(&traj, 0, n, Some(&frame), Pairing::ArcLength).unwrap();
+        let by_time = shape(&traj, 0, n, Some(&frame), Pairing::Time).unwrap();
         assert_eq!(by_arc.len(), 2 * SHAPE_POINTS);
         for k in 0..SHAPE_POINTS {
             let u = k as f64 / (SHAPE_POINTS - 1) as f64;
@@ -202,7 +202,7 @@ mod tests {
         let frame = decomp_core::ChordFrame::of_curve(2, &pts).unwrap();
         let n = pts.len() - 1;
         let traj = Trajectory::new(2, pts).unwrap();
-        for pairing in [Alignment::Time, Alignment::ArcLength] {
+        for pairing in [Pairing::Time, Pairing::ArcLength] {
             let s = shape(&traj, 0, n, Some(&frame), pairing).unwrap();
             assert!(s.iter().all(|v| v.is_finite()), "{pairing}: {s:?}");
         }
@@ -211,7 +211,7 @@ mod tests {
     #[test]
     fn a_dwell_has_no_shape() {
         let (traj, frame) = accelerating(10);
-        assert!(shape(&traj, 0, 10, None, Alignment::Time).is_none());
-        assert!(shape(&traj, 4, 4, Some(&frame), Alignment::ArcLength).is_none());
+        assert!(shape(&traj, 0, 10, None, Pairing::Time).is_none());
+        assert!(shape(&traj, 4, 4, Some(&frame), Pairing::ArcLength).is_none());
     }
 }

@@ -1,7 +1,7 @@
 //! Learning a repertoire from a corpus: a known set is recovered, the result depends only on the
 //! seed, and bad requests are refused.
 
-use decomp_core::{Alignment, PrimitiveSource, Trajectory, Vec3};
+use decomp_core::{Pairing, PrimitiveSource, Trajectory, Vec3};
 use decomp_eval::{SyntheticSpec, synthetic_case};
 use primitives_learned::{
     RepertoireOptions, SampledSet, learn_repertoire, path_distance, shape_distance,
@@ -53,7 +53,7 @@ fn options(size: usize) -> RepertoireOptions {
 /// 3 % of the chord): at equal times when the kept set's shapes were resampled by time, at equal
 /// arc lengths ([`path_distance`]) when by arc length, since such a set keeps the paths and
 /// not the speed along them.
-fn recovery(truth: &SampledSet, pairings: &[Alignment]) -> (Alignment, Vec<f64>) {
+fn recovery(truth: &SampledSet, pairings: &[Pairing]) -> (Pairing, Vec<f64>) {
     let data = corpus(truth, 40);
     let o = RepertoireOptions {
         pairings: pairings.to_vec(),
@@ -64,7 +64,7 @@ fn recovery(truth: &SampledSet, pairings: &[Alignment]) -> (Alignment, Vec<f64>)
     assert_eq!(set.len(), 6);
     assert!(pairings.contains(&learned.pairing));
     let distance = match learned.pairing {
-        Alignment::Time => shape_distance,
+        Pairing::Time => shape_distance,
         _ => path_distance,
     };
     let nearest: Vec<f64> = (0..truth.len())
@@ -216,13 +216,12 @@ fn bad_requests_are_refused() {
         ..options(4)
     };
     assert!(err(bad, &data).contains("precision"));
-    for pairings in [vec![], vec![Alignment::Best]] {
-        let bad = RepertoireOptions {
-            pairings,
-            ..options(4)
-        };
-        assert!(err(bad, &data).contains("resampled by `time` or `arclength`"));
-    }
+    // `best` is no pairing (the type has no such value); an empty list is refused.
+    let bad = RepertoireOptions {
+        pairings: vec![],
+        ..options(4)
+    };
+    assert!(err(bad, &data).contains("no pairing was given"));
     let flat = |t: &Trajectory| {
         let pts: Vec<Vec3> = t.points().to_vec();
         Trajectory::new(3, pts).unwrap()

@@ -4,7 +4,7 @@
 use super::{FitContext, Scratch};
 use crate::fit::Choice;
 use crate::prepared::TablePos;
-use crate::{Alignment, ChordFrame, PrimitiveSource, Vec3};
+use crate::{Alignment, ChordFrame, Pairing, PrimitiveSource, Vec3};
 
 /// Samples scored per primitive when screening a long segment (and one more).
 const SCREEN: usize = 16;
@@ -60,8 +60,8 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
             at.extend(u.iter().map(|&u| TablePos::of(u)));
         };
         let (choice, score) = if self.alignment == Alignment::Best {
-            self.align(Alignment::Time, a, b, time_u);
-            self.align(Alignment::ArcLength, a, b, u);
+            self.align(Pairing::Time, a, b, time_u);
+            self.align(Pairing::ArcLength, a, b, u);
             positions(time_u, time_at);
             positions(u, at);
             self.choose(q, at, Some(time_at), chord, ranking)
@@ -110,7 +110,7 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
         // order, so the order changes no result.
         let hint = ranking.hint.min(all - 1);
         let order = || std::iter::once(hint).chain((0..all).filter(move |&i| i != hint));
-        let scored = |i: usize, q: &[Vec3], at: &[TablePos], pairing: Alignment, bound: f64| {
+        let scored = |i: usize, q: &[Vec3], at: &[TablePos], pairing: Pairing, bound: f64| {
             self.score(i, q, at, pairing, bound).map(|e| {
                 (
                     e.0,
@@ -163,7 +163,7 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
             scores.clear();
             if self.traj.dim() == 2 {
                 // Every primitive at once: the same sums as `score` gives each.
-                let table = self.prepared.sweep(pairing == Alignment::ArcLength);
+                let table = self.prepared.sweep(pairing == Pairing::ArcLength);
                 table.scores(&screen_q[..], &screen_at[..], plain, mirrored);
                 let mirror = self.source.allows_mirror();
                 scores.extend(
@@ -215,7 +215,7 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
             let Ranking {
                 plain, mirrored, ..
             } = ranking;
-            let table = self.prepared.sweep(pairing == Alignment::ArcLength);
+            let table = self.prepared.sweep(pairing == Pairing::ArcLength);
             table.scores(q, at, plain, mirrored);
             let mirror = self.source.allows_mirror();
             let mut top = [(f64::INFINITY, usize::MAX); SHORTLIST_MAX];
@@ -282,7 +282,7 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
         if let Some(tu) = time_at.filter(|_| !self.good(best.0, m, chord)) {
             // The best few under arc-length pairing, once more under time pairing.
             for &i in &shortlist[..listed] {
-                if let Some((e, ch, floor)) = scored(i, q, tu, Alignment::Time, best.0)
+                if let Some((e, ch, floor)) = scored(i, q, tu, Pairing::Time, best.0)
                     && e < best.0
                 {
                     best = (e, ch, floor);
@@ -316,12 +316,12 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
         i: usize,
         q: &[Vec3],
         at: &[TablePos],
-        pairing: Alignment,
+        pairing: Pairing,
         bound: f64,
     ) -> Option<(f64, bool, f64, f64)> {
         /// Samples between two checks of the bound.
         const CHUNK: usize = 4;
-        let by_arc = pairing == Alignment::ArcLength;
+        let by_arc = pairing == Pairing::ArcLength;
         let p = self.prepared;
         if self.traj.dim() == 2 {
             let mirror = self.source.allows_mirror();

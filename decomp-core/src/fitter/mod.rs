@@ -14,7 +14,9 @@ use std::hash::{BuildHasherDefault, Hasher};
 use crate::alignment::normalised;
 use crate::fit::{Choice, SegmentFit};
 use crate::prepared::TablePos;
-use crate::{Acceptance, Alignment, ChordFrame, PreparedSet, PrimitiveSource, Trajectory, Vec3};
+use crate::{
+    Acceptance, Alignment, ChordFrame, Pairing, PreparedSet, PrimitiveSource, Trajectory, Vec3,
+};
 use choose::Ranking;
 
 /// What fitting needs and never changes during a run: the set and its tables, the stop test,
@@ -298,9 +300,9 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
     }
 
     /// Normalised alignment parameters u_k of [a, b] under `pairing`, into `u`.
-    fn align(&self, pairing: Alignment, a: usize, b: usize, u: &mut Vec<f64>) {
+    fn align(&self, pairing: Pairing, a: usize, b: usize, u: &mut Vec<f64>) {
         match pairing {
-            Alignment::ArcLength if self.arc[b] > self.arc[a] => normalised(&self.arc[a..=b], u),
+            Pairing::ArcLength if self.arc[b] > self.arc[a] => normalised(&self.arc[a..=b], u),
             _ => normalised(&self.times[a..=b], u),
         }
     }
@@ -311,7 +313,7 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
         let i = choice.primitive;
         s.clear();
         match choice.pairing {
-            Alignment::ArcLength => self.prepared.params_at_arc(i, u, s),
+            Pairing::ArcLength => self.prepared.params_at_arc(i, u, s),
             _ => s.extend_from_slice(u),
         }
         c.resize(s.len(), Vec3::zeros());
@@ -378,11 +380,11 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
     }
 
     /// The pairing a fit starts from: time for `Time`, arc length otherwise.
-    fn default_pairing(&self) -> Alignment {
+    fn default_pairing(&self) -> Pairing {
         if self.alignment == Alignment::Time {
-            Alignment::Time
+            Pairing::Time
         } else {
-            Alignment::ArcLength
+            Pairing::ArcLength
         }
     }
 
@@ -402,7 +404,7 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
             errors,
             ..
         } = scratch;
-        let u = if choice.pairing == Alignment::Time && self.alignment == Alignment::Best {
+        let u = if choice.pairing == Pairing::Time && self.alignment == Alignment::Best {
             &*time_u
         } else {
             &*u

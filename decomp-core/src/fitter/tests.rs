@@ -176,10 +176,10 @@ fn sweep_agrees(set: &dyn PrimitiveSource) {
         for b in (a + 2..120).step_by(9) {
             let frame = c.base_frame(a, b).unwrap();
             let q: Vec<Vec3> = (a..=b).map(|k| frame.to_chord(traj.point(k))).collect();
-            for pairing in [Alignment::ArcLength, Alignment::Time] {
+            for pairing in [Pairing::ArcLength, Pairing::Time] {
                 c.align(pairing, a, b, &mut u);
                 let at: Vec<TablePos> = u.iter().map(|&u| TablePos::of(u)).collect();
-                let by_arc = pairing == Alignment::ArcLength;
+                let by_arc = pairing == Pairing::ArcLength;
                 prepared
                     .sweep(by_arc)
                     .scores(&q, &at, &mut plain, &mut mirrored);
@@ -240,7 +240,7 @@ fn a_bounded_score_is_the_score_or_shows_it_exceeds_the_bound() {
             for b in (a + 2..120).step_by(7) {
                 let frame = c.base_frame(a, b).unwrap();
                 let q: Vec<Vec3> = (a..=b).map(|k| frame.to_chord(traj.point(k))).collect();
-                for pairing in [Alignment::ArcLength, Alignment::Time] {
+                for pairing in [Pairing::ArcLength, Pairing::Time] {
                     c.align(pairing, a, b, &mut u);
                     let at: Vec<TablePos> = u.iter().map(|&u| TablePos::of(u)).collect();
                     for i in 0..Bumps.len() {
