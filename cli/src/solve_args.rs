@@ -165,7 +165,7 @@ impl TuneArgs {
                     "--timeout must be a finite number of seconds > 0, got {t}"
                 )));
             }
-            o.time_limit = Some(t);
+            o.time_limit = Some(std::time::Duration::from_secs_f64(t.min(1e9)));
         }
         Ok(o)
     }

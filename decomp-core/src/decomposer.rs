@@ -50,12 +50,105 @@ pub struct Options {
     /// [`RestRule::default`]. Decompositions at given points ([`Decomposer::decompose_at`])
     /// ignore it.
     pub rests: Option<RestRule>,
-    /// A time limit for one decomposition, seconds (finite, > 0); `None`: none. When it runs
-    /// out, the strategy stops at its next unit of work and the result is the decomposition it
+    /// A time limit for one decomposition (> 0); `None`: none. Written in JSON as seconds. When
+    /// it runs out, the strategy stops at its next unit of work and the result is the decomposition it
     /// has (contiguous segments over all samples, some perhaps failing the stop test), with
     /// termination [`Termination::Timeout`](crate::Termination::Timeout). The clock is read
     /// between fits, so a run overshoots by at most one fit of the longest segment.
-    pub time_limit: Option<f64>,
+    #[serde(with = "seconds")]
+    pub time_limit: Option<Duration>,
+}
+
+/// Builder methods, one per field, so that options can be made outside this crate:
+///
+/// ```
+/// use std::time::Duration;
+/// use decomp_core::{Alignment, Options, Strategy};
+/// let o = Options::default()
+///     .strategy(Strategy::Paper)
+///     .alignment(Alignment::Time)
+///     .time_limit(Duration::from_millis(500))
+///     .rests(None);
+/// assert_eq!((o.strategy, o.alignment, o.rests), (Strategy::Paper, Some(Alignment::Time), None));
+/// ```
+impl Options {
+    /// Sets [`Options::strategy`].
+    pub fn strategy(mut self, strategy: Strategy) -> Self {
+        self.strategy = strategy;
+        self
+    }
+    /// Sets [`Options::alignment`] (unset: the strategy's).
+    pub fn alignment(mut self, alignment: Alignment) -> Self {
+        self.alignment = Some(alignment);
+        self
+    }
+    /// Sets [`Options::stop_rule`] (unset: the strategy's).
+    pub fn stop_rule(mut self, rule: StopRule) -> Self {
+        self.stop_rule = Some(rule);
+        self
+    }
+    /// Sets [`Options::brush`].
+    pub fn brush(mut self, brush: Brush) -> Self {
+        self.brush = brush;
+        self
+    }
+    /// Sets [`Options::precision`] (unset: the set's).
+    pub fn precision(mut self, precision: f64) -> Self {
+        self.precision = Some(precision);
+        self
+    }
+    /// Sets [`Options::max_iterations`] (unset: 4 n + 100).
+    pub fn max_iterations(mut self, cap: usize) -> Self {
+        self.max_iterations = Some(cap);
+        self
+    }
+    /// Sets [`Options::noise`], input units (unset: estimated).
+    pub fn noise(mut self, sigma: f64) -> Self {
+        self.noise = Some(sigma);
+        self
+    }
+    /// Sets [`Options::anchors`] (unset: the strategy's).
+    pub fn anchors(mut self, anchors: Anchors) -> Self {
+        self.anchors = Some(anchors);
+        self
+    }
+    /// Sets [`Options::rests`]; `None` reads every sample as movement.
+    pub fn rests(mut self, rule: Option<RestRule>) -> Self {
+        self.rests = rule;
+        self
+    }
+    /// Sets [`Options::time_limit`].
+    pub fn time_limit(mut self, limit: Duration) -> Self {
+        self.time_limit = Some(limit);
+        self
+    }
+}
+
+/// An optional duration as seconds in JSON (`null` for none), as the option was written before
+/// it was a `Duration`.
+mod seconds {
+    use std::time::Duration;
+
+    use serde::{Deserialize, Deserializer, Serializer};
+
+    pub(super) fn serialize<S: Serializer>(d: &Option<Duration>, s: S) -> Result<S::Ok, S::Error> {
+        match d {
+            Some(d) => s.serialize_some(&d.as_secs_f64()),
+            None => s.serialize_none(),
+        }
+    }
+
+    pub(super) fn deserialize<'de, D: Deserializer<'de>>(
+        d: D,
+    ) -> Result<Option<Duration>, D::Error> {
+        match Option::<f64>::deserialize(d)? {
+            None => Ok(None),
+            Some(t) if t.is_finite() && t > 0.0 => Ok(Some(Duration::from_secs_f64(t.min(1e9)))),
+            Some(t) => Err(serde::de::Error::custom(format!(
+                "time_limit must be a finite number of seconds > 0, got {t}"
+            ))),
+        }
+    }
 }
 
 impl Default for Options {
@@ -496,12 +589,11 @@ impl Fingerprint {
 /// The time limit of `o` as a duration, checked.
 fn time_limit(o: &Options) -> Result<Option<Duration>> {
     match o.time_limit {
-        None => Ok(None),
-        Some(t) if t.is_finite() && t > 0.0 => Ok(Some(Duration::from_secs_f64(t.min(1e9)))),
-        Some(t) => Err(Error::InvalidOption {
+        Some(t) if t.is_zero() => Err(Error::InvalidOption {
             name: "time_limit",
-            message: format!("must be a finite number of seconds > 0, got {t}"),
+            message: "must be longer than zero".into(),
         }),
+        t => Ok(t),
     }
 }
 

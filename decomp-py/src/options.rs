@@ -101,7 +101,14 @@ pub(crate) fn solver_options(
             ));
         };
     }
-    o.time_limit = number("timeout")?;
+    if let Some(t) = number("timeout")? {
+        if !(t.is_finite() && t > 0.0) {
+            return Err(error(format!(
+                "option `time_limit` (timeout): must be a finite number of seconds > 0, got {t}"
+            )));
+        }
+        o.time_limit = Some(std::time::Duration::from_secs_f64(t.min(1e9)));
+    }
     if let Some(v) = get("max_iterations")? {
         o.max_iterations = Some(
             v.extract::<usize>()

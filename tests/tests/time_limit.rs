@@ -1,15 +1,18 @@
 //! The time limit: a run that runs out returns the decomposition it has, well formed, marked
 //! `timeout`; a limit that is not reached changes nothing.
 
+use std::time::Duration;
+
 use decomp_core::{Decomposer, Options, Strategy, Termination};
 use decomp_eval::{SyntheticSpec, synthetic_case};
 use decomp_tests::assert_well_formed;
 
 fn options(strategy: Strategy, limit: Option<f64>) -> Options {
-    let mut o = Options::default();
-    o.strategy = strategy;
-    o.time_limit = limit;
-    o
+    let o = Options::default().strategy(strategy);
+    match limit {
+        Some(t) => o.time_limit(Duration::from_secs_f64(t)),
+        None => o,
+    }
 }
 
 #[test]
@@ -37,16 +40,26 @@ fn a_run_out_of_time_returns_what_it_has() {
 }
 
 #[test]
-fn a_time_limit_must_be_a_positive_number_of_seconds() {
+fn a_time_limit_must_be_longer_than_zero() {
     let set = primitives_minjerk::builtin("minjerk-7").unwrap();
     let t = synthetic_case(&set, &SyntheticSpec::default(), 1, 0)
         .unwrap()
         .trajectory;
     let d = Decomposer::new(&set).unwrap();
-    for bad in [0.0, -1.0, f64::NAN, f64::INFINITY] {
-        let e = d
-            .decompose_with(&t, &options(Strategy::Refined, Some(bad)))
-            .unwrap_err();
-        assert!(e.to_string().contains("time_limit"), "{e}");
+    let e = d
+        .decompose_with(&t, &options(Strategy::Refined, Some(0.0)))
+        .unwrap_err();
+    assert!(e.to_string().contains("time_limit"), "{e}");
+    // In JSON (a classifier's model) the limit is seconds, checked as it is read.
+    for bad in ["0.0", "-1.0", "1e999"] {
+        let text = format!("{{\"time_limit\": {bad}}}");
+        assert!(serde_json::from_str::<Options>(&text).is_err(), "{bad}");
     }
+    let o: Options = serde_json::from_str("{\"time_limit\": 2.5}").unwrap();
+    assert_eq!(o.time_limit, Some(Duration::from_millis(2500)));
+    assert!(
+        serde_json::to_string(&o)
+            .unwrap()
+            .contains("\"time_limit\":2.5")
+    );
 }
