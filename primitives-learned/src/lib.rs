@@ -36,6 +36,7 @@ mod cluster;
 mod corpus;
 mod dialect;
 mod error;
+#[cfg(feature = "plugins")]
 mod plugin;
 mod registry;
 mod sampled;
@@ -47,6 +48,7 @@ pub use corpus::{
 };
 pub use dialect::{Dialect, Note, read_description};
 pub use error::{Error, Result};
+#[cfg(feature = "plugins")]
 pub use plugin::{PLUGIN_SAMPLES, PluginSet};
 pub use registry::{BoxedSet, MAX_NESTING, Registry, builtin_names, is_builtin, top_level_name};
 pub use sampled::{MIN_POINTS, SampledPrimitive, SampledSet, check_points};

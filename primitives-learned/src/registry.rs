@@ -300,13 +300,26 @@ impl Registry {
                                 .into(),
                     });
                 }
-                crate::plugin::load(
-                    &library,
-                    config,
-                    spec.name.as_deref().unwrap_or(""),
-                    spec.precision,
-                    spec.mirror,
-                )?
+                #[cfg(feature = "plugins")]
+                {
+                    crate::plugin::load(
+                        &library,
+                        config,
+                        spec.name.as_deref().unwrap_or(""),
+                        spec.precision,
+                        spec.mirror,
+                    )?
+                }
+                #[cfg(not(feature = "plugins"))]
+                {
+                    let _ = config;
+                    return Err(Error::Plugin {
+                        plugin: library.display().to_string(),
+                        message: "this build of decomp has no plugin loader (it was built \
+                                  without the `plugins` feature of primitives-learned)"
+                            .into(),
+                    });
+                }
             }
         })
     }
@@ -400,4 +413,33 @@ fn read_one_stroke(path: &Path) -> std::result::Result<Trajectory, String> {
         ));
     }
     Ok(strokes.remove(0))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A set file naming a plugin: refused unless allowed, and in a build without the loader
+    /// refused even when allowed, with the reason.
+    #[test]
+    fn a_plugin_is_refused_unless_allowed_and_built_in() {
+        let text = "(name: \"p\", source: Plugin(path: \"libnone.so\"))";
+        let e = Registry::new()
+            .from_ron_str(text, Path::new("."))
+            .err()
+            .map(|e| e.to_string())
+            .unwrap_or_default();
+        assert!(e.contains("--allow-plugins"), "{e}");
+        let e = Registry::new()
+            .allow_plugins(true)
+            .from_ron_str(text, Path::new("."))
+            .err()
+            .map(|e| e.to_string())
+            .unwrap_or_default();
+        if cfg!(feature = "plugins") {
+            assert!(e.contains("no such file"), "{e}");
+        } else {
+            assert!(e.contains("no plugin loader"), "{e}");
+        }
+    }
 }

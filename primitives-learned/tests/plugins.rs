@@ -1,3 +1,4 @@
+#![cfg(feature = "plugins")]
 //! Plugins: built by cargo as cdylibs next to this test binary, loaded, validated, used, refused.
 
 use std::path::{Path, PathBuf};
