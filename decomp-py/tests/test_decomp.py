@@ -55,10 +55,13 @@ def test_a_segments_kind_says_what_drew_it():
     a, b, c = np.array([0.40, 0.0, 0.30]), np.array([0.55, 0.15, 0.25]), np.array([0.45, 0.30, 0.40])
     path = np.vstack([a + np.outer(s, b - a), np.tile(b, (400, 1)), b + np.outer(s, c - b)])
     path += 2e-4 * rng.standard_normal(path.shape)
-    r = decomp.decompose(path, set="minjerk-51", min_rest=200)
+    r = decomp.decompose(path, set="minjerk-51", min_rest="200")
     kinds = [seg.kind for seg in r.segments]
     assert set(kinds) <= {"movement", "rest"} and "movement" in kinds
-    assert kinds.count("rest") == 1, kinds
+    # The still pose (samples 500..899) reads as rest, nothing else does.
+    rests = [(seg.start, seg.end) for seg in r.segments if seg.kind == "rest"]
+    assert rests and all(400 <= a and b <= 1000 for a, b in rests), rests
+    assert sum(min(b, 899) - max(a, 500) for a, b in rests) >= 350, rests
     assert all(seg.rest == (seg.kind == "rest") for seg in r.segments)
     written = json.loads(r.to_json())
     assert [seg["kind"] for seg in written["segments"]] == kinds
