@@ -6,14 +6,13 @@ use std::path::PathBuf;
 use clap::Args;
 use decomp_core::{Brush, DecompositionRecord};
 
-use crate::decompose::title;
 use crate::error::{CliError, CliResult, display};
 use crate::input::{ReadArgs, read_demonstration};
 use crate::io::{check_writable, outln, write_atomic};
 use crate::picture::parse_size;
-use crate::render::{Panel, Style, encode_gif, rgb, svg};
 use crate::result::{decomposer, solve_demonstration};
 use crate::solve_args::SolveArgs;
+use decomp_render::{Panel, Style, animated_svg, encode_gif, rgb, svg, title};
 
 /// `decomp animate` arguments.
 #[derive(Debug, Clone, Args)]
@@ -39,42 +38,6 @@ pub struct AnimateArgs {
     pub read: ReadArgs,
     #[command(flatten)]
     pub solve: SolveArgs,
-}
-
-/// An animated SVG: every frame's drawing in a group shown only during its share of the cycle.
-pub fn animated_svg(frames: &[String], delay_ms: u32) -> CliResult<String> {
-    let Some(first) = frames.first() else {
-        return Err(CliError::runtime("no frames to animate"));
-    };
-    let open_end = first
-        .find('>')
-        .ok_or_else(|| CliError::runtime("drawing failed: not an SVG document"))?;
-    let mut out = String::with_capacity(frames.iter().map(String::len).sum::<usize>() + 512);
-    out += &first[..=open_end];
-    out.push('\n');
-    let n = frames.len();
-    let dur = f64::from(delay_ms.max(1)) * n as f64 / 1000.0;
-    for (k, frame) in frames.iter().enumerate() {
-        let body_start = frame.find('>').map_or(0, |i| i + 1);
-        let body_end = frame.rfind("</svg>").unwrap_or(frame.len());
-        let (a, b) = (k as f64 / n as f64, (k + 1) as f64 / n as f64);
-        // Discrete opacity: 1 during [a, b) of the cycle, 0 elsewhere.
-        let (values, times) = match (k == 0, k + 1 == n) {
-            (true, true) => ("1".to_string(), "0".to_string()),
-            (true, false) => ("1;0".to_string(), format!("0;{b:.6}")),
-            (false, true) => ("0;1".to_string(), format!("0;{a:.6}")),
-            (false, false) => ("0;1;0".to_string(), format!("0;{a:.6};{b:.6}")),
-        };
-        out += &format!(
-            "<g class=\"frame\" opacity=\"{}\">\n<animate attributeName=\"opacity\" calcMode=\"discrete\" \
-             values=\"{values}\" keyTimes=\"{times}\" dur=\"{dur:.3}s\" repeatCount=\"indefinite\"/>\n",
-            if k == 0 { 1 } else { 0 }
-        );
-        out += &frame[body_start..body_end];
-        out += "</g>\n";
-    }
-    out += "</svg>\n";
-    Ok(out)
 }
 
 /// Runs `decomp animate`.
@@ -149,7 +112,7 @@ pub fn run(registry: &primitives_learned::Registry, args: &AnimateArgs) -> CliRe
             .iter()
             .enumerate()
             .map(|(k, f)| svg(&panel(k, f)[..], 1, args.size))
-            .collect::<CliResult<Vec<_>>>()?;
+            .collect::<Result<Vec<_>, _>>()?;
         animated_svg(&svgs, args.delay)?.into_bytes()
     };
     write_atomic(&args.out, &bytes)?;

@@ -9,17 +9,17 @@ use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
 
-use crate::decompose::{csv_field, title};
+use crate::decompose::csv_field;
 use crate::error::{CliError, CliResult, EXIT_INPUT, EXIT_RUNTIME, display};
 use crate::input::{ReadArgs, ReadOptions, read_demonstration};
 use crate::io::{write_atomic, write_atomic_with};
 use crate::picture::PictureArgs;
 use crate::plot::read_result;
-use crate::render::Panel;
 use crate::result::{ResultFile, decomposer, solve_demonstration};
 use crate::sets::BoxedSet;
 use crate::solve_args::SolveArgs;
 use decomp_core::{Decomposer, Options};
+use decomp_render::{Panel, title};
 
 /// Name of the summary table in the output folder.
 pub const SUMMARY_FILE: &str = "summary.csv";
@@ -57,9 +57,10 @@ pub struct BatchArgs {
     /// Size of the pictures, pixels.
     #[arg(long, value_name = "WxH", default_value = "640x480", value_parser = crate::picture::parse_size)]
     pub size: (u32, u32),
-    /// The view of 3D inputs in the pictures: xy, xz and yz side by side, or one of them.
-    #[arg(long, value_enum, default_value_t = crate::projection::View3::All)]
-    pub view: crate::projection::View3,
+    /// The view of 3D inputs in the pictures: xy, xz and yz side by side (`all`), one of them,
+    /// or isometric (`iso`).
+    #[arg(long, default_value = "all", value_parser = crate::picture::parse_view)]
+    pub view: decomp_render::View3,
     /// Draws y downwards in the pictures, as tablets record it.
     #[arg(long)]
     pub flip_y: bool,

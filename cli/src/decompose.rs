@@ -8,10 +8,10 @@ use crate::error::{CliError, CliResult, display};
 use crate::input::{ReadArgs, read_demonstration};
 use crate::io::{check_writable, out, outln, write_atomic_with};
 use crate::picture::PictureArgs;
-use crate::render::Panel;
 use crate::result::{ResultFile, decomposer, solve_demonstration};
 use crate::solve_args::SolveArgs;
 use crate::summary::summary;
+use decomp_render::{Panel, title};
 
 /// What `decompose` prints on standard output.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -93,19 +93,6 @@ pub fn segments_csv(file: &ResultFile) -> String {
         }
     }
     out
-}
-
-/// The panel title of a result.
-pub fn title(label: &str, strokes: &[decomp_core::DecompositionRecord]) -> String {
-    let segments: usize = strokes.iter().map(|r| r.movements()).sum();
-    let set = strokes.first().map_or("", |r| r.set.as_str());
-    let strategy = strokes.first().map_or("", |r| r.strategy.as_str());
-    let s = if strokes.len() > 1 {
-        format!(" | {} strokes", strokes.len())
-    } else {
-        String::new()
-    };
-    format!("{label} | {set} | {strategy} | {segments} segments{s}")
 }
 
 /// Runs `decomp decompose`.

@@ -7,10 +7,10 @@ use decomp_core::{DecompositionRecord, Options, Strategy};
 
 use crate::error::{CliError, CliResult, display};
 use crate::io::{check_writable, out, outln, write_atomic};
-use crate::render::{Panel, Style, svg};
 use crate::sets::builtin;
 use crate::solve_args::{solve, strategy_values};
 use crate::summary::summary;
+use decomp_render::{Panel, Style, svg};
 
 /// The built-in samples: (label, CSV text). Sources and licenses: `cli/demo/NOTICE.md`.
 pub const SAMPLES: [(&str, &str); 2] = [

@@ -60,6 +60,16 @@ impl CliError {
     }
 }
 
+impl From<decomp_render::RenderError> for CliError {
+    /// A size outside the limits is the user's (exit 2); the rest is drawing failing (exit 1).
+    fn from(e: decomp_render::RenderError) -> Self {
+        match e {
+            decomp_render::RenderError::Size { .. } => CliError::input(e.to_string()),
+            e => CliError::runtime(format!("drawing failed: {e}")),
+        }
+    }
+}
+
 /// How a path is shown in messages: `-` is standard input.
 pub fn display(path: &Path) -> String {
     if path == Path::new("-") {

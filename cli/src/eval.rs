@@ -6,7 +6,6 @@ use clap::Args;
 use decomp_core::{Options, PrimitiveSource, Strategy};
 use decomp_eval::{Dataset, Noise, Recognition, Report, SyntheticSpec, evaluate, recognition};
 
-use crate::chart::{SizePoint, sizes_svg};
 use crate::error::{CliError, CliResult, display};
 use crate::io::{check_writable, out, write_atomic};
 use crate::sets::{BoxedSet, resolve};
@@ -262,13 +261,13 @@ pub fn run(registry: &primitives_learned::Registry, args: &EvalArgs) -> CliResul
                     .map_or(dataset.to_string(), |f| f.to_string_lossy().into_owned());
                 SizePoint {
                     series: format!("{dataset}, {}: {family}", r.strategy),
-                    size,
+                    size: size as f64,
                     segments: r.mean_segments,
                     retention: r.retention,
                 }
             })
             .collect();
-        write_atomic(path, sizes_svg(&points)?.as_bytes())?;
+        write_atomic(path, sizes_chart(&points)?.as_bytes())?;
     }
     if let Some(path) = &args.json {
         let json =
@@ -328,4 +327,62 @@ fn classify(
         write_atomic(path, (json + "\n").as_bytes())?;
     }
     Ok(())
+}
+
+/// One point of `eval --plot`: a set of `size` primitives evaluated on a dataset.
+struct SizePoint {
+    /// The line the point is on: dataset, strategy and the set's family.
+    series: String,
+    /// Primitives in the set.
+    size: f64,
+    /// Mean segments per trajectory.
+    segments: f64,
+    /// Retention, on labelled data.
+    retention: Option<f64>,
+}
+
+/// `eval --plot`: two charts side by side, mean segments (left) and retention (right) against
+/// the number of primitives (log scale), a line per series (dataset, strategy and the set's
+/// family: its name without a trailing `-N`, so that `minjerk-7` and `minjerk-51` make one),
+/// every set a dot.
+fn sizes_chart(points: &[SizePoint]) -> CliResult<String> {
+    use decomp_render::{Axis, LineChart, Series};
+    let mut names: Vec<&str> = vec![];
+    for p in points {
+        if !names.contains(&p.series.as_str()) {
+            names.push(&p.series);
+        }
+    }
+    let chart = |caption: &str, value: fn(&SizePoint) -> Option<f64>| {
+        let series = names
+            .iter()
+            .map(|name| {
+                let mut line: Vec<(f64, f64)> = points
+                    .iter()
+                    .filter(|p| p.series == *name)
+                    .filter_map(|p| value(p).map(|v| (p.size, v)))
+                    .collect();
+                line.sort_by(|a, b| a.0.total_cmp(&b.0));
+                Series {
+                    name: name.to_string(),
+                    points: line,
+                }
+            })
+            .collect();
+        LineChart {
+            caption: caption.to_string(),
+            x: Axis {
+                label: "primitives in the set".into(),
+                log: true,
+            },
+            y: Axis::default(),
+            series,
+            key: true,
+        }
+    };
+    let charts = [
+        chart("mean segments per trajectory", |p| Some(p.segments)),
+        chart("retention", |p| p.retention),
+    ];
+    Ok(decomp_render::svg(&charts[..], 2, (500, 420))?)
 }

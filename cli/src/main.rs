@@ -2,14 +2,12 @@
 
 mod animate;
 mod batch;
-mod chart;
 mod classify;
 mod decompose;
 mod demo;
 mod dmp;
 mod error;
 mod eval;
-mod gallery;
 mod generate;
 mod input;
 mod interrupt;
@@ -17,14 +15,10 @@ mod io;
 mod learn;
 mod picture;
 mod plot;
-mod projection;
-mod render;
 mod result;
 mod sets;
 mod solve_args;
 mod summary;
-mod table_chart;
-mod text;
 
 use std::process::ExitCode;
 
@@ -79,8 +73,6 @@ enum Command {
     Eval(eval::EvalArgs),
     /// Learns a primitive repertoire from a corpus: fine decomposition, clustering, refinement.
     Learn(learn::LearnArgs),
-    /// Draws two columns of a CSV table as a line chart (SVG), a line per series.
-    Chart(table_chart::ChartArgs),
     /// Dynamic Movement Primitives: learns DMP sets from demonstrations.
     #[command(subcommand)]
     Dmp(dmp::DmpCommand),
@@ -148,14 +140,14 @@ struct GalleryArgs {
 }
 
 impl GalleryArgs {
-    fn render(&self, g: &gallery::Gallery, cols: usize) -> CliResult<picture::Rendered> {
+    fn render(&self, g: &decomp_render::Gallery, cols: usize) -> CliResult<picture::Rendered> {
         let args = picture::PictureArgs {
             svg: self.svg.clone(),
             png: self.png.clone(),
             size: self.size,
             no_names: true,
             draw_brush: false,
-            view: crate::projection::View3::All,
+            view: decomp_render::View3::All,
             flip_y: false,
         };
         args.check()?;
@@ -170,12 +162,11 @@ fn run(cli: Cli) -> CliResult {
         Command::Decompose(args) => decompose::run(registry, &args),
         Command::Batch(args) => batch::run(registry, &args),
         Command::Plot(args) => plot::run(&args),
-        Command::Chart(args) => table_chart::run(&args),
         Command::Animate(args) => animate::run(registry, &args),
         Command::Sets(SetsCommand::Show { set, picture }) => {
             let s = sets::resolve(registry, &set)?;
             out!("{}", sets::describe(&s));
-            let gallery = gallery::Gallery::new(&s);
+            let gallery = decomp_render::Gallery::new(&s);
             out!("{}", gallery.table());
             let cols = (gallery.len() as f64).sqrt().ceil() as usize;
             for path in picture.render(&gallery, cols.max(1))?.write()? {

@@ -7,8 +7,7 @@ use clap::Args;
 
 use crate::error::{CliError, CliResult, display};
 use crate::io::{check_writable, write_atomic};
-use crate::projection::View3;
-use crate::render::{Picture, Style, png, svg};
+use decomp_render::{Picture, Style, View3, png, svg};
 
 /// Where and how to draw.
 #[derive(Debug, Clone, Args)]
@@ -29,12 +28,20 @@ pub struct PictureArgs {
     #[arg(long)]
     pub draw_brush: bool,
     /// The view of 3D input: the xy, xz and yz views side by side (`all`), one of them, or an
-    /// isometric view; always labelled.
-    #[arg(long, value_enum, default_value_t = View3::All)]
+    /// isometric view; always labelled. One of all, xy, xz, yz, iso.
+    #[arg(long, default_value = "all", value_parser = parse_view)]
     pub view: View3,
     /// Draws y downwards, as tablets and screens record it.
     #[arg(long)]
     pub flip_y: bool,
+}
+
+/// Parses a view's name (`decomp_render::View3::NAMES`).
+pub fn parse_view(s: &str) -> Result<View3, String> {
+    View3::from_name(s).ok_or_else(|| {
+        let names: Vec<&str> = View3::NAMES.iter().map(|(n, _)| *n).collect();
+        format!("`{s}` is not a view; the views are {}", names.join(", "))
+    })
 }
 
 /// Parses `WxH`.

@@ -4,12 +4,11 @@ use std::path::PathBuf;
 
 use clap::Args;
 
-use crate::decompose::title;
 use crate::error::{CliError, CliResult, display};
 use crate::io::{outln, read_text};
 use crate::picture::PictureArgs;
-use crate::render::Panel;
 use crate::result::ResultFile;
+use decomp_render::{Panel, title};
 
 /// `decomp plot` arguments.
 #[derive(Debug, Clone, Args)]

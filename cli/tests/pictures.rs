@@ -127,43 +127,6 @@ fn sets_show_lists_every_primitive_and_draws_a_gallery() {
 }
 
 #[test]
-fn chart_draws_a_line_per_series_and_names_what_is_wrong() {
-    let dir = scratch("chart");
-    let table = dir.join("t.csv");
-    // A spreadsheet's byte-order mark and CRLF line ends, a series name with a comma (quoted).
-    std::fs::write(
-        &table,
-        "\u{feff}series,samples,seconds\r\n\"a, one\",10,0.1\r\n\"a, one\",100,1\r\nb,10,0.2\r\nb,100,3\r\n",
-    )
-    .unwrap();
-    let svg = dir.join("t.svg");
-    let (t, s) = (table.to_str().unwrap(), svg.to_str().unwrap());
-    let o = decomp(&[
-        "chart", t, "--x", "samples", "--y", "seconds", "--series", "series", "--log", "--svg", s,
-    ]);
-    assert!(o.status.success(), "{}", stderr(&o));
-    let text = std::fs::read_to_string(&svg).unwrap();
-    // A line per series and its key in the legend (the axes are thinner), both names there.
-    assert_eq!(text.matches("stroke-width=\"2\"").count(), 2 + 2, "{text}");
-    assert!(
-        text.contains("\na, one\n") && text.contains("\nb\n"),
-        "{text}"
-    );
-    // A missing column lists the columns there are; a cell that is not a number names its line.
-    let o = decomp(&["chart", t, "--x", "samples", "--y", "time", "--svg", s]);
-    assert_eq!(o.status.code(), Some(2));
-    assert!(stderr(&o).contains("no `time` column; the columns are series, samples, seconds"));
-    std::fs::write(&table, "x,y\n1,2\n2,two\n").unwrap();
-    let o = decomp(&["chart", t, "--x", "x", "--y", "y", "--svg", s]);
-    assert_eq!(o.status.code(), Some(2));
-    assert!(
-        stderr(&o).contains("line 3: `y` is `two`, not a number"),
-        "{}",
-        stderr(&o)
-    );
-}
-
-#[test]
 fn a_picture_named_for_another_format_is_refused_before_any_work() {
     let dir = scratch("extension");
     let letter = fixture("uci/a_01.csv");
@@ -221,7 +184,7 @@ fn a_3d_input_is_drawn_in_three_labelled_views_and_2d_can_be_flipped() {
     let o = decomp(&["decompose", i, "--columns", columns, "--svg", s]);
     assert!(o.status.success(), "{}", stderr(&o));
     let text = std::fs::read_to_string(&svg).unwrap();
-    for label in ["xy view", "\nxz view\n", "\nyz view\n"] {
+    for label in ["xy view", ">xz view<", ">yz view<"] {
         assert!(text.contains(label), "`{label}` missing");
     }
     let o = decomp(&[

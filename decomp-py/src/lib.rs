@@ -8,7 +8,6 @@ mod options;
 mod points;
 mod result;
 mod set;
-mod svg;
 
 use pyo3::create_exception;
 use pyo3::exceptions::PyValueError;
@@ -47,15 +46,17 @@ pub(crate) fn error(e: impl std::fmt::Display) -> PyErr {
 /// Decomposes one demonstration, an `(n, 2)` or `(n, 3)` array-like of samples, into a sequence
 /// of the set's primitives. Every solver option of `decomp decompose` is a keyword argument
 /// (`align`, `stop_rule`, `tolerance`, `precision`, `drawing_area`, `brush`, `area_floor`,
-/// `noise`, `anchors`, `min_rest`, `timeout`, `max_iterations`).
+/// `noise`, `anchors`, `min_rest`, `timeout`, `max_iterations`). `label` names the
+/// demonstration in the result's drawing (the command line puts the input's path there).
 #[pyfunction]
-#[pyo3(signature = (points, set = None, strategy = "refined", *, allow_plugins = false, **options))]
+#[pyo3(signature = (points, set = None, strategy = "refined", *, allow_plugins = false, label = None, **options))]
 fn decompose(
     py: Python<'_>,
     points: &Bound<'_, PyAny>,
     set: Option<&Bound<'_, PyAny>>,
     strategy: &str,
     allow_plugins: bool,
+    label: Option<String>,
     options: Option<&Bound<'_, PyDict>>,
 ) -> PyResult<DecompResult> {
     let set = set_of(set, allow_plugins)?;
@@ -65,7 +66,7 @@ fn decompose(
     let r = py
         .detach(|| decomposer.decompose_with(&t, &o))
         .map_err(error)?;
-    Ok(DecompResult::new(r, t))
+    Ok(DecompResult::new(r, t).with_label(label))
 }
 
 /// Decomposes every demonstration of a list with one set and one set of options, `jobs`

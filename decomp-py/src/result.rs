@@ -20,6 +20,8 @@ pub struct DecompResult {
     /// The solver's result and its input, until the record is made from them.
     solved: Option<(Decomposition, Trajectory)>,
     record: OnceLock<DecompositionRecord>,
+    /// The demonstration's name in drawings.
+    label: Option<String>,
 }
 
 impl DecompResult {
@@ -27,13 +29,20 @@ impl DecompResult {
         DecompResult {
             solved: Some((decomposition, trajectory)),
             record: OnceLock::new(),
+            label: None,
         }
+    }
+
+    pub(crate) fn with_label(mut self, label: Option<String>) -> Self {
+        self.label = label;
+        self
     }
 
     fn of_record(record: DecompositionRecord) -> Self {
         DecompResult {
             solved: None,
             record: OnceLock::from(record),
+            label: None,
         }
     }
 
@@ -162,9 +171,52 @@ impl DecompResult {
         self.record().segments.len()
     }
 
-    /// The decomposition drawn as SVG (the xy plane), shown by notebooks.
-    fn _repr_svg_(&self) -> String {
-        crate::svg::draw(self.record(), 400.0, 300.0)
+    /// The name given to `decompose(..., label=...)`, or None.
+    #[getter]
+    fn label(&self) -> Option<String> {
+        self.label.clone()
+    }
+
+    /// The decomposition drawn as SVG by the command line's renderer: `svg()` is the text
+    /// `decomp decompose FILE --svg` writes when `label` is FILE (the result's label by default),
+    /// and each keyword is the flag of the same name (`names=False` is `--no-names`, `brush=True`
+    /// `--draw-brush`, `size=(w, h)` `--size WxH`, `view` and `flip_y` as `--view`, `--flip-y`).
+    #[pyo3(signature = (*, label = None, names = true, brush = false, size = (640, 480), view = "all", flip_y = false))]
+    fn svg(
+        &self,
+        label: Option<&str>,
+        names: bool,
+        brush: bool,
+        size: (u32, u32),
+        view: &str,
+        flip_y: bool,
+    ) -> PyResult<String> {
+        let view = decomp_render::View3::from_name(view).ok_or_else(|| {
+            let names: Vec<&str> = decomp_render::View3::NAMES.iter().map(|(n, _)| *n).collect();
+            pyo3::exceptions::PyValueError::new_err(format!(
+                "view `{view}` is not one of {}",
+                names.join(", ")
+            ))
+        })?;
+        let label = label.or(self.label.as_deref()).unwrap_or("");
+        let strokes = std::slice::from_ref(self.record());
+        let panels = [decomp_render::Panel {
+            title: decomp_render::title(label, strokes),
+            strokes,
+            style: decomp_render::Style {
+                names,
+                brush,
+                view,
+                flip_y,
+            },
+        }];
+        decomp_render::svg(&panels[..], 1, size)
+            .map_err(|e| pyo3::exceptions::PyValueError::new_err(e.to_string()))
+    }
+
+    /// The decomposition drawn as SVG for notebooks: [`DecompResult::svg`] with its defaults.
+    fn _repr_svg_(&self) -> PyResult<String> {
+        self.svg(None, true, false, (640, 480), "all", false)
     }
 
     fn __repr__(&self) -> String {

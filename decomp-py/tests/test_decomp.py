@@ -287,8 +287,50 @@ def test_a_notebook_draws_the_result():
     # The demonstration, then one line per segment named by its primitive.
     assert len(lines) == 1 + len(r.segments)
     assert [line.find(f"{ns}title").text for line in lines[1:]] == [s.primitive for s in r.segments]
+    # The decomposition points between the two ends (a white dot each), title without a label.
     assert len(svg.findall(f"{ns}circle")) == len(r.decomposition_points)
-    assert all(len(line.get("points").split()) >= 2 for line in lines)
+    assert svg.findall(f"{ns}text")[-1].text.startswith("minjerk-51 | refined | ")
+    with pytest.raises(ValueError, match="view `side` is not one of all, xy"):
+        r.svg(view="side")
+
+
+def still_pose_demonstration(tmp):
+    """Two minimum-jerk moves in 3D with a still pose between them, written as a CSV file."""
+    rng = np.random.default_rng(5)
+    u = np.linspace(0, 1, 300)
+    s = u**3 * (10 - 15 * u + 6 * u**2)
+    a, b, c = np.array([0.40, 0.0, 0.30]), np.array([0.55, 0.15, 0.25]), np.array([0.45, 0.30, 0.40])
+    path = np.vstack([a + np.outer(s, b - a), np.tile(b, (300, 1)), b + np.outer(s, c - b)])
+    path += 2e-4 * rng.standard_normal(path.shape)
+    f = tmp / "still.csv"
+    f.write_text("x,y,z\n" + "".join(",".join(repr(float(v)) for v in p) + "\n" for p in path))
+    return f, np.loadtxt(f, delimiter=",", skiprows=1)
+
+
+@pytest.mark.parametrize(
+    "flags, keywords",
+    [
+        ([], {}),
+        (["--no-names", "--draw-brush", "--size", "500x300", "--view", "iso"], dict(names=False, brush=True, size=(500, 300), view="iso")),
+    ],
+)
+def test_the_notebook_drawing_is_the_command_lines_svg(tmp_path, flags, keywords):
+    cases = [(FIXTURES / "uci/b_01.csv", {}, [])]
+    f, points = still_pose_demonstration(tmp_path)
+    cases.append((f, {"min_rest": "100"}, ["--min-rest", "100"]))
+    for path, options, option_flags in cases:
+        out = tmp_path / "cli.svg"
+        subprocess.run(
+            [cli(), "decompose", str(path), "--set", "minjerk-7", *option_flags, "--svg", str(out), *flags],
+            check=True,
+            capture_output=True,
+        )
+        points = np.loadtxt(path, delimiter=",", skiprows=1)
+        r = decomp.decompose(points, set="minjerk-7", label=str(path), **options)
+        if option_flags:
+            assert "rest" in [s.kind for s in r.segments], "the case draws a rest"
+        drawn = r.svg(**keywords) if keywords else r._repr_svg_()
+        assert drawn == out.read_text(), path
 
 
 def uci_letters():

@@ -1,10 +1,10 @@
-//! `decomp sets show`: a set's primitives as a table and a gallery (the paper's Fig. 2).
+//! A set's primitives side by side, each in its chord frame (the paper's Fig. 2).
 
 use decomp_core::PrimitiveSource;
-use plotters::coord::Shift;
-use plotters::prelude::*;
 
-use crate::render::{PALETTE, Picture, View, polyline};
+use crate::canvas::{Region, Stroke};
+use crate::picture::Picture;
+use crate::{BLACK, Colour, PALETTE, View};
 
 /// Points drawn per primitive.
 const SAMPLES: usize = 101;
@@ -37,6 +37,11 @@ impl Gallery {
         self.primitives.len()
     }
 
+    /// Whether the set has no primitive.
+    pub fn is_empty(&self) -> bool {
+        self.primitives.is_empty()
+    }
+
     /// One line per primitive: index, name, largest deviation from the chord (chord lengths)
     /// and arc length over chord length.
     pub fn table(&self) -> String {
@@ -61,40 +66,22 @@ impl Picture for Gallery {
         self.primitives.len()
     }
 
-    fn draw<DB: DrawingBackend>(
-        &self,
-        k: usize,
-        area: &DrawingArea<DB, Shift>,
-    ) -> Result<(), String> {
+    fn draw(&self, k: usize, area: &mut Region<'_>) {
         let (name, pts) = &self.primitives[k];
-        let e = |e: DrawingAreaErrorKind<DB::ErrorType>| e.to_string();
         // A common frame for every panel, so that the shapes compare: x in [-0.1, 1.1] and
         // y in [-0.6, 0.6] chord lengths, widened if a primitive reaches further.
         let reach = pts.iter().map(|p| p[1].abs()).fold(0.6, f64::max);
         let corners = [vec![-0.1, -reach], vec![1.1, reach]];
-        let view = View::fit(
-            corners.iter().map(Vec::as_slice),
-            area.dim_in_pixel(),
-            18,
-            6,
+        let view = View::fit(corners.iter().map(Vec::as_slice), area.size(), 18, 6);
+        area.polyline(
+            &[view.exact(&[0.0, 0.0]), view.exact(&[1.0, 0.0])],
+            Stroke::new(Colour::rgb(210, 210, 210), 1.0),
         );
-        polyline(
-            area,
-            vec![view.exact(&[0.0, 0.0]), view.exact(&[1.0, 0.0])],
-            RGBColor(210, 210, 210).stroke_width(1),
-        )
-        .map_err(e)?;
-        polyline(
-            area,
-            pts.iter().map(|p| view.exact(p)).collect::<Vec<_>>(),
-            PALETTE[0].stroke_width(2),
-        )
-        .map_err(e)?;
+        let curve: Vec<(f64, f64)> = pts.iter().map(|p| view.exact(p)).collect();
+        area.named_polyline(&curve, Stroke::new(PALETTE[0], crate::SEGMENT_WIDTH), name);
         for end in [[0.0, 0.0], [1.0, 0.0]] {
-            area.draw(&Circle::new(view.px(&end), 2, BLACK.filled()))
-                .map_err(e)?;
+            area.circle(view.px(&end), 2.0, Some(BLACK), None);
         }
-        crate::text::draw_text(area, &format!("{k}: {name}"), (4, 3), 10.0, BLACK).map_err(e)?;
-        Ok(())
+        area.text((4.0, 3.0), 10.0, BLACK, &format!("{k}: {name}"));
     }
 }

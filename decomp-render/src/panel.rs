@@ -1,0 +1,277 @@
+//! One result drawn: the demonstration in grey, the reproduction in a colour per movement, a
+//! ring at each rest, a dot for a one-sample stroke, the decomposition points as white dots,
+//! optionally the primitives' names and the brush band, and a title.
+
+use decomp_core::{DecompositionRecord, KindLabel};
+
+use crate::canvas::{Region, Stroke};
+use crate::font::{line_height, text_width};
+use crate::picture::Picture;
+use crate::{BLACK, Colour, PALETTE, View, View3, WHITE};
+
+/// Stroke width of a movement's reproduction, pixels (tests find segments by it).
+pub const SEGMENT_WIDTH: f64 = 2.0;
+/// Stroke width of the demonstration, pixels.
+pub const DEMONSTRATION_WIDTH: f64 = 6.0;
+const DEMONSTRATION: Colour = Colour::rgb(200, 200, 200);
+const REST: Colour = Colour::rgb(90, 90, 90);
+const NAME: Colour = Colour::rgb(60, 60, 60);
+const TITLE_SIZE: f64 = 13.0;
+const NAME_SIZE: f64 = 11.0;
+/// Height of the title band, pixels.
+const TOP: u32 = 28;
+
+/// What to draw besides the demonstration, the reproduction and the decomposition points.
+#[derive(Debug, Clone, Copy)]
+pub struct Style {
+    /// Writes each segment's primitive name beside its middle.
+    pub names: bool,
+    /// Shades the brush band (width w) around the reproduction.
+    pub brush: bool,
+    /// The view of 3D data.
+    pub view: View3,
+    /// Draws y downwards (tablets' and screens' convention).
+    pub flip_y: bool,
+}
+
+impl Default for Style {
+    /// Names on, brush off, every view of 3D data, y up: what `decomp decompose --svg` draws.
+    fn default() -> Self {
+        Style {
+            names: true,
+            brush: false,
+            view: View3::All,
+            flip_y: false,
+        }
+    }
+}
+
+/// One panel: the strokes of a demonstration and their decompositions, with a title. Each
+/// record must carry its demonstration samples ([`DecompositionRecord::with_demonstration`]).
+pub struct Panel<'a> {
+    /// Shown above the drawing (shortened from the left when too long).
+    pub title: String,
+    /// One record per stroke.
+    pub strokes: &'a [DecompositionRecord],
+    /// Extras.
+    pub style: Style,
+}
+
+/// The title the command line gives a result: `LABEL | SET | STRATEGY | N segments`, `N`
+/// counting movements, with ` | K strokes` for more than one stroke; without `LABEL | ` when
+/// the label is empty.
+pub fn title(label: &str, strokes: &[DecompositionRecord]) -> String {
+    let segments: usize = strokes.iter().map(|r| r.movements()).sum();
+    let set = strokes.first().map_or("", |r| r.set.as_str());
+    let strategy = strokes.first().map_or("", |r| r.strategy.as_str());
+    let s = if strokes.len() > 1 {
+        format!(" | {} strokes", strokes.len())
+    } else {
+        String::new()
+    };
+    let label = if label.is_empty() {
+        String::new()
+    } else {
+        format!("{label} | ")
+    };
+    format!("{label}{set} | {strategy} | {segments} segments{s}")
+}
+
+fn draw_panel(area: &mut Region<'_>, title: &str, strokes: &[DecompositionRecord], style: Style) {
+    let size = area.size();
+    let all = strokes.iter().flat_map(|r| {
+        r.demonstration
+            .iter()
+            .chain(&r.reproduction)
+            .map(Vec::as_slice)
+    });
+    let view = View::fit(all, size, TOP, 16);
+    let line = |pts: &[Vec<f64>]| pts.iter().map(|p| view.exact(p)).collect::<Vec<_>>();
+    for r in strokes {
+        area.polyline(
+            &line(&r.demonstration),
+            Stroke::new(DEMONSTRATION, DEMONSTRATION_WIDTH),
+        );
+    }
+    if style.brush {
+        for r in strokes {
+            let width = (r.brush * view.scale()).round().clamp(1.0, 400.0);
+            area.polyline(
+                &line(&r.reproduction),
+                Stroke::new(Colour::rgb(255, 221, 120).with_alpha(0.5), width),
+            );
+        }
+    }
+    let mut colour = 0;
+    for r in strokes {
+        for s in &r.segments {
+            match s.kind() {
+                KindLabel::Dot => {
+                    // A stroke of one sample: a dot of the segment's colour.
+                    if let Some(p) = r.reproduction.first() {
+                        area.circle(view.px(p), 4.0, Some(PALETTE[colour % PALETTE.len()]), None);
+                    }
+                    colour += 1;
+                }
+                KindLabel::Rest => {
+                    // A rest: a grey ring where the trajectory stays still.
+                    if let Some(p) = r.reproduction.get(s.start) {
+                        area.circle(view.px(p), 7.0, None, Some(Stroke::new(REST, 2.0)));
+                    }
+                }
+                _ => {
+                    let end = s.end.min(r.reproduction.len().saturating_sub(1));
+                    let pts = line(&r.reproduction[s.start.min(end)..=end]);
+                    area.named_polyline(
+                        &pts,
+                        Stroke::new(PALETTE[colour % PALETTE.len()], SEGMENT_WIDTH),
+                        &s.primitive,
+                    );
+                    colour += 1;
+                }
+            }
+        }
+    }
+    for r in strokes.iter().filter(|r| r.samples > 1) {
+        for p in r
+            .decomposition_points
+            .iter()
+            .filter_map(|&k| r.reproduction.get(k))
+        {
+            area.circle(view.px(p), 3.0, Some(WHITE), Some(Stroke::new(BLACK, 1.0)));
+        }
+    }
+    if style.names {
+        draw_names(area, strokes, &view);
+    }
+    let title = fitted(title, TITLE_SIZE, f64::from(size.0.saturating_sub(20)));
+    area.text((10.0, 8.0), TITLE_SIZE, BLACK, &title);
+}
+
+/// `text` shortened from the left (a path's folders go first), with `...` in front, until it is
+/// at most `width` pixels wide at `size`.
+fn fitted(text: &str, size: f64, width: f64) -> String {
+    let fits = |t: &str| text_width(size, t) <= width;
+    if fits(text) {
+        return text.to_string();
+    }
+    // The input's folders first: `data/uci/a_01.csv | ...` becomes `.../a_01.csv | ...`.
+    let (head, tail) = text.split_once(" | ").unwrap_or((text, ""));
+    let text = match head.rsplit_once(['/', '\\']) {
+        Some((_, name)) if tail.is_empty() => format!(".../{name}"),
+        Some((_, name)) => format!(".../{name} | {tail}"),
+        None => text.to_string(),
+    };
+    if fits(&text) {
+        return text;
+    }
+    let chars: Vec<char> = text.chars().collect();
+    (1..chars.len())
+        .map(|skip| format!("...{}", chars[skip..].iter().collect::<String>()))
+        .find(|short| fits(short))
+        .unwrap_or_default()
+}
+
+/// A label's box in pixels: left, top, right, bottom.
+type LabelBox = (f64, f64, f64, f64);
+
+fn overlaps(a: LabelBox, b: LabelBox) -> bool {
+    a.0 < b.2 && b.0 < a.2 && a.1 < b.3 && b.1 < a.3
+}
+
+/// Each movement's primitive name beside its middle: at the first of four places around the
+/// point (above right, below right, above left, below left) that stays inside the panel and
+/// clear of the title and of the names placed before it; a name with no such place is left out.
+fn draw_names(area: &mut Region<'_>, strokes: &[DecompositionRecord], view: &View) {
+    let (w_max, h_max) = (f64::from(area.size().0), f64::from(area.size().1));
+    let h = line_height(NAME_SIZE).ceil();
+    // The title band is taken.
+    let mut placed: Vec<LabelBox> = vec![(0.0, 0.0, w_max, f64::from(TOP - 2))];
+    for r in strokes {
+        for s in r
+            .segments
+            .iter()
+            .filter(|s| s.kind() == KindLabel::Movement)
+        {
+            let Some(p) = r.reproduction.get((s.start + s.end) / 2) else {
+                continue;
+            };
+            let (x, y) = view.px(p);
+            let w = text_width(NAME_SIZE, &s.primitive).ceil();
+            let spots = [
+                (x + 4.0, y - 4.0 - h),
+                (x + 4.0, y + 4.0),
+                (x - 4.0 - w, y - 4.0 - h),
+                (x - 4.0 - w, y + 4.0),
+            ];
+            let free = spots
+                .into_iter()
+                .map(|(l, t)| (l, t, l + w, t + h))
+                .find(|b| {
+                    b.0 >= 0.0
+                        && b.1 >= 0.0
+                        && b.2 <= w_max
+                        && b.3 <= h_max
+                        && !placed.iter().any(|q| overlaps(*b, *q))
+                });
+            if let Some(b) = free {
+                area.text((b.0, b.1), NAME_SIZE, NAME, &s.primitive);
+                placed.push(b);
+            }
+        }
+    }
+}
+
+impl Picture for [Panel<'_>] {
+    fn panels(&self) -> usize {
+        self.len()
+    }
+
+    /// 2D data in one view (y flipped with [`Style::flip_y`], and then labelled); 3D data in
+    /// each view of [`Style::view`], side by side and labelled.
+    fn draw(&self, k: usize, area: &mut Region<'_>) {
+        let panel = &self[k];
+        let three_d = panel.strokes.iter().any(|r| r.dim == 3);
+        if !three_d && !panel.style.flip_y {
+            return draw_panel(area, &panel.title, panel.strokes, panel.style);
+        }
+        let views = if three_d {
+            panel.style.view.views()
+        } else {
+            vec![View3::Xy]
+        };
+        for (i, v) in views.iter().enumerate() {
+            let strokes = v.records(panel.strokes, panel.style.flip_y);
+            let title = match (three_d, i) {
+                (false, _) => format!("{} (y down)", panel.title),
+                (true, 0) => format!("{} - {}", panel.title, v.label()),
+                (true, _) => v.label().to_string(),
+            };
+            draw_panel(
+                &mut area.cell((0, i), (1, views.len())),
+                &title,
+                &strokes,
+                panel.style,
+            );
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_long_title_loses_its_folders_first_then_its_start() {
+        let t = "data/uci/a_01.csv | minjerk-51 | refined | 4 segments";
+        let short = fitted(
+            t,
+            13.0,
+            text_width(13.0, ".../a_01.csv | minjerk-51 | refined | 4 segments"),
+        );
+        assert_eq!(short, ".../a_01.csv | minjerk-51 | refined | 4 segments");
+        let shorter = fitted(t, 13.0, text_width(13.0, "...4 segments"));
+        assert_eq!(shorter, "...4 segments");
+        assert_eq!(fitted("short", 13.0, 500.0), "short");
+    }
+}
