@@ -1,13 +1,15 @@
-//! The solver flags shared by every command that decomposes: set, strategy, alignment, stop
-//! test, brush, noise, anchors and rests.
+//! The solver flags shared by every command that decomposes, made from the one table of solver
+//! options in the core ([`SOLVER_OPTIONS`]), from which the Python package's keyword arguments
+//! are made too: names, defaults, values, help.
 
 use std::str::FromStr;
 
-use clap::Args;
 use clap::builder::{PossibleValue, PossibleValuesParser, TypedValueParser};
+use clap::parser::ValueSource;
+use clap::{Arg, ArgAction, ArgMatches};
 use decomp_core::{
-    Alignment, Anchors, Brush, Decomposer, Decomposition, Options, RestRule, StopRule, Strategy,
-    Trajectory,
+    Decomposer, Decomposition, OptionDefault, OptionSpec, OptionValues, Options, SET,
+    SOLVER_OPTIONS, STRATEGY, Strategy, Trajectory, ValueKind,
 };
 
 use crate::error::{CliError, CliResult};
@@ -36,84 +38,139 @@ pub fn strategy_values() -> impl TypedValueParser<Value = Strategy> {
     values(&Strategy::ALL, |s| s.as_str(), |s| s.about())
 }
 
-/// The set and strategy of a decomposition, plus its [`TuneArgs`].
-#[derive(Debug, Clone, Args)]
+/// The heading solver options are listed under in `--help`.
+const HEADING: &str = "Solver options";
+
+/// The clap argument of one solver option, from its spec: the flag, placeholder, help (with
+/// the default, or how it is decided), names to choose from, conflicts.
+fn arg(spec: &OptionSpec) -> Arg {
+    let mut a = Arg::new(spec.name)
+        .long(spec.flag()[2..].to_string())
+        .value_name(spec.value_name)
+        .action(ArgAction::Set)
+        .allow_negative_numbers(true)
+        .help_heading(HEADING);
+    a = match spec.default {
+        OptionDefault::Value(v) => a.help(spec.help).default_value(v),
+        OptionDefault::Decided(how) => a.help(format!("{} [default: {how}]", spec.help)),
+    };
+    if spec.kind == ValueKind::Text {
+        // `--min-rest -1s` reaches the option's own check, which says what is wrong.
+        a = a.allow_hyphen_values(true);
+    }
+    if spec.kind == ValueKind::Name {
+        let possible: Vec<PossibleValue> = (spec.values)()
+            .into_iter()
+            .map(|(name, about)| PossibleValue::new(name).help(about))
+            .collect();
+        a = a.value_parser(PossibleValuesParser::new(possible));
+    }
+    a.conflicts_with_all(spec.conflicts)
+}
+
+/// Adds the solver options `keep` selects to `cmd`.
+fn augment(cmd: clap::Command, keep: fn(&str) -> bool) -> clap::Command {
+    cmd.args(SOLVER_OPTIONS.iter().filter(|o| keep(o.name)).map(arg))
+}
+
+/// The options `keep` selects that the command line gave (defaults are the spec's).
+fn given(m: &ArgMatches, keep: fn(&str) -> bool) -> OptionValues {
+    let mut values = OptionValues::default();
+    for o in SOLVER_OPTIONS.iter().filter(|o| keep(o.name)) {
+        let explicit = m.value_source(o.name) == Some(ValueSource::CommandLine);
+        if let (true, Some(v)) = (explicit, m.get_one::<String>(o.name)) {
+            // Names come from the spec's table, so the option is known.
+            let _ = values.set(o.name, v.clone());
+        }
+    }
+    values
+}
+
+fn all_but_set_and_strategy(name: &str) -> bool {
+    name != SET && name != STRATEGY
+}
+
+fn all_but_set(name: &str) -> bool {
+    name != SET
+}
+
+/// A solver option's error as the command line words it: the flag, then what is wrong.
+pub fn option_error(e: decomp_core::Error) -> CliError {
+    match e {
+        decomp_core::Error::InvalidOption { name, message } => {
+            let flag = decomp_core::solver_option(name).map_or(name.to_string(), |o| o.flag());
+            CliError::input(format!("{flag}: {message}"))
+        }
+        e => CliError::input(e.to_string()),
+    }
+}
+
+/// Every solver option ([`SOLVER_OPTIONS`]): the set, the strategy and the [`TuneArgs`].
+#[derive(Debug, Clone)]
 pub struct SolveArgs {
-    /// Primitive set: a built-in name (minjerk-51, minjerk-7) or the path of a RON file.
-    #[arg(long, default_value = "minjerk-51", value_name = "NAME|PATH")]
+    /// The primitive set's name or path.
     pub set: String,
-    /// Search strategy.
-    #[arg(long, value_parser = strategy_values(), default_value_t = Strategy::Refined)]
-    pub strategy: Strategy,
-    #[command(flatten)]
-    pub tune: TuneArgs,
+    values: OptionValues,
 }
 
-/// Solver options shared by every command that decomposes.
-#[derive(Debug, Clone, Args)]
+/// The solver options but the set and the strategy (for commands that take lists of those).
+#[derive(Debug, Clone)]
 pub struct TuneArgs {
-    /// How samples are paired with primitive points [default: arclength for paper, best for
-    /// refined and optimal].
-    #[arg(long, value_parser = values(&Alignment::ALL, |a| a.as_str(), |a| a.about()))]
-    pub align: Option<Alignment>,
-    /// The stop test [default: crossing for paper, within for refined and optimal].
-    #[arg(long, value_parser = values(&StopRule::ALL, |r| r.kind(), |r| r.about()))]
-    pub stop_rule: Option<StopRule>,
-    /// Tolerance of `--stop-rule within`: the largest aligned error accepted, in brush widths.
-    #[arg(long, value_name = "F", default_value_t = StopRule::DEFAULT_TOLERANCE, allow_negative_numbers = true)]
-    pub tolerance: f64,
-    /// Overrides the set's precision (brush width as a fraction of the drawing area).
-    #[arg(long, value_name = "F", allow_negative_numbers = true)]
-    pub precision: Option<f64>,
-    /// Shortest side of the drawing area, input units (default: from the demonstration).
-    #[arg(
-        long,
-        value_name = "LEN",
-        conflicts_with = "brush",
-        allow_negative_numbers = true
-    )]
-    pub drawing_area: Option<f64>,
-    /// Brush width in input units (overrides precision and drawing area).
-    #[arg(long, value_name = "W", allow_negative_numbers = true)]
-    pub brush: Option<f64>,
-    /// The automatic drawing area is at least F times as wide as long [default: 0.5].
-    #[arg(long, value_name = "F", conflicts_with_all = ["brush", "drawing_area"], allow_negative_numbers = true)]
-    pub area_floor: Option<f64>,
-    /// Measurement noise sigma in input units that the within test allows 3 sigma for; `auto`
-    /// estimates it from the demonstration, 0 treats the data as exact.
-    #[arg(
-        long,
-        value_name = "auto|SIGMA",
-        default_value = "auto",
-        allow_negative_numbers = true
-    )]
-    pub noise: String,
-    /// Where the primitives' ends lie [default: samples for paper, least-squares for refined and
-    /// optimal].
-    #[arg(long, value_parser = values(&Anchors::ALL, |a| a.as_str(), |a| a.about()))]
-    pub anchors: Option<Anchors>,
-    /// Shortest rest (the trajectory still within 4 sigma of its noise): `0.5s` for inputs with
-    /// times, `80` samples for inputs without, both as `0.5s,80`, or `off` to read every
-    /// sample as movement [default: 0.25s,50].
-    #[arg(long, value_name = "SECONDSs|SAMPLES|off", allow_hyphen_values = true)]
-    pub min_rest: Option<String>,
-    /// Time limit per trajectory (each stroke of an input), seconds: a run that runs out keeps
-    /// the decomposition it has, marked `termination: timeout` in the result and the summary.
-    #[arg(long, value_name = "SECONDS", allow_negative_numbers = true)]
-    pub timeout: Option<f64>,
+    values: OptionValues,
 }
 
-/// Parses `--min-rest` ([`RestRule::parse`]).
-pub fn rest_rule(text: &str) -> CliResult<Option<RestRule>> {
-    RestRule::parse(text).map_err(|e| CliError::input(format!("--min-rest: {e}")))
+impl clap::FromArgMatches for SolveArgs {
+    fn from_arg_matches(m: &ArgMatches) -> Result<Self, clap::Error> {
+        let set = m.get_one::<String>(SET).cloned().unwrap_or_default();
+        Ok(SolveArgs {
+            set,
+            values: given(m, all_but_set),
+        })
+    }
+
+    fn update_from_arg_matches(&mut self, m: &ArgMatches) -> Result<(), clap::Error> {
+        *self = Self::from_arg_matches(m)?;
+        Ok(())
+    }
+}
+
+impl clap::Args for SolveArgs {
+    fn augment_args(cmd: clap::Command) -> clap::Command {
+        augment(cmd, |_| true)
+    }
+
+    fn augment_args_for_update(cmd: clap::Command) -> clap::Command {
+        Self::augment_args(cmd)
+    }
+}
+
+impl clap::FromArgMatches for TuneArgs {
+    fn from_arg_matches(m: &ArgMatches) -> Result<Self, clap::Error> {
+        Ok(TuneArgs {
+            values: given(m, all_but_set_and_strategy),
+        })
+    }
+
+    fn update_from_arg_matches(&mut self, m: &ArgMatches) -> Result<(), clap::Error> {
+        *self = Self::from_arg_matches(m)?;
+        Ok(())
+    }
+}
+
+impl clap::Args for TuneArgs {
+    fn augment_args(cmd: clap::Command) -> clap::Command {
+        augment(cmd, all_but_set_and_strategy)
+    }
+
+    fn augment_args_for_update(cmd: clap::Command) -> clap::Command {
+        Self::augment_args(cmd)
+    }
 }
 
 impl SolveArgs {
     /// The solver options these flags ask for.
     pub fn options(&self) -> CliResult<Options> {
-        let mut o = self.tune.options()?;
-        o.strategy = self.strategy;
-        Ok(o)
+        self.values.options().map_err(option_error)
     }
 
     /// The chosen set, through the command's registry.
@@ -125,49 +182,7 @@ impl SolveArgs {
 impl TuneArgs {
     /// The solver options these flags ask for (default strategy).
     pub fn options(&self) -> CliResult<Options> {
-        let mut o = Options::default();
-        o.alignment = self.align;
-        if !(self.tolerance.is_finite() && self.tolerance > 0.0) {
-            return Err(CliError::input(format!(
-                "--tolerance must be finite and > 0, got {}",
-                self.tolerance
-            )));
-        }
-        o.stop_rule = self.stop_rule.map(|r| match r {
-            StopRule::Within(_) => StopRule::Within(self.tolerance),
-            other => other,
-        });
-        o.precision = self.precision;
-        o.brush = match (self.brush, self.drawing_area, self.area_floor) {
-            (Some(w), _, _) => Brush::Width(w),
-            (None, Some(side), _) => Brush::DrawingArea(side),
-            (None, None, Some(f)) => Brush::Floored(f),
-            (None, None, None) => Brush::Auto,
-        };
-        o.noise = match self.noise.as_str() {
-            "auto" => None,
-            v => match v.parse::<f64>() {
-                Ok(sigma) if sigma.is_finite() && sigma >= 0.0 => Some(sigma),
-                _ => {
-                    return Err(CliError::input(format!(
-                        "--noise must be `auto` or a finite number >= 0, got `{v}`"
-                    )));
-                }
-            },
-        };
-        o.anchors = self.anchors;
-        if let Some(text) = &self.min_rest {
-            o.rests = rest_rule(text)?;
-        }
-        if let Some(t) = self.timeout {
-            if !(t.is_finite() && t > 0.0) {
-                return Err(CliError::input(format!(
-                    "--timeout must be a finite number of seconds > 0, got {t}"
-                )));
-            }
-            o.time_limit = Some(std::time::Duration::from_secs_f64(t.min(1e9)));
-        }
-        Ok(o)
+        self.values.options().map_err(option_error)
     }
 }
 

@@ -60,6 +60,7 @@ mod frame;
 mod names;
 mod noise;
 mod optimal;
+mod option_spec;
 mod options;
 mod paper;
 mod partition;
@@ -87,6 +88,10 @@ pub use error::{Error, Result};
 pub(crate) use focus::FocusArea;
 pub use frame::ChordFrame;
 pub use noise::{MIN_NOISE_SAMPLES, NOISE_ALLOWANCE};
+pub use option_spec::{
+    OptionDefault, OptionSpec, OptionValues, SET, SOLVER_OPTIONS, STRATEGY, ValueKind,
+    solver_option,
+};
 pub use options::Options;
 pub(crate) use prepared::PreparedSet;
 pub use primitive::{MAX_PRIMITIVES, PrimitiveSource};

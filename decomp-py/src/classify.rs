@@ -107,14 +107,14 @@ impl Classifier {
     /// keyword arguments of `decompose`), `jobs` threads at a time with the GIL released. The
     /// model is the same whatever `jobs` is.
     #[staticmethod]
-    #[pyo3(signature = (demonstrations, labels, set = None, strategy = "refined", *, jobs = None, allow_plugins = false, **options))]
+    #[pyo3(signature = (demonstrations, labels, set = None, strategy = None, *, jobs = None, allow_plugins = false, **options))]
     #[allow(clippy::too_many_arguments)]
     fn train(
         py: Python<'_>,
         demonstrations: &Bound<'_, PyAny>,
         labels: Vec<String>,
         set: Option<&Bound<'_, PyAny>>,
-        strategy: &str,
+        strategy: Option<&str>,
         jobs: Option<usize>,
         allow_plugins: bool,
         options: Option<&Bound<'_, PyDict>>,

@@ -49,12 +49,12 @@ pub(crate) fn error(e: impl std::fmt::Display) -> PyErr {
 /// `noise`, `anchors`, `min_rest`, `timeout`, `max_iterations`). `label` names the
 /// demonstration in the result's drawing (the command line puts the input's path there).
 #[pyfunction]
-#[pyo3(signature = (points, set = None, strategy = "refined", *, allow_plugins = false, label = None, **options))]
+#[pyo3(signature = (points, set = None, strategy = None, *, allow_plugins = false, label = None, **options))]
 fn decompose(
     py: Python<'_>,
     points: &Bound<'_, PyAny>,
     set: Option<&Bound<'_, PyAny>>,
-    strategy: &str,
+    strategy: Option<&str>,
     allow_plugins: bool,
     label: Option<String>,
     options: Option<&Bound<'_, PyDict>>,
@@ -73,12 +73,12 @@ fn decompose(
 /// threads at a time (default: one per core), with the GIL released; the results are in the
 /// order of the inputs and the same whatever `jobs` is.
 #[pyfunction]
-#[pyo3(signature = (demonstrations, set = None, strategy = "refined", *, jobs = None, allow_plugins = false, **options))]
+#[pyo3(signature = (demonstrations, set = None, strategy = None, *, jobs = None, allow_plugins = false, **options))]
 fn decompose_many(
     py: Python<'_>,
     demonstrations: &Bound<'_, PyAny>,
     set: Option<&Bound<'_, PyAny>>,
-    strategy: &str,
+    strategy: Option<&str>,
     jobs: Option<usize>,
     allow_plugins: bool,
     options: Option<&Bound<'_, PyDict>>,
@@ -141,5 +141,6 @@ fn _decomp(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(load_set, m)?)?;
     m.add_function(wrap_pyfunction!(learn::learn, m)?)?;
     m.add_function(wrap_pyfunction!(tabulate, m)?)?;
+    m.add_function(wrap_pyfunction!(options::solver_options_table, m)?)?;
     Ok(())
 }

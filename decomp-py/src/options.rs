@@ -1,119 +1,89 @@
-//! The solver's keyword arguments, read as `decomp decompose` reads its flags.
+//! The solver's keyword arguments, made from the one table of solver options in the core
+//! (`decomp_core::SOLVER_OPTIONS`), from which the command line's flags are made too: each
+//! keyword is a flag's name with `_` for `-`, with the same default, values and checks.
 
-use decomp_core::{Alignment, Anchors, Brush, Options, RestRule, StopRule, Strategy};
+use decomp_core::{OptionValues, Options, SOLVER_OPTIONS, STRATEGY};
 use pyo3::prelude::*;
-use pyo3::types::PyDict;
+use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyString};
 
 use crate::error;
 
-/// The options of `strategy` and the keyword arguments in `kwargs` (an unknown keyword is an
-/// error that lists the known ones).
+/// A keyword's value as the command line would write it: a string as it is, an integer or a
+/// float in its shortest exact decimal form, `False` as `off`; `None` means "not given".
+fn value_text(name: &str, v: &Bound<'_, PyAny>) -> PyResult<Option<String>> {
+    if v.is_none() {
+        return Ok(None);
+    }
+    if v.is_instance_of::<PyBool>() {
+        return match v.extract::<bool>()? {
+            false => Ok(Some("off".to_string())),
+            true => Err(error(format!(
+                "option `{name}`: True is not a value; give one (see decomp.solver_options())"
+            ))),
+        };
+    }
+    if v.is_instance_of::<PyInt>() {
+        return Ok(Some(v.str()?.to_string()));
+    }
+    if v.is_instance_of::<PyFloat>() {
+        return Ok(Some(format!("{}", v.extract::<f64>()?)));
+    }
+    if v.is_instance_of::<PyString>() {
+        return Ok(Some(v.extract::<String>()?));
+    }
+    Err(error(format!(
+        "option `{name}`: expected a string or a number, got {}",
+        v.get_type().name()?
+    )))
+}
+
+/// The options of `strategy` (None: the default) and the keyword arguments in `kwargs`; an
+/// unknown keyword is an error that lists the known ones.
 pub(crate) fn solver_options(
-    strategy: &str,
+    strategy: Option<&str>,
     kwargs: Option<&Bound<'_, PyDict>>,
 ) -> PyResult<Options> {
-    const KNOWN: [&str; 12] = [
-        "align",
-        "stop_rule",
-        "tolerance",
-        "precision",
-        "drawing_area",
-        "brush",
-        "area_floor",
-        "noise",
-        "anchors",
-        "min_rest",
-        "timeout",
-        "max_iterations",
-    ];
-    let mut o = Options::default();
-    o.strategy = strategy.parse::<Strategy>().map_err(error)?;
-    let Some(kwargs) = kwargs else {
-        return Ok(o);
-    };
-    let get = |name: &str| -> PyResult<Option<Bound<'_, PyAny>>> {
-        Ok(kwargs.get_item(name)?.filter(|v| !v.is_none()))
-    };
-    for key in kwargs.keys() {
-        let key: String = key.extract()?;
-        if !KNOWN.contains(&key.as_str()) {
-            return Err(error(format!(
-                "unknown option `{key}`; expected one of: {}",
-                KNOWN.join(", ")
-            )));
+    let mut values = OptionValues::default();
+    if let Some(s) = strategy {
+        values.set(STRATEGY, s).map_err(error)?;
+    }
+    if let Some(kwargs) = kwargs {
+        for (key, value) in kwargs.iter() {
+            let key: String = key.extract()?;
+            if decomp_core::solver_option(&key).is_none() {
+                // Refused, with the list of the known options.
+                values.set(&key, "").map_err(error)?;
+            }
+            if let Some(text) = value_text(&key, &value)? {
+                values.set(&key, text).map_err(error)?;
+            }
         }
     }
-    let number = |name: &str| -> PyResult<Option<f64>> {
-        get(name)?
-            .map(|v| {
-                v.extract::<f64>()
-                    .map_err(|_| error(format!("{name} must be a number")))
-            })
-            .transpose()
-    };
-    if let Some(v) = get("align")? {
-        o.alignment = Some(v.extract::<String>()?.parse::<Alignment>().map_err(error)?);
-    }
-    let tolerance = number("tolerance")?.unwrap_or(StopRule::DEFAULT_TOLERANCE);
-    if !(tolerance.is_finite() && tolerance > 0.0) {
-        return Err(error(format!(
-            "tolerance must be finite and > 0, got {tolerance}"
-        )));
-    }
-    if let Some(v) = get("stop_rule")? {
-        let rule = v.extract::<String>()?.parse::<StopRule>().map_err(error)?;
-        o.stop_rule = Some(match rule {
-            StopRule::Within(_) => StopRule::Within(tolerance),
-            other => other,
-        });
-    }
-    o.precision = number("precision")?;
-    o.brush = match (
-        number("brush")?,
-        number("drawing_area")?,
-        number("area_floor")?,
-    ) {
-        (Some(w), _, _) => Brush::Width(w),
-        (None, Some(side), _) => Brush::DrawingArea(side),
-        (None, None, Some(f)) => Brush::Floored(f),
-        (None, None, None) => Brush::Auto,
-    };
-    if let Some(v) = get("noise")? {
-        o.noise = match v.extract::<String>() {
-            Ok(s) if s == "auto" => None,
-            _ => Some(
-                v.extract::<f64>()
-                    .map_err(|_| error("noise must be \"auto\" or a number >= 0"))?,
-            ),
-        };
-    }
-    if let Some(v) = get("anchors")? {
-        o.anchors = Some(v.extract::<String>()?.parse::<Anchors>().map_err(error)?);
-    }
-    if let Some(v) = get("min_rest")? {
-        o.rests = if let Ok(false) = v.extract::<bool>() {
-            None
-        } else if let Ok(text) = v.extract::<String>() {
-            RestRule::parse(&text).map_err(error)?
-        } else {
-            return Err(error(
-                "min_rest must be False or a string like \"0.5s\", \"80\" or \"0.5s,80\"",
-            ));
-        };
-    }
-    if let Some(t) = number("timeout")? {
-        if !(t.is_finite() && t > 0.0) {
-            return Err(error(format!(
-                "option `time_limit` (timeout): must be a finite number of seconds > 0, got {t}"
-            )));
-        }
-        o.time_limit = Some(std::time::Duration::from_secs_f64(t.min(1e9)));
-    }
-    if let Some(v) = get("max_iterations")? {
-        o.max_iterations = Some(
-            v.extract::<usize>()
-                .map_err(|_| error("max_iterations must be a whole number >= 0"))?,
-        );
-    }
-    Ok(o)
+    values.options().map_err(error)
+}
+
+/// Every solver option as a dict: `name` (the keyword), `flag` (the command line's), `default`
+/// (the value, or None when the strategy, set or demonstration decides it), `decided` (how it
+/// is decided, or None), `values` (the names a choice takes) and `help`.
+#[pyfunction]
+#[pyo3(name = "solver_options")]
+pub(crate) fn solver_options_table(py: Python<'_>) -> PyResult<Vec<Bound<'_, PyDict>>> {
+    SOLVER_OPTIONS
+        .iter()
+        .map(|o| {
+            let d = PyDict::new(py);
+            d.set_item("name", o.name)?;
+            d.set_item("flag", o.flag())?;
+            d.set_item("default", o.default.value())?;
+            let decided = match o.default {
+                decomp_core::OptionDefault::Decided(how) => Some(how),
+                _ => None,
+            };
+            d.set_item("decided", decided)?;
+            let names: Vec<&str> = (o.values)().into_iter().map(|(n, _)| n).collect();
+            d.set_item("values", names)?;
+            d.set_item("help", o.help)?;
+            Ok(d)
+        })
+        .collect()
 }

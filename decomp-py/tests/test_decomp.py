@@ -96,10 +96,49 @@ def test_options_are_keyword_arguments_checked_like_the_flags():
         decomp.decompose(points, strategy="fastest")
     with pytest.raises(decomp.DecompError, match="tolerance"):
         decomp.decompose(points, stop_rule="within", tolerance=-1)
-    with pytest.raises(decomp.DecompError, match="rests"):
+    with pytest.raises(decomp.DecompError, match="option `min_rest`: expected `off`"):
         decomp.decompose(points, min_rest="soon")
-    with pytest.raises(decomp.DecompError, match="time_limit"):
+    with pytest.raises(decomp.DecompError, match="option `timeout`: must be a finite number"):
         decomp.decompose(points, timeout=0)
+    with pytest.raises(decomp.DecompError, match="option `max_iterations`: must be a whole number"):
+        decomp.decompose(points, max_iterations=2.5)
+    with pytest.raises(decomp.DecompError, match="option `precision`: expected a string or a number, got list"):
+        decomp.decompose(points, precision=[0.1])
+
+
+def cli_solver_flags():
+    """The solver options `decomp decompose --help` lists: flag -> what its `[default: ...]` says."""
+    text = subprocess.run([cli(), "decompose", "--help"], check=True, capture_output=True, text=True).stdout
+    lines = text.split("Solver options:\n", 1)[1].splitlines()
+    flags, current = {}, None
+    for line in lines:
+        if line and not line.startswith(" "):
+            break  # the next section
+        words = line.split()
+        if words and words[0].startswith("--"):
+            current = words[0]
+            flags[current] = None
+        if current and "[default: " in line:
+            flags[current] = line.split("[default: ", 1)[1].rsplit("]", 1)[0]
+    return flags
+
+
+def test_every_solver_flag_is_a_keyword_with_the_same_default_and_back():
+    flags = cli_solver_flags()
+    table = {o["flag"]: o for o in decomp.solver_options()}
+    assert set(flags) == set(table), set(flags) ^ set(table)
+    for flag, default in flags.items():
+        o = table[flag]
+        assert o["name"] == flag[2:].replace("-", "_")
+        assert default == (o["default"] if o["default"] is not None else o["decided"]), flag
+    # Each option with a default value, given it, reads as without it; in Python's own types too.
+    points = letter()
+    plain = decomp.decompose(points).to_json()
+    given = {o["name"]: o["default"] for o in table.values() if o["default"] is not None}
+    assert decomp.decompose(points, **given).to_json() == plain
+    assert decomp.decompose(points, tolerance=1.25, min_rest=None, timeout=None).to_json() == plain
+    assert decomp.decompose(points, min_rest=50).to_json() == decomp.decompose(points, min_rest="50").to_json()
+    assert decomp.decompose(points, timeout=2.5).termination == "converged"
 
 
 def test_decompose_many_equals_one_at_a_time_for_any_number_of_jobs():

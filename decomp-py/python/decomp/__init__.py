@@ -10,8 +10,13 @@
 of them in parallel, ``load_set`` a primitive set by name or RON file. Every solver option of
 ``decomp decompose`` on the command line is a keyword argument (``align``, ``stop_rule``,
 ``tolerance``, ``precision``, ``drawing_area``, ``brush``, ``area_floor``, ``noise``,
-``anchors``, ``min_rest``, ``timeout``, ``max_iterations``). Errors raise ``DecompError``, a
-``ValueError``.
+``anchors``, ``min_rest``, ``timeout``, ``max_iterations``), with the flag's default;
+``solver_options()`` lists them, each with its default and help. A value is what the flag takes
+or its Python form: ``min_rest=50`` or ``"0.25s"``, ``min_rest=False`` for ``off``,
+``timeout=2.5``, ``None`` for the default. Errors raise ``DecompError``, a ``ValueError``.
+
+>>> [o["default"] for o in decomp.solver_options() if o["name"] in ("strategy", "tolerance")]
+['refined', '1.25']
 
 ``learn`` learns a primitive repertoire from demonstrations, as ``decomp learn`` does; its
 ``set`` decomposes like any other and its ``ron`` text is a set file:
@@ -44,6 +49,7 @@ from ._decomp import (
     decompose_many,
     learn,
     load_set,
+    solver_options,
     tabulate,
 )
 
@@ -98,5 +104,6 @@ __all__ = [
     "learn",
     "load_set",
     "PrimitiveSet",
+    "solver_options",
     "tabulate",
 ]
