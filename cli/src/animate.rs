@@ -4,7 +4,7 @@
 use std::path::PathBuf;
 
 use clap::Args;
-use decomp_core::{Brush, DecompositionRecord};
+use decomp_core::DecompositionRecord;
 
 use crate::error::{CliError, CliResult, display};
 use crate::input::{ReadArgs, read_demonstration};
@@ -63,24 +63,31 @@ pub fn run(registry: &primitives_learned::Registry, args: &AnimateArgs) -> CliRe
     let options = args.solve.options()?;
     let d = decomposer(&set)?;
     let results = solve_demonstration(&d, options, &demo)?;
-    // Replay each stroke's history with the final brush and noise level, so that every frame
-    // is read under the same stop test.
-    let steps = results.iter().map(|r| r.history.len()).max().unwrap_or(1);
-    let mut frames: Vec<Vec<DecompositionRecord>> = Vec::with_capacity(steps);
-    for step in 0..steps {
-        let mut strokes = Vec::with_capacity(results.len());
-        for (r, t) in results.iter().zip(&demo.strokes) {
-            let points = &r.history[step.min(r.history.len() - 1)];
-            let mut o = options;
-            o.brush = Brush::Width(r.brush);
-            o.noise = Some(r.noise);
-            let at = d.decompose_at_with(t, points, &o).map_err(|e| {
-                CliError::runtime(format!("{}: replaying step {step}: {e}", demo.label))
+    // Each stroke's steps (its history read under the final brush and noise level, rests kept),
+    // the strokes that finish early staying at their last step.
+    let d = d.options(options);
+    let per_stroke = results
+        .iter()
+        .zip(&demo.strokes)
+        .map(|(r, t)| {
+            let steps = d.steps(t, r).map_err(|e| {
+                CliError::runtime(format!("{}: replaying the steps: {e}", demo.label))
             })?;
-            strokes.push(at.to_record().with_demonstration(t));
-        }
-        frames.push(strokes);
-    }
+            Ok(steps
+                .iter()
+                .map(|s| s.to_record().with_demonstration(t))
+                .collect::<Vec<_>>())
+        })
+        .collect::<CliResult<Vec<_>>>()?;
+    let steps = per_stroke.iter().map(Vec::len).max().unwrap_or(1);
+    let frames: Vec<Vec<DecompositionRecord>> = (0..steps)
+        .map(|k| {
+            per_stroke
+                .iter()
+                .filter_map(|s| s.get(k.min(s.len().saturating_sub(1))).cloned())
+                .collect()
+        })
+        .collect();
     fn panel<'a>(
         label: &str,
         names: bool,

@@ -179,3 +179,48 @@ fn min_rest_sets_the_shortest_rest_or_turns_rests_off() {
         assert!(stderr(&o).contains("--min-rest"), "{bad}: {}", stderr(&o));
     }
 }
+
+#[test]
+fn an_animation_keeps_the_rests_and_ends_at_the_result() {
+    let dir = scratch("rests-animate");
+    let (text, _) = robot_log();
+    let input = dir.join("log.csv");
+    std::fs::write(&input, text).unwrap();
+    let i = input.to_str().unwrap();
+    let out = dir.join("steps.svg");
+    let o = decomp(&["decompose", i, "--columns", COLUMNS, "--format", "json"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let result: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    let kinds: Vec<&str> = result["segments"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|s| s["kind"].as_str().unwrap())
+        .collect();
+    let movements = kinds.iter().filter(|k| **k == "movement").count();
+    let rests = kinds.iter().filter(|k| **k == "rest").count();
+    assert_eq!(rests, 2, "{kinds:?}");
+    let o = decomp(&[
+        "animate",
+        i,
+        "--columns",
+        COLUMNS,
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let svg = std::fs::read_to_string(&out).unwrap();
+    let frames: Vec<&str> = svg.split("<g class=\"frame\"").skip(1).collect();
+    assert!(frames.len() > 1);
+    // Every frame draws the two rests (a ring each, r = 7) in each of the three views of 3D
+    // input; the last draws the result's movements (a named line per movement in each view).
+    for f in &frames {
+        assert_eq!(
+            f.matches(" r=\"7\"").count(),
+            2 * 3,
+            "a frame without the rests"
+        );
+    }
+    let last = frames.last().unwrap();
+    assert_eq!(last.matches("<title>").count(), movements * 3, "{last}");
+}

@@ -12,7 +12,8 @@ use crate::refined::RefinedLoop;
 use crate::search::{Given, Run, Search};
 use crate::{
     Acceptance, Alignment, Anchors, Brush, Decomposition, Error, Options, PreparedSet,
-    PrimitiveSource, Result, Segment, SegmentKind, StopRule, Strategy, Termination, Trajectory,
+    PrimitiveSource, Rest, Result, Segment, SegmentKind, StopRule, Strategy, Termination,
+    Trajectory,
 };
 
 /// Decomposes trajectories with one primitive set; reuses the set's tables across calls.
@@ -245,6 +246,70 @@ impl<'s, S: PrimitiveSource + ?Sized> Decomposer<'s, S> {
         self.solve(trajectory, Some(points), options, None)
     }
 
+    /// The decomposition after each step of `result`'s history, as `result` was found (the
+    /// paper's support video): each step's decomposition points read as
+    /// [`Decomposer::decompose_at`] reads them, under this decomposer's options with `result`'s
+    /// brush and noise level (so every step meets the same stop test), and `result`'s rests kept
+    /// as rests in every step. The last step's segments are `result`'s.
+    ///
+    /// ```
+    /// # use decomp_core::{Decomposer, PrimitiveSource, Trajectory, Vec3};
+    /// # struct Line;
+    /// # impl PrimitiveSource for Line {
+    /// #     fn name(&self) -> &str { "line" }
+    /// #     fn precision(&self) -> f64 { 0.05 }
+    /// #     fn len(&self) -> usize { 1 }
+    /// #     fn primitive_name(&self, _: usize) -> &str { "straight" }
+    /// #     fn eval_into(&self, _: usize, s: &[f64], out: &mut [Vec3]) {
+    /// #         for (o, &s) in out.iter_mut().zip(s) { *o = Vec3::new(s, 0.0, 0.0); }
+    /// #     }
+    /// # }
+    /// let corner: Vec<[f64; 2]> = (0..=40)
+    ///     .map(|k| if k <= 20 { [k as f64, 0.0] } else { [20.0, (k - 20) as f64] })
+    ///     .collect();
+    /// let t = Trajectory::from_xy(&corner)?;
+    /// let d = Decomposer::new(&Line)?;
+    /// let result = d.decompose(&t)?;
+    /// let steps = d.steps(&t, &result)?;
+    /// assert_eq!(steps.len(), result.history.len());
+    /// assert_eq!(steps[0].segments.len(), 1);
+    /// assert_eq!(steps.last().unwrap().decomposition_points(), result.decomposition_points());
+    /// # Ok::<(), decomp_core::Error>(())
+    /// ```
+    pub fn steps(
+        &self,
+        trajectory: &Trajectory,
+        result: &Decomposition,
+    ) -> Result<Vec<Decomposition>> {
+        let o = Options {
+            brush: Brush::Width(result.brush),
+            noise: Some(result.noise),
+            rests: None,
+            ..self.options
+        };
+        let rests: Vec<Rest> = result
+            .segments
+            .iter()
+            .filter(|s| s.kind == SegmentKind::Rest)
+            .map(|s| Rest {
+                start: s.start,
+                end: s.end,
+            })
+            .collect();
+        result
+            .history
+            .iter()
+            .map(|points| {
+                if rests.is_empty() {
+                    return self.decompose_at_with(trajectory, points, &o);
+                }
+                let r = self.resolve(trajectory, &o)?;
+                let clock = Clock::until(None);
+                self.around_rests(trajectory, &rests, &o, &r, &clock, Some(points))
+            })
+            .collect()
+    }
+
     /// Resolve the options, search, assemble the result; `clock` is the run's time limit when
     /// this is part of a larger run (a movement between rests), else it starts now.
     pub(crate) fn solve(
@@ -263,7 +328,7 @@ impl<'s, S: PrimitiveSource + ?Sized> Decomposer<'s, S> {
             rule.validate()?;
             let rests = trajectory.rests(rule, r.noise);
             if !rests.is_empty() {
-                return self.around_rests(trajectory, &rests, o, &r, &clock);
+                return self.around_rests(trajectory, &rests, o, &r, &clock, None);
             }
         }
         let mut fitter = Fitter::new(
@@ -343,11 +408,10 @@ impl<'s, S: PrimitiveSource + ?Sized> Decomposer<'s, S> {
         let trajectory = fitter.trajectory();
         let mut reproduction = Vec::with_capacity(trajectory.len());
         let mut segments = Vec::with_capacity(run.partition.segments());
-        let (mut sse, mut max_error) = (0.0, 0.0f64);
+        let mut sse = 0.0;
         for f in run.partition.fits() {
             fitter.reproduce(f, &mut reproduction);
             sse += f.sse;
-            max_error = max_error.max(f.max_distance());
             segments.push(Segment {
                 start: f.start,
                 end: f.end,
@@ -366,7 +430,6 @@ impl<'s, S: PrimitiveSource + ?Sized> Decomposer<'s, S> {
         reproduction.push(trajectory.point(trajectory.len() - 1));
         let anchors = match r.anchors {
             Anchors::LeastSquares if fit_anchors(trajectory, &mut segments, &mut reproduction) => {
-                max_error = segments.iter().map(|s| s.max_error).fold(0.0, f64::max);
                 sse = trajectory
                     .points()
                     .iter()
@@ -379,25 +442,20 @@ impl<'s, S: PrimitiveSource + ?Sized> Decomposer<'s, S> {
         };
         // With anchors on the samples, shared decomposition points have zero error, so summing
         // segment errors counts each sample's error once.
-        let rmse = (sse / trajectory.len() as f64).sqrt();
-        Decomposition {
-            set: self.source.name().to_string(),
-            strategy: o.strategy,
-            alignment: r.alignment,
-            stop_rule: r.acceptance.label(),
-            precision: r.precision,
-            brush: r.brush,
-            noise: r.noise,
-            anchors,
-            dim: trajectory.dim(),
-            segments,
-            reproduction,
-            history: run.history,
-            iterations: run.iterations,
-            termination: run.termination,
-            max_error,
-            rmse,
-        }
+        r.decomposition(
+            self.source.name(),
+            o.strategy,
+            Assembled {
+                anchors,
+                dim: trajectory.dim(),
+                segments,
+                reproduction,
+                history: run.history,
+                iterations: run.iterations,
+                termination: run.termination,
+                sse,
+            },
+        )
     }
 }
 
@@ -452,6 +510,60 @@ pub(crate) struct Resolved<'a> {
     pub(crate) alignment: Alignment,
     pub(crate) noise: f64,
     pub(crate) anchors: Anchors,
+}
+
+/// What a search (or the readings around rests) made, for [`Resolved::decomposition`].
+pub(crate) struct Assembled {
+    /// Where the primitives' ends were placed.
+    pub(crate) anchors: Anchors,
+    /// The trajectory's dimension.
+    pub(crate) dim: usize,
+    /// The segments, in order, contiguous over all samples.
+    pub(crate) segments: Vec<Segment>,
+    /// One reproduced point per sample.
+    pub(crate) reproduction: Vec<crate::Vec3>,
+    /// The decomposition points after each step.
+    pub(crate) history: Vec<Vec<usize>>,
+    /// Iterations of the strategies' main loops.
+    pub(crate) iterations: usize,
+    /// Why the search stopped.
+    pub(crate) termination: Termination,
+    /// The summed squared distance of every sample from its reproduction, each sample counted
+    /// once.
+    pub(crate) sse: f64,
+}
+
+impl Resolved<'_> {
+    /// The one place a [`Decomposition`] is made: these options as resolved, and what was
+    /// assembled. Its largest error is its largest segment's; its rmse is
+    /// sqrt(sse / n) over the n samples.
+    pub(crate) fn decomposition(
+        &self,
+        set: &str,
+        strategy: Strategy,
+        a: Assembled,
+    ) -> Decomposition {
+        let max_error = a.segments.iter().map(|s| s.max_error).fold(0.0, f64::max);
+        let rmse = (a.sse / a.reproduction.len() as f64).sqrt();
+        Decomposition {
+            set: set.to_string(),
+            strategy,
+            alignment: self.alignment,
+            stop_rule: self.acceptance.label(),
+            precision: self.precision,
+            brush: self.brush,
+            noise: self.noise,
+            anchors: a.anchors,
+            dim: a.dim,
+            segments: a.segments,
+            reproduction: a.reproduction,
+            history: a.history,
+            iterations: a.iterations,
+            termination: a.termination,
+            max_error,
+            rmse,
+        }
+    }
 }
 
 /// Decomposes `trajectory` with `source` under `options`: [`Decomposer`] in one call.

@@ -8,7 +8,7 @@ use std::collections::VecDeque;
 use serde::{Deserialize, Serialize};
 
 use crate::clock::Clock;
-use crate::decomposer::Resolved;
+use crate::decomposer::{Assembled, Resolved};
 use crate::{
     Anchors, Brush, Decomposer, Decomposition, Error, Options, PrimitiveSource, Result, Segment,
     SegmentKind, Termination, Trajectory, Vec3,
@@ -289,7 +289,9 @@ impl<S: PrimitiveSource + ?Sized> Decomposer<'_, S> {
     /// with the brush and noise of the whole trajectory, the rests as segments of their own.
     /// A rest is reproduced by the mean of its samples (the still pose), its first and last
     /// sample by the ends of the movements beside it (the samples themselves where there is
-    /// none), so the reproduction stays continuous at every decomposition point.
+    /// none), so the reproduction stays continuous at every decomposition point. With `given`
+    /// decomposition points, each movement is read at those inside it (one segment where there
+    /// are none) instead of searched.
     pub(crate) fn around_rests(
         &self,
         trajectory: &Trajectory,
@@ -297,6 +299,7 @@ impl<S: PrimitiveSource + ?Sized> Decomposer<'_, S> {
         options: &Options,
         resolved: &Resolved<'_>,
         clock: &Clock,
+        given: Option<&[usize]>,
     ) -> Result<Decomposition> {
         let (brush, noise) = (resolved.brush, resolved.noise);
         let piece_options = Options {
@@ -316,9 +319,17 @@ impl<S: PrimitiveSource + ?Sized> Decomposer<'_, S> {
         })) {
             if r.start > from {
                 let piece = trajectory.section(from, r.start);
+                // The given points inside the movement, counted from its first sample.
+                let points = given.map(|p| {
+                    let inner = p.iter().filter(|&&k| k > from && k < r.start);
+                    let mut v: Vec<usize> =
+                        std::iter::once(0).chain(inner.map(|k| k - from)).collect();
+                    v.push(r.start - from);
+                    v
+                });
                 movements.push(Movement {
                     start: from,
-                    result: self.solve(&piece, None, &piece_options, Some(clock))?,
+                    result: self.solve(&piece, points.as_deref(), &piece_options, Some(clock))?,
                 });
             }
             from = r.end;
@@ -392,26 +403,21 @@ impl<S: PrimitiveSource + ?Sized> Decomposer<'_, S> {
             .zip(&reproduction)
             .map(|(p, q)| (p - q).norm_squared())
             .sum();
-        let max_error = segments.iter().map(|s| s.max_error).fold(0.0, f64::max);
         let history = history(n, rests, &movements);
-        Ok(Decomposition {
-            set: self.source().name().to_string(),
-            strategy: options.strategy,
-            alignment: resolved.alignment,
-            stop_rule: resolved.acceptance.label(),
-            precision: resolved.precision,
-            brush,
-            noise,
-            anchors,
-            dim: trajectory.dim(),
-            segments,
-            reproduction,
-            history,
-            iterations,
-            termination,
-            max_error,
-            rmse: (sse / n as f64).sqrt(),
-        })
+        Ok(resolved.decomposition(
+            self.source().name(),
+            options.strategy,
+            Assembled {
+                anchors,
+                dim: trajectory.dim(),
+                segments,
+                reproduction,
+                history,
+                iterations,
+                termination,
+                sse,
+            },
+        ))
     }
 }
 

@@ -267,3 +267,69 @@ fn optimal_is_a_bound_for_the_other_strategies() {
         }
     }
 }
+
+/// Two known primitives with a still pose between them (noise 1e-4, fixed seed), as a robot logs
+/// a reach, a pause and a second reach.
+fn reach_pause_reach(set: &primitives_minjerk::MinJerkSet) -> Trajectory {
+    let (first, _) = chain(set, [0.0, 0.0], &[(7, [1.0, 0.2])], 150);
+    let end = first.point(first.len() - 1);
+    let (second, _) = chain(set, [end.x, end.y], &[(33, [0.3, -1.1])], 150);
+    let mut rows: Vec<[f64; 2]> = first.points().iter().map(|p| [p.x, p.y]).collect();
+    rows.extend(std::iter::repeat_n([end.x, end.y], 200));
+    rows.extend(second.points().iter().skip(1).map(|p| [p.x, p.y]));
+    // A small deterministic jitter, so that the noise estimate sees a sensor.
+    let mut state = 12345u64;
+    for r in &mut rows {
+        for v in r.iter_mut() {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            *v += 1e-4 * (((state >> 33) as f64 / (1u64 << 31) as f64) - 0.5);
+        }
+    }
+    Trajectory::from_xy(&rows).unwrap()
+}
+
+#[test]
+fn the_steps_keep_the_rests_and_end_at_the_result() {
+    let set = s51();
+    let traj = reach_pause_reach(&set);
+    for strategy in Strategy::ALL {
+        let d = Decomposer::new(&set).unwrap().strategy(strategy);
+        let result = d.decompose(&traj).unwrap();
+        let rests: Vec<(usize, usize)> = result
+            .segments
+            .iter()
+            .filter(|s| !s.is_movement())
+            .map(|s| (s.start, s.end))
+            .collect();
+        assert!(!rests.is_empty(), "{strategy:?}: the pause reads as a rest");
+        let steps = d.steps(&traj, &result).unwrap();
+        assert_eq!(steps.len(), result.history.len());
+        for (k, step) in steps.iter().enumerate() {
+            assert_well_formed(&traj, step);
+            let step_rests: Vec<(usize, usize)> = step
+                .segments
+                .iter()
+                .filter(|s| !s.is_movement())
+                .map(|s| (s.start, s.end))
+                .collect();
+            assert_eq!(
+                step_rests, rests,
+                "{strategy:?} step {k}: every step keeps the rests"
+            );
+        }
+        let last = steps.last().unwrap();
+        let summary = |r: &decomp_core::Decomposition| -> Vec<(usize, usize, Option<usize>)> {
+            r.segments
+                .iter()
+                .map(|s| (s.start, s.end, s.primitive()))
+                .collect()
+        };
+        assert_eq!(
+            summary(last),
+            summary(&result),
+            "{strategy:?}: the last step is the result"
+        );
+    }
+}
