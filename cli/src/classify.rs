@@ -176,6 +176,27 @@ fn train(registry: &Registry, args: &TrainArgs) -> CliResult {
     Ok(())
 }
 
+/// One line of `classify predict --json`, its fields in the order the file has always had.
+#[derive(serde::Serialize)]
+struct PredictionRow {
+    /// Distance to the nearest reference.
+    distance: f64,
+    /// The input as named on the command line.
+    file: String,
+    /// The predicted label.
+    label: String,
+    /// The nearest other label, if the model has one.
+    runner_up: Option<String>,
+    /// Its distance.
+    runner_up_distance: Option<f64>,
+}
+
+/// The `classify predict --json` file.
+#[derive(serde::Serialize)]
+struct Predictions {
+    predictions: Vec<PredictionRow>,
+}
+
 fn predict(registry: &Registry, args: &PredictArgs) -> CliResult {
     if let Some(path) = &args.json {
         check_writable(path)?;
@@ -185,7 +206,7 @@ fn predict(registry: &Registry, args: &PredictArgs) -> CliResult {
     let d = decomposer(&set)?;
     let read = args.read.options()?;
     let inputs = crate::batch::expand(&args.inputs, None)?;
-    let predictions: Vec<CliResult<serde_json::Value>> = inputs
+    let predictions: Vec<CliResult<PredictionRow>> = inputs
         .par_iter()
         .with_max_len(1) // one item per piece of work, so that no worker idles at the end
         .map(|input| {
@@ -213,13 +234,13 @@ fn predict(registry: &Registry, args: &PredictArgs) -> CliResult {
             let p = model
                 .predict_with(&d, t)
                 .map_err(|e| CliError::in_file(input, e))?;
-            Ok(serde_json::json!({
-                "file": display(input),
-                "label": p.label,
-                "distance": p.distance,
-                "runner_up": p.runner_up.as_ref().map(|r| &r.0),
-                "runner_up_distance": p.runner_up.as_ref().map(|r| r.1),
-            }))
+            Ok(PredictionRow {
+                distance: p.distance,
+                file: display(input),
+                runner_up_distance: p.runner_up.as_ref().map(|r| r.1),
+                runner_up: p.runner_up.map(|r| r.0),
+                label: p.label,
+            })
         })
         .collect();
     let mut rows = Vec::new();
@@ -227,21 +248,12 @@ fn predict(registry: &Registry, args: &PredictArgs) -> CliResult {
     for p in predictions {
         match p {
             Ok(v) => {
-                let line = match (&v["runner_up"], &v["runner_up_distance"]) {
-                    (serde_json::Value::String(r), d) => format!(
-                        "{}: {} (distance {:.3}; next {} at {:.3})",
-                        v["file"].as_str().unwrap_or(""),
-                        v["label"].as_str().unwrap_or(""),
-                        v["distance"].as_f64().unwrap_or(f64::NAN),
-                        r,
-                        d.as_f64().unwrap_or(f64::NAN)
+                let line = match (&v.runner_up, v.runner_up_distance) {
+                    (Some(r), Some(d)) => format!(
+                        "{}: {} (distance {:.3}; next {r} at {d:.3})",
+                        v.file, v.label, v.distance
                     ),
-                    _ => format!(
-                        "{}: {} (distance {:.3})",
-                        v["file"].as_str().unwrap_or(""),
-                        v["label"].as_str().unwrap_or(""),
-                        v["distance"].as_f64().unwrap_or(f64::NAN)
-                    ),
+                    _ => format!("{}: {} (distance {:.3})", v.file, v.label, v.distance),
                 };
                 if args.json.as_deref() == Some(std::path::Path::new("-")) {
                     eprintln!("{line}");
@@ -257,7 +269,7 @@ fn predict(registry: &Registry, args: &PredictArgs) -> CliResult {
         }
     }
     if let Some(path) = &args.json {
-        let text = serde_json::to_string_pretty(&serde_json::json!({ "predictions": rows }))
+        let text = serde_json::to_string_pretty(&Predictions { predictions: rows })
             .map_err(|e| CliError::runtime(e.to_string()))?;
         write_atomic(path, (text + "\n").as_bytes())?;
     }

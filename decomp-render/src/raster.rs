@@ -53,6 +53,24 @@ impl RasterCanvas {
         out
     }
 
+    /// Fills `path` and/or strokes its outline.
+    fn paint_path(
+        &mut self,
+        path: &tiny_skia::Path,
+        fill: Option<Colour>,
+        outline: Option<Stroke>,
+    ) {
+        let at = Transform::identity();
+        if let Some(c) = fill {
+            self.pixmap
+                .fill_path(path, &paint(c), FillRule::Winding, at, None);
+        }
+        if let Some(o) = outline {
+            self.pixmap
+                .stroke_path(path, &paint(o.colour), &line(o), at, None);
+        }
+    }
+
     fn blend(&mut self, (x, y): (i32, i32), c: Colour, coverage: f32) {
         let (w, h) = (self.pixmap.width() as i32, self.pixmap.height() as i32);
         if x < 0 || y < 0 || x >= w || y >= h {
@@ -106,26 +124,8 @@ impl Canvas for RasterCanvas {
         fill: Option<Colour>,
         outline: Option<Stroke>,
     ) {
-        let Some(path) = PathBuilder::from_circle(x as f32, y as f32, radius as f32) else {
-            return;
-        };
-        if let Some(c) = fill {
-            self.pixmap.fill_path(
-                &path,
-                &paint(c),
-                FillRule::Winding,
-                Transform::identity(),
-                None,
-            );
-        }
-        if let Some(o) = outline {
-            self.pixmap.stroke_path(
-                &path,
-                &paint(o.colour),
-                &line(o),
-                Transform::identity(),
-                None,
-            );
+        if let Some(path) = PathBuilder::from_circle(x as f32, y as f32, radius as f32) {
+            self.paint_path(&path, fill, outline);
         }
     }
 
@@ -136,22 +136,8 @@ impl Canvas for RasterCanvas {
         fill: Option<Colour>,
         outline: Option<Stroke>,
     ) {
-        let Some(r) = Rect::from_xywh(x as f32, y as f32, w as f32, h as f32) else {
-            return;
-        };
-        if let Some(c) = fill {
-            self.pixmap
-                .fill_rect(r, &paint(c), Transform::identity(), None);
-        }
-        if let Some(o) = outline {
-            let path = PathBuilder::from_rect(r);
-            self.pixmap.stroke_path(
-                &path,
-                &paint(o.colour),
-                &line(o),
-                Transform::identity(),
-                None,
-            );
+        if let Some(r) = Rect::from_xywh(x as f32, y as f32, w as f32, h as f32) {
+            self.paint_path(&PathBuilder::from_rect(r), fill, outline);
         }
     }
 
