@@ -192,7 +192,10 @@ impl DecompResult {
         flip_y: bool,
     ) -> PyResult<String> {
         let view = decomp_render::View3::from_name(view).ok_or_else(|| {
-            let names: Vec<&str> = decomp_render::View3::NAMES.iter().map(|(n, _)| *n).collect();
+            let names: Vec<&str> = decomp_render::View3::NAMES
+                .iter()
+                .map(|(n, _)| *n)
+                .collect();
             pyo3::exceptions::PyValueError::new_err(format!(
                 "view `{view}` is not one of {}",
                 names.join(", ")
