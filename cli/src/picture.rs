@@ -38,10 +38,7 @@ pub struct PictureArgs {
 
 /// Parses a view's name (`decomp_render::View3::NAMES`).
 pub fn parse_view(s: &str) -> Result<View3, String> {
-    View3::from_name(s).ok_or_else(|| {
-        let names: Vec<&str> = View3::NAMES.iter().map(|(n, _)| *n).collect();
-        format!("`{s}` is not a view; the views are {}", names.join(", "))
-    })
+    View3::parse(s)
 }
 
 /// Parses `WxH`.

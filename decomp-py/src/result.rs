@@ -191,16 +191,8 @@ impl DecompResult {
         view: &str,
         flip_y: bool,
     ) -> PyResult<String> {
-        let view = decomp_render::View3::from_name(view).ok_or_else(|| {
-            let names: Vec<&str> = decomp_render::View3::NAMES
-                .iter()
-                .map(|(n, _)| *n)
-                .collect();
-            pyo3::exceptions::PyValueError::new_err(format!(
-                "view `{view}` is not one of {}",
-                names.join(", ")
-            ))
-        })?;
+        let view =
+            decomp_render::View3::parse(view).map_err(pyo3::exceptions::PyValueError::new_err)?;
         let label = label.or(self.label.as_deref()).unwrap_or("");
         let strokes = std::slice::from_ref(self.record());
         let panels = [decomp_render::Panel {

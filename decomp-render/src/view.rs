@@ -97,12 +97,16 @@ impl View3 {
         ("iso", View3::Iso),
     ];
 
-    /// The view called `name` (see [`View3::NAMES`]).
-    pub fn from_name(name: &str) -> Option<View3> {
+    /// The view called `name` (see [`View3::NAMES`]); otherwise a message listing the names.
+    pub fn parse(name: &str) -> Result<View3, String> {
         Self::NAMES
             .iter()
             .find(|(n, _)| *n == name)
             .map(|(_, v)| *v)
+            .ok_or_else(|| {
+                let names: Vec<&str> = Self::NAMES.iter().map(|(n, _)| *n).collect();
+                format!("view `{name}` is not one of {}", names.join(", "))
+            })
     }
 
     /// The views a picture of 3D data shows for this choice.
@@ -174,8 +178,12 @@ mod tests {
         assert!(up[0].abs() < 1e-12 && (up[1] - 1.0).abs() < 1e-12);
         assert_eq!(View3::All.views().len(), 3);
         for (name, v) in View3::NAMES {
-            assert_eq!(View3::from_name(name), Some(v));
+            assert_eq!(View3::parse(name), Ok(v));
         }
+        assert_eq!(
+            View3::parse("side").unwrap_err(),
+            "view `side` is not one of all, xy, xz, yz, iso"
+        );
     }
 
     #[test]

@@ -140,7 +140,10 @@ fn run(args: &Args) -> Result<(), String> {
     let tmp = args.out.with_extension("tmp");
     std::fs::write(&tmp, bytes)
         .and_then(|()| std::fs::rename(&tmp, &args.out))
-        .map_err(|e| format!("{}: {e}", args.out.display()))?;
+        .map_err(|e| {
+            let _ = std::fs::remove_file(&tmp);
+            format!("{}: {e}", args.out.display())
+        })?;
     println!("picture: {}", args.out.display());
     Ok(())
 }
