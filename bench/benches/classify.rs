@@ -12,7 +12,8 @@ use std::hint::black_box;
 use criterion::{Criterion, criterion_group, criterion_main};
 use decomp_bench::root;
 use decomp_core::{Decomposer, Options, Vec3};
-use decomp_eval::{DTW_BAND, Dataset, Model, descriptor, drawn, dtw};
+use decomp_eval::Dataset;
+use decomp_recognition::{DTW_BAND, Model, descriptor, drawn, dtw};
 
 fn classify(c: &mut Criterion) {
     let shared = root().join("../shared/data/uci_chartraj");

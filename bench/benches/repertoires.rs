@@ -16,7 +16,6 @@ fn repertoires(c: &mut Criterion) {
     let inputs = inputs().expect("fixed inputs");
     let (sets, _) = sets().expect("sets");
     for input in &inputs {
-        let demo = input.demonstration();
         let long = input.samples() > 2000;
         let mut group = c.benchmark_group(input.name);
         group
@@ -33,7 +32,8 @@ fn repertoires(c: &mut Criterion) {
                 o.strategy = strategy;
                 group.bench_function(format!("{}/{strategy}", s.label), |b| {
                     b.iter(|| {
-                        decomp_io::decompose_drawing(&d, o, black_box(&demo)).expect("decomposes")
+                        d.decompose_drawing(black_box(&input.strokes), &o)
+                            .expect("decomposes")
                     })
                 });
             }

@@ -36,7 +36,7 @@ impl Input {
         self.strokes.iter().map(Trajectory::len).sum()
     }
 
-    /// The strokes as one demonstration (for `decompose_drawing`).
+    /// The strokes as one demonstration (as the command line reads a file).
     pub fn demonstration(&self) -> decomp_io::Demonstration {
         decomp_io::Demonstration::of_strokes(self.name, self.strokes.clone())
     }
@@ -113,17 +113,12 @@ pub fn inputs() -> Result<Vec<Input>, BoxError> {
 /// The repository's 40 UCI characters (`tests/fixtures/uci`, two of each of 20 letters), one
 /// input each, in file order.
 pub fn uci_letters() -> Result<Vec<(String, Trajectory)>, BoxError> {
-    let dir = root().join("tests/fixtures/uci");
-    let mut names: Vec<String> = std::fs::read_dir(&dir)?
-        .filter_map(|e| e.ok())
-        .map(|e| e.file_name().to_string_lossy().into_owned())
-        .filter(|n| n.ends_with(".csv") && !n.starts_with('_'))
-        .collect();
-    names.sort();
-    names
+    let data = decomp_eval::Dataset::load(&root().join("tests/fixtures/uci"))?;
+    Ok(data
+        .items
         .into_iter()
-        .map(|n| Ok((n.clone(), letter(&n)?)))
-        .collect()
+        .map(|i| (i.name, i.trajectory))
+        .collect())
 }
 
 /// A set of the benchmarks: its label and the set.
@@ -230,7 +225,6 @@ pub fn kurbo_segments(strokes: &[Trajectory], eps: f64, optimize: bool) -> (usiz
 pub fn brush(input: &Input) -> Result<f64, BoxError> {
     let set = primitives_learned::Registry::new().resolve("minjerk-51")?;
     let d = decomp_core::Decomposer::new(&set)?;
-    let r =
-        decomp_io::decompose_drawing(&d, decomp_core::Options::default(), &input.demonstration())?;
+    let r = d.decompose_drawing(&input.strokes, &decomp_core::Options::default())?;
     Ok(r.first().map_or(0.0, |r| r.brush))
 }

@@ -70,100 +70,14 @@ pub struct BatchArgs {
     pub solve: SolveArgs,
 }
 
-fn is_data_file(p: &Path) -> bool {
-    let name = p.file_name().and_then(|n| n.to_str()).unwrap_or("");
-    let ext = p
-        .extension()
-        .and_then(|e| e.to_str())
-        .map(str::to_ascii_lowercase);
-    !name.starts_with(['_', '.'])
-        && name != "truth.json"
-        && matches!(ext.as_deref(), Some("csv") | Some("json"))
-}
-
-fn walk(dir: &Path, skip: Option<&Path>, out: &mut Vec<PathBuf>) -> CliResult {
-    if let (Some(skip), Ok(here)) = (skip, dir.canonicalize())
-        && here.starts_with(skip)
-    {
-        return Ok(());
-    }
-    let entries = std::fs::read_dir(dir).map_err(|e| CliError::in_file(dir, e))?;
-    let mut paths: Vec<PathBuf> = entries.filter_map(|e| e.ok().map(|e| e.path())).collect();
-    paths.sort();
-    for p in paths {
-        if p.is_dir() {
-            if !p
-                .file_name()
-                .and_then(|n| n.to_str())
-                .unwrap_or("")
-                .starts_with('.')
-            {
-                walk(&p, skip, out)?;
-            }
-        } else if is_data_file(&p) {
-            out.push(p);
-        }
-    }
-    Ok(())
-}
-
-/// The input files named by `inputs`: files as given, folders walked (except `skip`, the output
-/// folder), globs expanded; sorted within each argument, duplicates removed.
+/// The input files named by `inputs` ([`decomp_io::find_inputs`]: files as given, folders walked
+/// except `skip`, the output folder; globs expanded), decomp's own output left out with a note.
 pub fn expand(inputs: &[String], skip: Option<&Path>) -> CliResult<Vec<PathBuf>> {
-    let mut out = Vec::new();
-    for arg in inputs {
-        let path = Path::new(arg);
-        if path.is_dir() {
-            walk(path, skip, &mut out)?;
-        } else if path.exists() {
-            out.push(path.to_path_buf());
-        } else if arg.contains(['*', '?', '[']) {
-            let paths = glob::glob(arg)
-                .map_err(|e| CliError::input(format!("bad pattern `{arg}`: {e}")))?;
-            let mut found: Vec<PathBuf> = paths
-                .filter_map(Result::ok)
-                .filter(|p| p.is_file() && is_data_file(p))
-                .filter(|p| {
-                    let inside = skip
-                        .zip(p.canonicalize().ok())
-                        .is_some_and(|(s, c)| c.starts_with(s));
-                    !inside
-                })
-                .collect();
-            if found.is_empty() {
-                return Err(CliError::input(format!(
-                    "`{arg}` matches no .csv or .json file"
-                )));
-            }
-            found.sort();
-            out.append(&mut found);
-        } else {
-            return Err(CliError::input(format!("{arg}: no such file or folder")));
-        }
+    let found = decomp_io::find_inputs(inputs, skip).map_err(|e| CliError::input(e.to_string()))?;
+    for (p, kind) in &found.own_output {
+        eprintln!("skipped {}: {kind}, not a demonstration", display(p));
     }
-    let mut seen = std::collections::HashSet::new();
-    out.retain(|p| seen.insert(p.clone()));
-    // Results and summaries of an earlier `batch --out` into the same folder are not inputs.
-    let mut own = 0;
-    out.retain(|p| match decomp_io::decomp_output_file(p) {
-        Some(kind) => {
-            eprintln!("skipped {}: {kind}, not a demonstration", display(p));
-            own += 1;
-            false
-        }
-        None => true,
-    });
-    if out.is_empty() {
-        let note = if own > 0 {
-            format!(" ({own} files skipped as decomp's own output)")
-        } else {
-            String::new()
-        };
-        return Err(CliError::input(format!(
-            "no input files found (.csv or .json){note}"
-        )));
-    }
-    Ok(out)
+    Ok(found.files)
 }
 
 /// Result file names: the input's stem, or, where stems collide, its path with separators

@@ -1,11 +1,11 @@
 //! `decomp classify`: recognition from the decomposition. `train` decomposes labelled data and
 //! keeps what its symbols draw; `predict` labels new inputs by the nearest of those
-//! ([`decomp_eval::Model`], docs/algorithm.md Section 16).
+//! ([`decomp_recognition::Model`], docs/algorithm.md Section 16).
 
 use std::path::PathBuf;
 
 use clap::{Args, Subcommand};
-use decomp_eval::Model;
+use decomp_recognition::Model;
 use rayon::prelude::*;
 
 use crate::error::{CliError, CliResult, display};
@@ -293,7 +293,7 @@ fn test(registry: &Registry, args: &TestArgs) -> CliResult {
     if items.is_empty() {
         return Err(CliError::input("no labelled demonstration to test on"));
     }
-    let found: Vec<CliResult<decomp_eval::Prediction>> = items
+    let found: Vec<CliResult<decomp_recognition::Prediction>> = items
         .par_iter()
         .with_max_len(1) // one item per piece of work, so that no worker idles at the end
         .map(|(_, file, _, t)| {

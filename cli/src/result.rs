@@ -15,12 +15,13 @@ pub fn decomposer(set: &BoxedSet) -> CliResult<Decomposer<'_, BoxedSet>> {
 }
 
 /// Decomposes every stroke of `demo` with one brush and noise level for the drawing
-/// ([`decomp_io::decompose_drawing`]); errors name the input and the stroke.
+/// ([`Decomposer::decompose_drawing`]); errors name the input and the stroke.
 pub fn solve_demonstration(
     decomposer: &Decomposer<'_, BoxedSet>,
     options: Options,
     demo: &Demonstration,
 ) -> CliResult<Vec<Decomposition>> {
-    decomp_io::decompose_drawing(decomposer, options, demo)
+    decomposer
+        .decompose_drawing(&demo.strokes, &options)
         .map_err(|e| CliError::input(format!("{}: {e}", demo.label)))
 }

@@ -1,6 +1,6 @@
 //! A first measurement for recognition from the decomposition (issue 16): leave-one-out
 //! 1-nearest-neighbour over labelled demonstrations, on the raw samples and on the curve drawn
-//! from the decomposition's symbols alone ([`decomp_eval::drawn`]: each segment's primitive
+//! from the decomposition's symbols alone ([`decomp_recognition::drawn`]: each segment's primitive
 //! placed by the segment's transform, the raw samples never used). Both curves are
 //! compared as shape descriptors (64 points at uniform arc length, centred, unit RMS), by
 //! Euclidean distance and by dynamic time warping (band of 10 points; squared point distances
@@ -11,7 +11,8 @@
 //! ```
 
 use decomp_core::{Decomposer, Options, PrimitiveSource, Strategy, Vec3};
-use decomp_eval::{DTW_BAND, Dataset, MODEL_VERSION, Model, Reference, descriptor, drawn, dtw};
+use decomp_eval::Dataset;
+use decomp_recognition::{DTW_BAND, MODEL_VERSION, Model, Reference, descriptor, drawn, dtw};
 
 fn euclid(a: &[Vec3], b: &[Vec3]) -> f64 {
     a.iter().zip(b).map(|(p, q)| (p - q).norm_squared()).sum()

@@ -1,7 +1,7 @@
-//! Datasets to evaluate on: folders of CSV files (with truth or labels when present) and
-//! synthetic series drawn on the fly.
+//! Datasets to evaluate on: folders of demonstration files (with truth or labels when present)
+//! and synthetic series drawn on the fly.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use serde::{Deserialize, Serialize};
 
@@ -154,20 +154,38 @@ impl Dataset {
         })
     }
 
-    /// Every `*.csv` file of `dir` (sorted by name), with `truth.json` and `_index.csv` when
-    /// present; without either, files all named `LABEL_...` (`A_demo01.csv`) are labelled by that
-    /// prefix. A file that cannot be read as a trajectory is listed in `unreadable` with the
-    /// reason (a batch summary in `skipped`); a folder without one readable file is an error.
+    /// Every demonstration file under `dir`, found as `decomp batch` finds them
+    /// ([`decomp_io::find_inputs`]: `.csv` and `.json` files, sub-folders walked, names starting
+    /// with `_` or `.` left out), each named by its path relative to `dir`; with `truth.json`
+    /// and `_index.csv` of `dir` when present. Without either, files all named `LABEL_...`
+    /// (`A_demo01.csv`) are labelled by that prefix. A file that cannot be read as a one-stroke
+    /// trajectory is listed in `unreadable` with the reason, decomp's own output (a batch
+    /// result or summary) in `skipped`; a folder without one readable file is an error.
     pub fn load(dir: &Path) -> Result<Self> {
-        let mut files: Vec<PathBuf> = std::fs::read_dir(dir)
-            .map_err(|e| io_err(dir, e))?
-            .filter_map(|e| e.ok().map(|e| e.path()))
-            .filter(|p| {
-                p.extension().is_some_and(|e| e == "csv")
-                    && p.file_name().is_some_and(|n| n != INDEX_FILE)
+        if !dir.is_dir() {
+            return Err(io_err(dir, "not a folder"));
+        }
+        let found =
+            decomp_io::find_inputs(&[dir.to_string_lossy()], None).map_err(|e| match e {
+                decomp_io::Error::Inputs(message) => io_err(dir, message),
+                other => io_err(dir, other),
+            })?;
+        let name_of = |path: &Path| {
+            let relative = path.strip_prefix(dir).unwrap_or(path);
+            let parts: Vec<String> = relative
+                .components()
+                .map(|c| c.as_os_str().to_string_lossy().into_owned())
+                .collect();
+            parts.join("/")
+        };
+        let skipped: Vec<NotRead> = found
+            .own_output
+            .iter()
+            .map(|(path, kind)| NotRead {
+                file: name_of(path),
+                reason: kind.to_string(),
             })
             .collect();
-        files.sort();
         let truth: Option<TruthFile> = {
             let p = dir.join(TRUTH_FILE);
             if p.exists() {
@@ -180,34 +198,13 @@ impl Dataset {
             }
         };
         let labels = read_labels(&dir.join(INDEX_FILE))?;
-        let mut items = Vec::with_capacity(files.len());
-        let (mut unreadable, mut skipped) = (Vec::new(), Vec::new());
-        for path in files {
-            let name = path
-                .file_name()
-                .map(|n| n.to_string_lossy().into_owned())
-                .unwrap_or_default();
-            let read =
-                decomp_io::read_text(&path).and_then(|text| {
-                    match decomp_io::decomp_output(&text) {
-                        Some(kind) => Ok(Err(kind)),
-                        None => decomp_io::read_trajectory(&text).map(Ok),
-                    }
-                });
-            let trajectory = match read {
-                Ok(Ok(t)) => t,
-                Ok(Err(kind)) => {
-                    skipped.push(NotRead {
-                        file: name,
-                        reason: kind.to_string(),
-                    });
-                    continue;
-                }
-                Err(e) => {
-                    let reason = match e {
-                        decomp_io::Error::Io { message, .. } => message,
-                        other => other.to_string(),
-                    };
+        let mut items = Vec::with_capacity(found.files.len());
+        let mut unreadable = Vec::new();
+        for path in &found.files {
+            let name = name_of(path);
+            let trajectory = match read_one_stroke(path) {
+                Ok(t) => t,
+                Err(reason) => {
                     unreadable.push(NotRead { file: name, reason });
                     continue;
                 }
@@ -218,7 +215,7 @@ impl Dataset {
             let clean = match entry.and_then(|e| e.clean.as_ref()) {
                 Some(c) => Some(
                     Trajectory::from_xy(c)
-                        .map_err(|e| io_err(&path, format!("clean curve in {TRUTH_FILE}: {e}")))?,
+                        .map_err(|e| io_err(path, format!("clean curve in {TRUTH_FILE}: {e}")))?,
                 ),
                 None => None,
             };
@@ -233,22 +230,16 @@ impl Dataset {
                 trajectory,
             });
         }
-        if items.is_empty() {
+        // find_inputs found a file, so when none was read, one at least is unreadable.
+        if let (true, Some(u)) = (items.is_empty(), unreadable.first()) {
             return Err(io_err(
                 dir,
-                match unreadable.first() {
-                    Some(u) => format!(
-                        "no readable .csv file ({} unreadable; {}: {})",
-                        unreadable.len(),
-                        u.file,
-                        u.reason
-                    ),
-                    None if !skipped.is_empty() => format!(
-                        "no .csv files but decomp's own output ({}: {})",
-                        skipped[0].file, skipped[0].reason
-                    ),
-                    None => "no .csv files".into(),
-                },
+                format!(
+                    "no readable demonstration ({} unreadable; {}: {})",
+                    unreadable.len(),
+                    u.file,
+                    u.reason
+                ),
             ));
         }
         // Without an index, files named LABEL_REST.csv (pbdlib's `A_demo01.csv`) carry their
@@ -258,6 +249,9 @@ impl Dataset {
                 .iter()
                 .map(|i| {
                     i.name
+                        .rsplit('/')
+                        .next()
+                        .unwrap_or(&i.name)
                         .split_once('_')
                         .filter(|(l, _)| !l.is_empty())
                         .map(|(l, _)| l.to_string())
@@ -275,6 +269,34 @@ impl Dataset {
             unreadable,
             skipped,
         })
+    }
+}
+
+/// The trajectory of a dataset file, or why it is not one: CSV as [`decomp_io::read_trajectory`]
+/// reads it, JSON as a demonstration of exactly one stroke.
+fn read_one_stroke(path: &Path) -> std::result::Result<Trajectory, String> {
+    let reason = |e: decomp_io::Error| match e {
+        decomp_io::Error::Io { message, .. } => message,
+        other => other.to_string(),
+    };
+    let text = decomp_io::read_text(path).map_err(reason)?;
+    let label = path.to_string_lossy();
+    match decomp_io::Format::guess(path, &text) {
+        decomp_io::Format::Csv => decomp_io::read_trajectory(&text).map_err(reason),
+        _ => {
+            let demo = decomp_io::Demonstration::from_text(
+                &text,
+                &label,
+                &decomp_io::ReadOptions::default(),
+            )
+            .map_err(reason)?;
+            match (demo.strokes.len(), demo.dots.len()) {
+                (1, 0) => Ok(demo.strokes.into_iter().next().expect("one stroke")),
+                (n, d) => Err(format!(
+                    "{n} strokes and {d} dots: a dataset item is one stroke"
+                )),
+            }
+        }
     }
 }
 
@@ -348,6 +370,52 @@ mod tests {
                 .iter()
                 .all(|i| i.label.is_none())
         );
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    #[test]
+    fn a_folder_is_read_as_batch_finds_it() {
+        let dir = std::env::temp_dir().join(format!("decomp-eval-walk-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(dir.join("more")).unwrap();
+        std::fs::create_dir_all(dir.join(".hidden")).unwrap();
+        let files = [
+            ("A_1.csv", "x,y\n0,0\n1,1\n2,0\n"),
+            ("more/B_1.json", "[[0, 0], [1, 1], [2, 0]]"),
+            ("C_2.json", "[[[0, 0], [1, 1]], [[3, 0], [4, 1]]]"),
+            (".hidden/D_1.csv", "x,y\n0,0\n1,1\n"),
+            ("_notes.csv", "x,y\n0,0\n1,1\n"),
+            (
+                "E_summary.csv",
+                "file,status,strokes,samples,segments,max_error\n",
+            ),
+        ];
+        for (name, text) in files {
+            std::fs::write(dir.join(name), text).unwrap();
+        }
+        let data = Dataset::load(&dir).unwrap();
+        let named = |v: &[NotRead]| v.iter().map(|n| n.file.clone()).collect::<Vec<_>>();
+        let items: Vec<_> = data
+            .items
+            .iter()
+            .map(|i| (i.name.as_str(), i.label.as_deref(), i.trajectory.len()))
+            .collect();
+        assert_eq!(
+            items,
+            [("A_1.csv", Some("A"), 3), ("more/B_1.json", Some("B"), 3)]
+        );
+        assert_eq!(named(&data.unreadable), ["C_2.json"]);
+        assert!(
+            data.unreadable[0].reason.contains("2 strokes"),
+            "{:?}",
+            data.unreadable
+        );
+        assert_eq!(named(&data.skipped), ["E_summary.csv"]);
+        // A file is not a dataset folder; a folder of nothing readable is an error naming it.
+        assert!(Dataset::load(&dir.join("A_1.csv")).is_err());
+        std::fs::create_dir_all(dir.join("empty")).unwrap();
+        let e = Dataset::load(&dir.join("empty")).unwrap_err().to_string();
+        assert!(e.contains("no input files found"), "{e}");
         let _ = std::fs::remove_dir_all(&dir);
     }
 }

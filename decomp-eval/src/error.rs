@@ -17,9 +17,12 @@ pub enum Error {
     /// A synthetic series cannot be drawn with these settings.
     #[error("synthetic data: {0}")]
     Spec(String),
-    /// A classifier cannot be trained or used as asked.
-    #[error("classifier: {0}")]
-    Classifier(String),
+    /// Recognition cannot be judged on this data.
+    #[error("recognition: {0}")]
+    Recognition(String),
+    /// A classifier could not be trained or used.
+    #[error(transparent)]
+    Classifier(#[from] decomp_recognition::Error),
     /// The solver failed.
     #[error(transparent)]
     Core(#[from] decomp_core::Error),

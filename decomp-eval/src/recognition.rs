@@ -10,10 +10,12 @@ use serde::{Deserialize, Serialize};
 
 use decomp_core::{Decomposer, Options, PrimitiveSource, Strategy, Trajectory, Vec3};
 
-use crate::{
-    DTW_BAND, Dataset, Error, MODEL_VERSION, Model, Reference, Result, SegmentSequence, descriptor,
-    drawn, dtw, segment_edit_distance, with_noise,
+use decomp_recognition::{
+    DTW_BAND, MODEL_VERSION, Model, Reference, SegmentSequence, descriptor, drawn, dtw,
+    segment_edit_distance,
 };
+
+use crate::{Dataset, Error, Result, with_noise};
 
 /// A classifier `recognition` judges; all are 1-nearest-neighbour.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -116,7 +118,7 @@ fn labels(data: &Dataset) -> Result<Vec<String>> {
                 .clone()
                 .filter(|l| !l.trim().is_empty())
                 .ok_or_else(|| {
-                    Error::Classifier(format!(
+                    Error::Recognition(format!(
                         "{}: {} has no label (recognition needs labelled data)",
                         data.name, i.name
                     ))
@@ -301,7 +303,7 @@ pub fn recognition<S: PrimitiveSource + Sync + ?Sized>(
     let reference_labels = labels(references)?;
     let truth = labels(queries)?;
     if reference_labels.is_empty() || (leave_one_out && reference_labels.len() < 2) {
-        return Err(Error::Classifier(format!(
+        return Err(Error::Recognition(format!(
             "{}: too few labelled demonstrations to classify ({})",
             references.name,
             reference_labels.len()
@@ -428,32 +430,27 @@ pub fn recognition<S: PrimitiveSource + Sync + ?Sized>(
             };
             // The drawn-curve DTW is judged through the model `decomp classify` uses, so that
             // its figures (and its pruned search's time) are the command's.
+            // References whose decomposition failed are not in the model: `index[k]` is where
+            // reference k is in it.
+            let mut index = vec![None; curves_r.len()];
+            let mut model_references = Vec::with_capacity(curves_r.len());
+            for (k, (c, l)) in curves_r.iter().zip(&reference_labels).enumerate() {
+                if let Reading::Curve(c) = c {
+                    index[k] = Some(model_references.len());
+                    model_references.push(Reference {
+                        name: references.items[k].name.clone(),
+                        label: l.clone(),
+                        descriptor: c.iter().map(|p| [p.x, p.y, p.z]).collect(),
+                    });
+                }
+            }
             let model = Model {
                 version: MODEL_VERSION,
                 set: set.name().to_string(),
                 options: o,
                 band: DTW_BAND,
-                references: curves_r
-                    .iter()
-                    .zip(&reference_labels)
-                    .enumerate()
-                    .filter_map(|(k, (c, l))| match c {
-                        Reading::Curve(c) => Some(Reference {
-                            name: k.to_string(),
-                            label: l.clone(),
-                            descriptor: c.iter().map(|p| [p.x, p.y, p.z]).collect(),
-                        }),
-                        _ => None,
-                    })
-                    .collect(),
+                references: model_references,
             };
-            // Model indices of the references (failed ones are not in the model).
-            let mut index = vec![None; curves_r.len()];
-            for (m, r) in model.references.iter().enumerate() {
-                if let Ok(k) = r.name.parse::<usize>() {
-                    index[k] = Some(m);
-                }
-            }
             let by_model = |q: &[Reading]| -> (Vec<Option<String>>, f64) {
                 let found: Vec<(Option<String>, f64)> = q
                     .par_iter()

@@ -44,6 +44,9 @@ pub enum Error {
         /// What the system said.
         message: String,
     },
+    /// A file, folder or pattern of the inputs names no demonstration to read.
+    #[error("{0}")]
+    Inputs(String),
     /// The samples do not make a trajectory.
     #[error(transparent)]
     Trajectory(#[from] decomp_core::Error),

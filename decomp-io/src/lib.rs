@@ -2,8 +2,8 @@
 //!
 //! decomp's inputs and results as files: demonstrations in CSV ([`read_strokes`],
 //! [`read_trajectory`], [`write_csv`]) or JSON ([`read_json_strokes`]), read from a path or
-//! standard input with the format guessed ([`read_demonstration`]); the rules for a drawing of
-//! several strokes, which share one brush and one noise level ([`decompose_drawing`]); and result
+//! standard input with the format guessed ([`read_demonstration`]), as a [`Demonstration`] of
+//! one or more strokes (which `Decomposer::decompose_drawing` reads with one brush); and result
 //! files, checked before use ([`ResultFile`]).
 //!
 //! ```
@@ -16,8 +16,8 @@
 mod columns;
 pub mod csv;
 mod demonstration;
-mod drawing;
 mod error;
+mod inputs;
 mod json;
 mod own;
 mod result;
@@ -25,8 +25,8 @@ mod result;
 pub use columns::{Column, ColumnSpec};
 pub use csv::{read_strokes, read_trajectory, write_csv};
 pub use demonstration::{Demonstration, Dot, Format, ReadOptions, read_demonstration, read_text};
-pub use drawing::{StrokeError, concatenated, decompose_drawing};
 pub use error::{Error, Result};
+pub use inputs::{InputFiles, find_inputs, is_data_file};
 pub use json::read_json_strokes;
 pub use own::{SUMMARY_HEADER, decomp_output, decomp_output_file};
 pub use result::{ResultFile, StrokesFile};

@@ -1,8 +1,8 @@
 //! Recognition from Python: a classifier trained on labelled demonstrations that labels new
-//! ones from their decompositions alone (`decomp_eval::Model`, the model `decomp classify`
+//! ones from their decompositions alone (`decomp_recognition::Model`, the model `decomp classify`
 //! writes and reads, so models pass between the two).
 
-use decomp_eval::Model;
+use decomp_recognition::Model;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use rayon::prelude::*;
@@ -42,8 +42,8 @@ impl Prediction {
     }
 }
 
-impl From<decomp_eval::Prediction> for Prediction {
-    fn from(p: decomp_eval::Prediction) -> Self {
+impl From<decomp_recognition::Prediction> for Prediction {
+    fn from(p: decomp_recognition::Prediction) -> Self {
         let (runner_up, runner_up_distance) = p.runner_up.unzip();
         Prediction {
             label: p.label,

@@ -3,7 +3,7 @@
 #![no_main]
 
 use decomp_core::Vec3;
-use decomp_eval::{Model, descriptor};
+use decomp_recognition::{Model, descriptor};
 use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {

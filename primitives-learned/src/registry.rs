@@ -5,7 +5,7 @@ use std::sync::Arc;
 
 use decomp_core::{PrimitiveSource, Trajectory};
 use primitives_dmp::{DmpConfig, DmpSet, DmpSetSource, Learner, Method, ResolveError, Resolver};
-use primitives_minjerk::{MinJerkSet, MinJerkSpec};
+use primitives_minjerk::{MinJerkSet, MinJerkSource, MinJerkSpec};
 
 use crate::dialect::{Note, read_description};
 use crate::spec::{SetSpec, Source};
@@ -223,14 +223,17 @@ impl Registry {
                 straight,
                 via_points,
                 grid,
-            } => Box::new(MinJerkSet::from_spec(&MinJerkSpec {
-                name,
-                precision,
-                straight: *straight,
-                mirror,
-                via_points: via_points.clone(),
-                grid: grid.clone(),
-            })?),
+            } => {
+                let minjerk = spec.with_source(MinJerkSource::MinJerk {
+                    straight: *straight,
+                    via_points: via_points.clone(),
+                    grid: grid.clone(),
+                });
+                Box::new(MinJerkSet::from_spec(&MinJerkSpec::from_set_spec(
+                    &minjerk,
+                    default_name,
+                ))?)
+            }
             Source::Dmp(source) => {
                 let dmp = spec.with_source(DmpSetSource::Dmp(source.clone()));
                 let resolver = DmpResolver {

@@ -2,7 +2,8 @@
 //! only in the order of their primitives, and its errors.
 
 use decomp_core::{Options, Trajectory, Vec3};
-use decomp_eval::{Dataset, MODEL_VERSION, Model};
+use decomp_eval::Dataset;
+use decomp_recognition::{MODEL_VERSION, Model};
 use decomp_tests::chain;
 
 fn fixtures() -> Vec<(String, String, Trajectory)> {
@@ -130,7 +131,7 @@ fn the_pruned_search_finds_what_comparing_every_reference_finds() {
         let mut others = model.clone();
         others.references.remove(k);
         let r = d.decompose(t).unwrap();
-        let query = decomp_eval::descriptor(&decomp_eval::drawn(&set, &r));
+        let query = decomp_recognition::descriptor(&decomp_recognition::drawn(&set, &r));
         let p = others.nearest(&query).unwrap();
         let mut all: Vec<(f64, &str)> = others
             .references
@@ -141,7 +142,10 @@ fn the_pruned_search_finds_what_comparing_every_reference_finds() {
                     .iter()
                     .map(|p| Vec3::new(p[0], p[1], p[2]))
                     .collect();
-                (decomp_eval::dtw(&query, &v, others.band), r.label.as_str())
+                (
+                    decomp_recognition::dtw(&query, &v, others.band),
+                    r.label.as_str(),
+                )
             })
             .collect();
         all.sort_by(|a, b| a.0.total_cmp(&b.0));

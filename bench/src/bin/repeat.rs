@@ -41,7 +41,7 @@ fn main() -> Result<(), BoxError> {
     let (mut segments, mut fastest) = (0, f64::INFINITY);
     for _ in 0..runs {
         let t0 = Instant::now();
-        let r = decomp_io::decompose_drawing(&d, o, &demo)?;
+        let r = d.decompose_drawing(&demo.strokes, &o)?;
         fastest = fastest.min(t0.elapsed().as_secs_f64());
         segments = r.iter().map(|r| r.fitted_segments()).sum();
     }

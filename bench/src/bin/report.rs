@@ -94,13 +94,12 @@ fn main() -> Result<(), BoxError> {
         println!("| set or peer | strategy | segments | max error / brush | ms | x RDP |");
         println!("|---|---|---|---|---|---|");
         let ratio = |t: Duration| t.as_secs_f64() / t_rdp.as_secs_f64();
-        let demo = input.demonstration();
         for s in &sets {
             let d = Decomposer::new(&s.set)?;
             for strategy in Strategy::ALL {
                 let mut o = Options::default();
                 o.strategy = strategy;
-                let (t, r) = fastest(|| decomp_io::decompose_drawing(&d, o, &demo));
+                let (t, r) = fastest(|| d.decompose_drawing(&input.strokes, &o));
                 let r = r?;
                 let segments: usize = r.iter().map(|r| r.fitted_segments()).sum();
                 let err = r.iter().map(|r| r.max_error / r.brush).fold(0.0, f64::max);

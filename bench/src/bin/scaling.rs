@@ -58,7 +58,7 @@ fn run_case(file: &Path, strategy: &str, brush: &str) -> Result<(), BoxError> {
         o.brush = Brush::Width(brush.parse()?);
     }
     let start = Instant::now();
-    let results = decomp_io::decompose_drawing(&d, o, &demo)?;
+    let results = d.decompose_drawing(&demo.strokes, &o)?;
     let seconds = start.elapsed().as_secs_f64();
     decomp_io::ResultFile::new(&demo, &results).write_json(std::io::sink())?;
     let segments: usize = results.iter().map(|r| r.fitted_segments()).sum();

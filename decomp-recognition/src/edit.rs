@@ -22,7 +22,7 @@
 
 use decomp_core::{Decomposition, PrimitiveSource, Vec3};
 
-use crate::{POINTS_PER_SEGMENT, normalisation, resample_by_arc_length};
+use crate::{DESCRIPTOR_POINTS, POINTS_PER_SEGMENT, normalisation, resample_by_arc_length};
 
 /// Points per segment (and per run of two segments) in a [`SegmentSequence`].
 pub const SEGMENT_POINTS: usize = 16;
@@ -46,7 +46,7 @@ impl SegmentSequence {
     ///
     /// ```
     /// use decomp_core::{Decomposer, Trajectory};
-    /// use decomp_eval::{SegmentSequence, segment_edit_distance};
+    /// use decomp_recognition::{SegmentSequence, segment_edit_distance};
     /// let set = primitives_minjerk::builtin("minjerk-7")?;
     /// let l = Trajectory::from_xy(&[[0.0, 1.0], [0.0, 0.5], [0.0, 0.0], [0.25, 0.0], [0.5, 0.0]])?;
     /// let r = Decomposer::new(&set)?.decompose(&l)?;
@@ -71,8 +71,7 @@ impl SegmentSequence {
             })
             .collect();
         let all: Vec<Vec3> = raw.iter().flatten().copied().collect();
-        let (centre, scale) =
-            normalisation(&resample_by_arc_length(&all, crate::DESCRIPTOR_POINTS));
+        let (centre, scale) = normalisation(&resample_by_arc_length(&all, DESCRIPTOR_POINTS));
         let placed: Vec<Vec<Vec3>> = raw
             .iter()
             .map(|c| c.iter().map(|p| (p - centre) * scale).collect())

@@ -1,95 +1,18 @@
 //! Recognition from the decomposition: a demonstration is labelled by the labelled
 //! demonstration whose decomposition draws the nearest shape. Only the symbols are used - each
 //! segment's primitive placed by its transform ([`drawn`]) - never the raw samples; shapes are
-//! compared as [`descriptor`]s by dynamic time warping ([`dtw`]). Measured in
+//! compared as [`descriptor`]s by dynamic time warping ([`crate::dtw`]). Measured in
 //! `decomp-eval/examples/classify_probe.rs` (issue 16).
 
-use decomp_core::{Decomposer, Decomposition, Options, PrimitiveSource, Trajectory, Vec3};
+use decomp_core::{Decomposer, Options, PrimitiveSource, Trajectory, Vec3};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
-use crate::{Error, Result, descriptor};
+use crate::dtw::warp;
+use crate::{DESCRIPTOR_POINTS, DTW_BAND, Error, Result, descriptor, drawn};
 
 /// Version of the model file; a model of another version is refused.
 pub const MODEL_VERSION: u32 = 1;
-
-/// Points per segment when a decomposition is drawn from its symbols.
-pub const POINTS_PER_SEGMENT: usize = 33;
-
-/// The warping band of [`dtw`] used by models, in descriptor points (of 64).
-pub const DTW_BAND: usize = 10;
-
-/// The curve a decomposition draws from its symbols alone: each segment's primitive sampled at
-/// [`POINTS_PER_SEGMENT`] uniform times in its chord frame and placed by the segment's
-/// transform; a rest or a dwell is the point it holds.
-pub fn drawn<S: PrimitiveSource + ?Sized>(set: &S, r: &Decomposition) -> Vec<Vec3> {
-    let mut out = Vec::new();
-    for s in &r.segments {
-        match (s.primitive(), s.frame()) {
-            (Some(primitive), Some(frame)) if primitive < set.len() => out.extend(
-                set.sample(primitive, POINTS_PER_SEGMENT)
-                    .into_iter()
-                    .map(|c| frame.to_world(c)),
-            ),
-            _ => out.push(r.reproduction[s.start]),
-        }
-    }
-    out
-}
-
-/// Dynamic time warping distance between two curves of equal length: the least sum of squared
-/// point distances along a monotone path from (0, 0) to (n - 1, n - 1) that stays within `band`
-/// points of the diagonal. O(n band) work.
-///
-/// ```
-/// use decomp_core::Vec3;
-/// use decomp_eval::dtw;
-/// let a: Vec<Vec3> = (0..8).map(|k| Vec3::new(k as f64, 0.0, 0.0)).collect();
-/// let mut b = a.clone();
-/// b.insert(1, a[0]);
-/// b.pop();
-/// // A curve that lingers one step at its start is nearer under warping than point by point.
-/// let plain: f64 = a.iter().zip(&b).map(|(p, q)| (p - q).norm_squared()).sum();
-/// assert!(dtw(&a, &b, 2) < plain);
-/// ```
-pub fn dtw(a: &[Vec3], b: &[Vec3], band: usize) -> f64 {
-    dtw_within(a, b, band, f64::INFINITY)
-}
-
-/// [`dtw`], abandoned as soon as every path is longer than `bound` (then the answer is
-/// infinity): the nearest-neighbour search passes the distance of the nearest reference so far.
-/// Two rows of the band are kept, so a call allocates O(n).
-pub fn dtw_within(a: &[Vec3], b: &[Vec3], band: usize, bound: f64) -> f64 {
-    warp(a, |j| b[j], b.len(), band, bound)
-}
-
-/// [`dtw_within`] against a curve of `m` points given by `b` (so that a model's stored
-/// descriptors are read in place).
-fn warp(a: &[Vec3], b: impl Fn(usize) -> Vec3, m: usize, band: usize, bound: f64) -> f64 {
-    let n = a.len().min(m);
-    if n == 0 {
-        return 0.0;
-    }
-    let mut prev = vec![f64::INFINITY; n + 2];
-    let mut cur = vec![f64::INFINITY; n + 2];
-    prev[0] = 0.0;
-    for i in 1..=n {
-        let (lo, hi) = (i.saturating_sub(band).max(1), (i + band).min(n));
-        cur[lo - 1..=hi + 1].fill(f64::INFINITY);
-        let mut row_min = f64::INFINITY;
-        for j in lo..=hi {
-            let best = prev[j].min(cur[j - 1]).min(prev[j - 1]);
-            let c = (a[i - 1] - b(j - 1)).norm_squared() + best;
-            cur[j] = c;
-            row_min = row_min.min(c);
-        }
-        if row_min > bound {
-            return f64::INFINITY;
-        }
-        std::mem::swap(&mut prev, &mut cur);
-    }
-    prev[n]
-}
 
 /// One labelled reference of a model.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -152,12 +75,10 @@ impl Model {
     ) -> Result<Model> {
         let set = decomposer.source();
         if items.is_empty() {
-            return Err(Error::Classifier(
-                "no labelled demonstration to train on".into(),
-            ));
+            return Err(Error::NoTrainingData);
         }
         if let Some((name, _, _)) = items.iter().find(|(_, label, _)| label.trim().is_empty()) {
-            return Err(Error::Classifier(format!("{name} has an empty label")));
+            return Err(Error::EmptyLabel { name: name.clone() });
         }
         let references = items
             .par_iter()
@@ -199,11 +120,10 @@ impl Model {
     ) -> Result<Prediction> {
         let set = decomposer.source();
         if set.name() != self.set {
-            return Err(Error::Classifier(format!(
-                "the model was trained with set `{}`, not `{}`",
-                self.set,
-                set.name()
-            )));
+            return Err(Error::OtherSet {
+                model: self.set.clone(),
+                given: set.name().to_string(),
+            });
         }
         let r = decomposer.decompose_with(trajectory, &self.options)?;
         self.nearest(&descriptor(&drawn(set, &r)))
@@ -249,9 +169,7 @@ impl Model {
             }
             best.sort_by(|a, b| a.0.total_cmp(&b.0));
         }
-        let (distance, label) = *best
-            .first()
-            .ok_or_else(|| Error::Classifier("the model has no reference".into()))?;
+        let (distance, label) = *best.first().ok_or(Error::NoReference)?;
         let runner_up = best.get(1).map(|(d, l)| (l.to_string(), *d));
         Ok(Prediction {
             label: label.to_string(),
@@ -275,31 +193,26 @@ impl Model {
         match version {
             Some(v) if v == u64::from(MODEL_VERSION) => {}
             Some(v) => {
-                return Err(Error::Classifier(format!(
-                    "the model is of version {v}; this decomp reads version {MODEL_VERSION} \
-                     (train it again)"
-                )));
+                return Err(Error::Version { found: v });
             }
             None => {
-                return Err(Error::Classifier(
-                    "not a decomp classifier model (no `version`)".into(),
-                ));
+                return Err(Error::NotAModel {
+                    message: "no `version`".into(),
+                });
             }
         }
-        let model: Model = serde_json::from_str(text).map_err(|e| {
-            Error::Classifier(format!(
-                "line {}, column {}: not a decomp classifier model: {e}",
-                e.line(),
-                e.column()
-            ))
+        let model: Model = serde_json::from_str(text).map_err(|e| Error::NotAModel {
+            message: format!("line {}, column {}: {e}", e.line(), e.column()),
         })?;
-        let n = crate::DESCRIPTOR_POINTS;
-        if let Some(r) = model.references.iter().find(|r| r.descriptor.len() != n) {
-            return Err(Error::Classifier(format!(
-                "reference {} has {} descriptor points, expected {n}",
-                r.name,
-                r.descriptor.len()
-            )));
+        if let Some(r) = model
+            .references
+            .iter()
+            .find(|r| r.descriptor.len() != DESCRIPTOR_POINTS)
+        {
+            return Err(Error::Descriptor {
+                name: r.name.clone(),
+                points: r.descriptor.len(),
+            });
         }
         Ok(model)
     }

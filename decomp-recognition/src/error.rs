@@ -1,0 +1,61 @@
+//! The error type of `decomp-recognition`.
+
+use thiserror::Error;
+
+/// Everything that can go wrong while training, using or reading a classifier.
+#[derive(Debug, Clone, PartialEq, Error)]
+#[non_exhaustive]
+pub enum Error {
+    /// Training was given no demonstration.
+    #[error("no labelled demonstration to train on")]
+    NoTrainingData,
+    /// A demonstration to train on has an empty label.
+    #[error("{name} has an empty label")]
+    EmptyLabel {
+        /// The demonstration's name.
+        name: String,
+    },
+    /// A demonstration was given with a set other than the model's.
+    #[error("the model was trained with set `{model}`, not `{given}`")]
+    OtherSet {
+        /// The model's set.
+        model: String,
+        /// The set given.
+        given: String,
+    },
+    /// The model has no reference to compare with.
+    #[error("the model has no reference")]
+    NoReference,
+    /// A model file of another version.
+    #[error(
+        "the model is of version {found}; this decomp reads version {} (train it again)",
+        crate::MODEL_VERSION
+    )]
+    Version {
+        /// The file's version.
+        found: u64,
+    },
+    /// A file that is not a classifier model.
+    #[error("not a decomp classifier model: {message}")]
+    NotAModel {
+        /// Where and what is wrong.
+        message: String,
+    },
+    /// A model whose reference has a descriptor of the wrong length.
+    #[error(
+        "reference {name} has {points} descriptor points, expected {}",
+        crate::DESCRIPTOR_POINTS
+    )]
+    Descriptor {
+        /// The reference's name.
+        name: String,
+        /// Its number of points.
+        points: usize,
+    },
+    /// The solver failed.
+    #[error(transparent)]
+    Core(#[from] decomp_core::Error),
+}
+
+/// `Result` with [`enum@Error`].
+pub type Result<T, E = Error> = std::result::Result<T, E>;
