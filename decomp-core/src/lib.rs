@@ -58,6 +58,7 @@ mod fit;
 mod fitter;
 mod focus;
 mod frame;
+mod frame_nd;
 mod names;
 mod noise;
 mod optimal;
@@ -89,6 +90,7 @@ pub use drawing::StrokeError;
 pub use error::{Error, Result};
 pub(crate) use focus::FocusArea;
 pub use frame::ChordFrame;
+pub use frame_nd::ChordFrameNd;
 pub use noise::{MIN_NOISE_SAMPLES, NOISE_ALLOWANCE};
 pub use option_spec::{
     OptionDefault, OptionSpec, OptionValues, SET, SOLVER_OPTIONS, STRATEGY, ValueKind,
