@@ -351,3 +351,71 @@ fn a_stroke_of_one_sample_is_kept_as_a_dot_in_its_place() {
         stderr(&o)
     );
 }
+
+/// A pose log: a straight reach along x while the hand turns 60 degrees about x, then 60 about
+/// z, with quaternion columns `qx, qy, qz, qw` as a logger writes them (scalar last, signs
+/// flipping now and then).
+#[test]
+fn a_pose_log_reads_its_orientation_and_splits_where_the_turn_changes() {
+    let dir = scratch("poses");
+    let (n, turn) = (200usize, 60f64.to_radians());
+    let mut text = String::from("t,x,y,z,qx,qy,qz,qw\n");
+    for k in 0..=n {
+        let f = k as f64 / (n / 2) as f64;
+        // [x, y, z, w] of a turn about x by a, then about z by b after x by `turn`.
+        let (a, b) = if k <= n / 2 {
+            (turn * f, 0.0)
+        } else {
+            (turn, turn * (f - 1.0))
+        };
+        let (sa, ca) = (a / 2.0).sin_cos();
+        let (sb, cb) = (b / 2.0).sin_cos();
+        // q = q_z(b) * q_x(a)
+        let mut q = [cb * sa, sb * sa, sb * ca, cb * ca];
+        if k % 9 == 4 {
+            q = q.map(|v| -v);
+        }
+        let x = 0.3 * k as f64 / n as f64;
+        text += &format!(
+            "{},{x},0.1,0.2,{},{},{},{}\n",
+            0.01 * k as f64,
+            q[0],
+            q[1],
+            q[2],
+            q[3]
+        );
+    }
+    let path = dir.join("reach.csv");
+    std::fs::write(&path, text).unwrap();
+    let r = result_json(path.to_str().unwrap(), &["--set", "minjerk-7"]);
+    let record = &r["strokes"][0];
+    let record = if record.is_null() { &r } else { record };
+    assert_eq!(points(record), vec![0, 100, 200], "{record}");
+    let angles: Vec<f64> = record["segments"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|s| s["orientation"]["angle"].as_f64().unwrap())
+        .collect();
+    assert!(angles.iter().all(|a| (a - turn).abs() < 1e-6), "{angles:?}");
+    // A tolerance above the whole reach's angular error reads one movement.
+    let loose = result_json(
+        path.to_str().unwrap(),
+        &["--set", "minjerk-7", "--angle-tolerance", "60"],
+    );
+    let loose = if loose["strokes"][0].is_null() {
+        &loose
+    } else {
+        &loose["strokes"][0]
+    };
+    assert_eq!(points(loose), vec![0, 200]);
+    // A quaternion of zero length is refused, naming its line.
+    std::fs::write(&path, "x,y,qx,qy,qz,qw\n0,0,0,0,0,1\n1,0,0,0,0,0\n").unwrap();
+    let o = decomp(&["decompose", path.to_str().unwrap()]);
+    assert!(!o.status.success());
+    assert!(
+        stderr(&o).contains("line 3, column 6 (qw)"),
+        "{}",
+        stderr(&o)
+    );
+}

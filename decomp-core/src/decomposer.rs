@@ -340,6 +340,7 @@ impl<'s, S: PrimitiveSource + ?Sized> Decomposer<'s, S> {
             r.brush,
             r.noise,
         )
+        .with_angle_tolerance(o.angle_tolerance)
         .with_clock(clock);
         let cap = o.max_iterations.unwrap_or(4 * trajectory.len() + 100);
         let run = match (given, o.strategy) {

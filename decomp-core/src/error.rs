@@ -27,6 +27,14 @@ pub enum Error {
         /// The offending value.
         value: f64,
     },
+    /// A sample's orientation is not a rotation (a zero or non-finite quaternion).
+    #[error("sample {index}: orientation {message}")]
+    Orientation {
+        /// Zero-based sample index.
+        index: usize,
+        /// What is wrong.
+        message: String,
+    },
     /// Samples must have 2 or 3 coordinates.
     #[error("samples must have 2 or 3 coordinates, found {0}")]
     Dimension(usize),

@@ -64,6 +64,7 @@ mod noise;
 mod optimal;
 mod option_spec;
 mod options;
+mod orientation;
 mod paper;
 mod partition;
 mod prepared;
@@ -96,10 +97,11 @@ pub use option_spec::{
     OptionDefault, OptionSpec, OptionValues, SET, SOLVER_OPTIONS, STRATEGY, ValueKind,
     solver_option,
 };
-pub use options::Options;
+pub use options::{DEFAULT_ANGLE_TOLERANCE, Options};
+pub use orientation::{Orientations, SegmentOrientation};
 pub(crate) use prepared::PreparedSet;
 pub use primitive::{MAX_PRIMITIVES, PrimitiveSource};
-pub use record::{DecompositionRecord, SegmentRecord, TransformRecord};
+pub use record::{DecompositionRecord, OrientationRecord, SegmentRecord, TransformRecord};
 pub use rest::{REST_NOISE, REST_VARIANCE, Rest, RestRule};
 pub use set_spec::{DEFAULT_PRECISION, RonError, SetSpec, bare, parse_ron};
 pub use spline::{CubicSpline, hermite};

@@ -249,6 +249,15 @@ pub const SOLVER_OPTIONS: &[OptionSpec] = &[
          the decomposition it has, marked `termination: timeout`.",
     ),
     spec(
+        "angle_tolerance",
+        "DEG",
+        ValueKind::Number,
+        OptionDefault::Value("10"),
+        "For poses (inputs with orientations): the largest angle, degrees, by which a sample's \
+         orientation may leave its segment's (the turn between the segment's ends) before the \
+         segment is split.",
+    ),
+    spec(
         "max_iterations",
         "N",
         ValueKind::Count,
@@ -398,6 +407,15 @@ impl OptionValues {
                 ));
             }
             o.time_limit = Some(Duration::from_secs_f64(t.min(1e9)));
+        }
+        if let Some(deg) = self.number("angle_tolerance")? {
+            if !(deg.is_finite() && deg > 0.0 && deg <= 180.0) {
+                return Err(invalid(
+                    "angle_tolerance",
+                    format!("must be a number of degrees in (0, 180], got {deg}"),
+                ));
+            }
+            o.angle_tolerance = deg.to_radians();
         }
         if let Some(v) = self.get("max_iterations") {
             let cap = v.trim().parse::<usize>().map_err(|_| {

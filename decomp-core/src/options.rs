@@ -48,6 +48,12 @@ pub struct Options {
     /// between fits, so a run overshoots by at most one fit of the longest segment.
     #[serde(with = "seconds")]
     pub time_limit: Option<Duration>,
+    /// For a pose demonstration ([`Trajectory::with_orientations`]): the largest angle, radians
+    /// (> 0), between a sample's orientation and its segment's reproduced orientation (the
+    /// geodesic between the segment's end orientations, with its timing) that the stop test
+    /// accepts; a segment that turns off its geodesic by more needs work and is split where it
+    /// is farthest off. Default [`DEFAULT_ANGLE_TOLERANCE`] degrees. Position-only input ignores it.
+    pub angle_tolerance: f64,
 }
 
 /// Builder methods, one per field, so that options can be made outside this crate:
@@ -113,6 +119,11 @@ impl Options {
         self.time_limit = Some(limit);
         self
     }
+    /// Sets [`Options::angle_tolerance`], radians.
+    pub fn angle_tolerance(mut self, radians: f64) -> Self {
+        self.angle_tolerance = radians;
+        self
+    }
 }
 
 /// An optional duration as seconds in JSON (`null` for none), as the option was written before
@@ -155,6 +166,10 @@ impl Default for Options {
             anchors: None,
             rests: Some(RestRule::default()),
             time_limit: None,
+            angle_tolerance: DEFAULT_ANGLE_TOLERANCE.to_radians(),
         }
     }
 }
+
+/// The default [`Options::angle_tolerance`], degrees.
+pub const DEFAULT_ANGLE_TOLERANCE: f64 = 10.0;

@@ -63,6 +63,25 @@ pub struct SegmentRecord {
     /// `primitive_index` 0, scale 0); see [`crate::Trajectory::rests`].
     #[serde(default, skip_serializing_if = "std::ops::Not::not")]
     pub rest: bool,
+    /// For a pose demonstration, when the writer included the demonstration: what the segment
+    /// does with the orientation.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub orientation: Option<OrientationRecord>,
+}
+
+/// A segment's orientation as plain numbers: it turns from `start` to `end` (quaternions
+/// `[x, y, z, w]`) along the geodesic, `angle` radians, missing the demonstration by at most
+/// `max_error` radians.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct OrientationRecord {
+    /// The orientation at the segment's first sample.
+    pub start: [f64; 4],
+    /// The orientation at its last sample.
+    pub end: [f64; 4],
+    /// The rotation turned, radians.
+    pub angle: f64,
+    /// The largest angle between a sample's orientation and the reproduced one, radians.
+    pub max_error: f64,
 }
 
 #[cfg(test)]
@@ -166,6 +185,10 @@ pub struct DecompositionRecord {
     /// demonstration; empty otherwise.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub times: Vec<f64>,
+    /// The input's orientations `[x, y, z, w]`, one per sample, for a pose demonstration when
+    /// the writer included the demonstration; empty otherwise.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub orientations: Vec<[f64; 4]>,
 }
 
 impl DecompositionRecord {
@@ -185,6 +208,20 @@ impl DecompositionRecord {
             for s in &mut self.segments {
                 s.t_start = times.get(s.start).copied();
                 s.t_end = times.get(s.end).copied();
+            }
+        }
+        if let Some(o) = trajectory.orientations() {
+            self.orientations = (0..o.len()).map(|k| o.get(k)).collect();
+            for s in &mut self.segments {
+                if s.start < s.end && s.end < o.len() {
+                    let turn = o.segment(s.start, s.end, |k| trajectory.time(k));
+                    s.orientation = Some(OrientationRecord {
+                        start: turn.start,
+                        end: turn.end,
+                        angle: turn.angle,
+                        max_error: turn.max_error,
+                    });
+                }
             }
         }
         self
@@ -256,12 +293,14 @@ impl Decomposition {
                     kind_label: Some(s.kind.label()),
                     dot: matches!(s.kind, SegmentKind::Dot),
                     rest: matches!(s.kind, SegmentKind::Rest),
+                    orientation: None,
                 })
                 .collect(),
             reproduction: self.reproduction.iter().map(|p| coords(p, dim)).collect(),
             history: self.history.clone(),
             demonstration: Vec::new(),
             times: Vec::new(),
+            orientations: Vec::new(),
         }
     }
 }

@@ -274,6 +274,11 @@ impl Trajectory {
                 .with_times(times)
                 .expect("a section of increasing times increases");
         }
+        if let Some(o) = self.orientations() {
+            section = section
+                .with_orientations(o.section(start, end))
+                .expect("a section has an orientation per sample");
+        }
         section
     }
 }

@@ -1,6 +1,6 @@
 //! Demonstrated trajectories: ordered samples in 2D or 3D, with optional time stamps.
 
-use crate::{Error, Result, Vec3};
+use crate::{Error, Orientations, Result, Vec3};
 
 /// Axis-aligned bounding box of a set of points.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -66,6 +66,7 @@ pub struct Trajectory {
     dim: usize,
     points: Vec<Vec3>,
     times: Option<Vec<f64>>,
+    orientations: Option<Orientations>,
 }
 
 /// Largest coordinate magnitude accepted: squares of larger values approach f64's range.
@@ -105,6 +106,7 @@ impl Trajectory {
             dim,
             points,
             times: None,
+            orientations: None,
         })
     }
 
@@ -167,6 +169,29 @@ impl Trajectory {
         }
         self.times = Some(times);
         Ok(self)
+    }
+
+    /// Attaches an orientation per sample (a pose demonstration: the samples are the end
+    /// effector's positions). A segment then also reproduces the orientation, and the stop
+    /// test asks its angular error to stay within [`Options::angle_tolerance`](crate::Options).
+    pub fn with_orientations(mut self, orientations: Orientations) -> Result<Self> {
+        if orientations.len() != self.points.len() {
+            return Err(Error::InvalidOption {
+                name: "orientations",
+                message: format!(
+                    "{} orientations for {} samples",
+                    orientations.len(),
+                    self.points.len()
+                ),
+            });
+        }
+        self.orientations = Some(orientations);
+        Ok(self)
+    }
+
+    /// The orientations, for a pose demonstration.
+    pub fn orientations(&self) -> Option<&Orientations> {
+        self.orientations.as_ref()
     }
 
     /// Number of samples `n` (at least 2).
@@ -244,6 +269,7 @@ impl Trajectory {
                 .times
                 .as_ref()
                 .map(|t| idx.iter().map(|&k| t[k]).collect()),
+            orientations: self.orientations.as_ref().map(|o| o.pick(&idx)),
         }
     }
 

@@ -49,6 +49,8 @@ pub struct ColumnSpec {
     pub t: Option<Column>,
     /// The stroke column: consecutive samples with the same value form one stroke.
     pub stroke: Option<Column>,
+    /// The orientation's columns `[qx, qy, qz, qw]` (a pose demonstration), all four or none.
+    pub q: Option<[Column; 4]>,
 }
 
 impl ColumnSpec {
@@ -57,6 +59,7 @@ impl ColumnSpec {
     pub fn parse(spec: &str) -> Result<Self> {
         let bad = Error::Columns;
         let (mut x, mut y, mut z, mut t, mut stroke) = (None, None, None, None, None);
+        let mut q: [Option<Column>; 4] = Default::default();
         for part in spec.split(',') {
             let (key, value) = part
                 .split_once('=')
@@ -71,9 +74,13 @@ impl ColumnSpec {
                 "z" => &mut z,
                 "t" | "time" => &mut t,
                 "stroke" => &mut stroke,
+                "qx" => &mut q[0],
+                "qy" => &mut q[1],
+                "qz" => &mut q[2],
+                "qw" => &mut q[3],
                 other => {
                     return Err(bad(format!(
-                        "unknown key `{other}` (expected x, y, z, t or stroke)"
+                        "unknown key `{other}` (expected x, y, z, t, stroke or qx, qy, qz, qw)"
                     )));
                 }
             };
@@ -85,6 +92,13 @@ impl ColumnSpec {
             z,
             t,
             stroke,
+            q: match q {
+                [Some(a), Some(b), Some(c), Some(d)] => Some([a, b, c, d]),
+                [None, None, None, None] => None,
+                _ => {
+                    return Err(bad("an orientation needs all four of qx, qy, qz, qw".into()));
+                }
+            },
         })
     }
 }

@@ -1,8 +1,9 @@
 //! Reading trajectories from delimited text (CSV).
 //!
 //! Accepted input: an optional header naming the columns `x`, `y`, optionally `z`, `t` (or
-//! `time`) and `stroke` (in any order, case-insensitive; other columns are ignored), then one
-//! sample per line. Without a header, two columns are `x,y` and three are `x,y,z`; other layouts
+//! `time`), `stroke`, and an orientation as the four columns `qx`, `qy`, `qz`, `qw` (a pose
+//! demonstration; in any order, case-insensitive; other columns are ignored), then one sample per
+//! line. Without a header, two columns are `x,y` and three are `x,y,z`; other layouts
 //! need a [`ColumnSpec`]. Lines starting with `#` are skipped; a UTF-8 byte-order mark and CRLF
 //! line ends are accepted.
 //!
@@ -24,7 +25,7 @@
 //! are read, and a stroke ends wherever the pen lifts; sample indices then count the samples
 //! read.
 
-use decomp_core::{MAX_COORDINATE, Trajectory, Vec3};
+use decomp_core::{MAX_COORDINATE, Orientations, Trajectory, Vec3};
 
 use crate::demonstration::Piece;
 use crate::{Column, ColumnSpec, Error, Result};
@@ -242,7 +243,12 @@ struct Columns {
     z: Option<usize>,
     t: Option<usize>,
     stroke: Option<usize>,
+    /// The orientation's qx, qy, qz, qw columns.
+    q: Option<[usize; 4]>,
 }
+
+/// The names of the orientation's columns, in the order `[x, y, z, w]`.
+const QUATERNION: [&str; 4] = ["qx", "qy", "qz", "qw"];
 
 /// The layout of the file: delimiter, header and columns, as found on its first line.
 struct Layout {
@@ -331,12 +337,32 @@ fn resolve(
                         found()
                     ))
                 };
+                let q = QUATERNION.map(find);
+                let q = match q {
+                    [Some(x), Some(y), Some(z), Some(w)] => Some([x, y, z, w]),
+                    [None, None, None, None] => None,
+                    _ => {
+                        let lacking: Vec<&str> = QUATERNION
+                            .iter()
+                            .zip(q)
+                            .filter(|(_, c)| c.is_none())
+                            .map(|(n, _)| *n)
+                            .collect();
+                        return Err(err(format!(
+                            "the header names part of an orientation: it lacks `{}` (an \
+                             orientation is the four columns qx, qy, qz, qw){}",
+                            lacking.join("`, `"),
+                            found()
+                        )));
+                    }
+                };
                 Ok(Columns {
                     x: find("x").ok_or_else(|| missing("x"))?,
                     y: find("y").ok_or_else(|| missing("y"))?,
                     z: find("z"),
                     t: find("t").or_else(|| find("time")),
                     stroke: find("stroke"),
+                    q,
                 })
             }
             None => match width {
@@ -346,6 +372,7 @@ fn resolve(
                     z: (width == 3).then_some(2),
                     t: None,
                     stroke: None,
+                    q: None,
                 }),
                 n => Err(err(format!(
                     "{n} columns without a header (separated by {}); expected 2 (x,y) or 3 (x,y,z), or name the columns (x=1,y=2,...)",
@@ -378,6 +405,10 @@ fn resolve(
         z: opt(&spec.z)?,
         t: opt(&spec.t)?,
         stroke: opt(&spec.stroke)?,
+        q: match &spec.q {
+            Some(q) => Some([one(&q[0])?, one(&q[1])?, one(&q[2])?, one(&q[3])?]),
+            None => None,
+        },
     })
 }
 
@@ -385,6 +416,7 @@ fn resolve(
 struct Builder {
     points: Vec<Vec3>,
     times: Vec<f64>,
+    orientations: Vec<[f64; 4]>,
     first_line: usize,
     last_line: usize,
 }
@@ -396,7 +428,11 @@ impl Builder {
             return Ok(Piece::Dot(self.points[0]));
         }
         let dim = if cols.z.is_some() { 3 } else { 2 };
-        let traj = Trajectory::new(dim, self.points)?;
+        let mut traj = Trajectory::new(dim, self.points)?;
+        if cols.q.is_some() {
+            // Every quaternion was checked as its line was read.
+            traj = traj.with_orientations(Orientations::new(&self.orientations)?)?;
+        }
         Ok(if cols.t.is_some() {
             let mut times = self.times;
             spread_repeated(&mut times).map_err(|message| Error::Csv {
@@ -629,6 +665,7 @@ pub(crate) fn read_pieces(text: &str, options: &CsvOptions) -> Result<Vec<(Piece
         let b = current.get_or_insert_with(|| Builder {
             points: Vec::new(),
             times: Vec::new(),
+            orientations: Vec::new(),
             first_line: line_no,
             last_line: line_no,
         });
@@ -642,6 +679,26 @@ pub(crate) fn read_pieces(text: &str, options: &CsvOptions) -> Result<Vec<(Piece
             l.number(line_no, &f, c.y)?,
             z,
         ));
+        if let Some(q) = c.q {
+            let v = [
+                l.number(line_no, &f, q[0])?,
+                l.number(line_no, &f, q[1])?,
+                l.number(line_no, &f, q[2])?,
+                l.number(line_no, &f, q[3])?,
+            ];
+            let length = v.iter().map(|x| x * x).sum::<f64>().sqrt();
+            if !(length > 1e-12 && length.is_finite()) {
+                return Err(l.error(
+                    line_no,
+                    q[3],
+                    format!(
+                        "the orientation ({}, {}, {}, {}) has length {length:e}: not a rotation",
+                        v[0], v[1], v[2], v[3]
+                    ),
+                ));
+            }
+            b.orientations.push(v);
+        }
         if let Some(k) = c.t {
             let t = l.number(line_no, &f, k)?;
             if let Some(&prev) = b.times.last()
@@ -713,8 +770,9 @@ pub fn read_trajectory(text: &str) -> Result<Trajectory> {
     Ok(strokes.remove(0).0)
 }
 
-/// `traj` as CSV text: a header `x,y[,z][,t]` (`t` when it has time stamps) and one sample per
-/// line, numbers written so that they read back exactly.
+/// `traj` as CSV text: a header `x,y[,z][,t][,qx,qy,qz,qw]` (`t` when it has time stamps, the
+/// quaternion when it has orientations) and one sample per line, numbers written so that they
+/// read back exactly.
 ///
 /// ```
 /// use decomp_core::Trajectory;
@@ -727,12 +785,22 @@ pub fn write_csv(traj: &Trajectory) -> String {
     let dim = traj.dim();
     let timed = traj.times().is_some();
     let mut out = ["x", "y", "z"][..dim].join(",");
-    out.push_str(if timed { ",t\n" } else { "\n" });
+    out.push_str(if timed { ",t" } else { "" });
+    let orientations = traj.orientations();
+    if orientations.is_some() {
+        out.push_str(",qx,qy,qz,qw");
+    }
+    out.push('\n');
     for (k, p) in traj.points().iter().enumerate() {
         let fields: Vec<String> = p.as_slice()[..dim].iter().map(f64::to_string).collect();
         out.push_str(&fields.join(","));
         if timed {
             out.push_str(&format!(",{}", traj.time(k)));
+        }
+        if let Some(o) = orientations {
+            for x in o.get(k) {
+                out.push_str(&format!(",{x}"));
+            }
         }
         out.push('\n');
     }
@@ -756,6 +824,34 @@ mod tests {
                 .to_string()
                 .contains("`time`, `px`")
         );
+    }
+
+    #[test]
+    fn reads_orientations_by_name_and_refuses_broken_ones() {
+        let text =
+            "T,QW,x,qx,y,qz,qy\n0,1,0,0,0,0,0\n1,0.7071068,1,0,0,0.7071068,0\n2,0,2,0,0,-1,0\n";
+        let t = read_trajectory(text).unwrap();
+        let o = t.orientations().unwrap();
+        assert_eq!(o.len(), 3);
+        assert!((o.angle(0, 2) - std::f64::consts::PI).abs() < 1e-6);
+        // The sign of the last sample was flipped to follow its neighbour.
+        assert!(o.get(2)[2] > 0.0);
+        assert_eq!(read_trajectory(&write_csv(&t)).unwrap(), t);
+        let partial = read_trajectory("x,y,qx,qw\n0,0,0,1\n1,0,0,1\n").unwrap_err();
+        assert!(
+            partial.to_string().contains("lacks `qy`, `qz`"),
+            "{partial}"
+        );
+        let zero = read_trajectory("x,y,qx,qy,qz,qw\n0,0,0,0,0,1\n1,0,0,0,0,0\n").unwrap_err();
+        assert!(
+            zero.to_string()
+                .starts_with("line 3, column 6 (qw): the orientation (0, 0, 0, 0)"),
+            "{zero}"
+        );
+        let spec = ColumnSpec::parse("x=1,y=2,qw=3,qx=4,qy=5,qz=6").unwrap();
+        let s = read_strokes("0,0,1,0,0,0\n1,1,1,0,0,0\n", Some(&spec)).unwrap();
+        assert_eq!(s[0].orientations().unwrap().get(1), [0.0, 0.0, 0.0, 1.0]);
+        assert!(ColumnSpec::parse("x=1,y=2,qw=3").is_err());
     }
 
     #[test]

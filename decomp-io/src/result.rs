@@ -68,11 +68,13 @@ fn dot_record(like: &DecompositionRecord, d: &crate::Dot) -> DecompositionRecord
             kind_label: Some(decomp_core::KindLabel::Dot),
             dot: true,
             rest: false,
+            orientation: None,
         }],
         reproduction: vec![p.clone()],
         history: Vec::new(),
         demonstration: vec![p],
         times: Vec::new(),
+        orientations: Vec::new(),
     }
 }
 

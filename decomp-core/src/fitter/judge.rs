@@ -37,6 +37,7 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
         }
         let out_of_focus = self.leaves_focus(a, &frame, errors);
         let accepted = self.judge(a, choice.primitive, &frame, errors, out_of_focus);
+        let (needs_work, pme) = self.turning(a, b, !accepted, pme);
         SegmentFit {
             start: a,
             end: b,
@@ -47,7 +48,23 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
             worst,
             pme,
             out_of_focus,
-            needs_work: !accepted,
+            needs_work,
+        }
+    }
+
+    /// The orientation's part of the stop test, for a pose demonstration: whether [a, b] needs
+    /// work (it does when its position does, or when a sample's orientation is farther than the
+    /// angular tolerance from the segment's geodesic), and where to split it (the position's
+    /// `pme` when the position needs work, else the sample farthest off in angle).
+    pub(super) fn turning(&self, a: usize, b: usize, fails: bool, pme: usize) -> (bool, usize) {
+        let Some(o) = self.traj.orientations() else {
+            return (fails, pme);
+        };
+        let turn = o.segment(a, b, |k| self.times[k]);
+        match (fails, turn.max_error > self.angle_tolerance) {
+            (true, _) => (true, pme),
+            (false, true) => (true, turn.worst),
+            (false, false) => (false, pme),
         }
     }
 

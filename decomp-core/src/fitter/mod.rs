@@ -36,6 +36,8 @@ pub(crate) struct FitContext<'a, S: ?Sized> {
     times: Vec<f64>,
     /// Chords shorter than this (1e-9 of the extent) are dwells.
     tiny: f64,
+    /// The largest angular error a segment of a pose demonstration may have, radians.
+    angle_tolerance: f64,
 }
 
 /// Buffers reused from fit to fit; nothing in them outlives a call.
@@ -129,11 +131,18 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
                 arc: traj.cumulative_arc_length(),
                 times: (0..traj.len()).map(|k| traj.time(k)).collect(),
                 tiny: 1e-9 * extent,
+                angle_tolerance: crate::DEFAULT_ANGLE_TOLERANCE.to_radians(),
             },
             scratch: Scratch::default(),
             cache: HashMap::default(),
             clock: Clock::default(),
         }
+    }
+
+    /// This fitter with the stop test's angular tolerance for poses, radians.
+    pub(crate) fn with_angle_tolerance(mut self, radians: f64) -> Self {
+        self.context.angle_tolerance = radians;
+        self
     }
 
     /// This fitter with the run's time limit.
@@ -172,6 +181,7 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
             c.brush,
             c.noise,
         )
+        .with_angle_tolerance(c.angle_tolerance)
         .with_clock(self.clock.clone())
     }
 
@@ -360,6 +370,7 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
             }
         }
         let fails = worst.sqrt() > self.brush / 2.0;
+        let (fails, pme) = self.turning(a, b, fails, pme);
         SegmentFit {
             start: a,
             end: b,
