@@ -59,18 +59,24 @@ pub fn csv_field(s: &str) -> String {
     }
 }
 
-/// The segments of every stroke as CSV, one row per segment.
+/// The segments of every stroke as CSV, one row per segment; for a pose demonstration two more
+/// columns, the rotation each segment turns and its largest angular error (radians).
 pub fn segments_csv(file: &ResultFile) -> String {
+    let poses = file
+        .strokes()
+        .iter()
+        .any(|r| r.segments.iter().any(|s| s.orientation.is_some()));
     let mut out = String::from(
-        "stroke,segment,start,end,primitive,primitive_index,origin_x,origin_y,origin_z,scale,angle,mirrored,max_error,mse,accepted,t_start,t_end,kind\n",
+        "stroke,segment,start,end,primitive,primitive_index,origin_x,origin_y,origin_z,scale,angle,mirrored,max_error,mse,accepted,t_start,t_end,kind",
     );
+    out += if poses { ",turn,angular_error\n" } else { "\n" };
     for (k, r) in file.strokes().iter().enumerate() {
         for (i, s) in r.segments.iter().enumerate() {
             let o = &s.transform.origin;
             let c = |j: usize| o.get(j).copied().unwrap_or(0.0);
             let t = |v: Option<f64>| v.map_or(String::new(), |v| v.to_string());
             out += &format!(
-                "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
+                "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
                 k + 1,
                 i + 1,
                 s.start,
@@ -90,6 +96,13 @@ pub fn segments_csv(file: &ResultFile) -> String {
                 t(s.t_end),
                 s.kind()
             );
+            if poses {
+                let (turn, off) = s
+                    .orientation
+                    .map_or((None, None), |o| (Some(o.angle), Some(o.max_error)));
+                out += &format!(",{},{}", t(turn), t(off));
+            }
+            out.push('\n');
         }
     }
     out

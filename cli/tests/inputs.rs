@@ -409,6 +409,30 @@ fn a_pose_log_reads_its_orientation_and_splits_where_the_turn_changes() {
         &loose["strokes"][0]
     };
     assert_eq!(points(loose), vec![0, 200]);
+    // The CSV output gains the turn and the angular error of each segment.
+    let o = decomp(&[
+        "decompose",
+        path.to_str().unwrap(),
+        "--set",
+        "minjerk-7",
+        "--format",
+        "csv",
+    ]);
+    let csv = stdout(&o);
+    let mut lines = csv.lines();
+    assert!(
+        lines.next().unwrap().ends_with(",kind,turn,angular_error"),
+        "{csv}"
+    );
+    let turn: f64 = lines
+        .next()
+        .unwrap()
+        .split(',')
+        .nth(18)
+        .unwrap()
+        .parse()
+        .unwrap();
+    assert!((turn - 60f64.to_radians()).abs() < 1e-6, "{csv}");
     // A quaternion of zero length is refused, naming its line.
     std::fs::write(&path, "x,y,qx,qy,qz,qw\n0,0,0,0,0,1\n1,0,0,0,0,0\n").unwrap();
     let o = decomp(&["decompose", path.to_str().unwrap()]);

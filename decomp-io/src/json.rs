@@ -1,15 +1,17 @@
 //! Reading demonstrations from JSON: an array of points, an array of strokes, or an object with
 //! a `strokes` (or `points`) field.
 
-use decomp_core::{Trajectory, Vec3};
+use decomp_core::{Orientations, Trajectory, Vec3};
 use serde_json::Value;
 
 use crate::demonstration::Piece;
 use crate::{Error, Result};
 
 /// Reads the strokes of JSON text: `[[x, y], ...]` (one stroke), `[[[x, y], ...], ...]` (several),
-/// or `{"strokes": [...]}` / `{"points": [...]}`; points have 2 or 3 finite coordinates. Strokes
-/// and points are counted from 1 in messages, as lines are.
+/// or `{"strokes": [...]}` / `{"points": [...]}`; points have 2 or 3 finite coordinates. A pose
+/// demonstration's object adds `"orientations"`: quaternions `[x, y, z, w]`, one per point (with
+/// `points`), or one array of them per stroke (with `strokes`). Strokes and points are counted
+/// from 1 in messages, as lines are.
 ///
 /// ```
 /// use decomp_io::read_json_strokes;
@@ -48,14 +50,96 @@ pub(crate) fn read_json_pieces(text: &str) -> Result<Vec<(Piece, usize)>> {
 }
 
 fn strokes(v: &Value) -> std::result::Result<Vec<(Piece, usize)>, String> {
-    let body = match v {
+    let (body, orientations) = match v {
         Value::Object(m) => match (m.get("strokes"), m.get("points")) {
-            (Some(s), _) => s,
-            (None, Some(p)) => p,
+            (Some(s), _) => (s, m.get("orientations").map(|o| (o, true))),
+            (None, Some(p)) => (p, m.get("orientations").map(|o| (o, false))),
             (None, None) => return Err("an object needs a `strokes` or `points` field".into()),
         },
-        other => other,
+        other => (other, None),
     };
+    let pieces = pieces(body)?;
+    match orientations {
+        None => Ok(pieces),
+        Some((o, per_stroke)) => with_orientations(pieces, o, per_stroke),
+    }
+}
+
+/// `pieces` with the `orientations` of the object attached: one array of quaternions per stroke
+/// (`per_stroke`), or one array for the only stroke.
+fn with_orientations(
+    pieces: Vec<(Piece, usize)>,
+    o: &Value,
+    per_stroke: bool,
+) -> std::result::Result<Vec<(Piece, usize)>, String> {
+    let lists: Vec<&Value> = match (per_stroke, o) {
+        (true, Value::Array(a)) => a.iter().collect(),
+        (false, v) => vec![v],
+        (true, _) => return Err("`orientations` must be an array (one per stroke)".into()),
+    };
+    if lists.len() != pieces.len() {
+        return Err(format!(
+            "`orientations` has {} arrays for {} strokes",
+            lists.len(),
+            pieces.len()
+        ));
+    }
+    let several = pieces.len() > 1;
+    pieces
+        .into_iter()
+        .zip(lists)
+        .map(|((piece, k), list)| {
+            let at = |e: String| {
+                if several {
+                    format!("stroke {k}: {e}")
+                } else {
+                    e
+                }
+            };
+            let Piece::Stroke(t) = piece else {
+                return Ok((piece, k));
+            };
+            let Value::Array(items) = list else {
+                return Err(at("`orientations` is not an array of [x, y, z, w]".into()));
+            };
+            let mut rows = Vec::with_capacity(items.len());
+            for (i, q) in items.iter().enumerate() {
+                let row = q
+                    .as_array()
+                    .filter(|a| a.len() == 4)
+                    .and_then(|a| {
+                        a.iter()
+                            .map(|c| c.as_f64().filter(|v| v.is_finite()))
+                            .collect::<Option<Vec<f64>>>()
+                    })
+                    .ok_or_else(|| {
+                        at(format!(
+                            "orientation {}: expected [x, y, z, w], four finite numbers",
+                            i + 1
+                        ))
+                    })?;
+                rows.push([row[0], row[1], row[2], row[3]]);
+            }
+            if rows.len() != t.len() {
+                return Err(at(format!(
+                    "{} orientations for {} points",
+                    rows.len(),
+                    t.len()
+                )));
+            }
+            let o = Orientations::new(&rows).map_err(|e| match e {
+                decomp_core::Error::Orientation { index, message } => {
+                    at(format!("orientation {}: {message}", index + 1))
+                }
+                e => at(e.to_string()),
+            })?;
+            let t = t.with_orientations(o).map_err(|e| at(e.to_string()))?;
+            Ok((Piece::Stroke(t), k))
+        })
+        .collect()
+}
+
+fn pieces(body: &Value) -> std::result::Result<Vec<(Piece, usize)>, String> {
     let Value::Array(items) = body else {
         return Err("not an array".into());
     };
@@ -154,6 +238,29 @@ mod tests {
         let e = message(r#"{"strokes": [[[0,0],[1,1]], [[5,5]]]}"#);
         assert!(e.starts_with("stroke 2: "), "{e}");
         assert_eq!(read_json_strokes("\u{feff}[[0,0],[1,1]]").unwrap().len(), 1);
+    }
+
+    #[test]
+    fn json_poses_carry_orientations() {
+        let one = read_json_strokes(
+            r#"{"points": [[0,0],[1,0]], "orientations": [[0,0,0,1],[0,0,-0.6,-0.8]]}"#,
+        )
+        .unwrap();
+        // The sign follows the neighbour's.
+        assert_eq!(one[0].orientations().unwrap().get(1), [0.0, 0.0, 0.6, 0.8]);
+        let two = read_json_strokes(
+            r#"{"strokes": [[[0,0],[1,0]], [[2,0],[3,0]]], "orientations": [[[0,0,0,1],[0,0,0,1]], [[1,0,0,0],[1,0,0,0]]]}"#,
+        )
+        .unwrap();
+        assert_eq!(two[1].orientations().unwrap().get(0), [1.0, 0.0, 0.0, 0.0]);
+        let e = message(r#"{"points": [[0,0],[1,0]], "orientations": [[0,0,0,1]]}"#);
+        assert_eq!(e, "1 orientations for 2 points");
+        let e = message(r#"{"points": [[0,0],[1,0]], "orientations": [[0,0,0,1],[0,0,0,0]]}"#);
+        assert!(e.starts_with("orientation 2: has length"), "{e}");
+        let e = message(
+            r#"{"strokes": [[[0,0],[1,0]], [[2,0],[3,0]]], "orientations": [[[0,0,0,1],[0,0,0,1]], [[1,0,0],[1,0,0,0]]]}"#,
+        );
+        assert!(e.starts_with("stroke 2: orientation 1: expected"), "{e}");
     }
 
     proptest::proptest! {

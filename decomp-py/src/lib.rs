@@ -46,10 +46,14 @@ pub(crate) fn error(e: impl std::fmt::Display) -> PyErr {
 /// Decomposes one demonstration, an `(n, 2)` or `(n, 3)` array-like of samples, into a sequence
 /// of the set's primitives. Every solver option of `decomp decompose` is a keyword argument
 /// (`align`, `stop_rule`, `tolerance`, `precision`, `drawing_area`, `brush`, `area_floor`,
-/// `noise`, `anchors`, `min_rest`, `timeout`, `max_iterations`). `label` names the
-/// demonstration in the result's drawing (the command line puts the input's path there).
+/// `noise`, `anchors`, `min_rest`, `timeout`, `angle_tolerance`, `max_iterations`). `label`
+/// names the demonstration in the result's drawing (the command line puts the input's path
+/// there). `orientations`, an `(n, 4)` array of quaternions `[x, y, z, w]`, makes it a pose
+/// demonstration: each segment also reproduces the orientation, and is split where the
+/// orientation leaves it by more than `angle_tolerance` degrees.
 #[pyfunction]
-#[pyo3(signature = (points, set = None, strategy = None, *, allow_plugins = false, label = None, **options))]
+#[pyo3(signature = (points, set = None, strategy = None, *, allow_plugins = false, label = None, orientations = None, **options))]
+#[allow(clippy::too_many_arguments)]
 fn decompose(
     py: Python<'_>,
     points: &Bound<'_, PyAny>,
@@ -57,11 +61,15 @@ fn decompose(
     strategy: Option<&str>,
     allow_plugins: bool,
     label: Option<String>,
+    orientations: Option<&Bound<'_, PyAny>>,
     options: Option<&Bound<'_, PyDict>>,
 ) -> PyResult<DecompResult> {
     let set = set_of(set, allow_plugins)?;
     let o = solver_options(strategy, options)?;
-    let t = trajectory(points)?;
+    let mut t = trajectory(points)?;
+    if let Some(q) = orientations {
+        t = points::with_orientations(t, q)?;
+    }
     let decomposer = set.decomposer()?;
     let r = py
         .detach(|| decomposer.decompose_with(&t, &o))

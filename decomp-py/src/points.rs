@@ -32,6 +32,34 @@ pub(crate) fn trajectory(points: &Bound<'_, PyAny>) -> PyResult<Trajectory> {
     Trajectory::new(dim, points).map_err(error)
 }
 
+/// `t` with the orientations of an `(n, 4)` array-like of quaternions `[x, y, z, w]`, one per
+/// sample (a pose demonstration); normalised, signs made continuous, a zero or non-finite one
+/// refused naming its row.
+pub(crate) fn with_orientations(t: Trajectory, q: &Bound<'_, PyAny>) -> PyResult<Trajectory> {
+    let array: PyArrayLike2<'_, f64, AllowTypeChange> = q.extract().map_err(|e| {
+        error(format!(
+            "orientations must be an (n, 4) array of quaternions [x, y, z, w]: {e}"
+        ))
+    })?;
+    let shape = array.shape();
+    if shape[1] != 4 || shape[0] != t.len() {
+        return Err(error(format!(
+            "orientations must be an array of shape ({}, 4), one [x, y, z, w] per sample, got ({}, {})",
+            t.len(),
+            shape[0],
+            shape[1]
+        )));
+    }
+    let rows: Vec<[f64; 4]> = array
+        .as_array()
+        .rows()
+        .into_iter()
+        .map(|r| [r[0], r[1], r[2], r[3]])
+        .collect();
+    let o = decomp_core::Orientations::new(&rows).map_err(error)?;
+    t.with_orientations(o).map_err(error)
+}
+
 /// The points an `eval` returned: an `(n, dim)` array-like of finite numbers, as `Vec3`s.
 pub(crate) fn rows(value: &Bound<'_, PyAny>, dim: usize) -> Result<Vec<Vec3>, String> {
     let array: PyArrayLike2<'_, f64, AllowTypeChange> = value

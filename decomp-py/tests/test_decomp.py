@@ -522,3 +522,32 @@ def test_learn_refuses_what_it_cannot_use():
         decomp.learn([np.column_stack([letters[0], np.zeros(len(letters[0]))])], 3, mirror=True)
     with pytest.raises(decomp.DecompError):
         decomp.Set.from_ron("(name: broken")
+
+
+def test_a_pose_reads_its_orientation_as_the_command_line_does(tmp_path):
+    """A straight reach turning 60 degrees about x, then about z: two movements, split where
+    the turn changes, in Python as on the command line."""
+    n, turn = 200, np.radians(60)
+    k = np.arange(n + 1)
+    f = k / (n / 2)
+    a = np.where(k <= n / 2, turn * f, turn)
+    b = np.where(k <= n / 2, 0.0, turn * (f - 1))
+    sa, ca, sb, cb = np.sin(a / 2), np.cos(a / 2), np.sin(b / 2), np.cos(b / 2)
+    q = np.stack([cb * sa, sb * sa, sb * ca, cb * ca], axis=1)  # q_z(b) q_x(a), [x, y, z, w]
+    q[k % 9 == 4] *= -1  # loggers flip signs
+    points = np.stack([0.3 * k / n, np.full(n + 1, 0.1)], axis=1)
+    path = tmp_path / "reach.csv"
+    np.savetxt(path, np.hstack([points, q]), delimiter=",", header="x,y,qx,qy,qz,qw", comments="", fmt="%.17g")
+    out = subprocess.run([cli(), "decompose", str(path), "--set", "minjerk-7", "--format", "json"], check=True, capture_output=True)
+    cli_record = json.loads(out.stdout)
+    cli_record = cli_record.get("strokes", [cli_record])[0]
+    r = decomp.decompose(points, set="minjerk-7", orientations=q)
+    record = json.loads(r.to_json())
+    assert r.decomposition_points == cli_record["decomposition_points"] == [0, 100, 200]
+    for s, c in zip(record["segments"], cli_record["segments"]):
+        for key in ["start", "end", "angle", "max_error"]:
+            assert s["orientation"][key] == pytest.approx(c["orientation"][key], abs=1e-12)
+        assert s["orientation"]["angle"] == pytest.approx(turn)
+    assert len(decomp.decompose(points, set="minjerk-7").segments) == 1
+    with pytest.raises(decomp.DecompError, match=r"shape \(201, 4\)"):
+        decomp.decompose(points, orientations=q[:, :3])
