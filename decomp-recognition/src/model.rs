@@ -45,7 +45,7 @@ pub struct Model {
 pub struct Prediction {
     /// The nearest reference's class.
     pub label: String,
-    /// Its distance ([`dtw`] of the descriptors).
+    /// Its distance ([`crate::dtw`] of the descriptors).
     pub distance: f64,
     /// The nearest reference of another class and its distance, if there is another class.
     pub runner_up: Option<(String, f64)>,
