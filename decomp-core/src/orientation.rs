@@ -102,11 +102,20 @@ impl Orientations {
         angle_between(&self.q[i], &self.q[j])
     }
 
-    /// The samples at `indices`, in that order (their signs aligned again).
+    /// The samples at `indices`, in that order, each sign chosen again to follow its new
+    /// predecessor (samples taken apart may be more than 90 degrees apart on the sphere).
     pub(crate) fn pick(&self, indices: &[usize]) -> Orientations {
-        let rows: Vec<[f64; 4]> = indices.iter().map(|&k| self.get(k)).collect();
-        // Unit quaternions stay valid.
-        Orientations::new(&rows).unwrap_or_else(|_| self.clone())
+        let mut q: Vec<UnitQuaternion<f64>> = Vec::with_capacity(indices.len());
+        for &k in indices {
+            let mut unit = self.q[k];
+            if let Some(previous) = q.last()
+                && previous.coords.dot(&unit.coords) < 0.0
+            {
+                unit = UnitQuaternion::new_unchecked(-unit.into_inner());
+            }
+            q.push(unit);
+        }
+        Orientations { q }
     }
 
     /// Samples `start..=end` of their own.
@@ -215,6 +224,11 @@ mod tests {
         let (sa, sb) = (a.segment(0, 8, |k| k as f64), b.segment(0, 8, |k| k as f64));
         assert!((sa.angle - sb.angle).abs() < 1e-12);
         assert!((sa.max_error - sb.max_error).abs() < 1e-12);
+        // Samples taken apart (decimation) keep their rotations and follow their new
+        // neighbours' signs.
+        let picked = b.pick(&[0, 4, 8]);
+        assert!((picked.angle(0, 2) - a.angle(0, 8)).abs() < 1e-12);
+        assert!((0..2).all(|k| picked.q[k].coords.dot(&picked.q[k + 1].coords) >= 0.0));
         let e = Orientations::new(&[[0.0, 0.0, 0.0, 1.0], [f64::NAN, 0.0, 0.0, 1.0]]).unwrap_err();
         assert_eq!(
             e.to_string(),
