@@ -53,7 +53,8 @@ pub(crate) fn fit_anchors(
     segments: &mut [Segment],
     reproduction: &mut [Vec3],
 ) -> bool {
-    if segments.is_empty() {
+    // Least-squares anchors are fitted in 2D and 3D; in D >= 4 the ends stay on the samples.
+    if segments.is_empty() || trajectory.is_wide() {
         return false;
     }
     // unknown[k]: the unknown that anchor k maps to (a dwell ties its end to its start).

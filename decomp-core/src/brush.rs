@@ -44,8 +44,12 @@ impl Brush {
     /// The sides of the drawing area of `trajectory`, longest first: the extents of its samples
     /// along their two principal axes (the eigenvectors of their covariance with the largest
     /// eigenvalues; for 3D input the plane of the two largest). Unlike the axis-aligned bounding
-    /// box, this does not change when the demonstration is rotated.
+    /// box, this does not change when the demonstration is rotated. In D >= 4 dimensions the
+    /// same two principal axes of the D x D covariance.
     pub fn drawing_area(trajectory: &Trajectory) -> (f64, f64) {
+        if trajectory.is_wide() {
+            return wide_drawing_area(trajectory);
+        }
         let pts = trajectory.points();
         let n = pts.len() as f64;
         let mean = pts.iter().sum::<Vec3>() / n;
@@ -109,4 +113,34 @@ impl Brush {
             Brush::Width(w) => positive("brush", w)?,
         })
     }
+}
+
+/// [`Brush::drawing_area`] of a trajectory in D >= 4 dimensions.
+fn wide_drawing_area(trajectory: &Trajectory) -> (f64, f64) {
+    let (n, d) = (trajectory.len(), trajectory.dim());
+    let mut mean = vec![0.0; d];
+    for k in 0..n {
+        mean.iter_mut()
+            .zip(trajectory.sample(k))
+            .for_each(|(m, v)| *m += v / n as f64);
+    }
+    let centred = |k: usize| trajectory.sample(k).iter().zip(&mean).map(|(v, m)| v - m);
+    let mut cov = nalgebra::DMatrix::<f64>::zeros(d, d);
+    for k in 0..n {
+        let x = nalgebra::DVector::from_iterator(d, centred(k));
+        cov += &x * x.transpose();
+    }
+    let eig = nalgebra::SymmetricEigen::new(cov / n as f64);
+    let mut order: Vec<usize> = (0..d).collect();
+    order.sort_by(|&a, &b| eig.eigenvalues[b].total_cmp(&eig.eigenvalues[a]));
+    let extent = |axis: usize| {
+        let axis = eig.eigenvectors.column(order[axis]);
+        let (lo, hi) = (0..n).fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), k| {
+            let v: f64 = centred(k).zip(axis.iter()).map(|(x, a)| x * a).sum();
+            (lo.min(v), hi.max(v))
+        });
+        (hi - lo).max(0.0)
+    };
+    let (a, b) = (extent(0), extent(1));
+    (a.max(b), a.min(b))
 }

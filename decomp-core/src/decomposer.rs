@@ -324,7 +324,8 @@ impl<'s, S: PrimitiveSource + ?Sized> Decomposer<'s, S> {
             Some(c) => c.clone(),
             None => Clock::until(time_limit(o)?.map(|t| Instant::now() + t)),
         };
-        if let (None, Some(rule)) = (given, &o.rests) {
+        // Rests are found in 2D and 3D; a joint-space demonstration is read as one movement.
+        if let (None, Some(rule), false) = (given, &o.rests, trajectory.is_wide()) {
             rule.validate()?;
             let rests = trajectory.rests(rule, r.noise);
             if !rests.is_empty() {
@@ -408,10 +409,16 @@ impl<'s, S: PrimitiveSource + ?Sized> Decomposer<'s, S> {
     ) -> Decomposition {
         let trajectory = fitter.trajectory();
         let mut reproduction = Vec::with_capacity(trajectory.len());
+        let mut wide = Vec::new();
         let mut segments = Vec::with_capacity(run.partition.segments());
         let mut sse = 0.0;
         for f in run.partition.fits() {
-            fitter.reproduce(f, &mut reproduction);
+            let placement = if trajectory.is_wide() {
+                fitter.reproduce_wide(f, &mut wide)
+            } else {
+                fitter.reproduce(f, &mut reproduction);
+                None
+            };
             sse += f.sse;
             segments.push(Segment {
                 start: f.start,
@@ -420,6 +427,7 @@ impl<'s, S: PrimitiveSource + ?Sized> Decomposer<'s, S> {
                     primitive: f.primitive(),
                     name: self.source.primitive_name(f.primitive()).to_string(),
                     frame: f.frame,
+                    placement,
                 },
                 mse: f.mse(),
                 me: f.me(),
@@ -428,7 +436,13 @@ impl<'s, S: PrimitiveSource + ?Sized> Decomposer<'s, S> {
                 accepted: !f.needs_work,
             });
         }
-        reproduction.push(trajectory.point(trajectory.len() - 1));
+        if trajectory.is_wide() {
+            wide.extend_from_slice(trajectory.sample(trajectory.len() - 1));
+            let d = trajectory.dim();
+            reproduction.extend(wide.chunks_exact(d).map(|p| crate::Vec3::new(p[0], p[1], p[2])));
+        } else {
+            reproduction.push(trajectory.point(trajectory.len() - 1));
+        }
         let anchors = match r.anchors {
             Anchors::LeastSquares if fit_anchors(trajectory, &mut segments, &mut reproduction) => {
                 sse = trajectory
@@ -451,6 +465,7 @@ impl<'s, S: PrimitiveSource + ?Sized> Decomposer<'s, S> {
                 dim: trajectory.dim(),
                 segments,
                 reproduction,
+                reproduction_nd: wide,
                 history: run.history,
                 iterations: run.iterations,
                 termination: run.termination,
@@ -521,8 +536,10 @@ pub(crate) struct Assembled {
     pub(crate) dim: usize,
     /// The segments, in order, contiguous over all samples.
     pub(crate) segments: Vec<Segment>,
-    /// One reproduced point per sample.
+    /// One reproduced point per sample (of D >= 4 dimensions, its first three coordinates).
     pub(crate) reproduction: Vec<crate::Vec3>,
+    /// Of D >= 4 dimensions: the reproduction, D coordinates per sample; empty otherwise.
+    pub(crate) reproduction_nd: Vec<f64>,
     /// The decomposition points after each step.
     pub(crate) history: Vec<Vec<usize>>,
     /// Iterations of the strategies' main loops.
@@ -558,6 +575,7 @@ impl Resolved<'_> {
             dim: a.dim,
             segments: a.segments,
             reproduction: a.reproduction,
+            reproduction_nd: a.reproduction_nd,
             history: a.history,
             iterations: a.iterations,
             termination: a.termination,

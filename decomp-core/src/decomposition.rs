@@ -1,7 +1,7 @@
 //! The result of a decomposition: segments, the reproduction, and how the solver got there.
 
 use crate::names::named_enum;
-use crate::{Alignment, Anchors, ChordFrame, Strategy, Trajectory, Vec3};
+use crate::{Alignment, Anchors, ChordFrame, ChordFrameNd, Strategy, Trajectory, Vec3};
 
 /// What drew a segment: a primitive of the set, a rest, or a dot.
 #[derive(Debug, Clone, PartialEq)]
@@ -13,8 +13,13 @@ pub enum SegmentKind {
         /// Name of the primitive.
         name: String,
         /// The primitive's placement; `None` for a dwell (a zero-length chord drawn as one
-        /// point).
+        /// point). Of a trajectory in D >= 4 dimensions, the placement in the segment's fold
+        /// (its chord and the two directions its samples leave it most, in input units).
         frame: Option<ChordFrame>,
+        /// Of a trajectory in D >= 4 dimensions, the primitive's placement in R^D: x_hat =
+        /// origin + scale (c_x e1 + c_y u + c_z v) for the frame's axes e1, u, v; `None` in 2D
+        /// and 3D and for a dwell.
+        placement: Option<ChordFrameNd>,
     },
     /// A rest ([`crate::Trajectory::rests`]): the trajectory still within its noise, no primitive
     /// fitted; the reproduction holds the mean of its samples between the ends of the movements
@@ -120,6 +125,15 @@ impl Segment {
         }
     }
 
+    /// The primitive's placement in R^D, for a movement of a trajectory in D >= 4 dimensions
+    /// that is not a dwell.
+    pub fn placement(&self) -> Option<&ChordFrameNd> {
+        match &self.kind {
+            SegmentKind::Movement { placement, .. } => placement.as_ref(),
+            _ => None,
+        }
+    }
+
     /// Places a movement's primitive anew (least-squares anchors); other kinds have no frame.
     pub(crate) fn set_frame(&mut self, placed: Option<ChordFrame>) {
         if let SegmentKind::Movement { frame, .. } = &mut self.kind {
@@ -183,8 +197,12 @@ pub struct Decomposition {
     pub dim: usize,
     /// The segments, in order.
     pub segments: Vec<Segment>,
-    /// The reproduction: one point per input sample.
+    /// The reproduction: one point per input sample (of a trajectory in D >= 4 dimensions, its
+    /// first three coordinates; all of them are [`Decomposition::reproduced`]).
     pub reproduction: Vec<Vec3>,
+    /// Of a trajectory in D >= 4 dimensions: the reproduction, D coordinates per sample, row
+    /// after row; empty in 2D and 3D.
+    pub reproduction_nd: Vec<f64>,
     /// Decomposition points (including 0 and n - 1) after the start and after each accepted step.
     pub history: Vec<Vec<usize>>,
     /// Iterations of the strategy's main loop (see [`Strategy`]).
@@ -198,6 +216,18 @@ pub struct Decomposition {
 }
 
 impl Decomposition {
+    /// The reproduction of sample `k`: its `dim` coordinates.
+    ///
+    /// # Panics
+    /// If `k >= self.samples()`.
+    pub fn reproduced(&self, k: usize) -> &[f64] {
+        if self.reproduction_nd.is_empty() {
+            &self.reproduction[k].as_slice()[..self.dim.min(3)]
+        } else {
+            &self.reproduction_nd[k * self.dim..(k + 1) * self.dim]
+        }
+    }
+
     /// The decomposition points: 0, every segment boundary, and n - 1.
     pub fn decomposition_points(&self) -> Vec<usize> {
         let mut p: Vec<usize> = self.segments.iter().map(|s| s.start).collect();

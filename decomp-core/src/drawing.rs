@@ -16,6 +16,21 @@ impl Trajectory {
     /// ```
     pub fn concatenated(strokes: &[Trajectory]) -> Result<Trajectory> {
         let dim = strokes.iter().map(Trajectory::dim).max().unwrap_or(2);
+        if dim > 3 {
+            // Joint-space strokes have one dimension: no lower one is lifted into it.
+            let mut coords = Vec::new();
+            for (index, t) in strokes.iter().enumerate() {
+                if t.dim() != dim {
+                    return Err(crate::Error::RaggedSample {
+                        index,
+                        expected: dim,
+                        found: t.dim(),
+                    });
+                }
+                coords.extend((0..t.len()).flat_map(|k| t.sample(k)));
+            }
+            return Trajectory::from_flat(dim, coords);
+        }
         let points = strokes.iter().flat_map(|t| t.points().iter().copied());
         Trajectory::new(dim, points.collect())
     }

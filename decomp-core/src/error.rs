@@ -14,7 +14,7 @@ pub enum Error {
     NonFinite {
         /// Zero-based sample index.
         index: usize,
-        /// Which value: `x`, `y`, `z` or `t`.
+        /// Which value: `x`, `y`, `z` (`coordinate 1` .. beyond three dimensions) or `t`.
         what: &'static str,
     },
     /// A coordinate is so large that squared distances would overflow.
@@ -35,8 +35,8 @@ pub enum Error {
         /// What is wrong.
         message: String,
     },
-    /// Samples must have 2 or 3 coordinates.
-    #[error("samples must have 2 or 3 coordinates, found {0}")]
+    /// Samples must have 2 to 64 coordinates.
+    #[error("samples must have 2 to 64 coordinates, found {0}")]
     Dimension(usize),
     /// One sample has a different number of coordinates than the first.
     #[error("sample {index} has {found} coordinates, the first has {expected}")]

@@ -67,6 +67,15 @@ impl ChordFrameNd {
         })
     }
 
+    /// A frame from its parts: `axes` orthonormal, of the length of `origin`.
+    pub(crate) fn from_parts(origin: Vec<f64>, scale: f64, axes: Vec<Vec<f64>>) -> Self {
+        ChordFrameNd {
+            origin,
+            scale,
+            axes,
+        }
+    }
+
     /// The dimension D.
     pub fn dim(&self) -> usize {
         self.origin.len()

@@ -106,7 +106,7 @@ pub use rest::{REST_NOISE, REST_VARIANCE, Rest, RestRule};
 pub use set_spec::{DEFAULT_PRECISION, RonError, SetSpec, bare, parse_ron};
 pub use spline::{CubicSpline, hermite};
 pub use strategy::Strategy;
-pub use trajectory::{BoundingBox, MAX_COORDINATE, Trajectory};
+pub use trajectory::{BoundingBox, MAX_COORDINATE, MAX_DIM, Trajectory};
 pub use verdict::{Replay, Verdict};
 
 /// A point or vector in 3D; 2D data has z = 0.

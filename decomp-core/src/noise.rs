@@ -41,6 +41,9 @@ impl Trajectory {
     /// # Ok::<(), decomp_core::Error>(())
     /// ```
     pub fn noise_sigma(&self) -> f64 {
+        if self.is_wide() {
+            return self.wide_noise_sigma();
+        }
         let p = self.points();
         if p.len() < MIN_NOISE_SAMPLES {
             return 0.0;
@@ -59,6 +62,28 @@ impl Trajectory {
         };
         let (m1, m2) = (median_abs(1), median_abs(2));
         // m_h^2 = h^4 s^2 + 6 sigma^2 for a locally constant c'' dt^2 = s.
+        ((16.0 * m1 * m1 - m2 * m2) / 90.0).max(0.0).sqrt()
+    }
+
+    /// [`Trajectory::noise_sigma`] in D >= 4 dimensions: the same estimate over every
+    /// coordinate's second differences.
+    fn wide_noise_sigma(&self) -> f64 {
+        let n = self.len();
+        if n < MIN_NOISE_SAMPLES {
+            return 0.0;
+        }
+        let median_abs = |lag: usize| {
+            let mut d: Vec<f64> = (lag..n - lag)
+                .flat_map(|k| {
+                    let (a, p, b) = (self.sample(k - lag), self.sample(k), self.sample(k + lag));
+                    (0..self.dim()).map(move |c| (a[c] - 2.0 * p[c] + b[c]).abs())
+                })
+                .collect();
+            let mid = d.len() / 2;
+            let (_, median, _) = d.select_nth_unstable_by(mid, f64::total_cmp);
+            *median * MAD_TO_SIGMA
+        };
+        let (m1, m2) = (median_abs(1), median_abs(2));
         ((16.0 * m1 * m1 - m2 * m2) / 90.0).max(0.0).sqrt()
     }
 }

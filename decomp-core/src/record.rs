@@ -3,7 +3,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::{
-    Alignment, Anchors, ChordFrame, Decomposition, KindLabel, SegmentKind, Strategy, Termination,
+    Alignment, Anchors, ChordFrame, ChordFrameNd, Decomposition, KindLabel, SegmentKind, Strategy, Termination,
     Vec3,
 };
 
@@ -202,7 +202,9 @@ impl DecompositionRecord {
     /// when the input has times, those times and each segment's first and last.
     pub fn with_demonstration(mut self, trajectory: &crate::Trajectory) -> Self {
         let dim = trajectory.dim();
-        self.demonstration = trajectory.points().iter().map(|p| coords(p, dim)).collect();
+        self.demonstration = (0..trajectory.len())
+            .map(|k| trajectory.sample(k)[..dim].to_vec())
+            .collect();
         if let Some(times) = trajectory.times() {
             self.times = times.to_vec();
             for s in &mut self.segments {
@@ -232,7 +234,39 @@ fn coords(p: &Vec3, dim: usize) -> Vec<f64> {
     p.as_slice()[..dim].to_vec()
 }
 
-fn transform(frame: Option<&ChordFrame>, origin: Vec3, dim: usize) -> TransformRecord {
+/// The record of a placement in R^D (D >= 4): origin, scale, the D x D rotation whose first
+/// columns are the primitive's axes, and the chord's heading in the plane of the first two
+/// coordinates.
+fn transform_nd(placement: &ChordFrameNd) -> TransformRecord {
+    let r = placement.rotation();
+    let d = placement.dim();
+    let e1 = &placement.axes()[0];
+    TransformRecord {
+        origin: placement.origin().to_vec(),
+        scale: placement.scale(),
+        angle: e1[1].atan2(e1[0]),
+        rotation: (0..d).map(|i| (0..d).map(|j| r[(i, j)]).collect()).collect(),
+        mirrored: false,
+    }
+}
+
+fn transform(frame: Option<&ChordFrame>, origin: &[f64], dim: usize) -> TransformRecord {
+    let origin = || {
+        let mut o = origin.to_vec();
+        o.resize(dim, 0.0);
+        o
+    };
+    if dim > 3 {
+        return TransformRecord {
+            origin: origin(),
+            scale: 0.0,
+            angle: 0.0,
+            rotation: (0..dim)
+                .map(|r| (0..dim).map(|c| if r == c { 1.0 } else { 0.0 }).collect())
+                .collect(),
+            mirrored: false,
+        };
+    }
     match frame {
         Some(f) => TransformRecord {
             origin: coords(&f.origin, dim),
@@ -244,7 +278,7 @@ fn transform(frame: Option<&ChordFrame>, origin: Vec3, dim: usize) -> TransformR
             mirrored: f.mirrored,
         },
         None => TransformRecord {
-            origin: coords(&origin, dim),
+            origin: origin(),
             scale: 0.0,
             angle: 0.0,
             rotation: (0..dim)
@@ -286,7 +320,10 @@ impl Decomposition {
                     mse: s.mse,
                     me: s.me,
                     max_error: s.max_error,
-                    transform: transform(s.frame(), self.reproduction[s.start], dim),
+                    transform: match s.placement() {
+                        Some(p) => transform_nd(p),
+                        None => transform(s.frame(), self.reproduced(s.start), dim),
+                    },
                     accepted: s.accepted,
                     t_start: None,
                     t_end: None,
@@ -296,7 +333,9 @@ impl Decomposition {
                     orientation: None,
                 })
                 .collect(),
-            reproduction: self.reproduction.iter().map(|p| coords(p, dim)).collect(),
+            reproduction: (0..self.samples())
+                .map(|k| self.reproduced(k).to_vec())
+                .collect(),
             history: self.history.clone(),
             demonstration: Vec::new(),
             times: Vec::new(),

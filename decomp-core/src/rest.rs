@@ -265,21 +265,14 @@ impl Trajectory {
 
     /// Samples `start..=end` (at least two) as a trajectory of their own, with their times.
     pub(crate) fn section(&self, start: usize, end: usize) -> Trajectory {
-        let points = self.points()[start..=end].to_vec();
-        let times = self.times().map(|t| t[start..=end].to_vec());
-        let mut section = Trajectory::new(self.dim(), points)
-            .expect("a section of a valid trajectory with two samples is valid");
-        if let Some(times) = times {
-            section = section
-                .with_times(times)
-                .expect("a section of increasing times increases");
-        }
-        if let Some(o) = self.orientations() {
-            section = section
+        let idx: Vec<usize> = (start..=end).collect();
+        let section = self.pick(&idx);
+        match self.orientations() {
+            Some(o) => section
                 .with_orientations(o.section(start, end))
-                .expect("a section has an orientation per sample");
+                .expect("a section has an orientation per sample"),
+            None => section,
         }
-        section
     }
 }
 
@@ -417,6 +410,7 @@ impl<S: PrimitiveSource + ?Sized> Decomposer<'_, S> {
                 dim: trajectory.dim(),
                 segments,
                 reproduction,
+                reproduction_nd: Vec::new(),
                 history,
                 iterations,
                 termination,

@@ -1,4 +1,5 @@
-//! Demonstrated trajectories: ordered samples in 2D or 3D, with optional time stamps.
+//! Demonstrated trajectories: ordered samples in 2 to 64 dimensions (pen positions, joint
+//! angles), with optional time stamps and orientations.
 
 use crate::{Error, Orientations, Result, Vec3};
 
@@ -47,10 +48,13 @@ impl BoundingBox {
     }
 }
 
-/// A demonstrated trajectory: `n >= 2` samples p_0 .. p_{n-1} of dimension 2 or 3, in recording
-/// order, optionally with strictly increasing time stamps t_0 < .. < t_{n-1}.
+/// A demonstrated trajectory: `n >= 2` samples p_0 .. p_{n-1} of dimension D, 2 <= D <=
+/// [`MAX_DIM`], in recording order, optionally with strictly increasing time stamps
+/// t_0 < .. < t_{n-1}.
 ///
-/// Points are stored as [`Vec3`]; a 2D trajectory has z = 0 in every sample. Without time stamps
+/// Points of 2 and 3 coordinates are stored as [`Vec3`]; a 2D trajectory has z = 0 in every
+/// sample. A joint-space demonstration (D >= 4) keeps its samples' D coordinates
+/// ([`Trajectory::sample`]), and [`Trajectory::points`] holds their first three. Without time stamps
 /// the samples are taken as uniform in time (t_k = k). Repeated identical consecutive samples are
 /// legal: real recordings have them.
 ///
@@ -65,12 +69,43 @@ impl BoundingBox {
 pub struct Trajectory {
     dim: usize,
     points: Vec<Vec3>,
+    /// For D >= 4, every sample's D coordinates, row after row.
+    wide: Option<Vec<f64>>,
     times: Option<Vec<f64>>,
     orientations: Option<Orientations>,
 }
 
 /// Largest coordinate magnitude accepted: squares of larger values approach f64's range.
 pub const MAX_COORDINATE: f64 = 1e150;
+
+/// Most coordinates a sample may have: a joint-space demonstration of up to 64 joints.
+pub const MAX_DIM: usize = 64;
+
+/// The name of coordinate `c` of a sample of dimension `dim`, as errors write it: `x`, `y`, `z`
+/// in 2D and 3D, `coordinate c + 1` beyond.
+fn coordinate_name(dim: usize, c: usize) -> &'static str {
+    const LOW: [&str; 3] = ["x", "y", "z"];
+    const WIDE: [&str; MAX_DIM] = [
+        "coordinate 1", "coordinate 2", "coordinate 3", "coordinate 4", "coordinate 5",
+        "coordinate 6", "coordinate 7", "coordinate 8", "coordinate 9", "coordinate 10",
+        "coordinate 11", "coordinate 12", "coordinate 13", "coordinate 14", "coordinate 15",
+        "coordinate 16", "coordinate 17", "coordinate 18", "coordinate 19", "coordinate 20",
+        "coordinate 21", "coordinate 22", "coordinate 23", "coordinate 24", "coordinate 25",
+        "coordinate 26", "coordinate 27", "coordinate 28", "coordinate 29", "coordinate 30",
+        "coordinate 31", "coordinate 32", "coordinate 33", "coordinate 34", "coordinate 35",
+        "coordinate 36", "coordinate 37", "coordinate 38", "coordinate 39", "coordinate 40",
+        "coordinate 41", "coordinate 42", "coordinate 43", "coordinate 44", "coordinate 45",
+        "coordinate 46", "coordinate 47", "coordinate 48", "coordinate 49", "coordinate 50",
+        "coordinate 51", "coordinate 52", "coordinate 53", "coordinate 54", "coordinate 55",
+        "coordinate 56", "coordinate 57", "coordinate 58", "coordinate 59", "coordinate 60",
+        "coordinate 61", "coordinate 62", "coordinate 63", "coordinate 64",
+    ];
+    if dim <= 3 {
+        LOW.get(c).copied().unwrap_or("z")
+    } else {
+        WIDE.get(c).copied().unwrap_or("coordinate")
+    }
+}
 
 impl Trajectory {
     /// A trajectory of dimension `dim` (2 or 3) from points; a 2D trajectory must have z = 0 and
@@ -83,7 +118,8 @@ impl Trajectory {
             return Err(Error::TooFewSamples(points.len()));
         }
         for (index, p) in points.iter().enumerate() {
-            for (k, what) in ["x", "y", "z"].into_iter().enumerate() {
+            for k in 0..3 {
+                let what = coordinate_name(3, k);
                 if !p[k].is_finite() {
                     return Err(Error::NonFinite { index, what });
                 }
@@ -105,6 +141,69 @@ impl Trajectory {
         Ok(Trajectory {
             dim,
             points,
+            wide: None,
+            times: None,
+            orientations: None,
+        })
+    }
+
+    /// A trajectory of dimension `dim` (2 <= dim <= [`MAX_DIM`]) from its samples' coordinates,
+    /// row after row (`coords.len()` a multiple of `dim`); every coordinate finite and at most
+    /// [`MAX_COORDINATE`] in magnitude.
+    ///
+    /// ```
+    /// use decomp_core::Trajectory;
+    /// // Three samples of a 7-joint arm.
+    /// let joints = [0.0; 7].iter().chain(&[0.1; 7]).chain(&[0.2; 7]).copied().collect();
+    /// let t = Trajectory::from_flat(7, joints)?;
+    /// assert_eq!((t.len(), t.dim()), (3, 7));
+    /// assert_eq!(t.sample(2), &[0.2; 7]);
+    /// # Ok::<(), decomp_core::Error>(())
+    /// ```
+    pub fn from_flat(dim: usize, coords: Vec<f64>) -> Result<Self> {
+        if !(2..=MAX_DIM).contains(&dim) {
+            return Err(Error::Dimension(dim));
+        }
+        if coords.len() % dim != 0 {
+            return Err(Error::RaggedSample {
+                index: coords.len() / dim,
+                expected: dim,
+                found: coords.len() % dim,
+            });
+        }
+        let n = coords.len() / dim;
+        if dim <= 3 {
+            let points = coords
+                .chunks_exact(dim)
+                .map(|r| Vec3::new(r[0], r[1], if dim == 3 { r[2] } else { 0.0 }))
+                .collect();
+            return Self::new(dim, points);
+        }
+        if n < 2 {
+            return Err(Error::TooFewSamples(n));
+        }
+        for (index, row) in coords.chunks_exact(dim).enumerate() {
+            for (c, &v) in row.iter().enumerate() {
+                let what = coordinate_name(dim, c);
+                if !v.is_finite() {
+                    return Err(Error::NonFinite { index, what });
+                }
+                if v.abs() > MAX_COORDINATE {
+                    return Err(Error::OutOfRange {
+                        index,
+                        what,
+                        value: v,
+                    });
+                }
+            }
+        }
+        Ok(Trajectory {
+            dim,
+            points: coords
+                .chunks_exact(dim)
+                .map(|r| Vec3::new(r[0], r[1], r[2]))
+                .collect(),
+            wide: Some(coords),
             times: None,
             orientations: None,
         })
@@ -126,11 +225,27 @@ impl Trajectory {
         )
     }
 
-    /// A trajectory from rows of 2 or 3 coordinates each; all rows must have the same length.
+    /// A trajectory from rows of D coordinates each (2 <= D <= [`MAX_DIM`]); all rows must have
+    /// the same length.
     pub fn from_rows<R: AsRef<[f64]>>(rows: &[R]) -> Result<Self> {
         let dim = rows.first().map_or(2, |r| r.as_ref().len());
-        if dim != 2 && dim != 3 {
+        if !(2..=MAX_DIM).contains(&dim) {
             return Err(Error::Dimension(dim));
+        }
+        if dim > 3 {
+            let mut coords = Vec::with_capacity(rows.len() * dim);
+            for (index, row) in rows.iter().enumerate() {
+                let r = row.as_ref();
+                if r.len() != dim {
+                    return Err(Error::RaggedSample {
+                        index,
+                        expected: dim,
+                        found: r.len(),
+                    });
+                }
+                coords.extend_from_slice(r);
+            }
+            return Self::from_flat(dim, coords);
         }
         let mut points = Vec::with_capacity(rows.len());
         for (index, row) in rows.iter().enumerate() {
@@ -200,14 +315,78 @@ impl Trajectory {
         self.points.len()
     }
 
-    /// Dimension, 2 or 3.
+    /// Dimension D, 2 <= D <= [`MAX_DIM`].
     pub fn dim(&self) -> usize {
         self.dim
     }
 
-    /// All samples.
+    /// All samples; of a trajectory of D >= 4 dimensions, their first three coordinates (the
+    /// samples are [`Trajectory::sample`]).
     pub fn points(&self) -> &[Vec3] {
         &self.points
+    }
+
+    /// Sample `k`'s D coordinates.
+    ///
+    /// # Panics
+    /// If `k >= self.len()`.
+    pub fn sample(&self, k: usize) -> &[f64] {
+        match &self.wide {
+            Some(w) => &w[k * self.dim..(k + 1) * self.dim],
+            None => &self.points[k].as_slice()[..self.dim],
+        }
+    }
+
+    /// Whether the samples have more than three coordinates (a joint-space demonstration).
+    pub fn is_wide(&self) -> bool {
+        self.wide.is_some()
+    }
+
+    /// The Euclidean distance |p_j - p_k| in D dimensions.
+    pub fn distance(&self, j: usize, k: usize) -> f64 {
+        match &self.wide {
+            Some(_) => squared_distance(self.sample(j), self.sample(k)).sqrt(),
+            None => (self.points[j] - self.points[k]).norm(),
+        }
+    }
+
+    /// The samples `idx` (in that order) as a trajectory, with their times and orientations.
+    /// The indices must be valid and give at least two samples with increasing times.
+    pub(crate) fn pick(&self, idx: &[usize]) -> Trajectory {
+        Trajectory {
+            dim: self.dim,
+            points: idx.iter().map(|&k| self.points[k]).collect(),
+            wide: self
+                .wide
+                .as_ref()
+                .map(|_| idx.iter().flat_map(|&k| self.sample(k)).copied().collect()),
+            times: self
+                .times
+                .as_ref()
+                .map(|t| idx.iter().map(|&k| t[k]).collect()),
+            orientations: self.orientations.as_ref().map(|o| o.pick(idx)),
+        }
+    }
+
+    /// The length of the diagonal of the samples' bounding box in D dimensions (for D <= 3,
+    /// [`BoundingBox::diagonal`] of [`Trajectory::bounding_box`]).
+    pub fn extent(&self) -> f64 {
+        let Some(w) = &self.wide else {
+            return self.bounding_box().diagonal();
+        };
+        (0..self.dim)
+            .map(|c| {
+                let (lo, hi) = w
+                    .iter()
+                    .skip(c)
+                    .step_by(self.dim)
+                    .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &v| {
+                        (lo.min(v), hi.max(v))
+                    });
+                (hi - lo).powi(2)
+            })
+            .sum::<f64>()
+            .sqrt()
     }
 
     /// Sample `k`.
@@ -246,6 +425,13 @@ impl Trajectory {
         let mut s = Vec::with_capacity(self.points.len());
         let mut acc = 0.0;
         s.push(0.0);
+        if self.wide.is_some() {
+            for k in 1..self.len() {
+                acc += self.distance(k - 1, k);
+                s.push(acc);
+            }
+            return s;
+        }
         for w in self.points.windows(2) {
             acc += (w[1] - w[0]).norm();
             s.push(acc);
@@ -262,15 +448,7 @@ impl Trajectory {
         if idx.last() != Some(&(n - 1)) {
             idx.push(n - 1);
         }
-        Trajectory {
-            dim: self.dim,
-            points: idx.iter().map(|&k| self.points[k]).collect(),
-            times: self
-                .times
-                .as_ref()
-                .map(|t| idx.iter().map(|&k| t[k]).collect()),
-            orientations: self.orientations.as_ref().map(|o| o.pick(&idx)),
-        }
+        self.pick(&idx)
     }
 
     /// Sample `k` as a vector of `dim` coordinates.
@@ -278,8 +456,13 @@ impl Trajectory {
     /// # Panics
     /// If `k >= self.len()`.
     pub fn coords(&self, k: usize) -> Vec<f64> {
-        self.points[k].as_slice()[..self.dim].to_vec()
+        self.sample(k).to_vec()
     }
+}
+
+/// |a - b|^2 for two points of one dimension.
+pub(crate) fn squared_distance(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(a, b)| (a - b) * (a - b)).sum()
 }
 
 #[cfg(test)]
@@ -300,8 +483,21 @@ mod tests {
             })
         );
         assert_eq!(
-            Trajectory::from_rows(&[vec![0.0; 4], vec![0.0; 4]]),
-            Err(Error::Dimension(4))
+            Trajectory::from_rows(&[vec![0.0; 65], vec![0.0; 65]]),
+            Err(Error::Dimension(65))
+        );
+        assert!(matches!(
+            Trajectory::from_rows(&[vec![0.0; 7], vec![0.0; 6]]),
+            Err(Error::RaggedSample { index: 1, expected: 7, found: 6 })
+        ));
+        let mut nan = vec![vec![0.0; 7]; 3];
+        nan[2][4] = f64::NAN;
+        assert_eq!(
+            Trajectory::from_rows(&nan),
+            Err(Error::NonFinite {
+                index: 2,
+                what: "coordinate 5"
+            })
         );
         assert!(matches!(
             Trajectory::from_rows(&[vec![0.0; 2], vec![0.0; 3]]),

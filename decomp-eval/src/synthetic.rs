@@ -25,6 +25,11 @@ pub struct SyntheticSpec {
     /// Uniform noise of +-noise x (the bounding box's longest side) per coordinate; 0.01 is the
     /// paper's +-1 %.
     pub noise: f64,
+    /// Dimension D of the trajectories (2 <= D <= 64). In 2D the paper's test; in D >= 3 each
+    /// primitive is laid in a plane through its chord: the chord turns by an angle uniform in
+    /// [-turn, turn] towards a uniformly random perpendicular direction, and the plane's second
+    /// direction is uniformly random among those perpendicular to the chord.
+    pub dim: usize,
 }
 
 impl Default for SyntheticSpec {
@@ -35,6 +40,7 @@ impl Default for SyntheticSpec {
             turn: 2.0,
             samples_per_unit: 100.0,
             noise: 0.0,
+            dim: 2,
         }
     }
 }
@@ -78,6 +84,9 @@ pub fn synthetic_case<S: PrimitiveSource + ?Sized>(
     }
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     rng.set_stream(index);
+    if spec.dim != 2 {
+        return synthetic_case_nd(set, spec, &mut rng);
+    }
     let mut heading = rng.random_range(0.0..std::f64::consts::TAU);
     let mut pts = vec![Vec3::zeros()];
     let mut breakpoints = vec![0];
@@ -125,6 +134,115 @@ pub fn synthetic_case<S: PrimitiveSource + ?Sized>(
     })
 }
 
+/// A standard normal number (Box-Muller).
+fn normal(rng: &mut ChaCha8Rng) -> f64 {
+    let u: f64 = rng.random_range(f64::EPSILON..1.0);
+    let v: f64 = rng.random_range(0.0..std::f64::consts::TAU);
+    (-2.0 * u.ln()).sqrt() * v.cos()
+}
+
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
+}
+
+/// A unit vector of R^D uniformly distributed on the sphere, orthogonal to every one of
+/// `against` (unit, orthogonal to each other).
+fn random_direction(d: usize, against: &[&[f64]], rng: &mut ChaCha8Rng) -> Vec<f64> {
+    loop {
+        let mut v: Vec<f64> = (0..d).map(|_| normal(rng)).collect();
+        for a in against {
+            let f = dot(&v, a);
+            v.iter_mut().zip(a.iter()).for_each(|(v, a)| *v -= f * a);
+        }
+        let n = dot(&v, &v).sqrt();
+        if n > 1e-6 {
+            return v.iter().map(|v| v / n).collect();
+        }
+    }
+}
+
+/// [`synthetic_case`] in D >= 3 dimensions ([`SyntheticSpec::dim`]).
+fn synthetic_case_nd<S: PrimitiveSource + ?Sized>(
+    set: &S,
+    spec: &SyntheticSpec,
+    rng: &mut ChaCha8Rng,
+) -> Result<SyntheticCase> {
+    let d = spec.dim;
+    let mut direction = random_direction(d, &[], rng);
+    let mut coords = vec![0.0; d];
+    let mut breakpoints = vec![0];
+    let mut primitives = Vec::with_capacity(spec.parts);
+    let (lo, hi) = spec.chord;
+    for part in 0..spec.parts.max(1) {
+        if part > 0 {
+            let towards = random_direction(d, &[&direction], rng);
+            let (s, c) = rng.random_range(-spec.turn..=spec.turn).sin_cos();
+            direction = direction
+                .iter()
+                .zip(&towards)
+                .map(|(e, p)| c * e + s * p)
+                .collect();
+        }
+        let len = if hi > lo {
+            rng.random_range(lo..hi)
+        } else {
+            lo
+        };
+        let i = rng.random_range(0..set.len());
+        let lateral = random_direction(d, &[&direction], rng);
+        let a = coords[coords.len() - d..].to_vec();
+        let steps = ((spec.samples_per_unit * len).round() as usize).max(2);
+        let curve = set.sample(i, steps + 1);
+        for c in &curve[1..steps] {
+            coords.extend(
+                (0..d).map(|k| a[k] + len * (c.x * direction[k] + c.y * lateral[k])),
+            );
+        }
+        coords.extend((0..d).map(|k| a[k] + len * direction[k]));
+        breakpoints.push(coords.len() / d - 1);
+        primitives.push(i);
+    }
+    let clean = Trajectory::from_flat(d, coords)?;
+    let trajectory = with_noise_nd(&clean, spec.noise, rng)?;
+    Ok(SyntheticCase {
+        trajectory,
+        clean,
+        breakpoints,
+        primitives,
+    })
+}
+
+/// `trajectory` (any dimension) with uniform noise of +-`noise` x its longest side on every
+/// coordinate, times kept.
+fn with_noise_nd(trajectory: &Trajectory, noise: f64, rng: &mut ChaCha8Rng) -> Result<Trajectory> {
+    if noise == 0.0 {
+        return Ok(trajectory.clone());
+    }
+    let d = trajectory.dim();
+    let n = trajectory.len();
+    let longest = (0..d)
+        .map(|c| {
+            let (lo, hi) = (0..n).fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), k| {
+                let v = trajectory.sample(k)[c];
+                (lo.min(v), hi.max(v))
+            });
+            hi - lo
+        })
+        .fold(0.0, f64::max);
+    let amplitude = noise * longest;
+    let mut coords = Vec::with_capacity(n * d);
+    for k in 0..n {
+        for &v in trajectory.sample(k) {
+            coords.push(v + rng.random_range(-amplitude..=amplitude));
+        }
+    }
+    let t = Trajectory::from_flat(d, coords)?;
+    Ok(match trajectory.times() {
+        Some(times) => t.with_times(times.to_vec())?,
+        None => t,
+    })
+}
+
 /// Adds uniform noise of +-`amplitude` to each of the first `dim` coordinates of every point.
 fn jitter(points: &mut [Vec3], dim: usize, amplitude: f64, rng: &mut ChaCha8Rng) {
     if amplitude > 0.0 {
@@ -164,6 +282,9 @@ pub fn with_noise(
     }
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     rng.set_stream(index);
+    if trajectory.is_wide() {
+        return with_noise_nd(trajectory, noise, &mut rng);
+    }
     let dim = trajectory.dim();
     let mut pts = trajectory.points().to_vec();
     jitter(
@@ -203,6 +324,13 @@ impl SyntheticSpec {
         }
         if !(self.noise.is_finite() && self.noise >= 0.0) {
             return bad(format!("noise must be finite and >= 0, got {}", self.noise));
+        }
+        if !(2..=decomp_core::MAX_DIM).contains(&self.dim) {
+            return bad(format!(
+                "dimension must lie in 2..={}, got {}",
+                decomp_core::MAX_DIM,
+                self.dim
+            ));
         }
         Ok(())
     }

@@ -1,7 +1,7 @@
 //! Choosing the primitive of a segment: every primitive scored on the set's tables (Eq. 1), long
 //! segments screened first, and a floor on the exact fit's squared error.
 
-use super::{FitContext, Scratch};
+use super::{FitContext, Samples, Scratch};
 use crate::fit::Choice;
 use crate::prepared::TablePos;
 use crate::{Alignment, ChordFrame, Pairing, PrimitiveSource, Vec3};
@@ -36,8 +36,9 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
     /// for table score T over m samples and table deviation delta, less 1e-9 of it for
     /// rounding, and 0 when that is negative. Leaves the alignment parameters in the scratch
     /// buffers (`u`, and `time_u` under alignment `Best`) for the fit.
-    pub(super) fn choose_on(
+    pub(super) fn choose_on<V: Samples + ?Sized>(
         &self,
+        view: &V,
         scratch: &mut Scratch,
         a: usize,
         b: usize,
@@ -53,7 +54,7 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
             ..
         } = scratch;
         q.clear();
-        q.extend((a..=b).map(|k| frame.to_chord(self.traj.point(k))));
+        q.extend((a..=b).map(|k| frame.to_chord(view.at(k))));
         let chord = frame.scale;
         let positions = |u: &[f64], at: &mut Vec<TablePos>| {
             at.clear();
@@ -72,7 +73,8 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
         };
         ranking.hint = choice.primitive;
         // Rounding of the chord frame's maps, in chord lengths: a few ulps of the coordinates.
-        let rounding = 1e-14 * (1.0 + self.traj.point(a).norm() / chord);
+        let origin = self.traj.sample(a).iter().map(|x| x * x).sum::<f64>().sqrt();
+        let rounding = 1e-14 * (1.0 + origin / chord);
         let delta = self.prepared.deviation(self.source, choice.primitive) + rounding;
         let root = score.max(0.0).sqrt() - (q.len() as f64).sqrt() * delta;
         let floor = if root > 0.0 {

@@ -1,7 +1,7 @@
 //! Judging a fit: its errors against the demonstration (Eq. 1 and 2), whether it leaves the area
 //! of focus (the boxFlag), and the stop test's verdict.
 
-use super::FitContext;
+use super::{FitContext, Samples};
 use crate::fit::{Choice, SegmentFit};
 use crate::prepared::Lateral;
 use crate::{ChordFrame, Outside, PrimitiveSource, SegmentEvidence, Vec3};
@@ -9,8 +9,10 @@ use crate::{ChordFrame, Outside, PrimitiveSource, SegmentEvidence, Vec3};
 impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
     /// Errors, focus and stop test of `choice` placed by `frame` on [a, b], with `c` the
     /// primitive at the segment's parameters; `errors` is scratch.
-    pub(super) fn evaluate(
+    #[allow(clippy::too_many_arguments)]
+    pub(super) fn evaluate<V: Samples + ?Sized>(
         &self,
+        view: &V,
         a: usize,
         b: usize,
         choice: Choice,
@@ -21,13 +23,13 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
         let (mut sse, mut worst, mut pme) = (0.0, 0.0, a);
         errors.clear();
         for (j, k) in (a..=b).enumerate() {
-            let p = self.traj.point(k);
+            let p = view.at(k);
             let x_hat = if k == a || k == b {
                 p
             } else {
                 frame.to_world(c[j])
             };
-            let e = (p - x_hat).norm_squared();
+            let e = (p - x_hat).norm_squared() + view.off(k);
             sse += e;
             if e > worst {
                 worst = e;
@@ -35,8 +37,8 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
             }
             errors.push(e.sqrt());
         }
-        let out_of_focus = self.leaves_focus(a, &frame, errors);
-        let accepted = self.judge(a, choice.primitive, &frame, errors, out_of_focus);
+        let out_of_focus = self.leaves_focus(view, a, &frame, errors);
+        let accepted = self.judge(view, a, choice.primitive, &frame, errors, out_of_focus);
         let (needs_work, pme) = self.turning(a, b, !accepted, pme);
         SegmentFit {
             start: a,
@@ -72,12 +74,18 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
     /// focus widened by the stop test's margin. The area contains the curve, so only a sample
     /// whose aligned error exceeds the margin can leave it; those are checked, in the primitive's
     /// own frame (roll and mirror undone).
-    fn leaves_focus(&self, a: usize, frame: &ChordFrame, errors: &[f64]) -> bool {
-        let focus = self.prepared.focus(self.traj.dim());
+    fn leaves_focus<V: Samples + ?Sized>(
+        &self,
+        view: &V,
+        a: usize,
+        frame: &ChordFrame,
+        errors: &[f64],
+    ) -> bool {
+        let focus = self.prepared.focus(self.traj.dim().min(3));
         let margin = self.acceptance.focus_margin() * self.brush / frame.scale;
         errors.iter().enumerate().any(|(j, &e)| {
             e > margin * frame.scale
-                && !focus.contains(frame.to_chord(self.traj.point(a + j)), margin)
+                && !focus.contains(frame.to_chord(view.at(a + j)), margin)
         })
     }
 
@@ -85,8 +93,9 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
     /// the samples farther from the curve than the test's reach are pushed in order, until the
     /// verdict is known. The distance to the curve is at most the aligned error, so only samples
     /// whose error exceeds the reach are measured.
-    fn judge(
+    fn judge<V: Samples + ?Sized>(
         &self,
+        view: &V,
         a: usize,
         i: usize,
         frame: &ChordFrame,
@@ -109,9 +118,14 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
             if e <= reach {
                 continue;
             }
-            let q = frame.to_chord(self.traj.point(a + j));
+            let q = frame.to_chord(view.at(a + j));
             let (offset, side) = lateral.nearest(q);
-            let distance = offset.norm() * frame.scale;
+            let off = view.off(a + j);
+            let distance = if off > 0.0 {
+                (offset.norm_squared() * frame.scale * frame.scale + off).sqrt()
+            } else {
+                offset.norm() * frame.scale
+            };
             if distance <= reach {
                 continue;
             }

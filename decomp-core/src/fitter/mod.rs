@@ -3,6 +3,7 @@
 //! primitive is in `choose.rs`, judging its fit (errors, focus, stop test) in `judge.rs`.
 
 mod choose;
+mod fold;
 mod judge;
 #[cfg(test)]
 mod tests;
@@ -18,6 +19,7 @@ use crate::{
     Acceptance, Alignment, ChordFrame, Pairing, PreparedSet, PrimitiveSource, Trajectory, Vec3,
 };
 use choose::Ranking;
+use fold::{Fold, Samples};
 
 /// What fitting needs and never changes during a run: the set and its tables, the stop test,
 /// the brush and noise, and the demonstration with its arc length.
@@ -38,6 +40,8 @@ pub(crate) struct FitContext<'a, S: ?Sized> {
     tiny: f64,
     /// The largest angular error a segment of a pose demonstration may have, radians.
     angle_tolerance: f64,
+    /// The trajectory has D >= 4 dimensions: segments are read folded ([`Fold`]).
+    wide: bool,
 }
 
 /// Buffers reused from fit to fit; nothing in them outlives a call.
@@ -106,6 +110,8 @@ pub(crate) struct Fitter<'a, S: ?Sized> {
     scratch: Scratch,
     cache: HashMap<(usize, usize), Answer, BuildHasherDefault<PairHasher>>,
     clock: Clock,
+    /// The segment being fitted, folded into 3D (D >= 4 only).
+    fold: Fold,
 }
 
 impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
@@ -118,7 +124,7 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
         brush: f64,
         noise: f64,
     ) -> Self {
-        let extent = traj.bounding_box().diagonal();
+        let extent = traj.extent();
         Fitter {
             context: FitContext {
                 source,
@@ -132,10 +138,12 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
                 times: (0..traj.len()).map(|k| traj.time(k)).collect(),
                 tiny: 1e-9 * extent,
                 angle_tolerance: crate::DEFAULT_ANGLE_TOLERANCE.to_radians(),
+                wide: traj.is_wide(),
             },
             scratch: Scratch::default(),
             cache: HashMap::default(),
             clock: Clock::default(),
+            fold: Fold::default(),
         }
     }
 
@@ -190,9 +198,10 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
         let f = match self.cache.get(&(a, b)) {
             Some(Answer::Fitted(k)) => return self.context.restore(a, b, k),
             Some(&Answer::Chosen(choice, _)) => {
-                self.context.fit_chosen(&mut self.scratch, a, b, choice)
+                self.context
+                    .fit_chosen(&mut self.scratch, &mut self.fold, a, b, choice)
             }
-            _ => self.context.fit(&mut self.scratch, a, b),
+            _ => self.context.fit(&mut self.scratch, &mut self.fold, a, b),
         };
         self.cache.insert((a, b), Answer::Fitted(Kept::of(&f)));
         f
@@ -211,7 +220,13 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
         }
         match self.context.base_frame(a, b) {
             Some(frame) => {
-                let (choice, floor) = self.context.choose_on(&mut self.scratch, a, b, &frame);
+                let c = &self.context;
+                let (choice, floor) = if c.wide {
+                    self.fold.fill(c.traj, a, b);
+                    c.choose_on(&self.fold, &mut self.scratch, a, b, &frame)
+                } else {
+                    c.choose_on(c.traj, &mut self.scratch, a, b, &frame)
+                };
                 self.cache.insert((a, b), Answer::Chosen(choice, floor));
                 (self.context.surely_rejected(a, b, floor), floor)
             }
@@ -255,6 +270,33 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
     /// `out`; the first point is exactly p_start.
     pub(crate) fn reproduce(&mut self, fit: &SegmentFit, out: &mut Vec<Vec3>) {
         self.context.reproduce(&mut self.scratch, fit, out);
+    }
+
+    /// Of a trajectory in D >= 4 dimensions: appends the reproduction of `fit` for samples
+    /// start..end (the last excluded), D coordinates each, to `out` (the first point exactly
+    /// p_start), and returns the primitive's placement in R^D (`None` for a dwell).
+    pub(crate) fn reproduce_wide(
+        &mut self,
+        fit: &SegmentFit,
+        out: &mut Vec<f64>,
+    ) -> Option<crate::ChordFrameNd> {
+        let c = &self.context;
+        let (a, b) = (fit.start, fit.end);
+        let Some(frame) = fit.frame else {
+            for _ in a..b {
+                out.extend_from_slice(c.traj.sample(a));
+            }
+            return None;
+        };
+        self.fold.fill(c.traj, a, b);
+        let Scratch { u, s, c: curve, .. } = &mut self.scratch;
+        c.align(fit.choice.pairing, a, b, u);
+        c.place(&fit.choice, u, s, curve);
+        out.extend_from_slice(c.traj.sample(a));
+        for &p in &curve[1..b - a] {
+            self.fold.to_world(frame.to_world(p), out);
+        }
+        Some(self.fold.placement(&frame))
     }
 
     /// Fits done so far (cached answers that are fits), for tests.
@@ -305,6 +347,9 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
 
     /// The chord frame of [a, b], or `None` when the chord is (nearly) zero.
     fn base_frame(&self, a: usize, b: usize) -> Option<ChordFrame> {
+        if self.wide {
+            return Fold::frame(self.traj.distance(a, b)).filter(|f| f.scale > self.tiny);
+        }
         let (pa, pb) = (self.traj.point(a), self.traj.point(b));
         ChordFrame::between(self.traj.dim(), pa, pb).filter(|f| f.scale > self.tiny)
     }
@@ -338,21 +383,26 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
     /// the check to a few operations per sample; segments that leave the area only between box
     /// and hull are left to the fit.
     fn surely_fails(&self, a: usize, b: usize) -> bool {
-        if !self.acceptance.rejects_out_of_focus() {
+        // A folded segment is only read once folded: left to the fit.
+        if !self.acceptance.rejects_out_of_focus() || self.wide {
             return false;
         }
         let Some(frame) = self.base_frame(a, b) else {
             return false;
         };
-        let focus = self.prepared.focus(self.traj.dim());
+        let focus = self.prepared.focus(self.traj.dim().min(3));
         let margin = self.acceptance.focus_margin() * self.brush / frame.scale;
         (a..=b).any(|k| focus.clearly_outside(frame.to_chord(self.traj.point(k)), margin))
     }
 
     /// The best primitive on [a, b] (a < b) and its verdict.
-    fn fit(&self, scratch: &mut Scratch, a: usize, b: usize) -> SegmentFit {
+    fn fit(&self, scratch: &mut Scratch, fold: &mut Fold, a: usize, b: usize) -> SegmentFit {
         match self.base_frame(a, b) {
-            Some(frame) => self.fit_chord(scratch, a, b, frame),
+            Some(frame) if self.wide => {
+                fold.fill(self.traj, a, b);
+                self.fit_chord(&*fold, scratch, a, b, frame)
+            }
+            Some(frame) => self.fit_chord(self.traj, scratch, a, b, frame),
             None => self.fit_dwell(a, b),
         }
     }
@@ -362,7 +412,11 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
         let pa = self.traj.point(a);
         let (mut sse, mut worst, mut pme) = (0.0, 0.0, a);
         for k in a..=b {
-            let e = (self.traj.point(k) - pa).norm_squared();
+            let e = if self.wide {
+                crate::trajectory::squared_distance(self.traj.sample(k), self.traj.sample(a))
+            } else {
+                (self.traj.point(k) - pa).norm_squared()
+            };
             sse += e;
             if e > worst {
                 worst = e;
@@ -399,14 +453,15 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
         }
     }
 
-    fn fit_chord(
+    fn fit_chord<V: Samples + ?Sized>(
         &self,
+        view: &V,
         scratch: &mut Scratch,
         a: usize,
         b: usize,
         frame: ChordFrame,
     ) -> SegmentFit {
-        let (choice, _) = self.choose_on(scratch, a, b, &frame);
+        let (choice, _) = self.choose_on(view, scratch, a, b, &frame);
         let Scratch {
             u,
             time_u,
@@ -420,12 +475,19 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
         } else {
             &*u
         };
-        self.finish(a, b, frame, choice, u, s, c, errors)
+        self.finish(view, a, b, frame, choice, u, s, c, errors)
     }
 
     /// The fit of [a, b] with the primitive already chosen (by [`FitContext::choose_on`]): the
     /// same evaluation as [`FitContext::fit_chord`] makes after choosing.
-    fn fit_chosen(&self, scratch: &mut Scratch, a: usize, b: usize, choice: Choice) -> SegmentFit {
+    fn fit_chosen(
+        &self,
+        scratch: &mut Scratch,
+        fold: &mut Fold,
+        a: usize,
+        b: usize,
+        choice: Choice,
+    ) -> SegmentFit {
         let Some(frame) = self.base_frame(a, b) else {
             return self.fit_dwell(a, b);
         };
@@ -433,14 +495,19 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
             u, s, c, errors, ..
         } = scratch;
         self.align(choice.pairing, a, b, u);
-        self.finish(a, b, frame, choice, u, s, c, errors)
+        if self.wide {
+            fold.fill(self.traj, a, b);
+            return self.finish(&*fold, a, b, frame, choice, u, s, c, errors);
+        }
+        self.finish(self.traj, a, b, frame, choice, u, s, c, errors)
     }
 
     /// The exact evaluation of `choice` on [a, b] at the alignment parameters `u` of its
     /// pairing; `s`, `c` and `errors` are scratch.
     #[allow(clippy::too_many_arguments)]
-    fn finish(
+    fn finish<V: Samples + ?Sized>(
         &self,
+        view: &V,
         a: usize,
         b: usize,
         frame: ChordFrame,
@@ -453,7 +520,7 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
         // As `frame` rebuilds it for the cache.
         let frame = frame.rolled(choice.roll).mirror(choice.mirrored);
         self.place(&choice, u, s, c);
-        self.evaluate(a, b, choice, frame, c, errors)
+        self.evaluate(view, a, b, choice, frame, c, errors)
     }
 
     /// Appends the reproduction of `fit` for samples start..end (the last sample excluded) to
