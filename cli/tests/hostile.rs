@@ -120,7 +120,7 @@ fn invalid_files_are_refused_with_their_place_and_write_nothing() {
         (
             "many-columns.csv",
             many_columns.into_bytes(),
-            "line 1: the header has no `x` column",
+            "line 1: 5000 columns `c..`: a sample has at most 64 coordinates",
         ),
         (
             "text.csv",

@@ -439,7 +439,10 @@ impl<'s, S: PrimitiveSource + ?Sized> Decomposer<'s, S> {
         if trajectory.is_wide() {
             wide.extend_from_slice(trajectory.sample(trajectory.len() - 1));
             let d = trajectory.dim();
-            reproduction.extend(wide.chunks_exact(d).map(|p| crate::Vec3::new(p[0], p[1], p[2])));
+            reproduction.extend(
+                wide.chunks_exact(d)
+                    .map(|p| crate::Vec3::new(p[0], p[1], p[2])),
+            );
         } else {
             reproduction.push(trajectory.point(trajectory.len() - 1));
         }

@@ -3,8 +3,8 @@
 use serde::{Deserialize, Serialize};
 
 use crate::{
-    Alignment, Anchors, ChordFrame, ChordFrameNd, Decomposition, KindLabel, SegmentKind, Strategy, Termination,
-    Vec3,
+    Alignment, Anchors, ChordFrame, ChordFrameNd, Decomposition, KindLabel, SegmentKind, Strategy,
+    Termination, Vec3,
 };
 
 /// A primitive's placement as plain numbers: x = origin + scale * rotation * M * c (see
@@ -245,7 +245,9 @@ fn transform_nd(placement: &ChordFrameNd) -> TransformRecord {
         origin: placement.origin().to_vec(),
         scale: placement.scale(),
         angle: e1[1].atan2(e1[0]),
-        rotation: (0..d).map(|i| (0..d).map(|j| r[(i, j)]).collect()).collect(),
+        rotation: (0..d)
+            .map(|i| (0..d).map(|j| r[(i, j)]).collect())
+            .collect(),
         mirrored: false,
     }
 }

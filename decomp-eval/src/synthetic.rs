@@ -194,9 +194,7 @@ fn synthetic_case_nd<S: PrimitiveSource + ?Sized>(
         let steps = ((spec.samples_per_unit * len).round() as usize).max(2);
         let curve = set.sample(i, steps + 1);
         for c in &curve[1..steps] {
-            coords.extend(
-                (0..d).map(|k| a[k] + len * (c.x * direction[k] + c.y * lateral[k])),
-            );
+            coords.extend((0..d).map(|k| a[k] + len * (c.x * direction[k] + c.y * lateral[k])));
         }
         coords.extend((0..d).map(|k| a[k] + len * direction[k]));
         breakpoints.push(coords.len() / d - 1);

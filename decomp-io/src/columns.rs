@@ -51,24 +51,56 @@ pub struct ColumnSpec {
     pub stroke: Option<Column>,
     /// The orientation's columns `[qx, qy, qz, qw]` (a pose demonstration), all four or none.
     pub q: Option<[Column; 4]>,
+    /// The coordinate columns in order, for samples of D >= 2 coordinates (`dims=j1,j2,...`: a
+    /// joint-space demonstration); `x`, `y` and `z` are then its first three.
+    pub dims: Option<Vec<Column>>,
 }
 
 impl ColumnSpec {
-    /// Parses `x=COL,y=COL[,z=COL][,t=COL][,stroke=COL]`, where COL is a header name or a
+    /// Parses `x=COL,y=COL[,z=COL][,t=COL][,stroke=COL][,qx=COL,..,qw=COL]`, or
+    /// `dims=COL,COL,...[,t=COL]...` for the coordinates of samples of any dimension in order
+    /// (the columns after `dims=` up to the next `KEY=`), where COL is a header name or a
     /// 1-based column position.
+    ///
+    /// ```
+    /// use decomp_io::{Column, ColumnSpec};
+    /// let spec = ColumnSpec::parse("dims=j1,j2,j3,j4,t=time")?;
+    /// assert_eq!(spec.dims.as_ref().map(Vec::len), Some(4));
+    /// assert_eq!(spec.t, Some(Column::Name("time".into())));
+    /// # Ok::<(), decomp_io::Error>(())
+    /// ```
     pub fn parse(spec: &str) -> Result<Self> {
         let bad = Error::Columns;
         let (mut x, mut y, mut z, mut t, mut stroke) = (None, None, None, None, None);
         let mut q: [Option<Column>; 4] = Default::default();
+        let mut dims: Option<Vec<Column>> = None;
+        let mut in_dims = false;
         for part in spec.split(',') {
+            if in_dims && !part.contains('=') {
+                let value = part.trim();
+                if value.is_empty() {
+                    return Err(bad("`dims` has an empty column".into()));
+                }
+                dims.get_or_insert_with(Vec::new).push(Column::parse(value));
+                continue;
+            }
             let (key, value) = part
                 .split_once('=')
                 .ok_or_else(|| bad(format!("`{part}` is not KEY=COLUMN")))?;
+            in_dims = false;
             let value = value.trim();
             if value.is_empty() {
                 return Err(bad(format!("`{part}` names no column")));
             }
             let slot = match key.trim().to_ascii_lowercase().as_str() {
+                "dims" => {
+                    if dims.is_some() {
+                        return Err(bad("`dims` is given twice".into()));
+                    }
+                    dims = Some(vec![Column::parse(value)]);
+                    in_dims = true;
+                    continue;
+                }
                 "x" => &mut x,
                 "y" => &mut y,
                 "z" => &mut z,
@@ -80,16 +112,30 @@ impl ColumnSpec {
                 "qw" => &mut q[3],
                 other => {
                     return Err(bad(format!(
-                        "unknown key `{other}` (expected x, y, z, t, stroke or qx, qy, qz, qw)"
+                        "unknown key `{other}` (expected x, y, z, dims, t, stroke or qx, qy, qz, qw)"
                     )));
                 }
             };
             *slot = Some(Column::parse(value));
         }
+        if let Some(d) = &dims {
+            if x.is_some() || y.is_some() || z.is_some() {
+                return Err(bad("give either dims=... or x, y (and z), not both".into()));
+            }
+            if !(2..=decomp_core::MAX_DIM).contains(&d.len()) {
+                return Err(bad(format!(
+                    "dims names {} columns; a sample has 2 to {} coordinates",
+                    d.len(),
+                    decomp_core::MAX_DIM
+                )));
+            }
+            (x, y, z) = (Some(d[0].clone()), Some(d[1].clone()), d.get(2).cloned());
+        }
         Ok(ColumnSpec {
             x: x.ok_or_else(|| bad("no x column given (x=NAME or x=POSITION)".into()))?,
             y: y.ok_or_else(|| bad("no y column given (y=NAME or y=POSITION)".into()))?,
             z,
+            dims,
             t,
             stroke,
             q: match q {

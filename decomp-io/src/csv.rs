@@ -3,8 +3,14 @@
 //! Accepted input: an optional header naming the columns `x`, `y`, optionally `z`, `t` (or
 //! `time`), `stroke`, and an orientation as the four columns `qx`, `qy`, `qz`, `qw` (a pose
 //! demonstration; in any order, case-insensitive; other columns are ignored), then one sample per
-//! line. Without a header, two columns are `x,y` and three are `x,y,z`; other layouts
-//! need a [`ColumnSpec`]. Lines starting with `#` are skipped; a UTF-8 byte-order mark and CRLF
+//! line. Without a header, two columns are `x,y`, three are `x,y,z`, and 4 to 64 are the
+//! coordinates of a sample of that many dimensions (a joint-space demonstration); other layouts
+//! need a [`ColumnSpec`] (`dims=j1,j2,...` names a joint-space sample's coordinates in order).
+//!
+//! A header without `x` and `y` whose columns are numbered under one prefix (`t,j1,..,j7`,
+//! `time,joint_0,..,joint_6`) reads those columns as the coordinates, ordered by number (1, 2,
+//! .. or 0, 1, .., no gaps); numbered columns under two prefixes (positions and velocities)
+//! are an error that asks for `dims=`. Lines starting with `#` are skipped; a UTF-8 byte-order mark and CRLF
 //! line ends are accepted.
 //!
 //! The delimiter is taken from the first line that is not blank or a comment: a tab if it has
@@ -25,7 +31,7 @@
 //! are read, and a stroke ends wherever the pen lifts; sample indices then count the samples
 //! read.
 
-use decomp_core::{MAX_COORDINATE, Orientations, Trajectory, Vec3};
+use decomp_core::{MAX_COORDINATE, MAX_DIM, Orientations, Trajectory, Vec3};
 
 use crate::demonstration::Piece;
 use crate::{Column, ColumnSpec, Error, Result};
@@ -236,8 +242,11 @@ fn locate(text: &str, at: usize, mut line: usize) -> (usize, bool) {
 }
 
 /// Resolved 0-based column positions.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone)]
 struct Columns {
+    /// The coordinate columns of a sample of D >= 4 dimensions, in order (`x`, `y`, `z` are then
+    /// the first three).
+    dims: Option<Vec<usize>>,
     x: usize,
     y: usize,
     z: Option<usize>,
@@ -318,12 +327,15 @@ fn resolve(
         |want: &str| header.and_then(|h| h.iter().position(|n| n.eq_ignore_ascii_case(want)));
     let found = || {
         header.map_or_else(String::new, |h| {
+            // A few names say what the file holds; thousands would bury the message.
+            const SHOWN: usize = 16;
+            let mut names: Vec<String> = h.iter().take(SHOWN).map(|n| format!("`{n}`")).collect();
+            if h.len() > SHOWN {
+                names.push(format!("and {} more", h.len() - SHOWN));
+            }
             format!(
                 "; it has {} (separated by {})",
-                h.iter()
-                    .map(|n| format!("`{n}`"))
-                    .collect::<Vec<_>>()
-                    .join(", "),
+                names.join(", "),
                 delimiter.name()
             )
         })
@@ -333,7 +345,8 @@ fn resolve(
             Some(_) => {
                 let missing = |w: &str| {
                     err(format!(
-                        "the header has no `{w}` column (expected x,y[,z][,t][,stroke]){}",
+                        "the header has no `{w}` column (expected x,y[,z][,t][,stroke], or \
+                         numbered coordinates such as j1..j7){}",
                         found()
                     ))
                 };
@@ -356,17 +369,26 @@ fn resolve(
                         )));
                     }
                 };
+                let (t, stroke) = (find("t").or_else(|| find("time")), find("stroke"));
+                if let (None, None, Some(h)) = (find("x"), find("y"), header) {
+                    // No x and y: numbered coordinates (j1 .. j7), the documented rule.
+                    if let Some(dims) = numbered(h).map_err(|m| err(format!("{m}{}", found())))? {
+                        return Ok(coordinates(dims, t, stroke, q));
+                    }
+                }
                 Ok(Columns {
+                    dims: None,
                     x: find("x").ok_or_else(|| missing("x"))?,
                     y: find("y").ok_or_else(|| missing("y"))?,
                     z: find("z"),
-                    t: find("t").or_else(|| find("time")),
-                    stroke: find("stroke"),
+                    t,
+                    stroke,
                     q,
                 })
             }
             None => match width {
                 2 | 3 => Ok(Columns {
+                    dims: None,
                     x: 0,
                     y: 1,
                     z: (width == 3).then_some(2),
@@ -374,8 +396,9 @@ fn resolve(
                     stroke: None,
                     q: None,
                 }),
+                4..=MAX_DIM => Ok(coordinates((0..width).collect(), None, None, None)),
                 n => Err(err(format!(
-                    "{n} columns without a header (separated by {}); expected 2 (x,y) or 3 (x,y,z), or name the columns (x=1,y=2,...)",
+                    "{n} columns without a header (separated by {}); a sample has 2 to {MAX_DIM} coordinates: name the columns (x=1,y=2,... or dims=1,2,...)",
                     delimiter.name()
                 ))),
             },
@@ -399,22 +422,123 @@ fn resolve(
         }
     };
     let opt = |c: &Option<Column>| c.as_ref().map(one).transpose();
+    let q = match &spec.q {
+        Some(q) => Some([one(&q[0])?, one(&q[1])?, one(&q[2])?, one(&q[3])?]),
+        None => None,
+    };
+    if let Some(dims) = &spec.dims {
+        let dims = dims.iter().map(one).collect::<Result<Vec<usize>>>()?;
+        if !(2..=MAX_DIM).contains(&dims.len()) {
+            return Err(err(format!(
+                "`dims` names {} columns; a sample has 2 to {MAX_DIM} coordinates",
+                dims.len()
+            )));
+        }
+        if dims.len() <= 3 {
+            return Ok(Columns {
+                dims: None,
+                x: dims[0],
+                y: dims[1],
+                z: dims.get(2).copied(),
+                t: opt(&spec.t)?,
+                stroke: opt(&spec.stroke)?,
+                q,
+            });
+        }
+        return Ok(coordinates(dims, opt(&spec.t)?, opt(&spec.stroke)?, q));
+    }
     Ok(Columns {
+        dims: None,
         x: one(&spec.x)?,
         y: one(&spec.y)?,
         z: opt(&spec.z)?,
         t: opt(&spec.t)?,
         stroke: opt(&spec.stroke)?,
-        q: match &spec.q {
-            Some(q) => Some([one(&q[0])?, one(&q[1])?, one(&q[2])?, one(&q[3])?]),
-            None => None,
-        },
+        q,
     })
+}
+
+/// The columns of samples of D >= 2 coordinates `dims` (positions, in order).
+fn coordinates(
+    dims: Vec<usize>,
+    t: Option<usize>,
+    stroke: Option<usize>,
+    q: Option<[usize; 4]>,
+) -> Columns {
+    Columns {
+        x: dims[0],
+        y: dims[1],
+        z: dims.get(2).copied(),
+        dims: (dims.len() > 3).then_some(dims),
+        t,
+        stroke,
+        q,
+    }
+}
+
+/// The rule for a header without `x` and `y`: the coordinates are the columns named by one
+/// prefix and consecutive numbers (`j1 .. j7`, `joint_0 .. joint_6`, `position1 ..`), ordered by
+/// number. `Ok(None)` when no column is so named; an error when two prefixes are (positions
+/// and velocities: `--columns dims=...` says which) or the numbers have gaps.
+fn numbered(header: &[String]) -> std::result::Result<Option<Vec<usize>>, String> {
+    let mut groups: Vec<(String, Vec<(u32, usize)>)> = Vec::new();
+    for (k, name) in header.iter().enumerate() {
+        let digits = name.len() - name.trim_end_matches(|c: char| c.is_ascii_digit()).len();
+        if digits == 0 || digits == name.len() {
+            continue;
+        }
+        let (prefix, number) = name.split_at(name.len() - digits);
+        let Ok(number) = number.parse::<u32>() else {
+            continue;
+        };
+        let prefix = prefix
+            .trim_end_matches(['_', ' ', '-', '.'])
+            .to_ascii_lowercase();
+        match groups.iter_mut().find(|(p, _)| *p == prefix) {
+            Some((_, members)) => members.push((number, k)),
+            None => groups.push((prefix, vec![(number, k)])),
+        }
+    }
+    groups.retain(|(_, members)| members.len() >= 2);
+    match groups.as_mut_slice() {
+        [] => Ok(None),
+        [(prefix, members)] => {
+            members.sort_unstable();
+            let first = members[0].0;
+            let consecutive = members
+                .iter()
+                .enumerate()
+                .all(|(i, &(n, _))| n == first + i as u32);
+            if !consecutive || first > 1 {
+                return Err(format!(
+                    "the numbered columns `{prefix}..` are not numbered 1, 2, .. (or 0, 1, ..) without gaps: name the coordinates with --columns dims=..."
+                ));
+            }
+            if members.len() > MAX_DIM {
+                return Err(format!(
+                    "{} columns `{prefix}..`: a sample has at most {MAX_DIM} coordinates",
+                    members.len()
+                ));
+            }
+            Ok(Some(members.iter().map(|&(_, k)| k).collect()))
+        }
+        several => Err(format!(
+            "the header has numbered columns of {} kinds ({}): name the coordinates with --columns dims=...",
+            several.len(),
+            several
+                .iter()
+                .map(|(p, m)| format!("`{p}` x {}", m.len()))
+                .collect::<Vec<_>>()
+                .join(", ")
+        )),
+    }
 }
 
 /// A stroke being read: its samples, time stamps and where it started.
 struct Builder {
     points: Vec<Vec3>,
+    /// The samples' coordinates in D >= 4 dimensions, row after row.
+    coords: Vec<f64>,
     times: Vec<f64>,
     orientations: Vec<[f64; 4]>,
     first_line: usize,
@@ -427,8 +551,10 @@ impl Builder {
         if self.points.len() < 2 {
             return Ok(Piece::Dot(self.points[0]));
         }
-        let dim = if cols.z.is_some() { 3 } else { 2 };
-        let mut traj = Trajectory::new(dim, self.points)?;
+        let mut traj = match &cols.dims {
+            Some(dims) => Trajectory::from_flat(dims.len(), self.coords)?,
+            None => Trajectory::new(if cols.z.is_some() { 3 } else { 2 }, self.points)?,
+        };
         if cols.q.is_some() {
             // Every quaternion was checked as its line was read.
             traj = traj.with_orientations(Orientations::new(&self.orientations)?)?;
@@ -627,7 +753,7 @@ pub(crate) fn read_pieces(text: &str, options: &CsvOptions) -> Result<Vec<(Piece
             }
         }
         let Some(l) = &layout else { continue };
-        let c = l.columns;
+        let c = &l.columns;
         if f.len() != l.width {
             return Err(Error::Csv {
                 line: line_no,
@@ -660,10 +786,11 @@ pub(crate) fn read_pieces(text: &str, options: &CsvOptions) -> Result<Vec<(Piece
         blank_since_sample = false;
         if new_stroke && let Some(b) = current.take() {
             let first = b.first_line;
-            strokes.push((b.finish(&c)?, first));
+            strokes.push((b.finish(c)?, first));
         }
         let b = current.get_or_insert_with(|| Builder {
             points: Vec::new(),
+            coords: Vec::new(),
             times: Vec::new(),
             orientations: Vec::new(),
             first_line: line_no,
@@ -679,6 +806,11 @@ pub(crate) fn read_pieces(text: &str, options: &CsvOptions) -> Result<Vec<(Piece
             l.number(line_no, &f, c.y)?,
             z,
         ));
+        if let Some(dims) = &c.dims {
+            for &k in dims {
+                b.coords.push(l.number(line_no, &f, k)?);
+            }
+        }
         if let Some(q) = c.q {
             let v = [
                 l.number(line_no, &f, q[0])?,
@@ -784,15 +916,22 @@ pub fn read_trajectory(text: &str) -> Result<Trajectory> {
 pub fn write_csv(traj: &Trajectory) -> String {
     let dim = traj.dim();
     let timed = traj.times().is_some();
-    let mut out = ["x", "y", "z"][..dim].join(",");
+    let mut out = if traj.is_wide() {
+        (1..=dim)
+            .map(|k| format!("x{k}"))
+            .collect::<Vec<_>>()
+            .join(",")
+    } else {
+        ["x", "y", "z"][..dim].join(",")
+    };
     out.push_str(if timed { ",t" } else { "" });
     let orientations = traj.orientations();
     if orientations.is_some() {
         out.push_str(",qx,qy,qz,qw");
     }
     out.push('\n');
-    for (k, p) in traj.points().iter().enumerate() {
-        let fields: Vec<String> = p.as_slice()[..dim].iter().map(f64::to_string).collect();
+    for k in 0..traj.len() {
+        let fields: Vec<String> = traj.sample(k).iter().map(f64::to_string).collect();
         out.push_str(&fields.join(","));
         if timed {
             out.push_str(&format!(",{}", traj.time(k)));
@@ -859,10 +998,57 @@ mod tests {
         assert_eq!(read_trajectory("0 0\n1 1\n2 0\n").unwrap().len(), 3);
         assert_eq!(read_trajectory("0\t0\t0\n1\t1\t1\n").unwrap().dim(), 3);
         assert_eq!(read_trajectory("X,Y\n0,0\n1,1\n").unwrap().len(), 2);
-        let e = read_trajectory("1,2,3,4\n5,6,7,8\n")
+        // Four to 64 numbers a line: the coordinates of a sample of that dimension.
+        let t = read_trajectory("1,2,3,4\n5,6,7,8\n").unwrap();
+        assert_eq!((t.len(), t.dim()), (2, 4));
+        assert_eq!(t.sample(1), &[5.0, 6.0, 7.0, 8.0]);
+        let wide: String = (0..2)
+            .map(|k| vec![k.to_string(); 65].join(",") + "\n")
+            .collect();
+        let e = read_trajectory(&wide).unwrap_err().to_string();
+        assert!(e.contains("65 columns without a header"), "{e}");
+    }
+
+    #[test]
+    fn reads_joint_space_samples_by_header_rule_and_by_dims() {
+        // The header rule: t and the numbered columns j1..j7, in any order of the file.
+        let text = "t,j2,j1,j3,j4,j5,j6,j7\n0,2,1,3,4,5,6,7\n0.5,2.5,1.5,3,4,5,6,7\n";
+        let t = read_trajectory(text).unwrap();
+        assert_eq!((t.len(), t.dim()), (2, 7));
+        assert_eq!(t.sample(1), &[1.5, 2.5, 3.0, 4.0, 5.0, 6.0, 7.0]);
+        assert_eq!(t.time(1), 0.5);
+        // Numbered from 0, with separators (a ROS-style export).
+        let ros = "time,joint_0,joint_1,joint_2,joint_3\n0,1,2,3,4\n1,2,3,4,5\n";
+        assert_eq!(
+            read_trajectory(ros).unwrap().sample(0),
+            &[1.0, 2.0, 3.0, 4.0]
+        );
+        // Positions and velocities: the file does not say which are the coordinates.
+        let two = "t,p1,p2,p3,p4,v1,v2,v3,v4\n0,1,2,3,4,0,0,0,0\n1,2,3,4,5,1,1,1,1\n";
+        let e = read_trajectory(two).unwrap_err().to_string();
+        assert!(
+            e.contains("numbered columns of 2 kinds") && e.contains("dims="),
+            "{e}"
+        );
+        let options = CsvOptions {
+            columns: Some(ColumnSpec::parse("dims=p1,p2,p3,p4,t=t").unwrap()),
+            ..CsvOptions::default()
+        };
+        let t = read_strokes_with(two, &options).unwrap().remove(0);
+        assert_eq!(t.sample(1), &[2.0, 3.0, 4.0, 5.0]);
+        assert_eq!(t.time(1), 1.0);
+        // A gap in the numbers.
+        let gap = "j1,j2,j4,j5\n0,0,0,0\n1,1,1,1\n";
+        let e = read_trajectory(gap).unwrap_err().to_string();
+        assert!(e.contains("without gaps"), "{e}");
+        // NaN and ragged lines name their line.
+        let e = read_trajectory("1,2,3,4\n5,NaN,7,8\n")
             .unwrap_err()
             .to_string();
-        assert!(e.contains("4 columns without a header"), "{e}");
+        assert!(e.starts_with("line 2, column 2"), "{e}");
+        // Written and read back.
+        let t = read_trajectory("1,2,3,4,5\n5,6,7,8,9.25\n").unwrap();
+        assert_eq!(read_trajectory(&write_csv(&t)).unwrap(), t);
     }
 
     #[test]

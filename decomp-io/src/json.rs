@@ -1,7 +1,7 @@
 //! Reading demonstrations from JSON: an array of points, an array of strokes, or an object with
 //! a `strokes` (or `points`) field.
 
-use decomp_core::{Orientations, Trajectory, Vec3};
+use decomp_core::{MAX_DIM, Orientations, Trajectory, Vec3};
 use serde_json::Value;
 
 use crate::demonstration::Piece;
@@ -175,7 +175,7 @@ fn pieces(body: &Value) -> std::result::Result<Vec<(Piece, usize)>, String> {
 
 fn stroke(points: &[Value]) -> std::result::Result<Piece, String> {
     let mut dim = None;
-    let mut out = Vec::with_capacity(points.len());
+    let mut flat = Vec::with_capacity(2 * points.len());
     for (i, p) in points.iter().enumerate() {
         let n = i + 1;
         let coords: Vec<f64> = match p {
@@ -184,11 +184,11 @@ fn stroke(points: &[Value]) -> std::result::Result<Piece, String> {
                 .map(|c| c.as_f64().filter(|v| v.is_finite()))
                 .collect::<Option<_>>()
                 .ok_or_else(|| format!("point {n}: coordinates must be finite numbers"))?,
-            _ => return Err(format!("point {n} is not an array of 2 or 3 numbers")),
+            _ => return Err(format!("point {n} is not an array of 2 to 64 numbers")),
         };
-        if !(2..=3).contains(&coords.len()) {
+        if !(2..=MAX_DIM).contains(&coords.len()) {
             return Err(format!(
-                "point {n} has {} coordinates; expected 2 or 3",
+                "point {n} has {} coordinates; expected 2 to {MAX_DIM}",
                 coords.len()
             ));
         }
@@ -202,16 +202,17 @@ fn stroke(points: &[Value]) -> std::result::Result<Piece, String> {
             }
             _ => {}
         }
-        out.push(Vec3::new(
-            coords[0],
-            coords[1],
-            coords.get(2).copied().unwrap_or(0.0),
-        ));
+        flat.extend_from_slice(&coords);
     }
-    match out.len() {
+    let dim = dim.unwrap_or(2);
+    match flat.len() / dim {
         0 => Err("a trajectory needs at least 2 samples, found 0".into()),
-        1 => Ok(Piece::Dot(out[0])),
-        _ => Trajectory::new(dim.unwrap_or(2), out)
+        1 => Ok(Piece::Dot(Vec3::new(
+            flat[0],
+            flat[1],
+            flat.get(2).copied().unwrap_or(0.0),
+        ))),
+        _ => Trajectory::from_flat(dim, flat)
             .map(Piece::Stroke)
             .map_err(|e| e.to_string()),
     }

@@ -49,7 +49,7 @@ fn each_invalid_csv_names_line_and_problem() {
             "x,y,t\n1,2,0\n3,4,1\n5,6,0.5\n",
             "line 4, column 3 (t): time 0.5 goes backwards",
         ),
-        ("1,2,3,4\n5,6,7,8\n", "4 columns"),
+        ("1,2,3,4\n5,6,7\n", "line 2: 3 fields, expected 4"),
     ];
     for (text, expected) in cases {
         let e = decomp_io::read_trajectory(text).unwrap_err();

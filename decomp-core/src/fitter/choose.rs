@@ -73,7 +73,13 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
         };
         ranking.hint = choice.primitive;
         // Rounding of the chord frame's maps, in chord lengths: a few ulps of the coordinates.
-        let origin = self.traj.sample(a).iter().map(|x| x * x).sum::<f64>().sqrt();
+        let origin = self
+            .traj
+            .sample(a)
+            .iter()
+            .map(|x| x * x)
+            .sum::<f64>()
+            .sqrt();
         let rounding = 1e-14 * (1.0 + origin / chord);
         let delta = self.prepared.deviation(self.source, choice.primitive) + rounding;
         let root = score.max(0.0).sqrt() - (q.len() as f64).sqrt() * delta;

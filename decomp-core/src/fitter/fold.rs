@@ -103,7 +103,13 @@ impl Fold {
         let mut axes = vec![e1];
         let candidates = order
             .iter()
-            .map(|&i| eig.eigenvectors.column(i).iter().copied().collect::<Vec<f64>>())
+            .map(|&i| {
+                eig.eigenvectors
+                    .column(i)
+                    .iter()
+                    .copied()
+                    .collect::<Vec<f64>>()
+            })
             .chain((0..d).map(|i| (0..d).map(|j| f64::from(u8::from(i == j))).collect()));
         for mut v in candidates {
             if axes.len() == 3 {

@@ -84,8 +84,7 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
         let focus = self.prepared.focus(self.traj.dim().min(3));
         let margin = self.acceptance.focus_margin() * self.brush / frame.scale;
         errors.iter().enumerate().any(|(j, &e)| {
-            e > margin * frame.scale
-                && !focus.contains(frame.to_chord(view.at(a + j)), margin)
+            e > margin * frame.scale && !focus.contains(frame.to_chord(view.at(a + j)), margin)
         })
     }
 

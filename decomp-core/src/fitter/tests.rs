@@ -51,7 +51,10 @@ fn the_focus_precheck_never_rejects_what_a_fit_accepts() {
                 if fitter.context.surely_fails(a, b) {
                     pruned += 1;
                     assert!(
-                        fitter.context.fit(&mut scratch, a, b).needs_work,
+                        fitter
+                            .context
+                            .fit(&mut scratch, &mut Fold::default(), a, b)
+                            .needs_work,
                         "{rule:?}: [{a}, {b}] pruned but accepted"
                     );
                 }
@@ -309,7 +312,7 @@ fn the_primitive_scored_first_changes_no_fit() {
                     let fits: Vec<SegmentFit> = (0..set.len())
                         .map(|hint| {
                             scratch.ranking.hint = hint;
-                            fitter.context.fit(&mut scratch, a, b)
+                            fitter.context.fit(&mut scratch, &mut Fold::default(), a, b)
                         })
                         .collect();
                     assert!(fits.iter().all(|f| *f == fits[0]), "[{a}, {b}] {alignment}");

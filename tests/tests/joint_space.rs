@@ -1,0 +1,163 @@
+//! Joint-space demonstrations: trajectories in R^D, 4 <= D <= 64 (issue 26, part 1). Each
+//! segment is read folded into three dimensions (its chord and the two directions its samples
+//! leave it most); these tests check that the reading in R^D is the reading in 3D whenever the
+//! data lie in a 3D subspace, and that primitives laid in R^D are found.
+
+use decomp_core::{Anchors, Decomposer, Options, Strategy, Trajectory};
+use decomp_eval::{SyntheticSpec, exact_recovery, synthetic_case};
+use nalgebra::DMatrix;
+
+/// A deterministic orthogonal D x D matrix (the Q of a fixed pseudo-random matrix).
+fn rotation(d: usize, seed: u64) -> DMatrix<f64> {
+    let mut state = seed;
+    let mut next = || {
+        state = state
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        ((state >> 11) as f64 / (1u64 << 53) as f64) - 0.5
+    };
+    DMatrix::from_fn(d, d, |_, _| next()).qr().q()
+}
+
+/// `t` (2D or 3D) turned into R^d: its coordinates padded with zeros, then rotated.
+fn turned(t: &Trajectory, d: usize, seed: u64) -> Trajectory {
+    let r = rotation(d, seed);
+    let mut coords = Vec::with_capacity(t.len() * d);
+    for k in 0..t.len() {
+        let mut p = nalgebra::DVector::zeros(d);
+        for (c, v) in t.sample(k).iter().enumerate() {
+            p[c] = *v;
+        }
+        coords.extend((&r * p).iter());
+    }
+    let wide = Trajectory::from_flat(d, coords).unwrap();
+    match t.times() {
+        Some(times) => wide.with_times(times.to_vec()).unwrap(),
+        None => wide,
+    }
+}
+
+#[test]
+fn a_3d_demonstration_turned_into_r7_and_r12_reads_as_in_3d() {
+    let set = primitives_minjerk::builtin("minjerk-51").unwrap();
+    let d = Decomposer::new(&set).unwrap();
+    let spec = SyntheticSpec {
+        dim: 3,
+        noise: 0.005,
+        ..SyntheticSpec::default()
+    };
+    for i in 0..6 {
+        let case = synthetic_case(&set, &spec, 11, i).unwrap();
+        // The noise level as the 3D reading estimates it, given to both readings: the estimate
+        // works per coordinate, so it changes (a little) when the axes turn.
+        let sigma = case.trajectory.noise_sigma();
+        for strategy in [Strategy::Paper, Strategy::Refined] {
+            // Least-squares anchors are fitted in 2D and 3D only: both keep them on the samples.
+            let options = Options::default()
+                .strategy(strategy)
+                .noise(sigma)
+                .anchors(Anchors::Samples);
+            let low = d.decompose_with(&case.trajectory, &options).unwrap();
+            for (dim, seed) in [(7, 5), (12, 9)] {
+                let wide = turned(&case.trajectory, dim, seed + i);
+                let high = d.decompose_with(&wide, &options).unwrap();
+                assert_eq!(
+                    high.decomposition_points(),
+                    low.decomposition_points(),
+                    "case {i}, {strategy}, R^{dim}"
+                );
+                assert!(
+                    (high.max_error - low.max_error).abs() <= 1e-9 * (1.0 + low.max_error),
+                    "case {i}, {strategy}, R^{dim}: {} vs {}",
+                    high.max_error,
+                    low.max_error
+                );
+                assert!((high.brush - low.brush).abs() <= 1e-9 * low.brush);
+            }
+        }
+    }
+}
+
+#[test]
+fn primitives_laid_in_r7_and_r12_are_recovered() {
+    let set = primitives_minjerk::builtin("minjerk-51").unwrap();
+    let d = Decomposer::new(&set).unwrap();
+    for dim in [7, 12] {
+        let spec = SyntheticSpec {
+            dim,
+            ..SyntheticSpec::default()
+        };
+        let exact = (0..10)
+            .filter(|&i| {
+                let case = synthetic_case(&set, &spec, 3, i).unwrap();
+                let r = d.decompose(&case.trajectory).unwrap();
+                assert_eq!(r.dim, dim);
+                exact_recovery(&r, &case.breakpoints)
+            })
+            .count();
+        // `decomp_eval`'s example joint_space measures 100 of 100 on seed 1; a floor of 9 of 10.
+        assert!(exact >= 9, "R^{dim}: {exact} of 10 recovered");
+    }
+}
+
+#[test]
+fn a_constant_coordinate_changes_no_reading() {
+    let set = primitives_minjerk::builtin("minjerk-51").unwrap();
+    let d = Decomposer::new(&set).unwrap();
+    let spec = SyntheticSpec {
+        dim: 7,
+        noise: 0.005,
+        ..SyntheticSpec::default()
+    };
+    let case = synthetic_case(&set, &spec, 4, 0).unwrap();
+    let t = &case.trajectory;
+    // A locked joint: an eighth coordinate that never moves.
+    let coords: Vec<f64> = (0..t.len())
+        .flat_map(|k| t.sample(k).iter().copied().chain([0.25]))
+        .collect();
+    let locked = Trajectory::from_flat(8, coords).unwrap();
+    let (a, b) = (d.decompose(t).unwrap(), d.decompose(&locked).unwrap());
+    assert_eq!(a.decomposition_points(), b.decomposition_points());
+    assert!((a.max_error - b.max_error).abs() <= 1e-9 * (1.0 + a.max_error));
+    assert!(
+        b.reproduction_nd
+            .chunks(8)
+            .all(|p| p[7] == 0.25 || (p[7] - 0.25).abs() < 1e-12)
+    );
+}
+
+#[test]
+fn the_record_of_a_joint_space_reading_is_in_r_d() {
+    let set = primitives_minjerk::builtin("minjerk-51").unwrap();
+    let d = Decomposer::new(&set).unwrap();
+    let spec = SyntheticSpec {
+        dim: 7,
+        ..SyntheticSpec::default()
+    };
+    let case = synthetic_case(&set, &spec, 2, 1).unwrap();
+    let r = d.decompose(&case.trajectory).unwrap();
+    let record = r.to_record().with_demonstration(&case.trajectory);
+    assert_eq!(record.dim, 7);
+    assert!(record.reproduction.iter().all(|p| p.len() == 7));
+    assert!(record.demonstration.iter().all(|p| p.len() == 7));
+    for (s, seg) in record.segments.iter().zip(&r.segments) {
+        let rot = DMatrix::from_fn(7, 7, |i, j| s.transform.rotation[i][j]);
+        assert!((&rot * rot.transpose() - DMatrix::identity(7, 7)).norm() < 1e-9);
+        assert!((rot.determinant() - 1.0).abs() < 1e-9);
+        // The first column is the chord direction, the scale the chord's length.
+        let (a, b) = (
+            case.trajectory.sample(seg.start),
+            case.trajectory.sample(seg.end),
+        );
+        let chord: Vec<f64> = b.iter().zip(a).map(|(b, a)| b - a).collect();
+        let length = chord.iter().map(|c| c * c).sum::<f64>().sqrt();
+        assert!((s.transform.scale - length).abs() < 1e-12 * (1.0 + length));
+        for i in 0..7 {
+            assert!((rot[(i, 0)] - chord[i] / length).abs() < 1e-9);
+        }
+        assert_eq!(s.transform.origin, a.to_vec());
+        // The reproduction meets the samples at the decomposition points.
+        assert_eq!(r.reproduced(seg.start), a);
+        assert_eq!(r.reproduced(seg.end), b);
+    }
+}
