@@ -15,6 +15,7 @@ use crate::sets::resolve;
 #[command(after_help = "Examples:
   decomp generate --out synth                      # the paper's test: 100 x 3 minjerk-51 primitives
   decomp generate --out noisy --noise 0.01 --seed 7
+  decomp generate --out joints --dim 7              # primitives laid in R^7
   decomp eval synth --strategy paper,refined,optimal")]
 pub struct GenerateArgs {
     /// Folder to write `synthetic-NNNN.csv` files and `truth.json` into (created if missing).
@@ -43,6 +44,10 @@ pub struct GenerateArgs {
     /// Samples per unit of chord length.
     #[arg(long, default_value_t = 100.0)]
     pub samples_per_unit: f64,
+    /// Dimension D of the trajectories (2 to 64): in D >= 3 each planar primitive is laid in a
+    /// random plane through its chord in R^D (a joint-space test).
+    #[arg(long, default_value_t = 2, value_name = "D")]
+    pub dim: usize,
 }
 
 /// Runs `decomp generate`.
@@ -52,6 +57,7 @@ pub fn run(registry: &primitives_learned::Registry, args: &GenerateArgs) -> CliR
         parts: args.parts,
         noise: args.noise,
         samples_per_unit: args.samples_per_unit,
+        dim: args.dim,
         ..SyntheticSpec::default()
     };
     spec.check().map_err(|e| CliError::input(e.to_string()))?;
@@ -86,7 +92,7 @@ pub fn run(registry: &primitives_learned::Registry, args: &GenerateArgs) -> CliR
                 .map(|&p| set.primitive_name(p).to_string())
                 .collect(),
             clean: (spec.noise > 0.0)
-                .then(|| c.clean.points().iter().map(|p| [p.x, p.y]).collect()),
+                .then(|| (0..c.clean.len()).map(|k| c.clean.coords(k)).collect()),
         });
     }
     let json =

@@ -27,9 +27,10 @@ impl BoundingBox {
         Some(b)
     }
 
-    /// Side lengths of the box along the first `dim` axes.
+    /// Side lengths of the box along the first `dim` axes (at most three: the box is of
+    /// [`Trajectory::points`]; [`Trajectory::sides`] are a trajectory's in D dimensions).
     pub fn sides(&self, dim: usize) -> impl Iterator<Item = f64> + '_ {
-        (0..dim).map(|k| self.max[k] - self.min[k])
+        (0..dim.min(3)).map(|k| self.max[k] - self.min[k])
     }
 
     /// The shortest side among the first `dim` axes.
@@ -419,25 +420,28 @@ impl Trajectory {
         }
     }
 
+    /// The side lengths of the samples' axis-aligned bounding box, one per coordinate (D of
+    /// them).
+    pub fn sides(&self) -> Vec<f64> {
+        (0..self.dim)
+            .map(|c| {
+                let (lo, hi) =
+                    (0..self.len()).fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), k| {
+                        let v = self.sample(k)[c];
+                        (lo.min(v), hi.max(v))
+                    });
+                hi - lo
+            })
+            .collect()
+    }
+
     /// The length of the diagonal of the samples' bounding box in D dimensions (for D <= 3,
     /// [`BoundingBox::diagonal`] of [`Trajectory::bounding_box`]).
     pub fn extent(&self) -> f64 {
-        let Some(w) = &self.wide else {
+        if self.wide.is_none() {
             return self.bounding_box().diagonal();
-        };
-        (0..self.dim)
-            .map(|c| {
-                let (lo, hi) = w
-                    .iter()
-                    .skip(c)
-                    .step_by(self.dim)
-                    .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &v| {
-                        (lo.min(v), hi.max(v))
-                    });
-                (hi - lo).powi(2)
-            })
-            .sum::<f64>()
-            .sqrt()
+        }
+        self.sides().iter().map(|s| s * s).sum::<f64>().sqrt()
     }
 
     /// Sample `k`.

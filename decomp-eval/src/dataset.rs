@@ -70,7 +70,7 @@ pub struct TruthEntry {
     pub primitives: Vec<String>,
     /// The clean curve, when noise was added.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub clean: Option<Vec<[f64; 2]>>,
+    pub clean: Option<Vec<Vec<f64>>>,
 }
 
 /// Name of the truth file in a generated folder.
@@ -214,7 +214,7 @@ impl Dataset {
                 .and_then(|t| t.trajectories.iter().find(|e| e.file == name));
             let clean = match entry.and_then(|e| e.clean.as_ref()) {
                 Some(c) => Some(
-                    Trajectory::from_xy(c)
+                    Trajectory::from_rows(c)
                         .map_err(|e| io_err(path, format!("clean curve in {TRUTH_FILE}: {e}")))?,
                 ),
                 None => None,

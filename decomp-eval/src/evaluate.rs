@@ -7,7 +7,8 @@ use serde::{Deserialize, Serialize};
 
 use decomp_core::{Decomposer, Options, PrimitiveSource, Strategy};
 
-use crate::{Dataset, exact_recovery, relative_rmse, retention, rmse_between};
+use crate::{Dataset, exact_recovery, relative_rmse, retention};
+use decomp_core::Trajectory;
 
 /// The summary of one set and strategy on one dataset. Shares are fractions in [0, 1].
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -141,8 +142,9 @@ pub fn evaluate<S: PrimitiveSource + Sync + ?Sized>(
                             0.0
                         },
                         closer: item.clean.as_ref().map(|c| {
-                            rmse_between(&r.reproduction, c.points())
-                                < rmse_between(item.trajectory.points(), c.points())
+                            let reproduction = (0..r.samples()).map(|k| r.reproduced(k));
+                            let samples = (0..c.len()).map(|k| item.trajectory.sample(k));
+                            rmse_of(reproduction, c) < rmse_of(samples, c)
                         }),
                         near_clean: clean_run
                             .map(|c| c.fitted_segments().abs_diff(r.fitted_segments()) <= 1),
@@ -308,4 +310,18 @@ impl Report {
         }
         s
     }
+}
+
+/// The RMS distance between `points` (D coordinates each) and the samples of `clean`.
+fn rmse_of<'a>(points: impl Iterator<Item = &'a [f64]>, clean: &Trajectory) -> f64 {
+    let (mut sum, mut n) = (0.0, 0usize);
+    for (k, p) in points.enumerate().take(clean.len()) {
+        sum += p
+            .iter()
+            .zip(clean.sample(k))
+            .map(|(a, b)| (a - b) * (a - b))
+            .sum::<f64>();
+        n += 1;
+    }
+    (sum / n.max(1) as f64).sqrt()
 }

@@ -27,8 +27,7 @@ pub fn rmse_between(a: &[decomp_core::Vec3], b: &[decomp_core::Vec3]) -> f64 {
 
 /// RMSE of the reproduction relative to the bounding box's longest side.
 pub fn relative_rmse(result: &Decomposition, trajectory: &Trajectory) -> f64 {
-    let d = trajectory.dim();
-    let side = trajectory.bounding_box().longest_side(d);
+    let side = trajectory.sides().into_iter().fold(0.0, f64::max);
     if side > 0.0 { result.rmse / side } else { 0.0 }
 }
 

@@ -218,15 +218,7 @@ fn with_noise_nd(trajectory: &Trajectory, noise: f64, rng: &mut ChaCha8Rng) -> R
     }
     let d = trajectory.dim();
     let n = trajectory.len();
-    let longest = (0..d)
-        .map(|c| {
-            let (lo, hi) = (0..n).fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), k| {
-                let v = trajectory.sample(k)[c];
-                (lo.min(v), hi.max(v))
-            });
-            hi - lo
-        })
-        .fold(0.0, f64::max);
+    let longest = trajectory.sides().into_iter().fold(0.0, f64::max);
     let amplitude = noise * longest;
     let mut coords = Vec::with_capacity(n * d);
     for k in 0..n {
