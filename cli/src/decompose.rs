@@ -33,8 +33,9 @@ pub enum OutputFormat {
   cat letter.csv | decomp decompose - --format json > result.json
   decomp decompose letter.csv --format csv > segments.csv")]
 pub struct DecomposeArgs {
-    /// Input: CSV (header x,y or x,y,z, optional t and stroke; or 2-3 numbers per line) or JSON
-    /// points; blank lines or a stroke column separate strokes; `-` reads stdin.
+    /// Input: CSV (header x,y or x,y,z or numbered joints j1..jD, optional t and stroke; or 2 to
+    /// 64 numbers per line) or JSON points; blank lines or a stroke column separate strokes;
+    /// `-` reads stdin.
     pub input: PathBuf,
     #[command(flatten)]
     pub read: ReadArgs,

@@ -8,10 +8,10 @@ pub use decomp_io::{Demonstration, Format, ReadOptions};
 use crate::error::{CliError, CliResult, display};
 use crate::io::read_text;
 
-const CSV_HINT: &str = "expected CSV with a header x,y (or x,y,z; optional t, stroke) or 2-3 \
-                        numbers per line; --columns x=COL,y=COL,... picks other columns, \
-                        --delimiter ,|;|tab|space and --decimal-comma force how it is split and \
-                        read";
+const CSV_HINT: &str = "expected CSV with a header x,y (or x,y,z, or numbered coordinates \
+                        j1..jD; optional t, stroke) or 2-64 numbers per line; --columns \
+                        x=COL,y=COL,... or dims=COL,COL,... picks other columns, --delimiter \
+                        ,|;|tab|space and --decimal-comma force how it is split and read";
 const JSON_HINT: &str = "expected a JSON array of points [[x, y], ...], an array of strokes \
                          [[[x, y], ...], ...], or {\"strokes\": [...]}";
 

@@ -28,7 +28,10 @@ pub struct PictureArgs {
     #[arg(long)]
     pub draw_brush: bool,
     /// The view of 3D input: the xy, xz and yz views side by side (`all`), one of them, or an
-    /// isometric view; always labelled. One of all, xy, xz, yz, iso.
+    /// isometric view. Of joint-space input (4 to 64 coordinates), `all` draws the path on its
+    /// first two principal axes and each coordinate against time; `pca` and `time` draw one of
+    /// those (for 3D input too), and xy, xz, yz, iso the first three coordinates. Always
+    /// labelled. One of all, xy, xz, yz, iso, pca, time.
     #[arg(long, default_value = "all", value_parser = parse_view)]
     pub view: View3,
     /// Draws y downwards, as tablets and screens record it.

@@ -1,6 +1,7 @@
-//! Demonstrations from Python: any `(n, 2)` or `(n, 3)` array-like of numbers.
+//! Demonstrations from Python: any `(n, D)` array-like of numbers, 2 <= D <= 64 (pen
+//! positions, 3D points, joint angles).
 
-use decomp_core::{Trajectory, Vec3};
+use decomp_core::{MAX_DIM, Trajectory, Vec3};
 use numpy::{AllowTypeChange, PyArrayLike2, PyUntypedArrayMethods};
 use pyo3::prelude::*;
 
@@ -12,17 +13,21 @@ use crate::{DecompError, error};
 pub(crate) fn trajectory(points: &Bound<'_, PyAny>) -> PyResult<Trajectory> {
     let array: PyArrayLike2<'_, f64, AllowTypeChange> = points.extract().map_err(|e| {
         error(format!(
-            "points must be an (n, 2) or (n, 3) array of numbers: {e}"
+            "points must be an (n, D) array of numbers, 2 <= D <= {MAX_DIM}: {e}"
         ))
     })?;
     let shape = array.shape();
-    if shape[1] != 2 && shape[1] != 3 {
+    if !(2..=MAX_DIM).contains(&shape[1]) {
         return Err(error(format!(
-            "points must be an (n, 2) or (n, 3) array, got shape ({}, {})",
+            "points must be an (n, D) array, 2 <= D <= {MAX_DIM}, got shape ({}, {})",
             shape[0], shape[1]
         )));
     }
     let dim = shape[1];
+    if dim > 3 {
+        let coords: Vec<f64> = array.as_array().iter().copied().collect();
+        return Trajectory::from_flat(dim, coords).map_err(error);
+    }
     let points: Vec<Vec3> = array
         .as_array()
         .rows()

@@ -551,3 +551,28 @@ def test_a_pose_reads_its_orientation_as_the_command_line_does(tmp_path):
     assert len(decomp.decompose(points, set="minjerk-7").segments) == 1
     with pytest.raises(decomp.DecompError, match=r"shape \(201, 4\)"):
         decomp.decompose(points, orientations=q[:, :3])
+
+
+def test_a_joint_space_demonstration_reads_in_python_as_on_the_command_line(tmp_path):
+    """A 7-joint arm's two reaches, an (n, 7) array: the same reading as the command line's
+    on the same samples, its reproduction (n, 7) and each rotation 7 x 7."""
+    s = np.linspace(0, 1, 101)
+    blend = (10 * s**3 - 15 * s**4 + 6 * s**5)[:, None]
+    a, b, c = np.zeros(7), np.array([0.5, -0.3, 0.2, 0.8, 0.1, -0.4, 0.3]), np.array([0.2, 0.4, -0.2, 1.2, 0.5, 0.0, -0.1])
+    joints = np.vstack([a + (b - a) * blend, (b + (c - b) * blend)[1:]])
+    path = tmp_path / "reach7.csv"
+    np.savetxt(path, joints, delimiter=",", header="j1,j2,j3,j4,j5,j6,j7", comments="", fmt="%.17g")
+    out = subprocess.run([cli(), "decompose", str(path), "--format", "json"], check=True, capture_output=True)
+    cli_record = json.loads(out.stdout)
+    cli_record = cli_record.get("strokes", [cli_record])[0]
+    r = decomp.decompose(joints)
+    assert r.decomposition_points == cli_record["decomposition_points"] == [0, 100, 200]
+    assert r.reproduction.shape == (201, 7)
+    record = json.loads(r.to_json())
+    assert record["dim"] == 7
+    for segment in record["segments"]:
+        rotation = np.array(segment["transform"]["rotation"])
+        assert rotation.shape == (7, 7)
+        assert np.allclose(rotation @ rotation.T, np.eye(7))
+    with pytest.raises(decomp.DecompError, match=r"2 <= D <= 64"):
+        decomp.decompose(np.zeros((5, 65)))

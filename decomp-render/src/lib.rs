@@ -47,4 +47,4 @@ pub use panel::{DEMONSTRATION_WIDTH, Panel, SEGMENT_WIDTH, Style, title};
 pub use picture::{MAX_SIDE, Picture, png, rgb, svg};
 pub use raster::RasterCanvas;
 pub use svg::SvgCanvas;
-pub use view::{View, View3};
+pub use view::{Cell, View, View3};

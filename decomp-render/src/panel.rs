@@ -7,6 +7,7 @@ use decomp_core::{DecompositionRecord, KindLabel};
 use crate::canvas::{Region, Stroke};
 use crate::font::{line_height, text_width};
 use crate::picture::Picture;
+use crate::view::Cell;
 use crate::{BLACK, Colour, PALETTE, View, View3, WHITE};
 
 /// Stroke width of a movement's reproduction, pixels (tests find segments by it).
@@ -228,27 +229,35 @@ impl Picture for [Panel<'_>] {
     }
 
     /// 2D data in one view (y flipped with [`Style::flip_y`], and then labelled); 3D data in
-    /// each view of [`Style::view`], side by side and labelled.
+    /// each view of [`Style::view`], side by side and labelled; data in D >= 4 dimensions in the
+    /// cells of [`View3::cells`] (by default the first two principal axes, then each coordinate
+    /// against time), in a grid.
     fn draw(&self, k: usize, area: &mut Region<'_>) {
         let panel = &self[k];
-        let three_d = panel.strokes.iter().any(|r| r.dim == 3);
-        if !three_d && !panel.style.flip_y {
+        let dim = panel.strokes.iter().map(|r| r.dim).max().unwrap_or(2);
+        if dim == 2 && !panel.style.flip_y {
             return draw_panel(area, &panel.title, panel.strokes, panel.style);
         }
-        let views = if three_d {
-            panel.style.view.views()
+        let cells = if dim >= 3 {
+            panel.style.view.cells(dim)
         } else {
-            vec![View3::Xy]
+            vec![Cell::Plane(View3::Xy)]
         };
-        for (i, v) in views.iter().enumerate() {
-            let strokes = v.records(panel.strokes, panel.style.flip_y);
-            let title = match (three_d, i) {
-                (false, _) => format!("{} (y down)", panel.title),
-                (true, 0) => format!("{} - {}", panel.title, v.label()),
-                (true, _) => v.label().to_string(),
+        let cols = if cells.len() <= 3 {
+            cells.len()
+        } else {
+            (cells.len() as f64).sqrt().ceil() as usize
+        };
+        let rows = cells.len().div_ceil(cols.max(1));
+        for (i, cell) in cells.iter().enumerate() {
+            let strokes = cell.records(panel.strokes, panel.style.flip_y);
+            let title = match (dim, i) {
+                (2, _) => format!("{} (y down)", panel.title),
+                (_, 0) => format!("{} - {}", panel.title, cell.label()),
+                _ => cell.label(),
             };
             draw_panel(
-                &mut area.cell((0, i), (1, views.len())),
+                &mut area.cell((i / cols, i % cols), (rows, cols)),
                 &title,
                 &strokes,
                 panel.style,
