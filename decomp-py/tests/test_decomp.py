@@ -202,8 +202,10 @@ def test_array_likes_are_converted_and_bad_ones_refused():
     bad[5, 1] = np.inf
     with pytest.raises(decomp.DecompError, match="not a finite number"):
         decomp.decompose(bad)
-    with pytest.raises(decomp.DecompError, match=r"shape \(10, 4\)"):
-        decomp.decompose(np.zeros((10, 4)))
+    with pytest.raises(decomp.DecompError, match=r"shape \(10, 65\)"):
+        decomp.decompose(np.zeros((10, 65)))
+    with pytest.raises(decomp.DecompError, match=r"shape \(10, 1\)"):
+        decomp.decompose(np.zeros((10, 1)))
     with pytest.raises(decomp.DecompError, match="array of numbers"):
         decomp.decompose(np.zeros(10))
     with pytest.raises(decomp.DecompError, match="array of numbers"):
