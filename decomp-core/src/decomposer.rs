@@ -324,8 +324,7 @@ impl<'s, S: PrimitiveSource + ?Sized> Decomposer<'s, S> {
             Some(c) => c.clone(),
             None => Clock::until(time_limit(o)?.map(|t| Instant::now() + t)),
         };
-        // Rests are found in 2D and 3D; a joint-space demonstration is read as one movement.
-        if let (None, Some(rule), false) = (given, &o.rests, trajectory.is_wide()) {
+        if let (None, Some(rule)) = (given, &o.rests) {
             rule.validate()?;
             let rests = trajectory.rests(rule, r.noise);
             if !rests.is_empty() {

@@ -149,13 +149,21 @@ impl Segment {
     /// Recomputes the segment's MSE (Eq. 1), ME (Eq. 2) and largest distance from its stretch
     /// of `reproduction` against `trajectory` (after the anchors moved).
     pub(crate) fn measure(&mut self, trajectory: &Trajectory, reproduction: &[Vec3]) {
+        self.measure_by(trajectory.dim(), |k| {
+            (trajectory.point(k) - reproduction[k]).norm_squared()
+        });
+    }
+
+    /// [`Segment::measure`] with `error(k)` the squared distance of sample k from its
+    /// reproduction, for samples of dimension `dim`.
+    pub(crate) fn measure_by(&mut self, dim: usize, error: impl Fn(usize) -> f64) {
         let (mut sse, mut worst) = (0.0, 0.0f64);
-        for (k, x) in (self.start..=self.end).zip(&reproduction[self.start..=self.end]) {
-            let e = (trajectory.point(k) - x).norm_squared();
+        for k in self.start..=self.end {
+            let e = error(k);
             sse += e;
             worst = worst.max(e);
         }
-        let dim = trajectory.dim() as f64;
+        let dim = dim as f64;
         self.mse = sse / (dim * (self.end - self.start + 1) as f64);
         self.me = worst / dim;
         self.max_error = worst.sqrt();

@@ -201,7 +201,7 @@ impl Trajectory {
     /// ```
     pub fn rests(&self, rule: &RestRule, sigma: f64) -> Vec<Rest> {
         let n = self.len();
-        let diagonal = self.bounding_box().diagonal();
+        let diagonal = self.extent();
         let floor = REST_FLOOR * diagonal;
         // Prefix sums lose about 1e-16 of diagonal^2 to rounding; a variance below 1e-12 of it is
         // none (the box test alone decides for exact data).
@@ -212,24 +212,30 @@ impl Trajectory {
             None => b + 1 >= a + rule.min_samples.max(2),
         };
         let dim = self.dim();
-        let coord = |c: usize| move |k: usize| self.points()[k][c];
-        let values = [coord(0), coord(1), coord(2)];
+        let coord = |c: usize| move |k: usize| self.sample(k)[c];
+        let values: Vec<_> = (0..dim).map(coord).collect();
         let mut windows: Vec<Extremes> = (0..dim).map(|_| Extremes::default()).collect();
         let fits = |w: &[Extremes]| w.iter().zip(&values).all(|(e, v)| e.range(v) <= 2.0 * h);
         // Prefix sums of the samples (about the first) and of their squares: a window's variance
-        // in O(1).
-        let origin = self.points()[0];
-        let mut sum = vec![Vec3::zeros(); n + 1];
+        // in O(1). Row k of `sum` is sum[k * dim..(k + 1) * dim].
+        let origin = self.sample(0);
+        let mut sum = vec![0.0; (n + 1) * dim];
         let mut squares = vec![0.0; n + 1];
-        for (k, p) in self.points().iter().enumerate() {
-            let d = p - origin;
-            sum[k + 1] = sum[k] + d;
-            squares[k + 1] = squares[k] + d.norm_squared();
+        for k in 0..n {
+            let mut square = 0.0;
+            for (c, (p, o)) in self.sample(k).iter().zip(origin).enumerate() {
+                let d = p - o;
+                sum[(k + 1) * dim + c] = sum[k * dim + c] + d;
+                square += d * d;
+            }
+            squares[k + 1] = squares[k] + square;
         }
         let still = |a: usize, b: usize| {
             let m = (b - a + 1) as f64;
-            let mean = (sum[b + 1] - sum[a]) / m;
-            let variance = ((squares[b + 1] - squares[a]) / m - mean.norm_squared()).max(0.0);
+            let mean_squared: f64 = (0..dim)
+                .map(|c| ((sum[(b + 1) * dim + c] - sum[a * dim + c]) / m).powi(2))
+                .sum();
+            let variance = ((squares[b + 1] - squares[a]) / m - mean_squared).max(0.0);
             variance <= rule.variance * dim as f64 * sigma.max(0.0).powi(2) + rounding
         };
         let mut rests = Vec::new();
@@ -333,7 +339,18 @@ impl<S: PrimitiveSource + ?Sized> Decomposer<'_, S> {
             from = r.end;
         }
         let mut segments: Vec<Segment> = Vec::new();
-        let mut reproduction: Vec<Vec3> = vec![Vec3::zeros(); n];
+        // The reproduction, row after row: three numbers a sample in 2D and 3D (a `Vec3`), D
+        // in D >= 4 dimensions.
+        let wide = trajectory.is_wide();
+        let width = if wide { trajectory.dim() } else { 3 };
+        let sample = |k: usize| -> &[f64] {
+            if wide {
+                trajectory.sample(k)
+            } else {
+                trajectory.points()[k].as_slice()
+            }
+        };
+        let mut rows = vec![0.0; n * width];
         let mut iterations = 0;
         let mut termination = Termination::Converged;
         // Least-squares anchors when any movement kept them.
@@ -345,8 +362,14 @@ impl<S: PrimitiveSource + ?Sized> Decomposer<'_, S> {
                 s.end += m.start;
                 segments.push(s);
             }
-            reproduction[m.start..m.start + m.result.samples()]
-                .copy_from_slice(&m.result.reproduction);
+            let piece = &mut rows[m.start * width..(m.start + m.result.samples()) * width];
+            if wide {
+                piece.copy_from_slice(&m.result.reproduction_nd);
+            } else {
+                for (row, p) in piece.chunks_exact_mut(3).zip(&m.result.reproduction) {
+                    row.copy_from_slice(p.as_slice());
+                }
+            }
             iterations += m.result.iterations;
             if termination == Termination::Converged {
                 termination = m.result.termination;
@@ -361,26 +384,23 @@ impl<S: PrimitiveSource + ?Sized> Decomposer<'_, S> {
                 .iter()
                 .any(|m| m.start + m.result.samples() - 1 == r.start);
             let after = movements.iter().any(|m| m.start == r.end);
-            let p = if before {
-                reproduction[r.start]
-            } else {
-                trajectory.point(r.start)
-            };
-            let q = if after {
-                reproduction[r.end]
-            } else {
-                trajectory.point(r.end)
-            };
-            // Inside, the still pose: the mean of the rest's samples.
-            let mean = trajectory.points()[r.start..=r.end]
-                .iter()
-                .fold(Vec3::zeros(), |acc, x| acc + x)
-                / (r.end - r.start + 1) as f64;
-            reproduction[r.start] = p;
-            for x in &mut reproduction[r.start + 1..r.end] {
-                *x = mean;
+            let row = |k: usize| k * width..(k + 1) * width;
+            if !before {
+                rows[row(r.start)].copy_from_slice(sample(r.start));
             }
-            reproduction[r.end] = q;
+            if !after {
+                rows[row(r.end)].copy_from_slice(sample(r.end));
+            }
+            // Inside, the still pose: the mean of the rest's samples.
+            let mut mean = vec![0.0; width];
+            for k in r.start..=r.end {
+                mean.iter_mut().zip(sample(k)).for_each(|(m, x)| *m += x);
+            }
+            let count = (r.end - r.start + 1) as f64;
+            mean.iter_mut().for_each(|m| *m /= count);
+            for k in r.start + 1..r.end {
+                rows[row(k)].copy_from_slice(&mean);
+            }
             let mut s = Segment {
                 start: r.start,
                 end: r.end,
@@ -391,16 +411,18 @@ impl<S: PrimitiveSource + ?Sized> Decomposer<'_, S> {
                 out_of_focus: false,
                 accepted: true,
             };
-            s.measure(trajectory, &reproduction);
+            s.measure_by(trajectory.dim(), |k| squared(sample(k), &rows[row(k)]));
             segments.push(s);
         }
         segments.sort_by_key(|s| s.start);
-        let sse: f64 = trajectory
-            .points()
-            .iter()
-            .zip(&reproduction)
-            .map(|(p, q)| (p - q).norm_squared())
+        let sse: f64 = (0..n)
+            .map(|k| squared(sample(k), &rows[k * width..(k + 1) * width]))
             .sum();
+        let reproduction: Vec<Vec3> = rows
+            .chunks_exact(width)
+            .map(|r| Vec3::new(r[0], r[1], r[2]))
+            .collect();
+        let reproduction_nd = if wide { rows } else { Vec::new() };
         let history = history(n, rests, &movements);
         Ok(resolved.decomposition(
             self.source().name(),
@@ -410,7 +432,7 @@ impl<S: PrimitiveSource + ?Sized> Decomposer<'_, S> {
                 dim: trajectory.dim(),
                 segments,
                 reproduction,
-                reproduction_nd: Vec::new(),
+                reproduction_nd,
                 history,
                 iterations,
                 termination,
@@ -525,4 +547,11 @@ mod tests {
             assert!(rule.validate().is_err(), "{rule:?}");
         }
     }
+}
+
+/// |a - b|^2, summed coordinate by coordinate in order (as `Vec3::norm_squared` sums).
+fn squared(a: &[f64], b: &[f64]) -> f64 {
+    a.iter()
+        .zip(b)
+        .fold(0.0, |acc, (a, b)| acc + (a - b) * (a - b))
 }

@@ -176,8 +176,12 @@ pub fn evaluate<S: PrimitiveSource + Sync + ?Sized>(
                 let v: Vec<bool> = ok.iter().filter_map(|o| f(o)).collect();
                 (!v.is_empty()).then(|| share(&v))
             };
-            let labelled =
-                dataset.items.iter().all(|i| i.label.is_some()) && ok.len() == dataset.items.len();
+            // Retention compares 2D and 3D curves; joint-space items report none.
+            let labelled = dataset
+                .items
+                .iter()
+                .all(|i| i.label.is_some() && !i.trajectory.is_wide())
+                && ok.len() == dataset.items.len();
             let (a0, a1, ret) = if labelled && !ok.is_empty() {
                 let originals: Vec<Vec<_>> = dataset
                     .items

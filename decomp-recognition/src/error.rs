@@ -52,6 +52,14 @@ pub enum Error {
         /// Its number of points.
         points: usize,
     },
+    /// A joint-space demonstration (D >= 4 coordinates): descriptors are of 2D and 3D curves.
+    #[error("{name} has {dim} coordinates a sample; classification reads 2D and 3D demonstrations")]
+    JointSpace {
+        /// The demonstration's name.
+        name: String,
+        /// Its dimension.
+        dim: usize,
+    },
     /// The solver failed.
     #[error(transparent)]
     Core(#[from] decomp_core::Error),

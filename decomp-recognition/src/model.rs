@@ -80,6 +80,12 @@ impl Model {
         if let Some((name, _, _)) = items.iter().find(|(_, label, _)| label.trim().is_empty()) {
             return Err(Error::EmptyLabel { name: name.clone() });
         }
+        if let Some((name, _, t)) = items.iter().find(|(_, _, t)| t.is_wide()) {
+            return Err(Error::JointSpace {
+                name: name.clone(),
+                dim: t.dim(),
+            });
+        }
         let references = items
             .par_iter()
             .with_max_len(1) // one item per piece of work, so that no worker idles at the end
@@ -123,6 +129,12 @@ impl Model {
             return Err(Error::OtherSet {
                 model: self.set.clone(),
                 given: set.name().to_string(),
+            });
+        }
+        if trajectory.is_wide() {
+            return Err(Error::JointSpace {
+                name: "the demonstration".into(),
+                dim: trajectory.dim(),
             });
         }
         let r = decomposer.decompose_with(trajectory, &self.options)?;

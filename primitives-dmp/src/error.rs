@@ -14,6 +14,11 @@ pub enum Error {
         /// What is wrong with it.
         message: String,
     },
+    /// A joint-space demonstration (D >= 4 coordinates): these DMPs are 2D or 3D curves.
+    #[error(
+        "the demonstration has {0} coordinates a sample; a DMP is learned from 2D or 3D demonstrations (joint-space DMPs are not supported yet)"
+    )]
+    JointSpace(usize),
     /// Weights have the wrong shape or are not finite.
     #[error("weights: {0}")]
     Weights(String),

@@ -103,6 +103,10 @@ impl FromStr for Method {
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
 pub fn demonstration_frame(trajectory: &Trajectory) -> Result<ChordFrame> {
+    if trajectory.is_wide() {
+        // A DMP of this crate is a 2D or 3D curve in its chord frame.
+        return Err(Error::JointSpace(trajectory.dim()));
+    }
     let pts = trajectory.points();
     let (a, b) = (pts[0], pts[pts.len() - 1]);
     let chord = (b - a).norm();

@@ -192,6 +192,11 @@ pub fn learn_repertoire(
             corpus[t].dim()
         )));
     }
+    if dim > 3 {
+        return Err(invalid(format!(
+            "the corpus is joint-space ({dim} coordinates a sample): a learned primitive is 2D or 3D, and learning from such corpora is not supported yet"
+        )));
+    }
     if options.mirror && dim != 2 {
         return Err(invalid(format!(
             "mirror images apply to 2D sets; this corpus is {dim}D, where the roll about the chord already turns a planar primitive over"

@@ -161,3 +161,60 @@ fn the_record_of_a_joint_space_reading_is_in_r_d() {
         assert_eq!(r.reproduced(seg.end), b);
     }
 }
+
+#[test]
+fn an_arm_that_holds_still_between_two_reaches_rests_there() {
+    let set = primitives_minjerk::builtin("minjerk-51").unwrap();
+    let d = Decomposer::new(&set).unwrap();
+    // Two minimum-jerk reaches in R^7 with the arm held still for 80 samples between them;
+    // a small deterministic tremor on every joint.
+    let blend = |s: f64| 10.0 * s.powi(3) - 15.0 * s.powi(4) + 6.0 * s.powi(5);
+    let (a, b, c) = (
+        [0.0; 7],
+        [0.5, -0.3, 0.2, 0.8, 0.1, -0.4, 0.3],
+        [0.2, 0.4, -0.2, 1.2, 0.5, 0.0, -0.1],
+    );
+    let mut coords = Vec::new();
+    let mut push = |p: [f64; 7], k: usize| {
+        coords.extend(
+            p.iter()
+                .enumerate()
+                .map(|(j, v)| v + 1e-4 * ((k * 7 + j) as f64 * 2.399).sin()),
+        );
+    };
+    let mut k = 0;
+    for i in 0..=100 {
+        let s = blend(i as f64 / 100.0);
+        push(std::array::from_fn(|j| a[j] + (b[j] - a[j]) * s), k);
+        k += 1;
+    }
+    for _ in 0..80 {
+        push(b, k);
+        k += 1;
+    }
+    for i in 0..=100 {
+        let s = blend(i as f64 / 100.0);
+        push(std::array::from_fn(|j| b[j] + (c[j] - b[j]) * s), k);
+        k += 1;
+    }
+    let t = Trajectory::from_flat(7, coords).unwrap();
+    let r = d.decompose(&t).unwrap();
+    let rests: Vec<_> = r
+        .segments
+        .iter()
+        .filter(|s| s.kind == decomp_core::SegmentKind::Rest)
+        .collect();
+    assert_eq!(rests.len(), 1, "{:?}", r.decomposition_points());
+    // The rest lies within the still stretch (samples 100 to 181), give or take the reaches'
+    // slow ends.
+    assert!(
+        rests[0].start >= 90 && rests[0].end <= 192,
+        "{:?}",
+        rests[0]
+    );
+    assert!(rests[0].end - rests[0].start >= 60);
+    assert_eq!(r.fitted_segments(), 2);
+    assert_eq!(r.reproduction_nd.len(), t.len() * 7);
+    // The reproduction meets every decomposition point's sample or the rest's pose.
+    assert!(r.max_error < r.brush);
+}
