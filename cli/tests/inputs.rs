@@ -443,3 +443,143 @@ fn a_pose_log_reads_its_orientation_and_splits_where_the_turn_changes() {
         stderr(&o)
     );
 }
+
+/// Two minimum-jerk reaches of a 7-joint arm, as CSV lines `t,j1..j7`.
+fn arm_reaches() -> Vec<String> {
+    let blend = |s: f64| 10.0 * s.powi(3) - 15.0 * s.powi(4) + 6.0 * s.powi(5);
+    let (a, b, c) = (
+        [0.0; 7],
+        [0.5, -0.3, 0.2, 0.8, 0.1, -0.4, 0.3],
+        [0.2, 0.4, -0.2, 1.2, 0.5, 0.0, -0.1],
+    );
+    (0..=200)
+        .map(|k| {
+            let (from, to, s) = if k <= 100 {
+                (a, b, blend(k as f64 / 100.0))
+            } else {
+                (b, c, blend((k - 100) as f64 / 100.0))
+            };
+            let joints: Vec<String> = (0..7)
+                .map(|j| format!("{}", from[j] + (to[j] - from[j]) * s))
+                .collect();
+            format!("{},{}", k as f64 * 0.01, joints.join(","))
+        })
+        .collect()
+}
+
+#[test]
+fn a_joint_space_log_reads_by_its_header_by_named_columns_and_without_a_header() {
+    let dir = scratch("joints");
+    let lines = arm_reaches();
+    let named = dir.join("arm.csv");
+    std::fs::write(
+        &named,
+        format!("t,j1,j2,j3,j4,j5,j6,j7\n{}\n", lines.join("\n")),
+    )
+    .unwrap();
+    let r = result_json(named.to_str().unwrap(), &[]);
+    assert_eq!(r["dim"], 7);
+    assert_eq!(points(&r), vec![0, 100, 200]);
+    for s in r["segments"].as_array().unwrap() {
+        let rotation = s["transform"]["rotation"].as_array().unwrap();
+        assert_eq!(rotation.len(), 7);
+        assert!(
+            rotation
+                .iter()
+                .all(|row| row.as_array().unwrap().len() == 7)
+        );
+        assert_eq!(s["transform"]["origin"].as_array().unwrap().len(), 7);
+    }
+    assert!(
+        r["reproduction"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .all(|p| p.as_array().unwrap().len() == 7)
+    );
+    // Other names, picked with dims=..., and the same numbers without a header.
+    let other = dir.join("other.csv");
+    std::fs::write(
+        &other,
+        format!("time,a,b,c,d,e,f,g\n{}\n", lines.join("\n")),
+    )
+    .unwrap();
+    let spec = "dims=a,b,c,d,e,f,g,t=time";
+    assert_eq!(
+        points(&result_json(other.to_str().unwrap(), &["--columns", spec])),
+        vec![0, 100, 200]
+    );
+    let bare = dir.join("bare.csv");
+    let joints_only: Vec<String> = lines
+        .iter()
+        .map(|l| l.split_once(',').unwrap().1.to_string())
+        .collect();
+    std::fs::write(&bare, joints_only.join("\n")).unwrap();
+    let r = result_json(bare.to_str().unwrap(), &[]);
+    assert_eq!(
+        (r["dim"].as_u64(), points(&r)),
+        (Some(7), vec![0, 100, 200])
+    );
+    // The picture: principal axes and each joint against time.
+    let svg = dir.join("arm.svg");
+    let o = decomp(&[
+        "decompose",
+        named.to_str().unwrap(),
+        "--svg",
+        svg.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = std::fs::read_to_string(&svg).unwrap();
+    assert!(text.contains("first two principal axes") && text.contains("x7 against time"));
+    // A ragged line and a missing dims column are named.
+    let ragged = dir.join("ragged.csv");
+    std::fs::write(&ragged, "1,2,3,4,5\n1,2,3,4\n").unwrap();
+    let o = decomp(&["decompose", ragged.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("line 2: 4 fields, expected 5"),
+        "{}",
+        stderr(&o)
+    );
+    let o = decomp(&[
+        "decompose",
+        other.to_str().unwrap(),
+        "--columns",
+        "dims=a,b,h",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("no `h` column"), "{}", stderr(&o));
+}
+
+#[test]
+fn generate_lays_primitives_in_r_d_and_eval_reads_them() {
+    let dir = scratch("generate-dim");
+    let out = dir.join("joints");
+    let o = decomp(&[
+        "generate",
+        "--out",
+        out.to_str().unwrap(),
+        "--dim",
+        "12",
+        "--count",
+        "4",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let first = std::fs::read_to_string(out.join("synthetic-0000.csv")).unwrap();
+    assert!(first.starts_with("x1,x2,x3,x4,x5,x6,x7,x8,x9,x10,x11,x12\n"));
+    let json = dir.join("eval.json");
+    let o = decomp(&[
+        "eval",
+        out.to_str().unwrap(),
+        "--json",
+        json.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let o = decomp(&["generate", "--out", out.to_str().unwrap(), "--dim", "65"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("dimension must lie in 2..=64"),
+        "{}",
+        stderr(&o)
+    );
+}

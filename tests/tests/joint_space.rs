@@ -218,3 +218,18 @@ fn an_arm_that_holds_still_between_two_reaches_rests_there() {
     // The reproduction meets every decomposition point's sample or the rest's pose.
     assert!(r.max_error < r.brush);
 }
+
+#[test]
+fn readings_that_need_2d_or_3d_curves_refuse_joint_space_input_clearly() {
+    let set = primitives_minjerk::builtin("minjerk-51").unwrap();
+    let spec = SyntheticSpec {
+        dim: 7,
+        ..SyntheticSpec::default()
+    };
+    let t = synthetic_case(&set, &spec, 1, 0).unwrap().trajectory;
+    let items = vec![("a.csv".to_string(), "A".to_string(), t.clone())];
+    let e = decomp_recognition::Model::train(&set, &Options::default(), &items).unwrap_err();
+    assert!(e.to_string().contains("a.csv has 7 coordinates"), "{e}");
+    let e = primitives_dmp::demonstration_frame(&t).unwrap_err();
+    assert!(e.to_string().contains("7 coordinates"), "{e}");
+}
