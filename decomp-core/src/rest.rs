@@ -473,6 +473,13 @@ fn history(n: usize, rests: &[Rest], movements: &[Movement]) -> Vec<Vec<usize>> 
     out
 }
 
+/// |a - b|^2, summed coordinate by coordinate in order (as `Vec3::norm_squared` sums).
+fn squared(a: &[f64], b: &[f64]) -> f64 {
+    a.iter()
+        .zip(b)
+        .fold(0.0, |acc, (a, b)| acc + (a - b) * (a - b))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -547,11 +554,4 @@ mod tests {
             assert!(rule.validate().is_err(), "{rule:?}");
         }
     }
-}
-
-/// |a - b|^2, summed coordinate by coordinate in order (as `Vec3::norm_squared` sums).
-fn squared(a: &[f64], b: &[f64]) -> f64 {
-    a.iter()
-        .zip(b)
-        .fold(0.0, |acc, (a, b)| acc + (a - b) * (a - b))
 }

@@ -216,7 +216,7 @@ impl Trajectory {
         if !(2..=MAX_DIM).contains(&dim) {
             return Err(Error::Dimension(dim));
         }
-        if coords.len() % dim != 0 {
+        if !coords.len().is_multiple_of(dim) {
             return Err(Error::RaggedSample {
                 index: coords.len() / dim,
                 expected: dim,

@@ -126,13 +126,13 @@ impl Fold {
         }
         self.points.clear();
         self.residual.clear();
-        for j in 0..m {
+        for (j, &x) in along.iter().enumerate() {
             let w = lateral.column(j);
             let (y, z) = (
                 w.iter().zip(&axes[1]).map(|(w, a)| w * a).sum::<f64>(),
                 w.iter().zip(&axes[2]).map(|(w, a)| w * a).sum::<f64>(),
             );
-            self.points.push(Vec3::new(along[j], y, z));
+            self.points.push(Vec3::new(x, y, z));
             self.residual
                 .push((w.norm_squared() - y * y - z * z).max(0.0));
         }
