@@ -92,7 +92,7 @@ pub use error::{Error, Result};
 pub(crate) use focus::FocusArea;
 pub use frame::ChordFrame;
 pub use frame_nd::ChordFrameNd;
-pub use noise::{MIN_NOISE_SAMPLES, NOISE_ALLOWANCE};
+pub use noise::{MIN_NOISE_SAMPLES, NOISE_ALLOWANCE, noise_allowance};
 pub use option_spec::{
     OptionDefault, OptionSpec, OptionValues, SET, SOLVER_OPTIONS, STRATEGY, ValueKind,
     solver_option,

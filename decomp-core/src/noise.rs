@@ -7,6 +7,23 @@ use crate::Trajectory;
 /// most t w + `NOISE_ALLOWANCE` sigma. Chosen by measurement, see `docs/algorithm.md`.
 pub const NOISE_ALLOWANCE: f64 = 3.0;
 
+/// The noise allowance for samples of `dim` coordinates, in units of the per-coordinate sigma:
+/// [`NOISE_ALLOWANCE`] in 2D and 3D; in D >= 4 dimensions the level that the Euclidean norm of D
+/// independent N(0, sigma^2) coordinates exceeds as rarely as that of two exceeds 3 sigma
+/// (probability e^(-9/2), about 1.1 %): sqrt of the chi-square quantile, by the Wilson-Hilferty
+/// approximation D (1 - 2 / (9 D) + z sqrt(2 / (9 D)))^3 with z chosen so that D = 2 gives 3
+/// exactly. About 4.27 for D = 7 and 5.09 for D = 12 (docs/algorithm.md, Section 1).
+pub fn noise_allowance(dim: usize) -> f64 {
+    if dim <= 3 {
+        return NOISE_ALLOWANCE;
+    }
+    let d = dim as f64;
+    // (1 - 1/9 + z / 3)^3 = 9 / 2 for D = 2.
+    let z = 3.0 * (4.5f64.cbrt() - 8.0 / 9.0);
+    let h = 2.0 / (9.0 * d);
+    (d * (1.0 - h + z * h.sqrt()).powi(3)).sqrt()
+}
+
 /// Fewest samples from which the noise is estimated; shorter trajectories are taken as exact.
 /// The medians behind the estimate need a few dozen differences to mean anything: on a handful
 /// of samples the stroke's own shape would pass for noise.
@@ -121,6 +138,46 @@ mod tests {
             (est / sigma - 1.0).abs() < 0.15,
             "estimate {est}, true {sigma}"
         );
+    }
+
+    /// P(chi^2_D > x): the regularised upper incomplete gamma Q(D / 2, x / 2), by its series.
+    fn chi_square_tail(d: usize, x: f64) -> f64 {
+        let (s, h) = (d as f64 / 2.0, x / 2.0);
+        // Gamma(s + 1) for integer and half-integer s.
+        let mut gamma = if d % 2 == 0 {
+            1.0
+        } else {
+            std::f64::consts::PI.sqrt() / 2.0
+        };
+        let mut k = if d % 2 == 0 { 1.0 } else { 1.5 };
+        while k <= s + 1e-9 {
+            gamma *= k;
+            k += 1.0;
+        }
+        let (mut term, mut sum) = (1.0, 1.0);
+        for k in 1..500 {
+            term *= h / (s + k as f64);
+            sum += term;
+        }
+        1.0 - h.powf(s) * (-h).exp() / gamma * sum
+    }
+
+    #[test]
+    fn the_noise_allowance_in_d_is_as_rare_as_three_sigma_in_2d() {
+        use super::{NOISE_ALLOWANCE, noise_allowance};
+        assert_eq!(noise_allowance(2), NOISE_ALLOWANCE);
+        assert_eq!(noise_allowance(3), NOISE_ALLOWANCE);
+        let rare = chi_square_tail(2, 9.0);
+        assert!((rare - (-4.5f64).exp()).abs() < 1e-12);
+        for d in [4, 7, 12, 64] {
+            let a = noise_allowance(d);
+            let tail = chi_square_tail(d, a * a);
+            assert!(
+                (tail / rare - 1.0).abs() < 0.1,
+                "D = {d}: {a}, tail {tail} vs {rare}"
+            );
+            assert!(a > noise_allowance(d - 1));
+        }
     }
 
     #[test]

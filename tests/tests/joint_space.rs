@@ -48,14 +48,14 @@ fn a_3d_demonstration_turned_into_r7_and_r12_reads_as_in_3d() {
     };
     for i in 0..6 {
         let case = synthetic_case(&set, &spec, 11, i).unwrap();
-        // The noise level as the 3D reading estimates it, given to both readings: the estimate
-        // works per coordinate, so it changes (a little) when the axes turn.
-        let sigma = case.trajectory.noise_sigma();
+        // No noise allowance for either reading: the estimate works per coordinate (it changes
+        // a little when the axes turn), and the allowance grows with D (`noise_allowance`); the
+        // geometry is what is compared.
         for strategy in [Strategy::Paper, Strategy::Refined] {
             // Least-squares anchors are fitted in 2D and 3D only: both keep them on the samples.
             let options = Options::default()
                 .strategy(strategy)
-                .noise(sigma)
+                .noise(0.0)
                 .anchors(Anchors::Samples);
             let low = d.decompose_with(&case.trajectory, &options).unwrap();
             for (dim, seed) in [(7, 5), (12, 9)] {

@@ -30,8 +30,11 @@ pub(crate) struct FitContext<'a, S: ?Sized> {
     alignment: Alignment,
     acceptance: &'a dyn Acceptance,
     brush: f64,
-    /// Measurement noise sigma, input units.
+    /// Measurement noise sigma the stop test allows for, input units: the measured sigma, scaled
+    /// in D >= 4 dimensions by `noise_allowance(D) / NOISE_ALLOWANCE`.
     noise: f64,
+    /// Measurement noise sigma as measured or given, input units.
+    measured_noise: f64,
     /// Cumulative arc length at each sample.
     arc: Vec<f64>,
     /// Time of each sample ([`Trajectory::time`]).
@@ -125,6 +128,9 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
         noise: f64,
     ) -> Self {
         let extent = traj.extent();
+        // The stop test allows NOISE_ALLOWANCE sigma; in D >= 4 dimensions the noise's norm
+        // is larger, and so is its allowance.
+        let allowed = noise * (crate::noise::noise_allowance(traj.dim()) / crate::NOISE_ALLOWANCE);
         Fitter {
             context: FitContext {
                 source,
@@ -133,7 +139,8 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
                 alignment,
                 acceptance,
                 brush,
-                noise,
+                noise: allowed,
+                measured_noise: noise,
                 arc: traj.cumulative_arc_length(),
                 times: (0..traj.len()).map(|k| traj.time(k)).collect(),
                 tiny: 1e-9 * extent,
@@ -187,7 +194,7 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
             c.alignment,
             c.acceptance,
             c.brush,
-            c.noise,
+            c.measured_noise,
         )
         .with_angle_tolerance(c.angle_tolerance)
         .with_clock(self.clock.clone())
