@@ -144,12 +144,12 @@ mod tests {
     fn chi_square_tail(d: usize, x: f64) -> f64 {
         let (s, h) = (d as f64 / 2.0, x / 2.0);
         // Gamma(s + 1) for integer and half-integer s.
-        let mut gamma = if d % 2 == 0 {
+        let mut gamma = if d.is_multiple_of(2) {
             1.0
         } else {
             std::f64::consts::PI.sqrt() / 2.0
         };
-        let mut k = if d % 2 == 0 { 1.0 } else { 1.5 };
+        let mut k = if d.is_multiple_of(2) { 1.0 } else { 1.5 };
         while k <= s + 1e-9 {
             gamma *= k;
             k += 1.0;
