@@ -48,22 +48,41 @@ fn complex(p: Vec3) -> Complex<f64> {
 /// Moves the anchors of a decomposition to their least-squares positions, updating the
 /// segments' frames and errors and the reproduction (3D: [`crate::anchors3d`]). Returns `false`
 /// (and changes nothing) when a chord would collapse or the system is singular.
+/// unknown[k]: the unknown that anchor k maps to (a dwell ties its end to its start).
+fn unknowns(segments: &[Segment]) -> Vec<usize> {
+    let mut unknown = Vec::with_capacity(segments.len() + 1);
+    unknown.push(0usize);
+    for s in segments {
+        let last = *unknown.last().unwrap_or(&0);
+        unknown.push(if s.frame().is_some() { last + 1 } else { last });
+    }
+    unknown
+}
+
+/// [`fit_anchors`] of a trajectory in D >= 4 dimensions, whose reproduction `rows` holds D
+/// numbers a sample (`anchors_nd.rs`).
+pub(crate) fn fit_anchors_wide(
+    trajectory: &Trajectory,
+    segments: &mut [Segment],
+    rows: &mut [f64],
+) -> bool {
+    if segments.is_empty() || !trajectory.is_wide() {
+        return false;
+    }
+    let unknown = unknowns(segments);
+    crate::anchors_nd::fit_anchors_nd(trajectory, segments, rows, &unknown)
+}
+
 pub(crate) fn fit_anchors(
     trajectory: &Trajectory,
     segments: &mut [Segment],
     reproduction: &mut [Vec3],
 ) -> bool {
-    // Least-squares anchors are fitted in 2D and 3D; in D >= 4 the ends stay on the samples.
+    // In D >= 4 dimensions the reproduction is `fit_anchors_wide`'s.
     if segments.is_empty() || trajectory.is_wide() {
         return false;
     }
-    // unknown[k]: the unknown that anchor k maps to (a dwell ties its end to its start).
-    let mut unknown = Vec::with_capacity(segments.len() + 1);
-    unknown.push(0usize);
-    for s in segments.iter() {
-        let last = *unknown.last().unwrap_or(&0);
-        unknown.push(if s.frame().is_some() { last + 1 } else { last });
-    }
+    let unknown = unknowns(segments);
     if trajectory.dim() == 3 {
         return crate::anchors3d::fit_anchors_3d(trajectory, segments, reproduction, &unknown);
     }

@@ -3,7 +3,7 @@
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
-use crate::anchors::fit_anchors;
+use crate::anchors::{fit_anchors, fit_anchors_wide};
 use crate::clock::Clock;
 use crate::fitter::Fitter;
 use crate::optimal::Optimum;
@@ -393,7 +393,13 @@ impl<'s, S: PrimitiveSource + ?Sized> Decomposer<'s, S> {
             acceptance,
             alignment: o.alignment.unwrap_or(o.strategy.default_alignment()),
             noise,
-            anchors: o.anchors.unwrap_or(o.strategy.default_anchors()),
+            // In D >= 4 dimensions least-squares anchors cost more than the search (numerical
+            // Jacobians of D x D blocks; docs/quality.md, "Joint space"): asked for, not default.
+            anchors: o.anchors.unwrap_or(if trajectory.is_wide() {
+                Anchors::Samples
+            } else {
+                o.strategy.default_anchors()
+            }),
         })
     }
 
@@ -446,6 +452,24 @@ impl<'s, S: PrimitiveSource + ?Sized> Decomposer<'s, S> {
             reproduction.push(trajectory.point(trajectory.len() - 1));
         }
         let anchors = match r.anchors {
+            Anchors::LeastSquares
+                if trajectory.is_wide()
+                    && fit_anchors_wide(trajectory, &mut segments, &mut wide) =>
+            {
+                let d = trajectory.dim();
+                for (q, p) in reproduction.iter_mut().zip(wide.chunks_exact(d)) {
+                    *q = crate::Vec3::new(p[0], p[1], p[2]);
+                }
+                sse = (0..trajectory.len())
+                    .map(|k| {
+                        crate::trajectory::squared_distance(
+                            trajectory.sample(k),
+                            &wide[k * d..(k + 1) * d],
+                        )
+                    })
+                    .sum();
+                Anchors::LeastSquares
+            }
             Anchors::LeastSquares if fit_anchors(trajectory, &mut segments, &mut reproduction) => {
                 sse = trajectory
                     .points()

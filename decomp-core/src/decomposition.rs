@@ -14,7 +14,8 @@ pub enum SegmentKind {
         name: String,
         /// The primitive's placement; `None` for a dwell (a zero-length chord drawn as one
         /// point). Of a trajectory in D >= 4 dimensions, the placement in the segment's fold
-        /// (its chord and the two directions its samples leave it most, in input units).
+        /// (its chord and the two directions its samples leave it most, in input units) as
+        /// the fit found it, before least-squares anchors moved its ends.
         frame: Option<ChordFrame>,
         /// Of a trajectory in D >= 4 dimensions, the primitive's placement in R^D: x_hat =
         /// origin + scale (c_x e1 + c_y u + c_z v) for the frame's axes e1, u, v; `None` in 2D
@@ -138,6 +139,13 @@ impl Segment {
     pub(crate) fn set_frame(&mut self, placed: Option<ChordFrame>) {
         if let SegmentKind::Movement { frame, .. } = &mut self.kind {
             *frame = placed;
+        }
+    }
+
+    /// Places a movement's primitive in R^D anew (least-squares anchors in D >= 4 dimensions).
+    pub(crate) fn set_placement(&mut self, placed: ChordFrameNd) {
+        if let SegmentKind::Movement { placement, .. } = &mut self.kind {
+            *placement = Some(placed);
         }
     }
 

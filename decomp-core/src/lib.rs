@@ -48,6 +48,7 @@ mod acceptance;
 mod alignment;
 mod anchors;
 mod anchors3d;
+mod anchors_nd;
 mod brush;
 mod clock;
 mod decomposer;

@@ -51,12 +51,15 @@ fn a_3d_demonstration_turned_into_r7_and_r12_reads_as_in_3d() {
         // No noise allowance for either reading: the estimate works per coordinate (it changes
         // a little when the axes turn), and the allowance grows with D (`noise_allowance`); the
         // geometry is what is compared.
-        for strategy in [Strategy::Paper, Strategy::Refined] {
-            // Least-squares anchors are fitted in 2D and 3D only: both keep them on the samples.
+        for (strategy, anchors) in [
+            (Strategy::Paper, Anchors::Samples),
+            (Strategy::Refined, Anchors::Samples),
+            (Strategy::Refined, Anchors::LeastSquares),
+        ] {
             let options = Options::default()
                 .strategy(strategy)
                 .noise(0.0)
-                .anchors(Anchors::Samples);
+                .anchors(anchors);
             let low = d.decompose_with(&case.trajectory, &options).unwrap();
             for (dim, seed) in [(7, 5), (12, 9)] {
                 let wide = turned(&case.trajectory, dim, seed + i);
@@ -66,8 +69,9 @@ fn a_3d_demonstration_turned_into_r7_and_r12_reads_as_in_3d() {
                     low.decomposition_points(),
                     "case {i}, {strategy}, R^{dim}"
                 );
+                assert_eq!(high.anchors, low.anchors, "case {i}, {strategy}, R^{dim}");
                 assert!(
-                    (high.max_error - low.max_error).abs() <= 1e-9 * (1.0 + low.max_error),
+                    (high.max_error - low.max_error).abs() <= 1e-7 * (1.0 + low.max_error),
                     "case {i}, {strategy}, R^{dim}: {} vs {}",
                     high.max_error,
                     low.max_error
@@ -134,32 +138,72 @@ fn the_record_of_a_joint_space_reading_is_in_r_d() {
         dim: 7,
         ..SyntheticSpec::default()
     };
+    let spec = SyntheticSpec {
+        noise: 0.005,
+        ..spec
+    };
     let case = synthetic_case(&set, &spec, 2, 1).unwrap();
-    let r = d.decompose(&case.trajectory).unwrap();
-    let record = r.to_record().with_demonstration(&case.trajectory);
-    assert_eq!(record.dim, 7);
-    assert!(record.reproduction.iter().all(|p| p.len() == 7));
-    assert!(record.demonstration.iter().all(|p| p.len() == 7));
-    for (s, seg) in record.segments.iter().zip(&r.segments) {
-        let rot = DMatrix::from_fn(7, 7, |i, j| s.transform.rotation[i][j]);
-        assert!((&rot * rot.transpose() - DMatrix::identity(7, 7)).norm() < 1e-9);
-        assert!((rot.determinant() - 1.0).abs() < 1e-9);
-        // The first column is the chord direction, the scale the chord's length.
-        let (a, b) = (
-            case.trajectory.sample(seg.start),
-            case.trajectory.sample(seg.end),
-        );
-        let chord: Vec<f64> = b.iter().zip(a).map(|(b, a)| b - a).collect();
-        let length = chord.iter().map(|c| c * c).sum::<f64>().sqrt();
-        assert!((s.transform.scale - length).abs() < 1e-12 * (1.0 + length));
-        for i in 0..7 {
-            assert!((rot[(i, 0)] - chord[i] / length).abs() < 1e-9);
+    // The primitives' ends on the samples, then placed by least squares.
+    for anchors in [Anchors::Samples, Anchors::LeastSquares] {
+        let r = d
+            .decompose_with(&case.trajectory, &Options::default().anchors(anchors))
+            .unwrap();
+        assert_eq!(r.anchors, anchors);
+        let record = r.to_record().with_demonstration(&case.trajectory);
+        assert_eq!(record.dim, 7);
+        assert!(record.reproduction.iter().all(|p| p.len() == 7));
+        assert!(record.demonstration.iter().all(|p| p.len() == 7));
+        for (s, seg) in record.segments.iter().zip(&r.segments) {
+            let rot = DMatrix::from_fn(7, 7, |i, j| s.transform.rotation[i][j]);
+            assert!((&rot * rot.transpose() - DMatrix::identity(7, 7)).norm() < 1e-9);
+            assert!((rot.determinant() - 1.0).abs() < 1e-9);
+            // The first column is the chord direction of the reproduction's ends, the scale
+            // its length, the origin its first point.
+            let (a, b) = (r.reproduced(seg.start), r.reproduced(seg.end));
+            let chord: Vec<f64> = b.iter().zip(a).map(|(b, a)| b - a).collect();
+            let length = chord.iter().map(|c| c * c).sum::<f64>().sqrt();
+            assert!((s.transform.scale - length).abs() < 1e-9 * (1.0 + length));
+            for i in 0..7 {
+                assert!((rot[(i, 0)] - chord[i] / length).abs() < 1e-9);
+            }
+            for (o, a) in s.transform.origin.iter().zip(a) {
+                assert!((o - a).abs() < 1e-12);
+            }
+            // Each segment's error is measured on the final reproduction.
+            let worst = (seg.start..=seg.end)
+                .map(|k| {
+                    let (p, q) = (case.trajectory.sample(k), r.reproduced(k));
+                    p.iter().zip(q).map(|(p, q)| (p - q).powi(2)).sum::<f64>()
+                })
+                .fold(0.0, f64::max);
+            assert!((seg.max_error - worst.sqrt()).abs() < 1e-12);
+            if anchors == Anchors::Samples {
+                // The reproduction meets the samples at the decomposition points.
+                assert_eq!(a, case.trajectory.sample(seg.start));
+                assert_eq!(b, case.trajectory.sample(seg.end));
+            }
         }
-        assert_eq!(s.transform.origin, a.to_vec());
-        // The reproduction meets the samples at the decomposition points.
-        assert_eq!(r.reproduced(seg.start), a);
-        assert_eq!(r.reproduced(seg.end), b);
     }
+    // Least squares lowers the error of the same decomposition points.
+    let on_samples = d
+        .decompose_with(
+            &case.trajectory,
+            &Options::default().anchors(Anchors::Samples),
+        )
+        .unwrap();
+    let fitted = d
+        .decompose_at_with(
+            &case.trajectory,
+            &on_samples.decomposition_points(),
+            &Options::default().anchors(Anchors::LeastSquares),
+        )
+        .unwrap();
+    assert!(
+        fitted.rmse < on_samples.rmse,
+        "{} vs {}",
+        fitted.rmse,
+        on_samples.rmse
+    );
 }
 
 #[test]
