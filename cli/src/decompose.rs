@@ -60,16 +60,22 @@ pub fn csv_field(s: &str) -> String {
     }
 }
 
-/// The segments of every stroke as CSV, one row per segment; for a pose demonstration two more
-/// columns, the rotation each segment turns and its largest angular error (radians).
+/// The segments of every stroke as CSV, one row per segment; for a joint-space demonstration
+/// (D >= 4) the origin's other coordinates `origin_4 .. origin_D` after `kind`; for a pose
+/// demonstration two more columns, the rotation each segment turns and its largest angular
+/// error (radians).
 pub fn segments_csv(file: &ResultFile) -> String {
     let poses = file
         .strokes()
         .iter()
         .any(|r| r.segments.iter().any(|s| s.orientation.is_some()));
+    let dim = file.strokes().iter().map(|r| r.dim).max().unwrap_or(2);
     let mut out = String::from(
         "stroke,segment,start,end,primitive,primitive_index,origin_x,origin_y,origin_z,scale,angle,mirrored,max_error,mse,accepted,t_start,t_end,kind",
     );
+    for j in 4..=dim {
+        out += &format!(",origin_{j}");
+    }
     out += if poses { ",turn,angular_error\n" } else { "\n" };
     for (k, r) in file.strokes().iter().enumerate() {
         for (i, s) in r.segments.iter().enumerate() {
@@ -97,6 +103,9 @@ pub fn segments_csv(file: &ResultFile) -> String {
                 t(s.t_end),
                 s.kind()
             );
+            for j in 3..dim {
+                out += &format!(",{}", c(j));
+            }
             if poses {
                 let (turn, off) = s
                     .orientation

@@ -520,6 +520,16 @@ fn a_joint_space_log_reads_by_its_header_by_named_columns_and_without_a_header()
         (r["dim"].as_u64(), points(&r)),
         (Some(7), vec![0, 100, 200])
     );
+    // The segments CSV carries the origin's seven coordinates.
+    let o = decomp(&["decompose", named.to_str().unwrap(), "--format", "csv"]);
+    let text = stdout(&o);
+    let header = text.lines().next().unwrap();
+    assert!(
+        header.ends_with(",kind,origin_4,origin_5,origin_6,origin_7"),
+        "{header}"
+    );
+    let second = text.lines().nth(2).unwrap();
+    assert!(second.ends_with(",0.8,0.1,-0.4,0.3"), "{second}");
     // The picture: principal axes and each joint against time.
     let svg = dir.join("arm.svg");
     let o = decomp(&[

@@ -258,18 +258,9 @@ fn transform(frame: Option<&ChordFrame>, origin: &[f64], dim: usize) -> Transfor
         o.resize(dim, 0.0);
         o
     };
-    if dim > 3 {
-        return TransformRecord {
-            origin: origin(),
-            scale: 0.0,
-            angle: 0.0,
-            rotation: (0..dim)
-                .map(|r| (0..dim).map(|c| if r == c { 1.0 } else { 0.0 }).collect())
-                .collect(),
-            mirrored: false,
-        };
-    }
-    match frame {
+    // In D >= 4 dimensions a movement's transform is its placement's (`transform_nd`); what
+    // comes here is a dwell, a rest or a dot.
+    match frame.filter(|_| dim <= 3) {
         Some(f) => TransformRecord {
             origin: coords(&f.origin, dim),
             scale: f.scale,

@@ -284,22 +284,7 @@ impl Trajectory {
         if !(2..=MAX_DIM).contains(&dim) {
             return Err(Error::Dimension(dim));
         }
-        if dim > 3 {
-            let mut coords = Vec::with_capacity(rows.len() * dim);
-            for (index, row) in rows.iter().enumerate() {
-                let r = row.as_ref();
-                if r.len() != dim {
-                    return Err(Error::RaggedSample {
-                        index,
-                        expected: dim,
-                        found: r.len(),
-                    });
-                }
-                coords.extend_from_slice(r);
-            }
-            return Self::from_flat(dim, coords);
-        }
-        let mut points = Vec::with_capacity(rows.len());
+        let mut coords = Vec::with_capacity(rows.len() * dim);
         for (index, row) in rows.iter().enumerate() {
             let r = row.as_ref();
             if r.len() != dim {
@@ -309,9 +294,9 @@ impl Trajectory {
                     found: r.len(),
                 });
             }
-            points.push(Vec3::new(r[0], r[1], if dim == 3 { r[2] } else { 0.0 }));
+            coords.extend_from_slice(r);
         }
-        Self::new(dim, points)
+        Self::from_flat(dim, coords)
     }
 
     /// Attaches time stamps, which must be finite and strictly increasing, one per sample.
