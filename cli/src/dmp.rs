@@ -20,7 +20,9 @@ pub enum DmpCommand {
   decomp decompose word.csv --set letters.ron
   decomp sets show letters.ron --svg letters.svg
 
-Each file holds one stroke; its DMP is named after the file. The set reloads bit for bit.")]
+Each file holds one stroke; its DMP is named after the file. The set reloads bit for bit.
+A pose demonstration (columns qx, qy, qz, qw beside the positions) gives a Cartesian DMP: the
+positions' DMP and an orientation DMP on the same phase (docs/algorithm.md, Section 18).")]
     Learn(LearnArgs),
 }
 
@@ -120,7 +122,12 @@ fn learn(args: &LearnArgs) -> CliResult {
             }
             other => other.map_err(|e| CliError::in_file(path, e))?,
         };
-        rows.push((name.clone(), stroke.len(), learned.fit));
+        rows.push((
+            name.clone(),
+            stroke.len(),
+            learned.fit,
+            learned.orientation_fit,
+        ));
         dmps.push((name, learned.dmp));
     }
     if dmps.is_empty() {
@@ -133,23 +140,50 @@ fn learn(args: &LearnArgs) -> CliResult {
     });
     let set =
         DmpSet::new(name, args.precision, dmps).map_err(|e| CliError::input(e.to_string()))?;
+    let cartesian = set
+        .dmps()
+        .iter()
+        .filter(|d| d.orientation().is_some())
+        .count();
     write_atomic(&args.out, set.to_ron().as_bytes())?;
     let width = rows.iter().map(|r| r.0.len()).max().unwrap_or(4).max(4);
-    outln!(
-        "{:<width$}  samples  max error  rms error  (% of the chord)",
-        "name"
-    );
-    for (name, samples, fit) in &rows {
+    let poses = rows.iter().any(|r| r.3.is_some());
+    if poses {
         outln!(
+            "{:<width$}  samples  max error  rms error  (% of the chord)  max angle  rms angle",
+            "name"
+        );
+    } else {
+        outln!(
+            "{:<width$}  samples  max error  rms error  (% of the chord)",
+            "name"
+        );
+    }
+    for (name, samples, fit, angle) in &rows {
+        let line = format!(
             "{name:<width$}  {samples:>7}  {:>8.3} %  {:>7.3} %",
             100.0 * fit.max,
             100.0 * fit.rms
         );
+        match angle {
+            Some(a) => outln!(
+                "{line}                   {:>7.3} deg  {:>5.3} deg",
+                a.max.to_degrees(),
+                a.rms.to_degrees()
+            ),
+            None if poses => outln!("{line}                   (no orientation)"),
+            None => outln!("{line}"),
+        }
     }
     out!(
-        "set `{}`: {} DMPs, {} basis functions, method {}, precision {} -> {}\n",
+        "set `{}`: {} DMPs{}, {} basis functions, method {}, precision {} -> {}\n",
         set.name(),
         set.len(),
+        if cartesian > 0 {
+            format!(" ({cartesian} with orientation)")
+        } else {
+            String::new()
+        },
         args.basis,
         args.method,
         args.precision,

@@ -186,3 +186,93 @@ fn bad_demonstrations_and_files_exit_2_and_write_nothing() {
         stderr(&o)
     );
 }
+
+/// A pose log `t,x,y,z,qx,qy,qz,qw` at 100 Hz: a reach with a bend while the wrist turns
+/// `turn` radians about z and tilts about x on the way.
+fn pose_log(turn: f64) -> String {
+    let mut text = String::from("t,x,y,z,qx,qy,qz,qw\n");
+    let n = 150;
+    for k in 0..n {
+        let t = k as f64 / (n - 1) as f64;
+        let s = t * t * t * (10.0 - 15.0 * t + 6.0 * t * t);
+        let (x, y, z) = (0.3 * s, 0.05 * (std::f64::consts::PI * s).sin(), 0.2);
+        // Rotation vector (0.4 sin(pi s), 0, turn s), as a quaternion.
+        let (ax, az) = (0.4 * (std::f64::consts::PI * s).sin(), turn * s);
+        let angle = (ax * ax + az * az).sqrt();
+        let (sin, cos) = (angle / 2.0).sin_cos();
+        let (qx, qz) = if angle > 0.0 {
+            (ax / angle * sin, az / angle * sin)
+        } else {
+            (0.0, 0.0)
+        };
+        text.push_str(&format!(
+            "{:.2},{x:.6},{y:.6},{z:.6},{qx:.9},0,{qz:.9},{cos:.9}\n",
+            k as f64 * 0.01
+        ));
+    }
+    text
+}
+
+#[test]
+fn a_pose_log_learns_a_cartesian_dmp() {
+    let dir = scratch("dmp-pose");
+    let log = dir.join("reach.csv");
+    std::fs::write(&log, pose_log(1.2)).unwrap();
+    let out = dir.join("reaches.ron");
+    let o = decomp(&[
+        "dmp",
+        "learn",
+        log.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let table = stdout(&o);
+    assert!(
+        table.contains("max angle") && table.contains("1 with orientation"),
+        "{table}"
+    );
+    // The angle column: a smooth turn is reproduced to well under a degree.
+    let row = table.lines().find(|l| l.starts_with("reach")).unwrap();
+    let degrees: f64 = row.split_whitespace().nth(6).unwrap().parse().unwrap();
+    assert!(degrees < 0.5, "{row}");
+    let text = std::fs::read_to_string(&out).unwrap();
+    assert!(
+        text.contains("orientation: Some((") && text.contains("turn: ["),
+        "{text}"
+    );
+    // The set reads its own log back as the one reach it learned.
+    let o = decomp(&[
+        "decompose",
+        log.to_str().unwrap(),
+        "--set",
+        out.to_str().unwrap(),
+        "--format",
+        "json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let r: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let segments = r["segments"].as_array().unwrap();
+    assert_eq!(segments.len(), 1, "{r}");
+    assert_eq!(segments[0]["primitive"], "reach");
+}
+
+#[test]
+fn a_pose_log_a_full_turn_from_its_end_is_refused_naming_the_file() {
+    let dir = scratch("dmp-screw");
+    let log = dir.join("screw.csv");
+    // One and a half turns about z: the first samples are more than a full turn from the end.
+    std::fs::write(&log, pose_log(3.0 * std::f64::consts::PI)).unwrap();
+    let out = dir.join("screw.ron");
+    let o = decomp(&[
+        "dmp",
+        "learn",
+        log.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    let e = stderr(&o);
+    assert!(e.contains("screw.csv") && e.contains("full turn"), "{e}");
+    assert!(!out.exists());
+}

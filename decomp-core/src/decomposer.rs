@@ -425,6 +425,26 @@ impl<'s, S: PrimitiveSource + ?Sized> Decomposer<'s, S> {
                 None
             };
             sse += f.sse;
+            // A primitive's own orientation channel, where it has one (else the record
+            // measures the geodesic, as the stop test did).
+            let orientation = trajectory
+                .orientations()
+                .filter(|_| f.frame.is_some())
+                .and_then(|o| {
+                    let mut own = false;
+                    let turn = o.segment_by(
+                        f.start,
+                        f.end,
+                        |k| trajectory.time(k),
+                        |start, end, s, out| {
+                            own = self
+                                .source
+                                .orientations_into(f.primitive(), start, end, s, out);
+                            own
+                        },
+                    );
+                    own.then_some(turn)
+                });
             segments.push(Segment {
                 start: f.start,
                 end: f.end,
@@ -439,6 +459,7 @@ impl<'s, S: PrimitiveSource + ?Sized> Decomposer<'s, S> {
                 max_error: f.max_distance(),
                 out_of_focus: f.out_of_focus,
                 accepted: !f.needs_work,
+                orientation,
             });
         }
         if trajectory.is_wide() {

@@ -84,6 +84,11 @@ pub struct Segment {
     /// Whether the stop test accepted this segment (false when the solver stopped on a cap,
     /// a cycle, or a split that did not improve).
     pub accepted: bool,
+    /// For a pose demonstration whose segment's primitive has its own orientation channel
+    /// ([`crate::PrimitiveSource::orientations_into`]): what the segment does with the
+    /// orientation, measured against that channel. `None` otherwise: the record measures the
+    /// geodesic between the segment's end orientations ([`crate::Orientations::segment`]).
+    pub orientation: Option<crate::SegmentOrientation>,
 }
 
 /// Why the solver stopped.

@@ -147,6 +147,55 @@ impl Orientations {
                 worst = k;
             }
         }
+        self.summary(a, b, max_error, worst)
+    }
+
+    /// As [`Orientations::segment`], but the segment reproduces what `profile(start, end, s,
+    /// out)` writes for the normalised times s of its inner samples when it returns true (a
+    /// primitive's own orientation channel, [`crate::PrimitiveSource::orientations_into`]);
+    /// the geodesic when it returns false or writes anything but finite unit quaternions.
+    pub fn segment_by(
+        &self,
+        a: usize,
+        b: usize,
+        time: impl Fn(usize) -> f64,
+        profile: impl FnOnce([f64; 4], [f64; 4], &[f64], &mut [[f64; 4]]) -> bool,
+    ) -> SegmentOrientation {
+        if b <= a + 1 {
+            return self.segment(a, b, time);
+        }
+        let span = time(b) - time(a);
+        let s: Vec<f64> = (a + 1..b)
+            .map(|k| {
+                if span > 0.0 {
+                    ((time(k) - time(a)) / span).clamp(0.0, 1.0)
+                } else {
+                    0.0
+                }
+            })
+            .collect();
+        let mut own = vec![[0.0; 4]; s.len()];
+        let unit = |q: &[f64; 4]| {
+            q.iter().all(|v| v.is_finite())
+                && (q.iter().map(|v| v * v).sum::<f64>() - 1.0).abs() < 1e-6
+        };
+        if !(profile(self.get(a), self.get(b), &s, &mut own) && own.iter().all(unit)) {
+            return self.segment(a, b, time);
+        }
+        let (mut max_error, mut worst) = (0.0, a);
+        for (q, k) in own.iter().zip(a + 1..b) {
+            let r = UnitQuaternion::new_normalize(Quaternion::new(q[3], q[0], q[1], q[2]));
+            let e = angle_between(&r, &self.q[k]);
+            if e > max_error {
+                max_error = e;
+                worst = k;
+            }
+        }
+        self.summary(a, b, max_error, worst)
+    }
+
+    fn summary(&self, a: usize, b: usize, max_error: f64, worst: usize) -> SegmentOrientation {
+        let (qa, qb) = (&self.q[a], &self.q[b]);
         SegmentOrientation {
             start: self.get(a),
             end: self.get(b),

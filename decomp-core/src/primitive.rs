@@ -75,6 +75,25 @@ pub trait PrimitiveSource {
         false
     }
 
+    /// For a primitive that carries an orientation channel (a Cartesian DMP learned from a
+    /// pose demonstration): the orientations `[x, y, z, w]` it reproduces at the normalised
+    /// times `s` (in [0, 1]) when placed between the segment's end orientations `start` and
+    /// `end`, written into `out` (same length as `s`); returns whether it did. The default, and
+    /// a primitive without a channel, returns false: the segment then reproduces the geodesic
+    /// between its end orientations (slerp). What is written must be finite unit quaternions,
+    /// `start` at s = 0 and `end` at s = 1; anything else is treated as no channel.
+    fn orientations_into(
+        &self,
+        index: usize,
+        start: [f64; 4],
+        end: [f64; 4],
+        s: &[f64],
+        out: &mut [[f64; 4]],
+    ) -> bool {
+        let _ = (index, start, end, s, out);
+        false
+    }
+
     /// Whether the set has no primitive.
     fn is_empty(&self) -> bool {
         self.len() == 0
@@ -164,6 +183,16 @@ macro_rules! forward_source {
             }
             fn dim(&self) -> usize { (**self).dim() }
             fn allows_mirror(&self) -> bool { (**self).allows_mirror() }
+            fn orientations_into(
+                &self,
+                index: usize,
+                start: [f64; 4],
+                end: [f64; 4],
+                s: &[f64],
+                out: &mut [[f64; 4]],
+            ) -> bool {
+                (**self).orientations_into(index, start, end, s, out)
+            }
         }
     )*};
 }

@@ -215,7 +215,8 @@ impl DecompositionRecord {
         if let Some(o) = trajectory.orientations() {
             self.orientations = (0..o.len()).map(|k| o.get(k)).collect();
             for s in &mut self.segments {
-                if s.start < s.end && s.end < o.len() {
+                // Kept where the decomposer measured a primitive's own orientation channel.
+                if s.orientation.is_none() && s.start < s.end && s.end < o.len() {
                     let turn = o.segment(s.start, s.end, |k| trajectory.time(k));
                     s.orientation = Some(OrientationRecord {
                         start: turn.start,
@@ -323,7 +324,12 @@ impl Decomposition {
                     kind_label: Some(s.kind.label()),
                     dot: matches!(s.kind, SegmentKind::Dot),
                     rest: matches!(s.kind, SegmentKind::Rest),
-                    orientation: None,
+                    orientation: s.orientation.map(|o| OrientationRecord {
+                        start: o.start,
+                        end: o.end,
+                        angle: o.angle,
+                        max_error: o.max_error,
+                    }),
                 })
                 .collect(),
             reproduction: (0..self.samples())

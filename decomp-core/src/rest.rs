@@ -360,6 +360,9 @@ impl<S: PrimitiveSource + ?Sized> Decomposer<'_, S> {
                 let mut s = s.clone();
                 s.start += m.start;
                 s.end += m.start;
+                if let Some(o) = &mut s.orientation {
+                    o.worst += m.start;
+                }
                 segments.push(s);
             }
             let piece = &mut rows[m.start * width..(m.start + m.result.samples()) * width];
@@ -410,6 +413,7 @@ impl<S: PrimitiveSource + ?Sized> Decomposer<'_, S> {
                 max_error: 0.0,
                 out_of_focus: false,
                 accepted: true,
+                orientation: None,
             };
             s.measure_by(trajectory.dim(), |k| squared(sample(k), &rows[row(k)]));
             segments.push(s);

@@ -5,7 +5,7 @@ use std::sync::Arc;
 use decomp_core::{ChordFrame, Vec3};
 
 use crate::dynamics::{Model, Step, phase};
-use crate::{DmpConfig, Error, Result};
+use crate::{DmpConfig, Error, OrientationDmp, Result};
 
 /// How far from its goal a DMP's rollout may end, in chord lengths.
 pub const GOAL_TOLERANCE: f64 = 1e-3;
@@ -51,6 +51,8 @@ pub struct Dmp {
     /// interpolant with the linear end correction folded in.
     cubics: Vec<[Vec3; 4]>,
     residual: Vec3,
+    /// The orientation channel of a Cartesian (pose) DMP.
+    orientation: Option<Box<OrientationDmp>>,
 }
 
 impl PartialEq for Dmp {
@@ -58,6 +60,7 @@ impl PartialEq for Dmp {
         self.model.config == other.model.config
             && self.weights == other.weights
             && self.start_velocity == other.start_velocity
+            && self.orientation == other.orientation
     }
 }
 
@@ -121,7 +124,8 @@ impl Dmp {
             )));
         }
         let steps = model.config.steps;
-        let (positions, velocities) = integrate(&model, &weights, v0, 1.0 / steps as f64, steps);
+        let (positions, velocities) =
+            integrate(&model, &weights, v0, Vec3::x(), 1.0 / steps as f64, steps);
         let residual = Vec3::x() - positions[steps];
         if residual.norm() > GOAL_TOLERANCE || !residual.norm().is_finite() {
             return Err(Error::GoalMiss {
@@ -135,7 +139,26 @@ impl Dmp {
             start_velocity,
             cubics: cubics(&positions, &velocities, residual),
             residual,
+            orientation: None,
         })
+    }
+
+    /// The DMP with an orientation channel: a Cartesian DMP, which reproduces a pose
+    /// demonstration's orientations as well as its positions. The channel must have the same
+    /// configuration (one phase drives both).
+    pub fn with_orientation(mut self, orientation: OrientationDmp) -> Result<Self> {
+        if orientation.config() != self.config() {
+            return Err(Error::Weights(
+                "the orientation channel has another configuration than the positions".into(),
+            ));
+        }
+        self.orientation = Some(Box::new(orientation));
+        Ok(self)
+    }
+
+    /// The orientation channel, for a Cartesian DMP learned from a pose demonstration.
+    pub fn orientation(&self) -> Option<&OrientationDmp> {
+        self.orientation.as_deref()
     }
 
     /// The configuration.
@@ -231,6 +254,7 @@ impl Dmp {
             &self.model,
             &self.weights,
             self.start_velocity,
+            Vec3::x(),
             dt / tau,
             steps,
         );
@@ -253,6 +277,7 @@ impl Dmp {
             &self.model,
             &self.weights,
             self.start_velocity,
+            Vec3::x(),
             1.0 / steps.max(1) as f64,
             steps.max(1),
         )
@@ -263,7 +288,7 @@ impl Dmp {
 /// uniform grid, plus the correction s r: on interval k, with h = 1 / steps,
 /// a0 = p_k + k h r, a1 = h (v_k + r), a2 = 3 (p_{k+1} - p_k) - h (2 v_k + v_{k+1}),
 /// a3 = 2 (p_k - p_{k+1}) + h (v_k + v_{k+1}).
-fn cubics(p: &[Vec3], v: &[Vec3], r: Vec3) -> Vec<[Vec3; 4]> {
+pub(crate) fn cubics(p: &[Vec3], v: &[Vec3], r: Vec3) -> Vec<[Vec3; 4]> {
     let h = 1.0 / (p.len() - 1) as f64;
     (0..p.len() - 1)
         .map(|k| {
@@ -278,14 +303,15 @@ fn cubics(p: &[Vec3], v: &[Vec3], r: Vec3) -> Vec<[Vec3; 4]> {
         .collect()
 }
 
-/// Integrates the chord-frame system from 0 at velocity `v0` for `steps` steps of normalised
-/// length `h`: positions and velocities d/ds at each step. On the model's own grid the forcing
+/// Integrates the system from 0 at velocity `v0` towards `goal` (e_x in the chord frame) for
+/// `steps` steps of normalised length `h`: positions and velocities d/ds at each step. On the model's own grid the forcing
 /// comes from the tabulated regressors; elsewhere (other steps, or past the
 /// movement's end) the regressors are computed.
-fn integrate(
+pub(crate) fn integrate(
     model: &Model,
     weights: &[Vec<f64>],
     v0: Vec3,
+    goal: Vec3,
     h: f64,
     steps: usize,
 ) -> (Vec<Vec3>, Vec<Vec3>) {
@@ -327,7 +353,7 @@ fn integrate(
     let mut velocities = vec![Vec3::zeros(); steps + 1];
     velocities[0] = v0;
     for d in 0..dim {
-        let goal = if d == 0 { spring } else { 0.0 };
+        let goal = spring * goal[d];
         let f = &forcing[d];
         let (mut y, mut z) = (0.0, v0[d]);
         for k in 1..=steps {

@@ -22,6 +22,9 @@ pub enum Error {
     /// Weights have the wrong shape or are not finite.
     #[error("weights: {0}")]
     Weights(String),
+    /// A pose demonstration's orientation cannot be learned.
+    #[error("orientation: {0}")]
+    Orientation(String),
     /// A DMP's rollout does not end at its goal.
     #[error(
         "the rollout ends {distance:.3e} chord lengths from its goal (at most 1e-3 allowed); the weights do not describe a movement to the goal"

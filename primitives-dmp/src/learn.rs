@@ -11,6 +11,7 @@ use faer::{Mat, Side};
 use serde::{Deserialize, Serialize};
 
 use crate::dynamics::{Model, phase};
+use crate::orientation::learn_orientation;
 use crate::{Dmp, DmpConfig, Error, Result};
 
 /// A demonstration whose chord is shorter than this fraction of its extent (the largest distance
@@ -132,12 +133,16 @@ pub struct FitError {
 /// how well it does so.
 #[derive(Debug, Clone)]
 pub struct Learned {
-    /// The DMP, in the chord frame.
+    /// The DMP, in the chord frame; with an orientation channel ([`Dmp::orientation`]) when
+    /// the demonstration is a pose demonstration.
     pub dmp: Dmp,
     /// The demonstration's chord frame ([`demonstration_frame`]).
     pub frame: ChordFrame,
     /// Reproduction error on the demonstration's own samples.
     pub fit: FitError,
+    /// The orientation's reproduction error on the same samples, radians (pose
+    /// demonstrations).
+    pub orientation_fit: Option<FitError>,
 }
 
 /// How a [`Learner`] learns.
@@ -340,12 +345,17 @@ impl Learner {
         let n = pts.len();
         // The movement runs from the last repeat of the first sample to the first repeat of the
         // last: identical samples at the ends are the demonstrator at rest, not moving.
+        // A pose's sample is at rest when its orientation is unchanged too.
+        let orientations = demonstration.orientations();
+        let same = |a: usize, b: usize| {
+            pts[a] == pts[b] && orientations.is_none_or(|o| o.get(a) == o.get(b))
+        };
         let (first, last) = if self.options.keep_rest {
             (0, n - 1)
         } else {
             (
-                pts.iter().take_while(|p| **p == pts[0]).count() - 1,
-                n - pts.iter().rev().take_while(|p| **p == pts[n - 1]).count(),
+                (0..n).take_while(|&k| same(k, 0)).count() - 1,
+                n - (0..n).rev().take_while(|&k| same(k, n - 1)).count(),
             )
         };
         let (t0, t1) = (demonstration.time(first), demonstration.time(last));
@@ -372,12 +382,45 @@ impl Learner {
             max,
             rms: (sum / n as f64).sqrt(),
         };
-        Ok(Learned { dmp, frame, fit })
+        let (dmp, orientation_fit) = match orientations {
+            Some(o) => {
+                let (channel, fit) = learn_orientation(self, o, &s, first, last)?;
+                (dmp.with_orientation(channel)?, Some(fit))
+            }
+            None => (dmp, None),
+        };
+        Ok(Learned {
+            dmp,
+            frame,
+            fit,
+            orientation_fit,
+        })
     }
 
     /// Learns a DMP of dimension `dim` from a curve already in the chord frame, given at the
     /// grid s_k = k / steps (`steps + 1` points from 0 to e_x).
     pub fn learn_chord(&self, dim: usize, target: &[Vec3]) -> Result<Dmp> {
+        if dim != 2 && dim != 3 {
+            return Err(decomp_core::Error::Dimension(dim).into());
+        }
+        let (weights, v0) = self.solve(dim, Vec3::x(), target)?;
+        Dmp::with_model(self.model.clone(), weights, v0)
+    }
+
+    /// The model the learner's DMPs share.
+    pub(crate) fn model(&self) -> &Arc<Model> {
+        &self.model
+    }
+
+    /// The weights (one row per dimension) and start velocity of the system that runs from 0
+    /// towards `goal` along `target`, given at the grid s_k = k / steps (`steps + 1` points
+    /// from 0 to `goal`), by the learner's method; the rollout ends at the goal.
+    pub(crate) fn solve(
+        &self,
+        dim: usize,
+        goal: Vec3,
+        target: &[Vec3],
+    ) -> Result<(Vec<Vec<f64>>, Vec3)> {
         let m = self.model.grid_len();
         if target.len() != m {
             return Err(Error::Weights(format!(
@@ -385,13 +428,10 @@ impl Learner {
                 target.len()
             )));
         }
-        if dim != 2 && dim != 3 {
-            return Err(decomp_core::Error::Dimension(dim).into());
-        }
         if let Some(k) = target.iter().position(|p| !p.iter().all(|v| v.is_finite())) {
             return Err(Error::Weights(format!("target point {k} is not finite")));
         }
-        let goal = |d: usize| if d == 0 { 1.0 } else { 0.0 };
+        let goal = |d: usize| goal[d];
         let beta = &self.model.goal_response;
         let n = self.model.basis.len();
         let m1 = m - 1;
@@ -423,7 +463,7 @@ impl Learner {
                 (weights, v0)
             }
             Solver::Ridge { llt } => {
-                let (f, v0) = self.forcing_target(dim, target);
+                let (f, v0) = self.forcing_target(dim, goal, target);
                 let fm = Mat::from_fn(m, dim, |k, d| f[d][k]);
                 let w = llt.solve(self.model.regressors.transpose() * &fm);
                 let weights = (0..dim)
@@ -432,7 +472,7 @@ impl Learner {
                 (weights, v0)
             }
             Solver::Lwr { psi, denominators } => {
-                let (f, v0) = self.forcing_target(dim, target);
+                let (f, v0) = self.forcing_target(dim, goal, target);
                 let weights = (0..dim)
                     .map(|d| {
                         let mut num = vec![0.0; n];
@@ -462,13 +502,18 @@ impl Learner {
                     .for_each(|(w, c)| *w += c * miss / cc);
             }
         }
-        Dmp::with_model(self.model.clone(), weights, v0)
+        Ok((weights, v0))
     }
 
     /// f_d = y'' - alpha_z (beta_z (g - y) - y') on the grid, from the target smoothed by a
     /// Gaussian (ends reflected through their end point, which keeps position and slope there)
     /// and central differences; and the start velocity (zero unless it is learned).
-    fn forcing_target(&self, dim: usize, target: &[Vec3]) -> (Vec<Vec<f64>>, Vec3) {
+    fn forcing_target(
+        &self,
+        dim: usize,
+        goal: impl Fn(usize) -> f64,
+        target: &[Vec3],
+    ) -> (Vec<Vec<f64>>, Vec3) {
         let c = &self.model.config;
         let m = target.len();
         let h = 1.0 / (m - 1) as f64;
@@ -482,7 +527,7 @@ impl Learner {
                 if self.options.start_velocity {
                     v0[d] = v[0];
                 }
-                let g = if d == 0 { 1.0 } else { 0.0 };
+                let g = goal(d);
                 (0..m)
                     .map(|k| a[k] - c.alpha_z * (c.beta_z() * (g - y[k]) - v[k]))
                     .collect()

@@ -54,6 +54,7 @@ mod dmp;
 mod dynamics;
 mod error;
 mod learn;
+mod orientation;
 mod set;
 mod spec;
 
@@ -65,8 +66,9 @@ pub use error::{Error, Result};
 pub use learn::{
     FitError, LearnOptions, Learned, Learner, MIN_CHORD_FRACTION, Method, demonstration_frame,
 };
+pub use orientation::{OrientationDmp, OrientationRollout};
 pub use set::DmpSet;
 pub use spec::{
-    DmpSetSource, DmpSetSpec, DmpSource, Dynamics, LearnSpec, NoResolver, ResolveError, Resolver,
-    WeightsSpec,
+    DmpSetSource, DmpSetSpec, DmpSource, Dynamics, LearnSpec, NoResolver, OrientationSpec,
+    ResolveError, Resolver, WeightsSpec,
 };

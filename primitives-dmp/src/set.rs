@@ -5,7 +5,7 @@ use std::sync::Arc;
 use decomp_core::{PrimitiveSource, Trajectory, Vec3};
 
 use crate::dynamics::Model;
-use crate::{Dmp, DmpConfig, Error, FitError, Learner, Result, WeightsSpec};
+use crate::{Dmp, DmpConfig, Error, FitError, Learner, OrientationDmp, Result, WeightsSpec};
 
 /// A primitive set of DMPs: every primitive is a [`Dmp`] in the chord frame, all of one
 /// dimension, each with a unique name.
@@ -114,9 +114,36 @@ impl DmpSet {
                     )));
                 }
                 let v0 = Vec3::from_fn(|d, _| v.get(d).copied().unwrap_or(0.0));
-                Dmp::with_model(model.clone(), p.weights.clone(), v0)
-                    .map(|d| (p.name.clone(), d))
-                    .map_err(|e| bad(e.to_string()))
+                let mut dmp = Dmp::with_model(model.clone(), p.weights.clone(), v0)
+                    .map_err(|e| bad(e.to_string()))?;
+                if let Some(o) = &p.orientation {
+                    let v = &o.start_velocity;
+                    if !(v.is_empty() || v.len() == 3) {
+                        return Err(bad(format!(
+                            "the orientation's start_velocity has {} values, not 3",
+                            v.len()
+                        )));
+                    }
+                    let v0 = Vec3::from_fn(|d, _| v.get(d).copied().unwrap_or(0.0));
+                    let [x, y, z] = o.turn[..] else {
+                        return Err(bad(format!(
+                            "the orientation's turn has {} values, not 3",
+                            o.turn.len()
+                        )));
+                    };
+                    let channel = OrientationDmp::with_model(
+                        model.clone(),
+                        o.weights.clone(),
+                        v0,
+                        Vec3::new(x, y, z),
+                        o.scaled,
+                    )
+                    .map_err(|e| bad(e.to_string()))?;
+                    dmp = dmp
+                        .with_orientation(channel)
+                        .map_err(|e| bad(e.to_string()))?;
+                }
+                Ok((p.name.clone(), dmp))
             })
             .collect::<Result<Vec<_>>>()?;
         Self::new(name, precision, dmps)
@@ -234,6 +261,24 @@ impl PrimitiveSource for DmpSet {
 
     fn dim(&self) -> usize {
         self.dim
+    }
+
+    /// A Cartesian DMP's orientation channel placed between the segment's end orientations.
+    fn orientations_into(
+        &self,
+        index: usize,
+        start: [f64; 4],
+        end: [f64; 4],
+        s: &[f64],
+        out: &mut [[f64; 4]],
+    ) -> bool {
+        match self.dmps[index].orientation() {
+            Some(channel) => {
+                channel.orientations_into(start, end, s, out);
+                true
+            }
+            None => false,
+        }
     }
 
     fn allows_mirror(&self) -> bool {

@@ -209,6 +209,31 @@ pub struct WeightsSpec {
     /// Start velocity dy/ds at s = 0 in the chord frame, one value per dimension (default rest).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub start_velocity: Vec<f64>,
+    /// The orientation channel of a Cartesian DMP (learned from a pose demonstration).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub orientation: Option<OrientationSpec>,
+}
+
+/// The orientation channel of a Cartesian DMP ([`crate::OrientationDmp`]): three rows of
+/// weights on the rotation vector to the goal, radians.
+///
+/// ```ron
+/// orientation: (weights: [[...], [...], [...]], start_velocity: [0.1, 0.0, -0.2], turn: [0.0, 0.0, 1.5708], scaled: true)
+/// ```
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct OrientationSpec {
+    /// One row per rotation-vector coordinate, one weight per basis function.
+    #[serde(deserialize_with = "finite_rows")]
+    pub weights: Vec<Vec<f64>>,
+    /// Start velocity dy/ds at s = 0, radians (three values; default rest).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub start_velocity: Vec<f64>,
+    /// The turn Log(g q0^-1) the channel was learned for, radians (three values).
+    pub turn: Vec<f64>,
+    /// Whether it is placed on a new start and goal by the similarity of turns (default true).
+    #[serde(default = "default_true")]
+    pub scaled: bool,
 }
 
 /// Gains and integration grid of a [`DmpConfig`], without the basis count.
@@ -364,6 +389,19 @@ impl DmpSet {
                             } else {
                                 v0.as_slice()[..dmp.dim()].to_vec()
                             },
+                            orientation: dmp.orientation().map(|o| {
+                                let v0 = o.start_velocity();
+                                OrientationSpec {
+                                    weights: o.weights().to_vec(),
+                                    start_velocity: if v0 == Vec3::zeros() {
+                                        vec![]
+                                    } else {
+                                        v0.as_slice().to_vec()
+                                    },
+                                    turn: o.turn().as_slice().to_vec(),
+                                    scaled: o.is_scaled(),
+                                }
+                            }),
                         }
                     })
                     .collect(),

@@ -39,7 +39,7 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
         }
         let out_of_focus = self.leaves_focus(view, a, &frame, errors);
         let accepted = self.judge(view, a, choice.primitive, &frame, errors, out_of_focus);
-        let (needs_work, pme) = self.turning(a, b, !accepted, pme);
+        let (needs_work, pme) = self.turning(a, b, Some(choice.primitive), !accepted, pme);
         SegmentFit {
             start: a,
             end: b,
@@ -56,17 +56,33 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
 
     /// The orientation's part of the stop test, for a pose demonstration: whether [a, b] needs
     /// work (it does when its position does, or when a sample's orientation is farther than the
-    /// angular tolerance from the segment's geodesic), and where to split it (the position's
-    /// `pme` when the position needs work, else the sample farthest off in angle).
-    pub(super) fn turning(&self, a: usize, b: usize, fails: bool, pme: usize) -> (bool, usize) {
-        let Some(o) = self.traj.orientations() else {
+    /// angular tolerance from the segment's reproduced orientation: the `primitive`'s own
+    /// orientation channel where it has one, else the geodesic), and where to split it (the
+    /// position's `pme` when the position needs work, else the sample farthest off in angle).
+    pub(super) fn turning(
+        &self,
+        a: usize,
+        b: usize,
+        primitive: Option<usize>,
+        fails: bool,
+        pme: usize,
+    ) -> (bool, usize) {
+        let Some(o) = self.traj.orientations().filter(|_| !fails) else {
             return (fails, pme);
         };
-        let turn = o.segment(a, b, |k| self.times[k]);
-        match (fails, turn.max_error > self.angle_tolerance) {
-            (true, _) => (true, pme),
-            (false, true) => (true, turn.worst),
-            (false, false) => (false, pme),
+        let turn = match primitive {
+            Some(i) => o.segment_by(
+                a,
+                b,
+                |k| self.times[k],
+                |start, end, s, out| self.source.orientations_into(i, start, end, s, out),
+            ),
+            None => o.segment(a, b, |k| self.times[k]),
+        };
+        if turn.max_error > self.angle_tolerance {
+            (true, turn.worst)
+        } else {
+            (false, pme)
         }
     }
 

@@ -431,7 +431,7 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
             }
         }
         let fails = worst.sqrt() > self.brush / 2.0;
-        let (fails, pme) = self.turning(a, b, fails, pme);
+        let (fails, pme) = self.turning(a, b, None, fails, pme);
         SegmentFit {
             start: a,
             end: b,
