@@ -180,7 +180,7 @@ pub fn run(registry: &primitives_learned::Registry, args: &DecomposeArgs) -> Cli
             } else {
                 demo.label.clone()
             };
-            summary(&label, r)
+            summary(&label, r, file.strokes().get(number - 1))
         })
         .collect();
     match args.format {

@@ -56,7 +56,7 @@ pub fn run(args: &DemoArgs) -> CliResult {
     for (label, traj) in &trajectories {
         for set in &sets {
             let r = solve(set, options, traj, label)?;
-            out!("{}", summary(label, &r));
+            out!("{}", summary(label, &r, None));
             results.push((label, traj, r));
         }
     }

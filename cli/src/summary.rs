@@ -1,9 +1,10 @@
 //! The short human summary of a decomposition.
 
-use decomp_core::{Decomposition, Termination};
+use decomp_core::{Decomposition, DecompositionRecord, Termination};
 
-/// A few lines: input, set and brush, then totals, then one line per segment.
-pub fn summary(label: &str, r: &Decomposition) -> String {
+/// A few lines: input, set and brush, then totals, then one line per segment; for a pose
+/// demonstration (`record` with orientations) each segment's turn and angular error, degrees.
+pub fn summary(label: &str, r: &Decomposition, record: Option<&DecompositionRecord>) -> String {
     let mut s = format!(
         "{label}: {} samples, {}D | set {} (precision {}, brush {:.4}, noise {:.2} brush) | strategy {}, {} alignment, {} stop test, anchors on {}\n",
         r.samples(),
@@ -50,13 +51,38 @@ pub fn summary(label: &str, r: &Decomposition) -> String {
             s += "  warning: the solver stopped before converging; the result is its last state\n";
         }
     }
+    // A pose's segments: the rotation turned and the largest angular error, degrees.
+    let turns: Option<Vec<Option<(f64, f64)>>> = record
+        .filter(|rec| !rec.orientations.is_empty() && rec.segments.len() == r.segments.len())
+        .map(|rec| {
+            rec.segments
+                .iter()
+                .map(|seg| {
+                    seg.orientation
+                        .map(|o| (o.angle.to_degrees(), o.max_error.to_degrees()))
+                })
+                .collect()
+        });
     s += &format!(
-        "  {:>3}  {:>11}  {:<22} {:>10}\n",
-        "#", "samples", "primitive", "max error"
+        "  {:>3}  {:>11}  {:<22} {:>10}{}\n",
+        "#",
+        "samples",
+        "primitive",
+        "max error",
+        if turns.is_some() {
+            "   turn deg  angle error"
+        } else {
+            ""
+        }
     );
     for (i, seg) in r.segments.iter().enumerate() {
+        let turn = match turns.as_ref().map(|t| t[i]) {
+            Some(Some((angle, off))) => format!("  {angle:>9.2}  {off:>11.2}"),
+            Some(None) => format!("  {:>9}  {:>11}", "-", "-"),
+            None => String::new(),
+        };
         s += &format!(
-            "  {:>3}  {:>11}  {:<22} {:>10.4}{}\n",
+            "  {:>3}  {:>11}  {:<22} {:>10.4}{turn}{}\n",
             i + 1,
             format!("{}..{}", seg.start, seg.end),
             seg.name(),

@@ -40,6 +40,10 @@ pub(crate) struct SegmentFit {
     pub(crate) frame: Option<ChordFrame>,
     /// Sum of squared Euclidean errors over the segment's samples, input units squared.
     pub(crate) sse: f64,
+    /// For a pose demonstration, the orientation's share of the ranking cost: the sum of the
+    /// samples' squared angular errors weighted by (brush / angle tolerance)^2, so that a sample
+    /// at the angular tolerance counts as one a brush off in position; 0 without orientations.
+    pub(crate) turn: f64,
     /// Largest squared Euclidean error, input units squared.
     pub(crate) worst: f64,
     /// Sample index of the maximum error (the paper's PME); for a dwell, the sample farthest from
@@ -55,6 +59,12 @@ impl SegmentFit {
     /// Index of the fitted primitive.
     pub(crate) fn primitive(&self) -> usize {
         self.choice.primitive
+    }
+
+    /// What the strategies rank placements of decomposition points by: the squared error,
+    /// plus the orientation's share for a pose demonstration ([`SegmentFit::turn`]).
+    pub(crate) fn cost(&self) -> f64 {
+        self.sse + self.turn
     }
 
     /// Mean squared error (Eq. 1), input units squared.

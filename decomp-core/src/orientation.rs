@@ -43,6 +43,8 @@ pub struct SegmentOrientation {
     pub max_error: f64,
     /// The sample where it is largest (the segment's first when every error is 0).
     pub worst: usize,
+    /// The sum over the segment's samples of the squared angular error, radians squared.
+    pub squared_sum: f64,
 }
 
 /// The angle of the rotation between two unit quaternions, in [0, pi]: 2 atan2(|v|, |w|) of
@@ -131,7 +133,7 @@ impl Orientations {
     pub fn segment(&self, a: usize, b: usize, time: impl Fn(usize) -> f64) -> SegmentOrientation {
         let (qa, qb) = (&self.q[a], &self.q[b]);
         let span = time(b) - time(a);
-        let (mut max_error, mut worst) = (0.0, a);
+        let (mut max_error, mut worst, mut squared_sum) = (0.0, a, 0.0);
         for k in a + 1..b {
             let s = if span > 0.0 {
                 ((time(k) - time(a)) / span).clamp(0.0, 1.0)
@@ -142,12 +144,13 @@ impl Orientations {
             // apart on the sphere; `slerp` takes the shorter way, as a rotation should.
             let r = qa.try_slerp(qb, s, 1e-12).unwrap_or(*qa);
             let e = angle_between(&r, &self.q[k]);
+            squared_sum += e * e;
             if e > max_error {
                 max_error = e;
                 worst = k;
             }
         }
-        self.summary(a, b, max_error, worst)
+        self.summary(a, b, max_error, worst, squared_sum)
     }
 
     /// As [`Orientations::segment`], but the segment reproduces what `profile(start, end, s,
@@ -182,19 +185,27 @@ impl Orientations {
         if !(profile(self.get(a), self.get(b), &s, &mut own) && own.iter().all(unit)) {
             return self.segment(a, b, time);
         }
-        let (mut max_error, mut worst) = (0.0, a);
+        let (mut max_error, mut worst, mut squared_sum) = (0.0, a, 0.0);
         for (q, k) in own.iter().zip(a + 1..b) {
             let r = UnitQuaternion::new_normalize(Quaternion::new(q[3], q[0], q[1], q[2]));
             let e = angle_between(&r, &self.q[k]);
+            squared_sum += e * e;
             if e > max_error {
                 max_error = e;
                 worst = k;
             }
         }
-        self.summary(a, b, max_error, worst)
+        self.summary(a, b, max_error, worst, squared_sum)
     }
 
-    fn summary(&self, a: usize, b: usize, max_error: f64, worst: usize) -> SegmentOrientation {
+    fn summary(
+        &self,
+        a: usize,
+        b: usize,
+        max_error: f64,
+        worst: usize,
+        squared_sum: f64,
+    ) -> SegmentOrientation {
         let (qa, qb) = (&self.q[a], &self.q[b]);
         SegmentOrientation {
             start: self.get(a),
@@ -202,6 +213,7 @@ impl Orientations {
             angle: angle_between(qa, qb),
             max_error,
             worst,
+            squared_sum,
         }
     }
 }

@@ -6,12 +6,12 @@ use crate::fitter::Fitter;
 use crate::partition::Partition;
 
 /// How a pair of neighbouring segments is ranked: fewer that fail the stop test first, then the
-/// smaller summed squared error. (The sum, unlike the larger maximum error, lets each point move
+/// smaller summed squared error (with the orientation's share for a pose, [`SegmentFit::cost`]). (The sum, unlike the larger maximum error, lets each point move
 /// towards a better place even while the other end of its segment is still off.)
 fn pair_key(left: &SegmentFit, right: &SegmentFit) -> (u8, f64) {
     (
         u8::from(left.needs_work) + u8::from(right.needs_work),
-        left.sse + right.sse,
+        left.cost() + right.cost(),
     )
 }
 
@@ -52,7 +52,7 @@ fn split_key<S: PrimitiveSource + ?Sized>(
         return BEATEN;
     }
     let left = fitter.fit(lo, q);
-    let exact = (u8::from(left.needs_work), left.sse);
+    let exact = (u8::from(left.needs_work), left.cost());
     if !less((exact.0 + right.0, exact.1 + right.1), best) {
         return BEATEN;
     }
@@ -170,7 +170,7 @@ pub(crate) fn shift_pairs<S: PrimitiveSource + ?Sized>(
             let key3 = |a: &SegmentFit, b: &SegmentFit, c: &SegmentFit| {
                 (
                     u8::from(a.needs_work) + u8::from(b.needs_work) + u8::from(c.needs_work),
-                    a.sse + b.sse + c.sse,
+                    a.cost() + b.cost() + c.cost(),
                 )
             };
             let mut best = (key3(part.fit(j - 1), part.fit(j), part.fit(j + 1)), p1, p2);
@@ -199,7 +199,7 @@ pub(crate) fn shift_pairs<S: PrimitiveSource + ?Sized>(
                     }
                     // Then exact fits one by one, with the floors of those still to come.
                     let a = fitter.fit(lo, q1);
-                    let ea = (u8::from(a.needs_work), a.sse);
+                    let ea = (u8::from(a.needs_work), a.cost());
                     if !less((ea.0 + fb.0 + fc.0, ea.1 + fb.1 + fc.1), best.0) {
                         continue;
                     }
@@ -209,7 +209,7 @@ pub(crate) fn shift_pairs<S: PrimitiveSource + ?Sized>(
                         continue;
                     }
                     let c = fitter.fit(q2, hi);
-                    let key = (ab.0 + u8::from(c.needs_work), ab.1 + c.sse);
+                    let key = (ab.0 + u8::from(c.needs_work), ab.1 + c.cost());
                     if less(key, best.0) {
                         best = (key, q1, q2);
                     }

@@ -48,9 +48,17 @@ impl Run {
 
 /// Algorithm 1, line 6: splitting segment `seg` into `left` and `right` pays off when either
 /// side's maximum error (Eq. 2) is below the segment's, or the segment leaves the area of focus
-/// (boxFlag), or its chord is zero.
+/// (boxFlag), or its chord is zero; for a pose demonstration also when either side's
+/// orientation cost ([`SegmentFit::turn`]) is below the segment's, since a segment the
+/// orientation alone fails may be drawn as well as can be in position (0 < 0 never holds
+/// without orientations).
 pub(crate) fn split_pays(seg: &SegmentFit, left: &SegmentFit, right: &SegmentFit) -> bool {
-    left.me() < seg.me() || right.me() < seg.me() || seg.out_of_focus || seg.frame.is_none()
+    left.me() < seg.me()
+        || right.me() < seg.me()
+        || seg.out_of_focus
+        || seg.frame.is_none()
+        || left.turn < seg.turn
+        || right.turn < seg.turn
 }
 
 /// Algorithm 3: the segment of largest ME among those that fail the stop test and can be split,

@@ -291,7 +291,12 @@ fn a_cartesian_set_reads_a_turning_reach_as_its_own_one_movement() {
     .unwrap();
     let result = decompose(&positions, &demo, &Options::default()).unwrap();
     assert!(result.segments.len() > 1);
-    assert!(result.segments.iter().all(|s| s.orientation.is_none()));
+    assert!(
+        result
+            .segments
+            .iter()
+            .all(|s| s.accepted && s.orientation.is_none())
+    );
     let whole = demo
         .orientations()
         .unwrap()

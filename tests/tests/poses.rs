@@ -112,3 +112,54 @@ fn the_angular_tolerance_decides_what_is_a_turn() {
         2
     );
 }
+
+/// The change of axis is found where it is, not only mid-way: a 3D reach of 251 samples whose
+/// hand turns 50 degrees about x up to sample 73, then 70 degrees about z. Every strategy, with
+/// either minimum-jerk set, splits it exactly there (the orientation's cost ranks the places
+/// the positions cannot tell apart), so the segments' angles add up to the 120 degrees turned.
+#[test]
+fn the_split_falls_on_the_change_of_axis_wherever_it_is() {
+    let (n, change) = (250, 73);
+    let points: Vec<[f64; 3]> = (0..=n)
+        .map(|k| [0.4 * k as f64 / n as f64, 0.0, 0.2])
+        .collect();
+    let first = UnitQuaternion::from_axis_angle(&Vector3::x_axis(), 50f64.to_radians());
+    let q: Vec<[f64; 4]> = (0..=n)
+        .map(|k| {
+            let r = if k <= change {
+                let f = k as f64 / change as f64;
+                UnitQuaternion::from_axis_angle(&Vector3::x_axis(), 50f64.to_radians() * f)
+            } else {
+                let f = (k - change) as f64 / (n - change) as f64;
+                UnitQuaternion::from_axis_angle(&Vector3::z_axis(), 70f64.to_radians() * f) * first
+            };
+            [r.i, r.j, r.k, r.w]
+        })
+        .collect();
+    let pose = Trajectory::from_xyz(&points)
+        .unwrap()
+        .with_orientations(Orientations::new(&q).unwrap())
+        .unwrap();
+    for name in ["minjerk-7", "minjerk-51"] {
+        let set = primitives_minjerk::builtin(name).unwrap();
+        for strategy in decomp_core::Strategy::ALL {
+            let o = Options::default().strategy(strategy);
+            let r = Decomposer::new(&set)
+                .unwrap()
+                .decompose_with(&pose, &o)
+                .unwrap();
+            assert_eq!(
+                r.decomposition_points(),
+                vec![0, change, n],
+                "{name} {strategy}"
+            );
+            let record = r.to_record().with_demonstration(&pose);
+            let total: f64 = record
+                .segments
+                .iter()
+                .map(|s| s.orientation.unwrap().angle.to_degrees())
+                .sum();
+            assert!((total - 120.0).abs() < 1e-6, "{name} {strategy}: {total}");
+        }
+    }
+}

@@ -39,7 +39,7 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
         }
         let out_of_focus = self.leaves_focus(view, a, &frame, errors);
         let accepted = self.judge(view, a, choice.primitive, &frame, errors, out_of_focus);
-        let (needs_work, pme) = self.turning(a, b, Some(choice.primitive), !accepted, pme);
+        let (needs_work, pme, turn) = self.turning(a, b, Some(choice.primitive), !accepted, pme);
         SegmentFit {
             start: a,
             end: b,
@@ -47,6 +47,7 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
             choice,
             frame: Some(frame),
             sse,
+            turn,
             worst,
             pme,
             out_of_focus,
@@ -57,8 +58,10 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
     /// The orientation's part of the stop test, for a pose demonstration: whether [a, b] needs
     /// work (it does when its position does, or when a sample's orientation is farther than the
     /// angular tolerance from the segment's reproduced orientation: the `primitive`'s own
-    /// orientation channel where it has one, else the geodesic), and where to split it (the
-    /// position's `pme` when the position needs work, else the sample farthest off in angle).
+    /// orientation channel where it has one, else the geodesic), where to split it (the
+    /// position's `pme` when the position needs work, else the sample farthest off in angle),
+    /// and the orientation's share of the ranking cost ([`crate::fit::SegmentFit::turn`], kept
+    /// in single precision so that a fit restored from the cache ranks as it did).
     pub(super) fn turning(
         &self,
         a: usize,
@@ -66,9 +69,9 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
         primitive: Option<usize>,
         fails: bool,
         pme: usize,
-    ) -> (bool, usize) {
-        let Some(o) = self.traj.orientations().filter(|_| !fails) else {
-            return (fails, pme);
+    ) -> (bool, usize, f64) {
+        let Some(o) = self.traj.orientations() else {
+            return (fails, pme, 0.0);
         };
         let turn = match primitive {
             Some(i) => o.segment_by(
@@ -79,10 +82,12 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
             ),
             None => o.segment(a, b, |k| self.times[k]),
         };
-        if turn.max_error > self.angle_tolerance {
-            (true, turn.worst)
-        } else {
-            (false, pme)
+        let weight = (self.brush / self.angle_tolerance).powi(2);
+        let cost = f64::from((weight * turn.squared_sum) as f32);
+        match (fails, turn.max_error > self.angle_tolerance) {
+            (true, _) => (true, pme, cost),
+            (false, true) => (true, turn.worst, cost),
+            (false, false) => (false, pme, cost),
         }
     }
 

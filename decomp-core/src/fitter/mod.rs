@@ -92,6 +92,8 @@ struct Kept {
     pme: usize,
     out_of_focus: bool,
     needs_work: bool,
+    /// [`SegmentFit::turn`], in single precision: it fits where the flags leave room.
+    turn: f32,
 }
 
 impl Kept {
@@ -103,6 +105,7 @@ impl Kept {
             pme: f.pme,
             out_of_focus: f.out_of_focus,
             needs_work: f.needs_work,
+            turn: f.turn as f32,
         }
     }
 }
@@ -239,7 +242,7 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
             }
             None => {
                 let f = self.fit(a, b);
-                (u8::from(f.needs_work), f.sse)
+                (u8::from(f.needs_work), f.cost())
             }
         }
     }
@@ -248,7 +251,7 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
     /// or turned away before.
     pub(crate) fn known_floor(&self, a: usize, b: usize) -> Option<(u8, f64)> {
         match self.cache.get(&(a, b))? {
-            Answer::Fitted(k) => Some((u8::from(k.needs_work), k.sse)),
+            Answer::Fitted(k) => Some((u8::from(k.needs_work), k.sse + f64::from(k.turn))),
             &Answer::Chosen(_, floor) => Some((self.context.surely_rejected(a, b, floor), floor)),
             Answer::Fails => Some((1, 0.0)),
         }
@@ -326,6 +329,7 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
             choice: k.choice,
             frame: self.frame(a, b, &k.choice),
             sse: k.sse,
+            turn: f64::from(k.turn),
             worst: k.worst,
             pme: k.pme,
             out_of_focus: k.out_of_focus,
@@ -431,7 +435,7 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
             }
         }
         let fails = worst.sqrt() > self.brush / 2.0;
-        let (fails, pme) = self.turning(a, b, None, fails, pme);
+        let (fails, pme, turn) = self.turning(a, b, None, fails, pme);
         SegmentFit {
             start: a,
             end: b,
@@ -444,6 +448,7 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
             },
             frame: None,
             sse,
+            turn,
             worst,
             pme,
             out_of_focus: fails,
@@ -568,5 +573,15 @@ impl Hasher for PairHasher {
 
     fn write_u64(&mut self, v: u64) {
         self.0 = (self.0.rotate_left(5) ^ v).wrapping_mul(0x9E37_79B9_7F4A_7C15);
+    }
+}
+
+#[cfg(test)]
+mod kept_size {
+    /// The orientation's ranking cost rides in the padding after the flags: a cached fit is no
+    /// larger than before poses (what a million cached fits of a long input take).
+    #[test]
+    fn a_kept_fit_stays_56_bytes() {
+        assert_eq!(std::mem::size_of::<super::Kept>(), 56);
     }
 }
