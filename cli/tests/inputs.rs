@@ -433,6 +433,40 @@ fn a_pose_log_reads_its_orientation_and_splits_where_the_turn_changes() {
         .parse()
         .unwrap();
     assert!((turn - 60f64.to_radians()).abs() < 1e-6, "{csv}");
+    // The text summary gives each segment's turn and angular error in degrees, and the
+    // picture draws orientation frames along the path (their x axes in vermillion).
+    let svg = dir.join("reach.svg");
+    let o = decomp(&[
+        "decompose",
+        path.to_str().unwrap(),
+        "--set",
+        "minjerk-7",
+        "--svg",
+        svg.to_str().unwrap(),
+    ]);
+    let text = stdout(&o);
+    assert!(text.contains("turn deg  angle error"), "{text}");
+    let rows: Vec<&str> = text.lines().filter(|l| l.contains("straight")).collect();
+    assert_eq!(rows.len(), 2, "{text}");
+    for row in rows {
+        let cells: Vec<&str> = row.split_whitespace().collect();
+        assert_eq!(cells[cells.len() - 2], "60.00", "{row}");
+    }
+    let picture = std::fs::read_to_string(&svg).unwrap();
+    let frames = picture.matches("#D55E00").count();
+    // Nine frames in each of the three views.
+    assert_eq!(frames, 27, "{frames}");
+    let plain = dir.join("plain.csv");
+    let positions: String = std::fs::read_to_string(&path)
+        .unwrap()
+        .lines()
+        .map(|l| l.split(',').take(4).collect::<Vec<_>>().join(",") + "\n")
+        .collect();
+    std::fs::write(&plain, positions).unwrap();
+    let o = decomp(&["decompose", plain.to_str().unwrap(), "--svg", svg.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(!std::fs::read_to_string(&svg).unwrap().contains("#D55E00"));
+    assert!(!stdout(&o).contains("turn deg"));
     // A quaternion of zero length is refused, naming its line.
     std::fs::write(&path, "x,y,qx,qy,qz,qw\n0,0,0,0,0,1\n1,0,0,0,0,0\n").unwrap();
     let o = decomp(&["decompose", path.to_str().unwrap()]);

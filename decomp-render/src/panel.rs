@@ -1,5 +1,6 @@
 //! One result drawn: the demonstration in grey, the reproduction in a colour per movement, a
-//! ring at each rest, a dot for a one-sample stroke, the decomposition points as white dots,
+//! ring at each rest, a dot for a one-sample stroke, small orientation frames along a pose's
+//! path, the decomposition points as white dots,
 //! optionally the primitives' names and the brush band, and a title.
 
 use decomp_core::{DecompositionRecord, KindLabel};
@@ -78,7 +79,85 @@ pub fn title(label: &str, strokes: &[DecompositionRecord]) -> String {
     format!("{label}{set} | {strategy} | {segments} segments{s}")
 }
 
-fn draw_panel(area: &mut Region<'_>, title: &str, strokes: &[DecompositionRecord], style: Style) {
+/// Orientation frames drawn along a pose's path: how many per stroke.
+const FRAMES: usize = 9;
+/// An orientation frame's axes are this fraction of the demonstration's largest side.
+const FRAME_LENGTH: f64 = 0.06;
+/// The frame axes' colours, x, y and z (Okabe and Ito's vermillion, bluish green and blue,
+/// told apart by colour-blind readers too).
+const AXES: [Colour; 3] = [
+    Colour::rgb(213, 94, 0),
+    Colour::rgb(0, 158, 115),
+    Colour::rgb(0, 114, 178),
+];
+
+/// One axis of an orientation frame, in the panel's plane: from, to, and which axis.
+type FrameAxis = (Vec<f64>, Vec<f64>, usize);
+
+/// The orientation frames of the strokes that carry orientations (pose demonstrations), in
+/// the plane of `view`: at `FRAMES` samples evenly spread over each stroke, the rotated unit
+/// axes R e_x, R e_y, R e_z scaled to `FRAME_LENGTH` of the demonstration's largest side,
+/// projected as the points are.
+fn frames(strokes: &[DecompositionRecord], view: View3, flip_y: bool) -> Vec<FrameAxis> {
+    let mut out = Vec::new();
+    for r in strokes {
+        let n = r.demonstration.len();
+        if n == 0 || r.orientations.len() != n {
+            continue;
+        }
+        let side = (0..3)
+            .map(|c| {
+                let (lo, hi) = r
+                    .demonstration
+                    .iter()
+                    .map(|p| p.get(c).copied().unwrap_or(0.0))
+                    .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
+                        (lo.min(v), hi.max(v))
+                    });
+                hi - lo
+            })
+            .fold(0.0, f64::max);
+        let length = FRAME_LENGTH * side;
+        let count = FRAMES.min(n);
+        for j in 0..count {
+            let k = if count > 1 { j * (n - 1) / (count - 1) } else { 0 };
+            let p = &r.demonstration[k];
+            let [x, y, z, w] = r.orientations[k];
+            // The columns of the rotation matrix of the unit quaternion (w, x, y, z).
+            let axes = [
+                [
+                    1.0 - 2.0 * (y * y + z * z),
+                    2.0 * (x * y + w * z),
+                    2.0 * (x * z - w * y),
+                ],
+                [
+                    2.0 * (x * y - w * z),
+                    1.0 - 2.0 * (x * x + z * z),
+                    2.0 * (y * z + w * x),
+                ],
+                [
+                    2.0 * (x * z + w * y),
+                    2.0 * (y * z - w * x),
+                    1.0 - 2.0 * (x * x + y * y),
+                ],
+            ];
+            let from: Vec<f64> = (0..3).map(|c| p.get(c).copied().unwrap_or(0.0)).collect();
+            for (a, axis) in axes.iter().enumerate() {
+                let to: Vec<f64> = (0..3).map(|c| from[c] + length * axis[c]).collect();
+                out.push((view.project(&from, flip_y), view.project(&to, flip_y), a));
+            }
+        }
+    }
+    out
+}
+
+fn draw_panel(
+    area: &mut Region<'_>,
+    title: &str,
+    strokes: &[DecompositionRecord],
+    style: Style,
+    frames: &[FrameAxis],
+) {
     let size = area.size();
     let all = strokes.iter().flat_map(|r| {
         r.demonstration
@@ -132,6 +211,12 @@ fn draw_panel(area: &mut Region<'_>, title: &str, strokes: &[DecompositionRecord
                 }
             }
         }
+    }
+    for (from, to, axis) in frames {
+        area.polyline(
+            &[view.exact(from), view.exact(to)],
+            Stroke::new(AXES[*axis], 1.5),
+        );
     }
     for r in strokes.iter().filter(|r| r.samples > 1) {
         for p in r
@@ -236,7 +321,8 @@ impl Picture for [Panel<'_>] {
         let panel = &self[k];
         let dim = panel.strokes.iter().map(|r| r.dim).max().unwrap_or(2);
         if dim == 2 && !panel.style.flip_y {
-            return draw_panel(area, &panel.title, panel.strokes, panel.style);
+            let frames = frames(panel.strokes, View3::Xy, false);
+            return draw_panel(area, &panel.title, panel.strokes, panel.style, &frames);
         }
         let cells = if dim >= 3 {
             panel.style.view.cells(dim)
@@ -251,6 +337,11 @@ impl Picture for [Panel<'_>] {
         let rows = cells.len().div_ceil(cols.max(1));
         for (i, cell) in cells.iter().enumerate() {
             let strokes = cell.records(panel.strokes, panel.style.flip_y);
+            // Orientation frames where the cell is a plane of the positions.
+            let frames = match cell {
+                Cell::Plane(v) if dim <= 3 => frames(panel.strokes, *v, panel.style.flip_y),
+                _ => Vec::new(),
+            };
             let title = match (dim, i) {
                 (2, _) => format!("{} (y down)", panel.title),
                 (_, 0) => format!("{} - {}", panel.title, cell.label()),
@@ -261,6 +352,7 @@ impl Picture for [Panel<'_>] {
                 &title,
                 &strokes,
                 panel.style,
+                &frames,
             );
         }
     }
