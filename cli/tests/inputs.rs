@@ -463,7 +463,12 @@ fn a_pose_log_reads_its_orientation_and_splits_where_the_turn_changes() {
         .map(|l| l.split(',').take(4).collect::<Vec<_>>().join(",") + "\n")
         .collect();
     std::fs::write(&plain, positions).unwrap();
-    let o = decomp(&["decompose", plain.to_str().unwrap(), "--svg", svg.to_str().unwrap()]);
+    let o = decomp(&[
+        "decompose",
+        plain.to_str().unwrap(),
+        "--svg",
+        svg.to_str().unwrap(),
+    ]);
     assert!(o.status.success(), "{}", stderr(&o));
     assert!(!std::fs::read_to_string(&svg).unwrap().contains("#D55E00"));
     assert!(!stdout(&o).contains("turn deg"));

@@ -171,5 +171,6 @@ impl Default for Options {
     }
 }
 
-/// The default [`Options::angle_tolerance`], degrees.
-pub const DEFAULT_ANGLE_TOLERANCE: f64 = 10.0;
+/// The default [`Options::angle_tolerance`], degrees: chosen on synthetic pose logs with one to
+/// three wrist turns of their own minimum-jerk timing (docs/algorithm.md, Section 17).
+pub const DEFAULT_ANGLE_TOLERANCE: f64 = 15.0;

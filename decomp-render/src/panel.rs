@@ -120,7 +120,11 @@ fn frames(strokes: &[DecompositionRecord], view: View3, flip_y: bool) -> Vec<Fra
         let length = FRAME_LENGTH * side;
         let count = FRAMES.min(n);
         for j in 0..count {
-            let k = if count > 1 { j * (n - 1) / (count - 1) } else { 0 };
+            let k = if count > 1 {
+                j * (n - 1) / (count - 1)
+            } else {
+                0
+            };
             let p = &r.demonstration[k];
             let [x, y, z, w] = r.orientations[k];
             // The columns of the rotation matrix of the unit quaternion (w, x, y, z).
