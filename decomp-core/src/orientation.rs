@@ -133,8 +133,7 @@ impl Orientations {
     pub fn segment(&self, a: usize, b: usize, time: impl Fn(usize) -> f64) -> SegmentOrientation {
         let (qa, qb) = (&self.q[a], &self.q[b]);
         let span = time(b) - time(a);
-        let (mut max_error, mut worst, mut squared_sum) = (0.0, a, 0.0);
-        for k in a + 1..b {
+        let reproduced = (a + 1..b).map(|k| {
             let s = if span > 0.0 {
                 ((time(k) - time(a)) / span).clamp(0.0, 1.0)
             } else {
@@ -142,15 +141,9 @@ impl Orientations {
             };
             // Neighbours are sign-aligned, but q_a and q_b may still be more than 90 degrees
             // apart on the sphere; `slerp` takes the shorter way, as a rotation should.
-            let r = qa.try_slerp(qb, s, 1e-12).unwrap_or(*qa);
-            let e = angle_between(&r, &self.q[k]);
-            squared_sum += e * e;
-            if e > max_error {
-                max_error = e;
-                worst = k;
-            }
-        }
-        self.summary(a, b, max_error, worst, squared_sum)
+            (k, qa.try_slerp(qb, s, 1e-12).unwrap_or(*qa))
+        });
+        self.measure(a, b, reproduced)
     }
 
     /// As [`Orientations::segment`], but the segment reproduces what `profile(start, end, s,
@@ -185,9 +178,23 @@ impl Orientations {
         if !(profile(self.get(a), self.get(b), &s, &mut own) && own.iter().all(unit)) {
             return self.segment(a, b, time);
         }
-        let (mut max_error, mut worst, mut squared_sum) = (0.0, a, 0.0);
-        for (q, k) in own.iter().zip(a + 1..b) {
+        let reproduced = own.iter().zip(a + 1..b).map(|(q, k)| {
             let r = UnitQuaternion::new_normalize(Quaternion::new(q[3], q[0], q[1], q[2]));
+            (k, r)
+        });
+        self.measure(a, b, reproduced)
+    }
+
+    /// The segment [a, b]'s orientation against what it `reproduced` at its inner samples
+    /// (sample index, orientation).
+    fn measure(
+        &self,
+        a: usize,
+        b: usize,
+        reproduced: impl Iterator<Item = (usize, UnitQuaternion<f64>)>,
+    ) -> SegmentOrientation {
+        let (mut max_error, mut worst, mut squared_sum) = (0.0, a, 0.0);
+        for (k, r) in reproduced {
             let e = angle_between(&r, &self.q[k]);
             squared_sum += e * e;
             if e > max_error {
@@ -195,17 +202,6 @@ impl Orientations {
                 worst = k;
             }
         }
-        self.summary(a, b, max_error, worst, squared_sum)
-    }
-
-    fn summary(
-        &self,
-        a: usize,
-        b: usize,
-        max_error: f64,
-        worst: usize,
-        squared_sum: f64,
-    ) -> SegmentOrientation {
         let (qa, qb) = (&self.q[a], &self.q[b]);
         SegmentOrientation {
             start: self.get(a),

@@ -102,20 +102,7 @@ impl Dmp {
                 "need one row of weights per dimension (2 or 3 rows), got {dim}"
             )));
         }
-        for (d, row) in weights.iter().enumerate() {
-            if row.len() != n {
-                return Err(Error::Weights(format!(
-                    "row {d} has {} weights, the configuration has {n} basis functions",
-                    row.len()
-                )));
-            }
-            if let Some(i) = row.iter().position(|w| !w.is_finite() || w.abs() > 1e12) {
-                return Err(Error::Weights(format!(
-                    "row {d}, weight {i} = {} is not a finite number of at most 1e12",
-                    row[i]
-                )));
-            }
-        }
+        check_rows(&weights, n, "row")?;
         let v0 = start_velocity;
         if !v0.iter().all(|v| v.is_finite() && v.abs() <= 1e6) || dim == 2 && v0.z != 0.0 {
             return Err(Error::Weights(format!(
@@ -282,6 +269,26 @@ impl Dmp {
             steps.max(1),
         )
     }
+}
+
+/// Checks that every row of `weights` has `n` finite weights of at most 1e12; `what` names a
+/// row in the message ("row", "orientation row").
+pub(crate) fn check_rows(weights: &[Vec<f64>], n: usize, what: &str) -> Result<()> {
+    for (d, row) in weights.iter().enumerate() {
+        if row.len() != n {
+            return Err(Error::Weights(format!(
+                "{what} {d} has {} weights, the configuration has {n} basis functions",
+                row.len()
+            )));
+        }
+        if let Some(i) = row.iter().position(|w| !w.is_finite() || w.abs() > 1e12) {
+            return Err(Error::Weights(format!(
+                "{what} {d}, weight {i} = {} is not a finite number of at most 1e12",
+                row[i]
+            )));
+        }
+    }
+    Ok(())
 }
 
 /// The power-basis cubics of the Hermite interpolant of positions p and velocities v (d/ds) on the

@@ -6,7 +6,7 @@ use std::sync::Arc;
 use decomp_core::{CubicSpline, Orientations, Vec3};
 use nalgebra::{Matrix3, Quaternion, Rotation3, UnitQuaternion};
 
-use crate::dmp::{cubics, integrate};
+use crate::dmp::{check_rows, cubics, integrate};
 use crate::dynamics::Model;
 use crate::{DmpConfig, Error, FitError, GOAL_TOLERANCE, Learner, MIN_CHORD_FRACTION, Result};
 
@@ -127,20 +127,7 @@ impl OrientationDmp {
                 weights.len()
             )));
         }
-        for (d, row) in weights.iter().enumerate() {
-            if row.len() != n {
-                return Err(Error::Weights(format!(
-                    "orientation row {d} has {} weights, the configuration has {n} basis functions",
-                    row.len()
-                )));
-            }
-            if let Some(i) = row.iter().position(|w| !w.is_finite() || w.abs() > 1e12) {
-                return Err(Error::Weights(format!(
-                    "orientation row {d}, weight {i} = {} is not a finite number of at most 1e12",
-                    row[i]
-                )));
-            }
-        }
+        check_rows(&weights, n, "orientation row")?;
         if !start_velocity
             .iter()
             .all(|v| v.is_finite() && v.abs() <= 1e6)
