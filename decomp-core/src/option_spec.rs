@@ -252,10 +252,10 @@ pub const SOLVER_OPTIONS: &[OptionSpec] = &[
         "angle_tolerance",
         "DEG",
         ValueKind::Number,
-        OptionDefault::Value("10"),
+        OptionDefault::Value("15"),
         "For poses (inputs with orientations): the largest angle, degrees, by which a sample's \
-         orientation may leave its segment's (the turn between the segment's ends) before the \
-         segment is split.",
+         orientation may leave its segment's (the turn between the segment's ends, or a \
+         Cartesian DMP's own orientation channel) before the segment is split.",
     ),
     spec(
         "max_iterations",
