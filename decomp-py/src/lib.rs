@@ -3,6 +3,7 @@
 //! re-exports this extension module, `decomp._decomp`.
 
 mod classify;
+mod dmp;
 mod learn;
 mod options;
 mod points;
@@ -148,6 +149,7 @@ fn _decomp(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(decompose_many, m)?)?;
     m.add_function(wrap_pyfunction!(load_set, m)?)?;
     m.add_function(wrap_pyfunction!(learn::learn, m)?)?;
+    m.add_function(wrap_pyfunction!(dmp::dmp_learn, m)?)?;
     m.add_function(wrap_pyfunction!(tabulate, m)?)?;
     m.add_function(wrap_pyfunction!(options::solver_options_table, m)?)?;
     Ok(())

@@ -173,6 +173,17 @@ impl Set {
         self.inner.allows_mirror()
     }
 
+    /// The set's RON text, for a set made from one (`decomp.dmp_learn`, `Set.from_ron`): write
+    /// it to a file and the command line reads the same set; `None` for a built-in set, a set
+    /// file (its text is the file) or a set written in Python.
+    #[getter]
+    fn ron(&self) -> Option<String> {
+        match &self.source {
+            Source::Ron(text, _) => Some(text.clone()),
+            _ => None,
+        }
+    }
+
     fn __len__(&self) -> usize {
         self.inner.len()
     }

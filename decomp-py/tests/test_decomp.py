@@ -578,3 +578,37 @@ def test_a_joint_space_demonstration_reads_in_python_as_on_the_command_line(tmp_
         assert np.allclose(rotation @ rotation.T, np.eye(7))
     with pytest.raises(decomp.DecompError, match=r"2 <= D <= 64"):
         decomp.decompose(np.zeros((5, 65)))
+
+
+def test_dmp_learn_learns_a_cartesian_dmp_as_the_command_line_does(tmp_path):
+    """A reach whose wrist turns about a turning axis: dmp_learn with its orientations gives the
+    set `decomp dmp learn` writes for the same samples, and that set reads the reach back as
+    its one Cartesian DMP."""
+    n = 150
+    t = np.linspace(0.0, 1.0, n)
+    s = t**3 * (10 - 15 * t + 6 * t**2)
+    points = np.stack([0.3 * s, 0.05 * np.sin(np.pi * s), np.full(n, 0.2)], axis=1)
+    ax, az = 0.4 * np.sin(np.pi * s), 1.2 * s
+    angle = np.hypot(ax, az)
+    half = np.sin(angle / 2) / np.where(angle > 0, angle, 1.0)
+    q = np.stack([ax * half, np.zeros(n), az * half, np.cos(angle / 2)], axis=1)
+    times = 0.01 * np.arange(n)
+    path = tmp_path / "reach.csv"
+    np.savetxt(path, np.hstack([times[:, None], points, q]), delimiter=",",
+               header="t,x,y,z,qx,qy,qz,qw", comments="", fmt="%.17g")
+    out = tmp_path / "reaches.ron"
+    subprocess.run([cli(), "dmp", "learn", str(path), "--out", str(out), "--name", "reaches"],
+                   check=True, capture_output=True)
+    data = np.loadtxt(path, delimiter=",", skiprows=1)
+    learned = decomp.dmp_learn([data[:, 1:4]], orientations=[data[:, 4:]], times=[data[:, 0]],
+                               names=["reach"], name="reaches")
+    assert learned.ron == out.read_text()
+    assert "orientation: Some((" in learned.ron
+    r = decomp.decompose(data[:, 1:4], set=learned, orientations=data[:, 4:])
+    assert [s.primitive for s in r.segments] == ["reach"]
+    # Without orientations: a position DMP; lists of the wrong length are refused.
+    assert "orientation" not in decomp.dmp_learn([points]).ron
+    with pytest.raises(decomp.DecompError, match="names has 2 entries for 1 demonstrations"):
+        decomp.dmp_learn([points], names=["a", "b"])
+    with pytest.raises(decomp.DecompError, match="demonstration 0"):
+        decomp.dmp_learn([points], orientations=[q[:10]])
