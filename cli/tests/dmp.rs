@@ -276,3 +276,92 @@ fn a_pose_log_a_full_turn_from_its_end_is_refused_naming_the_file() {
     assert!(e.contains("screw.csv") && e.contains("full turn"), "{e}");
     assert!(!out.exists());
 }
+
+/// A 7-joint reach from `from` to `to` (101 samples at 100 Hz, minimum-jerk timing) bent
+/// sideways along `bend` by `shape(s)`, as CSV lines `t,j1..j7` from time `t0`.
+fn joint_reach(
+    from: [f64; 7],
+    to: [f64; 7],
+    bend: [f64; 7],
+    shape: impl Fn(f64) -> f64,
+    t0: f64,
+) -> Vec<String> {
+    (0..=100)
+        .map(|k| {
+            let t = k as f64 / 100.0;
+            let s = t * t * t * (10.0 - 15.0 * t + 6.0 * t * t);
+            let q: Vec<String> = (0..7)
+                .map(|j| format!("{}", from[j] + (to[j] - from[j]) * s + bend[j] * shape(s)))
+                .collect();
+            format!("{},{}", t0 + k as f64 * 0.01, q.join(","))
+        })
+        .collect()
+}
+
+#[test]
+fn joint_space_demonstrations_learn_dmps_that_read_an_arm_log_back() {
+    let dir = scratch("dmp-joints");
+    let pi = std::f64::consts::PI;
+    let a = [0.0; 7];
+    let b = [0.6, -0.3, 0.2, 0.9, 0.1, -0.4, 0.3];
+    let c = [0.1, 0.5, -0.3, 1.3, 0.6, 0.1, -0.2];
+    let (bend1, bend2) = (
+        [0.0, 0.3, 0.3, 0.0, -0.2, 0.0, 0.1],
+        [0.2, 0.0, 0.1, -0.3, 0.0, 0.2, 0.0],
+    );
+    let hump = |s: f64| (pi * s).sin();
+    let wave = |s: f64| (2.0 * pi * s).sin();
+    let header = "t,j1,j2,j3,j4,j5,j6,j7\n";
+    let hump_file = dir.join("hump.csv");
+    let wave_file = dir.join("wave.csv");
+    std::fs::write(
+        &hump_file,
+        header.to_string() + &joint_reach(a, b, bend1, hump, 0.0).join("\n"),
+    )
+    .unwrap();
+    std::fs::write(
+        &wave_file,
+        header.to_string() + &joint_reach(a, c, bend2, wave, 0.0).join("\n"),
+    )
+    .unwrap();
+    let set = dir.join("arm.ron");
+    let o = decomp(&[
+        "dmp",
+        "learn",
+        hump_file.to_str().unwrap(),
+        wave_file.to_str().unwrap(),
+        "--out",
+        set.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stdout(&o).contains("2 DMPs"), "{}", stdout(&o));
+    // A log of the two movements in turn: the hump, then the wave from where the hump ended
+    // (the wave's demonstration moved through joint space).
+    let shifted: [f64; 7] = std::array::from_fn(|j| b[j] + c[j] - a[j]);
+    let mut log = joint_reach(a, b, bend1, hump, 0.0);
+    let second = joint_reach(b, shifted, bend2, wave, 1.0);
+    log.extend(second.into_iter().skip(1));
+    let path = dir.join("log.csv");
+    std::fs::write(&path, header.to_string() + &log.join("\n")).unwrap();
+    let o = decomp(&[
+        "decompose",
+        path.to_str().unwrap(),
+        "--set",
+        set.to_str().unwrap(),
+        "--format",
+        "json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let r: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let names: Vec<&str> = r["segments"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|s| s["primitive"].as_str().unwrap())
+        .collect();
+    assert_eq!(names, ["hump", "wave"], "{r}");
+    // Split where the arm all but stops between them (samples 99 to 101 move about 1e-5 rad).
+    let points = r["decomposition_points"].as_array().unwrap();
+    let split = points[1].as_u64().unwrap();
+    assert!(points.len() == 3 && split.abs_diff(100) <= 2, "{points:?}");
+}

@@ -102,6 +102,9 @@ pub enum Error {
         /// What is wrong.
         message: String,
     },
+    /// The trajectory's first and last samples coincide where a chord is needed.
+    #[error("the first and last samples coincide: {0} needs a chord between them")]
+    NoChord(&'static str),
 }
 
 /// `Result` with [`enum@Error`].

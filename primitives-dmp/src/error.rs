@@ -14,9 +14,9 @@ pub enum Error {
         /// What is wrong with it.
         message: String,
     },
-    /// A joint-space demonstration (D >= 4 coordinates): these DMPs are 2D or 3D curves.
+    /// A joint-space demonstration (D >= 4 coordinates) where a 2D or 3D chord frame is needed.
     #[error(
-        "the demonstration has {0} coordinates a sample; a DMP is learned from 2D or 3D demonstrations (joint-space DMPs are not supported yet)"
+        "the demonstration has {0} coordinates a sample; a DMP's chord frame is 2D or 3D: fold it into 3D first (Trajectory::folded), as Learner::learn does"
     )]
     JointSpace(usize),
     /// Weights have the wrong shape or are not finite.

@@ -338,8 +338,21 @@ impl Learner {
         &self.options
     }
 
-    /// Learns a DMP from a demonstration (2D or 3D, at least 2 samples, with a chord).
+    /// Learns a DMP from a demonstration (at least 2 samples, with a chord). A joint-space
+    /// demonstration (D >= 4 coordinates) is folded into 3D about its chord first
+    /// ([`Trajectory::folded`], as the decomposition reads N-D segments): the DMP is the shape
+    /// of its fold, `frame` the fold's chord frame, and the fit's errors are bounds in R^D
+    /// (the fold's largest distance from the demonstration added in quadrature).
     pub fn learn(&self, demonstration: &Trajectory) -> Result<Learned> {
+        if demonstration.is_wide() {
+            let (folded, off) = demonstration.folded()?;
+            let mut learned = self.learn(&folded)?;
+            let chord = demonstration.distance(0, demonstration.len() - 1);
+            let off = off / chord;
+            learned.fit.max = learned.fit.max.hypot(off);
+            learned.fit.rms = learned.fit.rms.hypot(off);
+            return Ok(learned);
+        }
         let frame = demonstration_frame(demonstration)?;
         let pts = demonstration.points();
         let n = pts.len();

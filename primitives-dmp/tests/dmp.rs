@@ -426,3 +426,51 @@ fn weights_of_the_wrong_shape_are_refused() {
     assert!(dmp.rollout(&frame, 1.0, 1e-9, 1e3).is_err());
     assert!(dmp.rollout(&frame, 1.0, 0.01, f64::NAN).is_err());
 }
+
+#[test]
+fn a_joint_space_demonstration_learns_the_shape_of_its_fold() {
+    // A planar bump laid in R^7 along two joint directions: its fold loses nothing, so the DMP
+    // reproduces it as it does the same bump in 2D.
+    let n = 201;
+    let (e1, e2) = (
+        [0.5, 0.5, 0.0, 0.5, 0.0, 0.5, 0.0],
+        [0.0, 0.0, 0.6, 0.0, 0.8, 0.0, 0.0],
+    );
+    let flat: Vec<[f64; 2]> = (0..n)
+        .map(|k| {
+            let t = k as f64 / (n - 1) as f64;
+            [1.2 * t, 0.3 * (std::f64::consts::PI * t).sin()]
+        })
+        .collect();
+    let rows: Vec<Vec<f64>> = flat
+        .iter()
+        .map(|p| (0..7).map(|j| 0.1 + p[0] * e1[j] + p[1] * e2[j]).collect())
+        .collect();
+    let wide = Trajectory::from_rows(&rows).unwrap();
+    let learner = Learner::new(DmpConfig::default(), Method::Positions).unwrap();
+    let in_7d = learner.learn(&wide).unwrap();
+    let in_2d = learner.learn(&Trajectory::from_xy(&flat).unwrap()).unwrap();
+    assert!(in_7d.fit.max < 1e-3, "{:?}", in_7d.fit);
+    assert!((in_7d.fit.max - in_2d.fit.max).abs() < 1e-6);
+    // The same shape up to the fold's side: compare the distance from the chord.
+    for s in [0.25, 0.5, 0.75] {
+        let (a, b) = (in_7d.dmp.position(s), in_2d.dmp.position(s));
+        assert!((a.x - b.x).abs() < 1e-6 && (a.y.hypot(a.z) - b.y.abs()).abs() < 1e-6);
+    }
+    // Samples that leave the fold's 3D space: the fit's bound says by how much.
+    let off: Vec<Vec<f64>> = rows
+        .iter()
+        .enumerate()
+        .map(|(k, r)| {
+            let mut r = r.clone();
+            let t = k as f64 / (n - 1) as f64;
+            r[1] += 0.05 * (3.0 * std::f64::consts::PI * t).sin();
+            r[6] += 0.05 * (5.0 * std::f64::consts::PI * t).sin() * (2.0 * t - 1.0);
+            r
+        })
+        .collect();
+    let rough = learner
+        .learn(&Trajectory::from_rows(&off).unwrap())
+        .unwrap();
+    assert!(rough.fit.max > in_7d.fit.max);
+}

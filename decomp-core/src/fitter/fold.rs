@@ -178,3 +178,46 @@ impl Fold {
         ChordFrameNd::from_parts(self.origin.clone(), frame.scale, axes)
     }
 }
+
+impl Trajectory {
+    /// The whole trajectory folded into R^3 about its chord, as the fitter reads a segment of
+    /// a trajectory in D >= 4 dimensions ([`Fold`], docs/algorithm.md Section 1): sample k at
+    /// ((p_k - p_0) . e1, w_k . v1, w_k . v2), with e1 the chord direction and v1, v2 the two
+    /// directions the samples leave it most; times and orientations kept. Also the largest
+    /// distance of a sample from that space (0 when the movement spans at most three
+    /// directions through its chord). A 2D or 3D trajectory is returned as it is, with 0.
+    ///
+    /// ```
+    /// use decomp_core::Trajectory;
+    /// // A planar arc laid in R^5 along the coordinates 2 and 4.
+    /// let rows: Vec<[f64; 5]> = (0..=20)
+    ///     .map(|k| { let t = std::f64::consts::PI * k as f64 / 20.0;
+    ///                [1.0, 1.0 - t.cos(), 0.0, t.sin(), 2.0] })
+    ///     .collect();
+    /// let (folded, off) = Trajectory::from_rows(&rows)?.folded()?;
+    /// assert_eq!(folded.dim(), 3);
+    /// assert!(off < 1e-12);
+    /// assert!((folded.point(20).x - 2.0).abs() < 1e-12); // the chord, along x
+    /// # Ok::<(), decomp_core::Error>(())
+    /// ```
+    pub fn folded(&self) -> crate::Result<(Trajectory, f64)> {
+        let n = self.len();
+        if !self.is_wide() {
+            return Ok((self.clone(), 0.0));
+        }
+        if self.distance(0, n - 1) == 0.0 {
+            return Err(crate::Error::NoChord("a fold into 3D"));
+        }
+        let mut fold = Fold::default();
+        fold.fill(self, 0, n - 1);
+        let off = fold.residual.iter().fold(0.0f64, |m, r| m.max(*r)).sqrt();
+        let mut folded = Trajectory::new(3, fold.points)?;
+        if let Some(times) = self.times() {
+            folded = folded.with_times(times.to_vec())?;
+        }
+        if let Some(o) = self.orientations() {
+            folded = folded.with_orientations(o.clone())?;
+        }
+        Ok((folded, off))
+    }
+}
