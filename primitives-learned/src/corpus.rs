@@ -5,7 +5,7 @@ use primitives_dmp::{DmpConfig, DmpSet, Learner, Method};
 use rayon::prelude::*;
 
 use crate::cluster::{Fold, Shape, distance2, kmeans};
-use crate::shape::{points, shape, straight};
+use crate::shape::{points, segment_shape, span_shape, straight};
 use crate::spec::{Points, SampledEntry, SetSpec, Source};
 use crate::{Error, Result, SampledSet};
 
@@ -192,14 +192,13 @@ pub fn learn_repertoire(
             corpus[t].dim()
         )));
     }
-    if dim > 3 {
-        return Err(invalid(format!(
-            "the corpus is joint-space ({dim} coordinates a sample): a learned primitive is 2D or 3D, and learning from such corpora is not supported yet"
-        )));
-    }
+    // A joint-space corpus (D >= 4) learns 3D primitives: the shapes of its segments' folds,
+    // the space its segments are read in (docs/algorithm.md, Section 1).
+    let trajectory_dim = dim;
+    let dim = dim.min(3);
     if options.mirror && dim != 2 {
         return Err(invalid(format!(
-            "mirror images apply to 2D sets; this corpus is {dim}D, where the roll about the chord already turns a planar primitive over"
+            "mirror images apply to 2D sets; this corpus is {trajectory_dim}D, where the roll about the chord already turns a planar primitive over"
         )));
     }
     let first_set = primitives_minjerk::builtin("minjerk-51")?;
@@ -217,7 +216,7 @@ pub fn learn_repertoire(
                 .flat_map(|(t, r)| {
                     r.segments
                         .iter()
-                        .filter_map(|s| shape(&corpus[*t], s.start, s.end, s.frame(), pairing))
+                        .filter_map(|s| segment_shape(&corpus[*t], s, pairing))
                 })
                 .collect();
             if shapes.len() < clusters {
@@ -365,7 +364,7 @@ fn refine(
                 let Some(primitive) = s.primitive() else {
                     continue;
                 };
-                if let Some(v) = shape(&corpus[*t], s.start, s.end, s.frame(), origin.pairing) {
+                if let Some(v) = segment_shape(&corpus[*t], s, origin.pairing) {
                     sums[primitive]
                         .iter_mut()
                         .zip(&v)
@@ -450,11 +449,7 @@ fn join_pairs(
         for (_, occurrences) in ranked.iter().take(JOIN_TRIALS) {
             let shapes: Vec<Shape> = occurrences
                 .iter()
-                .filter_map(|&(t, a, b)| {
-                    let traj = &corpus[t];
-                    let frame = decomp_core::ChordFrame::of_curve(dim, &traj.points()[a..=b])?;
-                    shape(traj, a, b, Some(&frame), best.origin.pairing)
-                })
+                .filter_map(|&(t, a, b)| span_shape(&corpus[t], a, b, best.origin.pairing))
                 .collect();
             let Some(mean) = Fold::new(options.mirror, dim).mean(&shapes) else {
                 continue;

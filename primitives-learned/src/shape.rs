@@ -21,12 +21,75 @@ pub(crate) fn shape(
     pairing: Pairing,
 ) -> Option<Shape> {
     let frame = frame?;
+    shape_by(
+        traj,
+        start,
+        end,
+        traj.dim(),
+        |k| frame.to_chord(traj.point(k)),
+        pairing,
+    )
+}
+
+/// The shape of a decomposition's segment: in its chord frame, or for a trajectory in D >= 4
+/// dimensions in the chord frame of its fold (its placement in R^D, `Segment::placement`:
+/// the part of each sample outside the fold's 3D space is left out, as the fit left it out).
+pub(crate) fn segment_shape(
+    traj: &Trajectory,
+    segment: &decomp_core::Segment,
+    pairing: Pairing,
+) -> Option<Shape> {
+    match segment.placement() {
+        Some(place) if traj.is_wide() => shape_by(
+            traj,
+            segment.start,
+            segment.end,
+            3,
+            |k| place.to_chord(traj.sample(k)).0,
+            pairing,
+        ),
+        _ => shape(traj, segment.start, segment.end, segment.frame(), pairing),
+    }
+}
+
+/// The shape of samples `start..=end` as one segment: in the chord frame of their curve
+/// ([`decomp_core::ChordFrame::of_curve`]); in D >= 4 dimensions, of their fold into 3D
+/// ([`Trajectory::folded`]). `None` when they have no chord.
+pub(crate) fn span_shape(
+    traj: &Trajectory,
+    start: usize,
+    end: usize,
+    pairing: Pairing,
+) -> Option<Shape> {
+    if !traj.is_wide() {
+        let frame = decomp_core::ChordFrame::of_curve(traj.dim(), &traj.points()[start..=end])?;
+        return shape(traj, start, end, Some(&frame), pairing);
+    }
+    let rows: Vec<&[f64]> = (start..=end).map(|k| traj.sample(k)).collect();
+    let mut part = Trajectory::from_rows(&rows).ok()?;
+    if traj.times().is_some() {
+        part = part
+            .with_times((start..=end).map(|k| traj.time(k)).collect())
+            .ok()?;
+    }
+    let (folded, _) = part.folded().ok()?;
+    let frame = decomp_core::ChordFrame::of_curve(3, folded.points())?;
+    shape(&folded, 0, folded.len() - 1, Some(&frame), pairing)
+}
+
+/// [`shape`] with each sample's chord-frame point from `to_chord` and `dim` coordinates kept.
+fn shape_by(
+    traj: &Trajectory,
+    start: usize,
+    end: usize,
+    dim: usize,
+    to_chord: impl Fn(usize) -> Vec3,
+    pairing: Pairing,
+) -> Option<Shape> {
     if end <= start {
         return None;
     }
-    let q: Vec<Vec3> = (start..=end)
-        .map(|k| frame.to_chord(traj.point(k)))
-        .collect();
+    let q: Vec<Vec3> = (start..=end).map(to_chord).collect();
     let (t0, t1) = (traj.time(start), traj.time(end));
     let times = || {
         (start..=end)
@@ -37,7 +100,6 @@ pub(crate) fn shape(
         Pairing::ArcLength => arc_fractions(&q).unwrap_or_else(times),
         _ => times(),
     };
-    let dim = traj.dim();
     let mut out = Vec::with_capacity(SHAPE_POINTS * dim);
     for p in resample(&q, &s, SHAPE_POINTS) {
         out.extend_from_slice(&p.as_slice()[..dim]);

@@ -233,3 +233,29 @@ fn bad_requests_are_refused() {
     };
     assert!(err(mirrored, &solid).contains("mirror images apply to 2D sets"));
 }
+
+/// A joint-space corpus (the known set's primitives placed in R^7, three to an item) learns 3D
+/// primitives, the shapes of its segments' folds, which read the corpus about as the truth does:
+/// some three segments an item.
+#[test]
+fn a_joint_space_corpus_learns_the_shapes_of_its_folds() {
+    let truth = known(false);
+    let spec = SyntheticSpec {
+        dim: 7,
+        ..SyntheticSpec::default()
+    };
+    let data: Vec<Trajectory> = (0..20)
+        .map(|i| synthetic_case(&truth, &spec, 7, i).unwrap().trajectory)
+        .collect();
+    assert_eq!(data[0].dim(), 7);
+    let learned = learn_repertoire(&data, &options(6), &|_| {}).unwrap();
+    assert_eq!((learned.set.len(), learned.set.dim()), (6, 3));
+    let decomposer = decomp_core::Decomposer::new(&learned.set).unwrap();
+    let segments: usize = data
+        .iter()
+        .map(|t| decomposer.decompose(t).unwrap().fitted_segments())
+        .sum();
+    let per_item = segments as f64 / data.len() as f64;
+    eprintln!("{per_item} segments an item");
+    assert!((3.0..=3.5).contains(&per_item), "{per_item}");
+}
