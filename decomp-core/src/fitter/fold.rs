@@ -181,7 +181,7 @@ impl Fold {
 
 impl Trajectory {
     /// The whole trajectory folded into R^3 about its chord, as the fitter reads a segment of
-    /// a trajectory in D >= 4 dimensions ([`Fold`], docs/algorithm.md Section 1): sample k at
+    /// a trajectory in D >= 4 dimensions (docs/algorithm.md Section 1): sample k at
     /// ((p_k - p_0) . e1, w_k . v1, w_k . v2), with e1 the chord direction and v1, v2 the two
     /// directions the samples leave it most; times and orientations kept. Also the largest
     /// distance of a sample from that space (0 when the movement spans at most three
