@@ -72,7 +72,48 @@ fn log(rng: &mut ChaCha8Rng, turns: usize) -> Log {
     }
 }
 
+/// The largest angle between two turns in a row - `angle` about x, then `angle` about z, each at
+/// constant rate over 100 samples - and the geodesic from the first orientation to the last at
+/// uniform timing: what a change of axis leaves for the stop test to see.
+fn change_of_axis(angle: f64) -> f64 {
+    let first = UnitQuaternion::from_scaled_axis(Vec3::x() * angle);
+    let q = |k: usize| {
+        if k <= 100 {
+            UnitQuaternion::from_scaled_axis(Vec3::x() * (angle * k as f64 / 100.0))
+        } else {
+            UnitQuaternion::from_scaled_axis(Vec3::z() * (angle * (k - 100) as f64 / 100.0)) * first
+        }
+    };
+    let (start, end) = (q(0), q(200));
+    (0..=200)
+        .map(|k| start.slerp(&end, k as f64 / 200.0).angle_to(&q(k)))
+        .fold(0.0, f64::max)
+        .to_degrees()
+}
+
+/// The largest angle between a turn of `angle` about one axis with minimum-jerk timing and the
+/// geodesic at uniform timing.
+fn min_jerk_lag(angle: f64) -> f64 {
+    (0..=1000)
+        .map(|k| {
+            let s = k as f64 / 1000.0;
+            angle * (s - min_jerk(s)).abs()
+        })
+        .fold(0.0, f64::max)
+        .to_degrees()
+}
+
 fn main() -> Result<(), Box<dyn std::error::Error>> {
+    for angle in [20.0f64, 30.0, 45.0, 60.0] {
+        println!(
+            "two {angle}-degree turns about x then z at constant rate leave the geodesic by {:.1} degrees",
+            change_of_axis(angle.to_radians())
+        );
+    }
+    println!(
+        "a 90-degree turn with minimum-jerk timing leaves the geodesic at uniform timing by {:.1} degrees\n",
+        min_jerk_lag(90f64.to_radians())
+    );
     let per: usize = std::env::args().nth(1).map_or(Ok(30), |a| a.parse())?;
     let set = primitives_minjerk::builtin("minjerk-51")?;
     let decomposer = Decomposer::new(&set)?;
