@@ -11,9 +11,9 @@ use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use decomp_bench::root;
-use decomp_core::{Decomposer, Options, Vec3};
+use decomp_core::{Decomposer, Options};
 use decomp_eval::Dataset;
-use decomp_recognition::{DTW_BAND, Model, descriptor, drawn, dtw};
+use decomp_recognition::{Curve, DTW_BAND, Model, descriptor, drawn, dtw};
 
 fn classify(c: &mut Criterion) {
     let shared = root().join("../shared/data/uci_chartraj");
@@ -38,7 +38,7 @@ fn classify(c: &mut Criterion) {
     let model = Model::train(&set, &options, &items).expect("trains");
     let d = Decomposer::new(&set).expect("valid set").options(options);
     // Each query is searched among the other references, as in leave-one-out.
-    let queries: Vec<(Vec<Vec3>, Model)> = (0..items.len())
+    let queries: Vec<(Curve, Model)> = (0..items.len())
         .map(|k| {
             let r = d.decompose(&items[k].2).expect("decomposes");
             let mut others = model.clone();
@@ -46,7 +46,10 @@ fn classify(c: &mut Criterion) {
             (descriptor(&drawn(&set, &r)), others)
         })
         .collect();
-    let raw: Vec<Vec<Vec3>> = items.iter().map(|i| descriptor(i.2.points())).collect();
+    let raw: Vec<Curve> = items
+        .iter()
+        .map(|i| descriptor(&Curve::of_trajectory(&i.2)))
+        .collect();
     let mut group = c.benchmark_group(format!("classify-{}-references", items.len() - 1));
     group
         .sample_size(10)

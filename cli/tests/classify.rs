@@ -410,3 +410,125 @@ fn classify_test_judges_a_model_on_data_it_was_not_trained_on() {
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("has no label"), "{}", stderr(&o));
 }
+
+/// The fixture's letters written by a 7-joint arm: each (x, y) laid into R^7 by one fixed
+/// orthonormal pair of directions plus a fixed offset, as headerless rows of 7 numbers, with
+/// the fixture's `_index.csv`.
+fn letters_in_joint_space(dir: &std::path::Path) {
+    let u = [0.5, -0.5, 0.5, 0.0, 0.0, -0.5, 0.0];
+    let v = [0.0, 0.0, 0.0, 0.6, 0.8, 0.0, 0.0];
+    let offset = [0.1, -0.4, 1.2, 0.3, 0.0, 0.7, -1.5];
+    std::fs::create_dir_all(dir).unwrap();
+    let src = std::path::PathBuf::from(fixture("uci"));
+    std::fs::copy(src.join("_index.csv"), dir.join("_index.csv")).unwrap();
+    for entry in std::fs::read_dir(&src).unwrap() {
+        let path = entry.unwrap().path();
+        let name = path.file_name().unwrap().to_str().unwrap().to_string();
+        if name.starts_with('_') {
+            continue;
+        }
+        let mut out = String::new();
+        for line in std::fs::read_to_string(&path).unwrap().lines().skip(1) {
+            let xy: Vec<f64> = line.split(',').map(|c| c.parse().unwrap()).collect();
+            let row: Vec<String> = (0..7)
+                .map(|i| format!("{:.6}", offset[i] + xy[0] * u[i] + xy[1] * v[i]))
+                .collect();
+            out += &(row.join(",") + "\n");
+        }
+        std::fs::write(dir.join(name), out).unwrap();
+    }
+}
+
+#[test]
+fn joint_space_letters_are_classified_as_their_plane_copies() {
+    let dir = scratch("classify-joint-space");
+    let arm = dir.join("arm");
+    letters_in_joint_space(&arm);
+    let (model, plane_model) = (dir.join("m.json"), dir.join("plane.json"));
+    let o = decomp(&[
+        "classify",
+        "train",
+        arm.to_str().unwrap(),
+        "--out",
+        model.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(
+        stdout(&o).contains("40 references of 20 classes"),
+        "{}",
+        stdout(&o)
+    );
+    let m: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&model).unwrap()).unwrap();
+    assert_eq!(
+        m["references"][0]["descriptor"][0]
+            .as_array()
+            .unwrap()
+            .len(),
+        7
+    );
+    // Each arm letter is its own nearest reference, labelled as in the plane.
+    let o = decomp(&[
+        "classify",
+        "predict",
+        model.to_str().unwrap(),
+        arm.join("a_01.csv").to_str().unwrap(),
+        arm.join("h_02.csv").to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let lines: Vec<String> = stdout(&o).lines().map(str::to_string).collect();
+    assert!(
+        lines
+            .iter()
+            .any(|l| l.contains("a_01.csv") && l.contains(" a ")),
+        "{lines:?}"
+    );
+    assert!(
+        lines
+            .iter()
+            .any(|l| l.contains("h_02.csv") && l.contains(" h ")),
+        "{lines:?}"
+    );
+    // A plane model refuses the arm's letters, naming the dimensions.
+    let o = decomp(&[
+        "classify",
+        "train",
+        &fixture("uci"),
+        "--out",
+        plane_model.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let o = decomp(&[
+        "classify",
+        "test",
+        plane_model.to_str().unwrap(),
+        arm.to_str().unwrap(),
+    ]);
+    assert_ne!(o.status.code(), Some(0));
+    assert!(
+        stderr(&o).contains("7 coordinates a sample; the model reads 2D and 3D"),
+        "{}",
+        stderr(&o)
+    );
+    // Leave-one-out in R^7 gives the plane's accuracies.
+    let (arm_rows, plane_rows) = (
+        recognition(&[arm.to_str().unwrap(), "--sets", "minjerk-7"]),
+        recognition(&[&fixture("uci"), "--sets", "minjerk-7"]),
+    );
+    let accuracies = |v: &serde_json::Value| -> Vec<(String, f64)> {
+        v["rows"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|r| (r["method"].to_string(), r["accuracy"].as_f64().unwrap()))
+            .collect()
+    };
+    let (a, p) = (accuracies(&arm_rows), accuracies(&plane_rows));
+    assert_eq!(a.len(), p.len());
+    for ((method, x), (_, y)) in a.iter().zip(&p) {
+        assert!(
+            (x - y).abs() <= 1.0 / 40.0 + 1e-12,
+            "{method}: {x} in R^7, {y} in 2D"
+        );
+    }
+}

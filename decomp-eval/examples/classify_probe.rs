@@ -10,16 +10,18 @@
 //! cargo run --release -p decomp-eval --example classify_probe -- ../shared/data/uci_chartraj minjerk-51 refined
 //! ```
 
-use decomp_core::{Decomposer, Options, PrimitiveSource, Strategy, Vec3};
+use decomp_core::{Decomposer, Options, PrimitiveSource, Strategy};
 use decomp_eval::Dataset;
-use decomp_recognition::{DTW_BAND, MODEL_VERSION, Model, Reference, descriptor, drawn, dtw};
+use decomp_recognition::{
+    Curve, DTW_BAND, MODEL_VERSION, Model, Reference, descriptor, drawn, dtw,
+};
 
-fn euclid(a: &[Vec3], b: &[Vec3]) -> f64 {
-    a.iter().zip(b).map(|(p, q)| (p - q).norm_squared()).sum()
+fn euclid(a: &Curve, b: &Curve) -> f64 {
+    a.squared_distance(b)
 }
 
 /// Leave-one-out 1-NN accuracy under `distance`.
-fn accuracy(x: &[Vec<Vec3>], labels: &[String], distance: impl Fn(&[Vec3], &[Vec3]) -> f64) -> f64 {
+fn accuracy(x: &[Curve], labels: &[String], distance: impl Fn(&Curve, &Curve) -> f64) -> f64 {
     let right = (0..x.len())
         .filter(|&i| {
             let nearest = (0..x.len())
@@ -48,11 +50,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             .ok_or("every demonstration needs a label (_index.csv)")?;
         let r = d.decompose(&item.trajectory)?;
         let drawn = drawn(&set, &r);
-        raw.push(descriptor(item.trajectory.points()));
+        raw.push(descriptor(&Curve::of_trajectory(&item.trajectory)));
         symbols.push(descriptor(&drawn));
         labels.push(label);
     }
-    let band = |a: &[Vec3], b: &[Vec3]| dtw(a, b, DTW_BAND);
+    let band = |a: &Curve, b: &Curve| dtw(a, b, DTW_BAND);
     // What classifying one demonstration costs once it is decomposed: the model's search of
     // the other references (`Model::nearest`, fastest of 5 passes over all queries).
     let model = Model {
@@ -67,7 +69,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             .map(|(k, (d, l))| Reference {
                 name: k.to_string(),
                 label: l.clone(),
-                descriptor: d.iter().map(|p| [p.x, p.y, p.z]).collect(),
+                descriptor: d.clone(),
             })
             .collect(),
     };

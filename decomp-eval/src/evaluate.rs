@@ -9,6 +9,7 @@ use decomp_core::{Decomposer, Options, PrimitiveSource, Strategy};
 
 use crate::{Dataset, exact_recovery, relative_rmse, retention};
 use decomp_core::Trajectory;
+use decomp_recognition::Curve;
 
 /// The summary of one set and strategy on one dataset. Shares are fractions in [0, 1].
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -84,7 +85,7 @@ struct Outcome {
     near_clean: Option<bool>,
     truth_error: Option<f64>,
     truth_ok: Option<bool>,
-    reproduction: Vec<decomp_core::Vec3>,
+    reproduction: Curve,
     labels: (String, String),
     timed_out: bool,
 }
@@ -160,7 +161,7 @@ pub fn evaluate<S: PrimitiveSource + Sync + ?Sized>(
                             .map(|t| t.segments.iter().all(|s| s.accepted)),
                         labels: (r.stop_rule.clone(), r.alignment.to_string()),
                         timed_out: r.termination == decomp_core::Termination::Timeout,
-                        reproduction: r.reproduction,
+                        reproduction: Curve::of_reproduction(&r),
                     })
                 })
                 .collect();
@@ -176,19 +177,16 @@ pub fn evaluate<S: PrimitiveSource + Sync + ?Sized>(
                 let v: Vec<bool> = ok.iter().filter_map(|o| f(o)).collect();
                 (!v.is_empty()).then(|| share(&v))
             };
-            // Retention compares 2D and 3D curves; joint-space items report none.
-            let labelled = dataset
-                .items
-                .iter()
-                .all(|i| i.label.is_some() && !i.trajectory.is_wide())
-                && ok.len() == dataset.items.len();
+            // Retention compares curves of one width: 2D and 3D, or D.
+            let labelled =
+                dataset.items.iter().all(|i| i.label.is_some()) && ok.len() == dataset.items.len();
             let (a0, a1, ret) = if labelled && !ok.is_empty() {
-                let originals: Vec<Vec<_>> = dataset
+                let originals: Vec<Curve> = dataset
                     .items
                     .iter()
-                    .map(|i| i.trajectory.points().to_vec())
+                    .map(|i| Curve::of_trajectory(&i.trajectory))
                     .collect();
-                let reps: Vec<Vec<_>> = ok.iter().map(|o| o.reproduction.clone()).collect();
+                let reps: Vec<Curve> = ok.iter().map(|o| o.reproduction.clone()).collect();
                 let labels: Vec<String> = dataset
                     .items
                     .iter()

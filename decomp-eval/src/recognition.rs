@@ -8,10 +8,10 @@ use std::time::Instant;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
-use decomp_core::{Decomposer, Options, PrimitiveSource, Strategy, Trajectory, Vec3};
+use decomp_core::{Decomposer, Options, PrimitiveSource, Strategy, Trajectory};
 
 use decomp_recognition::{
-    DTW_BAND, MODEL_VERSION, Model, Reference, SegmentSequence, descriptor, drawn, dtw,
+    Curve, DTW_BAND, MODEL_VERSION, Model, Reference, SegmentSequence, descriptor, drawn, dtw,
     segment_edit_distance,
 };
 
@@ -105,7 +105,7 @@ pub struct Recognition {
 /// What one classifier needs of one demonstration.
 #[derive(Debug, Clone)]
 enum Reading {
-    Curve(Vec<Vec3>),
+    Curve(Curve),
     Sequence(SegmentSequence),
     Failed,
 }
@@ -221,9 +221,7 @@ pub fn confusions(predicted: &[Option<String>], truth: &[String]) -> Vec<(String
 
 fn euclid(a: &Reading, b: &Reading) -> Option<f64> {
     match (a, b) {
-        (Reading::Curve(a), Reading::Curve(b)) => {
-            Some(a.iter().zip(b).map(|(p, q)| (p - q).norm_squared()).sum())
-        }
+        (Reading::Curve(a), Reading::Curve(b)) => Some(a.squared_distance(b)),
         _ => None,
     }
 }
@@ -355,7 +353,7 @@ pub fn recognition<S: PrimitiveSource + Sync + ?Sized>(
     let raw = |t: &[Trajectory]| -> Vec<Reading> {
         t.par_iter()
             .with_max_len(1) // one item per piece of work, so that no worker idles at the end
-            .map(|t| Reading::Curve(descriptor(t.points())))
+            .map(|t| Reading::Curve(descriptor(&Curve::of_trajectory(t))))
             .collect()
     };
     let traj =
@@ -440,7 +438,7 @@ pub fn recognition<S: PrimitiveSource + Sync + ?Sized>(
                     model_references.push(Reference {
                         name: references.items[k].name.clone(),
                         label: l.clone(),
-                        descriptor: c.iter().map(|p| [p.x, p.y, p.z]).collect(),
+                        descriptor: c.clone(),
                     });
                 }
             }

@@ -1,17 +1,12 @@
 //! Retention: how recognisable reproductions stay, by nearest-neighbour classification.
 
-use decomp_core::Vec3;
-use decomp_recognition::descriptor;
-
-fn distance2(a: &[Vec3], b: &[Vec3]) -> f64 {
-    a.iter().zip(b).map(|(p, q)| (p - q).norm_squared()).sum()
-}
+use decomp_recognition::{Curve, descriptor};
 
 /// Leave-one-out nearest-neighbour accuracy: each `queries[i]` is labelled by its nearest
 /// `references[j]`, j != i (descriptor distance), and compared with `labels[i]`.
 pub fn nearest_neighbour_accuracy(
-    queries: &[Vec<Vec3>],
-    references: &[Vec<Vec3>],
+    queries: &[Curve],
+    references: &[Curve],
     labels: &[String],
 ) -> f64 {
     if queries.is_empty() {
@@ -23,7 +18,7 @@ pub fn nearest_neighbour_accuracy(
             .iter()
             .enumerate()
             .filter(|(j, _)| *j != i)
-            .map(|(j, r)| (distance2(q, r), j))
+            .map(|(j, r)| (q.squared_distance(r), j))
             .min_by(|a, b| a.0.total_cmp(&b.0));
         if let Some((_, j)) = nearest
             && labels[j] == labels[i]
@@ -37,12 +32,12 @@ pub fn nearest_neighbour_accuracy(
 /// Accuracy of the originals, accuracy of the reproductions (each classified among the *other*
 /// originals), and retention = the second divided by the first.
 pub fn retention(
-    originals: &[Vec<Vec3>],
-    reproductions: &[Vec<Vec3>],
+    originals: &[Curve],
+    reproductions: &[Curve],
     labels: &[String],
 ) -> (f64, f64, f64) {
-    let base: Vec<Vec<Vec3>> = originals.iter().map(|o| descriptor(o)).collect();
-    let rep: Vec<Vec<Vec3>> = reproductions.iter().map(|r| descriptor(r)).collect();
+    let read = |c: &[Curve]| -> Vec<Curve> { c.iter().map(descriptor).collect() };
+    let (base, rep) = (read(originals), read(reproductions));
     let a0 = nearest_neighbour_accuracy(&base, &base, labels);
     let a1 = nearest_neighbour_accuracy(&rep, &base, labels);
     (a0, a1, if a0 > 0.0 { a1 / a0 } else { 0.0 })
@@ -51,20 +46,23 @@ pub fn retention(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use decomp_core::Vec3;
 
-    fn circle(r: f64, n: usize, phase: f64) -> Vec<Vec3> {
-        (0..n)
+    fn circle(r: f64, n: usize, phase: f64) -> Curve {
+        let points: Vec<Vec3> = (0..n)
             .map(|k| {
                 let a = phase + std::f64::consts::TAU * k as f64 / n as f64;
                 Vec3::new(r * a.cos() + 3.0, r * a.sin(), 0.0)
             })
-            .collect()
+            .collect();
+        Curve::from_points(&points)
     }
 
-    fn line(len: f64, n: usize) -> Vec<Vec3> {
-        (0..n)
+    fn line(len: f64, n: usize) -> Curve {
+        let points: Vec<Vec3> = (0..n)
             .map(|k| Vec3::new(len * k as f64 / n as f64, 0.5, 0.0))
-            .collect()
+            .collect();
+        Curve::from_points(&points)
     }
 
     #[test]

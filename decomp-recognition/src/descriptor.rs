@@ -2,55 +2,79 @@
 //! sampling, size and position compare point by point. Every classifier of the recognition
 //! crate compares descriptors.
 
-use decomp_core::Vec3;
+use crate::Curve;
+use crate::curve::squared_distance;
 
 /// Points per shape descriptor.
 pub const DESCRIPTOR_POINTS: usize = 64;
 
 /// A shape descriptor: the curve resampled to `DESCRIPTOR_POINTS` points uniformly in arc
-/// length, centred on its mean and scaled to unit RMS distance from it.
-pub fn descriptor(points: &[Vec3]) -> Vec<Vec3> {
-    let out = resample_by_arc_length(points, DESCRIPTOR_POINTS);
+/// length, centred on its mean and scaled to unit RMS distance from it (in the curve's own
+/// width: 3 for plane and space curves, D for curves in R^D).
+///
+/// ```
+/// use decomp_core::Vec3;
+/// use decomp_recognition::{Curve, DESCRIPTOR_POINTS, descriptor};
+/// let line: Vec<Vec3> = (0..5).map(|k| Vec3::new(10.0 + k as f64, 0.0, 0.0)).collect();
+/// let d = descriptor(&Curve::from_points(&line));
+/// assert_eq!(d.len(), DESCRIPTOR_POINTS);
+/// assert!((d.point(0)[0] + d.point(DESCRIPTOR_POINTS - 1)[0]).abs() < 1e-12);
+/// ```
+pub fn descriptor(curve: &Curve) -> Curve {
+    let out = resample_by_arc_length(curve, DESCRIPTOR_POINTS);
     let (mean, scale) = normalisation(&out);
-    out.iter().map(|p| (p - mean) * scale).collect()
+    out.normalised(&mean, scale)
 }
 
-/// The centre (mean) of `points` and the factor that scales their RMS distance from it to 1
-/// (1 when they all coincide): `descriptor` maps p to (p - centre) x factor.
-pub fn normalisation(points: &[Vec3]) -> (Vec3, f64) {
-    let n = points.len().max(1) as f64;
-    let mean = points.iter().sum::<Vec3>() / n;
-    let rms = (points
-        .iter()
-        .map(|p| (p - mean).norm_squared())
+/// The centre (mean) of a curve's points and the factor that scales their RMS distance from it
+/// to 1 (1 when they all coincide): `descriptor` maps p to (p - centre) x factor.
+pub fn normalisation(curve: &Curve) -> (Vec<f64>, f64) {
+    let n = curve.len().max(1) as f64;
+    let mut mean = vec![0.0; curve.width()];
+    for p in curve.points() {
+        for (m, x) in mean.iter_mut().zip(p) {
+            *m += x;
+        }
+    }
+    for m in &mut mean {
+        *m /= n;
+    }
+    let rms = (curve
+        .points()
+        .map(|p| squared_distance(p, &mean))
         .sum::<f64>()
         / n)
         .sqrt();
     (mean, if rms > 0.0 { 1.0 / rms } else { 1.0 })
 }
 
-/// `n` points at uniform arc length along the polyline `points`, its first and last included
+/// `n` points at uniform arc length along the polyline `curve`, its first and last included
 /// (all at the first point when the polyline has no length; `n` zeros when it is empty).
-pub fn resample_by_arc_length(points: &[Vec3], n: usize) -> Vec<Vec3> {
-    if points.is_empty() {
-        return vec![Vec3::zeros(); n];
+pub fn resample_by_arc_length(curve: &Curve, n: usize) -> Curve {
+    let mut out = Curve::new(curve.width());
+    if curve.is_empty() {
+        for _ in 0..n {
+            out.push(&[]);
+        }
+        return out;
     }
-    let mut cum = Vec::with_capacity(points.len());
+    let len = curve.len();
+    let mut cum = Vec::with_capacity(len);
     let mut acc = 0.0;
     cum.push(0.0);
-    for w in points.windows(2) {
-        acc += (w[1] - w[0]).norm();
+    for k in 1..len {
+        acc += squared_distance(curve.point(k), curve.point(k - 1)).sqrt();
         cum.push(acc);
     }
-    let mut out = Vec::with_capacity(n);
     let mut j = 0;
+    let mut p = vec![0.0; curve.width()];
     for k in 0..n {
         let target = acc * k as f64 / (n.max(2) - 1) as f64;
         while j + 1 < cum.len() - 1 && cum[j + 1] < target {
             j += 1;
         }
-        let p = if acc == 0.0 || j + 1 >= points.len() {
-            points[j.min(points.len() - 1)]
+        if acc == 0.0 || j + 1 >= len {
+            out.push(curve.point(j.min(len - 1)));
         } else {
             let span = cum[j + 1] - cum[j];
             let f = if span > 0.0 {
@@ -58,9 +82,12 @@ pub fn resample_by_arc_length(points: &[Vec3], n: usize) -> Vec<Vec3> {
             } else {
                 0.0
             };
-            points[j] + (points[j + 1] - points[j]) * f
-        };
-        out.push(p);
+            let (a, b) = (curve.point(j), curve.point(j + 1));
+            for ((p, a), b) in p.iter_mut().zip(a).zip(b) {
+                *p = a + (b - a) * f;
+            }
+            out.push(&p);
+        }
     }
     out
 }
@@ -68,25 +95,55 @@ pub fn resample_by_arc_length(points: &[Vec3], n: usize) -> Vec<Vec3> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use decomp_core::Vec3;
 
-    fn circle(r: f64, n: usize, phase: f64) -> Vec<Vec3> {
-        (0..n)
+    fn circle(r: f64, n: usize, phase: f64) -> Curve {
+        let points: Vec<Vec3> = (0..n)
             .map(|k| {
                 let a = phase + std::f64::consts::TAU * k as f64 / n as f64;
                 Vec3::new(r * a.cos() + 3.0, r * a.sin(), 0.0)
             })
-            .collect()
+            .collect();
+        Curve::from_points(&points)
+    }
+
+    fn rms(d: &Curve) -> f64 {
+        (d.points()
+            .map(|p| p.iter().map(|x| x * x).sum::<f64>())
+            .sum::<f64>()
+            / d.len() as f64)
+            .sqrt()
     }
 
     #[test]
     fn descriptor_is_centred_unit_rms_and_scale_free() {
         let d = descriptor(&circle(5.0, 50, 0.0));
         assert_eq!(d.len(), DESCRIPTOR_POINTS);
-        let mean = d.iter().sum::<Vec3>() / d.len() as f64;
-        assert!(mean.norm() < 1e-9);
-        let rms = (d.iter().map(|p| p.norm_squared()).sum::<f64>() / d.len() as f64).sqrt();
-        assert!((rms - 1.0).abs() < 1e-9);
+        let (mean, _) = normalisation(&d);
+        assert!(mean.iter().all(|m| m.abs() < 1e-9));
+        assert!((rms(&d) - 1.0).abs() < 1e-9);
         let small = descriptor(&circle(0.1, 50, 0.0));
-        assert!(d.iter().zip(&small).all(|(a, b)| (a - b).norm() < 1e-9));
+        assert!(d.squared_distance(&small) < 1e-18);
+    }
+
+    #[test]
+    fn a_curve_in_seven_dimensions_has_the_descriptor_of_its_plane_copy() {
+        // The circle laid in R^7 on the plane of coordinates 2 and 5: the same shape, so its
+        // descriptor's coordinates on that plane are the plane circle's.
+        let plane = circle(2.0, 40, 0.3);
+        let mut wide = Curve::new(7);
+        for p in plane.points() {
+            let mut q = [1.5; 7];
+            q[2] += p[0];
+            q[5] += p[1];
+            wide.push(&q);
+        }
+        let (a, b) = (descriptor(&plane), descriptor(&wide));
+        assert_eq!((b.len(), b.width()), (DESCRIPTOR_POINTS, 7));
+        assert!((rms(&b) - 1.0).abs() < 1e-9);
+        for (p, q) in a.points().zip(b.points()) {
+            assert!((p[0] - q[2]).abs() < 1e-9 && (p[1] - q[5]).abs() < 1e-9);
+            assert!([0, 1, 3, 4, 6].iter().all(|&i| q[i].abs() < 1e-9));
+        }
     }
 }

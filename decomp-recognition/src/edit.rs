@@ -20,9 +20,11 @@
 //! Every cost is a squared distance integrated over arc length, as in [`crate::dtw`]; there is
 //! no weight to tune.
 
-use decomp_core::{Decomposition, PrimitiveSource, Vec3};
+use decomp_core::{Decomposition, PrimitiveSource};
 
-use crate::{DESCRIPTOR_POINTS, POINTS_PER_SEGMENT, normalisation, resample_by_arc_length};
+use crate::curve::squared_distance;
+use crate::drawn::segment_curve;
+use crate::{Curve, DESCRIPTOR_POINTS, normalisation, resample_by_arc_length};
 
 /// Points per segment (and per run of two segments) in a [`SegmentSequence`].
 pub const SEGMENT_POINTS: usize = 16;
@@ -32,13 +34,15 @@ pub const SEGMENT_POINTS: usize = 16;
 /// consecutive segments.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SegmentSequence {
-    curves: Vec<Vec<Vec3>>,
+    curves: Vec<Curve>,
     weights: Vec<f64>,
-    pairs: Vec<Vec<Vec3>>,
+    pairs: Vec<Curve>,
 }
 
-fn arc_length(points: &[Vec3]) -> f64 {
-    points.windows(2).map(|w| (w[1] - w[0]).norm()).sum()
+fn arc_length(curve: &Curve) -> f64 {
+    (1..curve.len())
+        .map(|k| squared_distance(curve.point(k), curve.point(k - 1)).sqrt())
+        .sum()
 }
 
 impl SegmentSequence {
@@ -56,27 +60,20 @@ impl SegmentSequence {
     /// # Ok::<(), Box<dyn std::error::Error>>(())
     /// ```
     pub fn of<S: PrimitiveSource + ?Sized>(set: &S, r: &Decomposition) -> SegmentSequence {
-        let raw: Vec<Vec<Vec3>> = r
+        let width = if r.dim > 3 { r.dim } else { 3 };
+        let raw: Vec<Curve> = r
             .segments
             .iter()
-            .filter_map(|s| {
-                let (primitive, frame) = (s.primitive()?, s.frame()?);
-                (primitive < set.len()).then_some(())?;
-                Some(
-                    set.sample(primitive, POINTS_PER_SEGMENT)
-                        .into_iter()
-                        .map(|c| frame.to_world(c))
-                        .collect(),
-                )
-            })
+            .filter_map(|s| segment_curve(set, s))
+            .filter(|c| c.width() == width)
             .collect();
-        let all: Vec<Vec3> = raw.iter().flatten().copied().collect();
+        let mut all = Curve::new(width);
+        for c in &raw {
+            all.extend(c);
+        }
         let (centre, scale) = normalisation(&resample_by_arc_length(&all, DESCRIPTOR_POINTS));
-        let placed: Vec<Vec<Vec3>> = raw
-            .iter()
-            .map(|c| c.iter().map(|p| (p - centre) * scale).collect())
-            .collect();
-        let lengths: Vec<f64> = placed.iter().map(|c| arc_length(c)).collect();
+        let placed: Vec<Curve> = raw.iter().map(|c| c.normalised(&centre, scale)).collect();
+        let lengths: Vec<f64> = placed.iter().map(arc_length).collect();
         let total: f64 = lengths.iter().sum();
         let weights = lengths
             .iter()
@@ -91,7 +88,8 @@ impl SegmentSequence {
         let pairs = placed
             .windows(2)
             .map(|w| {
-                let joined: Vec<Vec3> = w[0].iter().chain(&w[1]).copied().collect();
+                let mut joined = w[0].clone();
+                joined.extend(&w[1]);
                 resample_by_arc_length(&joined, SEGMENT_POINTS)
             })
             .collect();
@@ -117,7 +115,7 @@ impl SegmentSequence {
     }
 
     /// The run of `count` (1 or 2) segments ending before segment `end`: curve and weight.
-    fn run(&self, end: usize, count: usize) -> (&[Vec3], f64) {
+    fn run(&self, end: usize, count: usize) -> (&Curve, f64) {
         let w = self.weights[end - count..end].iter().sum();
         match count {
             1 => (&self.curves[end - 1], w),
@@ -126,28 +124,32 @@ impl SegmentSequence {
     }
 
     /// Where the drawing is before segment `k` (its start, or the last segment's end).
-    fn pivot(&self, k: usize) -> Vec3 {
+    fn pivot(&self, k: usize) -> Option<&[f64]> {
         match self.curves.get(k) {
-            Some(c) => c[0],
+            Some(c) => (!c.is_empty()).then(|| c.point(0)),
             None => self
                 .curves
                 .last()
-                .and_then(|c| c.last().copied())
-                .unwrap_or_else(Vec3::zeros),
+                .and_then(|c| c.len().checked_sub(1).map(|k| c.point(k))),
         }
     }
 }
 
-fn mean_squared(a: &[Vec3], b: &[Vec3]) -> f64 {
-    a.iter()
-        .zip(b)
-        .map(|(p, q)| (p - q).norm_squared())
-        .sum::<f64>()
-        / a.len().max(1) as f64
+fn mean_squared(a: &Curve, b: &Curve) -> f64 {
+    a.squared_distance(b) / a.len().max(1) as f64
 }
 
-fn gap(curve: &[Vec3], weight: f64, at: Vec3) -> f64 {
-    weight * curve.iter().map(|p| (p - at).norm_squared()).sum::<f64>() / curve.len().max(1) as f64
+/// A segment left unmatched: w x its mean squared distance to the point `at` where the other
+/// sequence is (the origin when the other sequence is empty).
+fn gap(curve: &Curve, weight: f64, at: Option<&[f64]>) -> f64 {
+    let sum: f64 = match at {
+        Some(at) => curve.points().map(|p| squared_distance(p, at)).sum(),
+        None => curve
+            .points()
+            .map(|p| p.iter().map(|x| x * x).sum::<f64>())
+            .sum(),
+    };
+    weight * sum / curve.len().max(1) as f64
 }
 
 /// The least cost of aligning `a` and `b` (see the module's documentation): 0 for identical
@@ -228,15 +230,22 @@ mod tests {
         let mut split = l.clone();
         let foot = split.curves.pop().unwrap();
         let w = split.weights.pop().unwrap();
-        let half =
-            |from: usize, to: usize| resample_by_arc_length(&foot[from..=to], SEGMENT_POINTS);
+        let half = |from: usize, to: usize| {
+            let mut part = Curve::new(foot.width());
+            for k in from..=to {
+                part.push(foot.point(k));
+            }
+            resample_by_arc_length(&part, SEGMENT_POINTS)
+        };
         let (a, b) = (
             half(0, SEGMENT_POINTS / 2),
             half(SEGMENT_POINTS / 2, SEGMENT_POINTS - 1),
         );
-        let joined: Vec<Vec3> = split.curves[0].iter().chain(&a).copied().collect();
+        let mut joined = split.curves[0].clone();
+        joined.extend(&a);
         split.pairs = vec![resample_by_arc_length(&joined, SEGMENT_POINTS)];
-        let joined: Vec<Vec3> = a.iter().chain(&b).copied().collect();
+        let mut joined = a.clone();
+        joined.extend(&b);
         split
             .pairs
             .push(resample_by_arc_length(&joined, SEGMENT_POINTS));

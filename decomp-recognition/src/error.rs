@@ -52,13 +52,15 @@ pub enum Error {
         /// Its number of points.
         points: usize,
     },
-    /// A joint-space demonstration (D >= 4 coordinates): descriptors are of 2D and 3D curves.
-    #[error("{name} has {dim} coordinates a sample; classification reads 2D and 3D demonstrations")]
-    JointSpace {
+    /// A demonstration of another dimension than the model's or the other demonstrations'.
+    #[error("{name} has {dim} coordinates a sample; the model reads {}", readable(*width))]
+    OtherDimension {
         /// The demonstration's name.
         name: String,
         /// Its dimension.
         dim: usize,
+        /// The width of the model's points: 3 (2D and 3D demonstrations) or D.
+        width: usize,
     },
     /// The solver failed.
     #[error(transparent)]
@@ -67,3 +69,10 @@ pub enum Error {
 
 /// `Result` with [`enum@Error`].
 pub type Result<T, E = Error> = std::result::Result<T, E>;
+
+fn readable(width: usize) -> String {
+    match width {
+        3 => "2D and 3D demonstrations".into(),
+        d => format!("demonstrations of {d} coordinates a sample"),
+    }
+}

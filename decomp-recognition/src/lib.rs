@@ -1,10 +1,11 @@
 //! # decomp-recognition
 //!
-//! Recognising a demonstration from its decomposition alone: the curve its symbols draw
-//! ([`drawn`]), shape descriptors ([`descriptor`]), dynamic time warping ([`dtw`]), the
-//! nearest-reference classifier that `decomp classify` trains and stores ([`Model`]), and the
-//! edit distance between sequences of segments it was compared with
-//! ([`segment_edit_distance`]). How well each recognises is measured by `decomp-eval`.
+//! Recognising a demonstration from its decomposition alone, in the plane, in space or in
+//! joint space (R^D; every curve is a [`Curve`]): the curve its symbols draw ([`drawn`]),
+//! shape descriptors ([`descriptor`]), dynamic time warping ([`dtw`]), the nearest-reference
+//! classifier that `decomp classify` trains and stores ([`Model`]), and the edit distance
+//! between sequences of segments it was compared with ([`segment_edit_distance`]). How well
+//! each recognises is measured by `decomp-eval`.
 //!
 //! ```
 //! use decomp_core::{Options, Trajectory};
@@ -21,6 +22,7 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
+mod curve;
 mod descriptor;
 mod drawn;
 mod dtw;
@@ -28,6 +30,7 @@ mod edit;
 mod error;
 mod model;
 
+pub use curve::Curve;
 pub use descriptor::{DESCRIPTOR_POINTS, descriptor, normalisation, resample_by_arc_length};
 pub use drawn::{POINTS_PER_SEGMENT, drawn};
 pub use dtw::{DTW_BAND, dtw, dtw_within};

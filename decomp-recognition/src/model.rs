@@ -4,12 +4,11 @@
 //! compared as [`descriptor`]s by dynamic time warping ([`crate::dtw`]). Measured in
 //! `decomp-eval/examples/classify_probe.rs` (issue 16).
 
-use decomp_core::{Decomposer, Options, PrimitiveSource, Trajectory, Vec3};
+use decomp_core::{Decomposer, Options, PrimitiveSource, Trajectory};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
-use crate::dtw::warp;
-use crate::{DESCRIPTOR_POINTS, DTW_BAND, Error, Result, descriptor, drawn};
+use crate::{Curve, DESCRIPTOR_POINTS, DTW_BAND, Error, Result, descriptor, drawn, dtw_within};
 
 /// Version of the model file; a model of another version is refused.
 pub const MODEL_VERSION: u32 = 1;
@@ -21,8 +20,9 @@ pub struct Reference {
     pub name: String,
     /// Its class.
     pub label: String,
-    /// The descriptor of the curve its decomposition draws, `[x, y, z]` per point.
-    pub descriptor: Vec<[f64; 3]>,
+    /// The descriptor of the curve its decomposition draws: `[x, y, z]` per point for a 2D or
+    /// 3D demonstration, D coordinates per point for one in R^D.
+    pub descriptor: Curve,
 }
 
 /// A classifier: the references' descriptors, the set and the solver options that made them.
@@ -51,10 +51,6 @@ pub struct Prediction {
     pub runner_up: Option<(String, f64)>,
 }
 
-fn points(d: &[Vec3]) -> Vec<[f64; 3]> {
-    d.iter().map(|p| [p.x, p.y, p.z]).collect()
-}
-
 impl Model {
     /// Trains on `(name, label, demonstration)` triples: every demonstration decomposed with
     /// `set` under `options` (in parallel; the model does not depend on the number of threads).
@@ -80,10 +76,14 @@ impl Model {
         if let Some((name, _, _)) = items.iter().find(|(_, label, _)| label.trim().is_empty()) {
             return Err(Error::EmptyLabel { name: name.clone() });
         }
-        if let Some((name, _, t)) = items.iter().find(|(_, _, t)| t.is_wide()) {
-            return Err(Error::JointSpace {
+        // Plane and space demonstrations compare (width 3); one in R^D only with others in R^D.
+        let width = |t: &Trajectory| if t.is_wide() { t.dim() } else { 3 };
+        let expected = width(&items[0].2);
+        if let Some((name, _, t)) = items.iter().find(|(_, _, t)| width(t) != expected) {
+            return Err(Error::OtherDimension {
                 name: name.clone(),
                 dim: t.dim(),
+                width: expected,
             });
         }
         let references = items
@@ -94,7 +94,7 @@ impl Model {
                 Ok(Reference {
                     name: name.clone(),
                     label: label.clone(),
-                    descriptor: points(&descriptor(&drawn(set, &r))),
+                    descriptor: descriptor(&drawn(set, &r)),
                 })
             })
             .collect::<Result<Vec<_>>>()?;
@@ -131,10 +131,16 @@ impl Model {
                 given: set.name().to_string(),
             });
         }
-        if trajectory.is_wide() {
-            return Err(Error::JointSpace {
+        let width = if trajectory.is_wide() {
+            trajectory.dim()
+        } else {
+            3
+        };
+        if width != self.width() {
+            return Err(Error::OtherDimension {
                 name: "the demonstration".into(),
                 dim: trajectory.dim(),
+                width: self.width(),
             });
         }
         let r = decomposer.decompose_with(trajectory, &self.options)?;
@@ -143,18 +149,31 @@ impl Model {
 
     /// The prediction for a descriptor ([`descriptor`] of a [`drawn`] curve): the nearest
     /// reference's class and distance, and the nearest other class's.
-    pub fn nearest(&self, query: &[Vec3]) -> Result<Prediction> {
+    pub fn nearest(&self, query: &Curve) -> Result<Prediction> {
         self.search(query, None)
     }
 
     /// [`Model::nearest`] among all references but reference `index`: the leave-one-out
     /// prediction for a reference's own demonstration (how `decomp eval --classify` judges a
     /// model without a separate test set).
-    pub fn nearest_excluding(&self, query: &[Vec3], index: usize) -> Result<Prediction> {
+    pub fn nearest_excluding(&self, query: &Curve, index: usize) -> Result<Prediction> {
         self.search(query, Some(index))
     }
 
-    fn search(&self, query: &[Vec3], skip: Option<usize>) -> Result<Prediction> {
+    /// Coordinates per point of the references' descriptors: 3 for a model of 2D and 3D
+    /// demonstrations, D for one of demonstrations in R^D.
+    pub fn width(&self) -> usize {
+        self.references.first().map_or(3, |r| r.descriptor.width())
+    }
+
+    fn search(&self, query: &Curve, skip: Option<usize>) -> Result<Prediction> {
+        if query.width() != self.width() {
+            return Err(Error::OtherDimension {
+                name: "the query".into(),
+                dim: query.width(),
+                width: self.width(),
+            });
+        }
         // The nearest reference of each class, each search abandoned once it cannot beat the
         // second nearest class so far (all that a prediction reports).
         let mut best: Vec<(f64, &str)> = Vec::new();
@@ -168,9 +187,7 @@ impl Model {
                 (None, 0 | 1) => f64::INFINITY,
                 (None, _) => best[1].0,
             };
-            let stored = &reference.descriptor;
-            let point = |j: usize| Vec3::new(stored[j][0], stored[j][1], stored[j][2]);
-            let d = warp(query, point, stored.len(), self.band, bound);
+            let d = dtw_within(query, &reference.descriptor, self.band, bound);
             match best.iter().position(|b| b.1 == label) {
                 // Ties go to the earlier reference, so predictions are deterministic.
                 Some(k) if d < best[k].0 => best[k].0 = d,
@@ -216,6 +233,20 @@ impl Model {
         let model: Model = serde_json::from_str(text).map_err(|e| Error::NotAModel {
             message: format!("line {}, column {}: {e}", e.line(), e.column()),
         })?;
+        let width = model.width();
+        if let Some(r) = model
+            .references
+            .iter()
+            .find(|r| r.descriptor.width() != width)
+        {
+            return Err(Error::NotAModel {
+                message: format!(
+                    "reference {} has points of {} coordinates, the first reference's have {width}",
+                    r.name,
+                    r.descriptor.width()
+                ),
+            });
+        }
         if let Some(r) = model
             .references
             .iter()

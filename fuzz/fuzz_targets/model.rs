@@ -3,7 +3,7 @@
 #![no_main]
 
 use decomp_core::Vec3;
-use decomp_recognition::{Model, descriptor};
+use decomp_recognition::{Curve, Model, descriptor};
 use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {
@@ -15,7 +15,7 @@ fuzz_target!(|data: &[u8]| {
                 Vec3::new(a.cos(), a.sin(), 0.0)
             })
             .collect();
-        if let Ok(p) = model.nearest(&descriptor(&curve)) {
+        if let Ok(p) = model.nearest(&descriptor(&Curve::from_points(&curve))) {
             assert!(model.references.iter().any(|r| r.label == p.label));
         }
     }

@@ -137,13 +137,8 @@ fn the_pruned_search_finds_what_comparing_every_reference_finds() {
             .references
             .iter()
             .map(|r| {
-                let v: Vec<Vec3> = r
-                    .descriptor
-                    .iter()
-                    .map(|p| Vec3::new(p[0], p[1], p[2]))
-                    .collect();
                 (
-                    decomp_recognition::dtw(&query, &v, others.band),
+                    decomp_recognition::dtw(&query, &r.descriptor, others.band),
                     r.label.as_str(),
                 )
             })

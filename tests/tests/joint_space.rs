@@ -264,16 +264,77 @@ fn an_arm_that_holds_still_between_two_reaches_rests_there() {
 }
 
 #[test]
-fn readings_that_need_2d_or_3d_curves_refuse_joint_space_input_clearly() {
+fn joint_space_letters_are_recognised_as_the_same_letters_in_the_plane() {
+    // The 40 labelled UCI letters laid in R^7 by one rotation (one robot writing them all):
+    // the model's distances are those of the plane, so leave-one-out labels them as in 2D.
+    let set = primitives_minjerk::builtin("minjerk-51").unwrap();
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("fixtures/uci");
+    let items: Vec<(String, String, Trajectory)> = decomp_eval::Dataset::load(&dir)
+        .unwrap()
+        .items
+        .into_iter()
+        .map(|i| (i.name, i.label.unwrap(), i.trajectory))
+        .collect();
+    let wide: Vec<(String, String, Trajectory)> = items
+        .iter()
+        .map(|(n, l, t)| (n.clone(), l.clone(), turned(t, 7, 11)))
+        .collect();
+    let o = Options::default();
+    let (plane, arm) = (
+        decomp_recognition::Model::train(&set, &o, &items).unwrap(),
+        decomp_recognition::Model::train(&set, &o, &wide).unwrap(),
+    );
+    assert_eq!((plane.width(), arm.width()), (3, 7));
+    let d = Decomposer::new(&set).unwrap();
+    let (mut same, mut right, mut right_plane) = (0, 0, 0);
+    for (k, (name, label, t)) in wide.iter().enumerate() {
+        let r = d.decompose(t).unwrap();
+        let q = decomp_recognition::descriptor(&decomp_recognition::drawn(&set, &r));
+        assert_eq!(
+            (q.width(), q.len()),
+            (7, decomp_recognition::DESCRIPTOR_POINTS)
+        );
+        let p = arm.nearest_excluding(&q, k).unwrap();
+        let r2 = d.decompose(&items[k].2).unwrap();
+        let q2 = decomp_recognition::descriptor(&decomp_recognition::drawn(&set, &r2));
+        let p2 = plane.nearest_excluding(&q2, k).unwrap();
+        same += usize::from(p.label == p2.label);
+        right += usize::from(&p.label == label);
+        right_plane += usize::from(&p2.label == label);
+        // A training demonstration is its own nearest reference.
+        assert_eq!(arm.predict(&set, t).unwrap().distance, 0.0, "{name}");
+    }
+    assert!(same >= wide.len() - 1, "{same} of {} as in 2D", wide.len());
+    assert!(
+        right + 1 >= right_plane,
+        "{right} right in R^7, {right_plane} in 2D"
+    );
+    // A model reads demonstrations of its own width only, and says so.
+    let e = plane.predict(&set, &wide[0].2).unwrap_err().to_string();
+    assert!(
+        e.contains("7 coordinates a sample; the model reads 2D and 3D"),
+        "{e}"
+    );
+    let e = arm.predict(&set, &items[0].2).unwrap_err().to_string();
+    assert!(e.contains("demonstrations of 7 coordinates"), "{e}");
+    let mut mixed = wide.clone();
+    mixed.push(items[0].clone());
+    let e = decomp_recognition::Model::train(&set, &o, &mixed).unwrap_err();
+    assert!(
+        e.to_string()
+            .contains(&format!("{} has 2 coordinates", items[0].0)),
+        "{e}"
+    );
+}
+
+#[test]
+fn a_demonstration_frame_needs_a_2d_or_3d_demonstration() {
     let set = primitives_minjerk::builtin("minjerk-51").unwrap();
     let spec = SyntheticSpec {
         dim: 7,
         ..SyntheticSpec::default()
     };
     let t = synthetic_case(&set, &spec, 1, 0).unwrap().trajectory;
-    let items = vec![("a.csv".to_string(), "A".to_string(), t.clone())];
-    let e = decomp_recognition::Model::train(&set, &Options::default(), &items).unwrap_err();
-    assert!(e.to_string().contains("a.csv has 7 coordinates"), "{e}");
     let e = primitives_dmp::demonstration_frame(&t).unwrap_err();
     assert!(e.to_string().contains("7 coordinates"), "{e}");
 }
