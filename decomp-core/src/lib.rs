@@ -78,6 +78,7 @@ mod search;
 mod set_spec;
 mod spline;
 mod strategy;
+mod stream;
 mod sweep;
 mod trajectory;
 mod verdict;
@@ -107,6 +108,9 @@ pub use rest::{REST_NOISE, REST_VARIANCE, Rest, RestRule};
 pub use set_spec::{DEFAULT_PRECISION, RonError, SetSpec, bare, parse_ron};
 pub use spline::{CubicSpline, hermite};
 pub use strategy::Strategy;
+pub use stream::{
+    FinalSegment, STREAM_NOISE_SAMPLES, STREAM_STEP, STREAM_WINDOW, Sample, Stream, StreamSummary,
+};
 pub use trajectory::{BoundingBox, MAX_COORDINATE, MAX_DIM, Trajectory};
 pub use verdict::{Replay, Verdict};
 

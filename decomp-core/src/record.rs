@@ -117,6 +117,37 @@ mod tests {
 }
 
 impl SegmentRecord {
+    /// The record of a dot: a stroke of one sample, sample `at` at `point` (its time `time`),
+    /// drawn by no primitive.
+    pub fn dot(at: usize, point: &[f64], time: Option<f64>) -> SegmentRecord {
+        let dim = point.len();
+        SegmentRecord {
+            start: at,
+            end: at,
+            primitive: "dot".into(),
+            primitive_index: 0,
+            mse: 0.0,
+            me: 0.0,
+            max_error: 0.0,
+            transform: TransformRecord {
+                origin: point.to_vec(),
+                scale: 0.0,
+                angle: 0.0,
+                rotation: (0..dim)
+                    .map(|r| (0..dim).map(|c| f64::from(u8::from(r == c))).collect())
+                    .collect(),
+                mirrored: false,
+            },
+            accepted: true,
+            t_start: time,
+            t_end: time,
+            kind_label: Some(KindLabel::Dot),
+            dot: true,
+            rest: false,
+            orientation: None,
+        }
+    }
+
     /// What drew the segment: the `kind` field, or for records without one, what the `rest` and
     /// `dot` flags say.
     pub fn kind(&self) -> KindLabel {

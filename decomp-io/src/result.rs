@@ -1,6 +1,6 @@
 //! Result files: what `decomp decompose --json` and `decomp batch` write, and read back.
 
-use decomp_core::{Decomposition, DecompositionRecord, SegmentRecord, TransformRecord};
+use decomp_core::{Decomposition, DecompositionRecord, SegmentRecord};
 use serde::{Deserialize, Serialize};
 
 use crate::{Demonstration, Error, Result};
@@ -45,31 +45,7 @@ fn dot_record(like: &DecompositionRecord, d: &crate::Dot) -> DecompositionRecord
         iterations: 0,
         termination: decomp_core::Termination::Converged,
         decomposition_points: vec![0],
-        segments: vec![SegmentRecord {
-            start: 0,
-            end: 0,
-            primitive: "dot".into(),
-            primitive_index: 0,
-            mse: 0.0,
-            me: 0.0,
-            max_error: 0.0,
-            transform: TransformRecord {
-                origin: p.clone(),
-                scale: 0.0,
-                angle: 0.0,
-                rotation: (0..dim)
-                    .map(|r| (0..dim).map(|c| f64::from(u8::from(r == c))).collect())
-                    .collect(),
-                mirrored: false,
-            },
-            accepted: true,
-            t_start: None,
-            t_end: None,
-            kind_label: Some(decomp_core::KindLabel::Dot),
-            dot: true,
-            rest: false,
-            orientation: None,
-        }],
+        segments: vec![SegmentRecord::dot(0, &p, None)],
         reproduction: vec![p.clone()],
         history: Vec::new(),
         demonstration: vec![p],

@@ -1,0 +1,634 @@
+//! Reading a demonstration while it happens: [`Stream`], the decomposer that is fed samples as
+//! they arrive and hands back each segment once it is final.
+//!
+//! The stream keeps a *window*: the samples from the last final decomposition point to the
+//! newest. Each time the window has grown by an eighth (at least [`STREAM_STEP`] samples), it
+//! is decomposed as a file would be, with the stream's brush and noise, and every segment of
+//! that reading but the last becomes final: its end is a decomposition point with a whole
+//! segment after it, so it is the reading of a feature the brush has seen. The window then
+//! starts at the last final point. Nothing final is read again, so no later sample changes it;
+//! the last segment waits for more samples. The moments of reading depend on the samples alone
+//! (their count), never on how they were pushed, so a stream reads the same whatever its
+//! chunks. docs/algorithm.md, Section 19, says why and what it costs against the offline
+//! reading.
+
+use crate::record::SegmentRecord;
+use crate::{
+    Anchors, Brush, Decomposer, Decomposition, Error, MAX_COORDINATE, MAX_DIM, Options,
+    Orientations, PrimitiveSource, Result, Segment, SegmentKind, Trajectory, Vec3,
+};
+
+/// Samples at the start of a stream from which its noise is estimated when it is not given
+/// ([`Trajectory::noise_sigma`] of them, strokes joined as a drawing's are): enough for the
+/// estimator's medians, and a bound on what the estimate keeps.
+pub const STREAM_NOISE_SAMPLES: usize = 4096;
+
+/// The most samples a stream's window holds: a movement that runs this long without a
+/// decomposition point is cut in two halves, the first final. This bounds a stream's memory.
+pub const STREAM_WINDOW: usize = 8192;
+
+/// The fewest new samples between two readings of the window (and the window's length at its
+/// first reading, twice this).
+pub const STREAM_STEP: usize = 8;
+
+/// One sample pushed into a [`Stream`]: its coordinates, and its time and orientation when the
+/// stream has them (every sample of a stroke alike).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Sample<'a> {
+    /// The sample's coordinates (2 to [`MAX_DIM`]; the same number for every sample).
+    pub coords: &'a [f64],
+    /// Its time stamp, seconds (strictly increasing within a stroke).
+    pub time: Option<f64>,
+    /// Its orientation `[x, y, z, w]` (a pose stream).
+    pub orientation: Option<[f64; 4]>,
+}
+
+impl<'a> Sample<'a> {
+    /// A sample with coordinates only.
+    pub fn at(coords: &'a [f64]) -> Self {
+        Sample {
+            coords,
+            time: None,
+            orientation: None,
+        }
+    }
+
+    /// This sample with a time stamp.
+    pub fn timed(mut self, time: f64) -> Self {
+        self.time = Some(time);
+        self
+    }
+
+    /// This sample with an orientation `[x, y, z, w]`.
+    pub fn oriented(mut self, orientation: [f64; 4]) -> Self {
+        self.orientation = Some(orientation);
+        self
+    }
+}
+
+/// A segment that has become final: it will not change, whatever samples follow.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FinalSegment {
+    /// The segment; `start` and `end` count the stream's samples from 0 (across strokes).
+    pub segment: Segment,
+    /// The segment as the JSON result writes it (indices as `segment`'s; times and orientation
+    /// when the stream has them).
+    pub record: SegmentRecord,
+    /// The stroke it belongs to, from 1 (a stroke ends at [`Stream::end_stroke`]).
+    pub stroke: usize,
+    /// How many samples the stream had read when the segment became final.
+    pub final_at: usize,
+}
+
+/// What a finished stream read: counts and the reproduction's errors over all its samples.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StreamSummary {
+    /// Samples read.
+    pub samples: usize,
+    /// Segments written, of every kind.
+    pub segments: usize,
+    /// Of them, segments drawn by a primitive.
+    pub movements: usize,
+    /// Strokes read.
+    pub strokes: usize,
+    /// Largest Euclidean distance between a sample and its reproduction, input units.
+    pub max_error: f64,
+    /// Root mean squared distance over all samples, input units.
+    pub rmse: f64,
+    /// The brush width, input units.
+    pub brush: f64,
+    /// The noise sigma the last reading allowed for, input units.
+    pub noise: f64,
+}
+
+/// The samples not yet final: from the last final decomposition point to the newest.
+#[derive(Debug, Default)]
+struct Window {
+    coords: Vec<f64>,
+    times: Vec<f64>,
+    orientations: Vec<[f64; 4]>,
+}
+
+/// A decomposer fed samples as they arrive (a logger, a tablet, a robot watching a person).
+///
+/// Push samples ([`Stream::push`], [`Stream::extend`]); each call returns the segments that have
+/// become final, in order. [`Stream::end_stroke`] ends a stroke (a pen lift) and
+/// [`Stream::finish`] the stream, each returning the rest. The set, options and stop tests are
+/// the [`Decomposer`]'s, except that
+/// - the brush must be given, as a width ([`Brush::Width`]) or a drawing area
+///   ([`Brush::DrawingArea`]): the extent of a stream is not known while it is read;
+/// - the noise, when not given, is estimated from the first [`STREAM_NOISE_SAMPLES`] samples, as
+///   they come (0 before [`crate::MIN_NOISE_SAMPLES`]);
+/// - the primitives' ends are on the decomposition points' samples ([`Anchors::Samples`]):
+///   a final segment cannot move its end when its successor is found, so least-squares anchors
+///   are refused.
+///
+/// Memory is bounded by [`STREAM_WINDOW`] and [`STREAM_NOISE_SAMPLES`] samples, whatever the
+/// stream's length.
+///
+/// ```
+/// use decomp_core::{Brush, Decomposer, Options, PrimitiveSource, Sample, Stream, Vec3};
+/// # struct Line;
+/// # impl PrimitiveSource for Line {
+/// #     fn name(&self) -> &str { "line" }
+/// #     fn precision(&self) -> f64 { 0.05 }
+/// #     fn len(&self) -> usize { 1 }
+/// #     fn primitive_name(&self, _: usize) -> &str { "straight" }
+/// #     fn eval_into(&self, _: usize, s: &[f64], out: &mut [Vec3]) {
+/// #         for (o, &s) in out.iter_mut().zip(s) { *o = Vec3::new(s, 0.0, 0.0); }
+/// #     }
+/// # }
+/// let options = Options::default().brush(Brush::DrawingArea(1.0));
+/// let mut stream = Stream::new(Decomposer::new(&Line)?.options(options))?;
+/// // An L: down 100 samples, then right 100, pushed one sample at a time.
+/// let mut written = Vec::new();
+/// for k in 0..=200 {
+///     let p = if k <= 100 { [0.0, 1.0 - k as f64 / 100.0] } else { [(k - 100) as f64 / 100.0, 0.0] };
+///     written.extend(stream.push(&Sample::at(&p))?);
+/// }
+/// // The downstroke was final before the input ended.
+/// assert_eq!(written.len(), 1);
+/// assert_eq!((written[0].segment.start, written[0].segment.end), (0, 100));
+/// assert!(written[0].final_at < 200);
+/// let (rest, summary) = stream.finish()?;
+/// assert_eq!((rest.len(), summary.segments, summary.samples), (1, 2, 201));
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+pub struct Stream<'s, S: ?Sized> {
+    decomposer: Decomposer<'s, S>,
+    options: Options,
+    brush: f64,
+    dim: Option<usize>,
+    timed: Option<bool>,
+    oriented: Option<bool>,
+    window: Window,
+    /// The stream index of the window's first sample.
+    offset: usize,
+    read: usize,
+    next_reading: usize,
+    stroke: usize,
+    noise: NoiseEstimate,
+    sse: f64,
+    max_error: f64,
+    segments: usize,
+    movements: usize,
+    last_noise: f64,
+}
+
+/// The noise: given, or estimated from the stream's first samples.
+#[derive(Debug)]
+enum NoiseEstimate {
+    Given(f64),
+    Estimated {
+        coords: Vec<f64>,
+        /// The estimate and the number of samples it was made from.
+        cached: Option<(usize, f64)>,
+    },
+}
+
+impl<'s, S: PrimitiveSource + ?Sized> Stream<'s, S> {
+    /// A stream read with `decomposer`'s set and options ([`Decomposer::options`]), which must
+    /// give the brush (a width or a drawing area) and may not ask for least-squares anchors.
+    pub fn new(decomposer: Decomposer<'s, S>) -> Result<Self> {
+        let mut options = *decomposer.current_options();
+        let precision = options
+            .precision
+            .unwrap_or(decomposer.source().precision());
+        let brush = match options.brush {
+            Brush::Width(w) if w.is_finite() && w > 0.0 => w,
+            Brush::DrawingArea(side) if side.is_finite() && side > 0.0 => precision * side,
+            Brush::Width(_) | Brush::DrawingArea(_) => {
+                return Err(Error::InvalidOption {
+                    name: "brush",
+                    message: "the brush width and the drawing area must be finite and > 0".into(),
+                });
+            }
+            _ => {
+                return Err(Error::InvalidOption {
+                    name: "brush",
+                    message: "a stream needs the drawing area or the brush width: its extent is \
+                              not known while it is read"
+                        .into(),
+                });
+            }
+        };
+        if options.anchors == Some(Anchors::LeastSquares) {
+            return Err(Error::InvalidOption {
+                name: "anchors",
+                message: "a stream places the primitives' ends on samples: a final segment \
+                          cannot move its end when the next one is found"
+                    .into(),
+            });
+        }
+        options.brush = Brush::Width(brush);
+        options.anchors = Some(Anchors::Samples);
+        let noise = match options.noise {
+            Some(sigma) if sigma.is_finite() && sigma >= 0.0 => NoiseEstimate::Given(sigma),
+            Some(sigma) => {
+                return Err(Error::InvalidOption {
+                    name: "noise",
+                    message: format!("must be finite and >= 0, got {sigma}"),
+                });
+            }
+            None => NoiseEstimate::Estimated {
+                coords: Vec::new(),
+                cached: None,
+            },
+        };
+        Ok(Stream {
+            decomposer,
+            options,
+            brush,
+            dim: None,
+            timed: None,
+            oriented: None,
+            window: Window::default(),
+            offset: 0,
+            read: 0,
+            next_reading: 2 * STREAM_STEP,
+            stroke: 1,
+            noise,
+            sse: 0.0,
+            max_error: 0.0,
+            segments: 0,
+            movements: 0,
+            last_noise: 0.0,
+        })
+    }
+
+    /// Samples read so far.
+    pub fn samples(&self) -> usize {
+        self.read
+    }
+
+    /// The brush width, input units.
+    pub fn brush(&self) -> f64 {
+        self.brush
+    }
+
+    /// Samples held, not yet final (at most [`STREAM_WINDOW`]).
+    pub fn pending(&self) -> usize {
+        self.window_len()
+    }
+
+    /// Adds one sample; returns the segments that became final with it (usually none).
+    pub fn push(&mut self, sample: &Sample<'_>) -> Result<Vec<FinalSegment>> {
+        self.accept(sample)?;
+        if self.window_len() >= self.next_reading {
+            self.read_window(false)
+        } else {
+            Ok(Vec::new())
+        }
+    }
+
+    /// Adds every sample of `samples` (their times and orientations too); returns the segments
+    /// that became final. The same as pushing them one by one.
+    pub fn extend(&mut self, samples: &Trajectory) -> Result<Vec<FinalSegment>> {
+        let mut out = Vec::new();
+        let orientations = samples.orientations();
+        for k in 0..samples.len() {
+            let mut s = Sample::at(samples.sample(k));
+            if samples.times().is_some() {
+                s = s.timed(samples.time(k));
+            }
+            if let Some(o) = orientations {
+                s = s.oriented(o.get(k));
+            }
+            out.extend(self.push(&s)?);
+        }
+        Ok(out)
+    }
+
+    /// Ends the current stroke (a pen lift): its remaining samples are read as a file's last
+    /// part and every segment is final. A stroke of one sample is a dot. The next sample starts
+    /// a new stroke.
+    pub fn end_stroke(&mut self) -> Result<Vec<FinalSegment>> {
+        let had = self.window_len() > 0;
+        let out = self.read_window(true)?;
+        if had {
+            self.stroke += 1;
+        }
+        Ok(out)
+    }
+
+    /// Ends the stream: the remaining segments, and what it read.
+    pub fn finish(mut self) -> Result<(Vec<FinalSegment>, StreamSummary)> {
+        let out = self.read_window(true)?;
+        let strokes = if self.window_len() == 0 && self.read > 0 {
+            self.stroke
+        } else {
+            self.stroke.saturating_sub(1)
+        };
+        let summary = StreamSummary {
+            samples: self.read,
+            segments: self.segments,
+            movements: self.movements,
+            strokes: if self.read == 0 { 0 } else { strokes },
+            max_error: self.max_error,
+            rmse: if self.read == 0 {
+                0.0
+            } else {
+                (self.sse / self.read as f64).sqrt()
+            },
+            brush: self.brush,
+            noise: self.last_noise,
+        };
+        Ok((out, summary))
+    }
+
+    fn window_len(&self) -> usize {
+        self.window.coords.len() / self.dim.unwrap_or(2)
+    }
+
+    /// Checks `sample` against the stream's first and appends it to the window.
+    fn accept(&mut self, sample: &Sample<'_>) -> Result<()> {
+        let index = self.read;
+        let d = sample.coords.len();
+        let dim = *self.dim.get_or_insert(d);
+        if !(2..=MAX_DIM).contains(&d) {
+            self.dim = self.dim.filter(|_| index > 0);
+            return Err(Error::Dimension(d));
+        }
+        if d != dim {
+            return Err(Error::RaggedSample {
+                index,
+                expected: dim,
+                found: d,
+            });
+        }
+        if self.decomposer.source().dim() > dim {
+            return Err(Error::DimensionMismatch {
+                set: self.decomposer.source().name().to_string(),
+                set_dim: self.decomposer.source().dim(),
+                trajectory_dim: dim,
+            });
+        }
+        for (c, &v) in sample.coords.iter().enumerate() {
+            if !v.is_finite() {
+                return Err(Error::NonFinite {
+                    index,
+                    what: coordinate(c),
+                });
+            }
+            if v.abs() > MAX_COORDINATE {
+                return Err(Error::OutOfRange {
+                    index,
+                    what: coordinate(c),
+                    value: v,
+                });
+            }
+        }
+        let timed = *self.timed.get_or_insert(sample.time.is_some());
+        if timed != sample.time.is_some() {
+            return Err(Error::InvalidOption {
+                name: "time",
+                message: format!(
+                    "sample {index} {} a time stamp and the first {}",
+                    if timed { "lacks" } else { "has" },
+                    if timed { "has one" } else { "has none" }
+                ),
+            });
+        }
+        if let Some(t) = sample.time {
+            if !t.is_finite() {
+                return Err(Error::NonFinite { index, what: "t" });
+            }
+            if let Some(&previous) = self.window.times.last()
+                && t <= previous
+            {
+                return Err(Error::TimeNotIncreasing {
+                    index,
+                    previous,
+                    value: t,
+                });
+            }
+        }
+        let oriented = *self.oriented.get_or_insert(sample.orientation.is_some());
+        if oriented != sample.orientation.is_some() {
+            return Err(Error::Orientation {
+                index,
+                message: if oriented {
+                    "missing where the first sample had one".into()
+                } else {
+                    "given where the first sample had none".into()
+                },
+            });
+        }
+        if let Some(q) = sample.orientation {
+            Orientations::new(&[q]).map_err(|e| match e {
+                Error::Orientation { message, .. } => Error::Orientation { index, message },
+                other => other,
+            })?;
+        }
+        self.window.coords.extend_from_slice(sample.coords);
+        if let Some(t) = sample.time {
+            self.window.times.push(t);
+        }
+        if let Some(q) = sample.orientation {
+            self.window.orientations.push(q);
+        }
+        if let NoiseEstimate::Estimated { coords, .. } = &mut self.noise
+            && coords.len() < STREAM_NOISE_SAMPLES * dim
+        {
+            coords.extend_from_slice(sample.coords);
+        }
+        self.read += 1;
+        Ok(())
+    }
+
+    /// The noise sigma for the next reading.
+    fn noise_sigma(&mut self) -> Result<f64> {
+        let dim = self.dim.unwrap_or(2);
+        match &mut self.noise {
+            NoiseEstimate::Given(sigma) => Ok(*sigma),
+            NoiseEstimate::Estimated { coords, cached } => {
+                let n = coords.len() / dim;
+                if let Some((m, sigma)) = *cached
+                    && m == n
+                {
+                    return Ok(sigma);
+                }
+                let sigma = if n < crate::MIN_NOISE_SAMPLES {
+                    0.0
+                } else {
+                    trajectory_of(dim, coords.clone())?.noise_sigma()
+                };
+                *cached = Some((n, sigma));
+                Ok(sigma)
+            }
+        }
+    }
+
+    /// The window as a trajectory.
+    fn window_trajectory(&self) -> Result<Trajectory> {
+        let dim = self.dim.unwrap_or(2);
+        let mut t = trajectory_of(dim, self.window.coords.clone())?;
+        if self.timed == Some(true) {
+            t = t.with_times(self.window.times.clone())?;
+        }
+        if !self.window.orientations.is_empty() {
+            t = t.with_orientations(Orientations::new(&self.window.orientations)?)?;
+        }
+        Ok(t)
+    }
+
+    /// Reads the window; with `last`, every segment is final and the window is emptied, else
+    /// all but the last segment (and, when the window is full, the first half of a movement
+    /// that has no decomposition point).
+    fn read_window(&mut self, last: bool) -> Result<Vec<FinalSegment>> {
+        let n = self.window_len();
+        if n == 0 {
+            return Ok(Vec::new());
+        }
+        if n == 1 {
+            if !last {
+                return Ok(Vec::new());
+            }
+            let dot = self.dot();
+            self.clear_window();
+            return Ok(vec![dot]);
+        }
+        let sigma = self.noise_sigma()?;
+        self.last_noise = sigma;
+        let trajectory = self.window_trajectory()?;
+        let options = Options {
+            noise: Some(sigma),
+            ..self.options
+        };
+        let mut r = self.decomposer.decompose_with(&trajectory, &options)?;
+        let mut keep = if last {
+            r.segments.len()
+        } else {
+            r.segments.len() - 1
+        };
+        if keep == 0 && n >= STREAM_WINDOW {
+            r = self
+                .decomposer
+                .decompose_at_with(&trajectory, &[0, n / 2, n - 1], &options)?;
+            keep = 1;
+        }
+        let out = self.commit(&trajectory, &r, keep, last);
+        if last {
+            self.clear_window();
+        } else if keep > 0 {
+            let cut = r.segments[keep - 1].end;
+            self.drop_front(cut);
+        }
+        let len = self.window_len();
+        self.next_reading = (len + STREAM_STEP).max(len + len.div_ceil(8));
+        Ok(out)
+    }
+
+    /// The first `keep` segments of the window's reading `r`, final now.
+    fn commit(
+        &mut self,
+        trajectory: &Trajectory,
+        r: &Decomposition,
+        keep: usize,
+        last: bool,
+    ) -> Vec<FinalSegment> {
+        if keep == 0 {
+            return Vec::new();
+        }
+        let record = r.to_record().with_demonstration(trajectory);
+        let mut out = Vec::with_capacity(keep);
+        for (i, (s, rec)) in r.segments.iter().zip(record.segments).take(keep).enumerate() {
+            // Each sample's error is counted once: a decomposition point's with the segment it
+            // ends, except the window's last sample, which the next reading starts from.
+            let end = if last && i + 1 == keep { s.end + 1 } else { s.end };
+            for k in s.start..end {
+                let e = crate::trajectory::squared_distance(trajectory.sample(k), r.reproduced(k));
+                self.sse += e;
+                self.max_error = self.max_error.max(e.sqrt());
+            }
+            let mut segment = s.clone();
+            segment.start += self.offset;
+            segment.end += self.offset;
+            let mut rec = rec;
+            rec.start = segment.start;
+            rec.end = segment.end;
+            self.segments += 1;
+            self.movements += usize::from(segment.is_movement());
+            out.push(FinalSegment {
+                segment,
+                record: rec,
+                stroke: self.stroke,
+                final_at: self.read,
+            });
+        }
+        out
+    }
+
+    /// A stroke of one sample: a dot.
+    fn dot(&mut self) -> FinalSegment {
+        let dim = self.dim.unwrap_or(2);
+        let at = self.offset;
+        let p = &self.window.coords[..dim];
+        let segment = Segment {
+            start: at,
+            end: at,
+            kind: SegmentKind::Dot,
+            mse: 0.0,
+            me: 0.0,
+            max_error: 0.0,
+            out_of_focus: false,
+            accepted: true,
+            orientation: None,
+        };
+        let record = SegmentRecord::dot(at, p, self.window.times.first().copied());
+        self.segments += 1;
+        FinalSegment {
+            segment,
+            record,
+            stroke: self.stroke,
+            final_at: self.read,
+        }
+    }
+
+    /// Forgets the window's samples before `cut` (window index): they are final.
+    fn drop_front(&mut self, cut: usize) {
+        let dim = self.dim.unwrap_or(2);
+        self.window.coords.drain(..cut * dim);
+        if !self.window.times.is_empty() {
+            self.window.times.drain(..cut);
+        }
+        if !self.window.orientations.is_empty() {
+            self.window.orientations.drain(..cut);
+        }
+        self.offset += cut;
+    }
+
+    fn clear_window(&mut self) {
+        let n = self.window_len();
+        self.window = Window::default();
+        self.offset += n;
+        self.next_reading = 2 * STREAM_STEP;
+    }
+}
+
+/// The name of coordinate `c` in errors: x, y, z, then numbers.
+fn coordinate(c: usize) -> &'static str {
+    const NAMES: [&str; 8] = [
+        "x",
+        "y",
+        "z",
+        "coordinate 4",
+        "coordinate 5",
+        "coordinate 6",
+        "coordinate 7",
+        "a coordinate",
+    ];
+    NAMES[c.min(NAMES.len() - 1)]
+}
+
+/// A trajectory of `dim` coordinates from its samples, row after row.
+fn trajectory_of(dim: usize, coords: Vec<f64>) -> Result<Trajectory> {
+    if dim > 3 {
+        return Trajectory::from_flat(dim, coords);
+    }
+    let points = coords
+        .chunks_exact(dim)
+        .map(|c| Vec3::new(c[0], c[1], if dim == 3 { c[2] } else { 0.0 }))
+        .collect();
+    Trajectory::new(dim, points)
+}
