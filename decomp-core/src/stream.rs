@@ -173,6 +173,7 @@ pub struct Stream<'s, S: ?Sized> {
     segments: usize,
     movements: usize,
     last_noise: f64,
+    previous: Vec<usize>,
 }
 
 /// The noise: given, or estimated from the stream's first samples.
@@ -191,9 +192,7 @@ impl<'s, S: PrimitiveSource + ?Sized> Stream<'s, S> {
     /// give the brush (a width or a drawing area) and may not ask for least-squares anchors.
     pub fn new(decomposer: Decomposer<'s, S>) -> Result<Self> {
         let mut options = *decomposer.current_options();
-        let precision = options
-            .precision
-            .unwrap_or(decomposer.source().precision());
+        let precision = options.precision.unwrap_or(decomposer.source().precision());
         let brush = match options.brush {
             Brush::Width(w) if w.is_finite() && w > 0.0 => w,
             Brush::DrawingArea(side) if side.is_finite() && side > 0.0 => precision * side,
@@ -253,6 +252,7 @@ impl<'s, S: PrimitiveSource + ?Sized> Stream<'s, S> {
             segments: 0,
             movements: 0,
             last_noise: 0.0,
+            previous: Vec::new(),
         })
     }
 
@@ -313,17 +313,15 @@ impl<'s, S: PrimitiveSource + ?Sized> Stream<'s, S> {
 
     /// Ends the stream: the remaining segments, and what it read.
     pub fn finish(mut self) -> Result<(Vec<FinalSegment>, StreamSummary)> {
+        let open = self.window_len() > 0;
         let out = self.read_window(true)?;
-        let strokes = if self.window_len() == 0 && self.read > 0 {
-            self.stroke
-        } else {
-            self.stroke.saturating_sub(1)
-        };
+        // Strokes ended, and the one still open.
+        let strokes = self.stroke - 1 + usize::from(open);
         let summary = StreamSummary {
             samples: self.read,
             segments: self.segments,
             movements: self.movements,
-            strokes: if self.read == 0 { 0 } else { strokes },
+            strokes,
             max_error: self.max_error,
             rmse: if self.read == 0 {
                 0.0
@@ -499,13 +497,19 @@ impl<'s, S: PrimitiveSource + ?Sized> Stream<'s, S> {
         let mut keep = if last {
             r.segments.len()
         } else {
-            r.segments.len() - 1
+            self.confirmed(&r)
         };
         if keep == 0 && n >= STREAM_WINDOW {
-            r = self
-                .decomposer
-                .decompose_at_with(&trajectory, &[0, n / 2, n - 1], &options)?;
-            keep = 1;
+            // The window is full: what its reading has before its last segment is final, or,
+            // when it has one segment, the first half of it.
+            if r.segments.len() >= 2 {
+                keep = r.segments.len() - 1;
+            } else {
+                r = self
+                    .decomposer
+                    .decompose_at_with(&trajectory, &[0, n / 2, n - 1], &options)?;
+                keep = 1;
+            }
         }
         let out = self.commit(&trajectory, &r, keep, last);
         if last {
@@ -515,8 +519,25 @@ impl<'s, S: PrimitiveSource + ?Sized> Stream<'s, S> {
             self.drop_front(cut);
         }
         let len = self.window_len();
-        self.next_reading = (len + STREAM_STEP).max(len + len.div_ceil(8));
+        self.next_reading = (len + STREAM_STEP)
+            .max(len + len.div_ceil(8))
+            .min(STREAM_WINDOW);
         Ok(out)
+    }
+
+    /// How many leading segments of the window's reading `r` are final: those followed by at
+    /// least two more segments (so by a whole segment, ended by a decomposition point the brush
+    /// has seen, before the window's last and still growing one) whose ends the window's
+    /// previous reading had too. Records `r`'s decomposition points for the next reading.
+    fn confirmed(&mut self, r: &Decomposition) -> usize {
+        let ends: Vec<usize> = r.segments.iter().map(|s| s.end + self.offset).collect();
+        let candidates = r.segments.len().saturating_sub(2);
+        let keep = ends[..candidates]
+            .iter()
+            .take_while(|e| self.previous.binary_search(e).is_ok())
+            .count();
+        self.previous = ends;
+        keep
     }
 
     /// The first `keep` segments of the window's reading `r`, final now.
@@ -532,10 +553,20 @@ impl<'s, S: PrimitiveSource + ?Sized> Stream<'s, S> {
         }
         let record = r.to_record().with_demonstration(trajectory);
         let mut out = Vec::with_capacity(keep);
-        for (i, (s, rec)) in r.segments.iter().zip(record.segments).take(keep).enumerate() {
+        for (i, (s, rec)) in r
+            .segments
+            .iter()
+            .zip(record.segments)
+            .take(keep)
+            .enumerate()
+        {
             // Each sample's error is counted once: a decomposition point's with the segment it
             // ends, except the window's last sample, which the next reading starts from.
-            let end = if last && i + 1 == keep { s.end + 1 } else { s.end };
+            let end = if last && i + 1 == keep {
+                s.end + 1
+            } else {
+                s.end
+            };
             for k in s.start..end {
                 let e = crate::trajectory::squared_distance(trajectory.sample(k), r.reproduced(k));
                 self.sse += e;
@@ -601,6 +632,7 @@ impl<'s, S: PrimitiveSource + ?Sized> Stream<'s, S> {
     fn clear_window(&mut self) {
         let n = self.window_len();
         self.window = Window::default();
+        self.previous.clear();
         self.offset += n;
         self.next_reading = 2 * STREAM_STEP;
     }
