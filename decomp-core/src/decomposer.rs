@@ -114,6 +114,17 @@ impl<'s, S: PrimitiveSource + ?Sized> Decomposer<'s, S> {
         })
     }
 
+    /// A decomposer for `source` with tables known to be its own (built from it in this crate):
+    /// [`Decomposer::with_tables`] without the check.
+    pub(crate) fn trusted(source: &'s S, tables: &Tables) -> Self {
+        Decomposer {
+            prepared: tables.prepared.clone(),
+            source,
+            options: Options::default(),
+            acceptance: None,
+        }
+    }
+
     /// Replaces all options.
     pub fn options(mut self, options: Options) -> Self {
         self.options = options;

@@ -68,6 +68,7 @@ mod options;
 mod orientation;
 mod paper;
 mod partition;
+mod prefixes;
 mod prepared;
 mod primitive;
 mod record;
@@ -109,7 +110,8 @@ pub use set_spec::{DEFAULT_PRECISION, RonError, SetSpec, bare, parse_ron};
 pub use spline::{CubicSpline, hermite};
 pub use strategy::Strategy;
 pub use stream::{
-    FinalSegment, STREAM_NOISE_SAMPLES, STREAM_STEP, STREAM_WINDOW, Sample, Stream, StreamSummary,
+    FinalSegment, PLACEMENT_REACH, STREAM_NOISE_SAMPLES, STREAM_STEP, STREAM_WINDOW, Sample,
+    Stream, StreamSummary,
 };
 pub use trajectory::{BoundingBox, MAX_COORDINATE, MAX_DIM, Trajectory};
 pub use verdict::{Replay, Verdict};

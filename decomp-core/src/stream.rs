@@ -3,19 +3,24 @@
 //!
 //! The stream keeps a *window*: the samples from the last final decomposition point to the
 //! newest. Each time the window has grown by an eighth (at least [`STREAM_STEP`] samples), it
-//! is decomposed as a file would be, with the stream's brush and noise, and every segment of
-//! that reading but the last becomes final: its end is a decomposition point with a whole
-//! segment after it, so it is the reading of a feature the brush has seen. The window then
-//! starts at the last final point. Nothing final is read again, so no later sample changes it;
-//! the last segment waits for more samples. The moments of reading depend on the samples alone
+//! is decomposed as a file would be, with the stream's brush and noise. The reading's last
+//! segment is a movement still in progress, and so is every run of movements ending with it
+//! whose samples together read as the *beginning* of one primitive of the set (the primitive
+//! c(sigma s) on its own chord, sigma from 1/4 to 1): a decomposition point inside such a run
+//! may only be where the window's end cuts a primitive. The segments before the movement in
+//! progress are final. The last final point is then placed where the final segment before it,
+//! read as a whole primitive, and the samples after it, read as a beginning, fit best together
+//! (within [`PLACEMENT_REACH`] samples), and the window starts there. Nothing final is read
+//! again, so no later sample changes it. The moments of reading depend on the samples alone
 //! (their count), never on how they were pushed, so a stream reads the same whatever its
 //! chunks. docs/algorithm.md, Section 19, says why and what it costs against the offline
 //! reading.
 
+use crate::prefixes::Prefixes;
 use crate::record::SegmentRecord;
 use crate::{
     Anchors, Brush, Decomposer, Decomposition, Error, MAX_COORDINATE, MAX_DIM, Options,
-    Orientations, PrimitiveSource, Result, Segment, SegmentKind, Trajectory, Vec3,
+    Orientations, PrimitiveSource, Result, Segment, SegmentKind, Tables, Trajectory, Vec3,
 };
 
 /// Samples at the start of a stream from which its noise is estimated when it is not given
@@ -26,6 +31,11 @@ pub const STREAM_NOISE_SAMPLES: usize = 4096;
 /// The most samples a stream's window holds: a movement that runs this long without a
 /// decomposition point is cut in two halves, the first final. This bounds a stream's memory.
 pub const STREAM_WINDOW: usize = 8192;
+
+/// How far, in samples, the last final decomposition point may move when it is placed between
+/// the final segment before it and the movement in progress after it (at most a quarter of
+/// either).
+pub const PLACEMENT_REACH: usize = 16;
 
 /// The fewest new samples between two readings of the window (and the window's length at its
 /// first reading, twice this).
@@ -156,6 +166,10 @@ struct Window {
 /// ```
 pub struct Stream<'s, S: ?Sized> {
     decomposer: Decomposer<'s, S>,
+    /// The beginnings of the set's primitives, and their tables: what a movement in progress
+    /// is read as.
+    beginnings: Prefixes<'s, S>,
+    beginning_tables: Tables,
     options: Options,
     brush: f64,
     dim: Option<usize>,
@@ -190,7 +204,24 @@ enum NoiseEstimate {
 impl<'s, S: PrimitiveSource + ?Sized> Stream<'s, S> {
     /// A stream read with `decomposer`'s set and options ([`Decomposer::options`]), which must
     /// give the brush (a width or a drawing area) and may not ask for least-squares anchors.
+    /// Tabulates the beginnings of the set's primitives (what a movement in progress is read
+    /// as): streams of one set share them with [`Stream::with_tables`].
     pub fn new(decomposer: Decomposer<'s, S>) -> Result<Self> {
+        Self::build(decomposer, None)
+    }
+
+    /// [`Stream::new`] with the beginnings' tables of another stream of the same set
+    /// ([`Stream::tables`]); tables of another set are an error.
+    pub fn with_tables(decomposer: Decomposer<'s, S>, tables: &Tables) -> Result<Self> {
+        Self::build(decomposer, Some(tables))
+    }
+
+    /// The tables of the beginnings of the set's primitives, for [`Stream::with_tables`].
+    pub fn tables(&self) -> Tables {
+        self.beginning_tables.clone()
+    }
+
+    fn build(decomposer: Decomposer<'s, S>, tables: Option<&Tables>) -> Result<Self> {
         let mut options = *decomposer.current_options();
         let precision = options.precision.unwrap_or(decomposer.source().precision());
         let brush = match options.brush {
@@ -234,8 +265,15 @@ impl<'s, S: PrimitiveSource + ?Sized> Stream<'s, S> {
                 cached: None,
             },
         };
+        let beginnings = Prefixes::new(decomposer.source());
+        let beginning_tables = match tables {
+            Some(t) => Decomposer::with_tables(&beginnings, t)?.tables(),
+            None => Decomposer::new(&beginnings)?.tables(),
+        };
         Ok(Stream {
             decomposer,
+            beginnings,
+            beginning_tables,
             options,
             brush,
             dim: None,
@@ -441,8 +479,10 @@ impl<'s, S: PrimitiveSource + ?Sized> Stream<'s, S> {
             NoiseEstimate::Given(sigma) => Ok(*sigma),
             NoiseEstimate::Estimated { coords, cached } => {
                 let n = coords.len() / dim;
+                // Estimated again each time the samples behind it have grown by an eighth.
                 if let Some((m, sigma)) = *cached
-                    && m == n
+                    && (n < m + m.div_ceil(8) || m >= STREAM_NOISE_SAMPLES)
+                    && m >= crate::MIN_NOISE_SAMPLES
                 {
                     return Ok(sigma);
                 }
@@ -497,7 +537,7 @@ impl<'s, S: PrimitiveSource + ?Sized> Stream<'s, S> {
         let mut keep = if last {
             r.segments.len()
         } else {
-            self.confirmed(&r)
+            self.final_segments(&trajectory, &r, &options)?
         };
         if keep == 0 && n >= STREAM_WINDOW {
             // The window is full: what its reading has before its last segment is final, or,
@@ -510,6 +550,9 @@ impl<'s, S: PrimitiveSource + ?Sized> Stream<'s, S> {
                     .decompose_at_with(&trajectory, &[0, n / 2, n - 1], &options)?;
                 keep = 1;
             }
+        }
+        if !last && keep > 0 && keep < r.segments.len() {
+            r = self.placed(&trajectory, r, keep, &options)?;
         }
         let out = self.commit(&trajectory, &r, keep, last);
         if last {
@@ -525,19 +568,101 @@ impl<'s, S: PrimitiveSource + ?Sized> Stream<'s, S> {
         Ok(out)
     }
 
-    /// How many leading segments of the window's reading `r` are final: those followed by at
-    /// least two more segments (so by a whole segment, ended by a decomposition point the brush
-    /// has seen, before the window's last and still growing one) whose ends the window's
-    /// previous reading had too. Records `r`'s decomposition points for the next reading.
-    fn confirmed(&mut self, r: &Decomposition) -> usize {
-        let ends: Vec<usize> = r.segments.iter().map(|s| s.end + self.offset).collect();
-        let candidates = r.segments.len().saturating_sub(2);
-        let keep = ends[..candidates]
-            .iter()
-            .take_while(|e| self.previous.binary_search(e).is_ok())
-            .count();
-        self.previous = ends;
-        keep
+    /// How many leading segments of the window's reading `r` are final: all those before the
+    /// movement still in progress. The window's last segment is in progress; so is a run of
+    /// movements ending with it whose samples, together, read as the beginning of one primitive
+    /// of the set (within the stop test): the reading's decomposition points in that run may be
+    /// those of a primitive cut by the window's end, and a later sample may remove them.
+    fn final_segments(
+        &self,
+        trajectory: &Trajectory,
+        r: &Decomposition,
+        options: &Options,
+    ) -> Result<usize> {
+        let m = r.segments.len();
+        let mut j = m - 1;
+        let beginnings = Decomposer::trusted(&self.beginnings, &self.beginning_tables);
+        while j > 0 && r.segments[j - 1..].iter().all(Segment::is_movement) {
+            let start = r.segments[j - 1].start;
+            let tail = slice(trajectory, start)?;
+            let last = tail.len() - 1;
+            let read = beginnings.decompose_at_with(&tail, &[0, last], options)?;
+            if !read.segments[0].accepted {
+                break;
+            }
+            j -= 1;
+        }
+        Ok(j)
+    }
+
+    /// `r` with its last final decomposition point p (the start of segment `keep`) moved to
+    /// where the final segment before it, read as a whole primitive, and the samples after it,
+    /// read as the beginning of one, fit best together (within a quarter of either segment).
+    fn placed(
+        &self,
+        trajectory: &Trajectory,
+        r: Decomposition,
+        keep: usize,
+        options: &Options,
+    ) -> Result<Decomposition> {
+        let q = r.segments[keep - 1].start;
+        let p = r.segments[keep].start;
+        let n = trajectory.len() - 1;
+        let reach = ((p - q) / 4).min((n - p) / 4).min(PLACEMENT_REACH);
+        if reach == 0 {
+            return Ok(r);
+        }
+        let beginnings = Decomposer::trusted(&self.beginnings, &self.beginning_tables);
+        let sse = |d: &Decomposition| d.rmse * d.rmse * d.samples() as f64;
+        let cost = |at: usize| -> Result<f64> {
+            let whole = self.decomposer.decompose_at_with(
+                &section(trajectory, q, at)?,
+                &[0, at - q],
+                options,
+            )?;
+            let begun = beginnings.decompose_at_with(
+                &section(trajectory, at, n)?,
+                &[0, n - at],
+                options,
+            )?;
+            Ok(sse(&whole) + sse(&begun))
+        };
+        // Coarse to fine: p and p +- 1, 2, 4, ... up to the reach, then the neighbours of the
+        // best, halving the step.
+        let mut best = (cost(p)?, p);
+        let mut step = 1;
+        while step <= reach {
+            for at in [p - step, p + step] {
+                let c = cost(at)?;
+                if c < best.0 {
+                    best = (c, at);
+                }
+            }
+            step *= 2;
+        }
+        let mut step = step / 4;
+        let centre = best.1;
+        while step >= 1 {
+            for at in [
+                best.1.saturating_sub(step).max(p - reach),
+                (best.1 + step).min(p + reach),
+            ] {
+                if at != centre {
+                    let c = cost(at)?;
+                    if c < best.0 {
+                        best = (c, at);
+                    }
+                }
+            }
+            step /= 2;
+        }
+        if best.1 == p {
+            return Ok(r);
+        }
+        let mut points = r.decomposition_points();
+        points[keep] = best.1;
+        self.decomposer
+            .decompose_at_with(trajectory, &points, options)
     }
 
     /// The first `keep` segments of the window's reading `r`, final now.
@@ -651,6 +776,26 @@ fn coordinate(c: usize) -> &'static str {
         "a coordinate",
     ];
     NAMES[c.min(NAMES.len() - 1)]
+}
+
+/// The samples of `t` from `start` on, with their times and orientations.
+fn slice(t: &Trajectory, start: usize) -> Result<Trajectory> {
+    section(t, start, t.len() - 1)
+}
+
+/// Samples `start..=end` of `t`, with their times and orientations.
+fn section(t: &Trajectory, start: usize, end: usize) -> Result<Trajectory> {
+    let dim = t.dim();
+    let coords: Vec<f64> = (start..=end).flat_map(|k| t.sample(k).to_vec()).collect();
+    let mut out = trajectory_of(dim, coords)?;
+    if let Some(times) = t.times() {
+        out = out.with_times(times[start..=end].to_vec())?;
+    }
+    if let Some(o) = t.orientations() {
+        let rows: Vec<[f64; 4]> = (start..=end).map(|k| o.get(k)).collect();
+        out = out.with_orientations(Orientations::new(&rows)?)?;
+    }
+    Ok(out)
 }
 
 /// A trajectory of `dim` coordinates from its samples, row after row.

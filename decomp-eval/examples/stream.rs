@@ -34,6 +34,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         ..SyntheticSpec::default()
     };
     let d = Decomposer::new(&set)?;
+    let tables =
+        Stream::new(Decomposer::new(&set)?.options(Options::default().brush(Brush::Width(1.0))))?
+            .tables();
     let mut rng = ChaCha8Rng::seed_from_u64(27);
     let (mut offline_exact, mut stream_exact) = (0, 0);
     let (mut early, mut countable) = (0, 0);
@@ -51,7 +54,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         offline_exact += usize::from(exact_recovery(&offline, &case.breakpoints));
         let options = Options::default().brush(Brush::Width(offline.brush));
         let t0 = Instant::now();
-        let mut stream = Stream::new(Decomposer::new(&set)?.options(options))?;
+        let mut stream = Stream::with_tables(Decomposer::new(&set)?.options(options), &tables)?;
         let mut written = Vec::new();
         let mut k = 0;
         while k < n {
