@@ -6,7 +6,7 @@ use crate::{MAX_PRIMITIVES, Mat3, PrimitiveSource, Vec3};
 /// The shortest beginning tried, as a fraction of the primitive's parameter.
 const SHORTEST: f64 = 0.25;
 /// Most beginnings per primitive.
-const MOST: usize = 8;
+const MOST: usize = 16;
 /// A beginning whose chord is shorter than this (a primitive that loops back) is left out: it
 /// has no chord frame.
 const MIN_CHORD: f64 = 0.05;
@@ -138,7 +138,10 @@ mod tests {
         for (k, &(_, sigma, _)) in p.entries.iter().enumerate() {
             let chord = (Arc.eval(0, sigma) - Arc.eval(0, 0.0)).norm();
             let expected = (Arc.eval(0, sigma / 2.0) - Arc.eval(0, 0.0)).norm() / chord;
-            assert!((p.eval(k, 0.5).norm() - expected).abs() < 1e-12, "sigma {sigma}");
+            assert!(
+                (p.eval(k, 0.5).norm() - expected).abs() < 1e-12,
+                "sigma {sigma}"
+            );
         }
     }
 }

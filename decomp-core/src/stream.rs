@@ -19,8 +19,9 @@
 use crate::prefixes::Prefixes;
 use crate::record::SegmentRecord;
 use crate::{
-    Anchors, Brush, Decomposer, Decomposition, Error, MAX_COORDINATE, MAX_DIM, Options,
-    Orientations, PrimitiveSource, Result, Segment, SegmentKind, Tables, Trajectory, Vec3,
+    Acceptance, Anchors, Brush, Decomposer, Decomposition, Error, MAX_COORDINATE, MAX_DIM, Options,
+    Orientations, PrimitiveSource, Result, Segment, SegmentEvidence, SegmentKind, StopRule, Tables,
+    Trajectory, Vec3,
 };
 
 /// Samples at the start of a stream from which its noise is estimated when it is not given
@@ -568,6 +569,18 @@ impl<'s, S: PrimitiveSource + ?Sized> Stream<'s, S> {
         Ok(out)
     }
 
+    /// A decomposer of the beginnings of the set's primitives, judged as movements in progress
+    /// ([`InProgress`]).
+    fn beginnings_decomposer(&self) -> Decomposer<'_, Prefixes<'s, S>> {
+        let rule = *self
+            .options
+            .stop_rule
+            .as_ref()
+            .unwrap_or(self.options.strategy.default_stop_rule());
+        Decomposer::trusted(&self.beginnings, &self.beginning_tables)
+            .with_acceptance(InProgress(rule))
+    }
+
     /// How many leading segments of the window's reading `r` are final: all those before the
     /// movement still in progress. The window's last segment is in progress; so is a run of
     /// movements ending with it whose samples, together, read as the beginning of one primitive
@@ -581,7 +594,7 @@ impl<'s, S: PrimitiveSource + ?Sized> Stream<'s, S> {
     ) -> Result<usize> {
         let m = r.segments.len();
         let mut j = m - 1;
-        let beginnings = Decomposer::trusted(&self.beginnings, &self.beginning_tables);
+        let beginnings = self.beginnings_decomposer();
         while j > 0 && r.segments[j - 1..].iter().all(Segment::is_movement) {
             let start = r.segments[j - 1].start;
             let tail = slice(trajectory, start)?;
@@ -612,7 +625,7 @@ impl<'s, S: PrimitiveSource + ?Sized> Stream<'s, S> {
         if reach == 0 {
             return Ok(r);
         }
-        let beginnings = Decomposer::trusted(&self.beginnings, &self.beginning_tables);
+        let beginnings = self.beginnings_decomposer();
         let sse = |d: &Decomposition| d.rmse * d.rmse * d.samples() as f64;
         let cost = |at: usize| -> Result<f64> {
             let whole = self.decomposer.decompose_at_with(
@@ -760,6 +773,33 @@ impl<'s, S: PrimitiveSource + ?Sized> Stream<'s, S> {
         self.previous.clear();
         self.offset += n;
         self.next_reading = 2 * STREAM_STEP;
+    }
+}
+
+/// The stop test of a movement in progress: the stream's rule without the area of focus (the
+/// paper's boxFlag). The area of focus is drawn about a whole primitive's chord; the chord of
+/// a movement in progress ends at its newest sample and moves with it, so samples that leave
+/// its area say nothing yet.
+struct InProgress(StopRule);
+
+impl Acceptance for InProgress {
+    fn name(&self) -> &str {
+        "in progress"
+    }
+    fn accepts(&self, evidence: &SegmentEvidence<'_>) -> bool {
+        self.0.accepts(&SegmentEvidence {
+            out_of_focus: false,
+            ..*evidence
+        })
+    }
+    fn reach(&self) -> f64 {
+        self.0.reach()
+    }
+    fn focus_margin(&self) -> f64 {
+        self.0.focus_margin()
+    }
+    fn rejects_beyond(&self, brush: f64, noise: f64) -> Option<f64> {
+        self.0.rejects_beyond(brush, noise)
     }
 }
 
