@@ -159,31 +159,17 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let (mut offline_s, mut stream_s) = (0.0, 0.0);
     let mut samples = 0;
     let (mut offline_segments, mut stream_segments) = (0, 0);
-    let only: Option<u64> = std::env::var("ONLY").ok().and_then(|v| v.parse().ok());
     for index in 0..count {
-        if only.is_some_and(|o| o != index) {
-            continue;
-        }
         let case = synthetic_case(&set, &spec, 1, index)?;
         let t = &case.trajectory;
         let n = t.len();
         samples += n;
         let t0 = Instant::now();
-        let offline = if std::env::var("OFFLINE_SAMPLES").is_ok() {
-            d.decompose_with(
-                t,
-                &Options::default().anchors(decomp_core::Anchors::Samples),
-            )?
-        } else {
-            d.decompose(t)?
-        };
+        let offline = d.decompose(t)?;
         offline_s += t0.elapsed().as_secs_f64();
         offline_exact += usize::from(exact_recovery(&offline, &case.breakpoints));
         offline_segments += offline.fitted_segments();
-        let mut options = Options::default().brush(Brush::Width(offline.brush));
-        if std::env::var("GIVE_NOISE").is_ok() {
-            options.noise = Some(offline.noise);
-        }
+        let options = Options::default().brush(Brush::Width(offline.brush));
         let t0 = Instant::now();
         let mut stream = Stream::with_tables(Decomposer::new(&set)?.options(options), &tables)?;
         let mut written = Vec::new();
@@ -211,18 +197,6 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             && summary.max_error < 0.1 * summary.brush;
         stream_exact += usize::from(exact);
         stream_segments += summary.movements;
-        if std::env::var("STREAM_DEBUG").is_ok() && !exact {
-            eprintln!(
-                "case {index}: truth {:?}\n  stream {:?} max/brush {:.3} rejected {}\n  offline {:?} ok {} max/brush {:.3}",
-                case.breakpoints,
-                points,
-                summary.max_error / summary.brush,
-                written.iter().filter(|s| !s.segment.accepted).count(),
-                offline.decomposition_points(),
-                exact_recovery(&offline, &case.breakpoints),
-                offline.max_error / offline.brush
-            );
-        }
         let m = written.len();
         for (i, s) in written.iter().enumerate() {
             lengths.push((s.segment.end - s.segment.start) as f64);
