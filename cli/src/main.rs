@@ -18,6 +18,7 @@ mod plot;
 mod result;
 mod sets;
 mod solve_args;
+mod stream;
 mod summary;
 
 use std::process::ExitCode;
@@ -37,6 +38,7 @@ use io::{out, outln};
   decomp demo
   decomp decompose letter.csv --set minjerk-7 --json result.json --svg result.svg
   decomp batch letters/ --out results/
+  tail -f arm.log | decomp stream --brush 0.01
   decomp plot results/a_01.json --png a_01.png
   decomp animate letter.csv --out steps.gif
   decomp sets show minjerk-7 --svg minjerk-7.svg
@@ -58,6 +60,9 @@ enum Command {
     Decompose(decompose::DecomposeArgs),
     /// Decomposes many inputs in parallel: one result per input and a summary table.
     Batch(batch::BatchArgs),
+    /// Reads a demonstration from standard input as it arrives and writes each segment once
+    /// it is final (JSON lines).
+    Stream(stream::StreamArgs),
     /// Draws a saved result as SVG or PNG.
     Plot(plot::PlotArgs),
     /// Animates the decomposition step by step (SVG or GIF).
@@ -161,6 +166,7 @@ fn run(cli: Cli) -> CliResult {
     match cli.command {
         Command::Decompose(args) => decompose::run(registry, &args),
         Command::Batch(args) => batch::run(registry, &args),
+        Command::Stream(args) => stream::run(registry, &args),
         Command::Plot(args) => plot::run(&args),
         Command::Animate(args) => animate::run(registry, &args),
         Command::Sets(SetsCommand::Show { set, picture }) => {

@@ -56,7 +56,7 @@ pub struct CsvOptions {
 
 /// How the fields of a line are separated.
 #[derive(Debug, Clone, Copy, PartialEq)]
-enum Delimiter {
+pub(crate) enum Delimiter {
     /// One byte: `,`, `;` or a tab.
     Byte(u8),
     /// Runs of white space.
@@ -65,7 +65,7 @@ enum Delimiter {
 
 impl Delimiter {
     /// The delimiter of a file whose first line is `line`.
-    fn detect(line: &str) -> Self {
+    pub(crate) fn detect(line: &str) -> Self {
         [b'\t', b';', b',']
             .into_iter()
             .find(|&b| line.as_bytes().contains(&b))
@@ -73,7 +73,7 @@ impl Delimiter {
     }
 
     /// The delimiter a user named.
-    fn named(c: char) -> Result<Self> {
+    pub(crate) fn named(c: char) -> Result<Self> {
         match c {
             ',' | ';' | '\t' => Ok(Delimiter::Byte(c as u8)),
             ' ' => Ok(Delimiter::Whitespace),
@@ -100,10 +100,10 @@ impl Delimiter {
 
 /// One line of samples (or the header): its 1-based line, whether blank lines came before it
 /// (since the previous record), and its fields, trimmed and unquoted.
-struct Record {
-    line: usize,
-    blank_before: bool,
-    fields: Vec<String>,
+pub(crate) struct Record {
+    pub(crate) line: usize,
+    pub(crate) blank_before: bool,
+    pub(crate) fields: Vec<String>,
 }
 
 /// Every record of `text` (blank lines and `#` comments left out), split by `delimiter`, one at
@@ -694,16 +694,211 @@ fn strokes_only(pieces: Vec<(Piece, usize)>) -> Result<Vec<(Trajectory, usize)>>
         .collect()
 }
 
+/// One sample of a line: its coordinates (2 to 64), time stamp and orientation as read.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LineSample {
+    /// The coordinates: x, y (z) or the D columns of a joint-space sample.
+    pub coords: Vec<f64>,
+    /// The `t` column's value.
+    pub time: Option<f64>,
+    /// The orientation `[x, y, z, w]` (the `qx, qy, qz, qw` columns).
+    pub orientation: Option<[f64; 4]>,
+}
+
+/// What a record said.
+pub(crate) enum Said {
+    /// A header.
+    Nothing,
+    /// A sample left out with the pen up: the stroke ends.
+    PenUp,
+    /// A sample; `new_stroke` when a stroke ended before it.
+    Sample {
+        sample: LineSample,
+        new_stroke: bool,
+    },
+}
+
+/// The reading state of a CSV input, record after record: the layout (delimiter, header,
+/// columns) from the first record, and where strokes end. Files ([`read_pieces`]) and streams
+/// ([`CsvLines`]) read through it, so both read a line alike.
+pub(crate) struct Reader {
+    options: CsvOptions,
+    delimiter: Delimiter,
+    layout: Option<Layout>,
+    pen: Option<usize>,
+    stroke_value: Option<String>,
+    blank_since_sample: bool,
+    any_sample: bool,
+    header_line: usize,
+    pen_up: usize,
+}
+
+impl Reader {
+    pub(crate) fn new(options: &CsvOptions, delimiter: Delimiter) -> Self {
+        Reader {
+            options: options.clone(),
+            delimiter,
+            layout: None,
+            pen: None,
+            stroke_value: None,
+            blank_since_sample: false,
+            any_sample: false,
+            header_line: 1,
+            pen_up: 0,
+        }
+    }
+
+    /// Reads one record.
+    pub(crate) fn record(&mut self, record: Record) -> Result<Said> {
+        let Record {
+            line: line_no,
+            blank_before,
+            fields: f,
+        } = record;
+        let delimiter = self.delimiter;
+        self.blank_since_sample |= blank_before;
+        if self.layout.is_none() {
+            let numeric = f
+                .iter()
+                .all(|s| number(s, delimiter, self.options.decimal_comma).is_some());
+            let header = (!numeric).then_some(f.as_slice());
+            let columns = resolve(
+                line_no,
+                self.options.columns.as_ref(),
+                header,
+                f.len(),
+                delimiter,
+            )?;
+            self.header_line = line_no;
+            self.pen = match &self.options.pen {
+                None => None,
+                Some(col) => Some(pen_column(line_no, col, header, f.len())?),
+            };
+            self.layout = Some(Layout {
+                delimiter,
+                decimal_comma: self.options.decimal_comma,
+                header: header.map(<[String]>::to_vec),
+                columns,
+                width: f.len(),
+            });
+            if !numeric {
+                return Ok(Said::Nothing);
+            }
+        }
+        let Some(l) = &self.layout else {
+            return Ok(Said::Nothing);
+        };
+        let c = &l.columns;
+        if f.len() != l.width {
+            return Err(Error::Csv {
+                line: line_no,
+                column: 0,
+                name: None,
+                message: format!(
+                    "{} fields, expected {} (separated by {})",
+                    f.len(),
+                    l.width,
+                    delimiter.name()
+                ),
+            });
+        }
+        if let Some(k) = self.pen {
+            // Pen up: the sample is left out and the stroke ends (a blank line's effect).
+            if l.number(line_no, &f, k)? <= self.options.pen_threshold {
+                self.pen_up += 1;
+                self.blank_since_sample = true;
+                return Ok(Said::PenUp);
+            }
+        }
+        let new_stroke = match c.stroke {
+            Some(k) => {
+                let changed = self.stroke_value.as_ref().is_some_and(|p| *p != f[k]);
+                self.stroke_value = Some(f[k].clone());
+                changed
+            }
+            None => self.blank_since_sample && self.any_sample,
+        };
+        let coords = match &c.dims {
+            Some(dims) => dims
+                .iter()
+                .map(|&k| l.number(line_no, &f, k))
+                .collect::<Result<Vec<f64>>>()?,
+            None => {
+                let mut v = vec![l.number(line_no, &f, c.x)?, l.number(line_no, &f, c.y)?];
+                if let Some(k) = c.z {
+                    v.push(l.number(line_no, &f, k)?);
+                }
+                v
+            }
+        };
+        let orientation = match c.q {
+            Some(q) => {
+                let v = [
+                    l.number(line_no, &f, q[0])?,
+                    l.number(line_no, &f, q[1])?,
+                    l.number(line_no, &f, q[2])?,
+                    l.number(line_no, &f, q[3])?,
+                ];
+                let length = v.iter().map(|x| x * x).sum::<f64>().sqrt();
+                if !(length > 1e-12 && length.is_finite()) {
+                    return Err(l.error(
+                        line_no,
+                        q[3],
+                        format!(
+                            "the orientation ({}, {}, {}, {}) has length {length:e}: not a rotation",
+                            v[0], v[1], v[2], v[3]
+                        ),
+                    ));
+                }
+                Some(v)
+            }
+            None => None,
+        };
+        let time = match c.t {
+            Some(k) => Some(l.number(line_no, &f, k)?),
+            None => None,
+        };
+        self.blank_since_sample = false;
+        self.any_sample = true;
+        Ok(Said::Sample {
+            sample: LineSample {
+                coords,
+                time,
+                orientation,
+            },
+            new_stroke,
+        })
+    }
+
+    /// The delimiter lines are split by.
+    pub(crate) fn delimiter(&self) -> Delimiter {
+        self.delimiter
+    }
+
+    /// Whether the first record (the header, or the first sample) has been read.
+    pub(crate) fn has_layout(&self) -> bool {
+        self.layout.is_some()
+    }
+
+    /// The error at `line`, column `k` (0-based) of the time column, after the layout is known.
+    pub(crate) fn time_error(&self, line: usize, message: String) -> Error {
+        match &self.layout {
+            Some(l) => l.error(line, l.columns.t.unwrap_or(0), message),
+            None => Error::Csv {
+                line,
+                column: 0,
+                name: None,
+                message,
+            },
+        }
+    }
+}
+
 /// The strokes and single samples, with the line each starts on.
 pub(crate) fn read_pieces(text: &str, options: &CsvOptions) -> Result<Vec<(Piece, usize)>> {
-    let columns = options.columns.as_ref();
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
-    let mut layout: Option<Layout> = None;
     let mut strokes = Vec::new();
     let mut current: Option<Builder> = None;
-    let mut blank_since_sample = false;
-    let mut stroke_value: Option<String> = None;
-    let mut header_line = 1;
     let Some(first) = text
         .lines()
         .map(str::trim)
@@ -720,70 +915,15 @@ pub(crate) fn read_pieces(text: &str, options: &CsvOptions) -> Result<Vec<(Piece
         Some(c) => Delimiter::named(c)?,
         None => Delimiter::detect(first),
     };
-    let mut pen: Option<usize> = None;
-    // Samples left out with the pen up, for the message when none is left.
-    let mut pen_up = 0;
+    let mut reader = Reader::new(options, delimiter);
     for record in Records::new(text, delimiter) {
-        let Record {
-            line: line_no,
-            blank_before,
-            fields: f,
-        } = record?;
-        blank_since_sample |= blank_before;
-        if layout.is_none() {
-            let numeric = f
-                .iter()
-                .all(|s| number(s, delimiter, options.decimal_comma).is_some());
-            let header = (!numeric).then_some(f.as_slice());
-            let columns = resolve(line_no, columns, header, f.len(), delimiter)?;
-            header_line = line_no;
-            pen = match &options.pen {
-                None => None,
-                Some(col) => Some(pen_column(line_no, col, header, f.len())?),
-            };
-            layout = Some(Layout {
-                delimiter,
-                decimal_comma: options.decimal_comma,
-                header: header.map(<[String]>::to_vec),
-                columns,
-                width: f.len(),
-            });
-            if !numeric {
-                continue;
-            }
-        }
-        let Some(l) = &layout else { continue };
-        let c = &l.columns;
-        if f.len() != l.width {
-            return Err(Error::Csv {
-                line: line_no,
-                column: 0,
-                name: None,
-                message: format!(
-                    "{} fields, expected {} (separated by {})",
-                    f.len(),
-                    l.width,
-                    delimiter.name()
-                ),
-            });
-        }
-        if let Some(k) = pen {
-            // Pen up: the sample is left out and the stroke ends (a blank line's effect).
-            if l.number(line_no, &f, k)? <= options.pen_threshold {
-                pen_up += 1;
-                blank_since_sample = true;
-                continue;
-            }
-        }
-        let new_stroke = match c.stroke {
-            Some(k) => {
-                let changed = stroke_value.as_ref().is_some_and(|p| *p != f[k]);
-                stroke_value = Some(f[k].clone());
-                changed
-            }
-            None => blank_since_sample && current.is_some(),
+        let record = record?;
+        let line_no = record.line;
+        let Said::Sample { sample, new_stroke } = reader.record(record)? else {
+            continue;
         };
-        blank_since_sample = false;
+        let Some(l) = &reader.layout else { continue };
+        let c = &l.columns;
         if new_stroke && let Some(b) = current.take() {
             let first = b.first_line;
             strokes.push((b.finish(c)?, first));
@@ -797,48 +937,21 @@ pub(crate) fn read_pieces(text: &str, options: &CsvOptions) -> Result<Vec<(Piece
             last_line: line_no,
         });
         b.last_line = line_no;
-        let z = match c.z {
-            Some(k) => l.number(line_no, &f, k)?,
-            None => 0.0,
-        };
-        b.points.push(Vec3::new(
-            l.number(line_no, &f, c.x)?,
-            l.number(line_no, &f, c.y)?,
-            z,
-        ));
-        if let Some(dims) = &c.dims {
-            for &k in dims {
-                b.coords.push(l.number(line_no, &f, k)?);
-            }
+        let p = &sample.coords;
+        b.points
+            .push(Vec3::new(p[0], p[1], p.get(2).copied().unwrap_or(0.0)));
+        if c.dims.is_some() {
+            b.coords.extend_from_slice(p);
         }
-        if let Some(q) = c.q {
-            let v = [
-                l.number(line_no, &f, q[0])?,
-                l.number(line_no, &f, q[1])?,
-                l.number(line_no, &f, q[2])?,
-                l.number(line_no, &f, q[3])?,
-            ];
-            let length = v.iter().map(|x| x * x).sum::<f64>().sqrt();
-            if !(length > 1e-12 && length.is_finite()) {
-                return Err(l.error(
-                    line_no,
-                    q[3],
-                    format!(
-                        "the orientation ({}, {}, {}, {}) has length {length:e}: not a rotation",
-                        v[0], v[1], v[2], v[3]
-                    ),
-                ));
-            }
-            b.orientations.push(v);
+        if let Some(q) = sample.orientation {
+            b.orientations.push(q);
         }
-        if let Some(k) = c.t {
-            let t = l.number(line_no, &f, k)?;
+        if let Some(t) = sample.time {
             if let Some(&prev) = b.times.last()
                 && t < prev
             {
-                return Err(l.error(
+                return Err(reader.time_error(
                     line_no,
-                    k,
                     format!("time {t} goes backwards (previous {prev})"),
                 ));
             }
@@ -851,21 +964,21 @@ pub(crate) fn read_pieces(text: &str, options: &CsvOptions) -> Result<Vec<(Piece
         name: None,
         message: message.into(),
     };
-    match (layout, current) {
+    match (reader.layout, current) {
         (Some(l), Some(b)) => {
             let first = b.first_line;
             strokes.push((b.finish(&l.columns)?, first));
             Ok(strokes)
         }
-        (Some(_), None) if pen_up > 0 => Err(empty(
-            header_line,
+        (Some(_), None) if reader.pen_up > 0 => Err(empty(
+            reader.header_line,
             &format!(
                 "no pen-down samples: all {} have the pen column at or below {}",
-                pen_up, options.pen_threshold
+                reader.pen_up, options.pen_threshold
             ),
         )),
         (Some(_), None) => Err(empty(
-            header_line,
+            reader.header_line,
             "a trajectory needs at least 2 samples, found 0 after the header",
         )),
         _ => Err(empty(1, "no samples: the input is empty")),

@@ -142,6 +142,19 @@ impl Demonstration {
     }
 }
 
+impl ReadOptions {
+    /// The options of the CSV reader.
+    pub fn csv(&self) -> crate::csv::CsvOptions {
+        crate::csv::CsvOptions {
+            columns: self.columns.clone(),
+            delimiter: self.delimiter,
+            decimal_comma: self.decimal_comma,
+            pen: self.pen.clone(),
+            pen_threshold: self.pen_threshold,
+        }
+    }
+}
+
 impl Demonstration {
     /// Reads `text`, the contents of the input named `label` (its extension guides the format).
     pub fn from_text(text: &str, label: &str, options: &ReadOptions) -> Result<Self> {
@@ -149,16 +162,7 @@ impl Demonstration {
             .format
             .unwrap_or_else(|| Format::guess(Path::new(label), text));
         let strokes = match format {
-            Format::Csv => crate::csv::read_pieces(
-                text,
-                &crate::csv::CsvOptions {
-                    columns: options.columns.clone(),
-                    delimiter: options.delimiter,
-                    decimal_comma: options.decimal_comma,
-                    pen: options.pen.clone(),
-                    pen_threshold: options.pen_threshold,
-                },
-            )?,
+            Format::Csv => crate::csv::read_pieces(text, &options.csv())?,
             Format::Json => {
                 if options.columns.is_some()
                     || options.delimiter.is_some()

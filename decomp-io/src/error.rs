@@ -61,10 +61,10 @@ fn located(line: usize, column: usize, name: Option<&str>, message: &str) -> Str
 }
 
 fn located_json(line: usize, column: usize, message: &str) -> String {
-    if line == 0 {
-        message.to_string()
-    } else {
-        format!("line {line}, column {column}: {message}")
+    match (line, column) {
+        (0, _) => message.to_string(),
+        (_, 0) => format!("line {line}: {message}"),
+        _ => format!("line {line}, column {column}: {message}"),
     }
 }
 

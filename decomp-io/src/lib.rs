@@ -19,6 +19,7 @@ mod demonstration;
 mod error;
 mod inputs;
 mod json;
+mod lines;
 mod own;
 mod result;
 
@@ -28,5 +29,6 @@ pub use demonstration::{Demonstration, Dot, Format, ReadOptions, read_demonstrat
 pub use error::{Error, Result};
 pub use inputs::{InputFiles, find_inputs, is_data_file};
 pub use json::read_json_strokes;
+pub use lines::{CsvLines, LineEvent, json_line};
 pub use own::{SUMMARY_HEADER, decomp_output, decomp_output_file};
 pub use result::{ResultFile, StrokesFile};
