@@ -110,8 +110,8 @@ pub use set_spec::{DEFAULT_PRECISION, RonError, SetSpec, bare, parse_ron};
 pub use spline::{CubicSpline, hermite};
 pub use strategy::Strategy;
 pub use stream::{
-    FinalSegment, PLACEMENT_REACH, STREAM_NOISE_SAMPLES, STREAM_STEP, STREAM_WINDOW, Sample,
-    Stream, StreamSummary,
+    FinalSegment, PLACEMENT_GRID, STREAM_NOISE_SAMPLES, STREAM_STEP, STREAM_WINDOW, Sample, Stream,
+    StreamSummary,
 };
 pub use trajectory::{BoundingBox, MAX_COORDINATE, MAX_DIM, Trajectory};
 pub use verdict::{Replay, Verdict};

@@ -10,7 +10,8 @@
 //! may only be where the window's end cuts a primitive. The segments before the movement in
 //! progress are final. The last final point is then placed where the final segment before it,
 //! read as a whole primitive, and the samples after it, read as a beginning, fit best together
-//! (within [`PLACEMENT_REACH`] samples), and the window starts there. Nothing final is read
+//! (anywhere between the decomposition point before it and the window's end, found on a grid
+//! of [`PLACEMENT_GRID`] points refined by halving), and the window starts there. Nothing final is read
 //! again, so no later sample changes it. The moments of reading depend on the samples alone
 //! (their count), never on how they were pushed, so a stream reads the same whatever its
 //! chunks. docs/algorithm.md, Section 19, says why and what it costs against the offline
@@ -33,10 +34,10 @@ pub const STREAM_NOISE_SAMPLES: usize = 4096;
 /// decomposition point is cut in two halves, the first final. This bounds a stream's memory.
 pub const STREAM_WINDOW: usize = 8192;
 
-/// How far, in samples, the last final decomposition point may move when it is placed between
-/// the final segment before it and the movement in progress after it (at most a quarter of
-/// either).
-pub const PLACEMENT_REACH: usize = 16;
+/// Points of the first grid on which the last final decomposition point is placed between the
+/// final segment before it and the movement in progress after it (then refined around the
+/// best, halving the step).
+pub const PLACEMENT_GRID: usize = 8;
 
 /// The fewest new samples between two readings of the window (and the window's length at its
 /// first reading, twice this).
@@ -609,8 +610,9 @@ impl<'s, S: PrimitiveSource + ?Sized> Stream<'s, S> {
     }
 
     /// `r` with its last final decomposition point p (the start of segment `keep`) moved to
-    /// where the final segment before it, read as a whole primitive, and the samples after it,
-    /// read as the beginning of one, fit best together (within a quarter of either segment).
+    /// where the final segment before it, read as a whole primitive that passes the stop test,
+    /// and the samples after it, read as the beginning of one, have the least squared error
+    /// together; the movement in progress after it is then one segment.
     fn placed(
         &self,
         trajectory: &Trajectory,
@@ -621,59 +623,60 @@ impl<'s, S: PrimitiveSource + ?Sized> Stream<'s, S> {
         let q = r.segments[keep - 1].start;
         let p = r.segments[keep].start;
         let n = trajectory.len() - 1;
-        let reach = ((p - q) / 4).min((n - p) / 4).min(PLACEMENT_REACH);
-        if reach == 0 {
+        let (lo, hi) = (q + 2, n.saturating_sub(2));
+        // Only between movements: a rest's ends are where the stillness says.
+        if hi <= lo || !r.segments[keep - 1].is_movement() || !r.segments[keep].is_movement() {
             return Ok(r);
         }
         let beginnings = self.beginnings_decomposer();
         let sse = |d: &Decomposition| d.rmse * d.rmse * d.samples() as f64;
-        let cost = |at: usize| -> Result<f64> {
+        // The cost of a final point at `at`, when the segment it ends passes the stop test.
+        let cost = |at: usize| -> Result<Option<f64>> {
             let whole = self.decomposer.decompose_at_with(
                 &section(trajectory, q, at)?,
                 &[0, at - q],
                 options,
             )?;
+            if !whole.segments[0].accepted {
+                return Ok(None);
+            }
             let begun = beginnings.decompose_at_with(
                 &section(trajectory, at, n)?,
                 &[0, n - at],
                 options,
             )?;
-            Ok(sse(&whole) + sse(&begun))
+            Ok(Some(sse(&whole) + sse(&begun)))
         };
-        // Coarse to fine: p and p +- 1, 2, 4, ... up to the reach, then the neighbours of the
-        // best, halving the step.
-        let mut best = (cost(p)?, p);
-        let mut step = 1;
-        while step <= reach {
-            for at in [p - step, p + step] {
-                let c = cost(at)?;
-                if c < best.0 {
-                    best = (c, at);
-                }
+        // Another point must do better by more than one sample a twentieth of a brush off:
+        // where the samples cannot tell (a straight line), the reading's point stays.
+        let margin = (r.brush / 20.0).powi(2);
+        let mut best = (cost(p)?.map_or(f64::INFINITY, |c| c - margin), p);
+        let consider = |at: usize, best: &mut (f64, usize)| -> Result<()> {
+            if let Some(c) = cost(at)?
+                && c < best.0
+            {
+                *best = (c, at);
             }
-            step *= 2;
+            Ok(())
+        };
+        // A grid over the whole span, then around the best, halving the step.
+        let span = hi - lo;
+        let mut step = span.div_ceil(PLACEMENT_GRID).max(1);
+        for k in 0..=PLACEMENT_GRID {
+            consider((lo + k * step).min(hi), &mut best)?;
         }
-        let mut step = step / 4;
-        let centre = best.1;
-        while step >= 1 {
-            for at in [
-                best.1.saturating_sub(step).max(p - reach),
-                (best.1 + step).min(p + reach),
-            ] {
-                if at != centre {
-                    let c = cost(at)?;
-                    if c < best.0 {
-                        best = (c, at);
-                    }
-                }
-            }
+        while step > 1 {
             step /= 2;
+            let centre = best.1;
+            consider(centre.saturating_sub(step).max(lo), &mut best)?;
+            consider((centre + step).min(hi), &mut best)?;
         }
-        if best.1 == p {
+        if best.1 == p || !best.0.is_finite() {
             return Ok(r);
         }
-        let mut points = r.decomposition_points();
-        points[keep] = best.1;
+        // The movement in progress is one, from the new point to the window's end.
+        let mut points = r.decomposition_points()[..keep].to_vec();
+        points.extend([best.1, n]);
         self.decomposer
             .decompose_at_with(trajectory, &points, options)
     }
