@@ -2,9 +2,8 @@
 
 mod common;
 
-use std::process::Command;
 
-use common::{decomp, fixture, scratch, stderr, stdout};
+use common::{decomp, decomp_with_stdin, fixture, scratch, stderr, stdout};
 
 #[test]
 fn demo_prints_summaries_and_writes_a_picture() {
@@ -83,20 +82,10 @@ fn json_to_stdout_keeps_stdout_clean() {
 fn stdin_input_and_svg_output() {
     let dir = scratch("stdin");
     let svg = dir.join("r.svg");
-    let mut child = Command::new(env!("CARGO_BIN_EXE_decomp"))
-        .args(["decompose", "-", "--svg", svg.to_str().unwrap()])
-        .stdin(std::process::Stdio::piped())
-        .stdout(std::process::Stdio::piped())
-        .spawn()
-        .unwrap();
-    use std::io::Write;
-    child
-        .stdin
-        .take()
-        .unwrap()
-        .write_all(b"0 0\n1 1\n2 1.5\n3 1\n4 0\n")
-        .unwrap();
-    let o = child.wait_with_output().unwrap();
+    let o = decomp_with_stdin(
+        &["decompose", "-", "--svg", svg.to_str().unwrap()],
+        b"0 0\n1 1\n2 1.5\n3 1\n4 0\n",
+    );
     assert!(o.status.success());
     assert!(stdout(&o).contains("<stdin>: 5 samples"));
     assert!(std::fs::read_to_string(&svg).unwrap().contains("<polyline"));

@@ -8,7 +8,7 @@ use std::process::{Command, Stdio};
 use std::sync::mpsc;
 use std::time::Duration;
 
-use common::{decomp, fixture, stderr};
+use common::{decomp, decomp_with_stdin, fixture, stderr};
 
 /// The lines `decomp stream ARGS` writes for `input` written in `chunks` (line counts). With
 /// `hold`, the last `hold` lines are written only once a line has come out: the stream must
@@ -124,20 +124,10 @@ fn json_lines_strokes_and_bad_lines() {
     assert_eq!(lines[2]["stroke"], 2);
     // The bad line is named; with --on-error stop it ends the stream with exit code 2, after
     // what was read before it.
-    let mut child = Command::new(env!("CARGO_BIN_EXE_decomp"))
-        .args(["stream", "--brush", "0.05", "--on-error", "stop"])
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
-    child
-        .stdin
-        .take()
-        .unwrap()
-        .write_all(input.as_bytes())
-        .unwrap();
-    let o = child.wait_with_output().unwrap();
+    let o = decomp_with_stdin(
+        &["stream", "--brush", "0.05", "--on-error", "stop"],
+        input.as_bytes(),
+    );
     assert_eq!(o.status.code(), Some(2));
     assert!(
         stderr(&o).contains("line 4, column 1: not JSON"),

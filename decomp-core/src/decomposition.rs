@@ -106,6 +106,22 @@ pub enum Termination {
 }
 
 impl Segment {
+    /// A segment drawn by no primitive (a rest or a dot) over samples `start..=end`, accepted,
+    /// its errors not yet measured (zero).
+    pub(crate) fn unfitted(start: usize, end: usize, kind: SegmentKind) -> Segment {
+        Segment {
+            start,
+            end,
+            kind,
+            mse: 0.0,
+            me: 0.0,
+            max_error: 0.0,
+            out_of_focus: false,
+            accepted: true,
+            orientation: None,
+        }
+    }
+
     /// The primitive's index in its set, for a movement.
     pub fn primitive(&self) -> Option<usize> {
         match self.kind {

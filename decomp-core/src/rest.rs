@@ -404,17 +404,7 @@ impl<S: PrimitiveSource + ?Sized> Decomposer<'_, S> {
             for k in r.start + 1..r.end {
                 rows[row(k)].copy_from_slice(&mean);
             }
-            let mut s = Segment {
-                start: r.start,
-                end: r.end,
-                kind: SegmentKind::Rest,
-                mse: 0.0,
-                me: 0.0,
-                max_error: 0.0,
-                out_of_focus: false,
-                accepted: true,
-                orientation: None,
-            };
+            let mut s = Segment::unfitted(r.start, r.end, SegmentKind::Rest);
             s.measure_by(trajectory.dim(), |k| squared(sample(k), &rows[row(k)]));
             segments.push(s);
         }

@@ -736,17 +736,7 @@ impl<'s, S: PrimitiveSource + ?Sized> Stream<'s, S> {
         let dim = self.dim.unwrap_or(2);
         let at = self.offset;
         let p = &self.window.coords[..dim];
-        let segment = Segment {
-            start: at,
-            end: at,
-            kind: SegmentKind::Dot,
-            mse: 0.0,
-            me: 0.0,
-            max_error: 0.0,
-            out_of_focus: false,
-            accepted: true,
-            orientation: None,
-        };
+        let segment = Segment::unfitted(at, at, SegmentKind::Dot);
         let record = SegmentRecord::dot(at, p, self.window.times.first().copied());
         self.segments += 1;
         FinalSegment {
