@@ -10,7 +10,6 @@ use serde_json::{Value, json};
 
 use crate::error::{CliError, CliResult};
 use crate::input::{InputFormatArg, ReadArgs};
-use crate::result::decomposer;
 use crate::solve_args::{SolveArgs, option_error};
 
 /// What a line that cannot be read does.
@@ -109,7 +108,10 @@ pub fn run(registry: &primitives_learned::Registry, args: &StreamArgs) -> CliRes
              known while it is read",
         ));
     }
-    let mut stream = Stream::new(decomposer(&set)?.options(options)).map_err(option_error)?;
+    let mut stream = Stream::new(&set, options).map_err(|e| match e {
+        decomp_core::Error::InvalidSet { .. } => CliError::input(e.to_string()),
+        e => option_error(e),
+    })?;
     let stdin = std::io::stdin();
     let mut input = stdin.lock();
     let stdout = std::io::stdout();

@@ -2,7 +2,6 @@
 
 mod common;
 
-
 use common::{decomp, decomp_with_stdin, fixture, scratch, stderr, stdout};
 
 #[test]

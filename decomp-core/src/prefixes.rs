@@ -15,16 +15,16 @@ const MIN_CHORD: f64 = 0.05;
 /// beginning c(sigma s), s in [0, 1], carried by the similarity that takes its chord
 /// c(0) -> c(sigma) to the unit chord (so it is a primitive: it starts at 0 and ends at e_x).
 /// sigma = 1 is the primitive itself.
-pub(crate) struct Prefixes<'s, S: ?Sized> {
-    set: &'s S,
+pub(crate) struct Prefixes<S> {
+    set: S,
     /// (primitive, sigma, the similarity's linear part) per beginning.
     entries: Vec<(usize, f64, Mat3)>,
     names: Vec<String>,
     name: String,
 }
 
-impl<'s, S: PrimitiveSource + ?Sized> Prefixes<'s, S> {
-    pub(crate) fn new(set: &'s S) -> Self {
+impl<S: PrimitiveSource> Prefixes<S> {
+    pub(crate) fn new(set: S) -> Self {
         let per = (MAX_PRIMITIVES / set.len().max(1)).clamp(1, MOST);
         let mut entries = Vec::with_capacity(per * set.len());
         let mut names = Vec::with_capacity(per * set.len());
@@ -44,12 +44,18 @@ impl<'s, S: PrimitiveSource + ?Sized> Prefixes<'s, S> {
                 names.push(format!("{}@{sigma:.3}", set.primitive_name(i)));
             }
         }
+        let name = format!("beginnings of {}", set.name());
         Prefixes {
             set,
             entries,
             names,
-            name: format!("beginnings of {}", set.name()),
+            name,
         }
+    }
+
+    /// The set whose beginnings these are.
+    pub(crate) fn set(&self) -> &S {
+        &self.set
     }
 }
 
@@ -71,7 +77,7 @@ fn to_unit_chord(u: Vec3) -> Mat3 {
     Mat3::identity() + kx * sin + kx * kx * (1.0 - cos)
 }
 
-impl<S: PrimitiveSource + ?Sized> PrimitiveSource for Prefixes<'_, S> {
+impl<S: PrimitiveSource> PrimitiveSource for Prefixes<S> {
     fn name(&self) -> &str {
         &self.name
     }

@@ -126,7 +126,7 @@ struct Window {
 /// Push samples ([`Stream::push`], [`Stream::extend`]); each call returns the segments that have
 /// become final, in order. [`Stream::end_stroke`] ends a stroke (a pen lift) and
 /// [`Stream::finish`] the stream, each returning the rest. The set, options and stop tests are
-/// the [`Decomposer`]'s, except that
+/// those of a [`Decomposer`], except that
 /// - the brush must be given, as a width ([`Brush::Width`]) or a drawing area
 ///   ([`Brush::DrawingArea`]): the extent of a stream is not known while it is read;
 /// - the noise, when not given, is estimated from the first [`STREAM_NOISE_SAMPLES`] samples, as
@@ -139,7 +139,7 @@ struct Window {
 /// stream's length.
 ///
 /// ```
-/// use decomp_core::{Brush, Decomposer, Options, PrimitiveSource, Sample, Stream, Vec3};
+/// use decomp_core::{Brush, Options, PrimitiveSource, Sample, Stream, Vec3};
 /// # struct Line;
 /// # impl PrimitiveSource for Line {
 /// #     fn name(&self) -> &str { "line" }
@@ -151,7 +151,7 @@ struct Window {
 /// #     }
 /// # }
 /// let options = Options::default().brush(Brush::DrawingArea(1.0));
-/// let mut stream = Stream::new(Decomposer::new(&Line)?.options(options))?;
+/// let mut stream = Stream::new(&Line, options)?;
 /// // An L: down 100 samples, then right 100, pushed one sample at a time.
 /// let mut written = Vec::new();
 /// for k in 0..=200 {
@@ -166,12 +166,11 @@ struct Window {
 /// assert_eq!((rest.len(), summary.segments, summary.samples), (1, 2, 201));
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
-pub struct Stream<'s, S: ?Sized> {
-    decomposer: Decomposer<'s, S>,
-    /// The beginnings of the set's primitives, and their tables: what a movement in progress
-    /// is read as.
-    beginnings: Prefixes<'s, S>,
-    beginning_tables: Tables,
+pub struct Stream<S> {
+    /// The set (inside its beginnings: what a movement in progress is read as) and the tables
+    /// of both.
+    beginnings: Prefixes<S>,
+    tables: StreamTables,
     options: Options,
     brush: f64,
     dim: Option<usize>,
@@ -203,29 +202,37 @@ enum NoiseEstimate {
     },
 }
 
-impl<'s, S: PrimitiveSource + ?Sized> Stream<'s, S> {
-    /// A stream read with `decomposer`'s set and options ([`Decomposer::options`]), which must
-    /// give the brush (a width or a drawing area) and may not ask for least-squares anchors.
-    /// Tabulates the beginnings of the set's primitives (what a movement in progress is read
-    /// as): streams of one set share them with [`Stream::with_tables`].
-    pub fn new(decomposer: Decomposer<'s, S>) -> Result<Self> {
-        Self::build(decomposer, None)
+/// The tables a stream uses: its set's and those of the set's beginnings. Streams of one set
+/// share them ([`Stream::tables`], [`Stream::with_tables`]).
+#[derive(Debug, Clone)]
+pub struct StreamTables {
+    set: Tables,
+    beginnings: Tables,
+}
+
+impl<S: PrimitiveSource> Stream<S> {
+    /// A stream of `set` (by value: `&set`, a `Box` or an `Arc` of one) read with `options`,
+    /// which must give the brush (a width or a drawing area) and may not ask for least-squares
+    /// anchors. Tabulates the set and the beginnings of its primitives (what a movement in
+    /// progress is read as).
+    pub fn new(set: S, options: Options) -> Result<Self> {
+        Self::build(set, options, None)
     }
 
-    /// [`Stream::new`] with the beginnings' tables of another stream of the same set
+    /// [`Stream::new`] with the tables of another stream of the same set
     /// ([`Stream::tables`]); tables of another set are an error.
-    pub fn with_tables(decomposer: Decomposer<'s, S>, tables: &Tables) -> Result<Self> {
-        Self::build(decomposer, Some(tables))
+    pub fn with_tables(set: S, options: Options, tables: &StreamTables) -> Result<Self> {
+        Self::build(set, options, Some(tables))
     }
 
-    /// The tables of the beginnings of the set's primitives, for [`Stream::with_tables`].
-    pub fn tables(&self) -> Tables {
-        self.beginning_tables.clone()
+    /// The tables, for [`Stream::with_tables`].
+    pub fn tables(&self) -> StreamTables {
+        self.tables.clone()
     }
 
-    fn build(decomposer: Decomposer<'s, S>, tables: Option<&Tables>) -> Result<Self> {
-        let mut options = *decomposer.current_options();
-        let precision = options.precision.unwrap_or(decomposer.source().precision());
+    fn build(set: S, options: Options, tables: Option<&StreamTables>) -> Result<Self> {
+        let mut options = options;
+        let precision = options.precision.unwrap_or(set.precision());
         let brush = match options.brush {
             Brush::Width(w) if w.is_finite() && w > 0.0 => w,
             Brush::DrawingArea(side) if side.is_finite() && side > 0.0 => precision * side,
@@ -267,15 +274,21 @@ impl<'s, S: PrimitiveSource + ?Sized> Stream<'s, S> {
                 cached: None,
             },
         };
-        let beginnings = Prefixes::new(decomposer.source());
+        let set_tables = match tables {
+            Some(t) => Decomposer::with_tables(&set, &t.set)?.tables(),
+            None => Decomposer::new(&set)?.tables(),
+        };
+        let beginnings = Prefixes::new(set);
         let beginning_tables = match tables {
-            Some(t) => Decomposer::with_tables(&beginnings, t)?.tables(),
+            Some(t) => Decomposer::with_tables(&beginnings, &t.beginnings)?.tables(),
             None => Decomposer::new(&beginnings)?.tables(),
         };
         Ok(Stream {
-            decomposer,
             beginnings,
-            beginning_tables,
+            tables: StreamTables {
+                set: set_tables,
+                beginnings: beginning_tables,
+            },
             options,
             brush,
             dim: None,
@@ -394,10 +407,11 @@ impl<'s, S: PrimitiveSource + ?Sized> Stream<'s, S> {
                 found: d,
             });
         }
-        if self.decomposer.source().dim() > dim {
+        let set = self.beginnings.set();
+        if set.dim() > dim {
             return Err(Error::DimensionMismatch {
-                set: self.decomposer.source().name().to_string(),
-                set_dim: self.decomposer.source().dim(),
+                set: set.name().to_string(),
+                set_dim: set.dim(),
                 trajectory_dim: dim,
             });
         }
@@ -535,7 +549,8 @@ impl<'s, S: PrimitiveSource + ?Sized> Stream<'s, S> {
             noise: Some(sigma),
             ..self.options
         };
-        let mut r = self.decomposer.decompose_with(&trajectory, &options)?;
+        let decomposer = self.decomposer();
+        let mut r = decomposer.decompose_with(&trajectory, &options)?;
         let mut keep = if last {
             r.segments.len()
         } else {
@@ -547,15 +562,14 @@ impl<'s, S: PrimitiveSource + ?Sized> Stream<'s, S> {
             if r.segments.len() >= 2 {
                 keep = r.segments.len() - 1;
             } else {
-                r = self
-                    .decomposer
-                    .decompose_at_with(&trajectory, &[0, n / 2, n - 1], &options)?;
+                r = decomposer.decompose_at_with(&trajectory, &[0, n / 2, n - 1], &options)?;
                 keep = 1;
             }
         }
         if !last && keep > 0 && keep < r.segments.len() {
             r = self.placed(&trajectory, r, keep, &options)?;
         }
+        drop(decomposer);
         let out = self.commit(&trajectory, &r, keep, last);
         if last {
             self.clear_window();
@@ -570,15 +584,20 @@ impl<'s, S: PrimitiveSource + ?Sized> Stream<'s, S> {
         Ok(out)
     }
 
+    /// A decomposer of the set.
+    fn decomposer(&self) -> Decomposer<'_, S> {
+        Decomposer::trusted(self.beginnings.set(), &self.tables.set).options(self.options)
+    }
+
     /// A decomposer of the beginnings of the set's primitives, judged as movements in progress
     /// ([`InProgress`]).
-    fn beginnings_decomposer(&self) -> Decomposer<'_, Prefixes<'s, S>> {
+    fn beginnings_decomposer(&self) -> Decomposer<'_, Prefixes<S>> {
         let rule = *self
             .options
             .stop_rule
             .as_ref()
             .unwrap_or(self.options.strategy.default_stop_rule());
-        Decomposer::trusted(&self.beginnings, &self.beginning_tables)
+        Decomposer::trusted(&self.beginnings, &self.tables.beginnings)
             .with_acceptance(InProgress(rule))
     }
 
@@ -632,7 +651,7 @@ impl<'s, S: PrimitiveSource + ?Sized> Stream<'s, S> {
         let sse = |d: &Decomposition| d.rmse * d.rmse * d.samples() as f64;
         // The cost of a final point at `at`, when the segment it ends passes the stop test.
         let cost = |at: usize| -> Result<Option<f64>> {
-            let whole = self.decomposer.decompose_at_with(
+            let whole = self.decomposer().decompose_at_with(
                 &section(trajectory, q, at)?,
                 &[0, at - q],
                 options,
@@ -677,7 +696,7 @@ impl<'s, S: PrimitiveSource + ?Sized> Stream<'s, S> {
         // The movement in progress is one, from the new point to the window's end.
         let mut points = r.decomposition_points()[..keep].to_vec();
         points.extend([best.1, n]);
-        self.decomposer
+        self.decomposer()
             .decompose_at_with(trajectory, &points, options)
     }
 

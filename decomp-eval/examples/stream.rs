@@ -45,7 +45,7 @@ fn long(samples: usize, offline: bool) -> Result<(), Box<dyn std::error::Error>>
     let first = synthetic_case(&set, &spec, 5, 0)?.trajectory;
     let brush = Decomposer::new(&set)?.decompose(&first)?.brush;
     let options = Options::default().brush(Brush::Width(brush));
-    let mut stream = Stream::new(Decomposer::new(&set)?.options(options))?;
+    let mut stream = Stream::new(&set, options)?;
     let (mut kept, mut end, mut segments, mut n) = (Vec::new(), [0.0; 2], 0, 0);
     let t0 = Instant::now();
     let mut spent = 0.0;
@@ -98,16 +98,14 @@ fn long(samples: usize, offline: bool) -> Result<(), Box<dyn std::error::Error>>
 fn data(folder: &str) -> Result<(), Box<dyn std::error::Error>> {
     let set = primitives_minjerk::builtin("minjerk-51")?;
     let d = Decomposer::new(&set)?;
-    let tables =
-        Stream::new(Decomposer::new(&set)?.options(Options::default().brush(Brush::Width(1.0))))?
-            .tables();
+    let tables = Stream::new(&set, Options::default().brush(Brush::Width(1.0)))?.tables();
     let items = decomp_eval::Dataset::load(std::path::Path::new(folder))?.items;
     let (mut offline_segments, mut stream_segments, mut same) = (0, 0, 0);
     for item in &items {
         let t = &item.trajectory;
         let offline = d.decompose(t)?;
         let options = Options::default().brush(Brush::Width(offline.brush));
-        let mut stream = Stream::with_tables(Decomposer::new(&set)?.options(options), &tables)?;
+        let mut stream = Stream::with_tables(&set, options, &tables)?;
         let mut written = stream.extend(t)?;
         let (rest, summary) = stream.finish()?;
         written.extend(rest);
@@ -149,9 +147,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         ..SyntheticSpec::default()
     };
     let d = Decomposer::new(&set)?;
-    let tables =
-        Stream::new(Decomposer::new(&set)?.options(Options::default().brush(Brush::Width(1.0))))?
-            .tables();
+    let tables = Stream::new(&set, Options::default().brush(Brush::Width(1.0)))?.tables();
     let mut rng = ChaCha8Rng::seed_from_u64(27);
     let (mut offline_exact, mut stream_exact) = (0, 0);
     let (mut early, mut countable) = (0, 0);
@@ -171,7 +167,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         offline_segments += offline.fitted_segments();
         let options = Options::default().brush(Brush::Width(offline.brush));
         let t0 = Instant::now();
-        let mut stream = Stream::with_tables(Decomposer::new(&set)?.options(options), &tables)?;
+        let mut stream = Stream::with_tables(&set, options, &tables)?;
         let mut written = Vec::new();
         let mut k = 0;
         while k < n {

@@ -10,7 +10,7 @@ use decomp_eval::{SyntheticSpec, synthetic_case};
 fn streamed(t: &Trajectory, brush: f64, chunk: impl Fn(usize) -> usize) -> Vec<FinalSegment> {
     let set = primitives_minjerk::builtin("minjerk-51").unwrap();
     let options = Options::default().brush(Brush::Width(brush));
-    let mut stream = Stream::new(Decomposer::new(&set).unwrap().options(options)).unwrap();
+    let mut stream = Stream::new(&set, options).unwrap();
     let mut out = Vec::new();
     let (mut k, mut call) = (0, 0);
     while k < t.len() {
@@ -95,7 +95,7 @@ fn a_stream_finds_the_primitives_of_the_paper_test() {
 fn a_stream_holds_a_bounded_window_and_reads_strokes_and_dots() {
     let set = primitives_minjerk::builtin("minjerk-7").unwrap();
     let options = Options::default().brush(Brush::DrawingArea(1.0));
-    let mut stream = Stream::new(Decomposer::new(&set).unwrap().options(options)).unwrap();
+    let mut stream = Stream::new(&set, options).unwrap();
     // A straight line three windows long: no decomposition point, yet the window stays bounded.
     let n = 3 * STREAM_WINDOW;
     let mut written = Vec::new();
@@ -121,9 +121,8 @@ fn a_stream_holds_a_bounded_window_and_reads_strokes_and_dots() {
 #[test]
 fn a_stream_refuses_what_it_cannot_read() {
     let set = primitives_minjerk::builtin("minjerk-7").unwrap();
-    let d = || Decomposer::new(&set).unwrap();
     // No brush: the extent of a stream is not known.
-    let e = Stream::new(d()).err().unwrap();
+    let e = Stream::new(&set, Options::default()).err().unwrap();
     assert!(
         e.to_string().contains("drawing area or the brush width"),
         "{e}"
@@ -131,9 +130,9 @@ fn a_stream_refuses_what_it_cannot_read() {
     let o = Options::default()
         .brush(Brush::Width(0.1))
         .anchors(Anchors::LeastSquares);
-    assert!(Stream::new(d().options(o)).is_err());
+    assert!(Stream::new(&set, o).is_err());
     let o = Options::default().brush(Brush::Width(0.1));
-    let mut s = Stream::new(d().options(o)).unwrap();
+    let mut s = Stream::new(&set, o).unwrap();
     s.push(&Sample::at(&[0.0, 0.0]).timed(0.0)).unwrap();
     let e = s
         .push(&Sample::at(&[f64::NAN, 0.0]).timed(0.1))
