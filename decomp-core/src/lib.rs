@@ -111,7 +111,7 @@ pub use spline::{CubicSpline, hermite};
 pub use strategy::Strategy;
 pub use stream::{
     FinalSegment, PLACEMENT_GRID, STREAM_NOISE_SAMPLES, STREAM_STEP, STREAM_WINDOW, Sample, Stream,
-    StreamSummary,
+    StreamSummary, StreamTables,
 };
 pub use trajectory::{BoundingBox, MAX_COORDINATE, MAX_DIM, Trajectory};
 pub use verdict::{Replay, Verdict};
