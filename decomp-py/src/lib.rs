@@ -9,6 +9,7 @@ mod options;
 mod points;
 mod result;
 mod set;
+mod stream;
 
 use pyo3::create_exception;
 use pyo3::exceptions::PyValueError;
@@ -145,6 +146,7 @@ fn _decomp(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<Segment>()?;
     m.add_class::<Set>()?;
     m.add_class::<learn::Repertoire>()?;
+    m.add_class::<stream::Stream>()?;
     m.add_function(wrap_pyfunction!(decompose, m)?)?;
     m.add_function(wrap_pyfunction!(decompose_many, m)?)?;
     m.add_function(wrap_pyfunction!(load_set, m)?)?;

@@ -268,6 +268,11 @@ impl Handle {
         self.set.name()
     }
 
+    /// The set itself, shared.
+    pub(crate) fn shared(&self) -> Arc<BoxedSet> {
+        self.set.clone()
+    }
+
     /// A decomposer for the set: its tables built on first use, shared afterwards.
     pub(crate) fn decomposer(&self) -> PyResult<Decomposer<'_, BoxedSet>> {
         let fail = |e: decomp_core::Error| error(format!("set {}: {e}", self.set.name()));

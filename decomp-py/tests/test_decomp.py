@@ -612,3 +612,35 @@ def test_dmp_learn_learns_a_cartesian_dmp_as_the_command_line_does(tmp_path):
         decomp.dmp_learn([points], names=["a", "b"])
     with pytest.raises(decomp.DecompError, match="demonstration 0"):
         decomp.dmp_learn([points], orientations=[q[:10]])
+
+
+def test_a_stream_reads_as_decomp_stream_does_whatever_its_chunks(tmp_path):
+    """A letter pushed in chunks of 1 to 40 samples: the segments (with `final_at`) and the
+    summary `decomp stream` writes for the same file, and the same whatever the chunks."""
+    points = letter()
+    out = subprocess.run(
+        [cli(), "stream", "--brush", "0.2"],
+        input=(FIXTURES / "uci/a_01.csv").read_bytes(),
+        check=True,
+        capture_output=True,
+    )
+    lines = [json.loads(line) for line in out.stdout.decode().splitlines()]
+    stream = decomp.Stream(brush=0.2)
+    written, k, chunk = [], 0, 1
+    while k < len(points):
+        written += stream.push(points[k : k + chunk])
+        k += chunk
+        chunk = chunk % 40 + 7
+    early = len(written)
+    rest, summary = stream.finish()
+    written += rest
+    assert written == lines[:-1]
+    assert summary == {key: lines[-1]["end"][key] for key in summary}
+    assert summary["samples"] == len(points) and early >= 1
+    one = decomp.Stream(brush=0.2)
+    singly = [s for p in points for s in one.push(p)] + one.finish()[0]
+    assert singly == written
+    with pytest.raises(decomp.DecompError, match="drawing_area= or brush="):
+        decomp.Stream()
+    with pytest.raises(decomp.DecompError, match="finished"):
+        stream.push(points[:3])

@@ -44,6 +44,7 @@ from ._decomp import (
     Result,
     Segment,
     Set,
+    Stream,
     __version__,
     decompose,
     decompose_many,
