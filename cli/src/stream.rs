@@ -165,6 +165,11 @@ pub fn run(registry: &primitives_learned::Registry, args: &StreamArgs) -> CliRes
                     } else {
                         match csv.push(text) {
                             Ok(e) => events = e,
+                            // Without the header's layout no later line can be read.
+                            Err(e) if !csv.has_layout() => {
+                                failed = Some(CliError::input(e.to_string()));
+                                break;
+                            }
                             Err(e) => bad = Some(e.to_string()),
                         }
                     }

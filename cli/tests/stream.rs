@@ -174,6 +174,13 @@ fn csv_with_times_rests_and_a_header_read_as_files_are() {
 }
 
 #[test]
+fn a_header_the_columns_cannot_read_ends_the_stream() {
+    let o = decomp_with_stdin(&["stream", "--brush", "0.1"], b"a,b,c\n1,2,3\n");
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("line 1"), "{}", stderr(&o));
+}
+
+#[test]
 fn a_stream_needs_a_brush_and_refuses_bad_options() {
     let o = decomp(&["stream"]);
     assert_eq!(o.status.code(), Some(2));

@@ -188,7 +188,6 @@ pub struct Stream<S> {
     segments: usize,
     movements: usize,
     last_noise: f64,
-    previous: Vec<usize>,
 }
 
 /// The noise: given, or estimated from the stream's first samples.
@@ -305,7 +304,6 @@ impl<S: PrimitiveSource> Stream<S> {
             segments: 0,
             movements: 0,
             last_noise: 0.0,
-            previous: Vec::new(),
         })
     }
 
@@ -782,7 +780,6 @@ impl<S: PrimitiveSource> Stream<S> {
     fn clear_window(&mut self) {
         let n = self.window_len();
         self.window = Window::default();
-        self.previous.clear();
         self.offset += n;
         self.next_reading = 2 * STREAM_STEP;
     }

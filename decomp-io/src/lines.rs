@@ -69,6 +69,12 @@ impl CsvLines {
         self.line
     }
 
+    /// Whether the layout is known: the first line that is not blank or a comment (a header,
+    /// or the first sample) has been read.
+    pub fn has_layout(&self) -> bool {
+        self.reader.as_ref().is_some_and(Reader::has_layout)
+    }
+
     /// Reads the next line (its line end may be left on): the samples and stroke ends it
     /// completes. An error names the line; the line is then skipped, and reading may go on.
     pub fn push(&mut self, text: &str) -> Result<Vec<LineEvent>> {
