@@ -129,6 +129,13 @@ impl Curve {
             .collect()
     }
 
+    /// The length of the polyline through the points.
+    pub fn arc_length(&self) -> f64 {
+        (1..self.len())
+            .map(|k| squared_distance(self.point(k), self.point(k - 1)).sqrt())
+            .sum()
+    }
+
     /// Each point p mapped to (p - centre) x scale.
     pub fn normalised(&self, centre: &[f64], scale: f64) -> Curve {
         let mut out = Curve::new(self.width);

@@ -39,12 +39,6 @@ pub struct SegmentSequence {
     pairs: Vec<Curve>,
 }
 
-fn arc_length(curve: &Curve) -> f64 {
-    (1..curve.len())
-        .map(|k| squared_distance(curve.point(k), curve.point(k - 1)).sqrt())
-        .sum()
-}
-
 impl SegmentSequence {
     /// The sequence of `r`'s fitted segments, each drawn from its symbols with `set`.
     ///
@@ -73,7 +67,7 @@ impl SegmentSequence {
         }
         let (centre, scale) = normalisation(&resample_by_arc_length(&all, DESCRIPTOR_POINTS));
         let placed: Vec<Curve> = raw.iter().map(|c| c.normalised(&centre, scale)).collect();
-        let lengths: Vec<f64> = placed.iter().map(arc_length).collect();
+        let lengths: Vec<f64> = placed.iter().map(Curve::arc_length).collect();
         let total: f64 = lengths.iter().sum();
         let weights = lengths
             .iter()

@@ -29,6 +29,7 @@ mod dtw;
 mod edit;
 mod error;
 mod model;
+mod partial;
 
 pub use curve::Curve;
 pub use descriptor::{DESCRIPTOR_POINTS, descriptor, normalisation, resample_by_arc_length};
@@ -37,3 +38,4 @@ pub use dtw::{DTW_BAND, dtw, dtw_within};
 pub use edit::{SEGMENT_POINTS, SegmentSequence, segment_edit_distance};
 pub use error::{Error, Result};
 pub use model::{MODEL_VERSION, Model, Prediction, Reference};
+pub use partial::PREFIX_STEP;

@@ -167,6 +167,19 @@ impl Model {
     }
 
     fn search(&self, query: &Curve, skip: Option<usize>) -> Result<Prediction> {
+        self.search_by(query, skip, |reference, bound| {
+            dtw_within(query, &reference.descriptor, self.band, bound)
+        })
+    }
+
+    /// The nearest reference of each class under `distance(reference, bound)` (which may give
+    /// up, infinity, once it exceeds `bound`): the prediction for `query`.
+    pub(crate) fn search_by(
+        &self,
+        query: &Curve,
+        skip: Option<usize>,
+        distance: impl Fn(&Reference, f64) -> f64,
+    ) -> Result<Prediction> {
         if query.width() != self.width() {
             return Err(Error::OtherDimension {
                 name: "the query".into(),
@@ -187,7 +200,7 @@ impl Model {
                 (None, 0 | 1) => f64::INFINITY,
                 (None, _) => best[1].0,
             };
-            let d = dtw_within(query, &reference.descriptor, self.band, bound);
+            let d = distance(reference, bound);
             match best.iter().position(|b| b.1 == label) {
                 // Ties go to the earlier reference, so predictions are deterministic.
                 Some(k) if d < best[k].0 => best[k].0 = d,
