@@ -6,6 +6,8 @@ use std::io::{BufRead, Write};
 use clap::{Args, ValueEnum};
 use decomp_core::{Brush, FinalSegment, Sample, Stream, StreamSummary};
 use decomp_io::{CsvLines, LineEvent, json_line};
+use decomp_recognition::{Curve, Model, segment_curve};
+use primitives_learned::BoxedSet;
 use serde_json::{Value, json};
 
 use crate::error::{CliError, CliResult};
@@ -40,6 +42,65 @@ pub struct StreamArgs {
     /// What a line that cannot be read does.
     #[arg(long, value_enum, default_value_t = OnError::Skip)]
     pub on_error: OnError,
+    /// A model `decomp classify train` wrote (of the stream's set): label lines too,
+    /// `{"label", "at", "distance", "runner_up", "runner_up_distance"}`, each time segments
+    /// become final (the reading so far against the beginnings of the references), and one
+    /// with `"final": true` at the end (the whole reading against the whole references).
+    #[arg(long, value_name = "MODEL.json")]
+    pub model: Option<std::path::PathBuf>,
+}
+
+/// The label lines of `--model`: the curve the final segments have drawn so far.
+struct Labels {
+    model: Model,
+    drawn: Option<Curve>,
+}
+
+impl Labels {
+    /// Adds the final segments to the drawing; the label line of the drawing so far.
+    fn after(&mut self, set: &BoxedSet, segments: &[FinalSegment], at: usize) -> Option<Value> {
+        if segments.is_empty() {
+            return None;
+        }
+        for s in segments {
+            let piece = segment_curve(set, &s.segment).unwrap_or_else(|| {
+                let mut c = Curve::new(3.max(s.record.transform.origin.len()));
+                c.push(&s.record.transform.origin);
+                c
+            });
+            match &mut self.drawn {
+                Some(d) if d.width() == piece.width() => d.extend(&piece),
+                _ => self.drawn = Some(piece),
+            }
+        }
+        let drawn = self.drawn.as_ref()?;
+        let p = self.model.nearest_partial(drawn).ok()?;
+        Some(label_line(&p, at, false))
+    }
+
+    /// The label of the whole reading.
+    fn last(&self, at: usize) -> Option<Value> {
+        let d = self.drawn.as_ref()?;
+        let p = self
+            .model
+            .nearest(&decomp_recognition::descriptor(d))
+            .ok()?;
+        Some(label_line(&p, at, true))
+    }
+}
+
+fn label_line(p: &decomp_recognition::Prediction, at: usize, last: bool) -> Value {
+    let mut v = json!({
+        "label": p.label,
+        "at": at,
+        "distance": p.distance,
+        "runner_up": p.runner_up.as_ref().map(|r| r.0.clone()),
+        "runner_up_distance": p.runner_up.as_ref().map(|r| r.1),
+    });
+    if last && let Some(o) = v.as_object_mut() {
+        o.insert("final".into(), json!(true));
+    }
+    v
 }
 
 /// A sample's orientation, time and coordinates as the core takes them.
@@ -108,6 +169,25 @@ pub fn run(registry: &primitives_learned::Registry, args: &StreamArgs) -> CliRes
              known while it is read",
         ));
     }
+    let mut labels = match &args.model {
+        None => None,
+        Some(path) => {
+            let text = crate::io::read_text(path)?;
+            let model = Model::from_json(&text).map_err(|e| CliError::in_file(path, e))?;
+            if model.set != set.name() {
+                return Err(CliError::in_file(
+                    path,
+                    format!(
+                        "the model reads demonstrations with set `{}`, the stream's is `{}` (give --set {})",
+                        model.set,
+                        set.name(),
+                        model.set
+                    ),
+                ));
+            }
+            Some(Labels { model, drawn: None })
+        }
+    };
     let mut stream = Stream::new(&set, options).map_err(|e| match e {
         decomp_core::Error::InvalidSet { .. } => CliError::input(e.to_string()),
         e => option_error(e),
@@ -177,6 +257,7 @@ pub fn run(registry: &primitives_learned::Registry, args: &StreamArgs) -> CliRes
             }
         }
         let mut lines = Vec::new();
+        let mut finals = Vec::new();
         for event in events {
             let written = match event {
                 LineEvent::Sample { sample: s, line } => {
@@ -185,13 +266,19 @@ pub fn run(registry: &primitives_learned::Registry, args: &StreamArgs) -> CliRes
                 LineEvent::StrokeEnd => stream.end_stroke().map_err(|e| (line_no, e.to_string())),
             };
             match written {
-                Ok(segments) => lines.extend(segments.iter().map(segment_line)),
+                Ok(segments) => {
+                    lines.extend(segments.iter().map(segment_line));
+                    finals.extend(segments);
+                }
                 Err((line, message)) => {
                     // A sample the stream refuses (another dimension, a bad orientation) is a
                     // bad line; a failure of the solver is not.
                     bad = Some(format!("line {line}: {message}"));
                 }
             }
+        }
+        if let Some(l) = labels.as_mut() {
+            lines.extend(l.after(&set, &finals, stream.samples()));
         }
         if !write_lines(&mut out, &lines) {
             return Ok(());
@@ -214,6 +301,10 @@ pub fn run(registry: &primitives_learned::Registry, args: &StreamArgs) -> CliRes
         .finish()
         .map_err(|e| CliError::runtime(e.to_string()))?;
     let mut lines: Vec<Value> = rest.iter().map(segment_line).collect();
+    if let Some(l) = labels.as_mut() {
+        lines.extend(l.after(&set, &rest, summary.samples));
+        lines.extend(l.last(summary.samples));
+    }
     lines.push(end_line(&summary, skipped));
     write_lines(&mut out, &lines);
     match failed {

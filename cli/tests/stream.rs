@@ -193,3 +193,55 @@ fn a_stream_needs_a_brush_and_refuses_bad_options() {
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("--anchors"), "{}", stderr(&o));
 }
+
+#[test]
+fn a_model_labels_the_stream_as_its_segments_become_final() {
+    let dir = common::scratch("stream-model");
+    let model = dir.join("m.json");
+    let o = decomp(&[
+        "classify",
+        "train",
+        &fixture("uci"),
+        "--out",
+        model.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = std::fs::read_to_string(fixture("uci/h_02.csv")).unwrap();
+    let lines = piped(
+        &["--brush", "0.45", "--model", model.to_str().unwrap()],
+        &text,
+        &[9],
+        0,
+    );
+    let labels: Vec<&serde_json::Value> = lines.iter().filter(|l| l["label"].is_string()).collect();
+    assert!(labels.len() >= 2, "{lines:?}");
+    // Each label line follows the segments that became final at its sample count.
+    for (k, l) in lines.iter().enumerate() {
+        if l["label"].is_string() && l.get("final").is_none() {
+            assert_eq!(lines[k - 1]["final_at"], l["at"], "{l}");
+        }
+    }
+    // The last: the whole reading against the whole references; a training letter is its own
+    // nearest reference.
+    let last = labels.last().unwrap();
+    assert_eq!(
+        (last["label"].as_str(), last["final"].as_bool()),
+        (Some("h"), Some(true))
+    );
+    // A model of another set is refused.
+    let o = decomp(&[
+        "stream",
+        "--brush",
+        "0.45",
+        "--set",
+        "minjerk-7",
+        "--model",
+        model.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("give --set minjerk-51"),
+        "{}",
+        stderr(&o)
+    );
+}

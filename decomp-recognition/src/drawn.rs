@@ -34,9 +34,11 @@ pub fn drawn<S: PrimitiveSource + ?Sized>(set: &S, r: &Decomposition) -> Curve {
     out
 }
 
-/// A fitted segment's primitive sampled at [`POINTS_PER_SEGMENT`] uniform times and placed by
-/// its transform; None for a rest, a dot or a dwell (and for a primitive not in `set`).
-pub(crate) fn segment_curve<S: PrimitiveSource + ?Sized>(set: &S, s: &Segment) -> Option<Curve> {
+/// What one segment contributes to [`drawn`]: its primitive sampled at [`POINTS_PER_SEGMENT`]
+/// uniform times and placed by its transform; None for a rest, a dot or a dwell (and for a
+/// primitive not in `set`), which [`drawn`] draws as the point they hold. A stream's final
+/// segments are drawn one by one with it (`decomp stream --model`).
+pub fn segment_curve<S: PrimitiveSource + ?Sized>(set: &S, s: &Segment) -> Option<Curve> {
     let primitive = s.primitive().filter(|&p| p < set.len())?;
     let samples = set.sample(primitive, POINTS_PER_SEGMENT);
     // A segment of a D >= 4 demonstration also has a frame: that of its fold into 3D.

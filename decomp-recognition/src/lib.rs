@@ -33,7 +33,7 @@ mod partial;
 
 pub use curve::Curve;
 pub use descriptor::{DESCRIPTOR_POINTS, descriptor, normalisation, resample_by_arc_length};
-pub use drawn::{POINTS_PER_SEGMENT, drawn};
+pub use drawn::{POINTS_PER_SEGMENT, drawn, segment_curve};
 pub use dtw::{DTW_BAND, dtw, dtw_within};
 pub use edit::{SEGMENT_POINTS, SegmentSequence, segment_edit_distance};
 pub use error::{Error, Result};
