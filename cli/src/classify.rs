@@ -108,6 +108,10 @@ pub struct PredictArgs {
     /// Worker threads (default: one per core); predictions are the same for any number.
     #[arg(long, value_name = "N")]
     pub jobs: Option<usize>,
+    /// Labels the first fraction F (0 < F <= 1) of each input's samples, against the
+    /// beginnings of the references: how early a movement is recognised.
+    #[arg(long, value_name = "F", allow_negative_numbers = true)]
+    pub partial: Option<f64>,
 }
 
 /// Runs `decomp classify`.
@@ -202,6 +206,13 @@ fn predict(registry: &Registry, args: &PredictArgs) -> CliResult {
         check_writable(path)?;
     }
     crate::io::threads(args.jobs)?;
+    if let Some(f) = args.partial
+        && !(f > 0.0 && f <= 1.0)
+    {
+        return Err(CliError::input(format!(
+            "--partial: a fraction in (0, 1], got {f}"
+        )));
+    }
     let (model, set) = args.model.load(registry)?;
     let d = decomposer(&set)?;
     let read = args.read.options()?;
@@ -231,9 +242,11 @@ fn predict(registry: &Registry, args: &PredictArgs) -> CliResult {
                     ));
                 }
             };
-            let p = model
-                .predict_with(&d, t)
-                .map_err(|e| CliError::in_file(input, e))?;
+            let p = match args.partial {
+                Some(f) => model.predict_partial_with(&d, t, f),
+                None => model.predict_with(&d, t),
+            }
+            .map_err(|e| CliError::in_file(input, e))?;
             Ok(PredictionRow {
                 distance: p.distance,
                 file: display(input),

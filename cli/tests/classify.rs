@@ -532,3 +532,40 @@ fn joint_space_letters_are_classified_as_their_plane_copies() {
         );
     }
 }
+
+#[test]
+fn classify_predict_partial_labels_the_beginnings_of_inputs() {
+    let dir = scratch("classify-partial");
+    let model = dir.join("m.json");
+    let m = model.to_str().unwrap();
+    let o = decomp(&["classify", "train", &fixture("uci"), "--out", m]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let json = dir.join("p.json");
+    let (a, h) = (fixture("uci/a_01.csv"), fixture("uci/h_02.csv"));
+    let o = decomp(&[
+        "classify",
+        "predict",
+        m,
+        &a,
+        &h,
+        "--partial",
+        "0.7",
+        "--json",
+        json.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let p: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    let predictions = p["predictions"].as_array().unwrap();
+    assert_eq!(predictions.len(), 2);
+    assert!(predictions.iter().all(|p| p["label"].is_string()));
+    // The whole input against the references' beginnings: a training letter is still its own
+    // nearest reference (its whole descriptor is one of the beginnings).
+    let o = decomp(&["classify", "predict", m, &h, "--partial", "1"]);
+    assert!(stdout(&o).contains(": h (distance 0.000"), "{}", stdout(&o));
+    for bad in ["0", "1.5", "-0.2"] {
+        let o = decomp(&["classify", "predict", m, &a, "--partial", bad]);
+        assert_eq!(o.status.code(), Some(2), "{bad}");
+        assert!(stderr(&o).contains("--partial"), "{}", stderr(&o));
+    }
+}

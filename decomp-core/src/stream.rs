@@ -615,7 +615,7 @@ impl<S: PrimitiveSource> Stream<S> {
         let beginnings = self.beginnings_decomposer();
         while j > 0 && r.segments[j - 1..].iter().all(Segment::is_movement) {
             let start = r.segments[j - 1].start;
-            let tail = slice(trajectory, start)?;
+            let tail = trajectory.part(start..trajectory.len())?;
             let last = tail.len() - 1;
             let read = beginnings.decompose_at_with(&tail, &[0, last], options)?;
             if !read.segments[0].accepted {
@@ -650,7 +650,7 @@ impl<S: PrimitiveSource> Stream<S> {
         // The cost of a final point at `at`, when the segment it ends passes the stop test.
         let cost = |at: usize| -> Result<Option<f64>> {
             let whole = self.decomposer().decompose_at_with(
-                &section(trajectory, q, at)?,
+                &trajectory.part(q..at + 1)?,
                 &[0, at - q],
                 options,
             )?;
@@ -658,7 +658,7 @@ impl<S: PrimitiveSource> Stream<S> {
                 return Ok(None);
             }
             let begun = beginnings.decompose_at_with(
-                &section(trajectory, at, n)?,
+                &trajectory.part(at..n + 1)?,
                 &[0, n - at],
                 options,
             )?;
@@ -825,26 +825,6 @@ fn coordinate(c: usize) -> &'static str {
         "a coordinate",
     ];
     NAMES[c.min(NAMES.len() - 1)]
-}
-
-/// The samples of `t` from `start` on, with their times and orientations.
-fn slice(t: &Trajectory, start: usize) -> Result<Trajectory> {
-    section(t, start, t.len() - 1)
-}
-
-/// Samples `start..=end` of `t`, with their times and orientations.
-fn section(t: &Trajectory, start: usize, end: usize) -> Result<Trajectory> {
-    let dim = t.dim();
-    let coords: Vec<f64> = (start..=end).flat_map(|k| t.sample(k).to_vec()).collect();
-    let mut out = trajectory_of(dim, coords)?;
-    if let Some(times) = t.times() {
-        out = out.with_times(times[start..=end].to_vec())?;
-    }
-    if let Some(o) = t.orientations() {
-        let rows: Vec<[f64; 4]> = (start..=end).map(|k| o.get(k)).collect();
-        out = out.with_orientations(Orientations::new(&rows)?)?;
-    }
-    Ok(out)
 }
 
 /// A trajectory of `dim` coordinates from its samples, row after row.

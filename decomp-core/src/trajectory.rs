@@ -387,6 +387,26 @@ impl Trajectory {
         }
     }
 
+    /// Samples `range` (at least two of them) as a trajectory, with their times and
+    /// orientations: a part of a demonstration, such as its beginning.
+    ///
+    /// ```
+    /// use decomp_core::Trajectory;
+    /// let t = Trajectory::from_xy(&[[0.0, 0.0], [1.0, 0.0], [2.0, 1.0], [3.0, 1.0]])?;
+    /// assert_eq!(t.part(1..3)?.points(), &t.points()[1..3]);
+    /// assert!(t.part(2..3).is_err());
+    /// # Ok::<(), decomp_core::Error>(())
+    /// ```
+    pub fn part(&self, range: std::ops::Range<usize>) -> Result<Trajectory> {
+        let end = range.end.min(self.len());
+        let start = range.start.min(end);
+        if end - start < 2 {
+            return Err(Error::TooFewSamples(end - start));
+        }
+        let idx: Vec<usize> = (start..end).collect();
+        Ok(self.pick(&idx))
+    }
+
     /// The samples `idx` (in that order) as a trajectory, with their times and orientations.
     /// The indices must be valid and give at least two samples with increasing times.
     pub(crate) fn pick(&self, idx: &[usize]) -> Trajectory {

@@ -19,16 +19,7 @@ use decomp_recognition::{Curve, DTW_BAND, Model, descriptor, drawn, dtw};
 /// The first `fraction` of `t`'s samples (at least 2).
 fn beginning(t: &Trajectory, fraction: f64) -> Result<Trajectory, decomp_core::Error> {
     let n = ((fraction * t.len() as f64).ceil() as usize).clamp(2, t.len());
-    let coords: Vec<f64> = (0..n).flat_map(|k| t.sample(k).to_vec()).collect();
-    let mut cut = if t.is_wide() {
-        Trajectory::from_flat(t.dim(), coords)?
-    } else {
-        Trajectory::new(t.dim(), t.points()[..n].to_vec())?
-    };
-    if let Some(times) = t.times() {
-        cut = cut.with_times(times[..n].to_vec())?;
-    }
-    Ok(cut)
+    t.part(0..n)
 }
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {

@@ -62,6 +62,9 @@ pub enum Error {
         /// The width of the model's points: 3 (2D and 3D demonstrations) or D.
         width: usize,
     },
+    /// A fraction of a demonstration outside (0, 1].
+    #[error("a fraction of a demonstration is in (0, 1], got {0}")]
+    Fraction(f64),
     /// The solver failed.
     #[error(transparent)]
     Core(#[from] decomp_core::Error),

@@ -1,15 +1,22 @@
 //! Early recognition: a demonstration labelled from its beginning, compared with the
 //! beginnings of the references (issue 27).
 
-use crate::{Curve, DESCRIPTOR_POINTS, Model, Prediction, Result, descriptor, dtw_within};
+use decomp_core::{Decomposer, PrimitiveSource, Trajectory};
+
+use crate::{
+    Curve, DESCRIPTOR_POINTS, Error, Model, Prediction, Result, descriptor, drawn, dtw_within,
+};
 
 /// The beginnings of a reference that a partial demonstration is compared with: its descriptor
 /// cut after k of its points, k = `PREFIX_STEP`, 2 `PREFIX_STEP`, ..., [`DESCRIPTOR_POINTS`].
 pub const PREFIX_STEP: usize = 4;
 
 /// The descriptor of the first `k` points of a descriptor (itself a descriptor: resampled to
-/// [`DESCRIPTOR_POINTS`] by arc length, centred, unit RMS).
+/// [`DESCRIPTOR_POINTS`] by arc length, centred, unit RMS); all of them: the descriptor.
 fn beginning(d: &Curve, k: usize) -> Curve {
+    if k >= d.len() {
+        return d.clone();
+    }
     let mut c = Curve::new(d.width());
     for p in d.points().take(k) {
         c.push(p);
@@ -43,6 +50,32 @@ impl Model {
     /// ```
     pub fn nearest_partial(&self, drawn: &Curve) -> Result<Prediction> {
         self.partial_search(drawn, None)
+    }
+
+    /// The label of the first `fraction` (0 < fraction <= 1) of `trajectory`'s samples (at
+    /// least two): that beginning decomposed with `decomposer` (of the model's set) under the
+    /// model's options, and its drawn curve judged by [`Model::nearest_partial`]. How early a
+    /// movement can be recognised (`decomp classify predict --partial F`).
+    pub fn predict_partial_with<S: PrimitiveSource + ?Sized>(
+        &self,
+        decomposer: &Decomposer<'_, S>,
+        trajectory: &Trajectory,
+        fraction: f64,
+    ) -> Result<Prediction> {
+        if !(fraction > 0.0 && fraction <= 1.0) {
+            return Err(Error::Fraction(fraction));
+        }
+        let set = decomposer.source();
+        if set.name() != self.set {
+            return Err(Error::OtherSet {
+                model: self.set.clone(),
+                given: set.name().to_string(),
+            });
+        }
+        let n = ((fraction * trajectory.len() as f64).ceil() as usize).clamp(2, trajectory.len());
+        let begun = trajectory.part(0..n)?;
+        let r = decomposer.decompose_with(&begun, &self.options)?;
+        self.nearest_partial(&drawn(set, &r))
     }
 
     /// [`Model::nearest_partial`] among all references but reference `index` (leave-one-out).
