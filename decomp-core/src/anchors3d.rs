@@ -14,7 +14,7 @@ const STEPS: usize = 8;
 
 /// The smallest rotation turning unit vector `u` onto unit vector `v`; `None` when they are
 /// opposite (the rotation is not unique there).
-fn align(u: Vec3, v: Vec3) -> Option<Mat3> {
+pub(crate) fn align(u: Vec3, v: Vec3) -> Option<Mat3> {
     let c = u.dot(&v);
     if c <= -1.0 + 1e-9 {
         return None;

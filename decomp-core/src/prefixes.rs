@@ -1,6 +1,7 @@
 //! The beginnings of a set's primitives, each as a primitive of its own: what a movement still
 //! in progress can be read as ([`crate::Stream`] asks whether a stream's last samples are one).
 
+use crate::anchors3d::align;
 use crate::{MAX_PRIMITIVES, Mat3, PrimitiveSource, Vec3};
 
 /// The shortest beginning tried, as a fraction of the primitive's parameter.
@@ -59,22 +60,10 @@ impl<S: PrimitiveSource> Prefixes<S> {
     }
 }
 
-/// The rotation taking the unit vector `u` to e_x: about e_x x u's axis by their angle (about
-/// e_z by pi when u = -e_x).
+/// The rotation taking the unit vector `u` to e_x: the smallest one, or about e_z by pi when
+/// u = -e_x.
 fn to_unit_chord(u: Vec3) -> Mat3 {
-    let x = Vec3::x();
-    let axis = u.cross(&x);
-    let (sin, cos) = (axis.norm(), u.dot(&x));
-    if sin < 1e-12 {
-        return if cos > 0.0 {
-            Mat3::identity()
-        } else {
-            Mat3::from_diagonal(&Vec3::new(-1.0, -1.0, 1.0))
-        };
-    }
-    let k = axis / sin;
-    let kx = Mat3::new(0.0, -k.z, k.y, k.z, 0.0, -k.x, -k.y, k.x, 0.0);
-    Mat3::identity() + kx * sin + kx * kx * (1.0 - cos)
+    align(u, Vec3::x()).unwrap_or_else(|| Mat3::from_diagonal(&Vec3::new(-1.0, -1.0, 1.0)))
 }
 
 impl<S: PrimitiveSource> PrimitiveSource for Prefixes<S> {

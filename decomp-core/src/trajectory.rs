@@ -84,7 +84,7 @@ pub const MAX_DIM: usize = 64;
 
 /// The name of coordinate `c` of a sample of dimension `dim`, as errors write it: `x`, `y`, `z`
 /// in 2D and 3D, `coordinate c + 1` beyond.
-fn coordinate_name(dim: usize, c: usize) -> &'static str {
+pub(crate) fn coordinate_name(dim: usize, c: usize) -> &'static str {
     const LOW: [&str; 3] = ["x", "y", "z"];
     const WIDE: [&str; MAX_DIM] = [
         "coordinate 1",

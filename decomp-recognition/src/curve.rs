@@ -122,13 +122,6 @@ impl Curve {
         }
     }
 
-    /// The points as 3D vectors (the first three coordinates; zeros for missing ones).
-    pub fn to_points(&self) -> Vec<Vec3> {
-        self.points()
-            .map(|p| Vec3::from_fn(|i, _| p.get(i).copied().unwrap_or(0.0)))
-            .collect()
-    }
-
     /// The length of the polyline through the points.
     pub fn arc_length(&self) -> f64 {
         (1..self.len())

@@ -23,9 +23,10 @@ mod sample;
 pub use sample::{FinalSegment, Sample, StreamSummary};
 
 use crate::prefixes::Prefixes;
+use crate::trajectory::coordinate_name;
 use crate::{
     Anchors, Brush, Decomposer, Error, MAX_COORDINATE, MAX_DIM, Options, Orientations,
-    PrimitiveSource, Result, Tables, Trajectory, Vec3,
+    PrimitiveSource, Result, Tables, Trajectory,
 };
 
 /// Samples at the start of a stream from which its noise is estimated when it is not given
@@ -350,13 +351,13 @@ impl<S: PrimitiveSource> Stream<S> {
             if !v.is_finite() {
                 return Err(Error::NonFinite {
                     index,
-                    what: coordinate(c),
+                    what: coordinate_name(dim, c),
                 });
             }
             if v.abs() > MAX_COORDINATE {
                 return Err(Error::OutOfRange {
                     index,
-                    what: coordinate(c),
+                    what: coordinate_name(dim, c),
                     value: v,
                 });
             }
@@ -436,7 +437,7 @@ impl<S: PrimitiveSource> Stream<S> {
                 let sigma = if n < crate::MIN_NOISE_SAMPLES {
                     0.0
                 } else {
-                    trajectory_of(dim, coords.clone())?.noise_sigma()
+                    Trajectory::from_flat(dim, coords.clone())?.noise_sigma()
                 };
                 *cached = Some((n, sigma));
                 Ok(sigma)
@@ -447,7 +448,7 @@ impl<S: PrimitiveSource> Stream<S> {
     /// The window as a trajectory.
     fn window_trajectory(&self) -> Result<Trajectory> {
         let dim = self.dim.unwrap_or(2);
-        let mut t = trajectory_of(dim, self.window.coords.clone())?;
+        let mut t = Trajectory::from_flat(dim, self.window.coords.clone())?;
         if self.timed == Some(true) {
             t = t.with_times(self.window.times.clone())?;
         }
@@ -456,31 +457,4 @@ impl<S: PrimitiveSource> Stream<S> {
         }
         Ok(t)
     }
-}
-
-/// The name of coordinate `c` in errors: x, y, z, then numbers.
-fn coordinate(c: usize) -> &'static str {
-    const NAMES: [&str; 8] = [
-        "x",
-        "y",
-        "z",
-        "coordinate 4",
-        "coordinate 5",
-        "coordinate 6",
-        "coordinate 7",
-        "a coordinate",
-    ];
-    NAMES[c.min(NAMES.len() - 1)]
-}
-
-/// A trajectory of `dim` coordinates from its samples, row after row.
-fn trajectory_of(dim: usize, coords: Vec<f64>) -> Result<Trajectory> {
-    if dim > 3 {
-        return Trajectory::from_flat(dim, coords);
-    }
-    let points = coords
-        .chunks_exact(dim)
-        .map(|c| Vec3::new(c[0], c[1], if dim == 3 { c[2] } else { 0.0 }))
-        .collect();
-    Trajectory::new(dim, points)
 }
