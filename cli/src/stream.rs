@@ -6,8 +6,7 @@ use std::io::{BufRead, Write};
 use clap::{Args, ValueEnum};
 use decomp_core::{Brush, FinalSegment, Sample, Stream, StreamSummary};
 use decomp_io::{CsvLines, LineEvent, json_line};
-use decomp_recognition::{Curve, Model, segment_curve};
-use primitives_learned::BoxedSet;
+use decomp_recognition::{Model, StreamLabels};
 use serde_json::{Value, json};
 
 use crate::error::{CliError, CliResult};
@@ -44,63 +43,11 @@ pub struct StreamArgs {
     pub on_error: OnError,
     /// A model `decomp classify train` wrote (of the stream's set): label lines too,
     /// `{"label", "at", "distance", "runner_up", "runner_up_distance"}`, each time segments
-    /// become final (the reading so far against the beginnings of the references), and one
-    /// with `"final": true` at the end (the whole reading against the whole references).
+    /// become final and each time the label changes (the reading so far, final segments and
+    /// those in progress, against the beginnings of the references), and one with
+    /// `"final": true` at the end (the whole reading against the whole references).
     #[arg(long, value_name = "MODEL.json")]
     pub model: Option<std::path::PathBuf>,
-}
-
-/// The label lines of `--model`: the curve the final segments have drawn so far.
-struct Labels {
-    model: Model,
-    drawn: Option<Curve>,
-}
-
-impl Labels {
-    /// Adds the final segments to the drawing; the label line of the drawing so far.
-    fn after(&mut self, set: &BoxedSet, segments: &[FinalSegment], at: usize) -> Option<Value> {
-        if segments.is_empty() {
-            return None;
-        }
-        for s in segments {
-            let piece = segment_curve(set, &s.segment).unwrap_or_else(|| {
-                let mut c = Curve::new(3.max(s.record.transform.origin.len()));
-                c.push(&s.record.transform.origin);
-                c
-            });
-            match &mut self.drawn {
-                Some(d) if d.width() == piece.width() => d.extend(&piece),
-                _ => self.drawn = Some(piece),
-            }
-        }
-        let drawn = self.drawn.as_ref()?;
-        let p = self.model.nearest_partial(drawn).ok()?;
-        Some(label_line(&p, at, false))
-    }
-
-    /// The label of the whole reading.
-    fn last(&self, at: usize) -> Option<Value> {
-        let d = self.drawn.as_ref()?;
-        let p = self
-            .model
-            .nearest(&decomp_recognition::descriptor(d))
-            .ok()?;
-        Some(label_line(&p, at, true))
-    }
-}
-
-fn label_line(p: &decomp_recognition::Prediction, at: usize, last: bool) -> Value {
-    let mut v = json!({
-        "label": p.label,
-        "at": at,
-        "distance": p.distance,
-        "runner_up": p.runner_up.as_ref().map(|r| r.0.clone()),
-        "runner_up_distance": p.runner_up.as_ref().map(|r| r.1),
-    });
-    if last && let Some(o) = v.as_object_mut() {
-        o.insert("final".into(), json!(true));
-    }
-    v
 }
 
 /// A sample's orientation, time and coordinates as the core takes them.
@@ -185,7 +132,7 @@ pub fn run(registry: &primitives_learned::Registry, args: &StreamArgs) -> CliRes
                     ),
                 ));
             }
-            Some(Labels { model, drawn: None })
+            Some(StreamLabels::new(model))
         }
     };
     let mut stream = Stream::new(&set, options).map_err(|e| match e {
@@ -278,7 +225,10 @@ pub fn run(registry: &primitives_learned::Registry, args: &StreamArgs) -> CliRes
             }
         }
         if let Some(l) = labels.as_mut() {
-            lines.extend(l.after(&set, &finals, stream.samples()));
+            let p = l
+                .update(&set, &finals, stream.in_progress())
+                .map_err(|e| CliError::runtime(e.to_string()))?;
+            lines.extend(p.map(|p| p.stream_line(stream.samples(), false)));
         }
         if !write_lines(&mut out, &lines) {
             return Ok(());
@@ -302,8 +252,13 @@ pub fn run(registry: &primitives_learned::Registry, args: &StreamArgs) -> CliRes
         .map_err(|e| CliError::runtime(e.to_string()))?;
     let mut lines: Vec<Value> = rest.iter().map(segment_line).collect();
     if let Some(l) = labels.as_mut() {
-        lines.extend(l.after(&set, &rest, summary.samples));
-        lines.extend(l.last(summary.samples));
+        let at = summary.samples;
+        let p = l
+            .update(&set, &rest, &[])
+            .map_err(|e| CliError::runtime(e.to_string()))?;
+        lines.extend(p.map(|p| p.stream_line(at, false)));
+        let whole = l.last().map_err(|e| CliError::runtime(e.to_string()))?;
+        lines.extend(whole.map(|p| p.stream_line(at, true)));
     }
     lines.push(end_line(&summary, skipped));
     write_lines(&mut out, &lines);

@@ -215,10 +215,17 @@ fn a_model_labels_the_stream_as_its_segments_become_final() {
     );
     let labels: Vec<&serde_json::Value> = lines.iter().filter(|l| l["label"].is_string()).collect();
     assert!(labels.len() >= 2, "{lines:?}");
-    // Each label line follows the segments that became final at its sample count.
+    // A label line follows the segments that became final at its sample count, or says that
+    // the label of the reading so far changed; segments that became final are followed by one.
+    let mut previous: Option<&str> = None;
     for (k, l) in lines.iter().enumerate() {
         if l["label"].is_string() && l.get("final").is_none() {
-            assert_eq!(lines[k - 1]["final_at"], l["at"], "{l}");
+            let after_final = k > 0 && lines[k - 1]["final_at"] == l["at"];
+            assert!(after_final || previous != l["label"].as_str(), "{l}");
+            previous = l["label"].as_str();
+        }
+        if l["final_at"].is_number() && lines[k + 1]["final_at"] != l["final_at"] {
+            assert_eq!(lines[k + 1]["at"], l["final_at"], "{}", lines[k + 1]);
         }
     }
     // The last: the whole reading against the whole references; a training letter is its own

@@ -70,8 +70,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 name: k.to_string(),
                 label: l.clone(),
                 descriptor: d.clone(),
+                elapsed: Vec::new(),
             })
             .collect(),
+        time_weight: 0.0,
     };
     let mut fastest = f64::INFINITY;
     for _ in 0..5 {

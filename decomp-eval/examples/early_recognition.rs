@@ -1,25 +1,61 @@
 //! Early recognition (issue 27): labelled demonstrations split at random into references and
-//! queries (`Dataset::split`, seed 27); each query cut after the first fraction F of its
-//! samples, decomposed, and labelled from the curve its symbols draw
-//! (`Model::nearest_partial`: the beginnings of the references that fit best). Beside it: the
-//! same curve against the whole references (`Model::nearest`, what `classify predict` does), and
-//! the baseline the issue names, raw-sample DTW between the query's first F and each
-//! reference's first F (told how much of each reference to compare, which the others are not).
+//! queries (`Dataset::split`); each query cut after the first fraction F of its samples,
+//! decomposed, and labelled from the curve its symbols draw:
+//! - `Model::nearest_partial`, the beginnings of the references with the model's clock (its
+//!   `time_weight`, chosen at training from the references alone), and without it (weight 0);
+//! - `Model::nearest`, the whole references (what `classify predict` does);
+//! - the baseline the issue names, raw-sample DTW between the query's first F and each
+//!   reference's first F (told how much of each reference to compare, which the others are not);
+//! - the stream: the query pushed sample by sample into a `Stream` read by `StreamLabels`, and
+//!   the label in force once F of its samples are read (at F = 1, the label of the whole
+//!   reading that `decomp stream --model` writes last).
 //!
 //! ```text
-//! cargo run --release -p decomp-eval --example early_recognition -- [FOLDER] [FRACTIONS] [TRAIN]
+//! cargo run --release -p decomp-eval --example early_recognition -- [FOLDER] [FRACTIONS] [TRAIN] [SEEDS]
 //! ```
 //! FOLDER defaults to ../shared/data/uci_chartraj, FRACTIONS to 0.3,0.5,0.7,1, TRAIN (the
-//! references' share) to 0.5.
+//! references' share) to 0.5, SEEDS (of the splits) to 27; with several seeds the last table
+//! is their mean.
 
-use decomp_core::{Decomposer, Options, Trajectory};
+use decomp_core::{Brush, Decomposer, Options, Sample, Stream, StreamTables, Trajectory};
 use decomp_eval::Dataset;
-use decomp_recognition::{Curve, DTW_BAND, Model, descriptor, drawn, dtw};
+use decomp_recognition::{Curve, DTW_BAND, Model, StreamLabels, descriptor, drawn, dtw};
 
 /// The first `fraction` of `t`'s samples (at least 2).
-fn beginning(t: &Trajectory, fraction: f64) -> Result<Trajectory, decomp_core::Error> {
-    let n = ((fraction * t.len() as f64).ceil() as usize).clamp(2, t.len());
-    t.part(0..n)
+fn first_part(t: &Trajectory, fraction: f64) -> Result<Trajectory, decomp_core::Error> {
+    t.part(0..cut(t.len(), fraction))
+}
+
+fn cut(n: usize, fraction: f64) -> usize {
+    ((fraction * n as f64).ceil() as usize).clamp(2, n)
+}
+
+/// The label lines of a stream (samples read, label) and the label of its whole reading.
+type Streamed = (Vec<(usize, String)>, Option<String>);
+
+/// The labels a stream of `t` gives: (samples read, label) per label line, then the last.
+fn streamed(
+    set: &primitives_minjerk::MinJerkSet,
+    tables: &StreamTables,
+    model: &Model,
+    t: &Trajectory,
+    brush: f64,
+) -> Result<Streamed, Box<dyn std::error::Error>> {
+    let options = model.options.brush(Brush::Width(brush));
+    let mut stream = Stream::with_tables(set, options, tables)?;
+    let mut labels = StreamLabels::new(model.clone());
+    let mut said = Vec::new();
+    for k in 0..t.len() {
+        let finals = stream.push(&Sample::at(t.sample(k)))?;
+        if let Some(p) = labels.update(set, &finals, stream.in_progress())? {
+            said.push((stream.samples(), p.label));
+        }
+    }
+    let (rest, summary) = stream.finish()?;
+    if let Some(p) = labels.update(set, &rest, &[])? {
+        said.push((summary.samples, p.label));
+    }
+    Ok((said, labels.last()?.map(|p| p.label)))
 }
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -34,63 +70,122 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .map(str::parse)
         .collect::<Result<_, _>>()?;
     let train: f64 = args.get(2).map_or(Ok(0.5), |s| s.parse())?;
+    let seeds: Vec<u64> = args
+        .get(3)
+        .map_or("27", String::as_str)
+        .split(',')
+        .map(str::parse)
+        .collect::<Result<_, _>>()?;
     let data = Dataset::load(std::path::Path::new(folder))?;
-    let (refs, queries) = data.split(train, 27);
-    let label = |i: &decomp_eval::Item| i.label.clone().unwrap_or_default();
-    let items: Vec<(String, String, Trajectory)> = refs
-        .items
-        .iter()
-        .map(|i| (i.name.clone(), label(i), i.trajectory.clone()))
-        .collect();
     let set = primitives_minjerk::builtin("minjerk-51")?;
     let options = Options::default();
-    let model = Model::train(&set, &options, &items)?;
     let d = Decomposer::new(&set)?.options(options);
-    println!(
-        "{folder}: {} references, {} queries (split seed 27); minjerk-51, refined",
-        refs.items.len(),
-        queries.items.len()
-    );
-    println!(
-        "| first fraction | symbols, beginnings of the references | symbols, whole references | raw-sample DTW against the references' same fraction |"
-    );
-    println!("|---|---|---|---|");
-    for &f in &fractions {
-        let raw_refs: Vec<Curve> = refs
+    let tables = Stream::new(&set, options.brush(Brush::Width(1.0)))?.tables();
+    let label = |i: &decomp_eval::Item| i.label.clone().unwrap_or_default();
+    const COLUMNS: usize = 5;
+    let mut total = vec![[0.0; COLUMNS]; fractions.len()];
+    for &seed in &seeds {
+        let (refs, queries) = data.split(train, seed);
+        let items: Vec<(String, String, Trajectory)> = refs
             .items
             .iter()
-            .map(|i| {
-                Ok(descriptor(&Curve::of_trajectory(&beginning(
-                    &i.trajectory,
-                    f,
-                )?)))
+            .map(|i| (i.name.clone(), label(i), i.trajectory.clone()))
+            .collect();
+        let model = Model::train(&set, &options, &items)?;
+        let shapes_only = Model {
+            time_weight: 0.0,
+            ..model.clone()
+        };
+        let streams = queries
+            .items
+            .iter()
+            .map(|q| {
+                // The brush of the offline reading of the whole demonstration (a stream is
+                // told it).
+                let brush = d.decompose(&q.trajectory)?.brush;
+                streamed(&set, &tables, &model, &q.trajectory, brush)
             })
-            .collect::<Result<_, decomp_core::Error>>()?;
-        let (mut partial, mut whole, mut raw) = (0, 0, 0);
-        for q in &queries.items {
-            let truth = label(q);
-            let cut = beginning(&q.trajectory, f)?;
-            let r = d.decompose(&cut)?;
-            let drawn = drawn(&set, &r);
-            partial += usize::from(model.nearest_partial(&drawn)?.label == truth);
-            whole += usize::from(model.nearest(&descriptor(&drawn))?.label == truth);
-            let query = descriptor(&Curve::of_trajectory(&cut));
-            let nearest = raw_refs
-                .iter()
-                .enumerate()
-                .map(|(k, c)| (dtw(&query, c, DTW_BAND), k))
-                .min_by(|a, b| a.0.total_cmp(&b.0));
-            if let Some((_, k)) = nearest {
-                raw += usize::from(label(&refs.items[k]) == truth);
-            }
-        }
-        let share = |n: usize| 100.0 * n as f64 / queries.items.len().max(1) as f64;
+            .collect::<Result<Vec<_>, _>>()?;
         println!(
-            "| {f} | {:.1} % | {:.1} % | {:.1} % |",
-            share(partial),
-            share(whole),
-            share(raw)
+            "\n{folder}: {} references, {} queries (split seed {seed}); minjerk-51, refined; the clock's weight chosen at training: {}",
+            refs.items.len(),
+            queries.items.len(),
+            model.time_weight
         );
+        println!(
+            "| first fraction | symbols, beginnings with the clock | beginnings, shapes alone | whole references | the stream's label then | raw-sample DTW told the fraction |"
+        );
+        println!("|---|---|---|---|---|---|");
+        for (fi, &f) in fractions.iter().enumerate() {
+            let raw_refs: Vec<Curve> = refs
+                .items
+                .iter()
+                .map(|i| {
+                    Ok(descriptor(&Curve::of_trajectory(&first_part(
+                        &i.trajectory,
+                        f,
+                    )?)))
+                })
+                .collect::<Result<_, decomp_core::Error>>()?;
+            let mut right = [0usize; COLUMNS];
+            for (q, (said, last)) in queries.items.iter().zip(&streams) {
+                let truth = label(q);
+                let begun = first_part(&q.trajectory, f)?;
+                let r = d.decompose(&begun)?;
+                let drawn = drawn(&set, &r);
+                let n = begun.len();
+                let stream_label = if f >= 1.0 {
+                    last.clone()
+                } else {
+                    said.iter()
+                        .rev()
+                        .find(|(at, _)| *at <= n)
+                        .map(|s| s.1.clone())
+                };
+                let query = descriptor(&Curve::of_trajectory(&begun));
+                let raw = raw_refs
+                    .iter()
+                    .enumerate()
+                    .map(|(k, c)| (dtw(&query, c, DTW_BAND), k))
+                    .min_by(|a, b| a.0.total_cmp(&b.0))
+                    .map(|(_, k)| label(&refs.items[k]));
+                let answers = [
+                    Some(model.predict_partial_with(&d, &q.trajectory, f)?.label),
+                    Some(
+                        shapes_only
+                            .predict_partial_with(&d, &q.trajectory, f)?
+                            .label,
+                    ),
+                    Some(model.nearest(&descriptor(&drawn))?.label),
+                    stream_label,
+                    raw,
+                ];
+                for (r, a) in right.iter_mut().zip(answers) {
+                    *r += usize::from(a.as_deref() == Some(truth.as_str()));
+                }
+            }
+            let share = right.map(|n| 100.0 * n as f64 / queries.items.len().max(1) as f64);
+            for (t, s) in total[fi].iter_mut().zip(share) {
+                *t += s / seeds.len() as f64;
+            }
+            println!(
+                "| {f} | {:.1} % | {:.1} % | {:.1} % | {:.1} % | {:.1} % |",
+                share[0], share[1], share[2], share[3], share[4]
+            );
+        }
+    }
+    if seeds.len() > 1 {
+        println!("\nMean over the {} splits:", seeds.len());
+        println!(
+            "| first fraction | symbols, beginnings with the clock | beginnings, shapes alone | whole references | the stream's label then | raw-sample DTW told the fraction |"
+        );
+        println!("|---|---|---|---|---|---|");
+        for (f, s) in fractions.iter().zip(&total) {
+            println!(
+                "| {f} | {:.1} % | {:.1} % | {:.1} % | {:.1} % | {:.1} % |",
+                s[0], s[1], s[2], s[3], s[4]
+            );
+        }
     }
     Ok(())
 }

@@ -439,6 +439,7 @@ pub fn recognition<S: PrimitiveSource + Sync + ?Sized>(
                         name: references.items[k].name.clone(),
                         label: l.clone(),
                         descriptor: c.clone(),
+                        elapsed: Vec::new(),
                     });
                 }
             }
@@ -448,6 +449,8 @@ pub fn recognition<S: PrimitiveSource + Sync + ?Sized>(
                 options: o,
                 band: DTW_BAND,
                 references: model_references,
+                // Whole curves only: early recognition is judged by `early_recognition`.
+                time_weight: 0.0,
             };
             let by_model = |q: &[Reading]| -> (Vec<Option<String>>, f64) {
                 let found: Vec<(Option<String>, f64)> = q

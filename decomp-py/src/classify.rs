@@ -62,7 +62,7 @@ impl From<decomp_recognition::Prediction> for Prediction {
 /// from the command line.
 #[pyclass(module = "decomp", name = "Classifier", frozen)]
 pub struct Classifier {
-    model: Model,
+    pub(crate) model: Model,
     set: Handle,
     /// The `set` it was trained or read with (None: the default, or the model's own name),
     /// and whether plugins were allowed: what pickling needs to find the set again.

@@ -2,10 +2,14 @@
 
 use std::sync::Arc;
 
+use decomp_core::PrimitiveSource;
 use decomp_core::{FinalSegment, Sample, Stream as CoreStream, StreamSummary};
+use decomp_recognition::{Model, StreamLabels};
 use primitives_learned::BoxedSet;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
+
+use crate::classify::Classifier;
 
 use crate::options::solver_options;
 use crate::points::{trajectory, with_orientations};
@@ -20,9 +24,59 @@ use crate::{DecompError, error};
 /// (`{"samples", "segments", "movements", "strokes", "max_error", "rmse", "brush", "noise"}`).
 /// The brush must be given, `drawing_area=` or `brush=`: a stream's extent is not known while
 /// it is read. Every other keyword is a solver option, as for `decompose`.
+///
+/// With `model=` (a `Classifier`, or the path of a model `decomp classify train` wrote, of the
+/// stream's set) the lists also hold label dicts, `{"label", "at", "distance", "runner_up",
+/// "runner_up_distance"}`, where `decomp stream --model` writes label lines: each time segments
+/// become final or the label of the reading so far changes, and, from `finish()`, the label of
+/// the whole reading with `"final": True`.
 #[pyclass(module = "decomp", name = "Stream")]
 pub struct Stream {
     inner: Option<CoreStream<Arc<BoxedSet>>>,
+    set: Arc<BoxedSet>,
+    labels: Option<StreamLabels>,
+}
+
+/// The model `model=` names: a `Classifier`, or a model file's path.
+fn model_of(model: &Bound<'_, PyAny>) -> PyResult<Model> {
+    if let Ok(c) = model.cast::<Classifier>() {
+        return Ok(c.get().model.clone());
+    }
+    let path: std::path::PathBuf = model
+        .extract()
+        .map_err(|_| DecompError::new_err("model= is a Classifier or the path of a model file"))?;
+    let text = std::fs::read_to_string(&path)
+        .map_err(|e| DecompError::new_err(format!("{}: {e}", path.display())))?;
+    Model::from_json(&text).map_err(|e| DecompError::new_err(format!("{}: {e}", path.display())))
+}
+
+/// A label line as a dict.
+fn label<'py>(py: Python<'py>, line: &serde_json::Value) -> PyResult<Bound<'py, PyAny>> {
+    py.import("json")?
+        .call_method1("loads", (line.to_string(),))
+}
+
+impl Stream {
+    /// The segments that became final, as dicts, followed by the label they bring (if any).
+    fn lines<'py>(
+        &mut self,
+        py: Python<'py>,
+        finals: &[FinalSegment],
+        at: usize,
+        out: &mut Vec<Bound<'py, PyAny>>,
+    ) -> PyResult<()> {
+        out.extend(segments(py, finals)?);
+        if let Some(labels) = self.labels.as_mut() {
+            let in_progress = self.inner.as_ref().map_or(&[][..], |s| s.in_progress());
+            if let Some(p) = labels
+                .update(&*self.set, finals, in_progress)
+                .map_err(error)?
+            {
+                out.push(label(py, &p.stream_line(at, false))?);
+            }
+        }
+        Ok(())
+    }
 }
 
 fn closed() -> PyErr {
@@ -59,10 +113,11 @@ fn summary<'py>(py: Python<'py>, s: &StreamSummary) -> PyResult<Bound<'py, PyDic
 #[pymethods]
 impl Stream {
     #[new]
-    #[pyo3(signature = (set = None, strategy = None, *, allow_plugins = false, **options))]
+    #[pyo3(signature = (set = None, strategy = None, *, model = None, allow_plugins = false, **options))]
     fn new(
         set: Option<&Bound<'_, PyAny>>,
         strategy: Option<&str>,
+        model: Option<&Bound<'_, PyAny>>,
         allow_plugins: bool,
         options: Option<&Bound<'_, PyDict>>,
     ) -> PyResult<Self> {
@@ -76,8 +131,27 @@ impl Stream {
                 "a stream needs drawing_area= or brush=: its extent is not known while it is read",
             ));
         }
-        let inner = CoreStream::new(handle.shared(), o).map_err(error)?;
-        Ok(Stream { inner: Some(inner) })
+        let set = handle.shared();
+        let labels = match model {
+            None => None,
+            Some(m) => {
+                let model = model_of(m)?;
+                if model.set != set.name() {
+                    return Err(DecompError::new_err(format!(
+                        "the model reads demonstrations with set `{}`, the stream's is `{}`",
+                        model.set,
+                        set.name()
+                    )));
+                }
+                Some(StreamLabels::new(model))
+            }
+        };
+        let inner = CoreStream::new(set.clone(), o).map_err(error)?;
+        Ok(Stream {
+            inner: Some(inner),
+            set,
+            labels,
+        })
     }
 
     /// Adds samples, an `(n, D)` array-like (a single sample may be a 1-D array of its D
@@ -91,7 +165,7 @@ impl Stream {
         times: Option<Vec<f64>>,
         orientations: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Vec<Bound<'py, PyAny>>> {
-        let stream = self.inner.as_mut().ok_or_else(closed)?;
+        self.inner.as_ref().ok_or_else(closed)?;
         let np = py.import("numpy")?;
         let rows = np.call_method1("atleast_2d", (points,))?;
         let one = |rows: &Bound<'py, PyAny>| -> PyResult<decomp_core::Trajectory> {
@@ -132,16 +206,22 @@ impl Stream {
             if let Some(o) = &orientation {
                 s = s.oriented(o.get(k));
             }
-            out.extend(stream.push(&s).map_err(error)?);
+            let stream = self.inner.as_mut().ok_or_else(closed)?;
+            let finals = stream.push(&s).map_err(error)?;
+            let at = stream.samples();
+            self.lines(py, &finals, at, &mut out)?;
         }
-        segments(py, &out)
+        Ok(out)
     }
 
     /// Ends the current stroke (a pen lift); returns its remaining segments.
     fn end_stroke<'py>(&mut self, py: Python<'py>) -> PyResult<Vec<Bound<'py, PyAny>>> {
         let stream = self.inner.as_mut().ok_or_else(closed)?;
-        let out = stream.end_stroke().map_err(error)?;
-        segments(py, &out)
+        let finals = stream.end_stroke().map_err(error)?;
+        let at = stream.samples();
+        let mut out = Vec::new();
+        self.lines(py, &finals, at, &mut out)?;
+        Ok(out)
     }
 
     /// Ends the stream: the remaining segments and what was read.
@@ -152,7 +232,14 @@ impl Stream {
     ) -> PyResult<(Vec<Bound<'py, PyAny>>, Bound<'py, PyDict>)> {
         let stream = self.inner.take().ok_or_else(closed)?;
         let (rest, s) = stream.finish().map_err(error)?;
-        Ok((segments(py, &rest)?, summary(py, &s)?))
+        let mut out = Vec::new();
+        self.lines(py, &rest, s.samples, &mut out)?;
+        if let Some(labels) = &self.labels
+            && let Some(p) = labels.last().map_err(error)?
+        {
+            out.push(label(py, &p.stream_line(s.samples, true))?);
+        }
+        Ok((out, summary(py, &s)?))
     }
 
     /// Samples read so far.

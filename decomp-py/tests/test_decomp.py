@@ -644,3 +644,34 @@ def test_a_stream_reads_as_decomp_stream_does_whatever_its_chunks(tmp_path):
         decomp.Stream()
     with pytest.raises(decomp.DecompError, match="finished"):
         stream.push(points[:3])
+
+
+def test_a_stream_with_a_model_labels_as_decomp_stream_does(tmp_path):
+    """A model of the fixture letters given as a path or as a Classifier: the segment and label
+    dicts (in order) are the lines `decomp stream --model` writes, the last labelling the whole
+    reading; a model of another set is refused."""
+    model = tmp_path / "m.json"
+    subprocess.run([cli(), "classify", "train", str(FIXTURES / "uci"), "--out", str(model)], check=True, capture_output=True)
+    out = subprocess.run(
+        [cli(), "stream", "--brush", "0.45", "--model", str(model)],
+        input=(FIXTURES / "uci/h_02.csv").read_bytes(),
+        check=True,
+        capture_output=True,
+    )
+    lines = [json.loads(line) for line in out.stdout.decode().splitlines()]
+    points = letter("uci/h_02.csv")
+    for given in [str(model), decomp.Classifier.from_json(model.read_text())]:
+        stream = decomp.Stream(brush=0.45, model=given)
+        written, k = [], 0
+        while k < len(points):
+            written += stream.push(points[k : k + 13])
+            k += 13
+        rest, _ = stream.finish()
+        written += rest
+        assert written == lines[:-1]
+    labels = [w for w in written if "label" in w]
+    assert len(labels) >= 2 and labels[-1]["final"] is True and labels[-1]["label"] == "h"
+    with pytest.raises(decomp.DecompError, match="set `minjerk-51`"):
+        decomp.Stream(brush=0.45, set="minjerk-7", model=str(model))
+    with pytest.raises(decomp.DecompError, match="Classifier or the path"):
+        decomp.Stream(brush=0.45, model=3)

@@ -58,6 +58,44 @@ pub fn resample_by_arc_length(curve: &Curve, n: usize) -> Curve {
         }
         return out;
     }
+    let mut p = vec![0.0; curve.width()];
+    for (j, f) in arc_positions(curve, n) {
+        let a = curve.point(j);
+        if f == 0.0 {
+            out.push(a);
+        } else {
+            let b = curve.point(j + 1);
+            for ((p, a), b) in p.iter_mut().zip(a).zip(b) {
+                *p = a + (b - a) * f;
+            }
+            out.push(&p);
+        }
+    }
+    out
+}
+
+/// The value of `values` (one per point of `curve`) at the `n` points of
+/// [`resample_by_arc_length`], interpolated as the points are.
+pub(crate) fn resample_values_by_arc_length(curve: &Curve, values: &[f64], n: usize) -> Vec<f64> {
+    if curve.is_empty() || values.len() != curve.len() {
+        return vec![0.0; n];
+    }
+    arc_positions(curve, n)
+        .into_iter()
+        .map(|(j, f)| {
+            if f == 0.0 {
+                values[j]
+            } else {
+                values[j] + (values[j + 1] - values[j]) * f
+            }
+        })
+        .collect()
+}
+
+/// Where `n` points at uniform arc length fall on the non-empty polyline `curve`: for each, the
+/// index j of the polyline point before it and the fraction f in [0, 1] of the way from point j
+/// to point j + 1 (f = 0 when j is the last point).
+fn arc_positions(curve: &Curve, n: usize) -> Vec<(usize, f64)> {
     let len = curve.len();
     let mut cum = Vec::with_capacity(len);
     let mut acc = 0.0;
@@ -67,14 +105,14 @@ pub fn resample_by_arc_length(curve: &Curve, n: usize) -> Curve {
         cum.push(acc);
     }
     let mut j = 0;
-    let mut p = vec![0.0; curve.width()];
+    let mut out = Vec::with_capacity(n);
     for k in 0..n {
         let target = acc * k as f64 / (n.max(2) - 1) as f64;
         while j + 1 < cum.len() - 1 && cum[j + 1] < target {
             j += 1;
         }
         if acc == 0.0 || j + 1 >= len {
-            out.push(curve.point(j.min(len - 1)));
+            out.push((j.min(len - 1), 0.0));
         } else {
             let span = cum[j + 1] - cum[j];
             let f = if span > 0.0 {
@@ -82,11 +120,7 @@ pub fn resample_by_arc_length(curve: &Curve, n: usize) -> Curve {
             } else {
                 0.0
             };
-            let (a, b) = (curve.point(j), curve.point(j + 1));
-            for ((p, a), b) in p.iter_mut().zip(a).zip(b) {
-                *p = a + (b - a) * f;
-            }
-            out.push(&p);
+            out.push((j, f));
         }
     }
     out

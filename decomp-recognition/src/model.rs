@@ -8,6 +8,7 @@ use decomp_core::{Decomposer, Options, PrimitiveSource, Trajectory};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
+use crate::partial::elapsed;
 use crate::{Curve, DESCRIPTOR_POINTS, DTW_BAND, Error, Result, descriptor, drawn, dtw_within};
 
 /// Version of the model file; a model of another version is refused.
@@ -23,6 +24,12 @@ pub struct Reference {
     /// The descriptor of the curve its decomposition draws: `[x, y, z]` per point for a 2D or
     /// 3D demonstration, D coordinates per point for one in R^D.
     pub descriptor: Curve,
+    /// For each descriptor point, how many samples of the demonstration its reading had drawn
+    /// on reaching it (from 1; fractions between samples): the clock that early recognition
+    /// compares a partial demonstration's length with ([`Model::nearest_partial`]). Empty in
+    /// models written before it existed, which then compare shapes alone.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub elapsed: Vec<f64>,
 }
 
 /// A classifier: the references' descriptors, the set and the solver options that made them.
@@ -38,6 +45,12 @@ pub struct Model {
     pub band: usize,
     /// The labelled references.
     pub references: Vec<Reference>,
+    /// The weight of the clock in early recognition: how much a beginning of a reference is
+    /// penalised for having taken another number of samples than the partial demonstration
+    /// ([`Model::nearest_partial`]); chosen at training by leave-one-out over the references'
+    /// own beginnings. 0 in models written before it existed.
+    #[serde(default)]
+    pub time_weight: f64,
 }
 
 /// A label given to a demonstration, with how near it is and the nearest other class.
@@ -95,16 +108,20 @@ impl Model {
                     name: name.clone(),
                     label: label.clone(),
                     descriptor: descriptor(&drawn(set, &r)),
+                    elapsed: elapsed(t),
                 })
             })
             .collect::<Result<Vec<_>>>()?;
-        Ok(Model {
+        let mut model = Model {
             version: MODEL_VERSION,
             set: set.name().to_string(),
             options: *options,
             band: DTW_BAND,
             references,
-        })
+            time_weight: 0.0,
+        };
+        model.time_weight = model.fit_time_weight(decomposer, items)?;
+        Ok(model)
     }
 
     /// The label of the reference whose descriptor is nearest to that of `trajectory`'s
@@ -258,6 +275,24 @@ impl Model {
                     r.name,
                     r.descriptor.width()
                 ),
+            });
+        }
+        if let Some(r) = model.references.iter().find(|r| {
+            !r.elapsed.is_empty()
+                && (r.elapsed.len() != DESCRIPTOR_POINTS
+                    || r.elapsed.iter().any(|e| !(e.is_finite() && *e > 0.0)))
+        }) {
+            return Err(Error::NotAModel {
+                message: format!(
+                    "reference {} has `elapsed` of {} values, not {DESCRIPTOR_POINTS} positive numbers",
+                    r.name,
+                    r.elapsed.len()
+                ),
+            });
+        }
+        if !(model.time_weight.is_finite() && model.time_weight >= 0.0) {
+            return Err(Error::NotAModel {
+                message: format!("`time_weight` is {}, not a number >= 0", model.time_weight),
             });
         }
         if let Some(r) = model

@@ -26,7 +26,7 @@ use crate::prefixes::Prefixes;
 use crate::trajectory::coordinate_name;
 use crate::{
     Anchors, Brush, Decomposer, Error, MAX_COORDINATE, MAX_DIM, Options, Orientations,
-    PrimitiveSource, Result, Tables, Trajectory,
+    PrimitiveSource, Result, Segment, Tables, Trajectory,
 };
 
 /// Samples at the start of a stream from which its noise is estimated when it is not given
@@ -122,6 +122,8 @@ pub struct Stream<S> {
     segments: usize,
     movements: usize,
     last_noise: f64,
+    /// The window's last reading after its final segments (stream indices).
+    in_progress: Vec<Segment>,
 }
 
 /// The noise: given, or estimated from the stream's first samples.
@@ -238,6 +240,7 @@ impl<S: PrimitiveSource> Stream<S> {
             segments: 0,
             movements: 0,
             last_noise: 0.0,
+            in_progress: Vec::new(),
         })
     }
 
@@ -249,6 +252,14 @@ impl<S: PrimitiveSource> Stream<S> {
     /// The brush width, input units.
     pub fn brush(&self) -> f64 {
         self.brush
+    }
+
+    /// How the samples not yet final read as of the window's last reading: the segments after
+    /// the final ones (stream indices, like [`FinalSegment::segment`]'s), the last of them a
+    /// movement in progress. Provisional: a later sample may change every one of them; empty
+    /// after a stroke's end. Samples pushed since the last reading are in none of them.
+    pub fn in_progress(&self) -> &[Segment] {
+        &self.in_progress
     }
 
     /// Samples held, not yet final (at most [`STREAM_WINDOW`]).

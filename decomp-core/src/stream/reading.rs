@@ -55,6 +55,16 @@ impl<S: PrimitiveSource> Stream<S> {
         }
         drop(decomposer);
         let out = self.commit(&trajectory, &r, keep, last);
+        self.in_progress.clear();
+        if !last {
+            let offset = self.offset;
+            self.in_progress
+                .extend(r.segments[keep..].iter().cloned().map(|mut s| {
+                    s.start += offset;
+                    s.end += offset;
+                    s
+                }));
+        }
         if last {
             self.clear_window();
         } else if keep > 0 {

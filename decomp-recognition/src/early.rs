@@ -1,0 +1,156 @@
+//! Early recognition of a stream: the label of the reading so far, as the samples arrive
+//! (`decomp stream --model`, Python's `decomp.Stream(model=...)`).
+
+use decomp_core::{FinalSegment, PrimitiveSource, Segment};
+
+use serde_json::{Value, json};
+
+use crate::{Curve, Model, Prediction, Result, descriptor, segment_curve};
+
+/// Labels a stream while it is read: feed it what each push of a [`decomp_core::Stream`] gave
+/// (the segments that became final, and [`decomp_core::Stream::in_progress`]); it labels the
+/// curve drawn by the final segments followed by the segments in progress, a partial
+/// demonstration as long as the samples they cover ([`Model::nearest_partial`]), and says so
+/// whenever a segment became final or the label changed. The label is recomputed when segments
+/// became final and when the stream's reading has grown by more than 1/32 of the samples it
+/// covered the last time (for a letter, at each reading of the stream's window), so a long
+/// stream costs O(log n) searches between final segments. At the end,
+/// [`StreamLabels::last`] labels the whole reading against the whole references
+/// ([`Model::nearest`], what `decomp classify predict` does).
+///
+/// ```
+/// use decomp_core::{Brush, Options, Sample, Stream, Trajectory};
+/// use decomp_recognition::{Model, StreamLabels};
+/// let set = primitives_minjerk::builtin("minjerk-7")?;
+/// let letter = |corner: [f64; 2]| {
+///     let points: Vec<[f64; 2]> = (0..=60)
+///         .map(|k| {
+///             let t = k as f64 / 30.0;
+///             if k <= 30 { [0.0, 1.0 - t] } else { [corner[0] * (t - 1.0), corner[1] * (t - 1.0)] }
+///         })
+///         .collect();
+///     Trajectory::from_xy(&points).unwrap()
+/// };
+/// let items = vec![
+///     ("l".to_string(), "L".to_string(), letter([1.0, 0.0])),
+///     ("v".to_string(), "V".to_string(), letter([0.5, 1.0])),
+/// ];
+/// let model = Model::train(&set, &Options::default(), &items)?;
+/// let mut labels = StreamLabels::new(model);
+/// let mut stream = Stream::new(&set, Options::default().brush(Brush::DrawingArea(1.0)))?;
+/// let mut said = Vec::new();
+/// let l = letter([1.0, 0.0]);
+/// for k in 0..l.len() {
+///     let finals = stream.push(&Sample::at(l.sample(k)))?;
+///     said.extend(labels.update(&set, &finals, stream.in_progress())?);
+/// }
+/// let (rest, _) = stream.finish()?;
+/// labels.update(&set, &rest, &[])?;
+/// assert_eq!(labels.last()?.map(|p| p.label), Some("L".to_string()));
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+#[derive(Debug, Clone)]
+pub struct StreamLabels {
+    model: Model,
+    /// What the final segments drew.
+    drawn: Option<Curve>,
+    /// Samples the final segments cover.
+    covered: usize,
+    /// The samples covered when the label was last computed, and that label.
+    computed_at: usize,
+    label: Option<String>,
+}
+
+impl StreamLabels {
+    /// Labels for a stream read with `model`'s set and options.
+    pub fn new(model: Model) -> StreamLabels {
+        StreamLabels {
+            model,
+            drawn: None,
+            covered: 0,
+            computed_at: 0,
+            label: None,
+        }
+    }
+
+    /// The model.
+    pub fn model(&self) -> &Model {
+        &self.model
+    }
+
+    /// Takes the segments that became final (`finals`) and those now in progress; the label of
+    /// the reading so far when a segment became final or the label changed, else None.
+    pub fn update<S: PrimitiveSource + ?Sized>(
+        &mut self,
+        set: &S,
+        finals: &[FinalSegment],
+        in_progress: &[Segment],
+    ) -> Result<Option<Prediction>> {
+        for s in finals {
+            let piece = segment_curve(set, &s.segment).unwrap_or_else(|| {
+                let mut c = Curve::new(3.max(s.record.transform.origin.len()));
+                c.push(&s.record.transform.origin);
+                c
+            });
+            match &mut self.drawn {
+                Some(d) if d.width() == piece.width() => d.extend(&piece),
+                _ => self.drawn = Some(piece),
+            }
+            self.covered = self.covered.max(s.segment.end + 1);
+        }
+        let covered = in_progress
+            .iter()
+            .map(|s| s.end + 1)
+            .fold(self.covered, usize::max);
+
+        let grown = covered > self.computed_at + self.computed_at / 32;
+        if finals.is_empty() && !grown {
+            return Ok(None);
+        }
+        let mut drawn = self.drawn.clone();
+        for s in in_progress {
+            if let Some(piece) = segment_curve(set, s) {
+                match &mut drawn {
+                    Some(d) if d.width() == piece.width() => d.extend(&piece),
+                    _ => drawn = Some(piece),
+                }
+            }
+        }
+        let Some(drawn) = drawn else {
+            return Ok(None);
+        };
+        self.computed_at = covered;
+        let p = self.model.nearest_partial(&drawn, covered)?;
+        let changed = self.label.as_deref() != Some(p.label.as_str());
+        self.label = Some(p.label.clone());
+        Ok((changed || !finals.is_empty()).then_some(p))
+    }
+
+    /// The label of the whole reading (the final segments' drawing) against the whole
+    /// references; None before any segment is final.
+    pub fn last(&self) -> Result<Option<Prediction>> {
+        self.drawn
+            .as_ref()
+            .map(|d| self.model.nearest(&descriptor(d)))
+            .transpose()
+    }
+}
+
+impl Prediction {
+    /// The label line `decomp stream --model` writes (and Python's `Stream.push` returns):
+    /// `{"label", "at", "distance", "runner_up", "runner_up_distance"}`, `at` the samples read,
+    /// and `"final": true` on the label of the whole reading (`last`).
+    pub fn stream_line(&self, at: usize, last: bool) -> Value {
+        let mut v = json!({
+            "label": self.label,
+            "at": at,
+            "distance": self.distance,
+            "runner_up": self.runner_up.as_ref().map(|r| r.0.clone()),
+            "runner_up_distance": self.runner_up.as_ref().map(|r| r.1),
+        });
+        if last && let Some(o) = v.as_object_mut() {
+            o.insert("final".into(), json!(true));
+        }
+        v
+    }
+}
