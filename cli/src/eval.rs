@@ -4,7 +4,9 @@ use std::path::{Path, PathBuf};
 
 use clap::Args;
 use decomp_core::{Options, PrimitiveSource, Strategy};
-use decomp_eval::{Dataset, Noise, Recognition, Report, SyntheticSpec, evaluate, recognition};
+use decomp_eval::{
+    Dataset, Noise, Recognition, Report, SyntheticSpec, early_recognition, evaluate, recognition,
+};
 
 use crate::error::{CliError, CliResult, display};
 use crate::io::{check_writable, out, write_atomic};
@@ -18,7 +20,8 @@ use crate::solve_args::{TuneArgs, strategy_values};
   decomp eval synthetic:100:1:0.01 --strategy refined         # +-1 % noise
   decomp eval ../shared/data/uci_chartraj --sets minjerk-7,minjerk-51 --json uci.json
   decomp eval ../shared/data/uci_chartraj --sets minjerk-7,uci15.ron --train-fraction 0.5 --split-seed 1
-  decomp eval ../shared/data/uci_chartraj --classify --add-noise 0.01 # recognition, leave-one-out")]
+  decomp eval ../shared/data/uci_chartraj --classify --add-noise 0.01 # recognition, leave-one-out
+  decomp eval ../shared/data/uci_chartraj --classify --train-fraction 0.5 --partial 0.3,0.5,0.7")]
 pub struct EvalArgs {
     /// Datasets: folders of CSV files (with truth.json or _index.csv when present), or
     /// `synthetic:N:SEED[:NOISE]` (N trajectories of the paper's test drawn from minjerk-51).
@@ -75,6 +78,18 @@ pub struct EvalArgs {
     /// Seed of --add-noise.
     #[arg(long, default_value_t = 1, value_name = "S", requires = "add_noise")]
     pub noise_seed: u64,
+    /// With --classify: early recognition too, each query cut after these fractions of its
+    /// samples (for example 0.3,0.5,0.7) and labelled from the beginnings of the references, as
+    /// `decomp classify predict --partial` and `decomp stream --model` label it, beside
+    /// raw-sample DTW against the references' same fraction (a baseline told how much of each
+    /// reference to compare). Without noise.
+    #[arg(
+        long,
+        value_name = "F,...",
+        value_delimiter = ',',
+        requires = "classify"
+    )]
+    pub partial: Vec<f64>,
 }
 
 /// Splitting a dataset into a part to learn from and a part to judge on.
@@ -314,6 +329,18 @@ fn classify(
         )
         .map_err(|e| CliError::input(format!("{spec}: {e}")))?;
         rows.extend(report.rows);
+        if !args.partial.is_empty() {
+            let early = early_recognition(
+                &references,
+                queries.as_ref(),
+                sets,
+                &args.strategies,
+                base,
+                &args.partial,
+            )
+            .map_err(|e| CliError::input(format!("{spec}: {e}")))?;
+            rows.extend(early);
+        }
     }
     let report = Recognition { rows };
     let table = report.markdown();

@@ -134,6 +134,56 @@ fn recognition(args: &[&str]) -> serde_json::Value {
 }
 
 #[test]
+fn eval_classify_partial_reports_early_recognition_beside_the_told_baseline() {
+    let uci = fixture("uci");
+    let r = recognition(&[&uci, "--sets", "minjerk-7", "--partial", "0.5,1"]);
+    let rows = r["rows"].as_array().unwrap();
+    let early: Vec<(&str, f64)> = rows
+        .iter()
+        .filter(|r| r.get("fraction").is_some())
+        .map(|r| {
+            (
+                r["method"].as_str().unwrap(),
+                r["fraction"].as_f64().unwrap(),
+            )
+        })
+        .collect();
+    assert_eq!(
+        early,
+        [
+            ("raw-dtw-told-fraction", 0.5),
+            ("raw-dtw-told-fraction", 1.0),
+            ("symbols-beginnings", 0.5),
+            ("symbols-beginnings", 1.0)
+        ]
+    );
+    // The whole-demonstration rows keep no fraction; the told baseline at 1 is raw DTW.
+    assert_eq!(
+        rows.iter().filter(|r| r.get("fraction").is_none()).count(),
+        4
+    );
+    let told_whole = rows
+        .iter()
+        .find(|r| r["method"] == "raw-dtw-told-fraction" && r["fraction"] == 1.0)
+        .unwrap();
+    assert_eq!(told_whole["accuracy"], rows[1]["accuracy"]);
+    for row in rows.iter().filter(|r| r.get("fraction").is_some()) {
+        let a = row["accuracy"].as_f64().unwrap();
+        // Leave-one-out over 40 letters of 20 classes: whole letters, far above chance.
+        assert!((a * 40.0 - (a * 40.0).round()).abs() < 1e-9, "{row}");
+        assert!(a > 0.2, "{row}");
+    }
+    for bad in ["0", "1.5"] {
+        let o = decomp(&["eval", &uci, "--classify", "--partial", bad]);
+        assert_eq!(o.status.code(), Some(2), "{bad}");
+        assert!(stderr(&o).contains("(0, 1]"), "{}", stderr(&o));
+    }
+    let o = decomp(&["eval", &uci, "--partial", "0.5"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("--classify"), "{}", stderr(&o));
+}
+
+#[test]
 fn eval_classify_reports_the_symbols_beside_the_raw_baselines() {
     let uci = fixture("uci");
     let r = recognition(&[&uci, "--sets", "minjerk-7", "--add-noise", "0.01"]);

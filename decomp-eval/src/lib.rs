@@ -5,6 +5,7 @@
 //! how well the classifiers of `decomp-recognition` recognise ([`recognition`]).
 
 mod dataset;
+mod early;
 mod error;
 mod evaluate;
 mod metrics;
@@ -13,6 +14,7 @@ mod retention;
 mod synthetic;
 
 pub use dataset::{Dataset, INDEX_FILE, Item, NotRead, TRUTH_FILE, TruthEntry, TruthFile};
+pub use early::early_recognition;
 pub use error::{Error, Result};
 pub use evaluate::{Report, Row, evaluate};
 pub use metrics::{exact_recovery, relative_rmse, rmse_between};

@@ -26,10 +26,17 @@ pub enum Method {
     RawEuclidean,
     /// Baseline: [`dtw`] between the raw samples' descriptors.
     RawDtw,
+    /// Baseline of early recognition: [`dtw`] between the descriptors of the raw samples of the
+    /// query's first fraction and of each reference's same fraction (told how much of each
+    /// reference to compare).
+    RawDtwToldFraction,
     /// [`Model`]'s classifier: [`dtw`] between the descriptors of the curves the symbols draw.
     SymbolsDtw,
     /// [`segment_edit_distance`] between the sequences of segments.
     SymbolsEdit,
+    /// Early recognition ([`Model::nearest_partial`]): the curve the symbols of the query's
+    /// first fraction draw against the beginnings of the references, with the model's clock.
+    SymbolsBeginnings,
 }
 
 impl Method {
@@ -40,6 +47,8 @@ impl Method {
             Method::RawDtw => "raw samples, DTW",
             Method::SymbolsDtw => "symbols, drawn curve DTW",
             Method::SymbolsEdit => "symbols, segment edit distance",
+            Method::RawDtwToldFraction => "raw samples, DTW against the same fraction",
+            Method::SymbolsBeginnings => "symbols, beginnings of the references",
         }
     }
 }
@@ -77,6 +86,10 @@ pub struct RecognitionRow {
     /// Queries of a class that has no reference (a split can leave a class out): no
     /// nearest-neighbour classifier can get them right.
     pub without_reference: usize,
+    /// For early recognition, the first fraction of each query's samples classified; None: the
+    /// whole demonstration.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fraction: Option<f64>,
     /// Share classified right.
     pub accuracy: f64,
     /// The 95 % Wilson score interval of `accuracy` ([`wilson`]).
@@ -110,7 +123,7 @@ enum Reading {
     Failed,
 }
 
-fn labels(data: &Dataset) -> Result<Vec<String>> {
+pub(crate) fn labels(data: &Dataset) -> Result<Vec<String>> {
     data.items
         .iter()
         .map(|i| {
@@ -162,7 +175,7 @@ fn predict(
     (found.into_iter().map(|f| f.0).collect(), ms)
 }
 
-fn share_right(predicted: &[Option<String>], truth: &[String]) -> f64 {
+pub(crate) fn share_right(predicted: &[Option<String>], truth: &[String]) -> f64 {
     let right = predicted
         .iter()
         .zip(truth)
@@ -327,6 +340,7 @@ pub fn recognition<S: PrimitiveSource + Sync + ?Sized>(
         queries: truth.len(),
         failures: 0,
         without_reference,
+        fraction: None,
         accuracy: 0.0,
         accuracy_interval: (0.0, 1.0),
         noise: noise.map(|n| n.amplitude),
@@ -507,14 +521,20 @@ impl Recognition {
     /// The rows as a markdown table (the noise column only when noise was added).
     pub fn markdown(&self) -> String {
         let noisy = self.rows.iter().any(|r| r.accuracy_noisy.is_some());
-        let mut s = String::from(
-            "| dataset | classifier | set | strategy | protocol | references / queries | accuracy (95 % interval) |",
-        );
+        let partial = self.rows.iter().any(|r| r.fraction.is_some());
+        let mut s = String::from("| dataset | classifier | set | strategy | protocol |");
+        if partial {
+            s += " first fraction |";
+        }
+        s += " references / queries | accuracy (95 % interval) |";
         if noisy {
             let amp = self.rows.iter().find_map(|r| r.noise).unwrap_or(0.0);
             s += &format!(" with +-{:.1} % noise |", 100.0 * amp);
         }
         s += " ms / query |\n|---|---|---|---|---|---|---|";
+        if partial {
+            s += "---|";
+        }
         s += if noisy { "---|---|\n" } else { "---|\n" };
         for r in &self.rows {
             let mut failed = String::new();
@@ -525,12 +545,21 @@ impl Recognition {
                 failed += &format!(" ({} of a class with no reference)", r.without_reference);
             }
             s += &format!(
-                "| {} | {} | {} | {} | {} | {} / {}{failed} | {:.1} % ({:.1}-{:.1}) |",
+                "| {} | {} | {} | {} | {} |",
                 r.dataset,
                 r.method.describe(),
                 r.set.as_deref().unwrap_or("-"),
                 r.strategy.as_deref().unwrap_or("-"),
                 r.protocol,
+            );
+            if partial {
+                s += &match r.fraction {
+                    Some(f) => format!(" {f} |"),
+                    None => " whole |".into(),
+                };
+            }
+            s += &format!(
+                " {} / {}{failed} | {:.1} % ({:.1}-{:.1}) |",
                 r.references,
                 r.queries,
                 100.0 * r.accuracy,

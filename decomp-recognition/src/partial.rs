@@ -62,8 +62,16 @@ pub(crate) fn elapsed(t: &Trajectory) -> Vec<f64> {
 }
 
 /// The samples of `t` up to the last one that moved (differs from the one before): the clock
-/// of a partial demonstration, which, like [`Reference::elapsed`], stops when its path does.
-fn moving_samples(t: &Trajectory) -> usize {
+/// of a partial demonstration, which, like [`Reference::elapsed`], stops when its path does
+/// (what [`Model::predict_partial_with`] passes to [`Model::nearest_partial`]).
+///
+/// ```
+/// use decomp_core::Trajectory;
+/// let t = Trajectory::from_xy(&[[0.0, 0.0], [1.0, 0.0], [2.0, 0.0], [2.0, 0.0], [2.0, 0.0]])?;
+/// assert_eq!(decomp_recognition::moving_samples(&t), 3);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+pub fn moving_samples(t: &Trajectory) -> usize {
     (1..t.len())
         .rev()
         .find(|&k| t.sample(k) != t.sample(k - 1))
@@ -124,6 +132,28 @@ impl Model {
         trajectory: &Trajectory,
         fraction: f64,
     ) -> Result<Prediction> {
+        self.predict_partial_skipping(decomposer, trajectory, fraction, None)
+    }
+
+    /// [`Model::predict_partial_with`] among all references but reference `index`: the
+    /// leave-one-out prediction for the beginning of a reference's own demonstration.
+    pub fn predict_partial_excluding_with<S: PrimitiveSource + ?Sized>(
+        &self,
+        decomposer: &Decomposer<'_, S>,
+        trajectory: &Trajectory,
+        fraction: f64,
+        index: usize,
+    ) -> Result<Prediction> {
+        self.predict_partial_skipping(decomposer, trajectory, fraction, Some(index))
+    }
+
+    fn predict_partial_skipping<S: PrimitiveSource + ?Sized>(
+        &self,
+        decomposer: &Decomposer<'_, S>,
+        trajectory: &Trajectory,
+        fraction: f64,
+        skip: Option<usize>,
+    ) -> Result<Prediction> {
         if !(fraction > 0.0 && fraction <= 1.0) {
             return Err(Error::Fraction(fraction));
         }
@@ -136,7 +166,7 @@ impl Model {
         }
         let begun = first_part(trajectory, fraction)?;
         let r = decomposer.decompose_with(&begun, &self.options)?;
-        self.nearest_partial(&drawn(set, &r), moving_samples(&begun))
+        self.partial_search(&drawn(set, &r), moving_samples(&begun), skip)
     }
 
     /// [`Model::nearest_partial`] among all references but reference `index` (leave-one-out).
