@@ -89,6 +89,13 @@ impl Search for Optimum {
             }
             iterations += 1;
             for j in i + 1..k.min(i + window + 1) {
+                // A segment that cannot lower c_j's cost is not fitted: c_j is reached with
+                // fewer segments already, or with as many and a largest error no larger than
+                // c_i's (the path through c_i has at least that error). Costs only fall, so
+                // neither can change later.
+                if cost[j].0 <= count || (cost[j].0 == count + 1 && cost[j].1 <= err) {
+                    continue;
+                }
                 let accepted = if cand[j] == cand[i] + 1 {
                     Some(fitter.fit(cand[i], cand[j]))
                 } else {
@@ -133,5 +140,135 @@ impl Search for Optimum {
             run.record();
         }
         run
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{Alignment, PreparedSet, StopRule, Trajectory, Vec3};
+    use rand::{RngExt, SeedableRng};
+
+    /// A line and two sine bumps of height 0.25, up and down; mirror images allowed or not.
+    struct Bumps {
+        mirror: bool,
+    }
+    impl PrimitiveSource for Bumps {
+        fn name(&self) -> &str {
+            "bumps"
+        }
+        fn precision(&self) -> f64 {
+            0.05
+        }
+        fn len(&self) -> usize {
+            3
+        }
+        fn primitive_name(&self, index: usize) -> &str {
+            ["line", "up", "down"][index]
+        }
+        fn eval_into(&self, index: usize, s: &[f64], out: &mut [Vec3]) {
+            let h = [0.0, 0.25, -0.25][index];
+            for (o, &s) in out.iter_mut().zip(s) {
+                *o = Vec3::new(s, h * (std::f64::consts::PI * s).sin(), 0.0);
+            }
+        }
+        fn allows_mirror(&self) -> bool {
+            self.mirror
+        }
+    }
+
+    /// A smooth random curve of `n` samples: a sum of three random sinusoids per coordinate.
+    fn random_curve(rng: &mut rand_chacha::ChaCha8Rng, n: usize, dim: usize) -> Trajectory {
+        let waves: Vec<[f64; 3]> = (0..3 * dim)
+            .map(|_| {
+                [
+                    rng.random_range(0.2..1.5),
+                    rng.random_range(0.5..4.0),
+                    rng.random_range(0.0..6.3),
+                ]
+            })
+            .collect();
+        let points: Vec<Vec3> = (0..n)
+            .map(|k| {
+                let t = k as f64 / (n - 1) as f64;
+                let mut p = Vec3::zeros();
+                for (c, w) in waves.iter().enumerate() {
+                    p[c / 3] += w[0] * (w[1] * t * std::f64::consts::TAU / 2.0 + w[2]).sin();
+                }
+                p
+            })
+            .collect();
+        Trajectory::new(dim, points).unwrap()
+    }
+
+    /// The programme without any pruning: every pair of candidates fitted.
+    fn unpruned<S: PrimitiveSource + ?Sized>(fitter: &mut Fitter<'_, S>) -> (Vec<usize>, Cost) {
+        let n = fitter.trajectory().len();
+        let mut cost: Vec<Cost> = vec![(usize::MAX, f64::INFINITY); n];
+        let mut prev = vec![0usize; n];
+        cost[0] = (0, 0.0);
+        for i in 0..n - 1 {
+            if cost[i].0 == usize::MAX {
+                continue;
+            }
+            for j in i + 1..n {
+                let f = fitter.fit(i, j);
+                if j == i + 1 || !f.needs_work {
+                    let c = (cost[i].0 + 1, cost[i].1.max(f.max_distance()));
+                    if better(c, cost[j]) {
+                        cost[j] = c;
+                        prev[j] = i;
+                    }
+                }
+            }
+        }
+        let mut points = vec![n - 1];
+        while let Some(&j) = points.last()
+            && j > 0
+        {
+            points.push(prev[j]);
+        }
+        points.reverse();
+        (points, cost[n - 1])
+    }
+
+    /// On random curves in 2D and 3D, under every stop rule, with and without noise and mirror
+    /// images, the pruned programme finds the unpruned one's decomposition points and cost.
+    #[test]
+    fn the_pruned_programme_finds_the_unpruned_optimum() {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(28);
+        let mut cases = 0;
+        for dim in [2, 3] {
+            for mirror in [false, true] {
+                let set = Bumps { mirror };
+                let prepared = PreparedSet::new(&set).unwrap();
+                for rule in [StopRule::WITHIN, StopRule::Crossing, StopRule::Band] {
+                    for noise in [0.0, 0.01] {
+                        let n = rng.random_range(20..70);
+                        let traj = random_curve(&mut rng, n, dim);
+                        let brush = 0.05 * traj.extent();
+                        let fitter = || {
+                            Fitter::new(
+                                &set,
+                                &prepared,
+                                &traj,
+                                Alignment::Best,
+                                &rule,
+                                brush,
+                                noise,
+                            )
+                        };
+                        let run = Optimum { cap: usize::MAX }.search(&mut fitter());
+                        let (points, cost) = unpruned(&mut fitter());
+                        assert_eq!(run.partition.points(), points, "{dim}D {rule:?} {mirror}");
+                        let fits = run.partition.fits();
+                        let worst = fits.iter().map(|f| f.max_distance()).fold(0.0, f64::max);
+                        assert_eq!((fits.len(), worst), cost, "{dim}D {rule:?} {mirror}");
+                        cases += 1;
+                    }
+                }
+            }
+        }
+        assert_eq!(cases, 24);
     }
 }

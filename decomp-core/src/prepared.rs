@@ -46,6 +46,8 @@ pub struct PreparedSet {
     /// Per primitive: how far its tables may lie from the curve a fit evaluates
     /// ([`PreparedSet::deviation`]), measured when first asked for.
     deviation: Vec<OnceLock<f64>>,
+    /// The largest of `deviation`, measured when first asked for ([`PreparedSet::slack`]).
+    slack: OnceLock<f64>,
 }
 
 impl PreparedSet {
@@ -113,6 +115,7 @@ impl PreparedSet {
             dense,
             inverse: arc.iter().map(|_| OnceLock::new()).collect(),
             deviation: arc.iter().map(|_| OnceLock::new()).collect(),
+            slack: OnceLock::new(),
             arc,
             sagitta,
         })
@@ -191,6 +194,18 @@ impl PreparedSet {
     /// in R^(dim m) gives sqrt(E) >= sqrt(T) - sqrt(m) delta_i.
     pub(crate) fn deviation<S: PrimitiveSource + ?Sized>(&self, source: &S, i: usize) -> f64 {
         *self.deviation[i].get_or_init(|| self.measure_deviation(source, i))
+    }
+
+    /// How far, in chord lengths, the curve a fit evaluates may lie outside the area of focus
+    /// of the dense samples: the largest [`PreparedSet::deviation`] of the set (the tables run
+    /// between dense samples, so they lie in the samples' hull, and the exact curve within its
+    /// deviation of the tables). Measured when first asked for.
+    pub(crate) fn slack<S: PrimitiveSource + ?Sized>(&self, source: &S) -> f64 {
+        *self.slack.get_or_init(|| {
+            (0..self.dense.len())
+                .map(|i| self.deviation(source, i))
+                .fold(0.0, f64::max)
+        })
     }
 
     fn measure_deviation<S: PrimitiveSource + ?Sized>(&self, source: &S, i: usize) -> f64 {

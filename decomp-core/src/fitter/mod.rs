@@ -386,23 +386,40 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
         self.source.eval_into(i, s, c);
     }
 
-    /// Whether [a, b] certainly fails the stop test, known without a fit: the test rejects
-    /// segments that leave the area of focus, and a sample of [a, b] mapped into the chord frame
-    /// of (a, b) lies beyond the area's bounding box widened by the test's margin. A fit would
-    /// raise the boxFlag for that sample (the area holds every primitive, and mirror images when
-    /// the set allows them), so skipping such segments changes no result. The bounding box keeps
-    /// the check to a few operations per sample; segments that leave the area only between box
-    /// and hull are left to the fit.
+    /// Whether [a, b] certainly fails the stop test, known without a fit: a sample of [a, b]
+    /// mapped into the chord frame of (a, b) lies farther than a margin beyond the bounding box
+    /// of the area of focus (which holds every primitive, and mirror images when the set allows
+    /// them; about the chord in 3D, where primitives roll). Two margins, each a proof:
+    /// - when the test rejects segments that leave the area of focus, the test's own margin: a
+    ///   fit would raise the boxFlag for that sample;
+    /// - when the test rejects every segment with an aligned error above a level L
+    ///   ([`Acceptance::rejects_beyond`]), L / scale plus the set's slack δ
+    ///   ([`PreparedSet::slack`]): every point of every primitive's exact curve lies within δ
+    ///   of the box, so the sample's aligned error, scale x |q - c(u)|, exceeds L whichever
+    ///   primitive, pairing, roll or mirror image a fit would choose (in 3D the distance in
+    ///   (x, radius) bounds the distance in space from below).
+    ///
+    /// Skipping such segments changes no result. The bounding box keeps the check to a few
+    /// operations per sample; segments that fail only between box and hull are left to the fit.
     fn surely_fails(&self, a: usize, b: usize) -> bool {
         // A folded segment is only read once folded: left to the fit.
-        if !self.acceptance.rejects_out_of_focus() || self.wide {
+        if self.wide {
             return false;
         }
         let Some(frame) = self.base_frame(a, b) else {
             return false;
         };
+        let mut margin = f64::INFINITY;
+        if self.acceptance.rejects_out_of_focus() {
+            margin = self.acceptance.focus_margin() * self.brush / frame.scale;
+        }
+        if let Some(level) = self.acceptance.rejects_beyond(self.brush, self.noise) {
+            margin = margin.min(level / frame.scale + self.prepared.slack(self.source));
+        }
+        if !margin.is_finite() {
+            return false;
+        }
         let focus = self.prepared.focus(self.traj.dim().min(3));
-        let margin = self.acceptance.focus_margin() * self.brush / frame.scale;
         (a..=b).any(|k| focus.clearly_outside(frame.to_chord(self.traj.point(k)), margin))
     }
 

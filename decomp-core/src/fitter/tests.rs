@@ -39,17 +39,21 @@ fn wandering() -> Trajectory {
 
 #[test]
 fn the_focus_precheck_never_rejects_what_a_fit_accepts() {
-    let traj = wandering();
     let prepared = PreparedSet::new(&Bumps).unwrap();
-    let (mut pruned, mut total) = (0, 0);
-    for rule in [StopRule::WITHIN, StopRule::Crossing, StopRule::Band] {
-        let fitter = Fitter::new(&Bumps, &prepared, &traj, Alignment::Best, &rule, 0.3, 0.0);
+    let (mut pruned, mut total, mut within) = (0, 0, 0);
+    for (traj, rule, noise) in [wandering(), wandering_3d()].iter().flat_map(|t| {
+        [StopRule::WITHIN, StopRule::Crossing, StopRule::Band]
+            .into_iter()
+            .flat_map(move |r| [0.0, 0.02].map(|noise| (t, r, noise)))
+    }) {
+        let fitter = Fitter::new(&Bumps, &prepared, traj, Alignment::Best, &rule, 0.3, noise);
         let mut scratch = Scratch::default();
         for a in (0..118).step_by(3) {
             for b in (a + 2..120).step_by(5) {
                 total += 1;
                 if fitter.context.surely_fails(a, b) {
                     pruned += 1;
+                    within += usize::from(rule == StopRule::WITHIN);
                     assert!(
                         fitter
                             .context
@@ -61,8 +65,13 @@ fn the_focus_precheck_never_rejects_what_a_fit_accepts() {
             }
         }
     }
-    // The check must prune something to be worth having.
+    // The check must prune something to be worth having, under the `within` rule too (from
+    // the level beyond which it rejects every segment).
     assert!(pruned > total / 10, "{pruned} of {total} pruned");
+    assert!(
+        within > total / 60,
+        "{within} of {total} pruned under within"
+    );
 }
 
 #[test]
