@@ -214,6 +214,9 @@ fn process(
 
 /// Runs `decomp batch`.
 pub fn run(registry: &primitives_learned::Registry, args: &BatchArgs) -> CliResult {
+    // First of all, so that an interruption while the set's tables are built is handled as
+    // one during the run (nothing written, exit 130).
+    crate::interrupt::install();
     // The output folder may lie inside an input folder: its results are not inputs.
     let skip = args.out.canonicalize().ok();
     let inputs = expand(&args.inputs, skip.as_deref())?;
@@ -247,7 +250,6 @@ pub fn run(registry: &primitives_learned::Registry, args: &BatchArgs) -> CliResu
         None
     };
     let started = Instant::now();
-    crate::interrupt::install();
     let rows: Vec<Option<Row>> = pool.install(|| {
         inputs
             .par_iter()

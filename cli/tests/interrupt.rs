@@ -82,7 +82,10 @@ fn an_interrupted_batch_leaves_whole_files_and_resumes_to_the_same_bytes() {
         }
         let o = child.wait_with_output().unwrap();
         let err = String::from_utf8_lossy(&o.stderr);
-        if sigint && !o.status.success() {
+        // A signal that arrives before the process has installed its handler (the first
+        // moments of its start, on a loaded machine) ends it before it writes anything.
+        let before_handler = o.status.code().is_none() && files(&out).is_empty();
+        if sigint && !o.status.success() && !before_handler {
             // Ended cleanly by the handler: exit 130 and a message saying how to go on.
             assert_eq!(
                 o.status.code(),
