@@ -81,6 +81,8 @@ mod spline;
 mod strategy;
 mod stream;
 mod sweep;
+#[cfg(test)]
+mod test_sets;
 mod trajectory;
 mod verdict;
 

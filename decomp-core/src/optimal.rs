@@ -146,36 +146,9 @@ impl Search for Optimum {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::test_sets::Bumps;
     use crate::{Alignment, PreparedSet, StopRule, Trajectory, Vec3};
     use rand::{RngExt, SeedableRng};
-
-    /// A line and two sine bumps of height 0.25, up and down; mirror images allowed or not.
-    struct Bumps {
-        mirror: bool,
-    }
-    impl PrimitiveSource for Bumps {
-        fn name(&self) -> &str {
-            "bumps"
-        }
-        fn precision(&self) -> f64 {
-            0.05
-        }
-        fn len(&self) -> usize {
-            3
-        }
-        fn primitive_name(&self, index: usize) -> &str {
-            ["line", "up", "down"][index]
-        }
-        fn eval_into(&self, index: usize, s: &[f64], out: &mut [Vec3]) {
-            let h = [0.0, 0.25, -0.25][index];
-            for (o, &s) in out.iter_mut().zip(s) {
-                *o = Vec3::new(s, h * (std::f64::consts::PI * s).sin(), 0.0);
-            }
-        }
-        fn allows_mirror(&self) -> bool {
-            self.mirror
-        }
-    }
 
     /// A smooth random curve of `n` samples: a sum of three random sinusoids per coordinate.
     fn random_curve(rng: &mut rand_chacha::ChaCha8Rng, n: usize, dim: usize) -> Trajectory {
@@ -240,7 +213,10 @@ mod tests {
         let mut cases = 0;
         for dim in [2, 3] {
             for mirror in [false, true] {
-                let set = Bumps { mirror };
+                let set = Bumps {
+                    height: 0.25,
+                    mirror,
+                };
                 let prepared = PreparedSet::new(&set).unwrap();
                 for rule in [StopRule::WITHIN, StopRule::Crossing, StopRule::Band] {
                     for noise in [0.0, 0.01] {

@@ -1,30 +1,8 @@
 //! The fitter's unit tests: focus prechecks, the cache, floors, sweeps and scores.
 
 use super::*;
+use crate::test_sets::Bumps;
 use crate::{PreparedSet, StopRule, Trajectory};
-
-/// The line and two sine bumps of height 0.2, up and down.
-struct Bumps;
-impl PrimitiveSource for Bumps {
-    fn name(&self) -> &str {
-        "bumps"
-    }
-    fn precision(&self) -> f64 {
-        0.05
-    }
-    fn len(&self) -> usize {
-        3
-    }
-    fn primitive_name(&self, index: usize) -> &str {
-        ["line", "up", "down"][index]
-    }
-    fn eval_into(&self, index: usize, s: &[f64], out: &mut [Vec3]) {
-        let h = [0.0, 0.2, -0.2][index];
-        for (o, &s) in out.iter_mut().zip(s) {
-            *o = Vec3::new(s, h * (std::f64::consts::PI * s).sin(), 0.0);
-        }
-    }
-}
 
 /// A wandering curve: loops and straight runs, 120 samples.
 fn wandering() -> Trajectory {
@@ -39,14 +17,22 @@ fn wandering() -> Trajectory {
 
 #[test]
 fn the_focus_precheck_never_rejects_what_a_fit_accepts() {
-    let prepared = PreparedSet::new(&Bumps).unwrap();
+    let prepared = PreparedSet::new(&Bumps::PLAIN).unwrap();
     let (mut pruned, mut total, mut within) = (0, 0, 0);
     for (traj, rule, noise) in [wandering(), wandering_3d()].iter().flat_map(|t| {
         [StopRule::WITHIN, StopRule::Crossing, StopRule::Band]
             .into_iter()
             .flat_map(move |r| [0.0, 0.02].map(|noise| (t, r, noise)))
     }) {
-        let fitter = Fitter::new(&Bumps, &prepared, traj, Alignment::Best, &rule, 0.3, noise);
+        let fitter = Fitter::new(
+            &Bumps::PLAIN,
+            &prepared,
+            traj,
+            Alignment::Best,
+            &rule,
+            0.3,
+            noise,
+        );
         let mut scratch = Scratch::default();
         for a in (0..118).step_by(3) {
             for b in (a + 2..120).step_by(5) {
@@ -77,9 +63,17 @@ fn the_focus_precheck_never_rejects_what_a_fit_accepts() {
 #[test]
 fn a_rejected_segment_is_never_fitted_again() {
     let traj = wandering();
-    let prepared = PreparedSet::new(&Bumps).unwrap();
+    let prepared = PreparedSet::new(&Bumps::PLAIN).unwrap();
     let rule = StopRule::Crossing;
-    let mut fitter = Fitter::new(&Bumps, &prepared, &traj, Alignment::Best, &rule, 0.3, 0.0);
+    let mut fitter = Fitter::new(
+        &Bumps::PLAIN,
+        &prepared,
+        &traj,
+        Alignment::Best,
+        &rule,
+        0.3,
+        0.0,
+    );
     let mut asked = 0;
     for a in (0..118).step_by(7) {
         for b in (a + 2..120).step_by(9) {
@@ -241,11 +235,19 @@ fn wandering_3d() -> Trajectory {
 
 #[test]
 fn a_bounded_score_is_the_score_or_shows_it_exceeds_the_bound() {
-    let prepared = PreparedSet::new(&Bumps).unwrap();
+    let prepared = PreparedSet::new(&Bumps::PLAIN).unwrap();
     let rule = StopRule::WITHIN;
     let (mut cut, mut total) = (0, 0);
     for traj in [wandering(), wandering_3d()] {
-        let fitter = Fitter::new(&Bumps, &prepared, &traj, Alignment::Best, &rule, 0.3, 0.0);
+        let fitter = Fitter::new(
+            &Bumps::PLAIN,
+            &prepared,
+            &traj,
+            Alignment::Best,
+            &rule,
+            0.3,
+            0.0,
+        );
         let c = &fitter.context;
         let mut u = Vec::new();
         for a in (0..110).step_by(4) {
@@ -255,7 +257,7 @@ fn a_bounded_score_is_the_score_or_shows_it_exceeds_the_bound() {
                 for pairing in [Pairing::ArcLength, Pairing::Time] {
                     c.align(pairing, a, b, &mut u);
                     let at: Vec<TablePos> = u.iter().map(|&u| TablePos::of(u)).collect();
-                    for i in 0..Bumps.len() {
+                    for i in 0..Bumps::PLAIN.len() {
                         let full = c.score(i, &q, &at, pairing, f64::INFINITY).unwrap();
                         for factor in [0.3, 0.9, 1.0, 1.1, 3.0] {
                             let bound = factor * full.0;
