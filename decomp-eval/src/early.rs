@@ -10,7 +10,7 @@ use rayon::prelude::*;
 use decomp_core::{Decomposer, Options, PrimitiveSource, Strategy, Trajectory};
 use decomp_recognition::{Curve, DTW_BAND, Model, descriptor, drawn, dtw, moving_samples};
 
-use crate::recognition::{labels, share_right};
+use crate::recognition::{both_labels, share_right};
 use crate::{Dataset, Error, Method, RecognitionRow, Result, confusions, wilson};
 
 /// The first `fraction` of a trajectory's samples (at least two), as
@@ -68,15 +68,7 @@ pub fn early_recognition<S: PrimitiveSource + Sync + ?Sized>(
     }
     let leave_one_out = queries.is_none();
     let queries = queries.unwrap_or(references);
-    let reference_labels = labels(references)?;
-    let truth = labels(queries)?;
-    if reference_labels.is_empty() || (leave_one_out && reference_labels.len() < 2) {
-        return Err(Error::Recognition(format!(
-            "{}: too few labelled demonstrations to classify ({})",
-            references.name,
-            reference_labels.len()
-        )));
-    }
+    let (reference_labels, truth) = both_labels(references, queries, leave_one_out)?;
     let without_reference = truth
         .iter()
         .filter(|t| !reference_labels.contains(t))

@@ -123,7 +123,7 @@ enum Reading {
     Failed,
 }
 
-pub(crate) fn labels(data: &Dataset) -> Result<Vec<String>> {
+fn labels(data: &Dataset) -> Result<Vec<String>> {
     data.items
         .iter()
         .map(|i| {
@@ -138,6 +138,25 @@ pub(crate) fn labels(data: &Dataset) -> Result<Vec<String>> {
                 })
         })
         .collect()
+}
+
+/// The labels of the references and of the queries (the references themselves when
+/// `leave_one_out`); an error when there are too few references to classify with.
+pub(crate) fn both_labels(
+    references: &Dataset,
+    queries: &Dataset,
+    leave_one_out: bool,
+) -> Result<(Vec<String>, Vec<String>)> {
+    let reference_labels = labels(references)?;
+    if reference_labels.is_empty() || (leave_one_out && reference_labels.len() < 2) {
+        return Err(Error::Recognition(format!(
+            "{}: too few labelled demonstrations to classify ({})",
+            references.name,
+            reference_labels.len()
+        )));
+    }
+    let truth = labels(queries)?;
+    Ok((reference_labels, truth))
 }
 
 /// 1-NN predictions of `queries` among `references` under `distance` (ties to the earlier
@@ -311,15 +330,7 @@ pub fn recognition<S: PrimitiveSource + Sync + ?Sized>(
 ) -> Result<Recognition> {
     let leave_one_out = queries.is_none();
     let queries = queries.unwrap_or(references);
-    let reference_labels = labels(references)?;
-    let truth = labels(queries)?;
-    if reference_labels.is_empty() || (leave_one_out && reference_labels.len() < 2) {
-        return Err(Error::Recognition(format!(
-            "{}: too few labelled demonstrations to classify ({})",
-            references.name,
-            reference_labels.len()
-        )));
-    }
+    let (reference_labels, truth) = both_labels(references, queries, leave_one_out)?;
     let noisy = query_trajectories(queries, noise)?;
     let protocol = if leave_one_out {
         "leave-one-out"
