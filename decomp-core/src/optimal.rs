@@ -99,7 +99,7 @@ impl Search for Optimum {
                 let accepted = if cand[j] == cand[i] + 1 {
                     Some(fitter.fit(cand[i], cand[j]))
                 } else {
-                    fitter.passing(cand[i], cand[j])
+                    fitter.passing_after_floor(cand[i], cand[j])
                 };
                 if let Some(f) = accepted {
                     let c = (count + 1, err.max(f.max_distance()));

@@ -276,6 +276,20 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
         (!f.needs_work).then_some(f)
     }
 
+    /// [`Fitter::passing`], with the segment's [`Fitter::floor`] asked first: a segment the
+    /// floor shows to be surely rejected is not evaluated exactly. The floor's choice of
+    /// primitive is kept, so a segment that goes on to its fit costs no more than without it.
+    pub(crate) fn passing_after_floor(&mut self, a: usize, b: usize) -> Option<SegmentFit> {
+        if self.cache.get(&(a, b)).is_none() && self.context.surely_fails(a, b) {
+            self.cache.insert((a, b), Answer::Fails);
+            return None;
+        }
+        if self.floor(a, b).0 == 1 {
+            return None;
+        }
+        self.passing(a, b)
+    }
+
     /// Appends the reproduction of `fit` for samples start..end (the last sample excluded) to
     /// `out`; the first point is exactly p_start.
     pub(crate) fn reproduce(&mut self, fit: &SegmentFit, out: &mut Vec<Vec3>) {
