@@ -280,7 +280,7 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
     /// floor shows to be surely rejected is not evaluated exactly. The floor's choice of
     /// primitive is kept, so a segment that goes on to its fit costs no more than without it.
     pub(crate) fn passing_after_floor(&mut self, a: usize, b: usize) -> Option<SegmentFit> {
-        if self.cache.get(&(a, b)).is_none() && self.context.surely_fails(a, b) {
+        if !self.cache.contains_key(&(a, b)) && self.context.surely_fails(a, b) {
             self.cache.insert((a, b), Answer::Fails);
             return None;
         }
