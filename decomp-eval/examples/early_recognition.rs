@@ -19,16 +19,9 @@
 
 use decomp_core::{Brush, Decomposer, Options, Sample, Stream, StreamTables, Trajectory};
 use decomp_eval::Dataset;
-use decomp_recognition::{Curve, DTW_BAND, Model, StreamLabels, descriptor, drawn, dtw};
-
-/// The first `fraction` of `t`'s samples (at least 2).
-fn first_part(t: &Trajectory, fraction: f64) -> Result<Trajectory, decomp_core::Error> {
-    t.part(0..cut(t.len(), fraction))
-}
-
-fn cut(n: usize, fraction: f64) -> usize {
-    ((fraction * n as f64).ceil() as usize).clamp(2, n)
-}
+use decomp_recognition::{
+    Curve, DTW_BAND, Model, StreamLabels, descriptor, drawn, dtw, first_part,
+};
 
 /// The label lines of a stream (samples read, label) and the label of its whole reading.
 type Streamed = (Vec<(usize, String)>, Option<String>);
@@ -126,7 +119,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                         f,
                     )?)))
                 })
-                .collect::<Result<_, decomp_core::Error>>()?;
+                .collect::<Result<_, decomp_recognition::Error>>()?;
             let mut right = [0usize; COLUMNS];
             for (q, (said, last)) in queries.items.iter().zip(&streams) {
                 let truth = label(q);

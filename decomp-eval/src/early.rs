@@ -8,17 +8,12 @@ use std::time::Instant;
 use rayon::prelude::*;
 
 use decomp_core::{Decomposer, Options, PrimitiveSource, Strategy, Trajectory};
-use decomp_recognition::{Curve, DTW_BAND, Model, descriptor, drawn, dtw, moving_samples};
+use decomp_recognition::{
+    Curve, DTW_BAND, Model, descriptor, drawn, dtw, first_part, moving_samples,
+};
 
 use crate::recognition::{both_labels, share_right};
 use crate::{Dataset, Error, Method, RecognitionRow, Result, confusions, wilson};
-
-/// The first `fraction` of a trajectory's samples (at least two), as
-/// [`Model::predict_partial_with`] cuts it.
-fn first_part(t: &Trajectory, fraction: f64) -> Result<Trajectory> {
-    let n = ((fraction * t.len() as f64).ceil() as usize).clamp(2, t.len());
-    Ok(t.part(0..n)?)
-}
 
 /// Early-recognition rows for every fraction of `fractions` (each in (0, 1]): first
 /// [`Method::RawDtwToldFraction`], then, for every set and strategy,

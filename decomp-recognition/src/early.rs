@@ -92,10 +92,7 @@ impl StreamLabels {
                 c.push(&s.record.transform.origin);
                 c
             });
-            match &mut self.drawn {
-                Some(d) if d.width() == piece.width() => d.extend(&piece),
-                _ => self.drawn = Some(piece),
-            }
+            append(&mut self.drawn, piece);
             self.covered = self.covered.max(s.segment.end + 1);
         }
         let covered = in_progress
@@ -110,10 +107,7 @@ impl StreamLabels {
         let mut drawn = self.drawn.clone();
         for s in in_progress {
             if let Some(piece) = segment_curve(set, s) {
-                match &mut drawn {
-                    Some(d) if d.width() == piece.width() => d.extend(&piece),
-                    _ => drawn = Some(piece),
-                }
+                append(&mut drawn, piece);
             }
         }
         let Some(drawn) = drawn else {
@@ -133,6 +127,15 @@ impl StreamLabels {
             .as_ref()
             .map(|d| self.model.nearest(&descriptor(d)))
             .transpose()
+    }
+}
+
+/// `piece` drawn after `drawing` (it starts the drawing when there is none, or when the
+/// widths differ: a stream is of one width).
+fn append(drawing: &mut Option<Curve>, piece: Curve) {
+    match drawing {
+        Some(d) if d.width() == piece.width() => d.extend(&piece),
+        _ => *drawing = Some(piece),
     }
 }
 

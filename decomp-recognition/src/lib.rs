@@ -40,4 +40,4 @@ pub use early::StreamLabels;
 pub use edit::{SEGMENT_POINTS, SegmentSequence, segment_edit_distance};
 pub use error::{Error, Result};
 pub use model::{MODEL_VERSION, Model, Prediction, Reference};
-pub use partial::{PREFIX_STEP, TIME_WEIGHTS, moving_samples};
+pub use partial::{PREFIX_STEP, TIME_WEIGHTS, first_part, moving_samples};

@@ -78,8 +78,16 @@ pub fn moving_samples(t: &Trajectory) -> usize {
         .map_or(1, |k| k + 1)
 }
 
-/// The first `fraction` of a trajectory's samples (at least two).
-fn first_part(trajectory: &Trajectory, fraction: f64) -> Result<Trajectory> {
+/// The first `fraction` (0 < fraction <= 1) of a trajectory's samples, ceil(fraction x n) of
+/// them and at least two: the beginning [`Model::predict_partial_with`] labels.
+///
+/// ```
+/// use decomp_core::Trajectory;
+/// let t = Trajectory::from_xy(&[[0.0, 0.0], [1.0, 0.0], [2.0, 0.0], [3.0, 0.0], [4.0, 0.0]])?;
+/// assert_eq!(decomp_recognition::first_part(&t, 0.5)?.len(), 3);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+pub fn first_part(trajectory: &Trajectory, fraction: f64) -> Result<Trajectory> {
     let n = ((fraction * trajectory.len() as f64).ceil() as usize).clamp(2, trajectory.len());
     Ok(trajectory.part(0..n)?)
 }

@@ -261,6 +261,17 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
     /// surely fail ([`FitContext::surely_fails`]) are not fitted; both answers are cached, so
     /// a rejected segment is never fitted again.
     pub(crate) fn passing(&mut self, a: usize, b: usize) -> Option<SegmentFit> {
+        self.passing_with(a, b, false)
+    }
+
+    /// [`Fitter::passing`], with the segment's [`Fitter::floor`] asked before its fit: a
+    /// segment the floor shows to be surely rejected is not evaluated exactly. The floor's
+    /// choice of primitive is kept, so a segment that goes on to its fit costs no more.
+    pub(crate) fn passing_after_floor(&mut self, a: usize, b: usize) -> Option<SegmentFit> {
+        self.passing_with(a, b, true)
+    }
+
+    fn passing_with(&mut self, a: usize, b: usize, floor_first: bool) -> Option<SegmentFit> {
         match self.cache.get(&(a, b)) {
             Some(Answer::Fitted(k)) => {
                 return (!k.needs_work).then(|| self.context.restore(a, b, k));
@@ -272,22 +283,11 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
             self.cache.insert((a, b), Answer::Fails);
             return None;
         }
+        if floor_first && self.floor(a, b).0 == 1 {
+            return None;
+        }
         let f = self.fit(a, b);
         (!f.needs_work).then_some(f)
-    }
-
-    /// [`Fitter::passing`], with the segment's [`Fitter::floor`] asked first: a segment the
-    /// floor shows to be surely rejected is not evaluated exactly. The floor's choice of
-    /// primitive is kept, so a segment that goes on to its fit costs no more than without it.
-    pub(crate) fn passing_after_floor(&mut self, a: usize, b: usize) -> Option<SegmentFit> {
-        if !self.cache.contains_key(&(a, b)) && self.context.surely_fails(a, b) {
-            self.cache.insert((a, b), Answer::Fails);
-            return None;
-        }
-        if self.floor(a, b).0 == 1 {
-            return None;
-        }
-        self.passing(a, b)
     }
 
     /// Appends the reproduction of `fit` for samples start..end (the last sample excluded) to
