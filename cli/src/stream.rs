@@ -204,18 +204,28 @@ pub fn run(registry: &primitives_learned::Registry, args: &StreamArgs) -> CliRes
             }
         }
         let mut lines = Vec::new();
-        let mut finals = Vec::new();
         for event in events {
             let written = match event {
                 LineEvent::Sample { sample: s, line } => {
-                    stream.push(&sample(&s)).map_err(|e| (line, e.to_string()))
+                    let pushed = stream.push(&sample(&s)).map_err(|e| (line, e.to_string()));
+                    if let (Ok(_), Some(l)) = (&pushed, labels.as_mut()) {
+                        l.observe(&s.coords);
+                    }
+                    pushed
                 }
                 LineEvent::StrokeEnd => stream.end_stroke().map_err(|e| (line_no, e.to_string())),
             };
             match written {
                 Ok(segments) => {
                     lines.extend(segments.iter().map(segment_line));
-                    finals.extend(segments);
+                    // Labelled after each sample, so that the drawing and the progress the
+                    // label is judged on are of the same samples, however the lines arrive.
+                    if let Some(l) = labels.as_mut() {
+                        let p = l
+                            .update(&set, &segments, stream.in_progress())
+                            .map_err(|e| CliError::runtime(e.to_string()))?;
+                        lines.extend(p.map(|p| p.stream_line(stream.samples(), false)));
+                    }
                 }
                 Err((line, message)) => {
                     // A sample the stream refuses (another dimension, a bad orientation) is a
@@ -223,12 +233,6 @@ pub fn run(registry: &primitives_learned::Registry, args: &StreamArgs) -> CliRes
                     bad = Some(format!("line {line}: {message}"));
                 }
             }
-        }
-        if let Some(l) = labels.as_mut() {
-            let p = l
-                .update(&set, &finals, stream.in_progress())
-                .map_err(|e| CliError::runtime(e.to_string()))?;
-            lines.extend(p.map(|p| p.stream_line(stream.samples(), false)));
         }
         if !write_lines(&mut out, &lines) {
             return Ok(());

@@ -71,9 +71,13 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 label: l.clone(),
                 descriptor: d.clone(),
                 elapsed: Vec::new(),
+                path_length: 0.0,
+                pace: Vec::new(),
             })
             .collect(),
         time_weight: 0.0,
+        length_weight: 0.0,
+        pace_weight: 0.0,
     };
     let mut fastest = f64::INFINITY;
     for _ in 0..5 {

@@ -1,8 +1,10 @@
 //! Early recognition (issue 27): labelled demonstrations split at random into references and
 //! queries (`Dataset::split`); each query cut after the first fraction F of its samples,
 //! decomposed, and labelled from the curve its symbols draw:
-//! - `Model::nearest_partial`, the beginnings of the references with the model's clock (its
-//!   `time_weight`, chosen at training from the references alone), and without it (weight 0);
+//! - `Model::nearest_partial`, the beginnings of the references with the model's cues (the
+//!   clock, the path length and the pace, their weights chosen at training from the references
+//!   alone), with the clock alone (the model's clock weight, the others 0), and with shapes
+//!   alone (all weights 0);
 //! - `Model::nearest`, the whole references (what `classify predict` does);
 //! - the baseline the issue names, raw-sample DTW between the query's first F and each
 //!   reference's first F (told how much of each reference to compare, which the others are not);
@@ -40,6 +42,7 @@ fn streamed(
     let mut said = Vec::new();
     for k in 0..t.len() {
         let finals = stream.push(&Sample::at(t.sample(k)))?;
+        labels.observe(t.sample(k));
         if let Some(p) = labels.update(set, &finals, stream.in_progress())? {
             said.push((stream.samples(), p.label));
         }
@@ -75,7 +78,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let d = Decomposer::new(&set)?.options(options);
     let tables = Stream::new(&set, options.brush(Brush::Width(1.0)))?.tables();
     let label = |i: &decomp_eval::Item| i.label.clone().unwrap_or_default();
-    const COLUMNS: usize = 5;
+    const COLUMNS: usize = 6;
     let mut total = vec![[0.0; COLUMNS]; fractions.len()];
     for &seed in &seeds {
         let (refs, queries) = data.split(train, seed);
@@ -85,9 +88,14 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             .map(|i| (i.name.clone(), label(i), i.trajectory.clone()))
             .collect();
         let model = Model::train(&set, &options, &items)?;
+        let clock_only = Model {
+            length_weight: 0.0,
+            pace_weight: 0.0,
+            ..model.clone()
+        };
         let shapes_only = Model {
             time_weight: 0.0,
-            ..model.clone()
+            ..clock_only.clone()
         };
         let streams = queries
             .items
@@ -100,15 +108,17 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             })
             .collect::<Result<Vec<_>, _>>()?;
         println!(
-            "\n{folder}: {} references, {} queries (split seed {seed}); minjerk-51, refined; the clock's weight chosen at training: {}",
+            "\n{folder}: {} references, {} queries (split seed {seed}); minjerk-51, refined; the weights chosen at training: clock {}, path length {}, pace {}",
             refs.items.len(),
             queries.items.len(),
-            model.time_weight
+            model.time_weight,
+            model.length_weight,
+            model.pace_weight
         );
         println!(
-            "| first fraction | symbols, beginnings with the clock | beginnings, shapes alone | whole references | the stream's label then | raw-sample DTW told the fraction |"
+            "| first fraction | beginnings with the three cues | with the clock alone | shapes alone | whole references | the stream's label then | raw-sample DTW told the fraction |"
         );
-        println!("|---|---|---|---|---|---|");
+        println!("|---|---|---|---|---|---|---|");
         for (fi, &f) in fractions.iter().enumerate() {
             let raw_refs: Vec<Curve> = refs
                 .items
@@ -144,6 +154,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                     .map(|(_, k)| label(&refs.items[k]));
                 let answers = [
                     Some(model.predict_partial_with(&d, &q.trajectory, f)?.label),
+                    Some(clock_only.predict_partial_with(&d, &q.trajectory, f)?.label),
                     Some(
                         shapes_only
                             .predict_partial_with(&d, &q.trajectory, f)?
@@ -162,21 +173,21 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 *t += s / seeds.len() as f64;
             }
             println!(
-                "| {f} | {:.1} % | {:.1} % | {:.1} % | {:.1} % | {:.1} % |",
-                share[0], share[1], share[2], share[3], share[4]
+                "| {f} | {:.1} % | {:.1} % | {:.1} % | {:.1} % | {:.1} % | {:.1} % |",
+                share[0], share[1], share[2], share[3], share[4], share[5]
             );
         }
     }
     if seeds.len() > 1 {
         println!("\nMean over the {} splits:", seeds.len());
         println!(
-            "| first fraction | symbols, beginnings with the clock | beginnings, shapes alone | whole references | the stream's label then | raw-sample DTW told the fraction |"
+            "| first fraction | beginnings with the three cues | with the clock alone | shapes alone | whole references | the stream's label then | raw-sample DTW told the fraction |"
         );
-        println!("|---|---|---|---|---|---|");
+        println!("|---|---|---|---|---|---|---|");
         for (f, s) in fractions.iter().zip(&total) {
             println!(
-                "| {f} | {:.1} % | {:.1} % | {:.1} % | {:.1} % | {:.1} % |",
-                s[0], s[1], s[2], s[3], s[4]
+                "| {f} | {:.1} % | {:.1} % | {:.1} % | {:.1} % | {:.1} % | {:.1} % |",
+                s[0], s[1], s[2], s[3], s[4], s[5]
             );
         }
     }

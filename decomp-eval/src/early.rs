@@ -8,9 +8,7 @@ use std::time::Instant;
 use rayon::prelude::*;
 
 use decomp_core::{Decomposer, Options, PrimitiveSource, Strategy, Trajectory};
-use decomp_recognition::{
-    Curve, DTW_BAND, Model, descriptor, drawn, dtw, first_part, moving_samples,
-};
+use decomp_recognition::{Curve, DTW_BAND, Model, Progress, descriptor, drawn, dtw, first_part};
 
 use crate::recognition::{both_labels, share_right};
 use crate::{Dataset, Error, Method, RecognitionRow, Result, confusions, wilson};
@@ -159,12 +157,12 @@ pub fn early_recognition<S: PrimitiveSource + Sync + ?Sized>(
                         else {
                             return (None, 0.0);
                         };
-                        let (drawn, samples) = (drawn(*set, &r.0), moving_samples(&r.1));
+                        let (drawn, progress) = (drawn(*set, &r.0), Progress::of(&r.1));
                         let t0 = Instant::now();
                         let p = if leave_one_out {
-                            model.nearest_partial_excluding(&drawn, samples, i)
+                            model.nearest_partial_excluding(&drawn, &progress, i)
                         } else {
-                            model.nearest_partial(&drawn, samples)
+                            model.nearest_partial(&drawn, &progress)
                         };
                         (p.ok().map(|p| p.label), t0.elapsed().as_secs_f64() * 1e3)
                     })

@@ -465,6 +465,8 @@ pub fn recognition<S: PrimitiveSource + Sync + ?Sized>(
                         label: l.clone(),
                         descriptor: c.clone(),
                         elapsed: Vec::new(),
+                        path_length: 0.0,
+                        pace: Vec::new(),
                     });
                 }
             }
@@ -476,6 +478,8 @@ pub fn recognition<S: PrimitiveSource + Sync + ?Sized>(
                 references: model_references,
                 // Whole curves only: early recognition is judged by `early_recognition`.
                 time_weight: 0.0,
+                length_weight: 0.0,
+                pace_weight: 0.0,
             };
             let by_model = |q: &[Reading]| -> (Vec<Option<String>>, f64) {
                 let found: Vec<(Option<String>, f64)> = q

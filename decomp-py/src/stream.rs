@@ -208,6 +208,9 @@ impl Stream {
             }
             let stream = self.inner.as_mut().ok_or_else(closed)?;
             let finals = stream.push(&s).map_err(error)?;
+            if let Some(labels) = self.labels.as_mut() {
+                labels.observe(t.sample(k));
+            }
             let at = stream.samples();
             self.lines(py, &finals, at, &mut out)?;
         }

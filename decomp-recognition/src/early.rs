@@ -5,12 +5,14 @@ use decomp_core::{FinalSegment, PrimitiveSource, Segment};
 
 use serde_json::{Value, json};
 
-use crate::{Curve, Model, Prediction, Result, descriptor, segment_curve};
+use crate::{Curve, Model, Prediction, Progress, Result, descriptor, segment_curve};
 
-/// Labels a stream while it is read: feed it what each push of a [`decomp_core::Stream`] gave
+/// Labels a stream while it is read: show it each sample pushed into a [`decomp_core::Stream`]
+/// ([`StreamLabels::observe`], which keeps its [`Progress`]) and feed it what the pushes gave
 /// (the segments that became final, and [`decomp_core::Stream::in_progress`]); it labels the
 /// curve drawn by the final segments followed by the segments in progress, a partial
-/// demonstration as long as the samples they cover ([`Model::nearest_partial`]), and says so
+/// demonstration that has come as far as the samples observed ([`Model::nearest_partial`]),
+/// and says so
 /// whenever a segment became final or the label changed. The label is recomputed when segments
 /// became final and when the stream's reading has grown by more than 1/32 of the samples it
 /// covered the last time (for a letter, at each reading of the stream's window), so a long
@@ -42,6 +44,7 @@ use crate::{Curve, Model, Prediction, Result, descriptor, segment_curve};
 /// let l = letter([1.0, 0.0]);
 /// for k in 0..l.len() {
 ///     let finals = stream.push(&Sample::at(l.sample(k)))?;
+///     labels.observe(l.sample(k));
 ///     said.extend(labels.update(&set, &finals, stream.in_progress())?);
 /// }
 /// let (rest, _) = stream.finish()?;
@@ -56,6 +59,8 @@ pub struct StreamLabels {
     drawn: Option<Curve>,
     /// Samples the final segments cover.
     covered: usize,
+    /// How far the samples observed have come.
+    progress: Progress,
     /// The samples covered when the label was last computed, and that label.
     computed_at: usize,
     label: Option<String>,
@@ -68,6 +73,7 @@ impl StreamLabels {
             model,
             drawn: None,
             covered: 0,
+            progress: Progress::new(),
             computed_at: 0,
             label: None,
         }
@@ -76,6 +82,12 @@ impl StreamLabels {
     /// The model.
     pub fn model(&self) -> &Model {
         &self.model
+    }
+
+    /// One more sample pushed into the stream (its coordinates), for the [`Progress`] that
+    /// labels are judged with.
+    pub fn observe(&mut self, coords: &[f64]) {
+        self.progress.push(coords);
     }
 
     /// Takes the segments that became final (`finals`) and those now in progress; the label of
@@ -114,7 +126,7 @@ impl StreamLabels {
             return Ok(None);
         };
         self.computed_at = covered;
-        let p = self.model.nearest_partial(&drawn, covered)?;
+        let p = self.model.nearest_partial(&drawn, &self.progress)?;
         let changed = self.label.as_deref() != Some(p.label.as_str());
         self.label = Some(p.label.clone());
         Ok((changed || !finals.is_empty()).then_some(p))

@@ -31,6 +31,7 @@ mod edit;
 mod error;
 mod model;
 mod partial;
+mod progress;
 
 pub use curve::Curve;
 pub use descriptor::{DESCRIPTOR_POINTS, descriptor, normalisation, resample_by_arc_length};
@@ -40,4 +41,5 @@ pub use early::StreamLabels;
 pub use edit::{SEGMENT_POINTS, SegmentSequence, segment_edit_distance};
 pub use error::{Error, Result};
 pub use model::{MODEL_VERSION, Model, Prediction, Reference};
-pub use partial::{PREFIX_STEP, TIME_WEIGHTS, first_part, moving_samples};
+pub use partial::{LENGTH_WEIGHTS, PACE_WEIGHTS, PREFIX_STEP, TIME_WEIGHTS, first_part};
+pub use progress::{PACE_SHARE, Progress};

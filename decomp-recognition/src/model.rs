@@ -8,8 +8,10 @@ use decomp_core::{Decomposer, Options, PrimitiveSource, Trajectory};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
-use crate::partial::elapsed;
-use crate::{Curve, DESCRIPTOR_POINTS, DTW_BAND, Error, Result, descriptor, drawn, dtw_within};
+use crate::progress::course;
+use crate::{
+    Curve, DESCRIPTOR_POINTS, DTW_BAND, Error, Progress, Result, descriptor, drawn, dtw_within,
+};
 
 /// Version of the model file; a model of another version is refused.
 pub const MODEL_VERSION: u32 = 1;
@@ -24,12 +26,24 @@ pub struct Reference {
     /// The descriptor of the curve its decomposition draws: `[x, y, z]` per point for a 2D or
     /// 3D demonstration, D coordinates per point for one in R^D.
     pub descriptor: Curve,
-    /// For each descriptor point, how many samples of the demonstration its reading had drawn
-    /// on reaching it (from 1; fractions between samples): the clock that early recognition
-    /// compares a partial demonstration's length with ([`Model::nearest_partial`]). Empty in
-    /// models written before it existed, which then compare shapes alone.
+    /// For each descriptor point, how many samples of the demonstration had been read when it
+    /// covered the same share of its path (from 1; fractions between samples): the clock that
+    /// early recognition compares a partial demonstration's length with
+    /// ([`Model::nearest_partial`]). Empty in models written before it existed.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub elapsed: Vec<f64>,
+    /// The length of the demonstration's path (its samples', in the data's units); at its k-th
+    /// descriptor point it had drawn (k - 1) / 63 of it. 0 in models written before it existed.
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub path_length: f64,
+    /// For each descriptor point, the demonstration's pace there ([`crate::Progress::pace`]):
+    /// near 0 where it comes to rest. Empty in models written before it existed.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub pace: Vec<f64>,
+}
+
+fn is_zero(x: &f64) -> bool {
+    *x == 0.0
 }
 
 /// A classifier: the references' descriptors, the set and the solver options that made them.
@@ -51,6 +65,15 @@ pub struct Model {
     /// own beginnings. 0 in models written before it existed.
     #[serde(default)]
     pub time_weight: f64,
+    /// The weight of the path length in early recognition: how much a beginning of a reference
+    /// is penalised for having drawn a path of another length; chosen with the clock's.
+    #[serde(default)]
+    pub length_weight: f64,
+    /// The weight of the pace in early recognition: how much a beginning of a reference is
+    /// penalised for moving at another share of its mean speed (under way, or coming to rest);
+    /// chosen with the clock's.
+    #[serde(default)]
+    pub pace_weight: f64,
 }
 
 /// A label given to a demonstration, with how near it is and the nearest other class.
@@ -104,11 +127,14 @@ impl Model {
             .with_max_len(1) // one item per piece of work, so that no worker idles at the end
             .map(|(name, label, t)| {
                 let r = decomposer.decompose_with(t, options)?;
+                let (elapsed, pace) = course(t);
                 Ok(Reference {
                     name: name.clone(),
                     label: label.clone(),
                     descriptor: descriptor(&drawn(set, &r)),
-                    elapsed: elapsed(t),
+                    elapsed,
+                    path_length: Progress::of(t).path_length(),
+                    pace,
                 })
             })
             .collect::<Result<Vec<_>>>()?;
@@ -119,8 +145,10 @@ impl Model {
             band: DTW_BAND,
             references,
             time_weight: 0.0,
+            length_weight: 0.0,
+            pace_weight: 0.0,
         };
-        model.time_weight = model.fit_time_weight(decomposer, items)?;
+        model.fit_weights(decomposer, items)?;
         Ok(model)
     }
 
@@ -277,23 +305,49 @@ impl Model {
                 ),
             });
         }
-        if let Some(r) = model.references.iter().find(|r| {
-            !r.elapsed.is_empty()
-                && (r.elapsed.len() != DESCRIPTOR_POINTS
-                    || r.elapsed.iter().any(|e| !(e.is_finite() && *e > 0.0)))
-        }) {
-            return Err(Error::NotAModel {
-                message: format!(
-                    "reference {} has `elapsed` of {} values, not {DESCRIPTOR_POINTS} positive numbers",
-                    r.name,
-                    r.elapsed.len()
-                ),
-            });
+        for r in &model.references {
+            let cues = [
+                ("elapsed", &r.elapsed, f64::MIN_POSITIVE),
+                ("pace", &r.pace, 0.0),
+            ];
+            for (field, values, least) in cues {
+                if !values.is_empty()
+                    && (values.len() != DESCRIPTOR_POINTS
+                        || values.iter().any(|e| !(e.is_finite() && *e >= least)))
+                {
+                    return Err(Error::NotAModel {
+                        message: format!(
+                            "reference {} has `{field}` of {} values, not {DESCRIPTOR_POINTS} {}",
+                            r.name,
+                            values.len(),
+                            if least > 0.0 {
+                                "positive numbers"
+                            } else {
+                                "numbers >= 0"
+                            }
+                        ),
+                    });
+                }
+            }
+            if !(r.path_length.is_finite() && r.path_length >= 0.0) {
+                return Err(Error::NotAModel {
+                    message: format!(
+                        "reference {} has `path_length` {}, not a number >= 0",
+                        r.name, r.path_length
+                    ),
+                });
+            }
         }
-        if !(model.time_weight.is_finite() && model.time_weight >= 0.0) {
-            return Err(Error::NotAModel {
-                message: format!("`time_weight` is {}, not a number >= 0", model.time_weight),
-            });
+        for (field, w) in [
+            ("time_weight", model.time_weight),
+            ("length_weight", model.length_weight),
+            ("pace_weight", model.pace_weight),
+        ] {
+            if !(w.is_finite() && w >= 0.0) {
+                return Err(Error::NotAModel {
+                    message: format!("`{field}` is {w}, not a number >= 0"),
+                });
+            }
         }
         if let Some(r) = model
             .references

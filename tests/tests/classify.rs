@@ -107,6 +107,15 @@ fn bad_training_data_and_foreign_models_are_clear_errors() {
     );
     let e = Model::from_json(&other).unwrap_err();
     assert!(e.to_string().contains("train it again"), "{e}");
+    // The cues of early recognition are checked too.
+    let mut bad = model.clone();
+    bad.references[0].pace = vec![-1.0; decomp_recognition::DESCRIPTOR_POINTS];
+    let e = Model::from_json(&bad.to_json()).unwrap_err();
+    assert!(e.to_string().contains("`pace`"), "{e}");
+    let mut bad = model.clone();
+    bad.pace_weight = -1.0;
+    let e = Model::from_json(&bad.to_json()).unwrap_err();
+    assert!(e.to_string().contains("`pace_weight` is -1"), "{e}");
     let e = Model::from_json("{\"points\": []}").unwrap_err();
     assert!(
         e.to_string().contains("not a decomp classifier model"),

@@ -1,9 +1,10 @@
 //! Early recognition: the clock of a model (its references' beginnings compared with a partial
 //! demonstration of as many samples) tells apart classes whose beginnings draw the same shape
-//! at different speeds, it is chosen at training, and a stream is labelled with it as it is read.
+//! at different speeds, the pace tells a finished movement from one under way, both are chosen
+//! at training, and a stream is labelled with them as it is read.
 
 use decomp_core::{Brush, Decomposer, Options, Sample, Stream, Trajectory};
-use decomp_recognition::{Model, StreamLabels, TIME_WEIGHTS, drawn};
+use decomp_recognition::{Model, PACE_WEIGHTS, Progress, StreamLabels, TIME_WEIGHTS, drawn};
 
 /// A smooth start and stop over `n` samples: s(u) = (1 - cos(pi u)) / 2.
 fn ease(k: usize, n: usize) -> f64 {
@@ -61,6 +62,8 @@ fn the_clock_tells_a_quick_half_circle_from_a_slow_one() {
     assert!(TIME_WEIGHTS.contains(&model.time_weight));
     let shapes_alone = Model {
         time_weight: 0.0,
+        length_weight: 0.0,
+        pace_weight: 0.0,
         ..model.clone()
     };
     let d = Decomposer::new(&set).unwrap().options(options);
@@ -70,11 +73,17 @@ fn the_clock_tells_a_quick_half_circle_from_a_slow_one() {
     let r = d.decompose(&begun).unwrap();
     let c = drawn(&set, &r);
     assert_eq!(
-        model.nearest_partial(&c, begun.len()).unwrap().label,
+        model
+            .nearest_partial(&c, &Progress::of(&begun))
+            .unwrap()
+            .label,
         "tailed"
     );
     assert_eq!(
-        shapes_alone.nearest_partial(&c, begun.len()).unwrap().label,
+        shapes_alone
+            .nearest_partial(&c, &Progress::of(&begun))
+            .unwrap()
+            .label,
         "o"
     );
     // Whole, each is its class.
@@ -99,6 +108,7 @@ fn a_stream_is_labelled_before_its_movement_ends() {
     let mut said = Vec::new();
     for p in &points {
         let finals = stream.push(&Sample::at(p)).unwrap();
+        labels.observe(p);
         if let Some(p) = labels.update(&set, &finals, stream.in_progress()).unwrap() {
             said.push((stream.samples(), p.label));
         }
@@ -113,4 +123,58 @@ fn a_stream_is_labelled_before_its_movement_ends() {
         .map(|s| s.1.as_str());
     assert_eq!(early, Some("tailed"), "{said:?}");
     assert_eq!(labels.last().unwrap().unwrap().label, "tailed");
+}
+
+/// An arc of `turn` turns of the circle of radius `radius` from its bottom, counter-clockwise,
+/// over `n` samples that start and stop at rest ([`ease`]).
+fn eased_arc(n: usize, turn: f64, radius: f64) -> Vec<[f64; 2]> {
+    (0..=n)
+        .map(|k| {
+            let a = std::f64::consts::TAU * turn * ease(k, n);
+            [radius * a.sin(), -radius * a.cos()]
+        })
+        .collect()
+}
+
+#[test]
+fn the_pace_tells_a_finished_arc_from_one_under_way() {
+    // A half circle drawn to a stop in 60 samples ("c"), and a whole circle in 120 ("o"): the
+    // o's first half draws the same shape, in as many samples, along as long a path - but at
+    // full speed where the c comes to rest.
+    let mut items = Vec::new();
+    for (k, r) in [0.98, 1.0, 1.02].into_iter().enumerate() {
+        let c = trajectory(&eased_arc(60, 0.5, r));
+        items.push((format!("c{k}"), "c".to_string(), c));
+    }
+    for (k, r) in [0.98, 1.0, 1.02].into_iter().enumerate() {
+        let o = trajectory(&eased_arc(120, 1.0, r));
+        items.push((format!("o{k}"), "o".to_string(), o));
+    }
+    let set = primitives_minjerk::builtin("minjerk-7").unwrap();
+    let options = Options::default();
+    let model = Model::train(&set, &options, &items).unwrap();
+    assert!(model.pace_weight > 0.0, "{model:?}");
+    assert!(PACE_WEIGHTS.contains(&model.pace_weight));
+    let without_pace = Model {
+        pace_weight: 0.0,
+        ..model.clone()
+    };
+    let d = Decomposer::new(&set).unwrap().options(options);
+    let label = |m: &Model, points: &[[f64; 2]]| {
+        let t = trajectory(points);
+        let r = d.decompose(&t).unwrap();
+        m.nearest_partial(&drawn(&set, &r), &Progress::of(&t))
+            .unwrap()
+            .label
+    };
+    // Half of a new o, still under way, and a new c come to rest.
+    let half_o = &eased_arc(120, 1.0, 1.01)[..=60];
+    let whole_c = eased_arc(60, 0.5, 1.01);
+    assert_eq!(label(&model, half_o), "o");
+    assert_eq!(label(&model, &whole_c), "c");
+    // Without the pace one of the two is taken for the other.
+    assert!(
+        label(&without_pace, half_o) != "o" || label(&without_pace, &whole_c) != "c",
+        "{model:?}"
+    );
 }
