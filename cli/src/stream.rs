@@ -222,7 +222,7 @@ pub fn run(registry: &primitives_learned::Registry, args: &StreamArgs) -> CliRes
                     // label is judged on are of the same samples, however the lines arrive.
                     if let Some(l) = labels.as_mut() {
                         let p = l
-                            .update(&set, &segments, stream.in_progress())
+                            .update(&stream, &segments)
                             .map_err(|e| CliError::runtime(e.to_string()))?;
                         lines.extend(p.map(|p| p.stream_line(stream.samples(), false)));
                     }
@@ -258,7 +258,7 @@ pub fn run(registry: &primitives_learned::Registry, args: &StreamArgs) -> CliRes
     if let Some(l) = labels.as_mut() {
         let at = summary.samples;
         let p = l
-            .update(&set, &rest, &[])
+            .finished(&set, &rest)
             .map_err(|e| CliError::runtime(e.to_string()))?;
         lines.extend(p.map(|p| p.stream_line(at, false)));
         let whole = l.last().map_err(|e| CliError::runtime(e.to_string()))?;

@@ -1,4 +1,5 @@
-//! The optimal strategy: the fewest segments such that every segment passes the stop test.
+//! The optimal strategy: the fewest segments such that every segment passes the stop test, and
+//! among those the least total squared error.
 
 use crate::fitter::Fitter;
 use crate::partition::Partition;
@@ -20,7 +21,8 @@ const ALL_PAIRS: usize = 2 * CANDIDATES + 2;
 /// candidates is then left out, as the refined strategy's merge joins at most 16 segments.
 const WINDOW: usize = 32;
 
-/// Lexicographic cost of a partial decomposition: (segments, largest max error).
+/// Lexicographic cost of a partial decomposition: (segments, total squared error), the error
+/// of each segment its [`SegmentFit::cost`](crate::fit::SegmentFit::cost).
 type Cost = (usize, f64);
 
 fn better(a: Cost, b: Cost) -> bool {
@@ -33,10 +35,15 @@ fn better(a: Cost, b: Cost) -> bool {
 /// for n <= 121) and the last one. Over candidates c_0 = 0 < .. < c_K = n - 1,
 ///
 /// cost(c_j) = min over i < j with [c_i, c_j] accepted of
-///             (cost(c_i).segments + 1, max(cost(c_i).max_error, max_error[c_i, c_j])),
+///             (cost(c_i).segments + 1, cost(c_i).error + E[c_i, c_j]),
 ///
-/// lexicographically, from cost(0) = (0, 0): the fewest segments, and among those the smallest
-/// maximum error (over at most `WINDOW` candidates per segment beyond `ALL_PAIRS` candidates). A segment of two samples (a straight line through both) is always accepted,
+/// lexicographically, from cost(0) = (0, 0), where E[a, b] = sum over k = a..=b of
+/// |p_k - x_hat_k|^2 is the segment's squared error (input units squared, both end samples
+/// included, so a decomposition point counts in both its segments; plus the orientation's share
+/// for a pose demonstration): the fewest segments, and among those the least total squared
+/// error (over at most `WINDOW` candidates per segment beyond `ALL_PAIRS` candidates). Ties go
+/// to the earliest predecessor: c_j keeps the first i that reaches its least cost, i scanned
+/// upwards. A segment of two samples (a straight line through both) is always accepted,
 /// so a solution exists. With stride > 1 the refined strategy's decomposition points are
 /// candidates too (when all its segments pass), so the result never has more segments than
 /// the refined one; each decomposition point of the solution is then moved within +-stride
@@ -90,8 +97,8 @@ impl Search for Optimum {
             iterations += 1;
             for j in i + 1..k.min(i + window + 1) {
                 // A segment that cannot lower c_j's cost is not fitted: c_j is reached with
-                // fewer segments already, or with as many and a largest error no larger than
-                // c_i's (the path through c_i has at least that error). Costs only fall, so
+                // fewer segments already, or with as many and a total error no larger than
+                // c_i's (the path through c_i adds an error >= 0 to it). Costs only fall, so
                 // neither can change later.
                 if cost[j].0 <= count || (cost[j].0 == count + 1 && cost[j].1 <= err) {
                     continue;
@@ -102,7 +109,7 @@ impl Search for Optimum {
                     fitter.passing_after_floor(cand[i], cand[j])
                 };
                 if let Some(f) = accepted {
-                    let c = (count + 1, err.max(f.max_distance()));
+                    let c = (count + 1, err + f.cost());
                     if better(c, cost[j]) {
                         cost[j] = c;
                         prev[j] = i;
@@ -187,7 +194,7 @@ mod tests {
             for j in i + 1..n {
                 let f = fitter.fit(i, j);
                 if j == i + 1 || !f.needs_work {
-                    let c = (cost[i].0 + 1, cost[i].1.max(f.max_distance()));
+                    let c = (cost[i].0 + 1, cost[i].1 + f.cost());
                     if better(c, cost[j]) {
                         cost[j] = c;
                         prev[j] = i;
@@ -238,13 +245,73 @@ mod tests {
                         let (points, cost) = unpruned(&mut fitter());
                         assert_eq!(run.partition.points(), points, "{dim}D {rule:?} {mirror}");
                         let fits = run.partition.fits();
-                        let worst = fits.iter().map(|f| f.max_distance()).fold(0.0, f64::max);
-                        assert_eq!((fits.len(), worst), cost, "{dim}D {rule:?} {mirror}");
+                        // The same sum, in the same order.
+                        let total = fits.iter().fold(0.0, |e, f| e + f.cost());
+                        assert_eq!((fits.len(), total), cost, "{dim}D {rule:?} {mirror}");
                         cases += 1;
                     }
                 }
             }
         }
         assert_eq!(cases, 24);
+    }
+
+    /// On short random curves, every set of decomposition points tried: among those whose
+    /// segments all pass, the programme's has the fewest segments and, among the fewest, the
+    /// least total squared error.
+    #[test]
+    fn the_programme_returns_the_most_faithful_of_the_fewest() {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(2);
+        let set = Bumps::PLAIN;
+        let prepared = PreparedSet::new(&set).unwrap();
+        let mut ties = 0;
+        for case in 0..12 {
+            let n = rng.random_range(8..15);
+            let traj = random_curve(&mut rng, n, 2 + case % 2);
+            let brush = 0.03 * traj.extent();
+            let mut fitter = Fitter::new(
+                &set,
+                &prepared,
+                &traj,
+                Alignment::Best,
+                &StopRule::WITHIN,
+                brush,
+                0.0,
+            );
+            // The fewest segments, and the total errors of the decompositions with that many.
+            let mut fewest = usize::MAX;
+            let mut at_fewest = Vec::new();
+            for inner in 0u32..1 << (n - 2) {
+                let mut points = vec![0];
+                points.extend((1..n - 1).filter(|k| inner & (1 << (k - 1)) != 0));
+                points.push(n - 1);
+                let mut total = 0.0;
+                let mut passes = true;
+                for w in points.windows(2) {
+                    let f = fitter.fit(w[0], w[1]);
+                    passes &= w[1] == w[0] + 1 || !f.needs_work;
+                    total += f.cost();
+                }
+                let segments = points.len() - 1;
+                if passes && segments <= fewest {
+                    if segments < fewest {
+                        (fewest, at_fewest) = (segments, Vec::new());
+                    }
+                    at_fewest.push(total);
+                }
+            }
+            let least = at_fewest.iter().copied().fold(f64::INFINITY, f64::min);
+            let run = Optimum { cap: usize::MAX }.search(&mut fitter);
+            let fits = run.partition.fits();
+            let total: f64 = fits.iter().map(|f| f.cost()).sum();
+            assert_eq!(fits.len(), fewest, "case {case}");
+            assert!(
+                (total - least).abs() <= 1e-9 * least.max(1e-300),
+                "case {case}: {total} against {least}"
+            );
+            ties += usize::from(at_fewest.len() > 1);
+        }
+        // The cases do choose among several decompositions of the fewest segments.
+        assert!(ties > 0, "{ties}");
     }
 }

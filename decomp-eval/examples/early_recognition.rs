@@ -43,12 +43,12 @@ fn streamed(
     for k in 0..t.len() {
         let finals = stream.push(&Sample::at(t.sample(k)))?;
         labels.observe(t.sample(k));
-        if let Some(p) = labels.update(set, &finals, stream.in_progress())? {
+        if let Some(p) = labels.update(&stream, &finals)? {
             said.push((stream.samples(), p.label));
         }
     }
     let (rest, summary) = stream.finish()?;
-    if let Some(p) = labels.update(set, &rest, &[])? {
+    if let Some(p) = labels.finished(set, &rest)? {
         said.push((summary.samples, p.label));
     }
     Ok((said, labels.last()?.map(|p| p.label)))

@@ -67,11 +67,12 @@ impl Stream {
     ) -> PyResult<()> {
         out.extend(segments(py, finals)?);
         if let Some(labels) = self.labels.as_mut() {
-            let in_progress = self.inner.as_ref().map_or(&[][..], |s| s.in_progress());
-            if let Some(p) = labels
-                .update(&*self.set, finals, in_progress)
-                .map_err(error)?
-            {
+            // While the stream is open, the reading so far; once it has finished, the rest.
+            let said = match self.inner.as_ref() {
+                Some(stream) => labels.update(stream, finals),
+                None => labels.finished(&*self.set, finals),
+            };
+            if let Some(p) = said.map_err(error)? {
                 out.push(label(py, &p.stream_line(at, false))?);
             }
         }

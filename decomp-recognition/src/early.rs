@@ -1,24 +1,24 @@
 //! Early recognition of a stream: the label of the reading so far, as the samples arrive
 //! (`decomp stream --model`, Python's `decomp.Stream(model=...)`).
 
-use decomp_core::{FinalSegment, PrimitiveSource, Segment};
+use decomp_core::{FinalSegment, PrimitiveSource, Segment, Stream};
 
 use serde_json::{Value, json};
 
 use crate::{Curve, Model, Prediction, Progress, Result, descriptor, segment_curve};
 
-/// Labels a stream while it is read: show it each sample pushed into a [`decomp_core::Stream`]
-/// ([`StreamLabels::observe`], which keeps its [`Progress`]) and feed it what the pushes gave
-/// (the segments that became final, and [`decomp_core::Stream::in_progress`]); it labels the
-/// curve drawn by the final segments followed by the segments in progress, a partial
+/// Labels a stream while it is read: show it each sample pushed into a [`Stream`]
+/// ([`StreamLabels::observe`], which keeps its [`Progress`]) and, after each push, the stream
+/// and the segments the push made final ([`StreamLabels::update`]); after
+/// [`Stream::finish`], the rest ([`StreamLabels::finished`]). It labels the curve drawn by the
+/// final segments followed by the samples not yet final as they read now (the stream's last
+/// reading when it covers every sample read, else [`Stream::read_ahead`]), a partial
 /// demonstration that has come as far as the samples observed ([`Model::nearest_partial`]),
-/// and says so
-/// whenever a segment became final or the label changed. The label is recomputed when segments
-/// became final and when the stream's reading has grown by more than 1/32 of the samples it
-/// covered the last time (for a letter, at each reading of the stream's window), so a long
-/// stream costs O(log n) searches between final segments. At the end,
-/// [`StreamLabels::last`] labels the whole reading against the whole references
-/// ([`Model::nearest`], what `decomp classify predict` does).
+/// and says so whenever a segment became final or the label changed. The label is recomputed
+/// when segments became final and when the stream has grown by more than 1/64 of the samples
+/// it had the last time (for a letter, every few samples; for a long stream O(log n) searches
+/// between final segments). At the end, [`StreamLabels::last`] labels the whole reading
+/// against the whole references ([`Model::nearest`], what `decomp classify predict` does).
 ///
 /// ```
 /// use decomp_core::{Brush, Options, Sample, Stream, Trajectory};
@@ -45,10 +45,10 @@ use crate::{Curve, Model, Prediction, Progress, Result, descriptor, segment_curv
 /// for k in 0..l.len() {
 ///     let finals = stream.push(&Sample::at(l.sample(k)))?;
 ///     labels.observe(l.sample(k));
-///     said.extend(labels.update(&set, &finals, stream.in_progress())?);
+///     said.extend(labels.update(&stream, &finals)?);
 /// }
 /// let (rest, _) = stream.finish()?;
-/// labels.update(&set, &rest, &[])?;
+/// labels.finished(&set, &rest)?;
 /// assert_eq!(labels.last()?.map(|p| p.label), Some("L".to_string()));
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
@@ -57,11 +57,9 @@ pub struct StreamLabels {
     model: Model,
     /// What the final segments drew.
     drawn: Option<Curve>,
-    /// Samples the final segments cover.
-    covered: usize,
     /// How far the samples observed have come.
     progress: Progress,
-    /// The samples covered when the label was last computed, and that label.
+    /// The samples read when the label was last computed, and that label.
     computed_at: usize,
     label: Option<String>,
 }
@@ -72,7 +70,6 @@ impl StreamLabels {
         StreamLabels {
             model,
             drawn: None,
-            covered: 0,
             progress: Progress::new(),
             computed_at: 0,
             label: None,
@@ -90,14 +87,44 @@ impl StreamLabels {
         self.progress.push(coords);
     }
 
-    /// Takes the segments that became final (`finals`) and those now in progress; the label of
-    /// the reading so far when a segment became final or the label changed, else None.
-    pub fn update<S: PrimitiveSource + ?Sized>(
+    /// Takes the stream after a push and the segments the push made final; the label of the
+    /// reading so far when a segment became final or the label changed, else None.
+    pub fn update<S: PrimitiveSource>(
+        &mut self,
+        stream: &Stream<S>,
+        finals: &[FinalSegment],
+    ) -> Result<Option<Prediction>> {
+        let set = stream.source();
+        self.append_finals(set, finals);
+        let read = stream.samples();
+        let grown = read > self.computed_at + self.computed_at / 64;
+        if finals.is_empty() && !grown {
+            return Ok(None);
+        }
+        // The stream's last reading, or a reading of what is pending now when samples have
+        // come since (a stroke's end leaves nothing pending).
+        let last_reading = stream.in_progress();
+        let covered = last_reading.last().map(|s| s.end + 1);
+        let pending = if stream.pending() >= 2 && covered != Some(read) {
+            stream.read_ahead()?
+        } else {
+            last_reading.to_vec()
+        };
+        self.label_with(set, &pending, read, !finals.is_empty())
+    }
+
+    /// Takes the segments [`Stream::finish`] gave (every one final); the label of the whole
+    /// reading against the references' beginnings when it changed, else None.
+    pub fn finished<S: PrimitiveSource + ?Sized>(
         &mut self,
         set: &S,
-        finals: &[FinalSegment],
-        in_progress: &[Segment],
+        rest: &[FinalSegment],
     ) -> Result<Option<Prediction>> {
+        self.append_finals(set, rest);
+        self.label_with(set, &[], self.computed_at, !rest.is_empty())
+    }
+
+    fn append_finals<S: PrimitiveSource + ?Sized>(&mut self, set: &S, finals: &[FinalSegment]) {
         for s in finals {
             let piece = segment_curve(set, &s.segment).unwrap_or_else(|| {
                 let mut c = Curve::new(3.max(s.record.transform.origin.len()));
@@ -105,19 +132,20 @@ impl StreamLabels {
                 c
             });
             append(&mut self.drawn, piece);
-            self.covered = self.covered.max(s.segment.end + 1);
         }
-        let covered = in_progress
-            .iter()
-            .map(|s| s.end + 1)
-            .fold(self.covered, usize::max);
+    }
 
-        let grown = covered > self.computed_at + self.computed_at / 32;
-        if finals.is_empty() && !grown {
-            return Ok(None);
-        }
+    /// The label of the final segments' drawing followed by `pending`'s, computed at `read`
+    /// samples; returned when it changed or `finalized`.
+    fn label_with<S: PrimitiveSource + ?Sized>(
+        &mut self,
+        set: &S,
+        pending: &[Segment],
+        read: usize,
+        finalized: bool,
+    ) -> Result<Option<Prediction>> {
         let mut drawn = self.drawn.clone();
-        for s in in_progress {
+        for s in pending {
             if let Some(piece) = segment_curve(set, s) {
                 append(&mut drawn, piece);
             }
@@ -125,11 +153,11 @@ impl StreamLabels {
         let Some(drawn) = drawn else {
             return Ok(None);
         };
-        self.computed_at = covered;
+        self.computed_at = read;
         let p = self.model.nearest_partial(&drawn, &self.progress)?;
         let changed = self.label.as_deref() != Some(p.label.as_str());
         self.label = Some(p.label.clone());
-        Ok((changed || !finals.is_empty()).then_some(p))
+        Ok((changed || finalized).then_some(p))
     }
 
     /// The label of the whole reading (the final segments' drawing) against the whole

@@ -109,12 +109,12 @@ fn a_stream_is_labelled_before_its_movement_ends() {
     for p in &points {
         let finals = stream.push(&Sample::at(p)).unwrap();
         labels.observe(p);
-        if let Some(p) = labels.update(&set, &finals, stream.in_progress()).unwrap() {
+        if let Some(p) = labels.update(&stream, &finals).unwrap() {
             said.push((stream.samples(), p.label));
         }
     }
     let (rest, _) = stream.finish().unwrap();
-    labels.update(&set, &rest, &[]).unwrap();
+    labels.finished(&set, &rest).unwrap();
     // Before the circle is closed (sample 42) the stream has said what it is.
     let early = said
         .iter()

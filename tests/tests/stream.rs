@@ -154,3 +154,33 @@ fn a_stream_refuses_what_it_cannot_read() {
     let (rest, summary) = s.finish().unwrap();
     assert_eq!((summary.samples, rest.len()), (2, 1));
 }
+
+#[test]
+fn reading_ahead_covers_every_sample_and_changes_nothing() {
+    let set = primitives_minjerk::builtin("minjerk-51").unwrap();
+    let spec = SyntheticSpec {
+        parts: 6,
+        ..SyntheticSpec::default()
+    };
+    let t = synthetic_case(&set, &spec, 3, 1).unwrap().trajectory;
+    let brush = Decomposer::new(&set).unwrap().decompose(&t).unwrap().brush;
+    let options = Options::default().brush(Brush::Width(brush));
+    let mut stream = Stream::new(&set, options).unwrap();
+    let mut out = Vec::new();
+    for k in 0..t.len() {
+        out.extend(stream.push(&Sample::at(t.sample(k))).unwrap());
+        let ahead = stream.read_ahead().unwrap();
+        if stream.pending() >= 2 {
+            // From the last final decomposition point to the newest sample, contiguous.
+            let first = out.last().map_or(0, |s| s.segment.end);
+            assert_eq!(ahead[0].start, first, "sample {k}");
+            assert_eq!(ahead.last().unwrap().end, k, "sample {k}");
+            assert!(ahead.windows(2).all(|w| w[0].end == w[1].start));
+        } else {
+            assert!(ahead.is_empty());
+        }
+    }
+    let (rest, _) = stream.finish().unwrap();
+    out.extend(rest);
+    assert_eq!(out, streamed(&t, brush, |_| 1));
+}

@@ -244,6 +244,11 @@ impl<S: PrimitiveSource> Stream<S> {
         })
     }
 
+    /// The primitive set the stream reads with.
+    pub fn source(&self) -> &S {
+        self.beginnings.set()
+    }
+
     /// Samples read so far.
     pub fn samples(&self) -> usize {
         self.read
@@ -260,6 +265,33 @@ impl<S: PrimitiveSource> Stream<S> {
     /// after a stroke's end. Samples pushed since the last reading are in none of them.
     pub fn in_progress(&self) -> &[Segment] {
         &self.in_progress
+    }
+
+    /// How the samples not yet final read now, the newest included: the window decomposed as
+    /// at a reading (with the last reading's noise), without changing the stream - nothing
+    /// becomes final and the next reading is where it was, so the stream reads the same whether
+    /// or not this is asked. Stream indices, like [`Stream::in_progress`]; empty when fewer than
+    /// two samples are pending. Costs one decomposition of the window.
+    pub fn read_ahead(&self) -> Result<Vec<Segment>> {
+        if self.window_len() < 2 {
+            return Ok(Vec::new());
+        }
+        let options = Options {
+            noise: Some(self.last_noise),
+            ..self.options
+        };
+        let r = self
+            .decomposer()
+            .decompose_with(&self.window_trajectory()?, &options)?;
+        let offset = self.offset;
+        Ok(r.segments
+            .into_iter()
+            .map(|mut s| {
+                s.start += offset;
+                s.end += offset;
+                s
+            })
+            .collect())
     }
 
     /// Samples held, not yet final (at most [`STREAM_WINDOW`]).

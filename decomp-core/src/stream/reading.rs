@@ -79,7 +79,7 @@ impl<S: PrimitiveSource> Stream<S> {
     }
 
     /// A decomposer of the set.
-    fn decomposer(&self) -> Decomposer<'_, S> {
+    pub(super) fn decomposer(&self) -> Decomposer<'_, S> {
         Decomposer::trusted(self.beginnings.set(), &self.tables.set).options(self.options)
     }
 
