@@ -59,6 +59,7 @@ pub fn run(registry: &primitives_learned::Registry, args: &AnimateArgs) -> CliRe
     };
     check_writable(&args.out)?;
     let demo = read_demonstration(&args.input, &args.read.options()?)?;
+    crate::input::say_notes(&demo);
     let set = args.solve.set(registry)?;
     let options = args.solve.options()?;
     let d = decomposer(&set)?;

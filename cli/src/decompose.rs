@@ -125,6 +125,7 @@ pub fn run(registry: &primitives_learned::Registry, args: &DecomposeArgs) -> Cli
     }
     args.picture.check()?;
     let demo = read_demonstration(&args.input, &args.read.options()?)?;
+    crate::input::say_notes(&demo);
     let set = args.solve.set(registry)?;
     let results = solve_demonstration(&decomposer(&set)?, args.solve.options()?, &demo)?;
     let file = ResultFile::new(&demo, &results);

@@ -15,6 +15,13 @@ const CSV_HINT: &str = "expected CSV with a header x,y (or x,y,z, or numbered co
 const JSON_HINT: &str = "expected a JSON array of points [[x, y], ...], an array of strokes \
                          [[[x, y], ...], ...], or {\"strokes\": [...]}";
 
+/// Writes the notes of reading `demo` (the unit its times were read in) to standard error.
+pub fn say_notes(demo: &Demonstration) {
+    for note in &demo.notes {
+        eprintln!("note: {}: {note}", demo.label);
+    }
+}
+
 /// Reads `path` (`-` for standard input).
 pub fn read_demonstration(path: &Path, options: &ReadOptions) -> CliResult<Demonstration> {
     let text = read_text(path)?;
@@ -59,6 +66,20 @@ pub struct ReadArgs {
     /// The pen is down where the pen column is above this value.
     #[arg(long, value_name = "V", default_value_t = 0.0, requires = "pen")]
     pub pen_threshold: f64,
+    /// The unit of the time stamps: `s`, `ms`, `us`, `ns`, or `auto`: from the time column's
+    /// name (`timestamp_ms`, ROS's `%time` in ns), from stamps that are dates (epoch
+    /// milliseconds), else from the sampling rate nearest 200 Hz; said in a note. Results'
+    /// times are in seconds.
+    #[arg(long, value_name = "UNIT", default_value = "auto", value_parser = parse_time_unit)]
+    pub time_unit: TimeUnitArg,
+}
+
+/// A `--time-unit` value: a unit, or `None` for `auto`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct TimeUnitArg(pub Option<decomp_io::TimeUnit>);
+
+fn parse_time_unit(s: &str) -> Result<TimeUnitArg, String> {
+    decomp_io::TimeUnit::parse(s).map(TimeUnitArg)
 }
 
 /// `--delimiter` values.
@@ -102,6 +123,7 @@ impl ReadArgs {
             decimal_comma: self.decimal_comma.then_some(true),
             pen: self.pen.as_deref().map(decomp_io::Column::parse),
             pen_threshold: self.pen_threshold,
+            time_unit: self.time_unit.0,
         })
     }
 }

@@ -50,6 +50,34 @@ pub struct StreamArgs {
     pub model: Option<std::path::PathBuf>,
 }
 
+/// The unit of a stream's time stamps, decided at its first stamp `first` and said in a note:
+/// `--time-unit` when given, else the time column's name, else the unit in which `first` is a
+/// date, else seconds (a stream cannot wait for the steps between stamps that tell a file's
+/// unit; `--time-unit` says it).
+fn stream_time_unit(
+    given: Option<decomp_io::TimeUnit>,
+    column: Option<&str>,
+    first: f64,
+) -> decomp_io::TimeUnit {
+    let (unit, because) = if let Some(u) = given {
+        (u, "given".to_string())
+    } else if let Some(u) = column.and_then(decomp_io::TimeUnit::from_column_name) {
+        (
+            u,
+            format!("from the column name `{}`", column.unwrap_or_default()),
+        )
+    } else if let Some(u) = decomp_io::TimeUnit::dated(first) {
+        (u, "the first stamp is a date".to_string())
+    } else {
+        (
+            decomp_io::TimeUnit::Seconds,
+            "a stream's unit comes from --time-unit, the column's name or a date".to_string(),
+        )
+    };
+    eprintln!("decomp stream: note: times read as {unit} ({because})");
+    unit
+}
+
 /// A sample's orientation, time and coordinates as the core takes them.
 fn sample(s: &decomp_io::csv::LineSample) -> Sample<'_> {
     Sample {
@@ -144,6 +172,8 @@ pub fn run(registry: &primitives_learned::Registry, args: &StreamArgs) -> CliRes
     let stdout = std::io::stdout();
     let mut out = stdout.lock();
     let mut csv = CsvLines::new(&read.csv());
+    // The unit of the time stamps, decided at the first one.
+    let mut unit: Option<decomp_io::TimeUnit> = None;
     let mut json: Option<bool> = None;
     let (mut line_no, mut skipped) = (0usize, 0usize);
     let mut bytes = Vec::new();
@@ -206,7 +236,16 @@ pub fn run(registry: &primitives_learned::Registry, args: &StreamArgs) -> CliRes
         let mut lines = Vec::new();
         for event in events {
             let written = match event {
-                LineEvent::Sample { sample: s, line } => {
+                LineEvent::Sample {
+                    sample: mut s,
+                    line,
+                } => {
+                    if let Some(t) = s.time {
+                        let unit = *unit.get_or_insert_with(|| {
+                            stream_time_unit(read.time_unit, csv.time_column(), t)
+                        });
+                        s.time = Some(t * unit.seconds());
+                    }
                     let pushed = stream.push(&sample(&s)).map_err(|e| (line, e.to_string()));
                     if let (Ok(_), Some(l)) = (&pushed, labels.as_mut()) {
                         l.observe(&s.coords);

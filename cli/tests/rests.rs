@@ -224,3 +224,102 @@ fn an_animation_keeps_the_rests_and_ends_at_the_result() {
     let last = frames.last().unwrap();
     assert_eq!(last.matches("<title>").count(), movements * 3, "{last}");
 }
+
+/// The robot log with its stamps rewritten: `column` names the time column, and each stamp t
+/// (seconds) is written as `stamp(t)`.
+fn restamped(column: &str, stamp: impl Fn(f64) -> String) -> String {
+    let (text, _) = robot_log();
+    let mut lines = text.lines();
+    let header = lines.next().unwrap().replacen("time", column, 1);
+    let mut out = header + "\n";
+    for l in lines {
+        let (t, rest) = l.split_once(',').unwrap();
+        out += &format!("{},{rest}\n", stamp(t.parse().unwrap()));
+    }
+    out
+}
+
+#[test]
+fn stamps_in_any_unit_read_as_seconds_and_say_so() {
+    let dir = scratch("time-units");
+    // A ROS export's epoch nanoseconds, a tablet's milliseconds named so, epoch milliseconds
+    // under a plain `time`, and microseconds since start said with --time-unit.
+    let start = 1_700_000_000.0;
+    let cases: [(&str, String, &[&str], &str); 4] = [
+        (
+            "ros.csv",
+            restamped("%time", |t| format!("{:.0}", (start + t) * 1e9)),
+            &[],
+            "times read as nanoseconds (from the column name `%time`",
+        ),
+        (
+            "tablet.csv",
+            restamped("timestamp_ms", |t| format!("{:.0}", t * 1e3)),
+            &[],
+            "times read as milliseconds (from the column name `timestamp_ms`",
+        ),
+        (
+            "epoch.csv",
+            restamped("time", |t| format!("{:.0}", (start + t) * 1e3)),
+            &[],
+            "times read as milliseconds (the stamps are dates; median step 2, 500 Hz)",
+        ),
+        (
+            "us.csv",
+            restamped("time", |t| format!("{:.0}", t * 1e6)),
+            &["--time-unit", "us"],
+            "times read as microseconds (given; median step 2000, 500 Hz)",
+        ),
+    ];
+    let (_, truth) = robot_log();
+    for (name, text, flags, note) in cases {
+        let input = dir.join(name);
+        std::fs::write(&input, text).unwrap();
+        let json = dir.join(format!("{name}.json"));
+        let column = if name == "ros.csv" {
+            "%time"
+        } else if name == "tablet.csv" {
+            "timestamp_ms"
+        } else {
+            "time"
+        };
+        let columns = format!("x=px,y=py,z=pz,t={column}");
+        let mut args = vec![
+            "decompose",
+            input.to_str().unwrap(),
+            "--columns",
+            &columns,
+            "--json",
+            json.to_str().unwrap(),
+        ];
+        args.extend_from_slice(flags);
+        let o = decomp(&args);
+        assert!(o.status.success(), "{name}: {}", stderr(&o));
+        assert!(stderr(&o).contains(note), "{name}: {}", stderr(&o));
+        assert!(stdout(&o).contains("(2 rests)"), "{name}: {}", stdout(&o));
+        let r: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+        let t0 = r["segments"][0]["t_start"].as_f64().unwrap();
+        let rests: Vec<(f64, f64)> = r["segments"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .filter(|s| s["kind"] == "rest")
+            .map(|s| {
+                let at = |k: &str| s[k].as_f64().unwrap() - t0;
+                (at("t_start"), at("t_end"))
+            })
+            .collect();
+        assert_eq!(rests.len(), 2, "{name}");
+        for ((a, b), (t_a, t_b)) in rests.iter().zip(&truth) {
+            assert!(
+                (a - t_a).abs() < 0.15 && (b - t_b).abs() < 0.15,
+                "{name}: {a}..{b} vs {t_a}..{t_b}"
+            );
+        }
+    }
+    // A unit that is not one is refused.
+    let o = decomp(&["decompose", "x.csv", "--time-unit", "hours"]);
+    assert!(!o.status.success());
+    assert!(stderr(&o).contains("not a time unit"), "{}", stderr(&o));
+}

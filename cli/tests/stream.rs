@@ -174,6 +174,39 @@ fn csv_with_times_rests_and_a_header_read_as_files_are() {
 }
 
 #[test]
+fn a_stream_reads_stamps_in_the_unit_its_column_or_flag_says() {
+    // The same movement with a 1 s pause, stamped in milliseconds under `timestamp_ms`, and in
+    // microseconds under a plain `time` with --time-unit us: both read in seconds.
+    let text = |column: &str, per_second: f64| {
+        let mut text = format!("{column},x,y\n");
+        for k in 0..=300 {
+            let (x, y) = match k {
+                0..=100 => (k as f64 / 100.0, 0.0),
+                101..=200 => (1.0, 0.0),
+                _ => (1.0, (k - 200) as f64 / 100.0),
+            };
+            text += &format!("{},{x},{y}\n", (k as f64 / 100.0 * per_second).round());
+        }
+        text
+    };
+    for (input, flags) in [
+        (text("timestamp_ms", 1e3), vec![]),
+        (text("time", 1e6), vec!["--time-unit", "us"]),
+    ] {
+        let mut args = vec!["--brush", "0.02", "--set", "minjerk-7"];
+        args.extend(flags);
+        let lines = piped(&args, &input, &[7, 30], 0);
+        let segments = &lines[..lines.len() - 1];
+        assert!(segments.iter().any(|s| s["kind"] == "rest"), "{segments:?}");
+        let last = segments.last().unwrap();
+        assert!(
+            (last["t_end"].as_f64().unwrap() - 3.0).abs() < 1e-9,
+            "{last}"
+        );
+    }
+}
+
+#[test]
 fn a_header_the_columns_cannot_read_ends_the_stream() {
     let o = decomp_with_stdin(&["stream", "--brush", "0.1"], b"a,b,c\n1,2,3\n");
     assert_eq!(o.status.code(), Some(2));

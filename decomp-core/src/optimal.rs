@@ -105,6 +105,10 @@ impl Search for Optimum {
                 }
                 let accepted = if cand[j] == cand[i] + 1 {
                     Some(fitter.fit(cand[i], cand[j]))
+                } else if cost[j].0 == count + 1 {
+                    // c_j is reached with as many segments already: this one is of use only if
+                    // it costs less than the difference, which its floor may rule out.
+                    fitter.passing_below(cand[i], cand[j], cost[j].1 - err)
                 } else {
                     fitter.passing_after_floor(cand[i], cand[j])
                 };

@@ -58,6 +58,10 @@ pub struct ReadOptions {
     pub pen: Option<crate::Column>,
     /// The pen is down above this value.
     pub pen_threshold: f64,
+    /// The unit of the time stamps; `None` decides it from the time column's name, from stamps
+    /// that read as dates, or from the sampling rate ([`crate::choose_time_unit`]). The
+    /// demonstration's times are in seconds.
+    pub time_unit: Option<crate::TimeUnit>,
 }
 
 /// A demonstration: one or more strokes (pen-down movements), in order.
@@ -70,6 +74,8 @@ pub struct Demonstration {
     /// Strokes of a single sample (the dot of an i, a tap), which have no movement to read:
     /// kept in the result as dots, in their place among the strokes.
     pub dots: Vec<Dot>,
+    /// What reading it decided that a user should hear of (the unit of its time stamps).
+    pub notes: Vec<String>,
 }
 
 /// A stroke of a single sample.
@@ -98,6 +104,7 @@ impl Demonstration {
             label: label.into(),
             strokes,
             dots: Vec::new(),
+            notes: Vec::new(),
         }
     }
 
@@ -138,6 +145,7 @@ impl Demonstration {
             label: label.to_string(),
             strokes,
             dots,
+            notes: Vec::new(),
         })
     }
 }
@@ -161,8 +169,8 @@ impl Demonstration {
         let format = options
             .format
             .unwrap_or_else(|| Format::guess(Path::new(label), text));
-        let strokes = match format {
-            Format::Csv => crate::csv::read_pieces(text, &options.csv())?,
+        let (strokes, time_column) = match format {
+            Format::Csv => crate::csv::read_pieces_and_time_column(text, &options.csv())?,
             Format::Json => {
                 if options.columns.is_some()
                     || options.delimiter.is_some()
@@ -175,7 +183,7 @@ impl Demonstration {
                             .into(),
                     ));
                 }
-                crate::json::read_json_pieces(text)?
+                (crate::json::read_json_pieces(text)?, None)
             }
         };
         let unit = if format == Format::Csv {
@@ -183,7 +191,33 @@ impl Demonstration {
         } else {
             "stroke"
         };
-        Demonstration::from_pieces(label, strokes, unit)
+        let mut d = Demonstration::from_pieces(label, strokes, unit)?;
+        d.read_times_in_seconds(options.time_unit, time_column.as_deref())?;
+        Ok(d)
+    }
+
+    /// Converts the strokes' time stamps to seconds, in the unit given or chosen
+    /// ([`crate::choose_time_unit`]), and notes how the unit was decided.
+    fn read_times_in_seconds(
+        &mut self,
+        given: Option<crate::TimeUnit>,
+        column: Option<&str>,
+    ) -> Result<()> {
+        let stamps: Vec<&[f64]> = self.strokes.iter().filter_map(|t| t.times()).collect();
+        let Some(reading) = crate::choose_time_unit(given, column, &stamps) else {
+            return Ok(());
+        };
+        let factor = reading.unit.seconds();
+        if factor != 1.0 {
+            for t in &mut self.strokes {
+                if let Some(times) = t.times() {
+                    let seconds = times.iter().map(|x| x * factor).collect();
+                    *t = t.clone().with_times(seconds)?;
+                }
+            }
+        }
+        self.notes.push(reading.note());
+        Ok(())
     }
 }
 

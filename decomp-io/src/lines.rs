@@ -64,6 +64,11 @@ impl CsvLines {
         }
     }
 
+    /// The header name of the time column, once the layout is known and has one.
+    pub fn time_column(&self) -> Option<&str> {
+        self.reader.as_ref()?.time_column()
+    }
+
     /// Lines read so far.
     pub fn lines(&self) -> usize {
         self.line

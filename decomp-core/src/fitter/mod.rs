@@ -261,17 +261,27 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
     /// surely fail ([`FitContext::surely_fails`]) are not fitted; both answers are cached, so
     /// a rejected segment is never fitted again.
     pub(crate) fn passing(&mut self, a: usize, b: usize) -> Option<SegmentFit> {
-        self.passing_with(a, b, false)
+        self.passing_with(a, b, None)
     }
 
     /// [`Fitter::passing`], with the segment's [`Fitter::floor`] asked before its fit: a
     /// segment the floor shows to be surely rejected is not evaluated exactly. The floor's
     /// choice of primitive is kept, so a segment that goes on to its fit costs no more.
     pub(crate) fn passing_after_floor(&mut self, a: usize, b: usize) -> Option<SegmentFit> {
-        self.passing_with(a, b, true)
+        self.passing_with(a, b, Some(f64::INFINITY))
     }
 
-    fn passing_with(&mut self, a: usize, b: usize, floor_first: bool) -> Option<SegmentFit> {
+    /// [`Fitter::passing_after_floor`] for a segment that is of use only if it costs less than
+    /// `budget` ([`SegmentFit::cost`]): `None` also when its floor ([`Fitter::floor`], which the
+    /// cost never falls below) is `budget` or more, without evaluating it exactly. A fit known
+    /// already is returned whatever it costs.
+    pub(crate) fn passing_below(&mut self, a: usize, b: usize, budget: f64) -> Option<SegmentFit> {
+        self.passing_with(a, b, Some(budget))
+    }
+
+    /// The fit of [a, b] when it passes; with `floor_below`, the floor is asked first and the
+    /// segment turned away when it surely fails or its floor is not below the bound.
+    fn passing_with(&mut self, a: usize, b: usize, floor_below: Option<f64>) -> Option<SegmentFit> {
         match self.cache.get(&(a, b)) {
             Some(Answer::Fitted(k)) => {
                 return (!k.needs_work).then(|| self.context.restore(a, b, k));
@@ -283,8 +293,11 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
             self.cache.insert((a, b), Answer::Fails);
             return None;
         }
-        if floor_first && self.floor(a, b).0 == 1 {
-            return None;
+        if let Some(budget) = floor_below {
+            let (fails, floor) = self.floor(a, b);
+            if fails == 1 || floor >= budget {
+                return None;
+            }
         }
         let f = self.fit(a, b);
         (!f.needs_work).then_some(f)

@@ -133,7 +133,10 @@ pub(super) fn resolve(
                         )));
                     }
                 };
-                let (t, stroke) = (find("t").or_else(|| find("time")), find("stroke"));
+                let t = find("t").or_else(|| find("time")).or_else(|| {
+                    header.and_then(|h| h.iter().position(|n| crate::TimeUnit::is_time_column(n)))
+                });
+                let stroke = find("stroke");
                 if let (None, None, Some(h)) = (find("x"), find("y"), header) {
                     // No x and y: numbered coordinates (j1 .. j7), the documented rule.
                     if let Some(dims) = numbered(h).map_err(|m| err(format!("{m}{}", found())))? {

@@ -383,8 +383,20 @@ fn strokes_only(pieces: Vec<(Piece, usize)>) -> Result<Vec<(Trajectory, usize)>>
         .collect()
 }
 
+/// The strokes and dots of an input, each with the line it starts on.
+pub(crate) type Pieces = Vec<(Piece, usize)>;
+
 /// The strokes and single samples, with the line each starts on.
-pub(crate) fn read_pieces(text: &str, options: &CsvOptions) -> Result<Vec<(Piece, usize)>> {
+pub(crate) fn read_pieces(text: &str, options: &CsvOptions) -> Result<Pieces> {
+    Ok(read_pieces_and_time_column(text, options)?.0)
+}
+
+/// [`read_pieces`], and the header name of the time column when there is one (which may say
+/// the stamps' unit, [`crate::TimeUnit::from_column_name`]).
+pub(crate) fn read_pieces_and_time_column(
+    text: &str,
+    options: &CsvOptions,
+) -> Result<(Pieces, Option<String>)> {
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let mut strokes = Vec::new();
     let mut current: Option<Builder> = None;
@@ -457,7 +469,11 @@ pub(crate) fn read_pieces(text: &str, options: &CsvOptions) -> Result<Vec<(Piece
         (Some(l), Some(b)) => {
             let first = b.first_line;
             strokes.push((b.finish(&l.columns)?, first));
-            Ok(strokes)
+            let time_column = l
+                .columns
+                .t
+                .and_then(|k| l.header.as_ref().and_then(|h| h.get(k).cloned()));
+            Ok((strokes, time_column))
         }
         (Some(_), None) if reader.pen_up > 0 => Err(empty(
             reader.header_line,

@@ -192,6 +192,12 @@ impl Reader {
         self.layout.is_some()
     }
 
+    /// The header name of the time column, when the layout has a header and a time column.
+    pub(crate) fn time_column(&self) -> Option<&str> {
+        let l = self.layout.as_ref()?;
+        l.header.as_ref()?.get(l.columns.t?).map(String::as_str)
+    }
+
     /// The error at `line`, column `k` (0-based) of the time column, after the layout is known.
     pub(crate) fn time_error(&self, line: usize, message: String) -> Error {
         match &self.layout {
