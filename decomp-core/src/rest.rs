@@ -182,7 +182,9 @@ impl Extremes {
 
 impl Trajectory {
     /// The rests of this trajectory under `rule`, for measurement noise `sigma` per coordinate,
-    /// in order and disjoint (two rests may share a sample).
+    /// in order and disjoint, with movement between any two (two still stretches that meet or
+    /// touch - a pause whose samples shift once by more than the box, as an arm settling - are
+    /// one rest).
     ///
     /// Scanning from the start, a rest is the longest stretch from the earliest sample whose
     /// samples fit a box of side 2 h, h = max([`REST_NOISE`] sigma, 10^-9 of the bounding-box
@@ -266,7 +268,16 @@ impl Trajectory {
                 end: n - 1,
             });
         }
-        rests
+        // Neighbouring rests (the second starting on the first's last sample or the one after,
+        // with no movement between) are one.
+        let mut merged: Vec<Rest> = Vec::with_capacity(rests.len());
+        for r in rests {
+            match merged.last_mut() {
+                Some(last) if r.start <= last.end + 1 => last.end = r.end,
+                _ => merged.push(r),
+            }
+        }
+        merged
     }
 
     /// Samples `start..=end` (at least two) as a trajectory of their own, with their times.
@@ -518,6 +529,19 @@ mod tests {
             ..RestRule::default()
         };
         assert_eq!(timed.rests(&rule, 0.0).len(), 1);
+    }
+
+    #[test]
+    fn a_pause_that_shifts_once_is_one_rest() {
+        // A pause of 200 samples whose second half sits 0.05 from its first (a box of side 2 x
+        // 4 x 0.002 holds either half, not both): one rest, not two that meet.
+        let mut pts: Vec<[f64; 2]> = (0..40).map(|k| [k as f64 / 10.0, 0.0]).collect();
+        pts.extend((0..200).map(|k| [3.9 + if k < 100 { 0.0 } else { 0.05 }, 0.0]));
+        pts.extend((40..80).map(|k| [k as f64 / 10.0 + 0.05, (k - 40) as f64 / 10.0]));
+        let t = Trajectory::from_xy(&pts).unwrap();
+        let rests = t.rests(&RestRule::default(), 0.002);
+        assert_eq!(rests.len(), 1, "{rests:?}");
+        assert!(rests[0].start <= 40 && rests[0].end >= 239, "{rests:?}");
     }
 
     #[test]
