@@ -632,3 +632,57 @@ fn generate_lays_primitives_in_r_d_and_eval_reads_them() {
         stderr(&o)
     );
 }
+
+#[test]
+fn a_ros_pose_export_reads_without_columns() {
+    // `rostopic echo -p /pose > pose.csv`: `%time` in epoch nanoseconds, header fields, a text
+    // frame id, the position and the orientation of a geometry_msgs/PoseStamped, at 500 Hz.
+    let mut text = String::from(
+        "%time,field.header.seq,field.header.stamp,field.header.frame_id,\
+         field.pose.position.x,field.pose.position.y,field.pose.position.z,\
+         field.pose.orientation.x,field.pose.orientation.y,field.pose.orientation.z,\
+         field.pose.orientation.w\n",
+    );
+    let start: u64 = 1_700_000_000_000_000_000;
+    for k in 0..600u64 {
+        let stamp = start + k * 2_000_000;
+        let u = k as f64 / 599.0;
+        let half = 0.25 * u; // a turn of 0.5 rad about z, half-angle
+        text += &format!(
+            "{stamp},{k},{stamp},base_link,{:.6},{:.6},{:.6},0,0,{:.6},{:.6}\n",
+            0.4 + 0.2 * (3.0 * u).cos(),
+            0.1 * (5.0 * u).sin(),
+            0.3 + 0.05 * u,
+            half.sin(),
+            half.cos()
+        );
+    }
+    let dir = scratch("ros-export");
+    let input = dir.join("pose.csv");
+    std::fs::write(&input, text).unwrap();
+    let json = dir.join("pose.json");
+    let o = decomp(&[
+        "decompose",
+        input.to_str().unwrap(),
+        "--json",
+        json.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("times read as nanoseconds (from the column name `%time`"),
+        "{}",
+        stderr(&o)
+    );
+    assert!(stdout(&o).contains("600 samples, 3D"), "{}", stdout(&o));
+    let r: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    assert_eq!(r["dim"], 3);
+    let segments = r["segments"].as_array().unwrap();
+    // Seconds: 599 steps of 2 ms (stamps this large carry about 0.3 us of rounding).
+    let t0 = segments[0]["t_start"].as_f64().unwrap();
+    let t1 = segments.last().unwrap()["t_end"].as_f64().unwrap();
+    assert!((t0 - 1.7e9).abs() < 1e-3, "{t0}");
+    assert!((t1 - t0 - 1.198).abs() < 1e-5, "{}", t1 - t0);
+    // The orientation was read (a pose demonstration's segments carry their turn).
+    assert!(r.to_string().contains("orientation"), "{r}");
+}

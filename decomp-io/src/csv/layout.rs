@@ -74,6 +74,27 @@ pub(super) fn number(s: &str, delimiter: Delimiter, decimal_comma: Option<bool>)
     })
 }
 
+/// What a robot export's pose field holds, named by its last two parts (split at `.`, `/` or
+/// `_`): `position` or `translation` then `x`, `y`, `z` is that coordinate (ROS 1 `rostopic
+/// echo -p`'s `field.pose.position.x`, a transform's `translation.x`, pandas' `position_x`);
+/// `orientation` or `rotation` then `x`, `y`, `z`, `w` is that component of the orientation
+/// (`qx` .. `qw`).
+pub(super) fn pose_field(name: &str) -> Option<&'static str> {
+    let lower = name.trim().to_ascii_lowercase();
+    let mut parts = lower.rsplit(['.', '/', '_']).filter(|p| !p.is_empty());
+    let (axis, parent) = (parts.next()?, parts.next()?);
+    match (parent, axis) {
+        ("position" | "translation", "x") => Some("x"),
+        ("position" | "translation", "y") => Some("y"),
+        ("position" | "translation", "z") => Some("z"),
+        ("orientation" | "rotation", "x") => Some("qx"),
+        ("orientation" | "rotation", "y") => Some("qy"),
+        ("orientation" | "rotation", "z") => Some("qz"),
+        ("orientation" | "rotation", "w") => Some("qw"),
+        _ => None,
+    }
+}
+
 pub(super) fn resolve(
     line: usize,
     spec: Option<&ColumnSpec>,
@@ -87,8 +108,15 @@ pub(super) fn resolve(
         name: None,
         message,
     };
-    let find =
-        |want: &str| header.and_then(|h| h.iter().position(|n| n.eq_ignore_ascii_case(want)));
+    // A column named `want`, else (for a coordinate or an orientation component) a robot
+    // export's pose field of that axis ([`pose_field`]).
+    let find = |want: &str| {
+        header.and_then(|h| {
+            h.iter()
+                .position(|n| n.eq_ignore_ascii_case(want))
+                .or_else(|| h.iter().position(|n| pose_field(n) == Some(want)))
+        })
+    };
     let found = || {
         header.map_or_else(String::new, |h| {
             // A few names say what the file holds; thousands would bury the message.
@@ -329,5 +357,22 @@ pub(super) fn pen_column(
                     }
                 })
             }),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::pose_field;
+
+    #[test]
+    fn pose_fields_name_coordinates_and_orientation_components() {
+        assert_eq!(pose_field("field.pose.position.x"), Some("x"));
+        assert_eq!(pose_field("field.transform.translation.z"), Some("z"));
+        assert_eq!(pose_field("position_y"), Some("y"));
+        assert_eq!(pose_field("/pose/orientation/w"), Some("qw"));
+        assert_eq!(pose_field("field.pose.orientation.x"), Some("qx"));
+        assert_eq!(pose_field("field.twist.linear.x"), None);
+        assert_eq!(pose_field("velocity_x"), None);
+        assert_eq!(pose_field("x"), None);
     }
 }
