@@ -50,32 +50,22 @@ pub struct StreamArgs {
     pub model: Option<std::path::PathBuf>,
 }
 
-/// The unit of a stream's time stamps, decided at its first stamp `first` and said in a note:
-/// `--time-unit` when given, else the time column's name, else the unit in which `first` is a
-/// date, else seconds (a stream cannot wait for the steps between stamps that tell a file's
-/// unit; `--time-unit` says it).
+/// The unit of a stream's time stamps, decided at its first stamp `first` and said in a note
+/// ([`decomp_io::choose_time_unit`] of that one stamp: `--time-unit`, else the time column's
+/// name, else a date, else seconds - a stream cannot wait for the steps between stamps that tell
+/// a file's unit).
 fn stream_time_unit(
     given: Option<decomp_io::TimeUnit>,
     column: Option<&str>,
     first: f64,
 ) -> decomp_io::TimeUnit {
-    let (unit, because) = if let Some(u) = given {
-        (u, "given".to_string())
-    } else if let Some(u) = column.and_then(decomp_io::TimeUnit::from_column_name) {
-        (
-            u,
-            format!("from the column name `{}`", column.unwrap_or_default()),
-        )
-    } else if let Some(u) = decomp_io::TimeUnit::dated(first) {
-        (u, "the first stamp is a date".to_string())
-    } else {
-        (
-            decomp_io::TimeUnit::Seconds,
-            "a stream's unit comes from --time-unit, the column's name or a date".to_string(),
-        )
-    };
-    eprintln!("decomp stream: note: times read as {unit} ({because})");
-    unit
+    match decomp_io::choose_time_unit(given, column, &[&[first]]) {
+        Some(reading) => {
+            eprintln!("decomp stream: note: {}", reading.note());
+            reading.unit
+        }
+        None => decomp_io::TimeUnit::Seconds,
+    }
 }
 
 /// A sample's orientation, time and coordinates as the core takes them.

@@ -95,19 +95,34 @@ impl TimeUnit {
     /// ```
     pub fn from_column_name(name: &str) -> Option<TimeUnit> {
         let lower = name.trim().to_ascii_lowercase();
-        if lower == "%time" || lower.ends_with("header.stamp") {
+        if is_ros_stamp(&lower) {
             return Some(TimeUnit::Nanoseconds);
         }
-        let last = lower
-            .split(|c: char| !c.is_ascii_alphabetic() && c != 'µ')
-            .rfind(|w| !w.is_empty())?;
-        match last {
-            "s" | "sec" | "secs" | "seconds" => Some(TimeUnit::Seconds),
-            "ms" | "msec" | "millis" | "milliseconds" => Some(TimeUnit::Milliseconds),
-            "us" | "µs" | "usec" | "micros" | "microseconds" => Some(TimeUnit::Microseconds),
-            "ns" | "nsec" | "nanos" | "nanoseconds" => Some(TimeUnit::Nanoseconds),
-            _ => None,
-        }
+        unit_word(words(&lower).last()?)
+    }
+}
+
+/// ROS 1's stamp columns, in nanoseconds: `%time` and `field.header.stamp` (lower case).
+fn is_ros_stamp(lower: &str) -> bool {
+    lower == "%time" || lower.ends_with("header.stamp")
+}
+
+/// The words of a lower-case column name: its runs of letters.
+fn words(lower: &str) -> Vec<&str> {
+    lower
+        .split(|c: char| !c.is_ascii_alphabetic() && c != 'µ')
+        .filter(|w| !w.is_empty())
+        .collect()
+}
+
+/// The unit a word of a column name is: `ms`, `seconds`, `nsec`, ...
+fn unit_word(word: &str) -> Option<TimeUnit> {
+    match word {
+        "s" | "sec" | "secs" | "seconds" => Some(TimeUnit::Seconds),
+        "ms" | "msec" | "millis" | "milliseconds" => Some(TimeUnit::Milliseconds),
+        "us" | "µs" | "usec" | "micros" | "microseconds" => Some(TimeUnit::Microseconds),
+        "ns" | "nsec" | "nanos" | "nanoseconds" => Some(TimeUnit::Nanoseconds),
+        _ => None,
     }
 }
 
@@ -139,16 +154,12 @@ impl TimeUnit {
     /// ```
     pub fn is_time_column(name: &str) -> bool {
         let lower = name.trim().to_ascii_lowercase();
-        if lower == "%time" || lower.ends_with("header.stamp") {
+        if is_ros_stamp(&lower) {
             return true;
         }
-        let words: Vec<&str> = lower
-            .split(|c: char| !c.is_ascii_alphabetic() && c != 'µ')
-            .filter(|w| !w.is_empty())
-            .collect();
-        let base = match words.as_slice() {
+        let base = match words(&lower).as_slice() {
             [base] => *base,
-            [base, unit] if TimeUnit::from_column_name(unit).is_some() => *base,
+            [base, unit] if unit_word(unit).is_some() => *base,
             _ => return false,
         };
         matches!(base, "t" | "time" | "timestamp" | "stamp" | "elapsed")
@@ -183,13 +194,15 @@ impl TimeReading {
     /// The note a command writes: `times read as milliseconds (from the column name
     /// `timestamp_ms`; median step 5, 200 Hz)`, with a warning when the rate is implausible.
     pub fn note(&self) -> String {
-        let mut s = format!(
-            "times read as {} ({}; median step {}, {} Hz)",
-            self.unit,
-            self.because,
-            trim(self.median_step),
-            trim(self.rate)
-        );
+        let mut s = format!("times read as {} ({}", self.unit, self.because);
+        if self.median_step > 0.0 {
+            s += &format!(
+                "; median step {}, {} Hz",
+                trim(self.median_step),
+                trim(self.rate)
+            );
+        }
+        s += ")";
         if self.rate > 0.0 && !(PLAUSIBLE_RATES.0..=PLAUSIBLE_RATES.1).contains(&self.rate) {
             s += &format!(
                 "; warning: {} Hz is not a plausible sampling rate - is --time-unit right?",
@@ -216,10 +229,11 @@ fn trim(x: f64) -> String {
 
 /// The unit of the stamps `strokes` (each stroke's stamps, in order): `given` if set, else the
 /// unit the time column's name says ([`TimeUnit::from_column_name`]), else the unit in which
-/// the first stamp is a date from 2000 to 2100 (epoch stamps) at a sampling rate within
-/// [`PLAUSIBLE_RATES`], else the unit whose sampling rate
-/// (1 / the median positive step) lies within [`PLAUSIBLE_RATES`] and is nearest, in ratio, to
-/// 200 Hz; seconds when none is. `None` without stamps.
+/// the first stamp is a date from 2000 to 2100 ([`TimeUnit::dated`]) at a sampling rate within
+/// [`PLAUSIBLE_RATES`] (or with no step to tell a rate: a stream's first stamp), else the unit
+/// whose sampling rate (1 / the median positive step) lies within [`PLAUSIBLE_RATES`] and is
+/// nearest, in ratio, to 200 Hz; seconds when none is or there is no step. `None` without
+/// stamps.
 ///
 /// ```
 /// use decomp_io::{TimeUnit, choose_time_unit};
@@ -266,11 +280,14 @@ pub fn choose_time_unit(
     let plausible_in = |u: TimeUnit| (PLAUSIBLE_RATES.0..=PLAUSIBLE_RATES.1).contains(&rate_in(u));
     // A date, at a plausible rate in the same unit (a counter since boot can look like a date
     // in the wrong unit, but not at a plausible rate too).
-    if let Some(unit) = TimeUnit::ALL.into_iter().find(|&u| {
-        let seconds = first * u.seconds();
-        (EPOCH_RANGE.0..EPOCH_RANGE.1).contains(&seconds) && plausible_in(u)
-    }) {
+    if let Some(unit) = TimeUnit::dated(first).filter(|&u| median_step == 0.0 || plausible_in(u)) {
         return Some(reading(unit, "the stamps are dates".into()));
+    }
+    if median_step == 0.0 {
+        return Some(reading(
+            TimeUnit::Seconds,
+            "no step between stamps tells the unit; --time-unit does".into(),
+        ));
     }
     let plausible = TimeUnit::ALL
         .into_iter()
@@ -331,6 +348,12 @@ mod tests {
         let r = choose_time_unit(Some(TimeUnit::Seconds), Some("%time"), &[&epoch_ns]).unwrap();
         assert_eq!(r.unit, TimeUnit::Seconds);
         assert!(choose_time_unit(None, None, &[]).is_none());
+        // One stamp (a stream's first): a date says its unit, else seconds.
+        let one = choose_time_unit(None, None, &[&[1.7e12]]).unwrap();
+        assert_eq!(one.unit, TimeUnit::Milliseconds);
+        let one = choose_time_unit(None, None, &[&[5.0]]).unwrap();
+        assert_eq!(one.unit, TimeUnit::Seconds);
+        assert!(!one.note().contains("median step"), "{}", one.note());
     }
 
     #[test]
