@@ -244,6 +244,12 @@ fn internal(line: usize) -> Error {
 fn split(line: &str, delimiter: Delimiter, number: usize) -> Result<Vec<String>> {
     match delimiter {
         Delimiter::Whitespace => Ok(line.split_whitespace().map(str::to_string).collect()),
+        // Without quotes a line's fields are what lies between its delimiters, as the CSV
+        // reader would find them; building a reader per line would cost more than the reading.
+        Delimiter::Byte(b) if b.is_ascii() && !line.contains('"') => Ok(line
+            .split(char::from(b))
+            .map(|f| f.trim().to_string())
+            .collect()),
         Delimiter::Byte(b) => {
             let mut reader = csv::ReaderBuilder::new()
                 .has_headers(false)
@@ -284,6 +290,32 @@ pub fn json_line(text: &str, line: usize) -> Result<Option<Vec<f64>>> {
     if text.is_empty() || text == "null" {
         return Ok(None);
     }
+    // The common line, an array of numbers, read without a JSON tree; anything else is read
+    // again as a tree to say what is wrong with it.
+    let coords = match serde_json::from_str::<Vec<f64>>(text) {
+        Ok(coords) => coords,
+        Err(_) => json_tree_coordinates(text, line)?,
+    };
+    if coords.is_empty() {
+        return Ok(None);
+    }
+    if !(2..=decomp_core::MAX_DIM).contains(&coords.len()) {
+        return Err(err(format!(
+            "{} coordinates; a sample has 2 to {}",
+            coords.len(),
+            decomp_core::MAX_DIM
+        )));
+    }
+    Ok(Some(coords))
+}
+
+/// The coordinates of a JSON line that is not a plain array of numbers, or what is wrong with it.
+fn json_tree_coordinates(text: &str, line: usize) -> Result<Vec<f64>> {
+    let err = |message: String| Error::Json {
+        line,
+        column: 0,
+        message,
+    };
     let value: serde_json::Value = serde_json::from_str(text).map_err(|e| Error::Json {
         line,
         column: e.column(),
@@ -298,23 +330,42 @@ pub fn json_line(text: &str, line: usize) -> Result<Option<Vec<f64>>> {
     let Some(items) = value.as_array() else {
         return Err(err("expected an array of coordinates [x, y, ...]".into()));
     };
-    if items.is_empty() {
-        return Ok(None);
-    }
-    let coords = items
+    items
         .iter()
         .enumerate()
         .map(|(k, v)| {
             v.as_f64()
                 .ok_or_else(|| err(format!("coordinate {} is not a number: {v}", k + 1)))
         })
-        .collect::<Result<Vec<f64>>>()?;
-    if !(2..=decomp_core::MAX_DIM).contains(&coords.len()) {
-        return Err(err(format!(
-            "{} coordinates; a sample has 2 to {}",
-            coords.len(),
-            decomp_core::MAX_DIM
-        )));
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_line_splits_as_the_csv_reader_splits_it() {
+        for line in [
+            "1, 2 ,3",
+            "a,,b",
+            "1;2;3",
+            " 4 ",
+            "x,\"y, z\",w",
+            "\"q\"\"r\",1",
+        ] {
+            for b in [b',', b';'] {
+                let fast = split(line, Delimiter::Byte(b), 1).unwrap();
+                let mut reader = csv::ReaderBuilder::new()
+                    .has_headers(false)
+                    .flexible(true)
+                    .delimiter(b)
+                    .from_reader(line.as_bytes());
+                let mut record = csv::StringRecord::new();
+                reader.read_record(&mut record).unwrap();
+                let slow: Vec<String> = record.iter().map(|f| f.trim().to_string()).collect();
+                assert_eq!(fast, slow, "{line:?} split on {:?}", char::from(b));
+            }
+        }
     }
-    Ok(Some(coords))
 }
