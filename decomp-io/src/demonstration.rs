@@ -19,15 +19,16 @@ pub enum Format {
 }
 
 impl Format {
-    /// The format of a file named `name` holding `text`: from the extension (`.json`; `.csv`,
-    /// `.txt`, `.tsv`), else JSON when the text starts with `[` or `{`, else CSV.
+    /// The format of a file named `name` holding `text`: from the extension (`.json`, `.ndjson`,
+    /// `.jsonl`; `.csv`, `.txt`, `.tsv`), else JSON when the text starts with `[` or `{`, else
+    /// CSV.
     pub fn guess(name: &Path, text: &str) -> Self {
         let ext = name
             .extension()
             .and_then(|e| e.to_str())
             .map(str::to_ascii_lowercase);
         match ext.as_deref() {
-            Some("json") => Format::Json,
+            Some("json" | "ndjson" | "jsonl") => Format::Json,
             Some("csv" | "txt" | "tsv") => Format::Csv,
             _ if text
                 .trim_start_matches('\u{feff}')
@@ -169,21 +170,24 @@ impl Demonstration {
         let format = options
             .format
             .unwrap_or_else(|| Format::guess(Path::new(label), text));
-        let (strokes, time_column) = match format {
-            Format::Csv => crate::csv::read_pieces_and_time_column(text, &options.csv())?,
+        let (strokes, time_name, format_unit, notes) = match format {
+            Format::Csv => {
+                let (pieces, column) =
+                    crate::csv::read_pieces_and_time_column(text, &options.csv())?;
+                (pieces, column, None, Vec::new())
+            }
             Format::Json => {
-                if options.columns.is_some()
-                    || options.delimiter.is_some()
+                if options.delimiter.is_some()
                     || options.decimal_comma.is_some()
                     || options.pen.is_some()
                 {
                     return Err(Error::Columns(
-                        "columns, delimiter, decimal comma and pen apply to CSV input only, \
-                         this is JSON"
+                        "delimiter, decimal comma and pen apply to CSV input only, this is JSON"
                             .into(),
                     ));
                 }
-                (crate::json::read_json_pieces(text)?, None)
+                let read = crate::json::read_json(text, options.columns.as_ref())?;
+                (read.pieces, read.time_name, read.time_unit, read.notes)
             }
         };
         let unit = if format == Format::Csv {
@@ -192,21 +196,35 @@ impl Demonstration {
             "stroke"
         };
         let mut d = Demonstration::from_pieces(label, strokes, unit)?;
-        d.read_times_in_seconds(options.time_unit, time_column.as_deref())?;
+        d.notes = notes;
+        let given = match (options.time_unit, format_unit) {
+            (Some(u), _) => Some((u, None)),
+            (None, Some((u, why))) => Some((u, Some(why))),
+            (None, None) => None,
+        };
+        d.read_times_in_seconds(given, time_name.as_deref(), format == Format::Json)?;
         Ok(d)
     }
 
     /// Converts the strokes' time stamps to seconds, in the unit given or chosen
     /// ([`crate::choose_time_unit`]), and notes how the unit was decided.
+    /// `given` is the unit the user gave, or one the format fixes with the format's name;
+    /// `column` names the stamps' column (a field of JSON points when `field`).
     fn read_times_in_seconds(
         &mut self,
-        given: Option<crate::TimeUnit>,
+        given: Option<(crate::TimeUnit, Option<&str>)>,
         column: Option<&str>,
+        field: bool,
     ) -> Result<()> {
         let stamps: Vec<&[f64]> = self.strokes.iter().filter_map(|t| t.times()).collect();
-        let Some(reading) = crate::choose_time_unit(given, column, &stamps) else {
+        let Some(mut reading) = crate::choose_time_unit(given.map(|g| g.0), column, &stamps) else {
             return Ok(());
         };
+        match given {
+            Some((_, Some(format))) => reading.because = format.to_string(),
+            _ if field => reading.because = reading.because.replacen("column", "field", 1),
+            _ => {}
+        }
         let factor = reading.unit.seconds();
         if factor != 1.0 {
             for t in &mut self.strokes {
@@ -297,6 +315,13 @@ mod tests {
         let columns = Some(ColumnSpec::parse("x=1,y=2").unwrap());
         let o = ReadOptions {
             columns,
+            ..ReadOptions::default()
+        };
+        // Columns name the items of JSON points too; a delimiter means nothing there.
+        let read = Demonstration::from_text("[[0,0,9],[1,1,9]]", "a.json", &o).unwrap();
+        assert_eq!(read.strokes[0].dim(), 2);
+        let o = ReadOptions {
+            delimiter: Some(';'),
             ..ReadOptions::default()
         };
         let e = Demonstration::from_text("[[0,0],[1,1]]", "a.json", &o).unwrap_err();

@@ -17,9 +17,9 @@ pub struct InputFiles {
     pub own_output: Vec<(PathBuf, &'static str)>,
 }
 
-/// Whether a folder walk or a pattern takes the file at `path`: a `.csv` or `.json` file
-/// (any case) whose name starts with neither `_` nor `.` (an index, a hidden file) and is not
-/// `truth.json` (a synthetic series' truth). A file named explicitly is taken whatever its name.
+/// Whether a folder walk or a pattern takes the file at `path`: a `.csv`, `.json`, `.ndjson` or
+/// `.jsonl` file (any case) whose name starts with neither `_` nor `.` (an index, a hidden
+/// file) and is not `truth.json` (a synthetic series' truth). A file named explicitly is taken whatever its name.
 ///
 /// ```
 /// use std::path::Path;
@@ -37,7 +37,7 @@ pub fn is_data_file(path: &Path) -> bool {
         .map(str::to_ascii_lowercase);
     !name.starts_with(['_', '.'])
         && name != "truth.json"
-        && matches!(ext.as_deref(), Some("csv" | "json"))
+        && matches!(ext.as_deref(), Some("csv" | "json" | "ndjson" | "jsonl"))
 }
 
 /// Whether `path` lies inside the folder `skip` (canonical).

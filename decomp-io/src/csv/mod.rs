@@ -295,7 +295,7 @@ impl Builder {
 /// end of the stroke is spread over the interval before it. Every sample is kept, so sample
 /// indices stay those of the file. `times` must never decrease; an error when every stamp is
 /// the same (the time says nothing then).
-fn spread_repeated(times: &mut [f64]) -> std::result::Result<(), String> {
+pub(crate) fn spread_repeated(times: &mut [f64]) -> std::result::Result<(), String> {
     let n = times.len();
     let mut i = 0;
     while i < n {
