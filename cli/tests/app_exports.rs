@@ -1,6 +1,7 @@
-//! JSON as drawing apps and data sets write it: object points with epoch-millisecond times
-//! (a web signature pad's export), Quick, Draw! drawings one per line, and `[x, y, t]` arrays,
-//! which are 3D unless the document or `--columns` says the third number is a time.
+//! Files as apps, robots and data sets write them: JSON object points with epoch-millisecond
+//! times (a web signature pad's export), Quick, Draw! drawings one per line, `[x, y, t]` arrays
+//! (3D unless the document or `--columns` says the third number is a time), and one robot pose
+//! log as ROS 1's `rostopic echo -p`, a ROS 2 bag read into pandas and bagpy write it.
 
 mod common;
 
@@ -181,4 +182,95 @@ fn a_third_number_is_a_time_only_when_something_says_so() {
     let o = decomp(&["decompose", &plain, "--columns", "x=px,y=py"]);
     assert!(!o.status.success());
     assert!(stderr(&o).contains("give positions"), "{}", stderr(&o));
+}
+
+/// One PoseStamped log, 500 samples at 200 Hz from `start_ns`, written by three tools:
+/// `rostopic echo -p` (`%time` and `field.header.stamp` in nanoseconds), a ROS 2 bag read into
+/// pandas and saved with `to_csv` (an unnamed index column, `header.stamp.sec` and
+/// `header.stamp.nanosec`), and bagpy (`Time` in seconds, `header.stamp.secs` and `.nsecs`).
+fn pose_logs(start_ns: u64) -> [(&'static str, String); 3] {
+    let pose = |k: u64| {
+        let u = k as f64 / 499.0;
+        let half = 0.3 * u;
+        format!(
+            "{:.6},{:.6},{:.6},0,0,{:.6},{:.6}",
+            0.4 + 0.2 * (3.0 * u).cos(),
+            0.1 * (5.0 * u).sin(),
+            0.3 + 0.05 * u,
+            half.sin(),
+            half.cos()
+        )
+    };
+    let fields = "pose.position.x,pose.position.y,pose.position.z,pose.orientation.x,\
+                  pose.orientation.y,pose.orientation.z,pose.orientation.w";
+    let mut ros1 = format!(
+        "%time,field.header.seq,field.header.stamp,field.header.frame_id,{}\n",
+        fields.replace("pose.", "field.pose.")
+    );
+    let mut ros2 = format!(",header.stamp.sec,header.stamp.nanosec,header.frame_id,{fields}\n");
+    let mut bagpy =
+        format!("Time,header.seq,header.stamp.secs,header.stamp.nsecs,header.frame_id,{fields}\n");
+    for k in 0..500u64 {
+        let ns = start_ns + k * 5_000_000;
+        let (sec, nanosec) = (ns / 1_000_000_000, ns % 1_000_000_000);
+        ros1 += &format!("{ns},{k},{ns},base_link,{}\n", pose(k));
+        ros2 += &format!("{k},{sec},{nanosec},base_link,{}\n", pose(k));
+        // bagpy's Time is when the bag recorded the message, a little after its stamp.
+        let received = sec as f64 + nanosec as f64 * 1e-9 + 0.0013;
+        bagpy += &format!("{received:.9},{k},{sec},{nanosec},base_link,{}\n", pose(k));
+    }
+    [("ros1.csv", ros1), ("ros2.csv", ros2), ("bagpy.csv", bagpy)]
+}
+
+#[test]
+fn one_pose_log_reads_alike_from_ros_1_ros_2_and_bagpy_exports() {
+    let dir = scratch("pose-logs");
+    let start_ns = 1_734_000_000_123_000_000;
+    let mut readings = Vec::new();
+    for (name, text) in pose_logs(start_ns) {
+        let path = dir.join(name);
+        std::fs::write(&path, text).unwrap();
+        let o = decomp(&["decompose", &path.display().to_string(), "--format", "json"]);
+        assert!(o.status.success(), "{name}: {}", stderr(&o));
+        let notes = stderr(&o);
+        assert!(notes.contains("columns read: x `"), "{name}: {notes}");
+        assert!(notes.contains("times read as "), "{name}: {notes}");
+        readings.push((
+            name,
+            notes,
+            serde_json::from_slice::<serde_json::Value>(&o.stdout).unwrap(),
+        ));
+    }
+    assert!(
+        readings[1]
+            .1
+            .contains("t `header.stamp.sec` + 1e-9 x `header.stamp.nanosec`"),
+        "{}",
+        readings[1].1
+    );
+    assert!(
+        readings[1].1.contains("2 other columns left unread"),
+        "{}",
+        readings[1].1
+    );
+    let (_, _, first) = &readings[0];
+    for (name, _, r) in &readings {
+        assert_eq!(r["dim"], 3, "{name}");
+        assert_eq!(
+            decomposition_points(r),
+            decomposition_points(first),
+            "{name}"
+        );
+        assert!(r.to_string().contains("orientation"), "{name}");
+        let segments = r["segments"].as_array().unwrap();
+        let t0 = segments[0]["t_start"].as_f64().unwrap();
+        let t1 = segments.last().unwrap()["t_end"].as_f64().unwrap();
+        // Seconds since 1970: 499 steps of 5 ms (bagpy's clock is the bag's, 1.3 ms later).
+        let offset = if *name == "bagpy.csv" { 0.0013 } else { 0.0 };
+        assert!(
+            (t0 - (start_ns as f64 * 1e-9 + offset)).abs() < 1e-5,
+            "{name}: {t0}"
+        );
+        assert!((t1 - t0 - 2.495).abs() < 1e-5, "{name}: {}", t1 - t0);
+    }
 }

@@ -172,9 +172,9 @@ impl Demonstration {
             .unwrap_or_else(|| Format::guess(Path::new(label), text));
         let (strokes, time_name, format_unit, notes) = match format {
             Format::Csv => {
-                let (pieces, column) =
+                let (pieces, column, note) =
                     crate::csv::read_pieces_and_time_column(text, &options.csv())?;
-                (pieces, column, None, Vec::new())
+                (pieces, column, None, note.into_iter().collect())
             }
             Format::Json => {
                 if options.delimiter.is_some()

@@ -15,6 +15,9 @@ pub(super) struct Columns {
     pub(super) y: usize,
     pub(super) z: Option<usize>,
     pub(super) t: Option<usize>,
+    /// A column of nanoseconds added to the time column's seconds: a stamp written as two
+    /// integers (ROS 2's `stamp.sec` and `stamp.nanosec`, ROS 1's `stamp.secs` and `stamp.nsecs`).
+    pub(super) t_nanos: Option<usize>,
     pub(super) stroke: Option<usize>,
     /// The orientation's qx, qy, qz, qw columns.
     pub(super) q: Option<[usize; 4]>,
@@ -41,6 +44,58 @@ impl Layout {
             name: self.header.as_ref().and_then(|h| h.get(k).cloned()),
             message,
         }
+    }
+
+    /// What the header's columns were read as, when a rule chose them rather than their plain
+    /// names (`x`, `y`, `z`, `t` or `time`, `stroke`, `qx` .. `qw`): `columns read: x
+    /// `field.pose.position.x`, ...; 9 other columns left unread`.
+    pub(super) fn note(&self) -> Option<String> {
+        let h = self.header.as_ref()?;
+        let c = &self.columns;
+        let name = |k: usize| h.get(k).map_or("", |n| n.trim());
+        let mut roles: Vec<(&str, usize)> = Vec::new();
+        match &c.dims {
+            Some(_) => {}
+            None => {
+                roles.extend([("x", c.x), ("y", c.y)]);
+                roles.extend(c.z.map(|z| ("z", z)));
+            }
+        }
+        roles.extend(c.t.map(|t| ("t", t)));
+        roles.extend(c.t_nanos.map(|n| ("+ 1e-9 x", n)));
+        roles.extend(c.stroke.map(|s| ("stroke", s)));
+        if let Some(q) = c.q {
+            roles.extend(QUATERNION.into_iter().zip(q));
+        }
+        let plain = |role: &str, k: usize| {
+            let n = name(k);
+            n.eq_ignore_ascii_case(role) || (role == "t" && n.eq_ignore_ascii_case("time"))
+        };
+        if c.dims.is_none() && roles.iter().all(|&(r, k)| plain(r, k)) {
+            return None;
+        }
+        let mut parts: Vec<String> = Vec::new();
+        if let Some(d) = &c.dims {
+            parts.push(format!(
+                "{} coordinates `{}` .. `{}`",
+                d.len(),
+                name(d[0]),
+                name(d[d.len() - 1])
+            ));
+        }
+        for &(r, k) in &roles {
+            match (r, parts.last_mut()) {
+                // The nanoseconds go with the seconds: `t `stamp.sec` + 1e-9 x `stamp.nanosec``.
+                ("+ 1e-9 x", Some(last)) => *last += &format!(" + 1e-9 x `{}`", name(k)),
+                _ => parts.push(format!("{r} `{}`", name(k))),
+            }
+        }
+        let used = roles.len() + c.dims.as_ref().map_or(0, Vec::len);
+        let mut s = format!("columns read: {}", parts.join(", "));
+        if h.len() > used {
+            s += &format!("; {} other columns left unread", h.len() - used);
+        }
+        Some(s)
     }
 
     /// Field `k` of `fields` as a finite coordinate.
@@ -93,6 +148,32 @@ pub(super) fn pose_field(name: &str) -> Option<&'static str> {
         ("orientation" | "rotation", "w") => Some("qw"),
         _ => None,
     }
+}
+
+/// A time stamp written as whole seconds and nanoseconds in two columns of one prefix:
+/// `header.stamp.sec` and `header.stamp.nanosec` (ROS 2), `header.stamp.secs` and
+/// `header.stamp.nsecs` (ROS 1 exports), split at `.`, `/` or `_`; their 0-based positions.
+fn stamp_pair(header: &[String]) -> Option<(usize, usize)> {
+    let split = |name: &str| -> Option<(String, String)> {
+        let lower = name.trim().to_ascii_lowercase();
+        let cut = lower.rfind(['.', '/', '_'])?;
+        let (prefix, last) = (&lower[..cut], &lower[cut + 1..]);
+        prefix
+            .ends_with("stamp")
+            .then(|| (prefix.to_string(), last.to_string()))
+    };
+    header.iter().enumerate().find_map(|(s, name)| {
+        let (prefix, last) = split(name)?;
+        let nanos = match last.as_str() {
+            "sec" => ["nanosec", "nsec"],
+            "secs" => ["nsecs", "nanosecs"],
+            _ => return None,
+        };
+        let n = header.iter().position(|other| {
+            split(other).is_some_and(|(p, l)| p == prefix && nanos.contains(&l.as_str()))
+        })?;
+        Some((s, n))
+    })
 }
 
 pub(super) fn resolve(
@@ -161,14 +242,24 @@ pub(super) fn resolve(
                         )));
                     }
                 };
-                let t = find("t").or_else(|| find("time")).or_else(|| {
-                    header.and_then(|h| h.iter().position(|n| crate::TimeUnit::is_time_column(n)))
-                });
+                let pair = header.and_then(stamp_pair);
+                let (t, t_nanos) = match (find("t").or_else(|| find("time")), pair) {
+                    (Some(t), _) => (Some(t), None),
+                    (None, Some((sec, nanos))) => (Some(sec), Some(nanos)),
+                    (None, None) => (
+                        header.and_then(|h| {
+                            h.iter().position(|n| crate::TimeUnit::is_time_column(n))
+                        }),
+                        None,
+                    ),
+                };
                 let stroke = find("stroke");
                 if let (None, None, Some(h)) = (find("x"), find("y"), header) {
                     // No x and y: numbered coordinates (j1 .. j7), the documented rule.
                     if let Some(dims) = numbered(h).map_err(|m| err(format!("{m}{}", found())))? {
-                        return Ok(coordinates(dims, t, stroke, q));
+                        let mut c = coordinates(dims, t, stroke, q);
+                        c.t_nanos = t_nanos;
+                        return Ok(c);
                     }
                 }
                 Ok(Columns {
@@ -177,6 +268,7 @@ pub(super) fn resolve(
                     y: find("y").ok_or_else(|| missing("y"))?,
                     z: find("z"),
                     t,
+                    t_nanos,
                     stroke,
                     q,
                 })
@@ -188,6 +280,7 @@ pub(super) fn resolve(
                     y: 1,
                     z: (width == 3).then_some(2),
                     t: None,
+                    t_nanos: None,
                     stroke: None,
                     q: None,
                 }),
@@ -236,6 +329,7 @@ pub(super) fn resolve(
                 y: dims[1],
                 z: dims.get(2).copied(),
                 t: opt(&spec.t)?,
+                t_nanos: None,
                 stroke: opt(&spec.stroke)?,
                 q,
             });
@@ -248,6 +342,7 @@ pub(super) fn resolve(
         y: one(&spec.y)?,
         z: opt(&spec.z)?,
         t: opt(&spec.t)?,
+        t_nanos: None,
         stroke: opt(&spec.stroke)?,
         q,
     })
@@ -266,6 +361,7 @@ pub(super) fn coordinates(
         z: dims.get(2).copied(),
         dims: (dims.len() > 3).then_some(dims),
         t,
+        t_nanos: None,
         stroke,
         q,
     }
@@ -362,7 +458,28 @@ pub(super) fn pen_column(
 
 #[cfg(test)]
 mod tests {
-    use super::pose_field;
+    use super::{pose_field, stamp_pair};
+
+    #[test]
+    fn a_stamp_in_two_columns_is_found_by_its_prefix() {
+        let h = |names: &[&str]| names.iter().map(|n| n.to_string()).collect::<Vec<_>>();
+        let ros2 = h(&[
+            "",
+            "header.stamp.sec",
+            "header.stamp.nanosec",
+            "pose.position.x",
+        ]);
+        assert_eq!(stamp_pair(&ros2), Some((1, 2)));
+        let ros1 = h(&[
+            "Time",
+            "header.seq",
+            "header.stamp.secs",
+            "header.stamp.nsecs",
+        ]);
+        assert_eq!(stamp_pair(&ros1), Some((2, 3)));
+        assert_eq!(stamp_pair(&h(&["a.stamp.sec", "b.stamp.nanosec"])), None);
+        assert_eq!(stamp_pair(&h(&["sec", "nanosec"])), None);
+    }
 
     #[test]
     fn pose_fields_name_coordinates_and_orientation_components() {

@@ -391,12 +391,13 @@ pub(crate) fn read_pieces(text: &str, options: &CsvOptions) -> Result<Pieces> {
     Ok(read_pieces_and_time_column(text, options)?.0)
 }
 
-/// [`read_pieces`], and the header name of the time column when there is one (which may say
-/// the stamps' unit, [`crate::TimeUnit::from_column_name`]).
+/// [`read_pieces`], the header name of the time column when there is one (which may say the
+/// stamps' unit, [`crate::TimeUnit::from_column_name`]), and a note of the columns read when a
+/// rule chose them (pose fields, numbered joints, a stamp in two columns).
 pub(crate) fn read_pieces_and_time_column(
     text: &str,
     options: &CsvOptions,
-) -> Result<(Pieces, Option<String>)> {
+) -> Result<(Pieces, Option<String>, Option<String>)> {
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let mut strokes = Vec::new();
     let mut current: Option<Builder> = None;
@@ -473,7 +474,7 @@ pub(crate) fn read_pieces_and_time_column(
                 .columns
                 .t
                 .and_then(|k| l.header.as_ref().and_then(|h| h.get(k).cloned()));
-            Ok((strokes, time_column))
+            Ok((strokes, time_column, l.note()))
         }
         (Some(_), None) if reader.pen_up > 0 => Err(empty(
             reader.header_line,

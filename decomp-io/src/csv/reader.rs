@@ -166,9 +166,12 @@ impl Reader {
             }
             None => None,
         };
-        let time = match c.t {
-            Some(k) => Some(l.number(line_no, &f, k)?),
-            None => None,
+        let time = match (c.t, c.t_nanos) {
+            (Some(k), None) => Some(l.number(line_no, &f, k)?),
+            (Some(k), Some(n)) => {
+                Some(l.number(line_no, &f, k)? + 1e-9 * l.number(line_no, &f, n)?)
+            }
+            (None, _) => None,
         };
         self.blank_since_sample = false;
         self.any_sample = true;
