@@ -9,7 +9,7 @@ use decomp_core::DecompositionRecord;
 use crate::error::{CliError, CliResult, display};
 use crate::input::{ReadArgs, read_demonstration};
 use crate::io::{check_writable, outln, write_atomic};
-use crate::picture::parse_size;
+use crate::picture::{ViewArgs, parse_size};
 use crate::result::{decomposer, solve_demonstration};
 use crate::solve_args::SolveArgs;
 use decomp_render::{Panel, Style, animated_svg, encode_gif, rgb, svg, title};
@@ -34,6 +34,8 @@ pub struct AnimateArgs {
     /// Leaves out the primitives' names (drawn beside each segment by default).
     #[arg(long)]
     pub no_names: bool,
+    #[command(flatten)]
+    pub view: ViewArgs,
     #[command(flatten)]
     pub read: ReadArgs,
     #[command(flatten)]
@@ -91,7 +93,7 @@ pub fn run(registry: &primitives_learned::Registry, args: &AnimateArgs) -> CliRe
         .collect();
     fn panel<'a>(
         label: &str,
-        names: bool,
+        style: Style,
         k: usize,
         steps: usize,
         strokes: &'a [DecompositionRecord],
@@ -99,13 +101,11 @@ pub fn run(registry: &primitives_learned::Registry, args: &AnimateArgs) -> CliRe
         vec![Panel {
             title: format!("{} | step {}/{}", title(label, strokes), k + 1, steps),
             strokes,
-            style: Style {
-                names,
-                ..Style::default()
-            },
+            style,
         }]
     }
-    let panel = |k: usize, strokes| panel(&demo.label, !args.no_names, k, steps, strokes);
+    let style = args.view.style(!args.no_names, false);
+    let panel = |k: usize, strokes| panel(&demo.label, style, k, steps, strokes);
     let bytes = if gif {
         let mut images = Vec::with_capacity(frames.len());
         let mut size = args.size;

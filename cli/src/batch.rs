@@ -57,13 +57,8 @@ pub struct BatchArgs {
     /// Size of the pictures, pixels.
     #[arg(long, value_name = "WxH", default_value = "640x480", value_parser = crate::picture::parse_size)]
     pub size: (u32, u32),
-    /// The view of 3D inputs in the pictures: xy, xz and yz side by side (`all`), one of them,
-    /// or isometric (`iso`).
-    #[arg(long, default_value = "all", value_parser = crate::picture::parse_view)]
-    pub view: decomp_render::View3,
-    /// Draws y downwards in the pictures, as tablets record it.
-    #[arg(long)]
-    pub flip_y: bool,
+    #[command(flatten)]
+    pub view: crate::picture::ViewArgs,
     #[command(flatten)]
     pub read: ReadArgs,
     #[command(flatten)]
@@ -176,18 +171,19 @@ pub fn termination(f: &ResultFile) -> decomp_core::Termination {
         .unwrap_or(decomp_core::Termination::Converged)
 }
 
+/// Decomposes `input` into `out`; the result, and the notes of reading the input.
 fn process(
     args: &BatchArgs,
     input: &Path,
     out: &Path,
     d: &Shared<'_>,
-) -> Result<ResultFile, CliError> {
+) -> Result<(ResultFile, Vec<String>), CliError> {
     // A result that cannot be read back (an older version's, say) is made again.
     if args.resume
         && out.exists()
         && let Ok(done) = read_result(out)
     {
-        return Ok(done);
+        return Ok((done, Vec::new()));
     }
     let demo = read_demonstration(input, &d.read)?;
     let results = solve_demonstration(&d.decomposer, d.options, &demo)?;
@@ -200,7 +196,6 @@ fn process(
         no_names: false,
         draw_brush: false,
         view: args.view,
-        flip_y: args.flip_y,
     };
     let panel = [Panel {
         title: title(&demo.label, file.strokes()),
@@ -209,7 +204,7 @@ fn process(
     }];
     pictures.render(&panel[..], 1)?.write()?;
     write_atomic_with(out, |w| file.write_json(w).map_err(std::io::Error::other))?;
-    Ok(file)
+    Ok((file, demo.notes))
 }
 
 /// Runs `decomp batch`.
@@ -250,6 +245,7 @@ pub fn run(registry: &primitives_learned::Registry, args: &BatchArgs) -> CliResu
         None
     };
     let started = Instant::now();
+    let said = crate::input::SaidOnce::default();
     let rows: Vec<Option<Row>> = pool.install(|| {
         inputs
             .par_iter()
@@ -263,7 +259,10 @@ pub fn run(registry: &primitives_learned::Registry, args: &BatchArgs) -> CliResu
                     return None;
                 }
                 let out = args.out.join(format!("{name}.json"));
-                let outcome = process(args, input, &out, &shared);
+                let (outcome, notes) = match process(args, input, &out, &shared) {
+                    Ok((f, notes)) => (Ok(f), notes),
+                    Err(e) => (Err(e), Vec::new()),
+                };
                 let file = display(input);
                 let line = match &outcome {
                     Ok(f) => format!(
@@ -281,9 +280,18 @@ pub fn run(registry: &primitives_learned::Registry, args: &BatchArgs) -> CliResu
                         if outcome.is_err() {
                             b.println(&line);
                         }
+                        // Beside the bar, a kind of note is said once (the first file's).
+                        for note in notes.iter().filter(|n| said.first_time(n)) {
+                            b.println(format!("note: {file}: {note} (said once)"));
+                        }
                         b.inc(1);
                     }
-                    None => eprintln!("{line}"),
+                    None => {
+                        eprintln!("{line}");
+                        for note in &notes {
+                            eprintln!("note: {file}: {note}");
+                        }
+                    }
                 }
                 Some(Row { file, outcome })
             })

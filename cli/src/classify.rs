@@ -73,6 +73,8 @@ pub struct TestArgs {
     /// Worker threads (default: one per core); the report is the same for any number.
     #[arg(long, value_name = "N")]
     pub jobs: Option<usize>,
+    #[command(flatten)]
+    pub read: ReadArgs,
 }
 
 /// `decomp classify train` arguments.
@@ -90,6 +92,8 @@ pub struct TrainArgs {
     /// Worker threads (default: one per core); the model is the same for any number.
     #[arg(long, value_name = "N")]
     pub jobs: Option<usize>,
+    #[command(flatten)]
+    pub read: ReadArgs,
 }
 
 /// `decomp classify predict` arguments.
@@ -128,10 +132,11 @@ type Labelled = (String, String, String, decomp_core::Trajectory);
 
 /// The labelled demonstrations of `folders`; a file that cannot be read or has no label is an
 /// error naming it.
-fn labelled(folders: &[PathBuf]) -> CliResult<Vec<Labelled>> {
+fn labelled(folders: &[PathBuf], read: &ReadArgs) -> CliResult<Vec<Labelled>> {
+    let read = read.options()?;
     let mut items = Vec::new();
     for folder in folders {
-        let data = crate::eval::load(&folder.display().to_string())?;
+        let data = crate::eval::load(&folder.display().to_string(), &read)?;
         if let Some(u) = data.unreadable.first() {
             return Err(CliError::input(format!(
                 "{}: {}",
@@ -160,7 +165,7 @@ fn train(registry: &Registry, args: &TrainArgs) -> CliResult {
     crate::io::threads(args.jobs)?;
     let set = args.solve.set(registry)?;
     let options = args.solve.options()?;
-    let items: Vec<(String, String, decomp_core::Trajectory)> = labelled(&args.data)?
+    let items: Vec<(String, String, decomp_core::Trajectory)> = labelled(&args.data, &args.read)?
         .into_iter()
         .map(|(name, _, label, t)| (name, label, t))
         .collect();
@@ -217,11 +222,15 @@ fn predict(registry: &Registry, args: &PredictArgs) -> CliResult {
     let d = decomposer(&set)?;
     let read = args.read.options()?;
     let inputs = crate::batch::expand(&args.inputs, None)?;
+    let said = crate::input::SaidOnce::default();
     let predictions: Vec<CliResult<PredictionRow>> = inputs
         .par_iter()
         .with_max_len(1) // one item per piece of work, so that no worker idles at the end
         .map(|input| {
             let demo = read_demonstration(input, &read)?;
+            for note in demo.notes.iter().filter(|n| said.first_time(n)) {
+                eprintln!("note: {}: {note} (said once)", demo.label);
+            }
             let t = match demo.strokes.as_slice() {
                 [t] => t,
                 [] => {
@@ -302,7 +311,7 @@ fn test(registry: &Registry, args: &TestArgs) -> CliResult {
     crate::io::threads(args.jobs)?;
     let (model, set) = args.model.load(registry)?;
     let d = decomposer(&set)?;
-    let items = labelled(&args.data)?;
+    let items = labelled(&args.data, &args.read)?;
     if items.is_empty() {
         return Err(CliError::input("no labelled demonstration to test on"));
     }

@@ -97,6 +97,7 @@ fn learn(args: &LearnArgs) -> CliResult {
     let mut rows = Vec::with_capacity(args.inputs.len());
     for path in &args.inputs {
         let demo = read_demonstration(path, &options)?;
+        crate::input::say_notes(&demo);
         let [stroke] = demo.strokes.as_slice() else {
             return Err(CliError::in_file(
                 path,

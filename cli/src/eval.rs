@@ -9,6 +9,7 @@ use decomp_eval::{
 };
 
 use crate::error::{CliError, CliResult, display};
+use crate::input::{ReadArgs, ReadOptions};
 use crate::io::{check_writable, out, write_atomic};
 use crate::sets::{BoxedSet, resolve};
 use crate::solve_args::{TuneArgs, strategy_values};
@@ -62,6 +63,8 @@ pub struct EvalArgs {
     pub jobs: Option<usize>,
     #[command(flatten)]
     pub split: SplitArgs,
+    #[command(flatten)]
+    pub read: ReadArgs,
     /// Reports recognition instead of the decomposition table: 1-NN accuracy of the classifier
     /// that reads only the decomposition's symbols (`decomp classify`) and of the segment edit
     /// distance, per set and strategy, beside baselines on the raw samples (Euclidean and DTW):
@@ -161,8 +164,8 @@ fn synthetic(spec: &str) -> CliResult<Option<(usize, u64, f64)>> {
     Ok(Some((n, seed, noise)))
 }
 
-/// Loads one dataset argument.
-pub fn load(spec: &str) -> CliResult<Dataset> {
+/// Loads one dataset argument, its files read with `read`.
+pub fn load(spec: &str, read: &ReadOptions) -> CliResult<Dataset> {
     if let Some((n, seed, noise)) = synthetic(spec)? {
         let set = crate::sets::builtin("minjerk-51")?;
         let s = SyntheticSpec {
@@ -171,9 +174,29 @@ pub fn load(spec: &str) -> CliResult<Dataset> {
         };
         return Dataset::synthetic(&set, &s, n, seed).map_err(|e| CliError::input(e.to_string()));
     }
-    let data = Dataset::load(Path::new(spec)).map_err(|e| CliError::input(e.to_string()))?;
+    let data =
+        Dataset::load_with(Path::new(spec), read).map_err(|e| CliError::input(e.to_string()))?;
     for s in &data.skipped {
         eprintln!("skipped {}: {}, not a demonstration", s.file, s.reason);
+    }
+    // A kind of note once, with the number of files it was said of.
+    let said = crate::input::SaidOnce::default();
+    for n in data.notes.iter().filter(|n| said.first_time(&n.reason)) {
+        let kind = crate::input::note_kind(&n.reason);
+        let alike = data
+            .notes
+            .iter()
+            .filter(|m| crate::input::note_kind(&m.reason) == kind)
+            .count();
+        let more = match alike {
+            1 => String::new(),
+            k => format!(" (and {} more files alike)", k - 1),
+        };
+        eprintln!(
+            "note: {}: {}{more}",
+            Path::new(spec).join(&n.file).display(),
+            n.reason
+        );
     }
     Ok(data)
 }
@@ -215,8 +238,9 @@ pub fn run(registry: &primitives_learned::Registry, args: &EvalArgs) -> CliResul
     }
     let mut rows = Vec::new();
     let mut unreadable = Vec::new();
+    let read = args.read.options()?;
     for spec in &args.datasets {
-        let data = args.split.part(load(spec)?, false)?;
+        let data = args.split.part(load(spec, &read)?, false)?;
         let report = evaluate(&data, &refs, strategies, &base)
             .map_err(|e| CliError::input(format!("{spec}: {e}")))?;
         rows.extend(report.rows);
@@ -310,7 +334,7 @@ fn classify(
     });
     let mut rows = Vec::new();
     for spec in &args.datasets {
-        let data = load(spec)?;
+        let data = load(spec, &args.read.options()?)?;
         if let Some(u) = data.unreadable.first() {
             return Err(CliError::input(format!(
                 "{}: {} (recognition needs every labelled file)",

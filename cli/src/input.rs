@@ -12,14 +12,33 @@ const CSV_HINT: &str = "expected CSV with a header x,y (or x,y,z, or numbered co
                         j1..jD; optional t, stroke) or 2-64 numbers per line; --columns \
                         x=COL,y=COL,... or dims=COL,COL,... picks other columns, --delimiter \
                         ,|;|tab|space and --decimal-comma force how it is split and read";
-const JSON_HINT: &str = "expected a JSON array of points [[x, y], ...], an array of strokes \
-                         [[[x, y], ...], ...], or {\"strokes\": [...]}";
+const JSON_HINT: &str = "expected a JSON array of points [[x, y], ...] or {\"x\": .., \"y\": .., \
+                         \"t\": ..}, an array of strokes (arrays of points or {\"points\": [...]}), \
+                         {\"strokes\": [...]}, or Quick, Draw!'s {\"drawing\": [...]} (docs/inputs.md)";
 
 /// Writes the notes of reading `demo` (the unit its times were read in) to standard error.
 pub fn say_notes(demo: &Demonstration) {
     for note in &demo.notes {
         eprintln!("note: {}: {note}", demo.label);
     }
+}
+
+/// The kinds of note already said, for commands that read many files: a kind is a note's text
+/// before its first ` (`, so `times read as milliseconds (...)` is said once for all files.
+#[derive(Debug, Default)]
+pub struct SaidOnce(std::sync::Mutex<std::collections::HashSet<String>>);
+
+impl SaidOnce {
+    /// Whether `note`'s kind is said for the first time (and marks it said).
+    pub fn first_time(&self, note: &str) -> bool {
+        let kind = note_kind(note).to_string();
+        self.0.lock().map(|mut s| s.insert(kind)).unwrap_or(true)
+    }
+}
+
+/// A note's kind: its text before the first ` (`.
+pub fn note_kind(note: &str) -> &str {
+    note.split(" (").next().unwrap_or(note)
 }
 
 /// Reads `path` (`-` for standard input).
@@ -44,8 +63,9 @@ pub fn read_demonstration(path: &Path, options: &ReadOptions) -> CliResult<Demon
 /// Input flags shared by the commands that read demonstrations.
 #[derive(Debug, Clone, clap::Args)]
 pub struct ReadArgs {
-    /// CSV columns: `x=COL,y=COL[,z=COL][,t=COL][,stroke=COL]`, COL a header name or a 1-based
-    /// position (default: the header's x, y, z, t, stroke, or 2-3 unnamed columns).
+    /// Columns: `x=COL,y=COL[,z=COL][,t=COL][,stroke=COL]`, COL a header name or a 1-based
+    /// position (default: the header's x, y, z, t, stroke, or 2-3 unnamed columns); of JSON
+    /// points, positions name array items (`x=1,y=2,t=3`) and names object fields.
     #[arg(long, value_name = "SPEC")]
     pub columns: Option<String>,
     /// Input format [default: from the extension, else JSON if it starts with `[` or `{`].

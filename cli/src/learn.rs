@@ -10,6 +10,7 @@ use primitives_learned::{RepertoireOptions, Round, learn_repertoire};
 
 use crate::error::{CliError, CliResult, display};
 use crate::eval::{SplitArgs, load};
+use crate::input::ReadArgs;
 use crate::io::{check_writable, outln, write_atomic};
 
 /// `decomp learn` arguments.
@@ -63,6 +64,8 @@ pub struct LearnArgs {
     pub jobs: Option<usize>,
     #[command(flatten)]
     pub split: SplitArgs,
+    #[command(flatten)]
+    pub read: ReadArgs,
 }
 
 /// Runs `decomp learn`.
@@ -70,8 +73,9 @@ pub fn run(args: &LearnArgs) -> CliResult {
     check_writable(&args.out)?;
     crate::io::threads(args.jobs)?;
     let mut corpus = vec![];
+    let read = args.read.options()?;
     for spec in &args.data {
-        let data = args.split.part(load(spec)?, true)?;
+        let data = args.split.part(load(spec, &read)?, true)?;
         // A set learned without some of its corpus would differ silently: refuse instead.
         if let Some(u) = data.unreadable.first() {
             return Err(CliError::input(format!(

@@ -152,8 +152,7 @@ impl GalleryArgs {
             size: self.size,
             no_names: true,
             draw_brush: false,
-            view: decomp_render::View3::All,
-            flip_y: false,
+            view: picture::ViewArgs::default(),
         };
         args.check()?;
         args.render(g, cols)

@@ -27,6 +27,14 @@ pub struct PictureArgs {
     /// Shades the brush band around the reproduction.
     #[arg(long)]
     pub draw_brush: bool,
+    #[command(flatten)]
+    pub view: ViewArgs,
+}
+
+/// How a demonstration is seen, for every command that draws: the view of 3D and joint-space
+/// input, and which way y points.
+#[derive(Debug, Clone, Copy, Default, Args)]
+pub struct ViewArgs {
     /// The view of 3D input: the xy, xz and yz views side by side (`all`), one of them, or an
     /// isometric view. Of joint-space input (4 to 64 coordinates), `all` draws the path on its
     /// first two principal axes and each coordinate against time; `pca` and `time` draw one of
@@ -34,9 +42,21 @@ pub struct PictureArgs {
     /// labelled. One of all, xy, xz, yz, iso, pca, time.
     #[arg(long, default_value = "all", value_parser = parse_view)]
     pub view: View3,
-    /// Draws y downwards, as tablets and screens record it.
+    /// Draws y downwards, as tablets and screens record it (Quick, Draw! files too).
     #[arg(long)]
     pub flip_y: bool,
+}
+
+impl ViewArgs {
+    /// The style these flags ask for, with the names and brush band as given.
+    pub fn style(&self, names: bool, brush: bool) -> Style {
+        Style {
+            names,
+            brush,
+            view: self.view,
+            flip_y: self.flip_y,
+        }
+    }
 }
 
 /// Parses a view's name (`decomp_render::View3::NAMES`).
@@ -63,12 +83,7 @@ pub struct Rendered(Vec<(PathBuf, Vec<u8>)>);
 impl PictureArgs {
     /// The extras to draw.
     pub fn style(&self) -> Style {
-        Style {
-            names: !self.no_names,
-            brush: self.draw_brush,
-            view: self.view,
-            flip_y: self.flip_y,
-        }
+        self.view.style(!self.no_names, self.draw_brush)
     }
 
     /// Checks that every asked picture can be written (see [`check_writable`]).

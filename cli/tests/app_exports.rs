@@ -5,7 +5,7 @@
 
 mod common;
 
-use common::{decomp, fixture, result_json, scratch, stderr};
+use common::{decomp, fixture, result_json, scratch, stderr, stdout};
 
 /// The samples of a fixture CSV (header x,y) as numbers.
 fn samples(name: &str) -> Vec<[f64; 2]> {
@@ -273,4 +273,70 @@ fn one_pose_log_reads_alike_from_ros_1_ros_2_and_bagpy_exports() {
         );
         assert!((t1 - t0 - 2.495).abs() < 1e-5, "{name}: {}", t1 - t0);
     }
+}
+
+/// The pbdlib fixtures rewritten as a tablet app writes them: `;`-separated, the pen position in
+/// columns `pen_x` and `pen_y`, a millisecond clock and a pressure; named `LABEL_...` as before.
+fn tablet_folder(name: &str) -> std::path::PathBuf {
+    let dir = scratch(name);
+    let fixtures = std::path::Path::new(&fixture("pbdlib")).to_path_buf();
+    let mut names: Vec<_> = std::fs::read_dir(&fixtures)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().into_string().unwrap())
+        .filter(|n| n.ends_with(".csv") && !n.starts_with('_'))
+        .collect();
+    names.sort();
+    for n in names.iter().take(8) {
+        let mut text = String::from("elapsed_ms;pen_x;pen_y;pressure\r\n");
+        for (k, [x, y]) in samples(&format!("pbdlib/{n}")).iter().enumerate() {
+            text += &format!("{};{x};{y};0.5\r\n", 10 * k);
+        }
+        std::fs::write(dir.join(n), text).unwrap();
+    }
+    dir
+}
+
+#[test]
+fn eval_learn_and_classify_take_the_input_options() {
+    let tablet = tablet_folder("tablet-folder");
+    let tablet_s = tablet.display().to_string();
+    let columns = ["--columns", "x=pen_x,y=pen_y,t=elapsed_ms"];
+    // Without the columns the files do not read; with them, every command reads all eight.
+    let o = decomp(&["eval", &tablet_s]);
+    assert!(!o.status.success());
+    assert!(stderr(&o).contains("no `x` column"), "{}", stderr(&o));
+    let o = decomp(&["eval", &tablet_s, columns[0], columns[1]]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let table = stdout(&o);
+    assert!(table.contains("| 8 | 0 |"), "{table}");
+    assert!(
+        stderr(&o).contains("times read as milliseconds (from the column name `elapsed_ms`"),
+        "{}",
+        stderr(&o)
+    );
+    assert!(
+        stderr(&o).contains("(and 7 more files alike)"),
+        "{}",
+        stderr(&o)
+    );
+
+    let set = tablet.join("learned.ron");
+    let set_s = set.display().to_string();
+    let o = decomp(&[
+        "learn", &tablet_s, "--size", "4", "--out", &set_s, columns[0], columns[1],
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(set.exists());
+
+    let model = tablet.join("model.json");
+    let model_s = model.display().to_string();
+    let o = decomp(&[
+        "classify", "train", &tablet_s, "--out", &model_s, columns[0], columns[1],
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let o = decomp(&[
+        "classify", "test", &model_s, &tablet_s, columns[0], columns[1],
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stdout(&o).contains("8 of 8"), "{}", stdout(&o));
 }

@@ -35,6 +35,9 @@ pub struct Dataset {
     pub unreadable: Vec<NotRead>,
     /// Files of the folder left out because they are decomp's own output (a batch summary).
     pub skipped: Vec<NotRead>,
+    /// What reading a file decided that a user should hear of (`file` its name, `reason` the
+    /// note: the unit of its times, the columns a rule chose).
+    pub notes: Vec<NotRead>,
 }
 
 /// A file of a dataset folder that was not read, and why.
@@ -93,7 +96,7 @@ impl Dataset {
     ///
     /// ```
     /// use decomp_eval::Dataset;
-    /// let none = Dataset { name: "none".into(), items: vec![], unreadable: vec![], skipped: vec![] };
+    /// let none = Dataset { name: "none".into(), items: vec![], unreadable: vec![], skipped: vec![], notes: vec![] };
     /// let (train, test) = none.split(0.5, 1);
     /// assert!(train.items.is_empty() && test.items.is_empty());
     /// ```
@@ -117,6 +120,7 @@ impl Dataset {
             items: idx.iter().map(|&i| self.items[i].clone()).collect(),
             unreadable: self.unreadable.clone(),
             skipped: self.skipped.clone(),
+            notes: self.notes.clone(),
         };
         (part(&train, "train"), part(&test, "test"))
     }
@@ -151,6 +155,7 @@ impl Dataset {
             items,
             unreadable: Vec::new(),
             skipped: Vec::new(),
+            notes: Vec::new(),
         })
     }
 
@@ -162,6 +167,12 @@ impl Dataset {
     /// trajectory is listed in `unreadable` with the reason, decomp's own output (a batch
     /// result or summary) in `skipped`; a folder without one readable file is an error.
     pub fn load(dir: &Path) -> Result<Self> {
+        Dataset::load_with(dir, &decomp_io::ReadOptions::default())
+    }
+
+    /// [`Dataset::load`], each file read with `options` (columns, delimiter, pen, time unit),
+    /// as `decomp batch` reads its inputs.
+    pub fn load_with(dir: &Path, options: &decomp_io::ReadOptions) -> Result<Self> {
         if !dir.is_dir() {
             return Err(io_err(dir, "not a folder"));
         }
@@ -200,10 +211,17 @@ impl Dataset {
         let labels = read_labels(&dir.join(INDEX_FILE))?;
         let mut items = Vec::with_capacity(found.files.len());
         let mut unreadable = Vec::new();
+        let mut notes = Vec::new();
         for path in &found.files {
             let name = name_of(path);
-            let trajectory = match read_one_stroke(path) {
-                Ok(t) => t,
+            let trajectory = match read_one_stroke(path, options) {
+                Ok((t, said)) => {
+                    notes.extend(said.into_iter().map(|reason| NotRead {
+                        file: name.clone(),
+                        reason,
+                    }));
+                    t
+                }
                 Err(reason) => {
                     unreadable.push(NotRead { file: name, reason });
                     continue;
@@ -268,35 +286,33 @@ impl Dataset {
             items,
             unreadable,
             skipped,
+            notes,
         })
     }
 }
 
-/// The trajectory of a dataset file, or why it is not one: CSV as [`decomp_io::read_trajectory`]
-/// reads it, JSON as a demonstration of exactly one stroke.
-fn read_one_stroke(path: &Path) -> std::result::Result<Trajectory, String> {
+/// The trajectory of a dataset file and the notes of reading it, or why it is not one: a
+/// demonstration of exactly one stroke, read with `options` as
+/// [`decomp_io::read_demonstration`] reads it.
+fn read_one_stroke(
+    path: &Path,
+    options: &decomp_io::ReadOptions,
+) -> std::result::Result<(Trajectory, Vec<String>), String> {
     let reason = |e: decomp_io::Error| match e {
         decomp_io::Error::Io { message, .. } => message,
         other => other.to_string(),
     };
     let text = decomp_io::read_text(path).map_err(reason)?;
     let label = path.to_string_lossy();
-    match decomp_io::Format::guess(path, &text) {
-        decomp_io::Format::Csv => decomp_io::read_trajectory(&text).map_err(reason),
-        _ => {
-            let demo = decomp_io::Demonstration::from_text(
-                &text,
-                &label,
-                &decomp_io::ReadOptions::default(),
-            )
-            .map_err(reason)?;
-            match (demo.strokes.len(), demo.dots.len()) {
-                (1, 0) => Ok(demo.strokes.into_iter().next().expect("one stroke")),
-                (n, d) => Err(format!(
-                    "{n} strokes and {d} dots: a dataset item is one stroke"
-                )),
-            }
-        }
+    let demo = decomp_io::Demonstration::from_text(&text, &label, options).map_err(reason)?;
+    match (demo.strokes.len(), demo.dots.len()) {
+        (1, 0) => Ok((
+            demo.strokes.into_iter().next().expect("one stroke"),
+            demo.notes,
+        )),
+        (n, d) => Err(format!(
+            "{n} strokes and {d} dots: a dataset item is one stroke"
+        )),
     }
 }
 

@@ -39,6 +39,7 @@ use crate::{Dataset, Error, Method, RecognitionRow, Result, confusions, wilson};
 ///     ],
 ///     unreadable: vec![],
 ///     skipped: vec![],
+///     notes: vec![],
 /// };
 /// let set = primitives_minjerk::builtin("minjerk-7")?;
 /// let rows = early_recognition(&data, None, &[&set], &[Strategy::Refined], &Options::default(), &[0.5])?;

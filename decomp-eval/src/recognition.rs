@@ -313,6 +313,7 @@ fn query_trajectories(queries: &Dataset, noise: Option<Noise>) -> Result<Vec<Tra
 ///     ],
 ///     unreadable: vec![],
 ///     skipped: vec![],
+///     notes: vec![],
 /// };
 /// let set = primitives_minjerk::builtin("minjerk-7")?;
 /// let r = recognition(&data, None, &[&set], &[Strategy::Refined], &Options::default(), None)?;
