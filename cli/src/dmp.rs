@@ -19,11 +19,47 @@ pub enum DmpCommand {
   decomp dmp learn demos/*.csv --basis 50 --method ridge --precision 0.05 --out mine.ron
   decomp decompose word.csv --set letters.ron
   decomp sets show letters.ron --svg letters.svg
+  decomp dmp learn arm-log.csv --movements --out reaches.ron   # one DMP per reach of the log
+  decomp decompose arm-log.csv --set reaches.ron               # the log read back as its reaches
 
 Each file holds one stroke; its DMP is named after the file. The set reloads bit for bit.
 A pose demonstration (columns qx, qy, qz, qw beside the positions) gives a Cartesian DMP: the
 positions' DMP and an orientation DMP on the same phase (docs/algorithm.md, Section 18).")]
     Learn(LearnArgs),
+}
+
+/// The movements of `stroke` between its rests, as minjerk-51 reads it with the default options
+/// (each movement's ends placed in the rests beside it), named `STEM-1`, `STEM-2`, ...; the
+/// whole stroke, named `STEM`, when it has no rest.
+fn movements(
+    stroke: &decomp_core::Trajectory,
+    stem: &str,
+) -> Result<Vec<(String, decomp_core::Trajectory)>, String> {
+    let set = primitives_minjerk::builtin("minjerk-51").map_err(|e| e.to_string())?;
+    let reading = decomp_core::Decomposer::new(&set)
+        .and_then(|d| d.decompose(stroke))
+        .map_err(|e| e.to_string())?;
+    // Runs of movement segments between rests: (first sample, last sample).
+    let mut runs: Vec<(usize, usize)> = Vec::new();
+    let mut open: Option<(usize, usize)> = None;
+    for s in &reading.segments {
+        match (s.is_movement(), &mut open) {
+            (true, Some(run)) => run.1 = s.end,
+            (true, None) => open = Some((s.start, s.end)),
+            (false, _) => runs.extend(open.take()),
+        }
+    }
+    runs.extend(open);
+    if runs.len() <= 1 && reading.segments.iter().all(|s| s.is_movement()) {
+        return Ok(vec![(stem.to_string(), stroke.clone())]);
+    }
+    runs.iter()
+        .enumerate()
+        .map(|(i, &(a, b))| {
+            let piece = stroke.part(a..b + 1).map_err(|e| e.to_string())?;
+            Ok((format!("{stem}-{}", i + 1), piece))
+        })
+        .collect()
 }
 
 /// `decomp dmp learn` arguments.
@@ -56,6 +92,11 @@ pub struct LearnArgs {
     /// stopping at the first.
     #[arg(long)]
     pub skip_closed: bool,
+    /// Learns one DMP from each movement between the rests of each demonstration (a log of
+    /// reaches with pauses between them), named FILE-1, FILE-2, ...: the movements minjerk-51
+    /// reads between the rests, their ends placed inside the rests where the movement fits best.
+    #[arg(long)]
+    pub movements: bool,
     /// The set's name [default: the output file's stem].
     #[arg(long)]
     pub name: Option<String>,
@@ -107,29 +148,38 @@ fn learn(args: &LearnArgs) -> CliResult {
                 ),
             ));
         };
-        let name = path
+        let stem = path
             .file_stem()
             .map_or_else(|| demo.label.clone(), |s| s.to_string_lossy().into_owned());
-        if dmps.iter().any(|(n, _)| *n == name) {
-            return Err(CliError::in_file(
-                path,
-                format!("a second demonstration named `{name}`; DMPs are named after their files"),
-            ));
-        }
-        let learned = match learner.learn(stroke) {
-            Err(e @ primitives_dmp::Error::NoChord { .. }) if args.skip_closed => {
-                eprintln!("decomp: skipping {}: {e}", display(path));
-                continue;
-            }
-            other => other.map_err(|e| CliError::in_file(path, e))?,
+        let pieces = if args.movements {
+            movements(stroke, &stem).map_err(|e| CliError::in_file(path, e))?
+        } else {
+            vec![(stem, stroke.clone())]
         };
-        rows.push((
-            name.clone(),
-            stroke.len(),
-            learned.fit,
-            learned.orientation_fit,
-        ));
-        dmps.push((name, learned.dmp));
+        for (name, piece) in pieces {
+            if dmps.iter().any(|(n, _)| *n == name) {
+                return Err(CliError::in_file(
+                    path,
+                    format!(
+                        "a second demonstration named `{name}`; DMPs are named after their files"
+                    ),
+                ));
+            }
+            let learned = match learner.learn(&piece) {
+                Err(e @ primitives_dmp::Error::NoChord { .. }) if args.skip_closed => {
+                    eprintln!("decomp: skipping {} ({name}): {e}", display(path));
+                    continue;
+                }
+                other => other.map_err(|e| CliError::in_file(path, e))?,
+            };
+            rows.push((
+                name.clone(),
+                piece.len(),
+                learned.fit,
+                learned.orientation_fit,
+            ));
+            dmps.push((name, learned.dmp));
+        }
     }
     if dmps.is_empty() {
         return Err(CliError::input("no demonstration could be learned"));

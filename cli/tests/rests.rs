@@ -2,6 +2,8 @@
 
 mod common;
 
+use std::f64::consts::PI;
+
 use common::{decomp, scratch, stderr, stdout};
 
 /// A deterministic standard normal sequence (a linear congruential generator and Box-Muller).
@@ -322,4 +324,159 @@ fn stamps_in_any_unit_read_as_seconds_and_say_so() {
     let o = decomp(&["decompose", "x.csv", "--time-unit", "hours"]);
     assert!(!o.status.success());
     assert!(stderr(&o).contains("not a time unit"), "{}", stderr(&o));
+}
+
+/// A 200 Hz log `t,x,y,z` of three bent reaches (1.2 s, minimum-jerk timing, bent sideways by a
+/// hump, a wave and a bump) with still poses of 1 s before, between and after them, noise sigma
+/// 0.5 mm; the reaches' true first and last lines (0-based samples).
+fn reaching_log() -> (Vec<String>, Vec<(usize, usize)>) {
+    /// From, to, the sideways bend's direction and amplitude, and its shape over the progress.
+    type Reach = ([f64; 3], [f64; 3], [f64; 3], fn(f64) -> f64);
+    let reaches: [Reach; 3] = [
+        ([0.0, 0.0, 0.0], [0.3, 0.1, 0.05], [0.0, 0.08, 0.03], |s| {
+            (PI * s).sin()
+        }),
+        (
+            [0.3, 0.1, 0.05],
+            [0.1, 0.35, 0.1],
+            [0.06, 0.0, -0.02],
+            |s| (2.0 * PI * s).sin(),
+        ),
+        ([0.1, 0.35, 0.1], [0.0, 0.0, 0.0], [0.0, 0.0, 0.07], |s| {
+            (PI * s).sin().powi(2)
+        }),
+    ];
+    let mut poses: Vec<[f64; 3]> = Vec::new();
+    let mut truth = Vec::new();
+    let still = |p: [f64; 3], poses: &mut Vec<[f64; 3]>| poses.extend(std::iter::repeat_n(p, 200));
+    still(reaches[0].0, &mut poses);
+    for (a, b, bend, shape) in reaches {
+        let first = poses.len();
+        for k in 0..=240 {
+            let s = min_jerk(k as f64 / 240.0);
+            poses.push(std::array::from_fn(|c| {
+                a[c] + (b[c] - a[c]) * s + bend[c] * shape(s)
+            }));
+        }
+        truth.push((first, poses.len() - 1));
+        still(b, &mut poses);
+    }
+    let noise = normals(3 * poses.len(), 5);
+    let lines = poses
+        .iter()
+        .enumerate()
+        .map(|(k, p)| {
+            let q: Vec<String> = (0..3)
+                .map(|c| format!("{:.6}", p[c] + 5e-4 * noise[3 * k + c]))
+                .collect();
+            format!("{:.3},{}", k as f64 / 200.0, q.join(","))
+        })
+        .collect();
+    (lines, truth)
+}
+
+#[test]
+fn dmps_learned_from_a_logs_own_reaches_read_it_back_as_those_reaches() {
+    let dir = scratch("own-reaches");
+    let (lines, truth) = reaching_log();
+    let header = "t,x,y,z".to_string();
+    let log = dir.join("log.csv");
+    std::fs::write(
+        &log,
+        [header.clone()]
+            .iter()
+            .chain(&lines)
+            .cloned()
+            .collect::<Vec<_>>()
+            .join("\n"),
+    )
+    .unwrap();
+    // Each reach as the log holds it, cut at its true first and last samples.
+    let mut reach_files = Vec::new();
+    for (i, &(a, b)) in truth.iter().enumerate() {
+        let path = dir.join(format!("reach{}.csv", i + 1));
+        let text = std::iter::once(&header)
+            .chain(&lines[a..=b])
+            .cloned()
+            .collect::<Vec<_>>();
+        std::fs::write(&path, text.join("\n")).unwrap();
+        reach_files.push(path.display().to_string());
+    }
+    let set = dir.join("reaches.ron");
+    let mut args = vec!["dmp", "learn"];
+    args.extend(reach_files.iter().map(String::as_str));
+    let set_s = set.display().to_string();
+    args.extend(["--out", &set_s]);
+    let o = decomp(&args);
+    assert!(o.status.success(), "{}", stderr(&o));
+
+    let o = decomp(&[
+        "decompose",
+        &log.display().to_string(),
+        "--set",
+        &set_s,
+        "--format",
+        "json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let r: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let segments = r["segments"].as_array().unwrap();
+    let read: Vec<(&str, u64, u64)> = segments
+        .iter()
+        .map(|s| {
+            let name = if s["kind"] == "rest" {
+                "rest"
+            } else {
+                s["primitive"].as_str().unwrap()
+            };
+            (
+                name,
+                s["start"].as_u64().unwrap(),
+                s["end"].as_u64().unwrap(),
+            )
+        })
+        .collect();
+    let names: Vec<&str> = read.iter().map(|s| s.0).collect();
+    assert_eq!(
+        names,
+        ["rest", "reach1", "rest", "reach2", "rest", "reach3", "rest"],
+        "{read:?}"
+    );
+    // Each reach where the log has it, to within 0.2 s (40 samples) at either end: its first
+    // and last tenths move less than the noise shows, and the rests beside it may keep or give
+    // up those samples.
+    for (k, &(a, b)) in truth.iter().enumerate() {
+        let (_, start, end) = read[2 * k + 1];
+        assert!(
+            start.abs_diff(a as u64) <= 40 && end.abs_diff(b as u64) <= 40,
+            "{read:?} vs {truth:?}"
+        );
+    }
+    // The same in one step: a DMP per movement of the log, learned from the log itself.
+    let own = dir.join("own.ron");
+    let own_s = own.display().to_string();
+    let log_s = log.display().to_string();
+    let o = decomp(&["dmp", "learn", &log_s, "--movements", "--out", &own_s]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stdout(&o).contains("3 DMPs"), "{}", stdout(&o));
+    let o = decomp(&["decompose", &log_s, "--set", &own_s, "--format", "json"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let r: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let names: Vec<String> = r["segments"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|s| {
+            if s["kind"] == "rest" {
+                "rest".to_string()
+            } else {
+                s["primitive"].as_str().unwrap().to_string()
+            }
+        })
+        .collect();
+    assert_eq!(
+        names,
+        ["rest", "log-1", "rest", "log-2", "rest", "log-3", "rest"],
+        "{r}"
+    );
 }

@@ -75,6 +75,7 @@ mod record;
 mod refine;
 mod refined;
 mod rest;
+mod rest_edges;
 mod search;
 mod set_spec;
 mod spline;

@@ -204,11 +204,10 @@ impl Trajectory {
     pub fn rests(&self, rule: &RestRule, sigma: f64) -> Vec<Rest> {
         let n = self.len();
         let diagonal = self.extent();
-        let floor = REST_FLOOR * diagonal;
         // Prefix sums lose about 1e-16 of diagonal^2 to rounding; a variance below 1e-12 of it is
         // none (the box test alone decides for exact data).
         let rounding = 1e-12 * diagonal * diagonal;
-        let h = (REST_NOISE * sigma.max(0.0)).max(floor);
+        let h = self.rest_half_width(sigma);
         let long = |a: usize, b: usize| match self.times() {
             Some(t) => b > a && t[b] - t[a] >= rule.min_seconds,
             None => b + 1 >= a + rule.min_samples.max(2),
@@ -281,6 +280,12 @@ impl Trajectory {
     }
 
     /// Samples `start..=end` (at least two) as a trajectory of their own, with their times.
+    /// The half-width h of a rest's box: [`REST_NOISE`] sigma, at least [`REST_FLOOR`] of the
+    /// bounding box's diagonal.
+    pub(crate) fn rest_half_width(&self, sigma: f64) -> f64 {
+        (REST_NOISE * sigma.max(0.0)).max(REST_FLOOR * self.extent())
+    }
+
     pub(crate) fn section(&self, start: usize, end: usize) -> Trajectory {
         let idx: Vec<usize> = (start..=end).collect();
         let section = self.pick(&idx);
@@ -325,30 +330,67 @@ impl<S: PrimitiveSource + ?Sized> Decomposer<'_, S> {
             ..*options
         };
         let n = trajectory.len();
-        // Movements: the stretches between rests (sharing their end samples with them).
+        // Movements: the stretches between rests (sharing their end samples with them). Without
+        // given points, each movement's ends are placed in the rests beside it where it fits
+        // best (`rest_edges.rs`), and the rests give up those samples.
+        let mut rests: Vec<Rest> = rests.to_vec();
+        if given.is_none()
+            && let Some(rule) = &options.rests
+        {
+            still_ends(trajectory, &mut rests, rule, noise);
+        }
         let mut movements = Vec::new();
         let mut from = 0;
-        for r in rests.iter().chain(std::iter::once(&Rest {
-            start: n - 1,
-            end: n - 1,
-        })) {
-            if r.start > from {
-                let piece = trajectory.section(from, r.start);
-                // The given points inside the movement, counted from its first sample.
-                let points = given.map(|p| {
-                    let inner = p.iter().filter(|&&k| k > from && k < r.start);
-                    let mut v: Vec<usize> =
-                        std::iter::once(0).chain(inner.map(|k| k - from)).collect();
-                    v.push(r.start - from);
-                    v
-                });
-                movements.push(Movement {
-                    start: from,
-                    result: self.solve(&piece, points.as_deref(), &piece_options, Some(clock))?,
-                });
+        for i in 0..=rests.len() {
+            let to = rests.get(i).map_or(n - 1, |r| r.start);
+            if to > from {
+                let before = i.checked_sub(1).map(|j| rests[j]);
+                let after = rests.get(i).copied();
+                match given {
+                    Some(p) => {
+                        // The given points inside the movement, counted from its first sample.
+                        let inner = p.iter().filter(|&&k| k > from && k < to);
+                        let mut points: Vec<usize> =
+                            std::iter::once(0).chain(inner.map(|k| k - from)).collect();
+                        points.push(to - from);
+                        let piece = trajectory.section(from, to);
+                        movements.push(Movement {
+                            start: from,
+                            result: self.solve(
+                                &piece,
+                                Some(&points),
+                                &piece_options,
+                                Some(clock),
+                            )?,
+                        });
+                    }
+                    None => {
+                        let placed = self.placed_movement(
+                            trajectory,
+                            from,
+                            to,
+                            before,
+                            after,
+                            &piece_options,
+                            noise,
+                            clock,
+                        )?;
+                        if i > 0 {
+                            rests[i - 1].end = placed.start;
+                        }
+                        if i < rests.len() {
+                            rests[i].start = placed.end;
+                        }
+                        movements.push(Movement {
+                            start: placed.start,
+                            result: placed.result,
+                        });
+                    }
+                }
             }
-            from = r.end;
+            from = rests.get(i).map_or(n - 1, |r| r.end);
         }
+        let rests = &rests[..];
         let mut segments: Vec<Segment> = Vec::new();
         // The reproduction, row after row: three numbers a sample in 2D and 3D (a `Vec3`), D
         // in D >= 4 dimensions.
@@ -479,6 +521,39 @@ fn history(n: usize, rests: &[Rest], movements: &[Movement]) -> Vec<Vec<usize>> 
 }
 
 /// |a - b|^2, summed coordinate by coordinate in order (as `Vec3::norm_squared` sums).
+/// Extends the first rest back to the trajectory's first sample, and the last rest on to its
+/// last, when the samples between are as still about the rest's pose as a rest's samples are
+/// about their mean (at most [`RestRule::variance`] sigma^2 per coordinate): a sample beyond the
+/// box cut the rest short of the end, and the few samples left are no movement.
+fn still_ends(trajectory: &Trajectory, rests: &mut [Rest], rule: &RestRule, sigma: f64) {
+    let n = trajectory.len();
+    let dim = trajectory.dim() as f64;
+    let still = |rest: Rest, range: std::ops::Range<usize>| {
+        let count = range.len();
+        if count == 0 {
+            return false;
+        }
+        let pose = crate::rest_edges::still_pose(trajectory, rest);
+        let sse: f64 = range
+            .map(|k| squared(&crate::rest_edges::coords(trajectory, k), &pose))
+            .sum();
+        sse <= rule.variance * sigma * sigma * dim * count as f64
+    };
+    if let Some(first) = rests.first().copied()
+        && first.start > 0
+        && still(first, 0..first.start)
+    {
+        rests[0].start = 0;
+    }
+    if let Some(last) = rests.last().copied()
+        && last.end < n - 1
+        && still(last, last.end + 1..n)
+    {
+        let k = rests.len() - 1;
+        rests[k].end = n - 1;
+    }
+}
+
 fn squared(a: &[f64], b: &[f64]) -> f64 {
     a.iter()
         .zip(b)
