@@ -18,11 +18,11 @@ DECOMP=${DECOMP:-./target/release/decomp}
 OUT=${OUT:-target/learn-choices}
 SEEDS=${SEEDS:-1 2 3 4 5 6}
 mkdir -p "$OUT"
-for corpus in "pbdlib_2dletters --mirror" "uci_chartraj --mirror" "uci_chartraj"; do
+for corpus in "pbdlib_2dletters --mirror" "uci_chartraj --mirror" "uci_chartraj --no-mirror"; do
     read -r name mirror <<< "$corpus"
     runs=""
     for seed in $SEEDS; do
-        set_file=$OUT/$name${mirror:+-mirror}-$seed.ron
+        set_file=$OUT/$name$([ "$mirror" = --mirror ] && echo -mirror)-$seed.ron
         "$DECOMP" learn "../shared/data/$name" --size 15 --precision 0.05 --seed "$seed" \
             --train-fraction 0.5 --split-seed 1 $mirror "$@" --out "$set_file" > "$set_file.log" 2>&1
         training=$(sed -n 's/.* \([0-9]*\) segments on the corpus.*/\1/p' "$set_file.log")

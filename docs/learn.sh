@@ -14,7 +14,7 @@ for corpus in uci_chartraj pbdlib_2dletters; do
     for mirror in "" mirror; do
         for k in 5 10 15 30 60; do
             name=$corpus${mirror:+-$mirror}-$k
-            "$DECOMP" learn "$data" --size "$k" --precision 0.05 --seed 1 ${mirror:+--mirror} \
+            "$DECOMP" learn "$data" --size "$k" --precision 0.05 --seed 1 $([ -n "$mirror" ] && echo --mirror || echo --no-mirror) \
                 --train-fraction 0.5 --split-seed 1 --out "$OUT/$name.ron" > "$OUT/$name.log" 2>&1
             sets=$sets,$OUT/$name.ron
         done

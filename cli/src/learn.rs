@@ -42,10 +42,15 @@ pub struct LearnArgs {
     /// Leave the straight line out of the set.
     #[arg(long)]
     pub no_straight: bool,
-    /// Let every primitive also read its mirror image (2D): a segment and its reflection about
-    /// the chord are clustered as one shape, and the set is written with `mirror: true`.
-    #[arg(long)]
+    /// Let every primitive also read its mirror image: a segment and its reflection about the
+    /// chord are clustered as one shape, and the set is written with `mirror: true` [default for
+    /// 2D corpora, which it reads with fewer segments on every corpus measured; 3D corpora turn
+    /// a primitive over by its roll about the chord instead].
+    #[arg(long, conflicts_with = "no_mirror")]
     pub mirror: bool,
+    /// Learns without mirror images (the default for 3D and joint-space corpora).
+    #[arg(long)]
+    pub no_mirror: bool,
     /// Precisions of the first readings by the 51-set, as multiples of --precision; the one
     /// whose set reads the corpus with fewest segments is kept.
     #[arg(long, value_delimiter = ',', default_values_t = primitives_learned::FIRST_READINGS, value_name = "F,...")]
@@ -91,6 +96,8 @@ pub fn run(args: &LearnArgs) -> CliResult {
         .out
         .file_stem()
         .map_or_else(|| "learned".into(), |s| s.to_string_lossy().into_owned());
+    let planar = corpus.first().is_some_and(|t| t.dim() == 2);
+    let mirror = args.mirror || (planar && !args.no_mirror);
     let options = RepertoireOptions {
         name,
         size: args.size,
@@ -101,7 +108,7 @@ pub fn run(args: &LearnArgs) -> CliResult {
         dmp: args.dmp.then(DmpConfig::default),
         first_readings: args.first_readings.clone(),
         pairings: args.pairings.clone(),
-        mirror: args.mirror,
+        mirror,
         ..RepertoireOptions::default()
     };
     let readings = &args.first_readings;
@@ -157,11 +164,7 @@ pub fn run(args: &LearnArgs) -> CliResult {
         options.name,
         args.size,
         if args.dmp { "DMPs" } else { "sampled" },
-        if args.mirror {
-            ", with mirror images"
-        } else {
-            ""
-        },
+        if mirror { ", with mirror images" } else { "" },
         args.precision,
         best,
         display(&args.out)

@@ -9,9 +9,10 @@ use common::{decomp, scratch, stderr, stdout};
 fn learn_writes_a_set_that_eval_and_sets_show_use() {
     let dir = scratch("learn");
     for (out, extra) in [
-        ("six.ron", vec![]),
+        ("six.ron", vec!["--no-mirror"]),
         ("six-dmp.ron", vec!["--dmp"]),
-        ("six-mirror.ron", vec!["--mirror"]),
+        // A 2D corpus learns with mirror images unless told not to.
+        ("six-mirror.ron", vec![]),
     ] {
         let path = dir.join(out);
         let mut args = vec![
@@ -40,7 +41,7 @@ fn learn_writes_a_set_that_eval_and_sets_show_use() {
         let written = std::fs::read_to_string(&path).unwrap();
         assert_eq!(
             written.contains("mirror: true"),
-            extra.contains(&"--mirror"),
+            !extra.contains(&"--no-mirror"),
             "{written}"
         );
     }

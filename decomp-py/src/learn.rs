@@ -130,12 +130,13 @@ impl Repertoire {
 /// (`docs/algorithm.md`, Section 14): first readings with the paper's 51-set at each of
 /// `first_readings` times `precision`, chord-frame shapes resampled by each of `pairings`
 /// (`"time"`, `"arclength"`), k-means++ from `seed`, `rounds` rounds of refinement, joining;
-/// of the candidates, the one that reads the corpus with fewest segments. `mirror` (2D) lets
-/// every primitive read its reflection about the chord too; `dmp` writes the primitives as
+/// of the candidates, the one that reads the corpus with fewest segments. `mirror` lets every
+/// primitive read its reflection about the chord too (default: for 2D demonstrations, as
+/// `decomp learn`); `dmp` writes the primitives as
 /// DMPs. `jobs` threads at a time (default: one per core) with the GIL released; the set is
 /// the same whatever `jobs` is.
 #[pyfunction]
-#[pyo3(signature = (demonstrations, size, *, precision = 0.05, seed = 1, mirror = false, straight = true, dmp = false, rounds = 16, pairings = None, first_readings = None, name = "learned", jobs = None))]
+#[pyo3(signature = (demonstrations, size, *, precision = 0.05, seed = 1, mirror = None, straight = true, dmp = false, rounds = 16, pairings = None, first_readings = None, name = "learned", jobs = None))]
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn learn(
     py: Python<'_>,
@@ -143,7 +144,7 @@ pub(crate) fn learn(
     size: usize,
     precision: f64,
     seed: u64,
-    mirror: bool,
+    mirror: Option<bool>,
     straight: bool,
     dmp: bool,
     rounds: usize,
@@ -169,10 +170,14 @@ pub(crate) fn learn(
         pairings,
         dmp: dmp.then(primitives_dmp::DmpConfig::default),
         first_readings: first_readings.unwrap_or_else(|| FIRST_READINGS.to_vec()),
-        mirror,
         ..RepertoireOptions::default()
     };
     let corpus = trajectories(demonstrations)?;
+    let planar = corpus.first().is_some_and(|t| t.dim() == 2);
+    let options = RepertoireOptions {
+        mirror: mirror.unwrap_or(planar),
+        ..options
+    };
     let pool = pool(jobs)?;
     let learned = py
         .detach(|| pool.install(|| learn_repertoire(&corpus, &options, &|_| {})))

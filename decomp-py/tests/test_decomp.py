@@ -473,7 +473,7 @@ def test_learn_gives_the_command_lines_set_byte_for_byte():
     )
     learned = decomp.learn(letters, 5, first_readings=[1.0], rounds=4, name="fixture5")
     assert learned.ron == out.read_text()
-    assert len(learned.set) == 5 and learned.set.name == "fixture5" and learned.set.mirror is False
+    assert len(learned.set) == 5 and learned.set.name == "fixture5" and learned.set.mirror is True  # 2D: mirror images by default
     assert learned.pairing in ("time", "arclength") and learned.first_reading == 1.0
     rounds = learned.rounds
     assert [r["round"] for r in rounds][:5] == [0, 1, 2, 3, 4]
