@@ -116,7 +116,15 @@ pub struct PredictArgs {
     /// beginnings of the references: how early a movement is recognised.
     #[arg(long, value_name = "F", allow_negative_numbers = true)]
     pub partial: Option<f64>,
+    /// Labels `unknown` an input farther than this distance from every reference (a word or a
+    /// scribble rather than a letter); the JSON then names its `nearest` label. Distances are
+    /// those printed beside each label; `classify test --json` lists them for held-out data.
+    #[arg(long, value_name = "DISTANCE")]
+    pub reject: Option<f64>,
 }
+
+/// The label of an input that `--reject` finds near no class.
+const UNKNOWN: &str = "unknown";
 
 /// Runs `decomp classify`.
 pub fn run(registry: &Registry, command: &ClassifyCommand) -> CliResult {
@@ -198,6 +206,9 @@ struct PredictionRow {
     runner_up: Option<String>,
     /// Its distance.
     runner_up_distance: Option<f64>,
+    /// With `--reject`, the nearest label of an input labelled `unknown`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    nearest: Option<String>,
 }
 
 /// The `classify predict --json` file.
@@ -211,6 +222,13 @@ fn predict(registry: &Registry, args: &PredictArgs) -> CliResult {
         check_writable(path)?;
     }
     crate::io::threads(args.jobs)?;
+    if let Some(r) = args.reject
+        && !(r.is_finite() && r >= 0.0)
+    {
+        return Err(CliError::input(format!(
+            "--reject: a distance >= 0, got {r}"
+        )));
+    }
     if let Some(f) = args.partial
         && !(f > 0.0 && f <= 1.0)
     {
@@ -256,12 +274,19 @@ fn predict(registry: &Registry, args: &PredictArgs) -> CliResult {
                 None => model.predict_with(&d, t),
             }
             .map_err(|e| CliError::in_file(input, e))?;
+            // Farther than --reject from every reference: no class of the model.
+            let rejected = args.reject.is_some_and(|r| p.distance > r);
             Ok(PredictionRow {
                 distance: p.distance,
                 file: display(input),
                 runner_up_distance: p.runner_up.as_ref().map(|r| r.1),
                 runner_up: p.runner_up.map(|r| r.0),
-                label: p.label,
+                label: if rejected {
+                    UNKNOWN.to_string()
+                } else {
+                    p.label.clone()
+                },
+                nearest: rejected.then_some(p.label),
             })
         })
         .collect();
@@ -271,6 +296,13 @@ fn predict(registry: &Registry, args: &PredictArgs) -> CliResult {
         match p {
             Ok(v) => {
                 let line = match (&v.runner_up, v.runner_up_distance) {
+                    _ if v.nearest.is_some() => format!(
+                        "{}: {} (distance {:.3} beyond --reject; nearest {})",
+                        v.file,
+                        v.label,
+                        v.distance,
+                        v.nearest.as_deref().unwrap_or("")
+                    ),
                     (Some(r), Some(d)) => format!(
                         "{}: {} (distance {:.3}; next {r} at {d:.3})",
                         v.file, v.label, v.distance

@@ -619,3 +619,41 @@ fn classify_predict_partial_labels_the_beginnings_of_inputs() {
         assert!(stderr(&o).contains("--partial"), "{}", stderr(&o));
     }
 }
+
+#[test]
+fn classify_predict_rejects_what_is_near_no_class() {
+    let dir = scratch("classify-reject");
+    let model = dir.join("m.json");
+    let m = model.to_str().unwrap();
+    let o = decomp(&["classify", "train", &fixture("uci"), "--out", m]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    // A scribble: a zigzag of twelve strokes, no letter.
+    let scribble = dir.join("scribble.csv");
+    let mut text = String::from("x,y\n");
+    for k in 0..=240 {
+        let u = k as f64 / 240.0;
+        let tooth = (12.0 * u).fract();
+        text += &format!("{},{}\n", 3.0 * u, (tooth - 0.5).abs());
+    }
+    std::fs::write(&scribble, text).unwrap();
+    let s = scribble.to_str().unwrap();
+    let predict = |extra: &[&str]| -> serde_json::Value {
+        let mut args = vec!["classify", "predict", m, s, "--json", "-"];
+        args.extend_from_slice(extra);
+        let o = decomp(&args);
+        assert!(o.status.success(), "{}", stderr(&o));
+        serde_json::from_slice::<serde_json::Value>(&o.stdout).unwrap()["predictions"][0].clone()
+    };
+    let plain = predict(&[]);
+    let (label, distance) = (plain["label"].clone(), plain["distance"].as_f64().unwrap());
+    assert!(plain.get("nearest").is_none(), "{plain}");
+    // Beyond the threshold: unknown, naming the nearest; within it: the label as before.
+    let below = (distance / 2.0).to_string();
+    let rejected = predict(&["--reject", &below]);
+    assert_eq!(rejected["label"], "unknown", "{rejected}");
+    assert_eq!(rejected["nearest"], label, "{rejected}");
+    let above = (distance * 2.0).to_string();
+    assert_eq!(predict(&["--reject", &above])["label"], label);
+    let o = decomp(&["classify", "predict", m, s, "--reject", "-1"]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+}
