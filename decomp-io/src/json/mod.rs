@@ -18,7 +18,7 @@ use self::points::{Layout, is_point};
 use crate::demonstration::Piece;
 use crate::{ColumnSpec, Error, Result, TimeUnit};
 
-/// Reads the strokes of JSON text (the [module docs](self) say which forms): `[[x, y], ...]`
+/// Reads the strokes of JSON text (`docs/inputs.md` lists the forms): `[[x, y], ...]`
 /// (one stroke), `[[[x, y], ...], ...]` (several), `{"strokes": [...]}` / `{"points": [...]}`,
 /// points as arrays or objects. A pose demonstration's object adds `"orientations"`:
 /// quaternions `[x, y, z, w]`, one per point (with `points`), or one array of them per stroke
