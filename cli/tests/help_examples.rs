@@ -90,6 +90,8 @@ fn every_help_example_runs() {
         ("b.csv", "b_01.csv"),
         ("c.csv", "c_01.csv"),
         ("h_01.csv", "h_01.csv"),
+        // A letter that ends at rest stands in for an arm's log of reaches and pauses.
+        ("arm-log.csv", "a_01.csv"),
     ] {
         std::fs::write(dir.join(file), letter(from)).unwrap();
     }
