@@ -534,9 +534,7 @@ fn still_ends(trajectory: &Trajectory, rests: &mut [Rest], rule: &RestRule, sigm
             return false;
         }
         let pose = crate::rest_edges::still_pose(trajectory, rest);
-        let sse: f64 = range
-            .map(|k| squared(&crate::rest_edges::coords(trajectory, k), &pose))
-            .sum();
+        let sse: f64 = range.map(|k| squared(trajectory.sample(k), &pose)).sum();
         sse <= rule.variance * sigma * sigma * dim * count as f64
     };
     if let Some(first) = rests.first().copied()

@@ -31,7 +31,7 @@ impl StillPose {
         let mut mean = vec![0.0; dim];
         for k in rest.start..=rest.end {
             mean.iter_mut()
-                .zip(coords(trajectory, k))
+                .zip(trajectory.sample(k))
                 .for_each(|(m, x)| *m += x);
         }
         let count = (rest.end - rest.start + 1) as f64;
@@ -43,7 +43,8 @@ impl StillPose {
     fn sse(&self, trajectory: &Trajectory, range: std::ops::Range<usize>) -> f64 {
         range
             .map(|k| {
-                coords(trajectory, k)
+                trajectory
+                    .sample(k)
                     .iter()
                     .zip(&self.mean)
                     .map(|(x, m)| (x - m) * (x - m))
@@ -58,15 +59,6 @@ pub(crate) fn still_pose(trajectory: &Trajectory, rest: Rest) -> Vec<f64> {
     StillPose::of(trajectory, rest).mean
 }
 
-/// The coordinates of sample `k`.
-pub(crate) fn coords(trajectory: &Trajectory, k: usize) -> Vec<f64> {
-    if trajectory.is_wide() {
-        trajectory.sample(k).to_vec()
-    } else {
-        trajectory.points()[k].as_slice()[..trajectory.dim()].to_vec()
-    }
-}
-
 /// The squared error of a reading over all its samples.
 fn sse(r: &Decomposition) -> f64 {
     r.rmse * r.rmse * r.samples() as f64
@@ -78,19 +70,23 @@ impl<S: PrimitiveSource + ?Sized> Decomposer<'_, S> {
     /// movement may begin anywhere in the later half of `before` and end anywhere in the earlier
     /// half of `after`, and a rest may take up to a quarter of the movement where its samples
     /// lie within the rest's box (half-width 4 `noise`) about the rest's still pose. Without
-    /// noise (`noise` 0) the rests' ends are exact and the first reading is kept. Two placements are tried beside the first reading:
+    /// noise (`noise` 0) the rests' ends are exact and the first reading is kept. An end is
+    /// scored by
     ///
-    /// - its first and last segments': the start s of least
-    ///   E(s) = SSE of one primitive fitted to s..=p + sum over k in [lo, s) of |x_k - m|^2
-    ///   (p the first segment's end, lo the earliest start allowed, m the rest's still pose),
-    ///   the end likewise with the last segment's start;
-    /// - when the first reading has more than one segment, the whole movement's as one
-    ///   primitive (a reading that the rests cut short often needs a segment more than the
-    ///   movement has primitives): the reach d into both rests of least error of one primitive
-    ///   fitted to from - d..=to + d and the rests' samples beyond, then the start with the end
-    ///   at to + d, then the end with that start.
+    /// E = SSE of one primitive fitted between it and the other end + sum over the rest's
+    /// samples beyond it of |x_k - m|^2 (m the rest's still pose),
     ///
-    /// The movement is read between each placement's ends, and the reading with the fewest
+    /// and two placements are tried beside the first reading:
+    ///
+    /// - when the first reading has more than one segment, its first and last segments' ends:
+    ///   the start with the fitted stretch ending at the first segment's end, the end with it
+    ///   starting at the last segment's start;
+    /// - the whole movement as one primitive (a reading that the rests cut short often needs a
+    ///   segment more than the movement has primitives): both ends moved together, then apart,
+    ///   then the start, the end and the start again each on its own.
+    ///
+    /// The movement is read between each placement's ends (and one sample in where that
+    /// reading ends in a segment of two samples beside a rest), and the reading with the fewest
     /// segments is kept, of those the one of least squared error over both rests' halves and
     /// the movement together (ties to the first reading).
     #[allow(clippy::too_many_arguments)]
@@ -127,7 +123,8 @@ impl<S: PrimitiveSource + ?Sized> Decomposer<'_, S> {
         let inward = (to - from) / 4;
         let h = trajectory.rest_half_width(noise);
         let within = |pose: &StillPose, k: usize| {
-            coords(trajectory, k)
+            trajectory
+                .sample(k)
                 .iter()
                 .zip(&pose.mean)
                 .all(|(x, m)| (x - m).abs() <= h)
@@ -199,8 +196,8 @@ impl<S: PrimitiveSource + ?Sized> Decomposer<'_, S> {
         let d = best(0, apart + together, |d| {
             whole(from_t + together - d, to_t - together + d)
         })?;
-        let (start, end) = (from_t + together - d, to_t - together + d);
-        let start = place_start(end).unwrap_or(start);
+        let end = to_t - together + d;
+        let start = place_start(end)?;
         let end = place_end(start)?;
         placements.push((place_start(end)?, end));
         let cost = |r: &Decomposition, s: usize, e: usize| (r.segments.len(), sse(r) + still(s, e));
