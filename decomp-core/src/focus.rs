@@ -77,6 +77,28 @@ impl FocusArea {
         q.x < lo[0] - margin || q.x > hi[0] + margin || y < lo[1] - margin || y > hi[1] + margin
     }
 
+    /// Whether no point within `radius` of the chord-frame point `centre` is
+    /// [`FocusArea::clearly_outside`] with `margin`: the ball lies in the area's bounding box
+    /// widened by `margin`, with room to spare for rounding (1e-9 of the distances involved),
+    /// so that points computed apart from `centre` and known to lie within `radius` of it
+    /// (up to rounding) are not clearly outside either. `false` says nothing.
+    #[inline]
+    pub fn ball_within_box(&self, centre: Vec3, radius: f64, margin: f64) -> bool {
+        let [lo, hi] = self.bounds;
+        let room = 1e-9 * (1.0 + centre.norm() + radius + margin);
+        let r = radius + room;
+        let (y_lo, y_hi) = if self.radial {
+            let rho = (centre.y * centre.y + centre.z * centre.z).sqrt();
+            ((rho - r).max(0.0), rho + r)
+        } else {
+            (centre.y - r, centre.y + r)
+        };
+        centre.x - r >= lo[0] - margin
+            && centre.x + r <= hi[0] + margin
+            && y_lo >= lo[1] - margin
+            && y_hi <= hi[1] + margin
+    }
+
     /// Whether the chord-frame point `q` lies within `margin` (chord-frame units) of the area.
     pub fn contains(&self, q: Vec3, margin: f64) -> bool {
         let p = if self.radial {
@@ -96,10 +118,30 @@ impl FocusArea {
         if let (Some(lo), Some(hi)) = (
             envelope_at(&self.lower, p[0]),
             envelope_at(&self.upper, p[0]),
-        ) && lo <= p[1]
-            && p[1] <= hi
-        {
-            return true;
+        ) {
+            if lo <= p[1] && p[1] <= hi {
+                return true;
+            }
+            // Above the upper chain or below the lower one, two answers in O(log n), each with
+            // room for rounding (else the edges below decide): the chain's point straight
+            // above or below is on the hull, so a gap within the margin is contained; and the
+            // hull lies on the inner side of the line through the chain's edge at x, so a
+            // distance from that line beyond the margin is not.
+            let (gap, chain) = if p[1] > hi {
+                (p[1] - hi, &self.upper)
+            } else {
+                (lo - p[1], &self.lower)
+            };
+            let room = 1e-9 * (1.0 + p[0].abs() + p[1].abs() + margin);
+            if gap + room <= margin {
+                return true;
+            }
+            if let Some((a, b)) = chain_edge(chain, p[0]) {
+                let length = dist2(a, b).sqrt();
+                if length > 0.0 && cross(a, b, p).abs() / length - room > margin {
+                    return false;
+                }
+            }
         }
         (0..n).any(|i| seg_dist2(self.hull[i], self.hull[(i + 1) % n], p) <= margin * margin)
     }
@@ -126,16 +168,21 @@ fn envelopes(hull: &[[f64; 2]]) -> (Vec<[f64; 2]>, Vec<[f64; 2]>) {
     (lower, upper)
 }
 
-/// The chain's y at x by linear interpolation; `None` outside its x range.
-fn envelope_at(chain: &[[f64; 2]], x: f64) -> Option<f64> {
+/// The chain's edge over x; `None` outside its x range.
+fn chain_edge(chain: &[[f64; 2]], x: f64) -> Option<([f64; 2], [f64; 2])> {
     let (first, last) = (chain.first()?, chain.last()?);
-    if x < first[0] || x > last[0] {
+    if x < first[0] || x > last[0] || chain.len() < 2 {
         return None;
     }
     let j = chain
         .partition_point(|v| v[0] < x)
         .clamp(1, chain.len() - 1);
-    let (a, b) = (chain[j - 1], chain[j]);
+    Some((chain[j - 1], chain[j]))
+}
+
+/// The chain's y at x by linear interpolation; `None` outside its x range.
+fn envelope_at(chain: &[[f64; 2]], x: f64) -> Option<f64> {
+    let (a, b) = chain_edge(chain, x)?;
     Some(if b[0] > a[0] {
         a[1] + (b[1] - a[1]) * (x - a[0]) / (b[0] - a[0])
     } else {
@@ -266,6 +313,121 @@ mod tests {
             ];
             let inside = (0..h.len()).all(|i| cross(h[i], h[(i + 1) % h.len()], p) >= 0.0);
             assert_eq!(f.contains(Vec3::new(p[0], p[1], 0.0), 0.0), inside, "{p:?}");
+        }
+    }
+
+    /// The area widened by a margin as `contains` answered it before its shortcuts above and
+    /// below the chains: inside the box, and between the chains or within the margin of an
+    /// edge.
+    fn by_edges(f: &FocusArea, p: [f64; 2], margin: f64) -> bool {
+        let h = f.hull();
+        let n = h.len();
+        if f.clearly_outside(Vec3::new(p[0], p[1], 0.0), margin) {
+            return false;
+        }
+        if let (Some(lo), Some(hi)) = (envelope_at(&f.lower, p[0]), envelope_at(&f.upper, p[0]))
+            && lo <= p[1]
+            && p[1] <= hi
+        {
+            return true;
+        }
+        (0..n).any(|i| seg_dist2(h[i], h[(i + 1) % n], p) <= margin * margin)
+    }
+
+    fn blob() -> FocusArea {
+        let pts = (0..200).map(|k| {
+            let a = k as f64 * 0.1;
+            Vec3::new(
+                0.5 + 0.6 * a.cos() * (1.0 + 0.3 * (3.0 * a).sin()),
+                0.4 * a.sin(),
+                0.0,
+            )
+        });
+        FocusArea::new(pts, false, false)
+    }
+
+    #[test]
+    fn the_widened_area_is_the_hull_within_the_margin_of_an_edge() {
+        // Points on a fine grid around the hull, several margins, and points placed at the
+        // margin's distance from an edge (where the shortcuts above and below a chain must
+        // give way to the edges).
+        let f = blob();
+        for margin in [0.0, 0.01, 0.05, 0.2] {
+            for k in 0..4000 {
+                let p = [
+                    -0.5 + 2.0 * ((k * 37) % 1000) as f64 / 1000.0,
+                    -0.9 + 1.8 * ((k * 91) % 1000) as f64 / 1000.0,
+                ];
+                let q = Vec3::new(p[0], p[1], 0.0);
+                assert_eq!(
+                    f.contains(q, margin),
+                    by_edges(&f, p, margin),
+                    "{p:?} {margin}"
+                );
+            }
+            let h = f.hull();
+            for i in 0..h.len() {
+                let (a, b) = (h[i], h[(i + 1) % h.len()]);
+                let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+                let len = dx.hypot(dy);
+                for t in [0.0, 0.3, 0.5, 1.0] {
+                    for off in [0.999, 1.0, 1.001] {
+                        // Outward normal of a counter-clockwise edge: (dy, -dx).
+                        let p = [
+                            a[0] + t * dx + off * margin * dy / len,
+                            a[1] + t * dy - off * margin * dx / len,
+                        ];
+                        let q = Vec3::new(p[0], p[1], 0.0);
+                        assert_eq!(f.contains(q, margin), by_edges(&f, p, margin), "{p:?}");
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn a_ball_within_the_box_holds_no_point_clearly_outside() {
+        for (f, radial) in [
+            (blob(), false),
+            (
+                FocusArea::new(
+                    [(0.0, 0.0), (0.5, 0.4), (1.0, 0.0)].map(|(x, y)| Vec3::new(x, y, 0.0)),
+                    false,
+                    true,
+                ),
+                true,
+            ),
+        ] {
+            let (mut within, mut total) = (0, 0);
+            for k in 0..3000 {
+                let c = Vec3::new(
+                    -0.4 + 1.8 * ((k * 37) % 1000) as f64 / 1000.0,
+                    -0.7 + 1.4 * ((k * 91) % 1000) as f64 / 1000.0,
+                    if radial {
+                        -0.5 + ((k * 53) % 1000) as f64 / 1000.0
+                    } else {
+                        0.0
+                    },
+                );
+                let r = 0.2 * ((k * 17) % 100) as f64 / 100.0;
+                let margin = 0.05;
+                total += 1;
+                if f.ball_within_box(c, r, margin) {
+                    within += 1;
+                    // Points on the ball's surface in many directions.
+                    for j in 0..26 {
+                        let (th, ph) = (j as f64 * 0.7, j as f64 * 1.3);
+                        let d = Vec3::new(th.cos() * ph.sin(), th.sin() * ph.sin(), ph.cos());
+                        let d = if radial {
+                            d
+                        } else {
+                            Vec3::new(d.x, d.y, 0.0).normalize()
+                        };
+                        assert!(!f.clearly_outside(c + d * r, margin), "{c:?} {r}");
+                    }
+                }
+            }
+            assert!(within > total / 10 && within < total, "{within} of {total}");
         }
     }
 

@@ -2,6 +2,7 @@
 //! (configuration, fixed for a run), scratch buffers, and the cache of answers. Choosing the
 //! primitive is in `choose.rs`, judging its fit (errors, focus, stop test) in `judge.rs`.
 
+mod balls;
 mod choose;
 mod fold;
 mod judge;
@@ -18,7 +19,8 @@ use crate::prepared::TablePos;
 use crate::{
     Acceptance, Alignment, ChordFrame, Pairing, PreparedSet, PrimitiveSource, Trajectory, Vec3,
 };
-use choose::Ranking;
+use balls::{RUN, SampleBalls};
+use choose::{Ranking, Screened};
 use fold::{Fold, Samples};
 
 /// What fitting needs and never changes during a run: the set and its tables, the stop test,
@@ -45,6 +47,8 @@ pub(crate) struct FitContext<'a, S: ?Sized> {
     angle_tolerance: f64,
     /// The trajectory has D >= 4 dimensions: segments are read folded ([`Fold`]).
     wide: bool,
+    /// Balls around runs of samples, for [`FitContext::surely_fails`] (empty when `wide`).
+    balls: SampleBalls,
 }
 
 /// Buffers reused from fit to fit; nothing in them outlives a call.
@@ -149,6 +153,11 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
                 tiny: 1e-9 * extent,
                 angle_tolerance: crate::DEFAULT_ANGLE_TOLERANCE.to_radians(),
                 wide: traj.is_wide(),
+                balls: if traj.is_wide() {
+                    SampleBalls::default()
+                } else {
+                    SampleBalls::of(traj)
+                },
             },
             scratch: Scratch::default(),
             cache: HashMap::default(),
@@ -294,6 +303,20 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
             return None;
         }
         if let Some(budget) = floor_below {
+            if !self.cache.contains_key(&(a, b))
+                && let Some(frame) = self.context.base_frame(a, b)
+            {
+                match self.context.screen(&mut self.scratch, a, b, &frame, budget) {
+                    Some(Screened::Fails) => {
+                        self.cache.insert((a, b), Answer::Fails);
+                        return None;
+                    }
+                    Some(Screened::TooCostly) => {
+                        return None;
+                    }
+                    Some(Screened::Open) | None => {}
+                }
+            }
             let (fails, floor) = self.floor(a, b);
             if fails == 1 || floor >= budget {
                 return None;
@@ -446,8 +469,36 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
         if !margin.is_finite() {
             return false;
         }
+        self.any_clearly_outside(a, b, &frame, margin)
+    }
+
+    /// Whether a sample of [a, b] in `frame` is [`FocusArea::clearly_outside`] the area of
+    /// focus with `margin`: whole runs of samples at once where their ball
+    /// ([`SampleBalls`]) lies in the box ([`FocusArea::ball_within_box`]), none of them
+    /// outside; sample by sample elsewhere. The answer is the same as sample by sample.
+    fn any_clearly_outside(&self, a: usize, b: usize, frame: &ChordFrame, margin: f64) -> bool {
         let focus = self.prepared.focus(self.traj.dim().min(3));
-        (a..=b).any(|k| focus.clearly_outside(frame.to_chord(self.traj.point(k)), margin))
+        let outside = |k: usize| focus.clearly_outside(frame.to_chord(self.traj.point(k)), margin);
+        let mut k = a;
+        while k <= b {
+            if k.is_multiple_of(RUN) && k + RUN - 1 <= b {
+                let (centre, radius) = self.balls.ball(k / RUN);
+                if focus.ball_within_box(frame.to_chord(centre), radius / frame.scale, margin) {
+                    k += RUN;
+                    continue;
+                }
+                if (k..k + RUN).any(outside) {
+                    return true;
+                }
+                k += RUN;
+            } else {
+                if outside(k) {
+                    return true;
+                }
+                k += 1;
+            }
+        }
+        false
     }
 
     /// The best primitive on [a, b] (a < b) and its verdict.

@@ -332,3 +332,116 @@ fn the_primitive_scored_first_changes_no_fit() {
         }
     }
 }
+
+/// A long wandering curve in `dim` (2 or 3) dimensions: 600 samples.
+fn long_wandering(dim: usize) -> Trajectory {
+    let pts = (0..600)
+        .map(|k| {
+            let t = k as f64 / 40.0;
+            let z = if dim == 3 { 0.5 * (0.7 * t).sin() } else { 0.0 };
+            Vec3::new(t + 0.8 * (1.3 * t).sin(), 0.6 * (0.9 * t).cos() * t, z)
+        })
+        .collect();
+    Trajectory::new(dim, pts).unwrap()
+}
+
+#[test]
+fn runs_of_samples_answer_as_samples_do() {
+    let prepared = PreparedSet::new(&Bumps::PLAIN).unwrap();
+    let (mut outside, mut total) = (0, 0);
+    for dim in [2, 3] {
+        let traj = long_wandering(dim);
+        let rule = StopRule::WITHIN;
+        let fitter = Fitter::new(
+            &Bumps::PLAIN,
+            &prepared,
+            &traj,
+            Alignment::Best,
+            &rule,
+            0.3,
+            0.0,
+        );
+        let c = &fitter.context;
+        let focus = prepared.focus(dim);
+        for a in (0..590).step_by(7) {
+            for b in (a + 1..600).step_by(11) {
+                let Some(frame) = c.base_frame(a, b) else {
+                    continue;
+                };
+                for margin in [0.0, 0.05, 0.3, 2.0] {
+                    let one_by_one = (a..=b)
+                        .any(|k| focus.clearly_outside(frame.to_chord(traj.point(k)), margin));
+                    assert_eq!(c.any_clearly_outside(a, b, &frame, margin), one_by_one);
+                    total += 1;
+                    outside += usize::from(one_by_one);
+                }
+            }
+        }
+    }
+    assert!(
+        outside > total / 10 && outside < total * 9 / 10,
+        "{outside} of {total}"
+    );
+}
+
+#[test]
+fn the_screen_never_turns_away_a_fit_of_use() {
+    let sets = [
+        Bumps::PLAIN,
+        Bumps {
+            height: 0.3,
+            mirror: true,
+        },
+    ];
+    let (mut turned, mut total) = (0, 0);
+    for set in &sets {
+        let prepared = PreparedSet::new(set).unwrap();
+        for dim in [2, 3] {
+            let traj = long_wandering(dim);
+            for rule in [StopRule::WITHIN, StopRule::Crossing, StopRule::Band] {
+                for alignment in [Alignment::Best, Alignment::Time, Alignment::ArcLength] {
+                    for noise in [0.0, 0.02] {
+                        let fitter =
+                            Fitter::new(set, &prepared, &traj, alignment, &rule, 0.3, noise);
+                        let c = &fitter.context;
+                        let mut scratch = Scratch::default();
+                        for a in (0..560).step_by(23) {
+                            for b in (a + 34..600).step_by(29) {
+                                let Some(frame) = c.base_frame(a, b) else {
+                                    continue;
+                                };
+                                let fit = c.fit(&mut scratch, &mut Fold::default(), a, b);
+                                for budget in [f64::INFINITY, 2.0 * fit.cost(), fit.cost() * 0.999]
+                                {
+                                    // No screen without a level or a budget.
+                                    let Some(screened) =
+                                        c.screen(&mut scratch, a, b, &frame, budget)
+                                    else {
+                                        continue;
+                                    };
+                                    total += 1;
+                                    match screened {
+                                        Screened::Fails => {
+                                            turned += 1;
+                                            assert!(fit.needs_work, "[{a}, {b}] fails but passes");
+                                        }
+                                        Screened::TooCostly => {
+                                            turned += 1;
+                                            assert!(
+                                                fit.needs_work || fit.cost() >= budget,
+                                                "[{a}, {b}] too costly at {budget} but {}",
+                                                fit.cost()
+                                            );
+                                        }
+                                        Screened::Open => {}
+                                    }
+                                }
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+    assert!(turned > total / 10, "{turned} of {total} turned away");
+}
