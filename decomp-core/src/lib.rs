@@ -60,6 +60,7 @@ mod fitter;
 mod focus;
 mod frame;
 mod frame_nd;
+mod layers;
 mod names;
 mod noise;
 mod optimal;

@@ -2,6 +2,9 @@
 //! among those the least total squared error.
 
 use crate::fitter::Fitter;
+use crate::layers::Layers;
+#[cfg(test)]
+use crate::layers::{Cost, better};
 use crate::partition::Partition;
 use crate::refine::{shift_pairs, shift_points};
 use crate::refined::RefinedLoop;
@@ -20,14 +23,6 @@ const ALL_PAIRS: usize = 2 * CANDIDATES + 2;
 /// every pair took over 7 GB and did not finish in 11 minutes. A segment over more than 32
 /// candidates is then left out, as the refined strategy's merge joins at most 16 segments.
 const WINDOW: usize = 32;
-
-/// Lexicographic cost of a partial decomposition: (segments, total squared error), the error
-/// of each segment its [`SegmentFit::cost`](crate::fit::SegmentFit::cost).
-type Cost = (usize, f64);
-
-fn better(a: Cost, b: Cost) -> bool {
-    a.0 < b.0 || (a.0 == b.0 && a.1 < b.1)
-}
 
 /// Dynamic programme over candidate decomposition points, then local refinement.
 ///
@@ -50,9 +45,11 @@ fn better(a: Cost, b: Cost) -> bool {
 /// samples to lower the error of its two segments ([`shift_points`](crate::refine)) without
 /// failing the stop test.
 ///
-/// An iteration is one candidate expanded (its row of the programme); after `cap` of them the
-/// programme stops, and the result reaches the last sample from the farthest candidate reached
-/// by one segment that may fail (termination `IterationCap`).
+/// The programme is solved layer by layer ([`Layers`]: the fewest segments breadth first,
+/// then the least error over the candidates on a path of that many), with the same answer as
+/// the programme row by row. An iteration is one candidate expanded in its first pass; after
+/// `cap` of them the programme stops, and the result reaches the last sample from the farthest
+/// candidate reached by one segment that may fail (termination `IterationCap`).
 pub(crate) struct Optimum {
     pub(crate) cap: usize,
 }
@@ -76,68 +73,8 @@ impl Search for Optimum {
         }
         let k = cand.len();
         let window = if k > ALL_PAIRS { WINDOW } else { k };
-        let mut cost: Vec<Cost> = vec![(usize::MAX, f64::INFINITY); k];
-        let mut prev = vec![0usize; k];
-        cost[0] = (0, 0.0);
-        let mut iterations = 0;
-        let mut termination = Termination::Converged;
-        for i in 0..k - 1 {
-            let (count, err) = cost[i];
-            if count == usize::MAX || count + 1 > cost[k - 1].0 {
-                continue;
-            }
-            if iterations >= self.cap {
-                termination = Termination::IterationCap;
-                break;
-            }
-            if fitter.out_of_time() {
-                termination = Termination::Timeout;
-                break;
-            }
-            iterations += 1;
-            for j in i + 1..k.min(i + window + 1) {
-                // A segment that cannot lower c_j's cost is not fitted: c_j is reached with
-                // fewer segments already, or with as many and a total error no larger than
-                // c_i's (the path through c_i adds an error >= 0 to it). Costs only fall, so
-                // neither can change later.
-                if cost[j].0 <= count || (cost[j].0 == count + 1 && cost[j].1 <= err) {
-                    continue;
-                }
-                let accepted = if cand[j] == cand[i] + 1 {
-                    Some(fitter.fit(cand[i], cand[j]))
-                } else if cost[j].0 == count + 1 {
-                    // c_j is reached with as many segments already: this one is of use only if
-                    // it costs less than the difference, which its floor may rule out.
-                    fitter.passing_below(cand[i], cand[j], cost[j].1 - err)
-                } else {
-                    fitter.passing_after_floor(cand[i], cand[j])
-                };
-                if let Some(f) = accepted {
-                    let c = (count + 1, err + f.cost());
-                    if better(c, cost[j]) {
-                        cost[j] = c;
-                        prev[j] = i;
-                    }
-                }
-            }
-        }
-        if cost[k - 1].0 == usize::MAX {
-            // Stopped by the cap or the clock before reaching the end: one segment from the
-            // farthest reached.
-            let reached = (0..k - 1)
-                .rev()
-                .find(|&j| cost[j].0 != usize::MAX)
-                .unwrap_or(0);
-            prev[k - 1] = reached;
-        }
-        let mut idx = vec![k - 1];
-        while let Some(&j) = idx.last()
-            && j > 0
-        {
-            idx.push(prev[j]);
-        }
-        idx.reverse();
-        let points: Vec<usize> = idx.iter().map(|&j| cand[j]).collect();
+        let (points, iterations, termination) = Layers::new(&cand, window, self.cap).solve(fitter);
+        let points: Vec<usize> = points.iter().map(|&j| cand[j]).collect();
         let mut run = Run {
             partition: Partition::at(fitter, &points),
             history: vec![vec![0, n - 1]],
@@ -258,6 +195,43 @@ mod tests {
             }
         }
         assert_eq!(cases, 24);
+    }
+
+    /// A capped programme stops after its first layers and still reaches the end: from the
+    /// farthest candidate reached, by the segments that first reached each.
+    #[test]
+    fn a_capped_programme_reaches_the_end_from_the_farthest_candidate() {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(5);
+        let set = Bumps::PLAIN;
+        let prepared = PreparedSet::new(&set).unwrap();
+        let traj = random_curve(&mut rng, 90, 2);
+        let brush = 0.02 * traj.extent();
+        let fitter = || {
+            Fitter::new(
+                &set,
+                &prepared,
+                &traj,
+                Alignment::Best,
+                &StopRule::WITHIN,
+                brush,
+                0.0,
+            )
+        };
+        let full = Optimum { cap: usize::MAX }.search(&mut fitter());
+        assert_eq!(full.termination, Termination::Converged);
+        assert!(
+            full.partition.points().len() > 3,
+            "{:?}",
+            full.partition.points()
+        );
+        let capped = Optimum { cap: 2 }.search(&mut fitter());
+        assert_eq!(capped.termination, Termination::IterationCap);
+        let points = capped.partition.points();
+        assert_eq!((points[0], points[points.len() - 1]), (0, 89));
+        assert!(points.windows(2).all(|w| w[0] < w[1]), "{points:?}");
+        // Every segment but the last was one that passed.
+        let fits = capped.partition.fits();
+        assert!(fits[..fits.len() - 1].iter().all(|f| !f.needs_work));
     }
 
     /// On short random curves, every set of decomposition points tried: among those whose

@@ -29,8 +29,8 @@ pub enum Strategy {
     /// decomposition points until nothing changes. The default.
     #[default]
     Refined,
-    /// The fewest segments that all pass the stop test, smallest maximum error among those
-    /// (dynamic programming); the reference bound for the others.
+    /// The fewest segments that all pass the stop test, the least total squared error among
+    /// those (dynamic programming); the reference bound for the others.
     Optimal,
 }
 
