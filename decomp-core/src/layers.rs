@@ -146,31 +146,52 @@ impl<'c> Layers<'c> {
         // Third pass: the least total error over those candidates.
         let mut cost: Vec<Cost> = vec![(usize::MAX, f64::INFINITY); k];
         let mut prev = vec![0usize; k];
+        let mut order: Vec<(f64, usize)> = Vec::new();
         cost[0] = (0, 0.0);
         for m in 0..segments {
             for &j in &on[m + 1] {
                 let mut best: Cost = (usize::MAX, f64::INFINITY);
-                for &i in &on[m] {
-                    if i >= j || j > i + self.window {
-                        continue;
-                    }
-                    let err = cost[i].1;
-                    // As many segments and no more error already: the path through c_i adds
-                    // an error >= 0.
-                    if best.0 == m + 1 && best.1 <= err {
-                        continue;
+                // Predecessors by their own error first: the best is then often found first,
+                // and the segments of the others turned away by their floors.
+                order.clear();
+                order.extend(
+                    on[m]
+                        .iter()
+                        .filter(|&&i| i < j && j <= i + self.window)
+                        .map(|&i| (cost[i].1, i)),
+                );
+                order.sort_unstable_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
+                for &(err, i) in &order {
+                    if best.0 == m + 1 {
+                        // The path through c_i adds an error >= 0: with more error already it
+                        // cannot win, with as much it can only tie, which an earlier candidate
+                        // wins.
+                        if err > best.1 {
+                            break;
+                        }
+                        if err == best.1 && i > prev[j] {
+                            continue;
+                        }
                     }
                     let (a, b) = (self.cand[i], self.cand[j]);
                     let accepted = if b == a + 1 {
                         Some(fitter.fit(a, b))
                     } else if best.0 == m + 1 {
-                        fitter.passing_below(a, b, best.1 - err)
+                        // Of use below the best; an earlier candidate also at it (a tie it
+                        // wins), so its budget has room for the sum's rounding.
+                        let budget = best.1 - err;
+                        let budget = if i < prev[j] {
+                            budget + 4.0 * f64::EPSILON * best.1
+                        } else {
+                            budget
+                        };
+                        fitter.passing_below(a, b, budget)
                     } else {
                         fitter.passing_after_floor(a, b)
                     };
                     if let Some(f) = accepted {
                         let c = (m + 1, err + f.cost());
-                        if better(c, best) {
+                        if better(c, best) || (c == best && i < prev[j]) {
                             best = c;
                             prev[j] = i;
                         }
