@@ -22,8 +22,8 @@ pub enum ClassifyCommand {
     /// Decomposes labelled data (folders with `_index.csv`, or of files named `LABEL_...`, as
     /// `eval` reads them) into a model.
     #[command(after_help = "Examples:
-  decomp classify train ../shared/data/uci_chartraj --out uci.model.json
-  decomp classify train ../shared/data/uci_chartraj --set minjerk-7 --strategy optimal --out uci7.model.json")]
+  decomp classify train data/uci_chartraj --out uci.model.json
+  decomp classify train data/uci_chartraj --set minjerk-7 --strategy optimal --out uci7.model.json")]
     Train(TrainArgs),
     /// Labels inputs (files, folders, globs) with a trained model.
     #[command(after_help = "Examples:
@@ -33,7 +33,7 @@ pub enum ClassifyCommand {
     /// Labels labelled data (folders as `train` reads them) with a trained model and reports
     /// the accuracy and the mistakes: a model judged on data it was not trained on.
     #[command(after_help = "Examples:
-  decomp classify test uci.model.json ../shared/data/uci_chartraj --json report.json")]
+  decomp classify test uci.model.json data/uci_chartraj --json report.json")]
     Test(TestArgs),
 }
 

@@ -19,10 +19,10 @@ use crate::solve_args::{TuneArgs, strategy_values};
 #[command(after_help = "Examples:
   decomp eval synthetic:100:1 --strategy paper,refined,optimal
   decomp eval synthetic:100:1:0.01 --strategy refined         # +-1 % noise
-  decomp eval ../shared/data/uci_chartraj --sets minjerk-7,minjerk-51 --json uci.json
-  decomp eval ../shared/data/uci_chartraj --sets minjerk-7,uci15.ron --train-fraction 0.5 --split-seed 1
-  decomp eval ../shared/data/uci_chartraj --classify --add-noise 0.01 # recognition, leave-one-out
-  decomp eval ../shared/data/uci_chartraj --classify --train-fraction 0.5 --partial 0.3,0.5,0.7")]
+  decomp eval data/uci_chartraj --sets minjerk-7,minjerk-51 --json uci.json
+  decomp eval data/uci_chartraj --sets minjerk-7,uci15.ron --train-fraction 0.5 --split-seed 1
+  decomp eval data/uci_chartraj --classify --add-noise 0.01 # recognition, leave-one-out
+  decomp eval data/uci_chartraj --classify --train-fraction 0.5 --partial 0.3,0.5,0.7")]
 pub struct EvalArgs {
     /// Datasets: folders of CSV files (with truth.json or _index.csv when present), or
     /// `synthetic:N:SEED[:NOISE]` (N trajectories of the paper's test drawn from minjerk-51).

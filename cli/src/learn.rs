@@ -16,10 +16,10 @@ use crate::io::{check_writable, outln, write_atomic};
 /// `decomp learn` arguments.
 #[derive(Debug, Clone, Args)]
 #[command(after_help = "Examples:
-  decomp learn ../shared/data/uci_chartraj --size 15 --precision 0.05 --out uci15.ron
+  decomp learn data/uci_chartraj --size 15 --precision 0.05 --out uci15.ron
   decomp learn letters/ --size 10 --dmp --out letters-dmp.ron
-  decomp learn ../shared/data/uci_chartraj --size 15 --precision 0.05 --out uci15.ron --train-fraction 0.5
-  decomp eval ../shared/data/uci_chartraj --sets minjerk-7,uci15.ron --train-fraction 0.5")]
+  decomp learn data/uci_chartraj --size 15 --precision 0.05 --out uci15.ron --train-fraction 0.5
+  decomp eval data/uci_chartraj --sets minjerk-7,uci15.ron --train-fraction 0.5")]
 pub struct LearnArgs {
     /// Corpora: folders of CSV files, or `synthetic:N:SEED[:NOISE]` (as `decomp eval` reads them).
     #[arg(required = true, value_name = "DATA")]

@@ -7,7 +7,7 @@
 //! summed along the path).
 //!
 //! ```text
-//! cargo run --release -p decomp-eval --example classify_probe -- ../shared/data/uci_chartraj minjerk-51 refined
+//! cargo run --release -p decomp-eval --example classify_probe -- data/uci_chartraj minjerk-51 refined
 //! ```
 
 use decomp_core::{Decomposer, Options, PrimitiveSource, Strategy};

@@ -12,7 +12,7 @@
 //!   --regularization L        lambda of G + lambda diag(G) (default per method)
 //!   --from-rest               DMPs start at rest
 //!   --keep-rest               identical samples at the ends are part of the movement
-//!   DIR...                    default ../shared/data/pbdlib_2dletters ../shared/data/uci_chartraj
+//!   DIR...                    default ../shared/data/pbdlib_2dletters data/uci_chartraj
 //! ```
 
 use std::path::Path;
@@ -53,7 +53,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     if dirs.is_empty() {
         dirs = vec![
             "../shared/data/pbdlib_2dletters".into(),
-            "../shared/data/uci_chartraj".into(),
+            "data/uci_chartraj".into(),
         ];
     }
     let mut demos = Vec::new();

@@ -15,7 +15,7 @@
 //! ```text
 //! cargo run --release -p decomp-eval --example early_recognition -- [FOLDER] [FRACTIONS] [TRAIN] [SEEDS]
 //! ```
-//! FOLDER defaults to ../shared/data/uci_chartraj, FRACTIONS to 0.3,0.5,0.7,1, TRAIN (the
+//! FOLDER defaults to data/uci_chartraj, FRACTIONS to 0.3,0.5,0.7,1, TRAIN (the
 //! references' share) to 0.5, SEEDS (of the splits) to 27; with several seeds the last table
 //! is their mean.
 
@@ -56,9 +56,7 @@ fn streamed(
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    let folder = args
-        .first()
-        .map_or("../shared/data/uci_chartraj", String::as_str);
+    let folder = args.first().map_or("data/uci_chartraj", String::as_str);
     let fractions: Vec<f64> = args
         .get(1)
         .map_or("0.3,0.5,0.7,1", String::as_str)

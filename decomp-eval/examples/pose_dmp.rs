@@ -8,7 +8,7 @@
 //!
 //! ```text
 //! cargo run --release -p decomp-eval --example pose_dmp -- write DIR [UCI_DIR]
-//!     writes DIR/lean (the UCI characters, ../shared/data/uci_chartraj by default, held by a
+//!     writes DIR/lean (the UCI characters, data/uci_chartraj by default, held by a
 //!     tool that leans into the motion) and DIR/turns (100 synthetic wrist turns, seeded)
 //! cargo run --release -p decomp-eval --example pose_dmp -- [--basis 10,30] [--method M] DIR...
 //! ```
@@ -187,10 +187,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Vec<String> = std::env::args().skip(1).collect();
     if args.first().map(String::as_str) == Some("write") {
         let dir = PathBuf::from(args.get(1).ok_or("write needs a folder")?);
-        let uci = args.get(2).map_or_else(
-            || PathBuf::from("../shared/data/uci_chartraj"),
-            PathBuf::from,
-        );
+        let uci = args
+            .get(2)
+            .map_or_else(|| PathBuf::from("data/uci_chartraj"), PathBuf::from);
         let leaned = lean(&uci, &dir.join("lean"))?;
         let turned = turns(&dir.join("turns"))?;
         println!(

@@ -4,7 +4,7 @@ one demonstration of each letter, label the others, and print the accuracy and t
     python decomp-py/examples/classify_letters.py [FOLDER]
 
 FOLDER holds CSV files named ``LABEL_NN.csv`` (default: the repository's 40 UCI letters,
-``tests/fixtures/uci``; ``../shared/data/uci_chartraj`` has 10 of each of 20 letters).
+``tests/fixtures/uci``; ``data/uci_chartraj`` has 10 of each of 20 letters).
 """
 
 import collections

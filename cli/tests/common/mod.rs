@@ -2,6 +2,8 @@
 //! reading the pictures it draws.
 #![allow(dead_code)]
 
+pub mod examples;
+
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
