@@ -57,6 +57,10 @@ pub struct BatchArgs {
     /// Size of the pictures, pixels.
     #[arg(long, value_name = "WxH", default_value = "640x480", value_parser = crate::picture::parse_size)]
     pub size: (u32, u32),
+    /// Each result without its per-sample arrays (reproduction, demonstration, times): the
+    /// segments, errors and history only (cannot be drawn by `plot`).
+    #[arg(long)]
+    pub compact: bool,
     #[command(flatten)]
     pub view: crate::picture::ViewArgs,
     #[command(flatten)]
@@ -203,6 +207,7 @@ fn process(
         style: pictures.style(),
     }];
     pictures.render(&panel[..], 1)?.write()?;
+    let file = if args.compact { file.compact() } else { file };
     write_atomic_with(out, |w| file.write_json(w).map_err(std::io::Error::other))?;
     Ok((file, demo.notes))
 }

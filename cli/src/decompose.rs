@@ -31,7 +31,8 @@ pub enum OutputFormat {
   decomp decompose letter.csv --set minjerk-7 --json result.json --svg result.svg
   decomp decompose tablet.csv --columns x=px,y=py,stroke=id --png tablet.png
   cat letter.csv | decomp decompose - --format json > result.json
-  decomp decompose letter.csv --format csv > segments.csv")]
+  decomp decompose letter.csv --format csv > segments.csv
+  decomp decompose letter.csv --json summary.json --compact  # the symbols without per-sample arrays")]
 pub struct DecomposeArgs {
     /// Input: CSV (header x,y or x,y,z or numbered joints j1..jD, optional t and stroke; or 2 to
     /// 64 numbers per line) or JSON points; blank lines or a stroke column separate strokes;
@@ -47,6 +48,11 @@ pub struct DecomposeArgs {
     /// Writes the result as JSON to this path (`-` for stdout; the summary then goes to stderr).
     #[arg(long, value_name = "PATH")]
     pub json: Option<PathBuf>,
+    /// The JSON result without its per-sample arrays (reproduction, demonstration, times):
+    /// the segments, errors and history only, a few kilobytes for any length (cannot be
+    /// drawn by `plot`).
+    #[arg(long)]
+    pub compact: bool,
     #[command(flatten)]
     pub picture: PictureArgs,
 }
@@ -124,6 +130,11 @@ pub fn run(registry: &primitives_learned::Registry, args: &DecomposeArgs) -> Cli
         check_writable(p)?;
     }
     args.picture.check()?;
+    if args.compact && args.json.is_none() && args.format != OutputFormat::Json {
+        return Err(CliError::input(
+            "--compact shapes the JSON result: give --json PATH or --format json",
+        ));
+    }
     let demo = read_demonstration(&args.input, &args.read.options()?)?;
     crate::input::say_notes(&demo);
     let set = args.solve.set(registry)?;
@@ -132,7 +143,10 @@ pub fn run(registry: &primitives_learned::Registry, args: &DecomposeArgs) -> Cli
     // Render the pictures before writing anything, so an error leaves no file behind; the JSON
     // is streamed to its file (through a temporary one) or to standard output, never held
     // whole (10^6 samples make about 100 MB of it).
-    let write_json = |w: &mut dyn std::io::Write| file.write_json(w).map_err(std::io::Error::other);
+    let compact = args.compact.then(|| file.compact());
+    let written = compact.as_ref().unwrap_or(&file);
+    let write_json =
+        |w: &mut dyn std::io::Write| written.write_json(w).map_err(std::io::Error::other);
     let pictures = args.picture.render(
         &[Panel {
             title: title(&demo.label, file.strokes()),

@@ -42,6 +42,13 @@ pub fn run(args: &PlotArgs) -> CliResult {
     }
     args.picture.check()?;
     let file = read_result(&args.result)?;
+    if file.is_compact() {
+        return Err(CliError::input(format!(
+            "{}: a compact result (written with --compact: no reproduction or demonstration \
+             samples) cannot be drawn; decompose again without --compact",
+            display(&args.result)
+        )));
+    }
     let label = match &file {
         ResultFile::Strokes(s) => s.input.clone(),
         ResultFile::Single(_) => display(&args.result),

@@ -29,7 +29,7 @@ pub fn summary(label: &str, r: &Decomposition, record: Option<&DecompositionReco
     };
     let rests = r.segments.len() - r.fitted_segments();
     s += &format!(
-        "  {} segments{}, max error {:.4} ({:.2} brush), rmse {:.4}, {} iterations, {}\n",
+        "  {} segments{}, max error {:.4} ({:.2} brush, the reproduction's), rmse {:.4}, {} iterations, {}\n",
         r.fitted_segments(),
         match rests {
             0 => String::new(),
@@ -42,6 +42,7 @@ pub fn summary(label: &str, r: &Decomposition, record: Option<&DecompositionReco
         r.iterations,
         r.termination
     );
+    s += &stop_test_line(r);
     match r.termination {
         Termination::Converged => {}
         Termination::Timeout => {
@@ -93,6 +94,48 @@ pub fn summary(label: &str, r: &Decomposition, record: Option<&DecompositionReco
                 ""
             } else {
                 "  (not accepted by the stop test)"
+            }
+        );
+    }
+    s
+}
+
+/// The stop test's own reading, in its unit: the largest aligned error of the segments' fits
+/// in brushes beside what the test allows, and how many segments it accepted; a warning when
+/// some fail it (the paper's loop stops when a split no longer lowers the error, features left).
+fn stop_test_line(r: &Decomposition) -> String {
+    let movements: Vec<_> = r
+        .segments
+        .iter()
+        .filter(|s| s.primitive().is_some())
+        .collect();
+    if movements.is_empty() || r.brush <= 0.0 {
+        return String::new();
+    }
+    let fit = movements.iter().map(|s| s.fit_error).fold(0.0, f64::max) / r.brush;
+    let accepted = movements.iter().filter(|s| s.accepted).count();
+    let allowed = r
+        .stop_level
+        .map(|l| format!(" (it allows {:.2})", l / r.brush))
+        .unwrap_or_default();
+    let mut s = format!(
+        "  stop test {}: largest aligned error of the fits {fit:.2} brush{allowed}; {accepted} of {} segments accepted\n",
+        r.stop_rule,
+        movements.len()
+    );
+    if accepted < movements.len() {
+        let failing = movements.len() - accepted;
+        s += &format!(
+            "  warning: {failing} {} the stop test: the reading ended with features left{}\n",
+            if failing == 1 {
+                "segment fails"
+            } else {
+                "segments fail"
+            },
+            if r.strategy == decomp_core::Strategy::Paper {
+                " (the paper's loop stops where a split no longer lowers the error)"
+            } else {
+                ""
             }
         );
     }

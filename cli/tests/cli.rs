@@ -374,3 +374,43 @@ fn option_names_round_trip_between_help_and_the_record() {
         }
     }
 }
+
+/// The summary states the stop test's own reading in its unit (aligned error of the fits in
+/// brushes, beside what the test allows) apart from the reproduction's largest error, and says
+/// when segments fail the test.
+#[test]
+fn the_summary_reads_the_stop_test_in_its_own_unit() {
+    let o = decomp(&["decompose", &fixture("uci/m_01.csv")]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = stdout(&o);
+    let line = text
+        .lines()
+        .find(|l| l.trim_start().starts_with("stop test within:1.25:"))
+        .unwrap_or_else(|| panic!("{text}"));
+    let number = |after: &str| -> f64 {
+        let rest = &line[line.find(after).unwrap() + after.len()..];
+        let end = rest
+            .find(|c: char| !(c.is_ascii_digit() || c == '.'))
+            .unwrap();
+        rest[..end].parse().unwrap()
+    };
+    let (fit, allowed) = (number("of the fits "), number("it allows "));
+    assert!(fit <= allowed, "{line}");
+    assert!(line.contains("segments accepted"), "{line}");
+    assert!(!text.contains("warning"), "{text}");
+    // The paper's loop on this letter with the 7-set ends with a segment the test rejects.
+    let o = decomp(&[
+        "decompose",
+        &fixture("uci/m_01.csv"),
+        "--strategy",
+        "paper",
+        "--set",
+        "minjerk-7",
+    ]);
+    let text = stdout(&o);
+    assert!(text.contains("stop test crossing:"), "{text}");
+    assert!(
+        text.contains("warning: 1 segment fails the stop test"),
+        "{text}"
+    );
+}

@@ -269,7 +269,7 @@ fn names_stay_inside_the_picture_and_never_share_a_place() {
 }
 
 #[test]
-fn svg_lines_keep_fractions_of_a_pixel() {
+fn svg_lines_keep_fractions_of_a_pixel_and_only_the_points_that_show() {
     let dir = scratch("subpixel");
     // 4000 samples of a gentle wave: about 10 samples per pixel of the 400-pixel-wide picture.
     let input = dir.join("dense.csv");
@@ -288,18 +288,80 @@ fn svg_lines_keep_fractions_of_a_pixel() {
     ]);
     assert!(o.status.success(), "{}", stderr(&o));
     let text = std::fs::read_to_string(&svg).unwrap();
-    // The first polyline is the demonstration: its x positions grow with every sample, which
-    // whole pixels (ten samples to a pixel) could not show.
+    // The first polyline is the demonstration, drawn at the picture's resolution: of its 4000
+    // samples only those that change the line by a tenth of a pixel, at positions with
+    // fractions of a pixel, in the order drawn.
     let points = text.split("points=\"").nth(1).unwrap();
     let points = &points[..points.find('"').unwrap()];
-    let xs: Vec<f64> = points
+    let xy: Vec<(f64, f64)> = points
         .split_whitespace()
-        .map(|p| p.split(',').next().unwrap().parse().unwrap())
+        .map(|p| {
+            let (x, y) = p.split_once(',').unwrap();
+            (x.parse().unwrap(), y.parse().unwrap())
+        })
         .collect();
-    assert_eq!(xs.len(), 4000);
-    let grows = xs.windows(2).filter(|w| w[1] > w[0]).count();
-    assert!(grows > 3900, "x grows at {grows} of 3999 steps");
+    assert!((10..1000).contains(&xy.len()), "{} points", xy.len());
+    assert!(xy.windows(2).all(|w| w[1].0 > w[0].0), "x grows");
+    let fractions = xy.iter().filter(|p| p.0.fract() != 0.0).count();
+    assert!(fractions > xy.len() / 2, "{fractions} of {}", xy.len());
+    // The sine through the kept points: every point of the wave between two kept points lies
+    // within a tenth of a pixel of the straight line between them (the picture maps x and y
+    // by one scale, so the wave's own points are known from the kept ones' x).
+    let (first, last) = (xy[0], xy[xy.len() - 1]);
+    let scale = (last.0 - first.0) / 1.0;
+    let wave = |px: f64| {
+        let x = (px - first.0) / scale;
+        first.1 - scale * 0.2 * (6.0 * x).sin()
+    };
+    for w in xy.windows(2) {
+        for k in 1..10 {
+            let px = w[0].0 + (w[1].0 - w[0].0) * k as f64 / 10.0;
+            let line = w[0].1 + (w[1].1 - w[0].1) * k as f64 / 10.0;
+            assert!(
+                (wave(px) - line).abs() < 0.1 + 0.02,
+                "at {px}: {} vs {line}",
+                wave(px)
+            );
+        }
+    }
     // The picture still parses, with one path per segment.
     let (paths, _) = inspect_svg(&text, SEGMENT_WIDTH);
     assert!(paths >= 1);
+}
+
+#[test]
+fn a_long_recording_draws_a_small_picture() {
+    let dir = scratch("long-picture");
+    // About 10^5 samples: a thousand primitives of the paper's test.
+    let o = decomp(&[
+        "generate",
+        "--out",
+        dir.to_str().unwrap(),
+        "--count",
+        "1",
+        "--parts",
+        "1000",
+        "--seed",
+        "3",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let input = dir.join("synthetic-0000.csv");
+    let (svg, png) = (dir.join("long.svg"), dir.join("long.png"));
+    let o = decomp(&[
+        "decompose",
+        input.to_str().unwrap(),
+        "--strategy",
+        "paper",
+        "--svg",
+        svg.to_str().unwrap(),
+        "--png",
+        png.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = std::fs::read_to_string(&svg).unwrap();
+    assert!(text.len() < 2_000_000, "{} bytes", text.len());
+    let (paths, _) = inspect_svg(&text, SEGMENT_WIDTH);
+    assert!(paths > 20, "{paths} segment paths");
+    let ((w, h), _) = inspect_png(&std::fs::read(&png).unwrap());
+    assert_eq!((w, h), (640, 480));
 }

@@ -468,6 +468,7 @@ impl<'s, S: PrimitiveSource + ?Sized> Decomposer<'s, S> {
                 mse: f.mse(),
                 me: f.me(),
                 max_error: f.max_distance(),
+                fit_error: f.max_distance(),
                 out_of_focus: f.out_of_focus,
                 accepted: !f.needs_work,
                 orientation,
@@ -639,6 +640,10 @@ impl Resolved<'_> {
             termination: a.termination,
             max_error,
             rmse,
+            stop_level: self.acceptance.rejects_beyond(
+                self.brush,
+                self.noise * (crate::noise::noise_allowance(a.dim) / crate::NOISE_ALLOWANCE),
+            ),
         }
     }
 }

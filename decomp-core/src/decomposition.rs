@@ -79,6 +79,9 @@ pub struct Segment {
     pub me: f64,
     /// Largest Euclidean distance between a sample and its reproduction, input units.
     pub max_error: f64,
+    /// Largest aligned error of the segment's fit, as the stop test judged it (before its
+    /// ends were placed by least squares), input units; 0 for a rest or a dot.
+    pub fit_error: f64,
     /// The paper's boxFlag on this segment's final fit.
     pub out_of_focus: bool,
     /// Whether the stop test accepted this segment (false when the solver stopped on a cap,
@@ -116,6 +119,7 @@ impl Segment {
             mse: 0.0,
             me: 0.0,
             max_error: 0.0,
+            fit_error: 0.0,
             out_of_focus: false,
             accepted: true,
             orientation: None,
@@ -250,6 +254,9 @@ pub struct Decomposition {
     pub max_error: f64,
     /// Root mean squared Euclidean distance over all samples, input units.
     pub rmse: f64,
+    /// The aligned error beyond which the stop test rejects every segment, input units
+    /// (`within:t`: t brushes plus 3 sigma of noise); `None` for a test without one.
+    pub stop_level: Option<f64>,
 }
 
 impl Decomposition {

@@ -40,6 +40,10 @@ pub struct SegmentRecord {
     pub me: f64,
     /// Largest Euclidean distance, input units.
     pub max_error: f64,
+    /// Largest aligned error of the segment's fit, as the stop test judged it, input units
+    /// (movements; absent in older records).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fit_error: Option<f64>,
     /// The placement.
     pub transform: TransformRecord,
     /// Whether the stop test accepted the segment.
@@ -129,6 +133,7 @@ impl SegmentRecord {
             mse: 0.0,
             me: 0.0,
             max_error: 0.0,
+            fit_error: None,
             transform: TransformRecord {
                 origin: point.to_vec(),
                 scale: 0.0,
@@ -196,6 +201,10 @@ pub struct DecompositionRecord {
     pub max_error: f64,
     /// Root mean squared Euclidean distance, input units.
     pub rmse: f64,
+    /// The aligned error beyond which the stop test rejects every segment, input units
+    /// (absent for a test without one, and in older records).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub stop_level: Option<f64>,
     /// Iterations of the main loop.
     pub iterations: usize,
     /// Why the solver stopped.
@@ -204,7 +213,8 @@ pub struct DecompositionRecord {
     pub decomposition_points: Vec<usize>,
     /// The segments.
     pub segments: Vec<SegmentRecord>,
-    /// One point per input sample.
+    /// One point per input sample; empty in a compact record ([`DecompositionRecord::compact`]).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub reproduction: Vec<Vec<f64>>,
     /// Decomposition points after each accepted step.
     pub history: Vec<Vec<usize>>,
@@ -227,6 +237,30 @@ impl DecompositionRecord {
     /// decomp reports as "segments", as [`Decomposition::fitted_segments`] does.
     pub fn movements(&self) -> usize {
         self.segments.iter().filter(|s| s.is_movement()).count()
+    }
+
+    /// This record without its per-sample arrays (reproduction, demonstration, times and
+    /// orientations): the symbols, errors and history only, a few kilobytes whatever the
+    /// length of the input. It cannot be drawn.
+    pub fn compact(&self) -> Self {
+        DecompositionRecord {
+            reproduction: Vec::new(),
+            demonstration: Vec::new(),
+            times: Vec::new(),
+            orientations: Vec::new(),
+            segments: self.segments.clone(),
+            decomposition_points: self.decomposition_points.clone(),
+            history: self.history.clone(),
+            set: self.set.clone(),
+            stop_rule: self.stop_rule.clone(),
+            ..*self
+        }
+    }
+
+    /// Whether this is a [`DecompositionRecord::compact`] record of a non-empty input: no
+    /// reproduction for its samples.
+    pub fn is_compact(&self) -> bool {
+        self.reproduction.is_empty() && self.samples > 0
     }
 
     /// This record with the input samples included, so that it can be drawn on its own, and,
@@ -331,6 +365,7 @@ impl Decomposition {
             samples: self.samples(),
             max_error: self.max_error,
             rmse: self.rmse,
+            stop_level: self.stop_level,
             iterations: self.iterations,
             termination: self.termination,
             decomposition_points: self.decomposition_points(),
@@ -345,6 +380,7 @@ impl Decomposition {
                     mse: s.mse,
                     me: s.me,
                     max_error: s.max_error,
+                    fit_error: s.primitive().map(|_| s.fit_error),
                     transform: match s.placement() {
                         Some(p) => transform_nd(p),
                         None => transform(s.frame(), self.reproduced(s.start), dim),

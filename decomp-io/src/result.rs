@@ -42,6 +42,7 @@ fn dot_record(like: &DecompositionRecord, d: &crate::Dot) -> DecompositionRecord
         samples: 1,
         max_error: 0.0,
         rmse: 0.0,
+        stop_level: like.stop_level,
         iterations: 0,
         termination: decomp_core::Termination::Converged,
         decomposition_points: vec![0],
@@ -94,6 +95,24 @@ impl ResultFile {
         }
     }
 
+    /// This file without the per-sample arrays of its strokes
+    /// ([`DecompositionRecord::compact`]): what `--compact` writes.
+    pub fn compact(&self) -> Self {
+        match self {
+            ResultFile::Single(r) => ResultFile::Single(Box::new(r.compact())),
+            ResultFile::Strokes(s) => ResultFile::Strokes(StrokesFile {
+                input: s.input.clone(),
+                strokes: s.strokes.iter().map(DecompositionRecord::compact).collect(),
+            }),
+        }
+    }
+
+    /// Whether a stroke is compact ([`DecompositionRecord::is_compact`]): the file holds the
+    /// symbols but cannot be drawn.
+    pub fn is_compact(&self) -> bool {
+        self.strokes().iter().any(DecompositionRecord::is_compact)
+    }
+
     /// Pretty JSON with a final newline.
     pub fn to_json(&self) -> Result<String> {
         let mut out = Vec::new();
@@ -120,7 +139,9 @@ impl ResultFile {
 
     /// Reads a result file and checks that it can be drawn: every stroke has as many
     /// demonstration samples as reproduction points, every point at least two finite
-    /// coordinates, every segment within the samples. Strokes are counted from 1.
+    /// coordinates, every segment within the samples. Strokes are counted from 1. A compact
+    /// file ([`ResultFile::compact`]) reads with its segments checked against its sample
+    /// count; [`ResultFile::is_compact`] says it cannot be drawn.
     ///
     /// ```
     /// use decomp_io::ResultFile;
@@ -135,13 +156,18 @@ impl ResultFile {
             message: format!("not a decomp result: {e}"),
         })?;
         for (k, r) in file.strokes().iter().enumerate() {
-            let n = r.reproduction.len();
+            // A compact stroke has no per-sample arrays to check, only its segments.
+            let n = if r.is_compact() {
+                r.samples
+            } else {
+                r.reproduction.len()
+            };
             let fail = |what: String| Error::Json {
                 line: 0,
                 column: 0,
                 message: format!("stroke {}: {what}", k + 1),
             };
-            if r.demonstration.len() != n {
+            if !r.is_compact() && r.demonstration.len() != n {
                 return Err(fail(format!(
                     "{} demonstration samples for {n} reproduction points (results written \
                      before decomp 0.1 lack the demonstration; decompose again)",

@@ -1,6 +1,7 @@
 //! The surface pictures are drawn on, and the part of it one panel owns.
 
 use crate::Colour;
+use crate::simplify::{self, simplified};
 
 /// A line's colour and width, pixels.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -112,16 +113,19 @@ impl<'c> Region<'c> {
         (x + self.origin.0, y + self.origin.1)
     }
 
-    /// See [`Canvas::polyline`].
+    /// See [`Canvas::polyline`]; drawn at the picture's resolution, without the points that lie
+    /// within a tenth of a pixel of the line through the others.
     pub fn polyline(&mut self, points: &[(f64, f64)], stroke: Stroke) {
         let moved: Vec<(f64, f64)> = points.iter().map(|&p| self.at(p)).collect();
-        self.canvas.polyline(&moved, stroke);
+        self.canvas
+            .polyline(&simplified(&moved, simplify::TOLERANCE), stroke);
     }
 
-    /// See [`Canvas::named_polyline`].
+    /// See [`Canvas::named_polyline`]; simplified as [`Region::polyline`] is.
     pub fn named_polyline(&mut self, points: &[(f64, f64)], stroke: Stroke, name: &str) {
         let moved: Vec<(f64, f64)> = points.iter().map(|&p| self.at(p)).collect();
-        self.canvas.named_polyline(&moved, stroke, name);
+        self.canvas
+            .named_polyline(&simplified(&moved, simplify::TOLERANCE), stroke, name);
     }
 
     /// See [`Canvas::circle`].

@@ -33,6 +33,7 @@ mod gallery;
 mod panel;
 mod picture;
 mod raster;
+mod simplify;
 mod svg;
 mod view;
 
