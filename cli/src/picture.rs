@@ -38,8 +38,10 @@ pub struct ViewArgs {
     /// The view of 3D input: the xy, xz and yz views side by side (`all`), one of them, or an
     /// isometric view. Of joint-space input (4 to 64 coordinates), `all` draws the path on its
     /// first two principal axes and each coordinate against time; `pca` and `time` draw one of
-    /// those (for 3D input too), and xy, xz, yz, iso the first three coordinates. Always
-    /// labelled. One of all, xy, xz, yz, iso, pca, time.
+    /// those (for 3D input too), and xy, xz, yz, iso the first three coordinates. `strip`
+    /// draws the path (2D or 3D) above and each coordinate against time below: the course of a
+    /// long recording, what `all` gives 2D and 3D input of 20 000 samples or more. Always
+    /// labelled. One of all, xy, xz, yz, iso, pca, time, strip.
     #[arg(long, default_value = "all", value_parser = parse_view)]
     pub view: View3,
     /// Draws y downwards, as tablets and screens record it (Quick, Draw! files too).

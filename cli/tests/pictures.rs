@@ -365,3 +365,55 @@ fn a_long_recording_draws_a_small_picture() {
     let ((w, h), _) = inspect_png(&std::fs::read(&png).unwrap());
     assert_eq!((w, h), (640, 480));
 }
+
+#[test]
+fn a_long_recording_or_the_strip_view_shows_each_coordinate_against_time() {
+    let dir = scratch("strip");
+    let labels = |svg: &std::path::Path| -> Vec<String> {
+        let text = std::fs::read_to_string(svg).unwrap();
+        text.split("<text")
+            .skip(1)
+            .filter_map(|t| Some(t.split('>').nth(1)?.split('<').next()?.trim().to_string()))
+            .collect()
+    };
+    let letter = fixture("uci/a_01.csv");
+    let short = dir.join("short.svg");
+    let o = decomp(&["decompose", &letter, "--svg", short.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(!labels(&short).iter().any(|l| l.contains("against time")));
+    let strip = dir.join("strip.svg");
+    let o = decomp(&[
+        "decompose",
+        &letter,
+        "--svg",
+        strip.to_str().unwrap(),
+        "--view",
+        "strip",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let found = labels(&strip);
+    for l in ["x against time", "y against time"] {
+        assert!(found.iter().any(|f| f == l), "{found:?}");
+    }
+    // The path and both strips each draw every segment.
+    let (paths, _) = inspect_svg(&std::fs::read_to_string(&strip).unwrap(), SEGMENT_WIDTH);
+    let (alone, _) = inspect_svg(&std::fs::read_to_string(&short).unwrap(), SEGMENT_WIDTH);
+    assert_eq!(paths, 3 * alone);
+    // A recording of 20 000 samples or more gets the strip without being asked.
+    let long = dir.join("long.csv");
+    let mut csv = String::from("x,y\n");
+    for k in 0..20_000 {
+        let t = k as f64 / 20_000.0 * 12.0;
+        csv += &format!("{},{}\n", t.cos() * (1.0 + 0.3 * t), t.sin());
+    }
+    std::fs::write(&long, csv).unwrap();
+    let svg = dir.join("long.svg");
+    let o = decomp(&[
+        "decompose",
+        long.to_str().unwrap(),
+        "--svg",
+        svg.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(labels(&svg).iter().any(|l| l == "y against time"));
+}

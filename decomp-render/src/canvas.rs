@@ -89,6 +89,17 @@ impl<'c> Region<'c> {
         self.size
     }
 
+    /// The rows `top..bottom` (pixels, clamped to the region) of this region, its full width.
+    pub fn rows(&mut self, top: u32, bottom: u32) -> Region<'_> {
+        let bottom = bottom.min(self.size.1);
+        let top = top.min(bottom);
+        Region {
+            origin: (self.origin.0, self.origin.1 + f64::from(top)),
+            size: (self.size.0, bottom - top),
+            canvas: &mut *self.canvas,
+        }
+    }
+
     /// Cell (`row`, `col`) of this region cut into `rows` x `cols` cells of (nearly) equal size;
     /// cell edges fall on whole pixels.
     pub fn cell(&mut self, (row, col): (usize, usize), (rows, cols): (usize, usize)) -> Region<'_> {

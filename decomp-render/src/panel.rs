@@ -22,6 +22,8 @@ const TITLE_SIZE: f64 = 13.0;
 const NAME_SIZE: f64 = 11.0;
 /// Height of the title band, pixels.
 const TOP: u32 = 28;
+/// Space around a panel's drawing, pixels.
+const MARGIN: u32 = 16;
 
 /// What to draw besides the demonstration, the reproduction and the decomposition points.
 #[derive(Debug, Clone, Copy)]
@@ -169,7 +171,7 @@ fn draw_panel(
             .chain(&r.reproduction)
             .map(Vec::as_slice)
     });
-    let view = View::fit(all, size, TOP, 16);
+    let view = View::fit(all, size, TOP, MARGIN);
     let line = |pts: &[Vec<f64>]| pts.iter().map(|p| view.exact(p)).collect::<Vec<_>>();
     for r in strokes {
         area.polyline(
@@ -321,44 +323,79 @@ impl Picture for [Panel<'_>] {
     /// each view of [`Style::view`], side by side and labelled; data in D >= 4 dimensions in the
     /// cells of [`View3::cells`] (by default the first two principal axes, then each coordinate
     /// against time), in a grid.
+    ///
+    /// With [`View3::Strip`], or by default for a 2D or 3D recording of [`View3::LONG`] samples
+    /// or more, the path takes the upper half and each coordinate against time the lower, one
+    /// row each, time across the whole width.
     fn draw(&self, k: usize, area: &mut Region<'_>) {
         let panel = &self[k];
         let dim = panel.strokes.iter().map(|r| r.dim).max().unwrap_or(2);
-        if dim == 2 && !panel.style.flip_y {
-            let frames = frames(panel.strokes, View3::Xy, false);
-            return draw_panel(area, &panel.title, panel.strokes, panel.style, &frames);
-        }
-        let cells = if dim >= 3 {
-            panel.style.view.cells(dim)
-        } else {
-            vec![Cell::Plane(View3::Xy)]
-        };
-        let cols = if cells.len() <= 3 {
-            cells.len()
-        } else {
-            (cells.len() as f64).sqrt().ceil() as usize
-        };
-        let rows = cells.len().div_ceil(cols.max(1));
-        for (i, cell) in cells.iter().enumerate() {
-            let strokes = cell.records(panel.strokes, panel.style.flip_y);
-            // Orientation frames where the cell is a plane of the positions.
-            let frames = match cell {
-                Cell::Plane(v) if dim <= 3 => frames(panel.strokes, *v, panel.style.flip_y),
-                _ => Vec::new(),
+        let samples: usize = panel.strokes.iter().map(|r| r.samples).sum();
+        let view = panel.style.view;
+        if dim <= 3 && (view == View3::Strip || (view == View3::All && samples >= View3::LONG)) {
+            let (_, height) = area.size();
+            let top = height / 2;
+            draw_views(panel, &mut area.rows(0, top), dim, View3::All);
+            let mut strip = area.rows(top, height);
+            let style = Style {
+                names: false,
+                brush: false,
+                ..panel.style
             };
-            let title = match (dim, i) {
-                (2, _) => format!("{} (y down)", panel.title),
-                (_, 0) => format!("{} - {}", panel.title, cell.label()),
-                _ => cell.label(),
-            };
-            draw_panel(
-                &mut area.cell((i / cols, i % cols), (rows, cols)),
-                &title,
-                &strokes,
-                panel.style,
-                &frames,
-            );
+            // One row per coordinate, time across the whole width.
+            for c in 0..dim {
+                let mut row = strip.cell((c, 0), (dim, 1));
+                let (w, h) = row.size();
+                let aspect = f64::from(w.saturating_sub(2 * MARGIN).max(1))
+                    / f64::from(h.saturating_sub(TOP + 2 * MARGIN).max(1));
+                let strokes = crate::view::against_time(panel.strokes, c, aspect);
+                let label = format!("{} against time", ["x", "y", "z"][c]);
+                draw_panel(&mut row, &label, &strokes, style, &[]);
+            }
+            return;
         }
+        draw_views(panel, area, dim, view);
+    }
+}
+
+/// A panel's data in `view`: 2D in one view (y flipped with [`Style::flip_y`], and then
+/// labelled); 3D in each view of `view`, side by side and labelled; D >= 4 in the cells of
+/// [`View3::cells`], in a grid.
+fn draw_views(panel: &Panel<'_>, area: &mut Region<'_>, dim: usize, view: View3) {
+    if dim == 2 && !panel.style.flip_y {
+        let frames = frames(panel.strokes, View3::Xy, false);
+        return draw_panel(area, &panel.title, panel.strokes, panel.style, &frames);
+    }
+    let cells = if dim >= 3 {
+        view.cells(dim)
+    } else {
+        vec![Cell::Plane(View3::Xy)]
+    };
+    let cols = if cells.len() <= 3 {
+        cells.len()
+    } else {
+        (cells.len() as f64).sqrt().ceil() as usize
+    };
+    let rows = cells.len().div_ceil(cols.max(1));
+    for (i, cell) in cells.iter().enumerate() {
+        let strokes = cell.records(panel.strokes, panel.style.flip_y);
+        // Orientation frames where the cell is a plane of the positions.
+        let frames = match cell {
+            Cell::Plane(v) if dim <= 3 => frames(panel.strokes, *v, panel.style.flip_y),
+            _ => Vec::new(),
+        };
+        let title = match (dim, i) {
+            (2, _) => format!("{} (y down)", panel.title),
+            (_, 0) => format!("{} - {}", panel.title, cell.label()),
+            _ => cell.label(),
+        };
+        draw_panel(
+            &mut area.cell((i / cols, i % cols), (rows, cols)),
+            &title,
+            &strokes,
+            panel.style,
+            &frames,
+        );
     }
 }
 

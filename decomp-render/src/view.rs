@@ -91,6 +91,10 @@ pub enum View3 {
     Principal,
     /// Each coordinate against time, one small panel per coordinate.
     Time,
+    /// The path (in 3D its three views) above, each coordinate against time in a strip below:
+    /// the course of a long recording, whose path alone cannot show its order. What 2D and 3D
+    /// recordings of [`View3::LONG`] samples or more get from [`View3::All`].
+    Strip,
 }
 
 /// One cell of a picture of data in any dimension: a plane [`View3`] of the first three
@@ -107,7 +111,7 @@ pub enum Cell {
 
 impl View3 {
     /// Every view with its name, as `--view` and Python's `view=` spell it.
-    pub const NAMES: [(&'static str, View3); 7] = [
+    pub const NAMES: [(&'static str, View3); 8] = [
         ("all", View3::All),
         ("xy", View3::Xy),
         ("xz", View3::Xz),
@@ -115,7 +119,12 @@ impl View3 {
         ("iso", View3::Iso),
         ("pca", View3::Principal),
         ("time", View3::Time),
+        ("strip", View3::Strip),
     ];
+
+    /// Samples from which a 2D or 3D recording is drawn with its time strip by default
+    /// ([`View3::Strip`]).
+    pub const LONG: usize = 20_000;
 
     /// The view called `name` (see [`View3::NAMES`]); otherwise a message listing the names.
     pub fn parse(name: &str) -> Result<View3, String> {
@@ -132,7 +141,7 @@ impl View3 {
     /// The views a picture of 3D data shows for this choice.
     pub fn views(self) -> Vec<View3> {
         match self {
-            View3::All => vec![View3::Xy, View3::Xz, View3::Yz],
+            View3::All | View3::Strip => vec![View3::Xy, View3::Xz, View3::Yz],
             v => vec![v],
         }
     }
@@ -159,6 +168,7 @@ impl View3 {
             View3::Iso => "isometric view",
             View3::Principal => "first two principal axes",
             View3::Time => "against time",
+            View3::Strip => "xy view and against time",
         }
     }
 
@@ -176,7 +186,7 @@ impl View3 {
                 vec![(c(0) - y) * s, c(2) + (c(0) + y) * h]
             }
             // Projections that need every sample are made by `Cell::records`.
-            View3::Principal | View3::Time => vec![c(0), y],
+            View3::Principal | View3::Time | View3::Strip => vec![c(0), y],
         }
     }
 
@@ -232,34 +242,42 @@ impl Cell {
                     vec![along(&axes[0]) - axes[2][0], along(&axes[1]) - axes[2][1]]
                 })
             }
-            Cell::Time(c) => {
-                let (lo, hi) = records
-                    .iter()
-                    .flat_map(|r| r.demonstration.iter().chain(&r.reproduction))
-                    .filter_map(|p| p.get(c))
-                    .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &v| {
-                        (lo.min(v), hi.max(v))
-                    });
-                let range = if hi > lo { hi - lo } else { 1.0 };
-                let clock =
-                    |r: &DecompositionRecord, k: usize| r.times.get(k).copied().unwrap_or(k as f64);
-                let (t0, t1) = records
-                    .iter()
-                    .fold((f64::INFINITY, f64::NEG_INFINITY), |acc, r| {
-                        let n = r.demonstration.len().max(r.reproduction.len());
-                        if n == 0 {
-                            return acc;
-                        }
-                        (acc.0.min(clock(r, 0)), acc.1.max(clock(r, n - 1)))
-                    });
-                let span = if t1 > t0 { t1 - t0 } else { 1.0 };
-                map_points(records, |(r, k), p| {
-                    let t = (clock(r, k) - t0) / span * 1.6 * range;
-                    vec![t, p.get(c).copied().unwrap_or(0.0)]
-                })
-            }
+            Cell::Time(c) => against_time(records, c, 1.6),
         }
     }
+}
+
+/// `records` with coordinate `c` (0-based) drawn against time: t (the record's times, else the
+/// sample index) scaled so that the strokes' duration spans `aspect` times the coordinate's
+/// range, the coordinate upwards.
+pub(crate) fn against_time(
+    records: &[DecompositionRecord],
+    c: usize,
+    aspect: f64,
+) -> Vec<DecompositionRecord> {
+    let (lo, hi) = records
+        .iter()
+        .flat_map(|r| r.demonstration.iter().chain(&r.reproduction))
+        .filter_map(|p| p.get(c))
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &v| {
+            (lo.min(v), hi.max(v))
+        });
+    let range = if hi > lo { hi - lo } else { 1.0 };
+    let clock = |r: &DecompositionRecord, k: usize| r.times.get(k).copied().unwrap_or(k as f64);
+    let (t0, t1) = records
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |acc, r| {
+            let n = r.demonstration.len().max(r.reproduction.len());
+            if n == 0 {
+                return acc;
+            }
+            (acc.0.min(clock(r, 0)), acc.1.max(clock(r, n - 1)))
+        });
+    let span = if t1 > t0 { t1 - t0 } else { 1.0 };
+    map_points(records, |(r, k), p| {
+        let t = (clock(r, k) - t0) / span * aspect * range;
+        vec![t, p.get(c).copied().unwrap_or(0.0)]
+    })
 }
 
 /// `records` with every point of their demonstration and reproduction replaced by
