@@ -356,7 +356,7 @@ mod tests {
         }
         assert_eq!(
             View3::parse("side").unwrap_err(),
-            "view `side` is not one of all, xy, xz, yz, iso, pca, time"
+            "view `side` is not one of all, xy, xz, yz, iso, pca, time, strip"
         );
     }
 
