@@ -360,6 +360,29 @@ fn a_long_recording_draws_a_small_picture() {
     assert!(o.status.success(), "{}", stderr(&o));
     let text = std::fs::read_to_string(&svg).unwrap();
     assert!(text.len() < 2_000_000, "{} bytes", text.len());
+    // Every segment's name is drawn or counted in the note that says how many were left out.
+    let texts: Vec<String> = text
+        .split("<text")
+        .skip(1)
+        .filter_map(|t| Some(t.split('>').nth(1)?.split('<').next()?.trim().to_string()))
+        .collect();
+    let names = texts
+        .iter()
+        .filter(|t| !(t.contains(" | ") || t.contains("against time") || t.contains("left out")))
+        .count();
+    let left_out = texts
+        .iter()
+        .find(|t| t.contains("names left out"))
+        .map_or(0, |t| {
+            t.split(' ').next().unwrap().parse::<usize>().unwrap()
+        });
+    let segments = stdout(&o)
+        .lines()
+        .nth(1)
+        .and_then(|l| l.split_whitespace().next())
+        .and_then(|n| n.parse::<usize>().ok())
+        .unwrap();
+    assert_eq!(names + left_out, segments, "{texts:?}");
     let (paths, _) = inspect_svg(&text, SEGMENT_WIDTH);
     assert!(paths > 20, "{paths} segment paths");
     let ((w, h), _) = inspect_png(&std::fs::read(&png).unwrap());

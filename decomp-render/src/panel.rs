@@ -277,9 +277,26 @@ fn overlaps(a: LabelBox, b: LabelBox) -> bool {
 fn draw_names(area: &mut Region<'_>, strokes: &[DecompositionRecord], view: &View) {
     let (w_max, h_max) = (f64::from(area.size().0), f64::from(area.size().1));
     let h = line_height(NAME_SIZE).ceil();
-    // The title band is taken.
-    let mut placed: Vec<LabelBox> = vec![(0.0, 0.0, w_max, f64::from(TOP - 2))];
-    for r in strokes {
+    // The title band is taken, and so is the bottom line, for the note below.
+    let mut placed: Vec<LabelBox> = vec![
+        (0.0, 0.0, w_max, f64::from(TOP - 2)),
+        (0.0, h_max - h - 2.0, w_max, h_max),
+    ];
+    let movements: Vec<&str> = strokes
+        .iter()
+        .flat_map(|r| &r.segments)
+        .filter(|s| s.kind() == KindLabel::Movement)
+        .map(|s| s.primitive.as_str())
+        .collect();
+    // Names that would cover the whole drawing are all left out: placed one by one they would
+    // hide the lines they name.
+    let cover: f64 = movements
+        .iter()
+        .map(|n| (text_width(NAME_SIZE, n) + 8.0) * (h + 8.0))
+        .sum();
+    let room = w_max * (h_max - f64::from(TOP));
+    let mut drawn = 0;
+    for r in strokes.iter().filter(|_| cover <= room) {
         for s in r
             .segments
             .iter()
@@ -309,8 +326,20 @@ fn draw_names(area: &mut Region<'_>, strokes: &[DecompositionRecord], view: &Vie
             if let Some(b) = free {
                 area.text((b.0, b.1), NAME_SIZE, NAME, &s.primitive);
                 placed.push(b);
+                drawn += 1;
             }
         }
+    }
+    // Say what was left out, at the bottom.
+    let left_out = movements.len() - drawn;
+    if left_out > 0 {
+        let note = if drawn == 0 {
+            format!("{left_out} names left out (no room)")
+        } else {
+            format!("{left_out} of {} names left out (no room)", movements.len())
+        };
+        let note = fitted(&note, NAME_SIZE, w_max - 20.0);
+        area.text((10.0, h_max - h - 2.0), NAME_SIZE, NAME, &note);
     }
 }
 
@@ -377,6 +406,19 @@ fn draw_views(panel: &Panel<'_>, area: &mut Region<'_>, dim: usize, view: View3)
         (cells.len() as f64).sqrt().ceil() as usize
     };
     let rows = cells.len().div_ceil(cols.max(1));
+    // Several cells: the title once across the whole width, each cell under it with its label.
+    let (width, height) = area.size();
+    let mut cells_area = if cells.len() > 1 {
+        let title = fitted(
+            &panel.title,
+            TITLE_SIZE,
+            f64::from(width.saturating_sub(20)),
+        );
+        area.text((10.0, 8.0), TITLE_SIZE, BLACK, &title);
+        area.rows(TOP - 6, height)
+    } else {
+        area.rows(0, height)
+    };
     for (i, cell) in cells.iter().enumerate() {
         let strokes = cell.records(panel.strokes, panel.style.flip_y);
         // Orientation frames where the cell is a plane of the positions.
@@ -384,13 +426,15 @@ fn draw_views(panel: &Panel<'_>, area: &mut Region<'_>, dim: usize, view: View3)
             Cell::Plane(v) if dim <= 3 => frames(panel.strokes, *v, panel.style.flip_y),
             _ => Vec::new(),
         };
-        let title = match (dim, i) {
-            (2, _) => format!("{} (y down)", panel.title),
-            (_, 0) => format!("{} - {}", panel.title, cell.label()),
-            _ => cell.label(),
+        let title = if cells.len() > 1 {
+            cell.label()
+        } else if dim == 2 {
+            format!("{} (y down)", panel.title)
+        } else {
+            format!("{} - {}", panel.title, cell.label())
         };
         draw_panel(
-            &mut area.cell((i / cols, i % cols), (rows, cols)),
+            &mut cells_area.cell((i / cols, i % cols), (rows, cols)),
             &title,
             &strokes,
             panel.style,
