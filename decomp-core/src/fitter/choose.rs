@@ -13,6 +13,20 @@ const SHORTLIST_MIN: usize = 1;
 /// Most primitives kept after screening.
 const SHORTLIST_MAX: usize = 4;
 
+/// The screening samples of a segment under one pairing ([`FitContext::screen`]): in its
+/// chord frame, their table positions, the order they are read in (farthest from the corridor
+/// first), and the two bounds, in chord lengths squared: a sample farther than `far` from its
+/// tabulated point fails a placement, a table score of `dear` or more costs too much.
+#[derive(Clone, Copy)]
+struct Screening<'s> {
+    q: &'s [Vec3; SCREEN + 1],
+    at: &'s [TablePos; SCREEN + 1],
+    order: [usize; SCREEN + 1],
+    by_arc: bool,
+    far: f64,
+    dear: f64,
+}
+
 /// What a few samples of a segment show of any fit of it ([`FitContext::screen`]).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(super) enum Screened {
@@ -193,12 +207,19 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
                 continue;
             }
             gap.sort_unstable_by(|x, y| y.0.total_cmp(&x.0));
-            let order = gap.map(|g| usize::from(g.1));
+            let samples = Screening {
+                q,
+                at,
+                order: gap.map(|g| usize::from(g.1)),
+                by_arc,
+                far,
+                dear,
+            };
             for i in std::iter::once(hint).chain((0..all).filter(|&i| i != hint)) {
                 let (fails, open) = if radial {
-                    self.screen_rolled(i, q, at, &order, by_arc, far, dear)
+                    self.screen_rolled(i, &samples)
                 } else {
-                    self.screen_planar(i, q, at, &order, by_arc, mirror, far, dear)
+                    self.screen_planar(i, &samples, mirror)
                 };
                 if open {
                     return Some(Screened::Open);
@@ -215,23 +236,20 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
 
     /// Primitive `i` on the screening samples in the plane ([`FitContext::screen`]), plain and
     /// mirrored (when `mirror`): (every placement read fails, some placement shows neither).
-    #[allow(clippy::too_many_arguments)]
-    fn screen_planar(
-        &self,
-        i: usize,
-        q: &[Vec3; SCREEN + 1],
-        at: &[TablePos; SCREEN + 1],
-        order: &[usize; SCREEN + 1],
-        by_arc: bool,
-        mirror: bool,
-        far: f64,
-        dear: f64,
-    ) -> (bool, bool) {
+    fn screen_planar(&self, i: usize, samples: &Screening<'_>, mirror: bool) -> (bool, bool) {
+        let Screening {
+            q,
+            at,
+            order,
+            by_arc,
+            far,
+            dear,
+        } = *samples;
         let ramps = self.prepared.ramps(i, by_arc);
         let (mut sum, mut sum_m) = (0.0, 0.0);
         let (mut fails, mut fails_m) = (false, !mirror);
         let (mut costly, mut costly_m) = (false, false);
-        for &k in order {
+        for &k in &order {
             let (cx, cy) = at[k].planar(ramps);
             let dx = (q[k].x - cx).powi(2);
             let (d, d_m) = (dx + (q[k].y - cy).powi(2), dx + (q[k].y + cy).powi(2));
@@ -250,18 +268,16 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
 
     /// Primitive `i` on the screening samples about the chord ([`FitContext::screen`]): the
     /// distance in (x, radius) for failing, the least score over the roll for the cost.
-    #[allow(clippy::too_many_arguments)]
-    fn screen_rolled(
-        &self,
-        i: usize,
-        q: &[Vec3; SCREEN + 1],
-        at: &[TablePos; SCREEN + 1],
-        order: &[usize; SCREEN + 1],
-        by_arc: bool,
-        far: f64,
-        dear: f64,
-    ) -> (bool, bool) {
-        for &k in order {
+    fn screen_rolled(&self, i: usize, samples: &Screening<'_>) -> (bool, bool) {
+        let Screening {
+            q,
+            at,
+            order,
+            by_arc,
+            far,
+            dear,
+        } = *samples;
+        for &k in &order {
             let c = self.prepared.tabulated(i, at[k], by_arc);
             let radial = q[k].y.hypot(q[k].z) - c.y.hypot(c.z);
             if (q[k].x - c.x).powi(2) + radial * radial > far {
