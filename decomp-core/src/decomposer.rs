@@ -640,10 +640,9 @@ impl Resolved<'_> {
             termination: a.termination,
             max_error,
             rmse,
-            stop_level: self.acceptance.rejects_beyond(
-                self.brush,
-                self.noise * (crate::noise::noise_allowance(a.dim) / crate::NOISE_ALLOWANCE),
-            ),
+            stop_level: self
+                .acceptance
+                .rejects_beyond(self.brush, crate::noise::allowed_noise(self.noise, a.dim)),
         }
     }
 }

@@ -7,6 +7,14 @@ use crate::Trajectory;
 /// most t w + `NOISE_ALLOWANCE` sigma. Chosen by measurement, see `docs/algorithm.md`.
 pub const NOISE_ALLOWANCE: f64 = 3.0;
 
+/// The measurement noise the stop test allows for, input units, when `sigma` is measured per
+/// coordinate of samples of `dim` coordinates: sigma scaled by
+/// `noise_allowance(dim) / NOISE_ALLOWANCE`, so that the test's `NOISE_ALLOWANCE` sigma becomes
+/// [`noise_allowance`] sigma (the same in 2D and 3D).
+pub(crate) fn allowed_noise(sigma: f64, dim: usize) -> f64 {
+    sigma * (noise_allowance(dim) / NOISE_ALLOWANCE)
+}
+
 /// The noise allowance for samples of `dim` coordinates, in units of the per-coordinate sigma:
 /// [`NOISE_ALLOWANCE`] in 2D and 3D; in D >= 4 dimensions the level that the Euclidean norm of D
 /// independent N(0, sigma^2) coordinates exceeds as rarely as that of two exceeds 3 sigma

@@ -296,7 +296,8 @@ fn draw_names(area: &mut Region<'_>, strokes: &[DecompositionRecord], view: &Vie
         .sum();
     let room = w_max * (h_max - f64::from(TOP));
     let mut drawn = 0;
-    for r in strokes.iter().filter(|_| cover <= room) {
+    let strokes = if cover <= room { strokes } else { &[] };
+    for r in strokes {
         for s in r
             .segments
             .iter()

@@ -12,7 +12,7 @@ pub(crate) const TOLERANCE: f64 = 0.1;
 /// kept on either side of them: the Ramer-Douglas-Peucker simplification, which keeps the
 /// first and the last point, and the farthest point of a run from its chord while that is
 /// farther than `tolerance`. Every point left out lies within `tolerance` of the simplified
-/// line. Borrowed unchanged when there is nothing to leave out (3 points or fewer).
+/// line. Three points or fewer are drawn as given (borrowed).
 pub(crate) fn simplified(points: &[(f64, f64)], tolerance: f64) -> Cow<'_, [(f64, f64)]> {
     let n = points.len();
     if n <= 3 {

@@ -13,31 +13,6 @@ const SHORTLIST_MIN: usize = 1;
 /// Most primitives kept after screening.
 const SHORTLIST_MAX: usize = 4;
 
-/// The screening samples of a segment under one pairing ([`FitContext::screen`]): in its
-/// chord frame, their table positions, the order they are read in (farthest from the corridor
-/// first), and the two bounds, in chord lengths squared: a sample farther than `far` from its
-/// tabulated point fails a placement, a table score of `dear` or more costs too much.
-#[derive(Clone, Copy)]
-struct Screening<'s> {
-    q: &'s [Vec3; SCREEN + 1],
-    at: &'s [TablePos; SCREEN + 1],
-    order: [usize; SCREEN + 1],
-    by_arc: bool,
-    far: f64,
-    dear: f64,
-}
-
-/// What a few samples of a segment show of any fit of it ([`FitContext::screen`]).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub(super) enum Screened {
-    /// Every fit fails the stop test.
-    Fails,
-    /// Every fit fails or costs at least the budget.
-    TooCostly,
-    /// Some fit might pass within the budget.
-    Open,
-}
-
 /// What ranking the primitives keeps from fit to fit: the previous winner, and buffers for the
 /// screening of long segments and the scores of every primitive at once.
 #[derive(Default)]
@@ -98,15 +73,8 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
         };
         ranking.hint = choice.primitive;
         // Rounding of the chord frame's maps, in chord lengths: a few ulps of the coordinates.
-        let origin = self
-            .traj
-            .sample(a)
-            .iter()
-            .map(|x| x * x)
-            .sum::<f64>()
-            .sqrt();
-        let rounding = 1e-14 * (1.0 + origin / chord);
-        let delta = self.prepared.deviation(self.source, choice.primitive) + rounding;
+        let delta =
+            self.prepared.deviation(self.source, choice.primitive) + self.rounding(a, chord);
         let root = score.max(0.0).sqrt() - (q.len() as f64).sqrt() * delta;
         let floor = if root > 0.0 {
             root * root * chord * chord * (1.0 - 1e-9)
@@ -116,56 +84,9 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
         (choice, floor)
     }
 
-    /// Whether `SCREEN + 1` evenly spread samples of [a, b] (the ends included) already show
-    /// that no fit of it is of use: that whichever primitive, mirror flag, roll and pairing a
-    /// fit keeps, it fails the stop test or costs `budget` or more ([`SegmentFit::cost`]).
-    /// `None` for a segment of at most 2 `SCREEN` samples or a folded one, where the screen
-    /// would cost about what a choice does.
-    ///
-    /// With delta the set's slack (no primitive's table lies farther than delta from its exact
-    /// curve, chord lengths), scale the chord's length, and a placement of a primitive read at
-    /// the screening samples' table positions q_k -> c(u_k):
-    ///
-    /// - it *fails* when a sample lies farther than L / scale + delta from its tabulated point
-    ///   (in 3D in (x, radius) about the chord, a distance no roll changes), L the level beyond
-    ///   which the stop test rejects every segment ([`Acceptance::rejects_beyond`]): the exact
-    ///   curve is then farther than L / scale, the aligned error above L;
-    /// - it *costs too much* when its table score over these samples is at least
-    ///   (sqrt(budget) / scale + sqrt(SCREEN + 1) delta)^2: the exact squared error over them,
-    ///   hence over all samples, is then at least `budget` (the ends are exact, the other
-    ///   samples add non-negative terms).
-    ///
-    /// First the set's corridor ([`PreparedSet::corridor`]): a sample far from where any
-    /// primitive can be at its u fails every placement at once. Then placement by placement,
-    /// each read until one of the two shows (samples farthest from the corridor first, the
-    /// previous fit's primitive first), and the first placement that shows neither ends the
-    /// screen: `Screened::Open`. Each bound carries 1e-9 of room for rounding.
-    pub(super) fn screen(
-        &self,
-        scratch: &mut Scratch,
-        a: usize,
-        b: usize,
-        frame: &ChordFrame,
-        budget: f64,
-    ) -> Option<Screened> {
-        let m = b - a + 1;
-        if self.wide || m <= 2 * SCREEN {
-            return None;
-        }
-        let level = self.acceptance.rejects_beyond(self.brush, self.noise);
-        if level.is_none() && !budget.is_finite() {
-            return None;
-        }
-        let ranking = &mut scratch.ranking;
-        for j in 0..=SCREEN {
-            let k = a + j * (m - 1) / SCREEN;
-            ranking.screen_q[j] = frame.to_chord(self.traj.point(k));
-        }
-        let pairings: &[Pairing] = match self.alignment.pairing() {
-            Some(p) => &[p][..],
-            None => &[Pairing::ArcLength, Pairing::Time][..],
-        };
-        let chord = frame.scale;
+    /// Rounding of the chord frame's maps of segment [a, ..] (a chord of length `chord`), in
+    /// chord lengths: a few ulps of the coordinates.
+    pub(super) fn rounding(&self, a: usize, chord: f64) -> f64 {
         let origin = self
             .traj
             .sample(a)
@@ -173,154 +94,7 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
             .map(|x| x * x)
             .sum::<f64>()
             .sqrt();
-        let delta = self.prepared.slack(self.source) + 1e-14 * (1.0 + origin / chord);
-        let room = 1.0 + 1e-9;
-        // Squared distances (chord lengths) beyond which a sample fails a placement, and
-        // table scores from which a placement costs too much.
-        let far = level.map_or(f64::INFINITY, |l| (l * room / chord + delta).powi(2) * room);
-        let dear = if budget.is_finite() {
-            ((budget.max(0.0)).sqrt() * room / chord + ((SCREEN + 1) as f64).sqrt() * delta).powi(2)
-                * room
-        } else {
-            f64::INFINITY
-        };
-        let radial = self.traj.dim() == 3;
-        let mirror = self.source.allows_mirror();
-        let all = self.source.len();
-        let hint = ranking.hint.min(all - 1);
-        let mut all_fail = true;
-        for &pairing in pairings {
-            let by_arc = pairing == Pairing::ArcLength;
-            self.screen_positions(a, b, by_arc, &mut ranking.screen_at);
-            let (q, at) = (&ranking.screen_q, &ranking.screen_at);
-            // The corridor: each sample's least squared distance to any placement.
-            let corridor = self.prepared.corridor(by_arc, radial);
-            let mut gap = [(0.0f64, 0u8); SCREEN + 1];
-            for (j, (q, at)) in q.iter().zip(at).enumerate() {
-                let y = if radial { q.y.hypot(q.z) } else { q.y };
-                let [x_lo, x_hi, y_lo, y_hi] = corridor[at.entry().0];
-                let dx = (x_lo - q.x).max(q.x - x_hi).max(0.0);
-                let dy = (y_lo - y).max(y - y_hi).max(0.0);
-                gap[j] = (dx * dx + dy * dy, j as u8);
-            }
-            if gap.iter().any(|g| g.0 > far) {
-                continue;
-            }
-            gap.sort_unstable_by(|x, y| y.0.total_cmp(&x.0));
-            let samples = Screening {
-                q,
-                at,
-                order: gap.map(|g| usize::from(g.1)),
-                by_arc,
-                far,
-                dear,
-            };
-            for i in std::iter::once(hint).chain((0..all).filter(|&i| i != hint)) {
-                let (fails, open) = if radial {
-                    self.screen_rolled(i, &samples)
-                } else {
-                    self.screen_planar(i, &samples, mirror)
-                };
-                if open {
-                    return Some(Screened::Open);
-                }
-                all_fail &= fails;
-            }
-        }
-        Some(if all_fail {
-            Screened::Fails
-        } else {
-            Screened::TooCostly
-        })
-    }
-
-    /// Primitive `i` on the screening samples in the plane ([`FitContext::screen`]), plain and
-    /// mirrored (when `mirror`): (every placement read fails, some placement shows neither).
-    fn screen_planar(&self, i: usize, samples: &Screening<'_>, mirror: bool) -> (bool, bool) {
-        let Screening {
-            q,
-            at,
-            order,
-            by_arc,
-            far,
-            dear,
-        } = *samples;
-        let ramps = self.prepared.ramps(i, by_arc);
-        let (mut sum, mut sum_m) = (0.0, 0.0);
-        let (mut fails, mut fails_m) = (false, !mirror);
-        let (mut costly, mut costly_m) = (false, false);
-        for &k in &order {
-            let (cx, cy) = at[k].planar(ramps);
-            let dx = (q[k].x - cx).powi(2);
-            let (d, d_m) = (dx + (q[k].y - cy).powi(2), dx + (q[k].y + cy).powi(2));
-            sum += d;
-            sum_m += d_m;
-            fails |= d > far;
-            fails_m |= d_m > far;
-            costly |= sum >= dear;
-            costly_m |= sum_m >= dear;
-            if (fails || costly) && (fails_m || costly_m) {
-                return (fails && fails_m, false);
-            }
-        }
-        (false, true)
-    }
-
-    /// Primitive `i` on the screening samples about the chord ([`FitContext::screen`]): the
-    /// distance in (x, radius) for failing, the least score over the roll for the cost.
-    fn screen_rolled(&self, i: usize, samples: &Screening<'_>) -> (bool, bool) {
-        let Screening {
-            q,
-            at,
-            order,
-            by_arc,
-            far,
-            dear,
-        } = *samples;
-        for &k in &order {
-            let c = self.prepared.tabulated(i, at[k], by_arc);
-            let radial = q[k].y.hypot(q[k].z) - c.y.hypot(c.z);
-            if (q[k].x - c.x).powi(2) + radial * radial > far {
-                return (true, false);
-            }
-        }
-        let pairing = if by_arc {
-            Pairing::ArcLength
-        } else {
-            Pairing::Time
-        };
-        // `score` answers `None` when its least score (less its rounding allowance) exceeds
-        // the bound; at the bound or above it costs too much as well.
-        match self.score(i, &q[..], &at[..], pairing, dear) {
-            Some(e) if e.3 < dear => (false, true),
-            _ => (false, false),
-        }
-    }
-
-    /// The table positions of the screening samples of [a, b] (m > 2 `SCREEN` samples) under
-    /// arc-length (`by_arc`) or time pairing: the alignment parameters as
-    /// [`FitContext::align`] computes them ([`normalised`](crate::alignment)), at the samples.
-    fn screen_positions(&self, a: usize, b: usize, by_arc: bool, at: &mut [TablePos; SCREEN + 1]) {
-        let m = b - a + 1;
-        let v = if by_arc && self.arc[b] > self.arc[a] {
-            &self.arc
-        } else {
-            &self.times
-        };
-        let span = v[b] - v[a];
-        for (j, at) in at.iter_mut().enumerate() {
-            let k = a + j * (m - 1) / SCREEN;
-            let u = if j == 0 {
-                0.0
-            } else if j == SCREEN {
-                1.0
-            } else if span > 0.0 {
-                ((v[k] - v[a]) / span).clamp(0.0, 1.0)
-            } else {
-                (k - a) as f64 / (m - 1) as f64
-            };
-            *at = TablePos::of(u);
-        }
+        1e-14 * (1.0 + origin / chord)
     }
 
     /// The primitive (with mirror flag, roll and pairing) of least squared error on the

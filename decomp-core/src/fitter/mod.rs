@@ -6,6 +6,7 @@ mod balls;
 mod choose;
 mod fold;
 mod judge;
+mod screen;
 #[cfg(test)]
 mod tests;
 
@@ -20,8 +21,9 @@ use crate::{
     Acceptance, Alignment, ChordFrame, Pairing, PreparedSet, PrimitiveSource, Trajectory, Vec3,
 };
 use balls::{RUN, SampleBalls};
-use choose::{Ranking, Screened};
+use choose::Ranking;
 use fold::{Fold, Samples};
+use screen::Screened;
 
 /// What fitting needs and never changes during a run: the set and its tables, the stop test,
 /// the brush and noise, and the demonstration with its arc length.
@@ -137,7 +139,7 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
         let extent = traj.extent();
         // The stop test allows NOISE_ALLOWANCE sigma; in D >= 4 dimensions the noise's norm
         // is larger, and so is its allowance.
-        let allowed = noise * (crate::noise::noise_allowance(traj.dim()) / crate::NOISE_ALLOWANCE);
+        let allowed = crate::noise::allowed_noise(noise, traj.dim());
         Fitter {
             context: FitContext {
                 source,
