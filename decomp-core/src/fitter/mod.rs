@@ -23,7 +23,7 @@ use crate::{
 use balls::{RUN, SampleBalls};
 use choose::Ranking;
 use fold::{Fold, Samples};
-use screen::Screened;
+use screen::{Corridor, ScreenState, Screened};
 
 /// What fitting needs and never changes during a run: the set and its tables, the stop test,
 /// the brush and noise, and the demonstration with its arc length.
@@ -73,6 +73,8 @@ struct Scratch {
     errors: Vec<f64>,
     /// What ranking the primitives keeps from fit to fit.
     ranking: Ranking,
+    /// The screen's samples between its two steps.
+    screen: ScreenState,
 }
 
 /// A cached answer for a segment.
@@ -300,23 +302,34 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
             Some(Answer::Fails) => return None,
             Some(Answer::Chosen(..)) | None => {}
         }
-        if self.context.surely_fails(a, b) {
+        // The screen's corridor first (a few samples), then the box over every sample, then
+        // the screen's placements: each only when the ones before leave the segment open.
+        let mut screened = Corridor::Unscreened;
+        let frame = match floor_below {
+            Some(_) if !self.cache.contains_key(&(a, b)) => self.context.base_frame(a, b),
+            _ => None,
+        };
+        if let (Some(budget), Some(frame)) = (floor_below, &frame) {
+            screened = self
+                .context
+                .screen_corridor(&mut self.scratch.screen, a, b, frame, budget);
+        }
+        if screened == Corridor::Fails || self.context.surely_fails(a, b) {
             self.cache.insert((a, b), Answer::Fails);
             return None;
         }
         if let Some(budget) = floor_below {
-            if !self.cache.contains_key(&(a, b))
-                && let Some(frame) = self.context.base_frame(a, b)
-            {
-                match self.context.screen(&mut self.scratch, a, b, &frame, budget) {
-                    Some(Screened::Fails) => {
+            if let (Corridor::Open, Some(frame)) = (screened, &frame) {
+                match self
+                    .context
+                    .screen_placements(&mut self.scratch, frame, budget)
+                {
+                    Screened::Fails => {
                         self.cache.insert((a, b), Answer::Fails);
                         return None;
                     }
-                    Some(Screened::TooCostly) => {
-                        return None;
-                    }
-                    Some(Screened::Open) | None => {}
+                    Screened::TooCostly => return None,
+                    Screened::Open => {}
                 }
             }
             let (fails, floor) = self.floor(a, b);

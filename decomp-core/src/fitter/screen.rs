@@ -6,10 +6,13 @@ use super::{FitContext, Scratch};
 use crate::prepared::TablePos;
 use crate::{ChordFrame, Pairing, PrimitiveSource, Vec3};
 
-/// The screening samples of a segment under one pairing ([`FitContext::screen`]): in its
-/// chord frame, their table positions, the order they are read in (farthest from the corridor
-/// first), and the two bounds, in chord lengths squared: a sample farther than `far` from its
-/// tabulated point fails a placement, a table score of `dear` or more costs too much.
+/// Room each bound of the screen leaves for rounding: 1e-9 of it.
+const ROOM: f64 = 1.0 + 1e-9;
+
+/// The screening samples of a segment under one pairing ([`FitContext::screen_placements`]):
+/// in its chord frame, their table positions, the order they are read in (farthest from the
+/// corridor first), and the two bounds, in chord lengths squared: a sample farther than `far`
+/// from its tabulated point fails a placement, a table score of `dear` or more costs too much.
 #[derive(Clone, Copy)]
 struct Screening<'s> {
     q: &'s [Vec3; SCREEN + 1],
@@ -20,7 +23,46 @@ struct Screening<'s> {
     dear: f64,
 }
 
-/// What a few samples of a segment show of any fit of it ([`FitContext::screen`]).
+/// A pairing the corridor left open: its screening samples' table positions, and the order
+/// the placements read them in.
+#[derive(Clone, Copy, Default)]
+struct Lane {
+    by_arc: bool,
+    at: [TablePos; SCREEN + 1],
+    order: [usize; SCREEN + 1],
+}
+
+/// What the screen's first step ([`FitContext::screen_corridor`]) leaves for its second
+/// ([`FitContext::screen_placements`]): the screening samples in the chord frame and the
+/// pairings the corridor left open. Reused from segment to segment.
+#[derive(Default)]
+pub(super) struct ScreenState {
+    q: [Vec3; SCREEN + 1],
+    lanes: [Lane; 2],
+    open: usize,
+    /// The set's slack plus the chord frame's rounding, chord lengths.
+    delta: f64,
+    far: f64,
+}
+
+/// The screening samples' indices (0..=SCREEN) in the order the corridor reads them: the
+/// middle first, then the quarters and eighths, the ends (which lie on the chord) last, so
+/// that a segment far out of the corridor is usually seen so at the first sample.
+const CORRIDOR_ORDER: [usize; SCREEN + 1] =
+    [8, 4, 12, 2, 6, 10, 14, 1, 3, 5, 7, 9, 11, 13, 15, 0, 16];
+
+/// What the corridor shows of a segment ([`FitContext::screen_corridor`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(super) enum Corridor {
+    /// The segment is not screened (short, folded, or no bound to screen against).
+    Unscreened,
+    /// Under every pairing a sample lies farther from the corridor than any passing fit can.
+    Fails,
+    /// Some pairing is left to [`FitContext::screen_placements`].
+    Open,
+}
+
+/// What a few samples of a segment show of any fit of it ([`FitContext::screen_placements`]).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(super) enum Screened {
     /// Every fit fails the stop test.
@@ -32,96 +74,127 @@ pub(super) enum Screened {
 }
 
 impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
-    /// Whether `SCREEN + 1` evenly spread samples of [a, b] (the ends included) already show
-    /// that no fit of it is of use: that whichever primitive, mirror flag, roll and pairing a
-    /// fit keeps, it fails the stop test or costs `budget` or more ([`SegmentFit::cost`]).
-    /// `None` for a segment of at most 2 `SCREEN` samples or a folded one, where the screen
-    /// would cost about what a choice does.
+    /// The screen's first step: whether `SCREEN + 1` evenly spread samples of [a, b] (the ends
+    /// included) show that every fit of it fails the stop test before any primitive is read.
+    /// `Unscreened` for a segment of at most 2 `SCREEN` samples or a folded one, where the
+    /// screen would cost about what a choice does, and when neither a level nor `budget`
+    /// bounds the fits of use.
     ///
     /// With delta the set's slack (no primitive's table lies farther than delta from its exact
-    /// curve, chord lengths), scale the chord's length, and a placement of a primitive read at
-    /// the screening samples' table positions q_k -> c(u_k):
-    ///
-    /// - it *fails* when a sample lies farther than L / scale + delta from its tabulated point
-    ///   (in 3D in (x, radius) about the chord, a distance no roll changes), L the level beyond
-    ///   which the stop test rejects every segment ([`Acceptance::rejects_beyond`]): the exact
-    ///   curve is then farther than L / scale, the aligned error above L;
-    /// - it *costs too much* when its table score over these samples is at least
-    ///   (sqrt(budget) / scale + sqrt(SCREEN + 1) delta)^2: the exact squared error over them,
-    ///   hence over all samples, is then at least `budget` (the ends are exact, the other
-    ///   samples add non-negative terms).
-    ///
-    /// First the set's corridor ([`PreparedSet::corridor`]): a sample far from where any
-    /// primitive can be at its u fails every placement at once. Then placement by placement,
-    /// each read until one of the two shows (samples farthest from the corridor first, the
-    /// previous fit's primitive first), and the first placement that shows neither ends the
-    /// screen: `Screened::Open`. Each bound carries 1e-9 of room for rounding.
-    pub(super) fn screen(
+    /// curve, chord lengths) plus the chord frame's rounding, scale the chord's length, and
+    /// L the level beyond which the stop test rejects every segment
+    /// ([`Acceptance::rejects_beyond`]): a placement of a primitive read at the screening
+    /// samples' table positions q_k -> c(u_k) *fails* when a sample lies farther than
+    /// L / scale + delta from its tabulated point (in 3D in (x, radius) about the chord, a
+    /// distance no roll changes), since the exact curve is then farther than L / scale and the
+    /// aligned error above L. The set's corridor ([`PreparedSet::corridor`]) holds every
+    /// primitive's tabulated point at each u: a sample farther than that from it fails every
+    /// placement of the pairing at once. Each bound carries 1e-9 of room for rounding.
+    pub(super) fn screen_corridor(
         &self,
-        scratch: &mut Scratch,
+        state: &mut ScreenState,
         a: usize,
         b: usize,
         frame: &ChordFrame,
         budget: f64,
-    ) -> Option<Screened> {
+    ) -> Corridor {
         let m = b - a + 1;
         if self.wide || m <= 2 * SCREEN {
-            return None;
+            return Corridor::Unscreened;
         }
         let level = self.acceptance.rejects_beyond(self.brush, self.noise);
         if level.is_none() && !budget.is_finite() {
-            return None;
+            return Corridor::Unscreened;
         }
-        let ranking = &mut scratch.ranking;
         for j in 0..=SCREEN {
             let k = a + j * (m - 1) / SCREEN;
-            ranking.screen_q[j] = frame.to_chord(self.traj.point(k));
+            state.q[j] = frame.to_chord(self.traj.point(k));
         }
+        let chord = frame.scale;
+        state.delta = self.prepared.slack(self.source) + self.rounding(a, chord);
+        state.far = level.map_or(f64::INFINITY, |l| {
+            (l * ROOM / chord + state.delta).powi(2) * ROOM
+        });
         let pairings: &[Pairing] = match self.alignment.pairing() {
             Some(p) => &[p][..],
             None => &[Pairing::ArcLength, Pairing::Time][..],
         };
+        let radial = self.traj.dim() == 3;
+        state.open = 0;
+        for &pairing in pairings {
+            let by_arc = pairing == Pairing::ArcLength;
+            let lane = &mut state.lanes[state.open];
+            lane.by_arc = by_arc;
+            self.screen_positions(a, b, by_arc, &mut lane.at);
+            // Each sample's least squared distance to any placement, the middle first.
+            let corridor = self.prepared.corridor(by_arc, radial);
+            let mut gap = [(0.0f64, 0u8); SCREEN + 1];
+            let mut within = true;
+            for j in CORRIDOR_ORDER {
+                let (q, at) = (state.q[j], lane.at[j]);
+                let y = if radial { q.y.hypot(q.z) } else { q.y };
+                let [x_lo, x_hi, y_lo, y_hi] = corridor[at.entry().0];
+                let dx = (x_lo - q.x).max(q.x - x_hi).max(0.0);
+                let dy = (y_lo - y).max(y - y_hi).max(0.0);
+                gap[j] = (dx * dx + dy * dy, j as u8);
+                if gap[j].0 > state.far {
+                    within = false;
+                    break;
+                }
+            }
+            if within {
+                gap.sort_unstable_by(|x, y| y.0.total_cmp(&x.0));
+                lane.order = gap.map(|g| usize::from(g.1));
+                state.open += 1;
+            }
+        }
+        if state.open == 0 {
+            Corridor::Fails
+        } else {
+            Corridor::Open
+        }
+    }
+
+    /// The screen's second step, after [`FitContext::screen_corridor`] answered `Open` for
+    /// [a, b]: whether its screening samples show that whichever primitive, mirror flag, roll
+    /// and pairing a fit keeps, it fails the stop test or costs `budget` or more
+    /// ([`SegmentFit::cost`]).
+    ///
+    /// Placement by placement over the pairings the corridor left open: one *fails* as in
+    /// [`FitContext::screen_corridor`], and *costs too much* when its table score over the
+    /// screening samples is at least (sqrt(budget) / scale + sqrt(SCREEN + 1) delta)^2: the
+    /// exact squared error over them, hence over all samples, is then at least `budget` (the
+    /// ends are exact, the other samples add non-negative terms). Each placement is read until
+    /// one of the two shows (samples farthest from the corridor first, the previous fit's
+    /// primitive first), and the first placement that shows neither ends the screen:
+    /// `Screened::Open`.
+    pub(super) fn screen_placements(
+        &self,
+        scratch: &mut Scratch,
+        frame: &ChordFrame,
+        budget: f64,
+    ) -> Screened {
+        let state = &scratch.screen;
         let chord = frame.scale;
-        let delta = self.prepared.slack(self.source) + self.rounding(a, chord);
-        let room = 1.0 + 1e-9;
-        // Squared distances (chord lengths) beyond which a sample fails a placement, and
-        // table scores from which a placement costs too much.
-        let far = level.map_or(f64::INFINITY, |l| (l * room / chord + delta).powi(2) * room);
         let dear = if budget.is_finite() {
-            ((budget.max(0.0)).sqrt() * room / chord + ((SCREEN + 1) as f64).sqrt() * delta).powi(2)
-                * room
+            ((budget.max(0.0)).sqrt() * ROOM / chord + ((SCREEN + 1) as f64).sqrt() * state.delta)
+                .powi(2)
+                * ROOM
         } else {
             f64::INFINITY
         };
         let radial = self.traj.dim() == 3;
         let mirror = self.source.allows_mirror();
         let all = self.source.len();
-        let hint = ranking.hint.min(all - 1);
+        let hint = scratch.ranking.hint.min(all - 1);
         let mut all_fail = true;
-        for &pairing in pairings {
-            let by_arc = pairing == Pairing::ArcLength;
-            self.screen_positions(a, b, by_arc, &mut ranking.screen_at);
-            let (q, at) = (&ranking.screen_q, &ranking.screen_at);
-            // The corridor: each sample's least squared distance to any placement.
-            let corridor = self.prepared.corridor(by_arc, radial);
-            let mut gap = [(0.0f64, 0u8); SCREEN + 1];
-            for (j, (q, at)) in q.iter().zip(at).enumerate() {
-                let y = if radial { q.y.hypot(q.z) } else { q.y };
-                let [x_lo, x_hi, y_lo, y_hi] = corridor[at.entry().0];
-                let dx = (x_lo - q.x).max(q.x - x_hi).max(0.0);
-                let dy = (y_lo - y).max(y - y_hi).max(0.0);
-                gap[j] = (dx * dx + dy * dy, j as u8);
-            }
-            if gap.iter().any(|g| g.0 > far) {
-                continue;
-            }
-            gap.sort_unstable_by(|x, y| y.0.total_cmp(&x.0));
+        for lane in &state.lanes[..state.open] {
             let samples = Screening {
-                q,
-                at,
-                order: gap.map(|g| usize::from(g.1)),
-                by_arc,
-                far,
+                q: &state.q,
+                at: &lane.at,
+                order: lane.order,
+                by_arc: lane.by_arc,
+                far: state.far,
                 dear,
             };
             for i in std::iter::once(hint).chain((0..all).filter(|&i| i != hint)) {
@@ -131,16 +204,16 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
                     self.screen_planar(i, &samples, mirror)
                 };
                 if open {
-                    return Some(Screened::Open);
+                    return Screened::Open;
                 }
                 all_fail &= fails;
             }
         }
-        Some(if all_fail {
+        if all_fail {
             Screened::Fails
         } else {
             Screened::TooCostly
-        })
+        }
     }
 
     /// Primitive `i` on the screening samples in the plane ([`FitContext::screen`]), plain and

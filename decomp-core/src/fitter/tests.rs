@@ -414,10 +414,18 @@ fn the_screen_never_turns_away_a_fit_of_use() {
                                 for budget in [f64::INFINITY, 2.0 * fit.cost(), fit.cost() * 0.999]
                                 {
                                     // No screen without a level or a budget.
-                                    let Some(screened) =
-                                        c.screen(&mut scratch, a, b, &frame, budget)
-                                    else {
-                                        continue;
+                                    let screened = match c.screen_corridor(
+                                        &mut scratch.screen,
+                                        a,
+                                        b,
+                                        &frame,
+                                        budget,
+                                    ) {
+                                        Corridor::Unscreened => continue,
+                                        Corridor::Fails => Screened::Fails,
+                                        Corridor::Open => {
+                                            c.screen_placements(&mut scratch, &frame, budget)
+                                        }
                                     };
                                     total += 1;
                                     match screened {
