@@ -106,10 +106,6 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
         if level.is_none() && !budget.is_finite() {
             return Corridor::Unscreened;
         }
-        for j in 0..=SCREEN {
-            let k = a + j * (m - 1) / SCREEN;
-            state.q[j] = frame.to_chord(self.traj.point(k));
-        }
         let chord = frame.scale;
         state.delta = self.prepared.slack(self.source) + self.rounding(a, chord);
         state.far = level.map_or(f64::INFINITY, |l| {
@@ -120,20 +116,28 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
             None => &[Pairing::ArcLength, Pairing::Time][..],
         };
         let radial = self.traj.dim() == 3;
+        // The samples in the chord frame, each computed when first read.
+        let mut have_q = 0u32;
         state.open = 0;
         for &pairing in pairings {
             let by_arc = pairing == Pairing::ArcLength;
             let lane = &mut state.lanes[state.open];
             lane.by_arc = by_arc;
-            self.screen_positions(a, b, by_arc, &mut lane.at);
-            // Each sample's least squared distance to any placement, the middle first.
+            let position = self.screen_position(a, b, by_arc);
+            // Each sample's least squared distance to any placement, the middle first; out at
+            // the first that lies too far.
             let corridor = self.prepared.corridor(by_arc, radial);
             let mut gap = [(0.0f64, 0u8); SCREEN + 1];
             let mut within = true;
             for j in CORRIDOR_ORDER {
-                let (q, at) = (state.q[j], lane.at[j]);
+                if have_q & (1 << j) == 0 {
+                    state.q[j] = frame.to_chord(self.traj.point(a + j * (m - 1) / SCREEN));
+                    have_q |= 1 << j;
+                }
+                let q = state.q[j];
+                lane.at[j] = position(j);
                 let y = if radial { q.y.hypot(q.z) } else { q.y };
-                let [x_lo, x_hi, y_lo, y_hi] = corridor[at.entry().0];
+                let [x_lo, x_hi, y_lo, y_hi] = corridor[lane.at[j].entry().0];
                 let dx = (x_lo - q.x).max(q.x - x_hi).max(0.0);
                 let dy = (y_lo - y).max(y - y_hi).max(0.0);
                 gap[j] = (dx * dx + dy * dy, j as u8);
@@ -279,10 +283,10 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
         }
     }
 
-    /// The table positions of the screening samples of [a, b] (m > 2 `SCREEN` samples) under
-    /// arc-length (`by_arc`) or time pairing: the alignment parameters as
-    /// [`FitContext::align`] computes them ([`normalised`](crate::alignment)), at the samples.
-    fn screen_positions(&self, a: usize, b: usize, by_arc: bool, at: &mut [TablePos; SCREEN + 1]) {
+    /// The table position of screening sample j (0..=SCREEN) of [a, b] (m > 2 `SCREEN`
+    /// samples) under arc-length (`by_arc`) or time pairing: the alignment parameter as
+    /// [`FitContext::align`] computes it ([`normalised`](crate::alignment)), at the sample.
+    fn screen_position(&self, a: usize, b: usize, by_arc: bool) -> impl Fn(usize) -> TablePos {
         let m = b - a + 1;
         let v = if by_arc && self.arc[b] > self.arc[a] {
             &self.arc
@@ -290,7 +294,7 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
             &self.times
         };
         let span = v[b] - v[a];
-        for (j, at) in at.iter_mut().enumerate() {
+        move |j| {
             let k = a + j * (m - 1) / SCREEN;
             let u = if j == 0 {
                 0.0
@@ -301,7 +305,7 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
             } else {
                 (k - a) as f64 / (m - 1) as f64
             };
-            *at = TablePos::of(u);
+            TablePos::of(u)
         }
     }
 }
