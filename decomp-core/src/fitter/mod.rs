@@ -295,26 +295,32 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
     /// The fit of [a, b] when it passes; with `floor_below`, the floor is asked first and the
     /// segment turned away when it surely fails or its floor is not below the bound.
     fn passing_with(&mut self, a: usize, b: usize, floor_below: Option<f64>) -> Option<SegmentFit> {
-        match self.cache.get(&(a, b)) {
+        let chosen = match self.cache.get(&(a, b)) {
             Some(Answer::Fitted(k)) => {
                 return (!k.needs_work).then(|| self.context.restore(a, b, k));
             }
             Some(Answer::Fails) => return None,
-            Some(Answer::Chosen(..)) | None => {}
-        }
+            Some(Answer::Chosen(..)) => true,
+            None => false,
+        };
         // The screen's corridor first (a few samples), then the box over every sample, then
-        // the screen's placements: each only when the ones before leave the segment open.
+        // the screen's placements: each only when the ones before leave the segment open. A
+        // segment the corridor turns away is not cached: asked again, the corridor answers
+        // about as fast as the cache would, and most are never asked again.
         let mut screened = Corridor::Unscreened;
         let frame = match floor_below {
-            Some(_) if !self.cache.contains_key(&(a, b)) => self.context.base_frame(a, b),
+            Some(_) if !chosen => self.context.base_frame(a, b),
             _ => None,
         };
         if let (Some(budget), Some(frame)) = (floor_below, &frame) {
             screened = self
                 .context
                 .screen_corridor(&mut self.scratch.screen, a, b, frame, budget);
+            if screened == Corridor::Fails {
+                return None;
+            }
         }
-        if screened == Corridor::Fails || self.context.surely_fails(a, b) {
+        if self.context.surely_fails(a, b) {
             self.cache.insert((a, b), Answer::Fails);
             return None;
         }
