@@ -76,9 +76,8 @@ pub(super) enum Screened {
 impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
     /// The screen's first step: whether `SCREEN + 1` evenly spread samples of [a, b] (the ends
     /// included) show that every fit of it fails the stop test before any primitive is read.
-    /// `Unscreened` for a segment of at most 2 `SCREEN` samples or a folded one, where the
-    /// screen would cost about what a choice does, and when neither a level nor `budget`
-    /// bounds the fits of use.
+    /// `Unscreened` for a segment of at most 2 `SCREEN` samples, where the screen would cost
+    /// about what a choice does, and when neither a level nor `budget` bounds the fits of use.
     ///
     /// With delta the set's slack (no primitive's table lies farther than delta from its exact
     /// curve, chord lengths) plus the chord frame's rounding, scale the chord's length, and
@@ -86,8 +85,9 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
     /// ([`Acceptance::rejects_beyond`]): a placement of a primitive read at the screening
     /// samples' table positions q_k -> c(u_k) *fails* when a sample lies farther than
     /// L / scale + delta from its tabulated point (in 3D in (x, radius) about the chord, a
-    /// distance no roll changes), since the exact curve is then farther than L / scale and the
-    /// aligned error above L. The set's corridor ([`PreparedSet::corridor`]) holds every
+    /// distance no roll changes; in D >= 4 the same, read without the fold,
+    /// [`FitContext::about_chord`]), since the exact curve is then farther than L / scale and
+    /// the aligned error above L. The set's corridor ([`PreparedSet::corridor`]) holds every
     /// primitive's tabulated point at each u: a sample farther than that from it fails every
     /// placement of the pairing at once. Each bound carries 1e-9 of room for rounding.
     pub(super) fn screen_corridor(
@@ -99,7 +99,7 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
         budget: f64,
     ) -> Corridor {
         let m = b - a + 1;
-        if self.wide || m <= 2 * SCREEN {
+        if m <= 2 * SCREEN {
             return Corridor::Unscreened;
         }
         let level = self.acceptance.rejects_beyond(self.brush, self.noise);
@@ -115,7 +115,7 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
             Some(p) => &[p][..],
             None => &[Pairing::ArcLength, Pairing::Time][..],
         };
-        let radial = self.traj.dim() == 3;
+        let radial = self.wide || self.traj.dim() == 3;
         // The samples in the chord frame, each computed when first read.
         let mut have_q = 0u32;
         state.open = 0;
@@ -131,7 +131,12 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
             let mut within = true;
             for j in CORRIDOR_ORDER {
                 if have_q & (1 << j) == 0 {
-                    state.q[j] = frame.to_chord(self.traj.point(a + j * (m - 1) / SCREEN));
+                    let k = a + j * (m - 1) / SCREEN;
+                    state.q[j] = if self.wide {
+                        self.about_chord(a, b, k, chord)
+                    } else {
+                        frame.to_chord(self.traj.point(k))
+                    };
                     have_q |= 1 << j;
                 }
                 let q = state.q[j];
@@ -168,7 +173,8 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
     /// [`FitContext::screen_corridor`], and *costs too much* when its table score over the
     /// screening samples is at least (sqrt(budget) / scale + sqrt(SCREEN + 1) delta)^2: the
     /// exact squared error over them, hence over all samples, is then at least `budget` (the
-    /// ends are exact, the other samples add non-negative terms). Each placement is read until
+    /// ends are exact, the other samples add non-negative terms; a folded segment, D >= 4, is
+    /// screened for failing only, its score needing the fold). Each placement is read until
     /// one of the two shows (samples farthest from the corridor first, the previous fit's
     /// primitive first), and the first placement that shows neither ends the screen:
     /// `Screened::Open`.
@@ -187,7 +193,7 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
         } else {
             f64::INFINITY
         };
-        let radial = self.traj.dim() == 3;
+        let radial = self.wide || self.traj.dim() == 3;
         let mirror = self.source.allows_mirror();
         let all = self.source.len();
         let hint = scratch.ranking.hint.min(all - 1);
@@ -270,6 +276,10 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
                 return (true, false);
             }
         }
+        if self.wide || !dear.is_finite() {
+            // A folded segment's score needs its fold: only failing is screened.
+            return (false, true);
+        }
         let pairing = if by_arc {
             Pairing::ArcLength
         } else {
@@ -281,6 +291,26 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
             Some(e) if e.3 < dear => (false, true),
             _ => (false, false),
         }
+    }
+
+    /// Sample k of a segment [a, b] in D >= 4 dimensions as (x, r, 0) in chord lengths:
+    /// x = (p_k - p_a) . e1 / scale along the chord, r = |w_k| / scale its distance from the
+    /// chord's line (w_k the part of p_k - p_a orthogonal to e1). A primitive laid in the
+    /// segment's fold (rolled about the chord) has its point at x_c and lateral distance r_c =
+    /// sqrt(y_c^2 + z_c^2), and |p_k - c|^2 >= (x - x_c)^2 + (r - r_c)^2 in R^D, so the screen
+    /// reads a folded segment as it reads a 3D one, without folding it.
+    fn about_chord(&self, a: usize, b: usize, k: usize, chord: f64) -> Vec3 {
+        let (pa, pb, pk) = (
+            self.traj.sample(a),
+            self.traj.sample(b),
+            self.traj.sample(k),
+        );
+        let along = |d: usize| (pb[d] - pa[d]) / chord;
+        let x: f64 = (0..pa.len()).map(|d| (pk[d] - pa[d]) * along(d)).sum();
+        let r2: f64 = (0..pa.len())
+            .map(|d| (pk[d] - pa[d] - x * along(d)).powi(2))
+            .sum();
+        Vec3::new(x / chord, r2.sqrt() / chord, 0.0)
     }
 
     /// The table position of screening sample j (0..=SCREEN) of [a, b] (m > 2 `SCREEN`

@@ -342,7 +342,23 @@ fn long_wandering(dim: usize) -> Trajectory {
             Vec3::new(t + 0.8 * (1.3 * t).sin(), 0.6 * (0.9 * t).cos() * t, z)
         })
         .collect();
-    Trajectory::new(dim, pts).unwrap()
+    if dim <= 3 {
+        return Trajectory::new(dim, pts).unwrap();
+    }
+    // In D > 3 dimensions the 3D curve, turned out of its space and with wandering extra
+    // coordinates.
+    let rows: Vec<Vec<f64>> = pts
+        .iter()
+        .enumerate()
+        .map(|(k, p)| {
+            let t = k as f64 / 40.0;
+            let z = 0.5 * (0.7 * t).sin();
+            let mut row = vec![p.x, 0.8 * p.y + 0.6 * z, 0.6 * p.y - 0.8 * z];
+            row.extend((3..dim).map(|d| 0.4 * (0.5 * t + d as f64).cos()));
+            row
+        })
+        .collect();
+    Trajectory::from_rows(&rows).unwrap()
 }
 
 #[test]
@@ -393,10 +409,10 @@ fn the_screen_never_turns_away_a_fit_of_use() {
             mirror: true,
         },
     ];
-    let (mut turned, mut total) = (0, 0);
+    let (mut turned, mut total, mut wide) = (0, 0, 0);
     for set in &sets {
         let prepared = PreparedSet::new(set).unwrap();
-        for dim in [2, 3] {
+        for dim in [2, 3, 5] {
             let traj = long_wandering(dim);
             for rule in [StopRule::WITHIN, StopRule::Crossing, StopRule::Band] {
                 for alignment in [Alignment::Best, Alignment::Time, Alignment::ArcLength] {
@@ -431,6 +447,7 @@ fn the_screen_never_turns_away_a_fit_of_use() {
                                     match screened {
                                         Screened::Fails => {
                                             turned += 1;
+                                            wide += usize::from(dim > 3);
                                             assert!(fit.needs_work, "[{a}, {b}] fails but passes");
                                         }
                                         Screened::TooCostly => {
@@ -452,4 +469,6 @@ fn the_screen_never_turns_away_a_fit_of_use() {
         }
     }
     assert!(turned > total / 10, "{turned} of {total} turned away");
+    // Folded segments are screened too (for failing only).
+    assert!(wide > 0, "{wide}");
 }
