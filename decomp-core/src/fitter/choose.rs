@@ -374,7 +374,9 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
                     cross += q.z * c.y - q.y * c.z;
                 }
                 // argmin over the roll phi of sum |q - R_x(phi) c|^2: phi = atan2(cross, dot).
-                let least = sx + syz - 2.0 * dot.hypot(cross);
+                // (A plain square root here: it is within a few units of the last place of
+                // `hypot`, far inside the 1e-9 the test allows, at a fraction of the cost.)
+                let least = sx + syz - 2.0 * (dot * dot + cross * cross).sqrt();
                 if least - 1e-9 * (sx + syz) > bound {
                     return None;
                 }

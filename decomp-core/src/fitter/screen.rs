@@ -45,6 +45,14 @@ pub(super) struct ScreenState {
     far: f64,
 }
 
+/// A chord-frame point's distance from the chord's axis, sqrt(y^2 + z^2): within a few units
+/// of the last place of `hypot` (the screen's bounds leave 1e-9 of room), at a fraction of
+/// its cost.
+#[inline]
+fn radius(p: Vec3) -> f64 {
+    (p.y * p.y + p.z * p.z).sqrt()
+}
+
 /// The screening samples' indices (0..=SCREEN) in the order the corridor reads them: the
 /// middle first, then the quarters and eighths, the ends (which lie on the chord) last, so
 /// that a segment far out of the corridor is usually seen so at the first sample.
@@ -141,7 +149,7 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
                 }
                 let q = state.q[j];
                 lane.at[j] = position(j);
-                let y = if radial { q.y.hypot(q.z) } else { q.y };
+                let y = if radial { radius(q) } else { q.y };
                 let [x_lo, x_hi, y_lo, y_hi] = corridor[lane.at[j].entry().0];
                 let dx = (x_lo - q.x).max(q.x - x_hi).max(0.0);
                 let dy = (y_lo - y).max(y - y_hi).max(0.0);
@@ -271,7 +279,7 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
         } = *samples;
         for &k in &order {
             let c = self.prepared.tabulated(i, at[k], by_arc);
-            let radial = q[k].y.hypot(q[k].z) - c.y.hypot(c.z);
+            let radial = radius(q[k]) - radius(c);
             if (q[k].x - c.x).powi(2) + radial * radial > far {
                 return (true, false);
             }
