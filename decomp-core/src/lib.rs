@@ -51,6 +51,7 @@ mod anchors3d;
 mod anchors_nd;
 mod brush;
 mod clock;
+mod corridor;
 mod decomposer;
 mod decomposition;
 mod drawing;

@@ -2,6 +2,7 @@
 
 use std::sync::OnceLock;
 
+use crate::corridor::Corridors;
 use crate::sweep::PlanarSweep;
 use crate::{FocusArea, PrimitiveSource, Result, Vec3};
 
@@ -50,7 +51,7 @@ pub struct PreparedSet {
     slack: OnceLock<f64>,
     /// Where any primitive's table lies at each interval of its parameter
     /// ([`PreparedSet::corridor`]): planar and radial, by time and by arc length.
-    corridors: [OnceLock<Vec<[f64; 4]>>; 4],
+    corridors: [OnceLock<Corridors>; 4],
 }
 
 impl PreparedSet {
@@ -132,6 +133,12 @@ impl PreparedSet {
     /// `radial` in (x, sqrt(y^2 + z^2)) about the chord (3D, where primitives roll). The exact
     /// curve of any primitive at such a u lies within its [`PreparedSet::deviation`] of the box.
     pub(crate) fn corridor(&self, by_arc: bool, radial: bool) -> &[[f64; 4]] {
+        &self.corridors(by_arc, radial).all
+    }
+
+    /// The [`PreparedSet::corridor`] and the set's placements in groups, each with its own
+    /// boxes ([`Corridors`]); built when first asked for.
+    pub(crate) fn corridors(&self, by_arc: bool, radial: bool) -> &Corridors {
         let slot = usize::from(by_arc) + 2 * usize::from(radial);
         self.corridors[slot].get_or_init(|| {
             let ramps = if by_arc {
@@ -139,43 +146,7 @@ impl PreparedSet {
             } else {
                 &self.ramp_time
             };
-            let mut boxes = vec![
-                [
-                    f64::INFINITY,
-                    f64::NEG_INFINITY,
-                    f64::INFINITY,
-                    f64::NEG_INFINITY
-                ];
-                DENSE - 1
-            ];
-            for table in ramps.chunks_exact(DENSE - 1) {
-                for (b, [p, step]) in boxes.iter_mut().zip(table) {
-                    let q = p + step;
-                    let (y_lo, y_hi) = if radial {
-                        // The radius is convex along the segment: its largest at an end, its
-                        // least the segment's distance from the chord's axis.
-                        let (a, d) = (p.yz(), step.yz());
-                        let t = if d.norm_squared() > 0.0 {
-                            (-a.dot(&d) / d.norm_squared()).clamp(0.0, 1.0)
-                        } else {
-                            0.0
-                        };
-                        let least = (a + d * t).norm();
-                        (least, p.yz().norm().max(q.yz().norm()))
-                    } else if self.mirror {
-                        // The segment and its mirror image about the chord.
-                        let big = p.y.abs().max(q.y.abs());
-                        (-big, big)
-                    } else {
-                        (p.y.min(q.y), p.y.max(q.y))
-                    };
-                    b[0] = b[0].min(p.x.min(q.x));
-                    b[1] = b[1].max(p.x.max(q.x));
-                    b[2] = b[2].min(y_lo);
-                    b[3] = b[3].max(y_hi);
-                }
-            }
-            boxes
+            Corridors::new(ramps, self.mirror, radial)
         })
     }
 

@@ -3,6 +3,7 @@
 
 use super::choose::SCREEN;
 use super::{FitContext, Scratch};
+use crate::corridor::{Group, Leaf};
 use crate::prepared::TablePos;
 use crate::{ChordFrame, Pairing, PrimitiveSource, Vec3};
 
@@ -203,8 +204,7 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
         };
         let radial = self.wide || self.traj.dim() == 3;
         let mirror = self.source.allows_mirror();
-        let all = self.source.len();
-        let hint = scratch.ranking.hint.min(all - 1);
+        let hint = scratch.ranking.hint.min(self.source.len() - 1);
         let mut all_fail = true;
         for lane in &state.lanes[..state.open] {
             let samples = Screening {
@@ -215,16 +215,37 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
                 far: state.far,
                 dear,
             };
-            for i in std::iter::once(hint).chain((0..all).filter(|&i| i != hint)) {
-                let (fails, open) = if radial {
-                    self.screen_rolled(i, &samples)
-                } else {
-                    self.screen_planar(i, &samples, mirror)
-                };
-                if open {
-                    return Screened::Open;
+            // The previous fit's primitive first (often the best again), then group by group:
+            // a group whose box already fails or costs too much rules out all its leaves.
+            let (fails, open) = if radial {
+                self.screen_rolled(hint, &samples)
+            } else {
+                self.screen_planar(hint, &samples, mirror)
+            };
+            if open {
+                return Screened::Open;
+            }
+            all_fail &= fails;
+            for group in &self.prepared.corridors(lane.by_arc, radial).groups {
+                match screen_group(group, &samples, radial) {
+                    Screened::Fails => continue,
+                    Screened::TooCostly => {
+                        all_fail = false;
+                        continue;
+                    }
+                    Screened::Open => {}
                 }
-                all_fail &= fails;
+                for leaf in group.leaves.iter().filter(|l| l.primitive != hint) {
+                    let (fails, open) = if radial {
+                        self.screen_rolled(leaf.primitive, &samples)
+                    } else {
+                        self.screen_leaf(*leaf, &samples)
+                    };
+                    if open {
+                        return Screened::Open;
+                    }
+                    all_fail &= fails;
+                }
             }
         }
         if all_fail {
@@ -232,6 +253,34 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
         } else {
             Screened::TooCostly
         }
+    }
+
+    /// One placement in the plane on the screening samples ([`FitContext::screen_placements`]):
+    /// (it fails, it shows neither failing nor costing too much).
+    fn screen_leaf(&self, leaf: Leaf, samples: &Screening<'_>) -> (bool, bool) {
+        let Screening {
+            q,
+            at,
+            order,
+            by_arc,
+            far,
+            dear,
+        } = *samples;
+        let ramps = self.prepared.ramps(leaf.primitive, by_arc);
+        let sign = if leaf.mirrored { -1.0 } else { 1.0 };
+        let mut sum = 0.0;
+        for &k in &order {
+            let (cx, cy) = at[k].planar(ramps);
+            let d = (q[k].x - cx).powi(2) + (q[k].y - sign * cy).powi(2);
+            if d > far {
+                return (true, false);
+            }
+            sum += d;
+            if sum >= dear {
+                return (false, false);
+            }
+        }
+        (false, true)
     }
 
     /// Primitive `i` on the screening samples in the plane ([`FitContext::screen`]), plain and
@@ -346,4 +395,29 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
             TablePos::of(u)
         }
     }
+}
+
+/// A group of placements on the screening samples ([`FitContext::screen_placements`]): each
+/// leaf's tabulated point lies in the group's box at its interval, so a sample farther from the
+/// box than `far` fails every leaf, and squared distances from the boxes summing to `dear` or
+/// more make every leaf cost too much (in (x, radius) when `radial`: no roll brings a point
+/// nearer than that).
+fn screen_group(group: &Group, samples: &Screening<'_>, radial: bool) -> Screened {
+    let mut sum = 0.0;
+    for &k in &samples.order {
+        let q = samples.q[k];
+        let y = if radial { radius(q) } else { q.y };
+        let [x_lo, x_hi, y_lo, y_hi] = group.boxes[samples.at[k].entry().0];
+        let dx = (x_lo - q.x).max(q.x - x_hi).max(0.0);
+        let dy = (y_lo - y).max(y - y_hi).max(0.0);
+        let gap = dx * dx + dy * dy;
+        if gap > samples.far {
+            return Screened::Fails;
+        }
+        sum += gap;
+        if sum >= samples.dear {
+            return Screened::TooCostly;
+        }
+    }
+    Screened::Open
 }
