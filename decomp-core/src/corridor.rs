@@ -149,7 +149,10 @@ fn distance2(a: &[(f64, f64); FEATURES], b: &[(f64, f64); FEATURES]) -> f64 {
 /// is empty, every leaf is in one.
 fn group(leaves: &[Leaf], tables: &[&[[Vec3; 2]]], radial: bool) -> Vec<Vec<Leaf>> {
     let count = (leaves.len() as f64).sqrt().ceil() as usize;
-    let feats: Vec<_> = leaves.iter().map(|&l| features(l, tables, radial)).collect();
+    let feats: Vec<_> = leaves
+        .iter()
+        .map(|&l| features(l, tables, radial))
+        .collect();
     if count <= 1 || leaves.len() <= 4 {
         return leaves.iter().map(|&l| vec![l]).collect();
     }
@@ -157,10 +160,11 @@ fn group(leaves: &[Leaf], tables: &[&[[Vec3; 2]]], radial: bool) -> Vec<Vec<Leaf
     let mut centres = vec![feats[0]];
     let mut nearest: Vec<f64> = feats.iter().map(|f| distance2(f, &feats[0])).collect();
     while centres.len() < count {
-        let (far, _) = nearest
-            .iter()
-            .enumerate()
-            .fold((0, -1.0), |best, (i, &d)| if d > best.1 { (i, d) } else { best });
+        let (far, _) =
+            nearest.iter().enumerate().fold(
+                (0, -1.0),
+                |best, (i, &d)| if d > best.1 { (i, d) } else { best },
+            );
         centres.push(feats[far]);
         for (n, f) in nearest.iter_mut().zip(&feats) {
             *n = n.min(distance2(f, &feats[far]));
@@ -190,9 +194,9 @@ fn group(leaves: &[Leaf], tables: &[&[[Vec3; 2]]], radial: bool) -> Vec<Vec<Leaf
             }
             let n = members.len() as f64;
             *centre = std::array::from_fn(|f| {
-                let (x, y) = members
-                    .iter()
-                    .fold((0.0, 0.0), |s, &l| (s.0 + feats[l][f].0, s.1 + feats[l][f].1));
+                let (x, y) = members.iter().fold((0.0, 0.0), |s, &l| {
+                    (s.0 + feats[l][f].0, s.1 + feats[l][f].1)
+                });
                 (x / n, y / n)
             });
         }
@@ -229,7 +233,8 @@ mod tests {
             for radial in [false, true] {
                 for by_arc in [false, true] {
                     let c = prepared.corridors(by_arc, radial);
-                    let mut seen: Vec<Leaf> = c.groups.iter().flat_map(|g| g.leaves.clone()).collect();
+                    let mut seen: Vec<Leaf> =
+                        c.groups.iter().flat_map(|g| g.leaves.clone()).collect();
                     let leaves = seen.len();
                     seen.sort_by_key(|l| (l.primitive, l.mirrored));
                     seen.dedup();

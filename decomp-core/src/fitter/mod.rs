@@ -39,6 +39,9 @@ pub(crate) struct FitContext<'a, S: ?Sized> {
     noise: f64,
     /// Measurement noise sigma as measured or given, input units.
     measured_noise: f64,
+    /// The level beyond which the stop test rejects every segment
+    /// ([`Acceptance::rejects_beyond`] at the brush and `noise`), input units.
+    level: Option<f64>,
     /// Cumulative arc length at each sample.
     arc: Vec<f64>,
     /// Time of each sample ([`Trajectory::time`]).
@@ -152,6 +155,7 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
                 brush,
                 noise: allowed,
                 measured_noise: noise,
+                level: acceptance.rejects_beyond(brush, allowed),
                 arc: traj.cumulative_arc_length(),
                 times: (0..traj.len()).map(|k| traj.time(k)).collect(),
                 tiny: 1e-9 * extent,
@@ -295,23 +299,13 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
     /// The fit of [a, b] when it passes; with `floor_below`, the floor is asked first and the
     /// segment turned away when it surely fails or its floor is not below the bound.
     fn passing_with(&mut self, a: usize, b: usize, floor_below: Option<f64>) -> Option<SegmentFit> {
-        let chosen = match self.cache.get(&(a, b)) {
-            Some(Answer::Fitted(k)) => {
-                return (!k.needs_work).then(|| self.context.restore(a, b, k));
-            }
-            Some(Answer::Fails) => return None,
-            Some(Answer::Chosen(..)) => true,
-            None => false,
-        };
-        // The screen's corridor first (a few samples), then the box over every sample, then
-        // the screen's placements: each only when the ones before leave the segment open. A
-        // segment the corridor turns away is not cached: asked again, the corridor answers
-        // about as fast as the cache would, and most are never asked again.
+        // The screen's corridor first (a few samples), then the cache, the box over every
+        // sample and the screen's placements: each only when the ones before leave the segment
+        // open. The corridor never turns away a segment that passes, so it goes before the
+        // cache; what it turns away is not cached: asked again, it answers about as fast as
+        // the cache would, and most such segments are never asked again.
         let mut screened = Corridor::Unscreened;
-        let frame = match floor_below {
-            Some(_) if !chosen => self.context.base_frame(a, b),
-            _ => None,
-        };
+        let frame = floor_below.and_then(|_| self.context.base_frame(a, b));
         if let (Some(budget), Some(frame)) = (floor_below, &frame) {
             screened = self
                 .context
@@ -320,12 +314,20 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
                 return None;
             }
         }
+        let chosen = match self.cache.get(&(a, b)) {
+            Some(Answer::Fitted(k)) => {
+                return (!k.needs_work).then(|| self.context.restore(a, b, k));
+            }
+            Some(Answer::Fails) => return None,
+            Some(Answer::Chosen(..)) => true,
+            None => false,
+        };
         if self.context.surely_fails(a, b) {
             self.cache.insert((a, b), Answer::Fails);
             return None;
         }
         if let Some(budget) = floor_below {
-            if let (Corridor::Open, Some(frame)) = (screened, &frame) {
+            if let (Corridor::Open, Some(frame), false) = (screened, &frame, chosen) {
                 match self
                     .context
                     .screen_placements(&mut self.scratch, frame, budget)
@@ -421,7 +423,7 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
     /// the stop test rejects every segment ([`Acceptance::rejects_beyond`]).
     fn surely_rejected(&self, a: usize, b: usize, floor: f64) -> u8 {
         let inner = (b - a).saturating_sub(1) as f64;
-        match self.acceptance.rejects_beyond(self.brush, self.noise) {
+        match self.level {
             Some(level) if inner > 0.0 => u8::from(floor / inner > level * level * (1.0 + 1e-12)),
             _ => 0,
         }
@@ -484,7 +486,7 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
         if self.acceptance.rejects_out_of_focus() {
             margin = self.acceptance.focus_margin() * self.brush / frame.scale;
         }
-        if let Some(level) = self.acceptance.rejects_beyond(self.brush, self.noise) {
+        if let Some(level) = self.level {
             margin = margin.min(level / frame.scale + self.prepared.slack(self.source));
         }
         if !margin.is_finite() {

@@ -111,7 +111,7 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
         if m <= 2 * SCREEN {
             return Corridor::Unscreened;
         }
-        let level = self.acceptance.rejects_beyond(self.brush, self.noise);
+        let level = self.level;
         if level.is_none() && !budget.is_finite() {
             return Corridor::Unscreened;
         }
