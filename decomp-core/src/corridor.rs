@@ -216,20 +216,40 @@ fn group(leaves: &[Leaf], tables: &[&[[Vec3; 2]]], radial: bool) -> Vec<Vec<Leaf
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::PreparedSet;
     use crate::prepared::TablePos;
-    use crate::test_sets::Bumps;
+    use crate::test_sets::{Bumps, Waves};
+    use crate::{PreparedSet, PrimitiveSource};
 
     /// Every leaf is in exactly one group, and each group's box holds its leaves' table points
-    /// at every position of the interval.
+    /// at every position of the interval; a set of many alike primitives does form groups.
     #[test]
     fn every_group_box_holds_its_leaves() {
-        for mirror in [false, true] {
-            let set = Bumps {
-                height: 0.3,
-                mirror,
-            };
-            let prepared = PreparedSet::new(&set).unwrap();
+        let sets: [(&dyn PrimitiveSource, bool); 4] = [
+            (&Bumps::PLAIN, false),
+            (
+                &Bumps {
+                    height: 0.3,
+                    mirror: true,
+                },
+                true,
+            ),
+            (
+                &Waves {
+                    count: 30,
+                    mirror: true,
+                },
+                true,
+            ),
+            (
+                &Waves {
+                    count: 12,
+                    mirror: false,
+                },
+                false,
+            ),
+        ];
+        for (set, mirror) in sets {
+            let prepared = PreparedSet::new(set).unwrap();
             for radial in [false, true] {
                 for by_arc in [false, true] {
                     let c = prepared.corridors(by_arc, radial);
@@ -240,7 +260,10 @@ mod tests {
                     seen.dedup();
                     assert_eq!(seen.len(), leaves);
                     let per = if mirror && !radial { 2 } else { 1 };
-                    assert_eq!(leaves, per * crate::PrimitiveSource::len(&set));
+                    assert_eq!(leaves, per * set.len());
+                    if set.len() > 10 {
+                        assert!(c.groups.len() < leaves / 2, "{} groups", c.groups.len());
+                    }
                     for g in &c.groups {
                         for leaf in &g.leaves {
                             for k in 0..=512 {

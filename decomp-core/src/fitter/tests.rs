@@ -1,7 +1,7 @@
 //! The fitter's unit tests: focus prechecks, the cache, floors, sweeps and scores.
 
 use super::*;
-use crate::test_sets::Bumps;
+use crate::test_sets::{Bumps, Waves};
 use crate::{PreparedSet, StopRule, Trajectory};
 
 /// A wandering curve: loops and straight runs, 120 samples.
@@ -402,15 +402,24 @@ fn runs_of_samples_answer_as_samples_do() {
 
 #[test]
 fn the_screen_never_turns_away_a_fit_of_use() {
-    let sets = [
-        Bumps::PLAIN,
-        Bumps {
+    let sets: [&dyn PrimitiveSource; 4] = [
+        &Bumps::PLAIN,
+        &Bumps {
             height: 0.3,
             mirror: true,
         },
+        // Many alike primitives: screened group by group.
+        &Waves {
+            count: 30,
+            mirror: true,
+        },
+        &Waves {
+            count: 12,
+            mirror: false,
+        },
     ];
     let (mut turned, mut total, mut wide) = (0, 0, 0);
-    for set in &sets {
+    for &set in &sets {
         let prepared = PreparedSet::new(set).unwrap();
         for dim in [2, 3, 5] {
             let traj = long_wandering(dim);
