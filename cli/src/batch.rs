@@ -2,7 +2,9 @@
 
 use std::collections::HashMap;
 use std::io::IsTerminal;
+use std::ops::Range;
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 use std::time::Instant;
 
 use clap::Args;
@@ -27,8 +29,10 @@ pub const SUMMARY_FILE: &str = "summary.csv";
 /// `decomp batch` arguments.
 #[derive(Debug, Clone, Args)]
 #[command(
-    after_help = "Inputs are files, folders (every .csv and .json file in them, recursively;
-names starting with `_` or `.` and truth.json are skipped) and glob patterns (quote them).
+    after_help = "Inputs are files, folders (every .csv, .json, .ndjson and .jsonl file in them,
+recursively; names starting with `_` or `.` and truth.json are skipped) and glob patterns (quote
+them). Each line of an .ndjson or .jsonl file (a Quick, Draw! file: one drawing per line) is an
+input of its own, its result FILE-LINE.json.
 
 Examples:
   decomp batch letters/ --out results/
@@ -77,6 +81,113 @@ pub fn expand(inputs: &[String], skip: Option<&Path>) -> CliResult<Vec<PathBuf>>
         eprintln!("skipped {}: {kind}, not a demonstration", display(p));
     }
     Ok(found.files)
+}
+
+/// One input of a batch: a file, or one drawing of a file that holds one per line (Quick,
+/// Draw!'s `.ndjson`, any `.ndjson` or `.jsonl` file of JSON objects, one per line).
+struct Input {
+    path: PathBuf,
+    drawing: Option<Drawing>,
+}
+
+/// A line of a JSON-lines file: the file's text, the line's bytes in it, its number (1-based).
+struct Drawing {
+    text: Arc<str>,
+    span: Range<usize>,
+    line: usize,
+}
+
+impl Input {
+    /// How the input is named in messages and the summary: the file, and `:LINE` for a drawing.
+    fn label(&self) -> String {
+        match &self.drawing {
+            Some(d) => format!("{}:{}", display(&self.path), d.line),
+            None => display(&self.path),
+        }
+    }
+
+    /// The demonstration: the file read whole, or the drawing's line read as a JSON document.
+    fn read(&self, options: &ReadOptions) -> CliResult<decomp_io::Demonstration> {
+        let Some(d) = &self.drawing else {
+            return read_demonstration(&self.path, options);
+        };
+        let label = self.label();
+        let options = ReadOptions {
+            format: Some(decomp_io::Format::Json),
+            ..options.clone()
+        };
+        decomp_io::Demonstration::from_text(&d.text[d.span.clone()], &label, &options)
+            .map_err(|e| CliError::input(format!("{label}: {e}")))
+    }
+}
+
+/// Whether `path` names a file of JSON lines, whose lines a batch reads as inputs.
+fn json_lines(path: &Path) -> bool {
+    path.extension()
+        .and_then(|e| e.to_str())
+        .is_some_and(|e| e.eq_ignore_ascii_case("ndjson") || e.eq_ignore_ascii_case("jsonl"))
+}
+
+/// The batch's inputs: each file, and each non-empty line of a JSON-lines file (a file that
+/// cannot be read stays one input, whose error its row reports).
+fn inputs_of(files: Vec<PathBuf>) -> Vec<Input> {
+    let mut inputs = Vec::new();
+    for path in files {
+        let text = if json_lines(&path) {
+            decomp_io::read_text(&path).ok()
+        } else {
+            None
+        };
+        let Some(text) = text else {
+            inputs.push(Input {
+                path,
+                drawing: None,
+            });
+            continue;
+        };
+        let text: Arc<str> = Arc::from(text);
+        let mut start = 0;
+        let mut found = false;
+        for (k, line) in text.split_inclusive('\n').enumerate() {
+            let span = start..start + line.len();
+            start = span.end;
+            if line.trim().is_empty() {
+                continue;
+            }
+            found = true;
+            inputs.push(Input {
+                path: path.clone(),
+                drawing: Some(Drawing {
+                    text: Arc::clone(&text),
+                    span,
+                    line: k + 1,
+                }),
+            });
+        }
+        if !found {
+            // An empty file: one input, whose reading says so.
+            inputs.push(Input {
+                path,
+                drawing: None,
+            });
+        }
+    }
+    inputs
+}
+
+/// Result file names of the batch's inputs: [`result_names`] of their files, and `-LINE` after
+/// it for a drawing of a JSON-lines file.
+fn input_names(inputs: &[Input]) -> Vec<String> {
+    let mut files: Vec<PathBuf> = inputs.iter().map(|i| i.path.clone()).collect();
+    files.dedup();
+    let names: HashMap<&PathBuf, String> = files.iter().zip(result_names(&files)).collect();
+    inputs
+        .iter()
+        .map(|i| match &i.drawing {
+            Some(d) => format!("{}-{}", names[&i.path], d.line),
+            None => names[&i.path].clone(),
+        })
+        .collect()
 }
 
 /// Result file names: the input's stem, or, where stems collide, its path with separators
@@ -178,7 +289,7 @@ pub fn termination(f: &ResultFile) -> decomp_core::Termination {
 /// Decomposes `input` into `out`; the result, and the notes of reading the input.
 fn process(
     args: &BatchArgs,
-    input: &Path,
+    input: &Input,
     out: &Path,
     d: &Shared<'_>,
 ) -> Result<(ResultFile, Vec<String>), CliError> {
@@ -189,7 +300,7 @@ fn process(
     {
         return Ok((done, Vec::new()));
     }
-    let demo = read_demonstration(input, &d.read)?;
+    let demo = input.read(&d.read)?;
     let results = solve_demonstration(&d.decomposer, d.options, &demo)?;
     let file = ResultFile::new(&demo, &results);
     // Pictures first: the result's existence marks the input as done for --resume.
@@ -219,8 +330,8 @@ pub fn run(registry: &primitives_learned::Registry, args: &BatchArgs) -> CliResu
     crate::interrupt::install();
     // The output folder may lie inside an input folder: its results are not inputs.
     let skip = args.out.canonicalize().ok();
-    let inputs = expand(&args.inputs, skip.as_deref())?;
-    let names = result_names(&inputs);
+    let inputs = inputs_of(expand(&args.inputs, skip.as_deref())?);
+    let names = input_names(&inputs);
     let set = args.solve.set(registry)?;
     let shared = Shared {
         decomposer: decomposer(&set)?,
@@ -268,7 +379,7 @@ pub fn run(registry: &primitives_learned::Registry, args: &BatchArgs) -> CliResu
                     Ok((f, notes)) => (Ok(f), notes),
                     Err(e) => (Err(e), Vec::new()),
                 };
-                let file = display(input);
+                let file = input.label();
                 let line = match &outcome {
                     Ok(f) => format!(
                         "ok {file}: {} segments{}",

@@ -76,7 +76,7 @@ fn a_signature_pads_strokes_read_as_the_same_samples_with_their_clock() {
 }
 
 #[test]
-fn a_quick_draw_file_reads_its_first_drawing_in_milliseconds() {
+fn a_quick_draw_file_reads_in_milliseconds_and_batch_reads_each_drawing() {
     let dir = scratch("quickdraw");
     // Two drawings of the raw format, one per line: strokes [[x...], [y...], [t...]].
     let circle: Vec<(i64, i64)> = (0..=40)
@@ -122,6 +122,41 @@ fn a_quick_draw_file_reads_its_first_drawing_in_milliseconds() {
     assert_eq!(strokes.len(), 2);
     let last = strokes[1]["segments"].as_array().unwrap().last().unwrap();
     assert!((last["t_end"].as_f64().unwrap() - (1500.0 + 16.0 * 19.0) / 1000.0).abs() < 1e-9);
+
+    // `batch` reads each drawing as an input of its own, named by its line; a line that is not
+    // a drawing fails alone, named so, and the others are read.
+    let mixed = dir.join("drawings").join("faces.ndjson");
+    std::fs::create_dir_all(mixed.parent().unwrap()).unwrap();
+    std::fs::write(&mixed, format!("{first}\n\n{first}\n{{\"drawing\": 3}}\n")).unwrap();
+    let out = dir.join("faces-out");
+    let o = decomp(&[
+        "batch",
+        &dir.join("drawings").display().to_string(),
+        "--out",
+        &out.display().to_string(),
+    ]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    for name in ["faces-1.json", "faces-3.json"] {
+        let r: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(out.join(name)).unwrap()).unwrap();
+        assert_eq!(r["strokes"].as_array().unwrap().len(), 2, "{name}");
+    }
+    assert!(!out.join("faces-4.json").exists());
+    let summary = std::fs::read_to_string(out.join("summary.csv")).unwrap();
+    let rows: Vec<&str> = summary.lines().skip(1).collect();
+    assert_eq!(rows.len(), 3, "{summary}");
+    assert!(
+        rows.iter().any(|r| r.contains("faces.ndjson:1,ok")),
+        "{summary}"
+    );
+    assert!(
+        rows.iter().any(|r| r.contains("faces.ndjson:3,ok")),
+        "{summary}"
+    );
+    assert!(
+        rows.iter().any(|r| r.contains("faces.ndjson:4,failed")),
+        "{summary}"
+    );
 
     // A stroke whose rows disagree is refused with its number.
     let bad = dir.join("bad.ndjson");

@@ -35,7 +35,7 @@ fn batch(input: &Path, out: &Path, resume: bool) -> Command {
         "--out",
         out.to_str().unwrap(),
     ]);
-    // The optimal strategy on one thread: a batch of about a second, long enough to interrupt.
+    // The optimal strategy on one thread: a batch of a second or more, long enough to interrupt.
     c.args(["--strategy", "optimal", "--jobs", "1"]);
     if resume {
         c.arg("--resume");
@@ -53,7 +53,12 @@ fn an_interrupted_batch_leaves_whole_files_and_resumes_to_the_same_bytes() {
         for e in std::fs::read_dir(fixture(folder)).unwrap() {
             let p = e.unwrap().path();
             if p.extension().is_some_and(|x| x == "csv") && !p.ends_with("_index.csv") {
-                std::fs::copy(&p, input.join(p.file_name().unwrap())).unwrap();
+                // Each letter three times over: long enough a batch to be cut short however
+                // fast the strategy gets.
+                let stem = p.file_stem().unwrap().to_string_lossy().into_owned();
+                for copy in 0..3 {
+                    std::fs::copy(&p, input.join(format!("{stem}-{copy}.csv"))).unwrap();
+                }
             }
         }
     }

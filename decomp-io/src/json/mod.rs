@@ -18,7 +18,7 @@ use self::points::{Layout, is_point};
 use crate::demonstration::Piece;
 use crate::{ColumnSpec, Error, Result, TimeUnit};
 
-/// Reads the strokes of JSON text (`docs/inputs.md` lists the forms): `[[x, y], ...]`
+/// Reads the strokes of JSON text (`docs/guide/src/json.md` lists the forms): `[[x, y], ...]`
 /// (one stroke), `[[[x, y], ...], ...]` (several), `{"strokes": [...]}` / `{"points": [...]}`,
 /// points as arrays or objects. A pose demonstration's object adds `"orientations"`:
 /// quaternions `[x, y, z, w]`, one per point (with `points`), or one array of them per stroke
@@ -109,7 +109,8 @@ pub(crate) fn read_json(text: &str, columns: Option<&ColumnSpec>) -> Result<Json
     let mut read = document(&first, columns).map_err(plain)?;
     if more > 0 {
         read.notes.push(format!(
-            "the file holds {} JSON objects, one per line; the first is read",
+            "the file holds {} JSON objects, one per line; the first is read (`decomp batch` \
+             reads each line of an .ndjson or .jsonl file as an input)",
             more + 1
         ));
     }
