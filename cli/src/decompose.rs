@@ -18,7 +18,7 @@ use decomp_render::{Panel, title};
 pub enum OutputFormat {
     /// A summary for people.
     Text,
-    /// The result file (the schema in the README).
+    /// The result file (the schema in docs/guide/src/json-result.md).
     Json,
     /// One row per segment.
     Csv,

@@ -14,7 +14,7 @@ const CSV_HINT: &str = "expected CSV with a header x,y (or x,y,z, or numbered co
                         ,|;|tab|space and --decimal-comma force how it is split and read";
 const JSON_HINT: &str = "expected a JSON array of points [[x, y], ...] or {\"x\": .., \"y\": .., \
                          \"t\": ..}, an array of strokes (arrays of points or {\"points\": [...]}), \
-                         {\"strokes\": [...]}, or Quick, Draw!'s {\"drawing\": [...]} (docs/inputs.md)";
+                         {\"strokes\": [...]}, or Quick, Draw!'s {\"drawing\": [...]} (docs/guide/src/json.md)";
 
 /// Writes the notes of reading `demo` (the unit its times were read in) to standard error.
 pub fn say_notes(demo: &Demonstration) {

@@ -1,6 +1,6 @@
-//! Every command in the README's shell examples runs on a fresh clone: the `decomp` lines of its
-//! `sh` blocks, run as `common::examples` runs the help's examples (a scratch folder holding the
-//! files they name), and the data they name is in the repository.
+//! Every command in the README's and the user's guide's shell examples runs on a fresh clone:
+//! the `decomp` lines of their `sh` blocks, run as `common::examples` runs the help's examples
+//! (a scratch folder holding the files they name), and the data they name is in the repository.
 
 mod common;
 
@@ -10,6 +10,22 @@ use common::examples::{example_folder, run_examples};
 
 fn readme() -> String {
     std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("../README.md")).unwrap()
+}
+
+/// The guide's pages (`docs/guide/src/*.md`), by name.
+fn guide() -> Vec<(String, String)> {
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("../docs/guide/src");
+    let mut pages: Vec<(String, String)> = std::fs::read_dir(&src)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|x| x == "md"))
+        .map(|p| {
+            let name = p.file_name().unwrap().to_string_lossy().into_owned();
+            (name, std::fs::read_to_string(&p).unwrap())
+        })
+        .collect();
+    pages.sort();
+    pages
 }
 
 /// The lines of the README's `sh` blocks that run `decomp`, comments removed; a live log
@@ -31,10 +47,18 @@ fn readme_examples(text: &str) -> Vec<String> {
 }
 
 #[test]
-fn every_readme_example_runs() {
-    let examples = readme_examples(&readme());
+fn every_readme_and_guide_example_runs() {
+    let mut examples = readme_examples(&readme());
     assert!(
-        examples.len() >= 30,
+        examples.len() >= 10,
+        "only {} examples found in the README",
+        examples.len()
+    );
+    for (_, page) in guide() {
+        examples.extend(readme_examples(&page));
+    }
+    assert!(
+        examples.len() >= 40,
         "only {} examples found",
         examples.len()
     );
@@ -42,10 +66,40 @@ fn every_readme_example_runs() {
     run_examples(&dir, examples);
 }
 
+/// Every page of the guide is in its table of contents, and every page the table names exists.
+#[test]
+fn the_guide_lists_every_page() {
+    let pages = guide();
+    let summary = &pages.iter().find(|(n, _)| n == "SUMMARY.md").unwrap().1;
+    for (name, _) in &pages {
+        if name != "SUMMARY.md" {
+            assert!(
+                summary.contains(&format!("({name})")),
+                "{name} is not in SUMMARY.md"
+            );
+        }
+    }
+    for line in summary.lines() {
+        if let Some(at) = line.find("](") {
+            let target = &line[at + 2..line.len() - 1];
+            assert!(
+                pages.iter().any(|(n, _)| n == target),
+                "SUMMARY.md names {target}"
+            );
+        }
+    }
+}
+
 #[test]
 fn the_data_the_readme_names_is_in_the_repository() {
     let text = readme();
     assert!(!text.contains("../shared"), "the README names ../shared");
+    for (name, page) in guide() {
+        assert!(
+            !page.contains("../shared"),
+            "the guide's {name} names ../shared"
+        );
+    }
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
     let uci = root.join("data/uci_chartraj");
     let csv = std::fs::read_dir(&uci)

@@ -14,7 +14,7 @@ pub struct StrokesFile {
     pub strokes: Vec<DecompositionRecord>,
 }
 
-/// A result file: a single record for a one-stroke input (the schema in the README), or
+/// A result file: a single record for a one-stroke input (the schema in docs/guide/src/json-result.md), or
 /// [`StrokesFile`] for several strokes.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(untagged)]

@@ -1,11 +1,16 @@
 //! Helpers shared by the integration tests: building trajectories from known primitives and
 //! checking the invariants every decomposition must hold.
 //!
-//! The README's Rust example is compiled as a doc test of this crate.
+//! The Rust examples of the README and of the user's guide are compiled as doc tests of this
+//! crate.
 
 #[doc = include_str!("../../README.md")]
 #[cfg(doctest)]
 pub struct ReadmeDoctests;
+
+#[doc = include_str!("../../docs/guide/src/library.md")]
+#[cfg(doctest)]
+pub struct GuideLibraryDoctests;
 
 use decomp_core::{Anchors, ChordFrame, Decomposition, PrimitiveSource, Trajectory, Vec3};
 
