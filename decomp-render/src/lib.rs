@@ -30,6 +30,7 @@ mod colour;
 mod error;
 mod font;
 mod gallery;
+mod labels;
 mod panel;
 mod picture;
 mod raster;

@@ -7,6 +7,7 @@ use decomp_core::{DecompositionRecord, KindLabel};
 
 use crate::canvas::{Region, Stroke};
 use crate::font::{line_height, text_width};
+use crate::labels::{self, LabelBox, Lines};
 use crate::picture::Picture;
 use crate::view::Cell;
 use crate::{BLACK, Colour, PALETTE, View, View3, WHITE};
@@ -264,16 +265,9 @@ fn fitted(text: &str, size: f64, width: f64) -> String {
         .unwrap_or_default()
 }
 
-/// A label's box in pixels: left, top, right, bottom.
-type LabelBox = (f64, f64, f64, f64);
-
-fn overlaps(a: LabelBox, b: LabelBox) -> bool {
-    a.0 < b.2 && b.0 < a.2 && a.1 < b.3 && b.1 < a.3
-}
-
-/// Each movement's primitive name beside its middle: at the first of four places around the
-/// point (above right, below right, above left, below left) that stays inside the panel and
-/// clear of the title and of the names placed before it; a name with no such place is left out.
+/// Each movement's primitive name beside its middle, placed by [`labels::place`]: inside the
+/// panel, clear of the title and of the names placed before it, and where a spot allows it
+/// clear of the demonstration and the reproduction; a name with no such place is left out.
 fn draw_names(area: &mut Region<'_>, strokes: &[DecompositionRecord], view: &View) {
     let (w_max, h_max) = (f64::from(area.size().0), f64::from(area.size().1));
     let h = line_height(NAME_SIZE).ceil();
@@ -297,6 +291,12 @@ fn draw_names(area: &mut Region<'_>, strokes: &[DecompositionRecord], view: &Vie
     let room = w_max * (h_max - f64::from(TOP));
     let mut drawn = 0;
     let strokes = if cover <= room { strokes } else { &[] };
+    let pixels: Vec<Vec<(f64, f64)>> = strokes
+        .iter()
+        .flat_map(|r| [&r.demonstration, &r.reproduction])
+        .map(|pts| pts.iter().map(|p| view.exact(p)).collect())
+        .collect();
+    let lines = Lines::new(pixels.iter().map(Vec::as_slice), DEMONSTRATION_WIDTH / 2.0);
     for r in strokes {
         for s in r
             .segments
@@ -306,27 +306,10 @@ fn draw_names(area: &mut Region<'_>, strokes: &[DecompositionRecord], view: &Vie
             let Some(p) = r.reproduction.get((s.start + s.end) / 2) else {
                 continue;
             };
-            let (x, y) = view.px(p);
             let w = text_width(NAME_SIZE, &s.primitive).ceil();
-            let spots = [
-                (x + 4.0, y - 4.0 - h),
-                (x + 4.0, y + 4.0),
-                (x - 4.0 - w, y - 4.0 - h),
-                (x - 4.0 - w, y + 4.0),
-            ];
-            let free = spots
-                .into_iter()
-                .map(|(l, t)| (l, t, l + w, t + h))
-                .find(|b| {
-                    b.0 >= 0.0
-                        && b.1 >= 0.0
-                        && b.2 <= w_max
-                        && b.3 <= h_max
-                        && !placed.iter().any(|q| overlaps(*b, *q))
-                });
-            if let Some(b) = free {
+            if let Some(b) = labels::place(view.px(p), (w, h), (w_max, h_max), &mut placed, &lines)
+            {
                 area.text((b.0, b.1), NAME_SIZE, NAME, &s.primitive);
-                placed.push(b);
                 drawn += 1;
             }
         }
