@@ -5,7 +5,7 @@
 use std::path::PathBuf;
 
 use clap::{Args, Subcommand};
-use decomp_recognition::Model;
+use decomp_recognition::{Model, Reaches};
 use rayon::prelude::*;
 
 use crate::error::{CliError, CliResult, display};
@@ -119,8 +119,16 @@ pub struct PredictArgs {
     /// Labels `unknown` an input farther than this distance from every reference (a word or a
     /// scribble rather than a letter); the JSON then names its `nearest` label. Distances are
     /// those printed beside each label; `classify test --json` lists them for held-out data.
-    #[arg(long, value_name = "DISTANCE")]
+    #[arg(long, value_name = "DISTANCE", conflicts_with = "reject_score")]
     pub reject: Option<f64>,
+    /// Labels `unknown` an input whose score is above S: its distance over the model's reach,
+    /// the largest distance from one of a class's references to the nearest other (so 1
+    /// means as far from the class as its farthest training member was; the model's reach is the
+    /// median over its classes). Measured on held-out letters against word strokes, S = 2 kept
+    /// 99 % of UCI and 91 % of pbdlib letters and turned away 94-99 % of the words (the guide's
+    /// `classify` page).
+    #[arg(long, value_name = "S")]
+    pub reject_score: Option<f64>,
 }
 
 /// The label of an input that `--reject` finds near no class.
@@ -206,9 +214,12 @@ struct PredictionRow {
     runner_up: Option<String>,
     /// Its distance.
     runner_up_distance: Option<f64>,
-    /// With `--reject`, the nearest label of an input labelled `unknown`.
+    /// With `--reject` or `--reject-score`, the nearest label of an input labelled `unknown`.
     #[serde(skip_serializing_if = "Option::is_none")]
     nearest: Option<String>,
+    /// The distance over the nearest class's reach ([`Reaches`]), when the model has reaches.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    score: Option<f64>,
 }
 
 /// The `classify predict --json` file.
@@ -229,6 +240,13 @@ fn predict(registry: &Registry, args: &PredictArgs) -> CliResult {
             "--reject: a distance >= 0, got {r}"
         )));
     }
+    if let Some(s) = args.reject_score
+        && !(s.is_finite() && s >= 0.0)
+    {
+        return Err(CliError::input(format!(
+            "--reject-score: a score >= 0, got {s}"
+        )));
+    }
     if let Some(f) = args.partial
         && !(f > 0.0 && f <= 1.0)
     {
@@ -237,6 +255,17 @@ fn predict(registry: &Registry, args: &PredictArgs) -> CliResult {
         )));
     }
     let (model, set) = args.model.load(registry)?;
+    // The classes' reaches: needed for --reject-score, reported as a score when they exist.
+    let reaches = match Reaches::of(&model) {
+        Ok(r) => Some(r),
+        Err(e) if args.reject_score.is_some() => {
+            return Err(CliError::input(format!(
+                "--reject-score: {}: {e}",
+                display(&args.model.model)
+            )));
+        }
+        Err(_) => None,
+    };
     let d = decomposer(&set)?;
     let read = args.read.options()?;
     let inputs = crate::batch::expand(&args.inputs, None)?;
@@ -274,8 +303,14 @@ fn predict(registry: &Registry, args: &PredictArgs) -> CliResult {
                 None => model.predict_with(&d, t),
             }
             .map_err(|e| CliError::in_file(input, e))?;
-            // Farther than --reject from every reference: no class of the model.
-            let rejected = args.reject.is_some_and(|r| p.distance > r);
+            let score = reaches.as_ref().map(|r| r.score(&p));
+            // Farther than --reject from every reference, or farther than --reject-score
+            // times its class's reach: no class of the model.
+            let rejected = args.reject.is_some_and(|r| p.distance > r)
+                || args
+                    .reject_score
+                    .zip(score)
+                    .is_some_and(|(limit, s)| s > limit);
             Ok(PredictionRow {
                 distance: p.distance,
                 file: display(input),
@@ -287,6 +322,7 @@ fn predict(registry: &Registry, args: &PredictArgs) -> CliResult {
                     p.label.clone()
                 },
                 nearest: rejected.then_some(p.label),
+                score,
             })
         })
         .collect();
@@ -296,6 +332,14 @@ fn predict(registry: &Registry, args: &PredictArgs) -> CliResult {
         match p {
             Ok(v) => {
                 let line = match (&v.runner_up, v.runner_up_distance) {
+                    _ if v.nearest.is_some() && args.reject_score.is_some() => format!(
+                        "{}: {} (score {:.2} beyond --reject-score; nearest {} at distance {:.3})",
+                        v.file,
+                        v.label,
+                        v.score.unwrap_or(f64::NAN),
+                        v.nearest.as_deref().unwrap_or(""),
+                        v.distance
+                    ),
                     _ if v.nearest.is_some() => format!(
                         "{}: {} (distance {:.3} beyond --reject; nearest {})",
                         v.file,
@@ -347,6 +391,7 @@ fn test(registry: &Registry, args: &TestArgs) -> CliResult {
     if items.is_empty() {
         return Err(CliError::input("no labelled demonstration to test on"));
     }
+    let reaches = Reaches::of(&model).ok();
     let found: Vec<CliResult<decomp_recognition::Prediction>> = items
         .par_iter()
         .with_max_len(1) // one item per piece of work, so that no worker idles at the end
@@ -368,6 +413,7 @@ fn test(registry: &Registry, args: &TestArgs) -> CliResult {
             "distance": p.distance,
             "runner_up": p.runner_up.as_ref().map(|r| &r.0),
             "runner_up_distance": p.runner_up.as_ref().map(|r| r.1),
+            "score": reaches.as_ref().map(|r| r.score(&p)),
         }));
     }
     let truth: Vec<String> = items.iter().map(|i| i.2.clone()).collect();

@@ -657,3 +657,121 @@ fn classify_predict_rejects_what_is_near_no_class() {
     let o = decomp(&["classify", "predict", m, s, "--reject", "-1"]);
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
 }
+
+#[test]
+fn classify_predict_scores_inputs_against_the_models_reach() {
+    let dir = scratch("classify-reject-score");
+    // Five letters of each of the 20 UCI classes (the shipped folder) to train on, the sixth
+    // of each held out.
+    let data = format!("{}/../data/uci_chartraj", env!("CARGO_MANIFEST_DIR"));
+    let train = dir.join("train");
+    std::fs::create_dir_all(&train).unwrap();
+    let mut held_out = Vec::new();
+    for entry in std::fs::read_dir(&data).unwrap() {
+        let name = entry.unwrap().file_name().into_string().unwrap();
+        match name.rsplit_once('_').map(|(_, n)| n) {
+            Some("01.csv" | "02.csv" | "03.csv" | "04.csv" | "05.csv") => {
+                std::fs::copy(format!("{data}/{name}"), train.join(&name)).unwrap();
+            }
+            Some("06.csv") => held_out.push(format!("{data}/{name}")),
+            _ => {}
+        }
+    }
+    held_out.sort();
+    assert_eq!(held_out.len(), 20);
+    let model = dir.join("m.json");
+    let m = model.to_str().unwrap();
+    let o = decomp(&["classify", "train", train.to_str().unwrap(), "--out", m]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let scribble = dir.join("scribble.csv");
+    let mut text = String::from("x,y\n");
+    for k in 0..=240 {
+        let u = k as f64 / 240.0;
+        text += &format!("{},{}\n", 3.0 * u, ((12.0 * u).fract() - 0.5).abs());
+    }
+    std::fs::write(&scribble, text).unwrap();
+    let mut args = vec!["classify", "predict", m, scribble.to_str().unwrap()];
+    args.extend(held_out.iter().map(String::as_str));
+    args.extend(["--reject-score", "2", "--json", "-"]);
+    let o = decomp(&args);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let p = v["predictions"].as_array().unwrap();
+    // One reach for the model: every score is its distance over the same number.
+    let reach = p[0]["distance"].as_f64().unwrap() / p[0]["score"].as_f64().unwrap();
+    for q in p {
+        let (d, s) = (
+            q["distance"].as_f64().unwrap(),
+            q["score"].as_f64().unwrap(),
+        );
+        assert!((d / s - reach).abs() < 1e-9 * reach, "{q}");
+        // Rejected exactly when the score is beyond the threshold, naming the nearest label.
+        assert_eq!(q["label"] == "unknown", s > 2.0, "{q}");
+        assert_eq!(q.get("nearest").is_some(), s > 2.0, "{q}");
+    }
+    assert_eq!(p[0]["label"], "unknown", "the scribble: {}", p[0]);
+    // The held-out letters are mostly kept, with their own label (measured on all 100
+    // held-out letters: 99 kept at a score of 2; the guide's `classify` page).
+    let kept_right = p[1..]
+        .iter()
+        .filter(|q| {
+            let file = q["file"].as_str().unwrap();
+            let truth = file.rsplit('/').next().unwrap().split('_').next().unwrap();
+            q["label"] == truth
+        })
+        .count();
+    assert!(
+        kept_right >= 18,
+        "{kept_right} of 20 letters kept and right: {p:?}"
+    );
+    assert!(
+        stderr(&o).contains("beyond --reject-score; nearest"),
+        "{}",
+        stderr(&o)
+    );
+    // A model with one reference a class has no reach: refused, naming the model.
+    let single = dir.join("single");
+    std::fs::create_dir_all(&single).unwrap();
+    for n in ["a_01", "b_01"] {
+        std::fs::copy(
+            fixture(&format!("uci/{n}.csv")),
+            single.join(format!("{n}.csv")),
+        )
+        .unwrap();
+    }
+    let one = dir.join("one.json");
+    let o = decomp(&[
+        "classify",
+        "train",
+        single.to_str().unwrap(),
+        "--out",
+        one.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let o = decomp(&[
+        "classify",
+        "predict",
+        one.to_str().unwrap(),
+        &held_out[0],
+        "--reject-score",
+        "2",
+    ]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("one.json") && stderr(&o).contains("two references"),
+        "{}",
+        stderr(&o)
+    );
+    // Both thresholds at once are refused by the parser.
+    let o = decomp(&[
+        "classify",
+        "predict",
+        m,
+        &held_out[0],
+        "--reject",
+        "1",
+        "--reject-score",
+        "2",
+    ]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+}

@@ -65,6 +65,11 @@ pub enum Error {
     /// A fraction of a demonstration outside (0, 1].
     #[error("a fraction of a demonstration is in (0, 1], got {0}")]
     Fraction(f64),
+    /// A model with no class of two references, whose reaches cannot be measured.
+    #[error(
+        "no class of the model has two references, so no class's reach can be measured (train with two or more demonstrations of a class)"
+    )]
+    NoReach,
     /// The solver failed.
     #[error(transparent)]
     Core(#[from] decomp_core::Error),

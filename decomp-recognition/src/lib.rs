@@ -32,6 +32,7 @@ mod error;
 mod model;
 mod partial;
 mod progress;
+mod reach;
 
 pub use curve::Curve;
 pub use descriptor::{DESCRIPTOR_POINTS, descriptor, normalisation, resample_by_arc_length};
@@ -43,3 +44,4 @@ pub use error::{Error, Result};
 pub use model::{MODEL_VERSION, Model, Prediction, Reference};
 pub use partial::{LENGTH_WEIGHTS, PACE_WEIGHTS, PREFIX_STEP, TIME_WEIGHTS, first_part};
 pub use progress::{PACE_SHARE, Progress};
+pub use reach::Reaches;
