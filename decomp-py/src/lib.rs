@@ -4,9 +4,11 @@
 
 mod classify;
 mod dmp;
+mod drawing;
 mod learn;
 mod options;
 mod points;
+mod read;
 mod result;
 mod set;
 mod stream;
@@ -45,16 +47,22 @@ pub(crate) fn error(e: impl std::fmt::Display) -> PyErr {
     DecompError::new_err(e.to_string())
 }
 
-/// Decomposes one demonstration, an `(n, 2)` or `(n, 3)` array-like of samples, into a sequence
-/// of the set's primitives. Every solver option of `decomp decompose` is a keyword argument
-/// (`align`, `stop_rule`, `tolerance`, `precision`, `drawing_area`, `brush`, `area_floor`,
-/// `noise`, `anchors`, `min_rest`, `timeout`, `angle_tolerance`, `max_iterations`). `label`
-/// names the demonstration in the result's drawing (the command line puts the input's path
-/// there). `orientations`, an `(n, 4)` array of quaternions `[x, y, z, w]`, makes it a pose
+/// Decomposes one demonstration into a sequence of the set's primitives.
+///
+/// `points` is an `(n, D)` array-like of samples (2 <= D <= 64: pen positions, 3D points,
+/// joint angles), giving a `Result`, or a `Demonstration` (`decomp.read(path)`, or one made from
+/// a list of strokes), giving a `Drawing` whose `to_json()` is what `decomp decompose PATH
+/// --json` writes: every stroke with the brush and noise of the whole drawing, dots in their
+/// places. Every solver option of `decomp decompose` is a keyword argument (`align`,
+/// `stop_rule`, `tolerance`, `precision`, `drawing_area`, `brush`, `area_floor`, `noise`,
+/// `anchors`, `min_rest`, `timeout`, `angle_tolerance`, `max_iterations`). For an array:
+/// `times`, one time stamp per sample in seconds (rests and the JSON's times then use them);
+/// `label` names the demonstration in the result's drawing (the command line puts the input's
+/// path there); `orientations`, an `(n, 4)` array of quaternions `[x, y, z, w]`, makes it a pose
 /// demonstration: each segment also reproduces the orientation, and is split where the
 /// orientation leaves it by more than `angle_tolerance` degrees.
 #[pyfunction]
-#[pyo3(signature = (points, set = None, strategy = None, *, allow_plugins = false, label = None, orientations = None, **options))]
+#[pyo3(signature = (points, set = None, strategy = None, *, allow_plugins = false, label = None, times = None, orientations = None, **options))]
 #[allow(clippy::too_many_arguments)]
 fn decompose(
     py: Python<'_>,
@@ -63,20 +71,40 @@ fn decompose(
     strategy: Option<&str>,
     allow_plugins: bool,
     label: Option<String>,
+    times: Option<Vec<f64>>,
     orientations: Option<&Bound<'_, PyAny>>,
     options: Option<&Bound<'_, PyDict>>,
-) -> PyResult<DecompResult> {
+) -> PyResult<Py<PyAny>> {
     let set = set_of(set, allow_plugins)?;
     let o = solver_options(strategy, options)?;
+    let decomposer = set.decomposer()?;
+    if let Ok(demo) = points.cast::<read::Demonstration>() {
+        if times.is_some() || orientations.is_some() {
+            return Err(error(
+                "a Demonstration carries its own times and orientations; give them to its constructor",
+            ));
+        }
+        let demo = &demo.get().inner;
+        let results = py
+            .detach(|| decomposer.decompose_drawing(&demo.strokes, &o))
+            .map_err(|e| error(format!("{}: {e}", demo.label)))?;
+        let drawing = drawing::Drawing {
+            file: decomp_io::ResultFile::new(demo, &results),
+            label: label.unwrap_or_else(|| demo.label.clone()),
+        };
+        return Ok(Py::new(py, drawing)?.into_any());
+    }
     let mut t = trajectory(points)?;
+    if let Some(stamps) = times {
+        t = t.with_times(stamps).map_err(error)?;
+    }
     if let Some(q) = orientations {
         t = points::with_orientations(t, q)?;
     }
-    let decomposer = set.decomposer()?;
     let r = py
         .detach(|| decomposer.decompose_with(&t, &o))
         .map_err(error)?;
-    Ok(DecompResult::new(r, t).with_label(label))
+    Ok(Py::new(py, DecompResult::new(r, t).with_label(label))?.into_any())
 }
 
 /// Decomposes every demonstration of a list with one set and one set of options, `jobs`
@@ -144,12 +172,15 @@ fn _decomp(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<classify::Classifier>()?;
     m.add_class::<classify::Prediction>()?;
     m.add_class::<Segment>()?;
+    m.add_class::<read::Demonstration>()?;
+    m.add_class::<drawing::Drawing>()?;
     m.add_class::<Set>()?;
     m.add_class::<learn::Repertoire>()?;
     m.add_class::<stream::Stream>()?;
     m.add_function(wrap_pyfunction!(decompose, m)?)?;
     m.add_function(wrap_pyfunction!(decompose_many, m)?)?;
     m.add_function(wrap_pyfunction!(load_set, m)?)?;
+    m.add_function(wrap_pyfunction!(read::read, m)?)?;
     m.add_function(wrap_pyfunction!(learn::learn, m)?)?;
     m.add_function(wrap_pyfunction!(dmp::dmp_learn, m)?)?;
     m.add_function(wrap_pyfunction!(tabulate, m)?)?;

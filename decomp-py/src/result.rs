@@ -38,7 +38,7 @@ impl DecompResult {
         self
     }
 
-    fn of_record(record: DecompositionRecord) -> Self {
+    pub(crate) fn of_record(record: DecompositionRecord) -> Self {
         DecompResult {
             solved: None,
             record: OnceLock::from(record),
@@ -67,7 +67,7 @@ impl DecompResult {
         match ResultFile::from_json(text).map_err(error)? {
             ResultFile::Single(r) => Ok(DecompResult::of_record(*r)),
             ResultFile::Strokes(_) => Err(error(
-                "the JSON holds several strokes; a Result is one stroke's",
+                "the JSON holds several strokes; a Result is one stroke's (decomp.Drawing.from_json reads every result file)",
             )),
         }
     }
@@ -160,6 +160,69 @@ impl DecompResult {
         self.record().dim
     }
 
+    /// The decomposition points after each accepted step of the strategy, first to last (the
+    /// JSON's `history`; `decomp animate` draws one frame per step).
+    #[getter]
+    fn history(&self) -> Vec<Vec<usize>> {
+        self.record().history.clone()
+    }
+
+    /// Iterations of the strategy's main loop.
+    #[getter]
+    fn iterations(&self) -> usize {
+        self.record().iterations
+    }
+
+    /// How samples were paired with primitive points: `"time"` or `"arclength"`.
+    #[getter]
+    fn alignment(&self) -> String {
+        self.record().alignment.to_string()
+    }
+
+    /// The stop test, as its flag writes it (`"within:1.25"`, ...).
+    #[getter]
+    fn stop_rule(&self) -> String {
+        self.record().stop_rule.clone()
+    }
+
+    /// The aligned error beyond which the stop test rejects every segment (input units), or
+    /// None for a test without one.
+    #[getter]
+    fn stop_level(&self) -> Option<f64> {
+        self.record().stop_level
+    }
+
+    /// Where the primitives' ends lie: `"samples"` or `"least-squares"`.
+    #[getter]
+    fn anchors(&self) -> String {
+        self.record().anchors.to_string()
+    }
+
+    /// The demonstration's time stamps in seconds (a float64 array), or None when it had none.
+    #[getter]
+    fn times<'py>(&self, py: Python<'py>) -> Option<Bound<'py, numpy::PyArray1<f64>>> {
+        let t = &self.record().times;
+        (!t.is_empty()).then(|| numpy::PyArray1::from_slice(py, t))
+    }
+
+    /// The demonstration's orientations, an `(n, 4)` array of quaternions `[x, y, z, w]`, or
+    /// None for a demonstration of positions only.
+    #[getter]
+    fn orientations<'py>(&self, py: Python<'py>) -> PyResult<Option<Bound<'py, PyArray2<f64>>>> {
+        let o = &self.record().orientations;
+        if o.is_empty() {
+            return Ok(None);
+        }
+        let rows: Vec<Vec<f64>> = o.iter().map(|q| q.to_vec()).collect();
+        array(py, &rows).map(Some)
+    }
+
+    /// Segments drawn by a primitive (neither rests nor dots): the count tables report.
+    #[getter]
+    fn movements(&self) -> usize {
+        self.record().movements()
+    }
+
     /// The same JSON as `decomp decompose --json` writes for this demonstration.
     fn to_json(&self) -> PyResult<String> {
         ResultFile::Single(Box::new(self.record().clone()))
@@ -191,22 +254,16 @@ impl DecompResult {
         view: &str,
         flip_y: bool,
     ) -> PyResult<String> {
-        let view =
-            decomp_render::View3::parse(view).map_err(pyo3::exceptions::PyValueError::new_err)?;
         let label = label.or(self.label.as_deref()).unwrap_or("");
-        let strokes = std::slice::from_ref(self.record());
-        let panels = [decomp_render::Panel {
-            title: decomp_render::title(label, strokes),
-            strokes,
-            style: decomp_render::Style {
-                names,
-                brush,
-                view,
-                flip_y,
-            },
-        }];
-        decomp_render::svg(&panels[..], 1, size)
-            .map_err(|e| pyo3::exceptions::PyValueError::new_err(e.to_string()))
+        svg_of(
+            std::slice::from_ref(self.record()),
+            label,
+            names,
+            brush,
+            size,
+            view,
+            flip_y,
+        )
     }
 
     /// The decomposition drawn as SVG for notebooks: [`DecompResult::svg`] with its defaults.
@@ -238,6 +295,32 @@ impl DecompResult {
         let from_json = slf.getattr("from_json")?;
         Ok((from_json, (slf.get().to_json()?,)))
     }
+}
+
+/// `strokes` drawn as `decomp decompose --svg` draws them, titled by `label`.
+pub(crate) fn svg_of(
+    strokes: &[DecompositionRecord],
+    label: &str,
+    names: bool,
+    brush: bool,
+    size: (u32, u32),
+    view: &str,
+    flip_y: bool,
+) -> PyResult<String> {
+    let view =
+        decomp_render::View3::parse(view).map_err(pyo3::exceptions::PyValueError::new_err)?;
+    let panels = [decomp_render::Panel {
+        title: decomp_render::title(label, strokes),
+        strokes,
+        style: decomp_render::Style {
+            names,
+            brush,
+            view,
+            flip_y,
+        },
+    }];
+    decomp_render::svg(&panels[..], 1, size)
+        .map_err(|e| pyo3::exceptions::PyValueError::new_err(e.to_string()))
 }
 
 /// One segment: the samples `start..=end` drawn by one primitive (or a rest, or a dot).

@@ -39,6 +39,8 @@ alone (the model ``decomp classify`` reads and writes):
 from ._decomp import (
     Classifier,
     DecompError,
+    Demonstration,
+    Drawing,
     Prediction,
     Repertoire,
     Result,
@@ -51,6 +53,7 @@ from ._decomp import (
     dmp_learn,
     learn,
     load_set,
+    read,
     solver_options,
     tabulate,
 )
@@ -95,6 +98,8 @@ class PrimitiveSet:
 __all__ = [
     "Classifier",
     "DecompError",
+    "Demonstration",
+    "Drawing",
     "Prediction",
     "Repertoire",
     "Result",
@@ -106,6 +111,7 @@ __all__ = [
     "dmp_learn",
     "learn",
     "load_set",
+    "read",
     "PrimitiveSet",
     "solver_options",
     "tabulate",
