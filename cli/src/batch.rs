@@ -11,7 +11,6 @@ use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
 
-use crate::decompose::csv_field;
 use crate::error::{CliError, CliResult, EXIT_INPUT, EXIT_RUNTIME, display};
 use crate::input::{ReadArgs, ReadOptions, read_demonstration};
 use crate::io::{write_atomic, write_atomic_with};
@@ -21,6 +20,7 @@ use crate::result::{ResultFile, decomposer, solve_demonstration};
 use crate::sets::BoxedSet;
 use crate::solve_args::SolveArgs;
 use decomp_core::{Decomposer, Options};
+use decomp_io::csv_field;
 use decomp_render::{Panel, title};
 
 /// Name of the summary table in the output folder.

@@ -22,6 +22,7 @@ mod json;
 mod lines;
 mod own;
 mod result;
+mod segments_csv;
 mod time_unit;
 
 pub use columns::{Column, ColumnSpec};
@@ -33,4 +34,5 @@ pub use json::read_json_strokes;
 pub use lines::{CsvLines, LineEvent, json_line};
 pub use own::{SUMMARY_HEADER, decomp_output, decomp_output_file};
 pub use result::{ResultFile, StrokesFile};
+pub use segments_csv::{csv_field, segments_csv};
 pub use time_unit::{PLAUSIBLE_RATES, TimeReading, TimeUnit, choose_time_unit};

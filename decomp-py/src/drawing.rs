@@ -59,6 +59,36 @@ impl Drawing {
         self.file.is_compact()
     }
 
+    /// One CSV row per segment of every stroke: what `decomp decompose PATH --format csv`
+    /// prints.
+    fn to_csv(&self) -> String {
+        decomp_io::segments_csv(&self.file)
+    }
+
+    /// One row per segment of every stroke, the columns of `to_csv()` (pandas).
+    fn to_dataframe<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        crate::result::dataframe(py, self.to_csv())
+    }
+
+    /// Draws every stroke with matplotlib on `ax` (default: a new figure's axes), as
+    /// `Result.plot` does. Returns the axes.
+    #[pyo3(signature = (ax = None, *, names = true))]
+    fn plot<'py>(
+        &self,
+        py: Python<'py>,
+        ax: Option<Bound<'py, PyAny>>,
+        names: bool,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        if self.file.is_compact() {
+            return Err(error(
+                "a compact result has no samples to draw (write it without --compact)",
+            ));
+        }
+        let title = decomp_render::title(&self.label, self.file.strokes());
+        py.import("decomp._plot")?
+            .call_method1("plot", (self.strokes(), ax, names, title))
+    }
+
     /// The same JSON as `decomp decompose PATH --json`.
     fn to_json(&self) -> PyResult<String> {
         self.file.to_json().map_err(error)

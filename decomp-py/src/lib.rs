@@ -20,7 +20,7 @@ use pyo3::types::PyDict;
 use rayon::prelude::*;
 
 use crate::options::solver_options;
-use crate::points::{trajectories, trajectory};
+use crate::points::trajectory;
 use crate::result::{DecompResult, Segment};
 use crate::set::{Set, set_of};
 
@@ -109,9 +109,13 @@ fn decompose(
 
 /// Decomposes every demonstration of a list with one set and one set of options, `jobs`
 /// threads at a time (default: one per core), with the GIL released; the results are in the
-/// order of the inputs and the same whatever `jobs` is.
+/// order of the inputs and the same whatever `jobs` is. Each item is an `(n, D)` array-like
+/// (giving a `Result`) or a `Demonstration` (giving a `Drawing`), as `decompose` takes them.
+/// `errors="raise"` (the default) raises the first failure, naming the item;
+/// `errors="return"` puts the `DecompError` in the failed item's place and goes on.
 #[pyfunction]
-#[pyo3(signature = (demonstrations, set = None, strategy = None, *, jobs = None, allow_plugins = false, **options))]
+#[pyo3(signature = (demonstrations, set = None, strategy = None, *, jobs = None, allow_plugins = false, errors = "raise", **options))]
+#[allow(clippy::too_many_arguments)]
 fn decompose_many(
     py: Python<'_>,
     demonstrations: &Bound<'_, PyAny>,
@@ -119,34 +123,87 @@ fn decompose_many(
     strategy: Option<&str>,
     jobs: Option<usize>,
     allow_plugins: bool,
+    errors: &str,
     options: Option<&Bound<'_, PyDict>>,
-) -> PyResult<Vec<DecompResult>> {
+) -> PyResult<Vec<Py<PyAny>>> {
+    let keep_going = match errors {
+        "raise" => false,
+        "return" => true,
+        other => {
+            return Err(error(format!(
+                "errors: \"raise\" or \"return\", got {other:?}"
+            )));
+        }
+    };
     let set = set_of(set, allow_plugins)?;
     let o = solver_options(strategy, options)?;
-    let trajectories = trajectories(demonstrations)?;
+    // Each item read on the Python side first; one that cannot be read fails alone.
+    let mut items: Vec<Result<Item, String>> = Vec::new();
+    for (k, item) in demonstrations.try_iter()?.enumerate() {
+        let item = item?;
+        let read = if let Ok(d) = item.cast::<read::Demonstration>() {
+            Ok(Item::Drawing(d.get().inner.clone()))
+        } else {
+            trajectory(&item)
+                .map(Item::Stroke)
+                .map_err(|e| e.to_string())
+        };
+        let read = read.map_err(|e| format!("demonstration {k}: {e}"));
+        if !keep_going && let Err(e) = &read {
+            return Err(DecompError::new_err(e.clone()));
+        }
+        items.push(read);
+    }
     let pool = pool(jobs)?;
     let decomposer = set.decomposer()?;
-    let results = py.detach(|| {
+    let results: Vec<Result<Solved, String>> = py.detach(|| {
         pool.install(|| {
-            trajectories
+            items
                 .into_par_iter()
                 .enumerate()
-                .map(|(k, t)| {
-                    decomposer
-                        .decompose_with(&t, &o)
-                        .map(|r| (r, t))
-                        .map_err(|e| format!("demonstration {k}: {e}"))
+                .map(|(k, item)| {
+                    let at = |e: String| format!("demonstration {k}: {e}");
+                    match item? {
+                        Item::Stroke(t) => decomposer
+                            .decompose_with(&t, &o)
+                            .map(|r| Solved::Stroke(Box::new(r), t))
+                            .map_err(|e| at(e.to_string())),
+                        Item::Drawing(d) => match decomposer.decompose_drawing(&d.strokes, &o) {
+                            Ok(r) => {
+                                Ok(Solved::Drawing(decomp_io::ResultFile::new(&d, &r), d.label))
+                            }
+                            Err(e) => Err(at(format!("{}: {e}", d.label))),
+                        },
+                    }
                 })
-                .collect::<Vec<_>>()
+                .collect()
         })
     });
-    results
-        .into_iter()
-        .map(|r| {
-            r.map(|(d, t)| DecompResult::new(d, t))
-                .map_err(DecompError::new_err)
-        })
-        .collect()
+    let mut out = Vec::with_capacity(results.len());
+    for r in results {
+        let object = match r {
+            Ok(Solved::Stroke(d, t)) => Py::new(py, DecompResult::new(*d, t))?.into_any(),
+            Ok(Solved::Drawing(file, label)) => {
+                Py::new(py, drawing::Drawing { file, label })?.into_any()
+            }
+            Err(e) if keep_going => DecompError::new_err(e).into_value(py).into_any(),
+            Err(e) => return Err(DecompError::new_err(e)),
+        };
+        out.push(object);
+    }
+    Ok(out)
+}
+
+/// An item of `decompose_many`: one stroke, or a whole demonstration.
+enum Item {
+    Stroke(decomp_core::Trajectory),
+    Drawing(decomp_io::Demonstration),
+}
+
+/// What an item gave.
+enum Solved {
+    Stroke(Box<decomp_core::Decomposition>, decomp_core::Trajectory),
+    Drawing(decomp_io::ResultFile, String),
 }
 
 /// A primitive set by built-in name (`minjerk-51`, `minjerk-7`) or RON file. A set file that
@@ -168,6 +225,15 @@ fn tabulate(set: &Bound<'_, PyAny>) -> PyResult<Set> {
 fn _decomp(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add("DecompError", m.py().get_type::<DecompError>())?;
+    // The drawing's colours and widths, for the matplotlib drawing to match the SVG.
+    let style = PyDict::new(m.py());
+    let palette: Vec<String> = decomp_render::PALETTE.iter().map(|c| c.hex()).collect();
+    style.set_item("palette", palette)?;
+    style.set_item("demonstration", decomp_render::DEMONSTRATION.hex())?;
+    style.set_item("demonstration_width", decomp_render::DEMONSTRATION_WIDTH)?;
+    style.set_item("segment_width", decomp_render::SEGMENT_WIDTH)?;
+    style.set_item("rest", decomp_render::REST.hex())?;
+    m.add("_STYLE", style)?;
     m.add_class::<DecompResult>()?;
     m.add_class::<classify::Classifier>()?;
     m.add_class::<classify::Prediction>()?;

@@ -223,6 +223,36 @@ impl DecompResult {
         self.record().movements()
     }
 
+    /// One CSV row per segment: what `decomp decompose --format csv` prints.
+    fn to_csv(&self) -> String {
+        decomp_io::segments_csv(&ResultFile::Single(Box::new(self.record().clone())))
+    }
+
+    /// One row per segment, the columns of `to_csv()` (pandas, an optional dependency:
+    /// `pip install pandas`).
+    fn to_dataframe<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        dataframe(py, self.to_csv())
+    }
+
+    /// Draws the result with matplotlib (an optional dependency) on `ax` (default: a new
+    /// figure's axes), in the colours and marks of the SVG: the demonstration in grey, each
+    /// movement in its colour, rests as rings, the decomposition points as white dots, the
+    /// primitives' names with `names=True`. Returns the axes.
+    #[pyo3(signature = (ax = None, *, names = true))]
+    fn plot<'py>(
+        slf: &Bound<'py, Self>,
+        ax: Option<Bound<'py, PyAny>>,
+        names: bool,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let py = slf.py();
+        let title = decomp_render::title(
+            slf.get().label.as_deref().unwrap_or(""),
+            std::slice::from_ref(slf.get().record()),
+        );
+        py.import("decomp._plot")?
+            .call_method1("plot", (vec![slf.clone()], ax, names, title))
+    }
+
     /// The same JSON as `decomp decompose --json` writes for this demonstration.
     fn to_json(&self) -> PyResult<String> {
         ResultFile::Single(Box::new(self.record().clone()))
@@ -295,6 +325,16 @@ impl DecompResult {
         let from_json = slf.getattr("from_json")?;
         Ok((from_json, (slf.get().to_json()?,)))
     }
+}
+
+/// The `pandas.DataFrame` of a CSV text (pandas imported on first use, with a clear error
+/// when it is missing).
+pub(crate) fn dataframe(py: Python<'_>, csv: String) -> PyResult<Bound<'_, PyAny>> {
+    let pandas = py.import("pandas").map_err(|_| {
+        pyo3::exceptions::PyImportError::new_err("to_dataframe needs pandas: pip install pandas")
+    })?;
+    let text = py.import("io")?.call_method1("StringIO", (csv,))?;
+    pandas.call_method1("read_csv", (text,))
 }
 
 /// `strokes` drawn as `decomp decompose --svg` draws them, titled by `label`.

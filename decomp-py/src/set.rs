@@ -217,6 +217,82 @@ impl Set {
         Ok(array)
     }
 
+    /// Runs DMP `index` of a DMP set (`decomp.dmp_learn`, or a set file `decomp dmp learn`
+    /// wrote) as the dynamical system it is: from `start` towards `goal` (points of the set's
+    /// dimension), over a movement of `duration` seconds (tau), sampled every `dt` for
+    /// `run_for` seconds (default `duration`; longer lets it settle at the goal). Returns
+    /// `(times, positions, velocities)`: a float64 array of n times and two `(n, dim)` arrays.
+    #[pyo3(signature = (index, start, goal, duration, dt = 0.01, *, run_for = None))]
+    #[allow(clippy::too_many_arguments, clippy::type_complexity)]
+    fn rollout<'py>(
+        &self,
+        py: Python<'py>,
+        index: usize,
+        start: Vec<f64>,
+        goal: Vec<f64>,
+        duration: f64,
+        dt: f64,
+        run_for: Option<f64>,
+    ) -> PyResult<(
+        Bound<'py, numpy::PyArray1<f64>>,
+        Bound<'py, PyArray2<f64>>,
+        Bound<'py, PyArray2<f64>>,
+    )> {
+        let text = match &self.source {
+            Source::Ron(text, _) => text.clone(),
+            Source::Loaded(name, _) if std::path::Path::new(name).is_file() => {
+                decomp_io::read_text(std::path::Path::new(name)).map_err(error)?
+            }
+            _ => {
+                return Err(error(format!(
+                    "set {}: rollout runs the DMPs of a DMP set (decomp.dmp_learn, or a file decomp dmp learn wrote)",
+                    self.inner.name()
+                )));
+            }
+        };
+        let set = primitives_dmp::DmpSet::from_ron_str(&text, std::path::Path::new(".")).map_err(
+            |e| {
+                error(format!(
+                    "set {}: rollout runs the DMPs of a DMP set given by its weights: {e}",
+                    self.inner.name()
+                ))
+            },
+        )?;
+        let dmp = set.dmps().get(index).ok_or_else(|| {
+            error(format!(
+                "primitive {index} does not exist: the set has {}",
+                set.dmps().len()
+            ))
+        })?;
+        let dim = self.inner.dim();
+        let point = |what: &str, v: &[f64]| -> PyResult<decomp_core::Vec3> {
+            if v.len() != dim || !v.iter().all(|x| x.is_finite()) {
+                return Err(error(format!(
+                    "{what} must be {dim} finite numbers, got {v:?}"
+                )));
+            }
+            Ok(decomp_core::Vec3::new(
+                v[0],
+                v[1],
+                v.get(2).copied().unwrap_or(0.0),
+            ))
+        };
+        let (a, b) = (point("start", &start)?, point("goal", &goal)?);
+        let frame = decomp_core::ChordFrame::between(dim, a, b)
+            .ok_or_else(|| error("start and goal must differ"))?;
+        let run = dmp
+            .rollout(&frame, duration, dt, run_for.unwrap_or(duration))
+            .map_err(error)?;
+        let rows = |v: &[decomp_core::Vec3]| -> Vec<Vec<f64>> {
+            v.iter().map(|p| p.as_slice()[..dim].to_vec()).collect()
+        };
+        Ok((
+            numpy::PyArray1::from_vec(py, run.times),
+            PyArray2::from_vec2(py, &rows(&run.positions)).map_err(error)?,
+            PyArray2::from_vec2(py, &rows(&run.velocities)).map_err(error)?,
+        ))
+    }
+
     fn __repr__(&self) -> String {
         format!(
             "<decomp.Set {} ({} primitives, precision {})>",

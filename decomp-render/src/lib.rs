@@ -45,7 +45,7 @@ pub use colour::{BLACK, Colour, PALETTE, WHITE};
 pub use error::RenderError;
 pub use font::{FONT, ascent, line_height, text_width};
 pub use gallery::Gallery;
-pub use panel::{DEMONSTRATION_WIDTH, Panel, SEGMENT_WIDTH, Style, title};
+pub use panel::{DEMONSTRATION, DEMONSTRATION_WIDTH, Panel, REST, SEGMENT_WIDTH, Style, title};
 pub use picture::{MAX_SIDE, Picture, png, rgb, svg};
 pub use raster::RasterCanvas;
 pub use svg::SvgCanvas;

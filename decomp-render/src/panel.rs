@@ -16,8 +16,10 @@ use crate::{BLACK, Colour, PALETTE, View, View3, WHITE};
 pub const SEGMENT_WIDTH: f64 = 2.0;
 /// Stroke width of the demonstration, pixels.
 pub const DEMONSTRATION_WIDTH: f64 = 6.0;
-const DEMONSTRATION: Colour = Colour::rgb(200, 200, 200);
-const REST: Colour = Colour::rgb(90, 90, 90);
+/// Colour of the demonstration.
+pub const DEMONSTRATION: Colour = Colour::rgb(200, 200, 200);
+/// Colour of a rest's ring.
+pub const REST: Colour = Colour::rgb(90, 90, 90);
 const NAME: Colour = Colour::rgb(60, 60, 60);
 const TITLE_SIZE: f64 = 13.0;
 const NAME_SIZE: f64 = 11.0;

@@ -59,6 +59,15 @@ from ._decomp import (
 )
 
 
+def plot_set(set, columns=None, samples=101):
+    """Draws a set's primitives as a gallery with matplotlib (an optional dependency), each in
+    its chord frame from (0, 0) to (1, 0) and named; ``set`` is a ``Set`` or a name. Returns the
+    figure."""
+    from ._plot import plot_set as draw
+
+    return draw(load_set(set) if isinstance(set, str) else set, columns, samples)
+
+
 class PrimitiveSet:
     """A primitive set written in Python: subclass it, set ``name``, ``precision`` (the brush
     as a fraction of the drawing area) and ``names``, and define ``eval(index, s)``, which
@@ -113,6 +122,7 @@ __all__ = [
     "load_set",
     "read",
     "PrimitiveSet",
+    "plot_set",
     "solver_options",
     "tabulate",
 ]
