@@ -16,13 +16,15 @@ import subprocess
 import sys
 import tempfile
 import time
+from typing import Callable
 
 import numpy as np
+import numpy.typing as npt
 
 import decomp
 
 
-def fastest(f, runs):
+def fastest(f: Callable[[], object], runs: int) -> float:
     best = float("inf")
     for _ in range(runs):
         t0 = time.perf_counter()
@@ -31,17 +33,20 @@ def fastest(f, runs):
     return best
 
 
-def main():
+def main() -> None:
     folder = pathlib.Path(sys.argv[1])
     binary = sys.argv[2]
     files = sorted(p for p in folder.glob("*.csv") if not p.name.startswith("_"))
-    read = lambda: [np.loadtxt(p, delimiter=",", skiprows=1) for p in files]
+
+    def read() -> list[npt.NDArray[np.float64]]:
+        return [np.loadtxt(p, delimiter=",", skiprows=1) for p in files]
+
     arrays = read()
     solve = fastest(lambda: decomp.decompose_many(arrays, set="minjerk-51", jobs=2), 5)
     both = fastest(lambda: decomp.decompose_many(read(), set="minjerk-51", jobs=2), 5)
     out = tempfile.mkdtemp()
 
-    def batch():
+    def batch() -> None:
         shutil.rmtree(out, ignore_errors=True)
         subprocess.run([binary, "batch", str(folder), "--out", out, "--jobs", "2"], check=True,
                        capture_output=True)

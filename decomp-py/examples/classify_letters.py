@@ -10,23 +10,30 @@ FOLDER holds CSV files named ``LABEL_NN.csv`` (default: the repository's 40 UCI 
 import collections
 import pathlib
 import sys
+from typing import Optional, Union
 
 import numpy as np
+import numpy.typing as npt
 
 import decomp
 
+Folder = Union[str, pathlib.Path]
 
-def letters(folder):
-    """(label, samples) of every ``LABEL_NN.csv`` in ``folder``, in file order."""
+
+def letters(folder: Folder) -> list[tuple[str, npt.NDArray[np.float64]]]:
+    """(label, samples) of every ``LABEL_NN.csv`` in ``folder``, in file order, read as the
+    command line reads them (``decomp.read``)."""
     files = sorted(p for p in pathlib.Path(folder).glob("*.csv") if not p.name.startswith("_"))
-    return [(p.name.split("_")[0], np.loadtxt(p, delimiter=",", skiprows=1)) for p in files]
+    return [(p.name.split("_")[0], decomp.read(p).strokes[0]) for p in files]
 
 
-def main(folder=None):
+def main(folder: Optional[Folder] = None) -> tuple[int, int]:
     root = pathlib.Path(__file__).resolve().parents[2]
     data = letters(folder or root / "tests" / "fixtures" / "uci")
     # The first demonstration of each letter is the reference, the rest are classified.
-    seen, train, test = set(), [], []
+    seen: set[str] = set()
+    train: list[tuple[str, npt.NDArray[np.float64]]] = []
+    test: list[tuple[str, npt.NDArray[np.float64]]] = []
     for label, points in data:
         (test if label in seen else train).append((label, points))
         seen.add(label)

@@ -29,24 +29,30 @@ fn rows(t: &Trajectory) -> Vec<Vec<f64>> {
 #[pymethods]
 impl Demonstration {
     /// Strokes from arrays: each an `(n, D)` array-like, 2 <= D <= 64, of at least two
-    /// samples; `times` one array of time stamps (seconds) per stroke, or None.
+    /// samples; `times` one array of time stamps (seconds) per stroke, or None;
+    /// `orientations` one `(n, 4)` array of quaternions `[x, y, z, w]` per stroke, or None.
     #[new]
-    #[pyo3(signature = (strokes, *, times = None, label = String::new()))]
+    #[pyo3(signature = (strokes, *, times = None, orientations = None, label = String::new()))]
     fn py_new(
         strokes: &Bound<'_, PyAny>,
         times: Option<Vec<Option<Vec<f64>>>>,
+        orientations: Option<Vec<Option<Bound<'_, PyAny>>>>,
         label: String,
     ) -> PyResult<Self> {
         let items: Vec<Bound<'_, PyAny>> = strokes.try_iter()?.collect::<PyResult<_>>()?;
         if items.is_empty() {
             return Err(error("a demonstration needs at least one stroke"));
         }
-        if let Some(t) = times.as_ref().filter(|t| t.len() != items.len()) {
-            return Err(error(format!(
-                "times has {} entries for {} strokes",
-                t.len(),
-                items.len()
-            )));
+        for (what, n) in [
+            ("times", times.as_ref().map(Vec::len)),
+            ("orientations", orientations.as_ref().map(Vec::len)),
+        ] {
+            if let Some(n) = n.filter(|&n| n != items.len()) {
+                return Err(error(format!(
+                    "{what} has {n} entries for {} strokes",
+                    items.len()
+                )));
+            }
         }
         let mut out = Vec::with_capacity(items.len());
         for (k, item) in items.iter().enumerate() {
@@ -54,6 +60,9 @@ impl Demonstration {
             let mut t = trajectory(item).map_err(at)?;
             if let Some(stamps) = times.as_ref().and_then(|t| t[k].clone()) {
                 t = t.with_times(stamps).map_err(|e| at(error(e)))?;
+            }
+            if let Some(q) = orientations.as_ref().and_then(|o| o[k].as_ref()) {
+                t = crate::points::with_orientations(t, q).map_err(at)?;
             }
             out.push(t);
         }
@@ -145,6 +154,56 @@ impl Demonstration {
     #[getter]
     fn samples(&self) -> usize {
         self.inner.strokes.iter().map(Trajectory::len).sum()
+    }
+
+    /// Pickled as its strokes, times, orientations, dots, notes and label.
+    fn __reduce__<'py>(slf: &Bound<'py, Self>) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>)> {
+        let py = slf.py();
+        let d = slf.get();
+        let dots: Vec<(usize, Vec<f64>, usize, &str)> = d
+            .inner
+            .dots
+            .iter()
+            .map(|x| (x.before, x.point.as_slice().to_vec(), x.at, x.unit))
+            .collect();
+        let args = (
+            d.inner.label.clone(),
+            d.strokes(py)?,
+            d.times(py),
+            d.orientations(py)?,
+            dots,
+            d.inner.notes.clone(),
+        )
+            .into_pyobject(py)?
+            .into_any();
+        Ok((slf.getattr("_restore")?, args))
+    }
+
+    /// Made again when unpickled.
+    #[staticmethod]
+    fn _restore(
+        label: String,
+        strokes: &Bound<'_, PyAny>,
+        times: Vec<Option<Vec<f64>>>,
+        orientations: Vec<Option<Bound<'_, PyAny>>>,
+        dots: Vec<(usize, Vec<f64>, usize, String)>,
+        notes: Vec<String>,
+    ) -> PyResult<Self> {
+        let mut d = Demonstration::py_new(strokes, Some(times), Some(orientations), label)?;
+        d.inner.dots = dots
+            .into_iter()
+            .map(|(before, p, at, unit)| decomp_io::Dot {
+                before,
+                point: {
+                    let c = |k: usize| p.get(k).copied().unwrap_or(0.0);
+                    decomp_core::Vec3::new(c(0), c(1), c(2))
+                },
+                at,
+                unit: if unit == "line" { "line" } else { "stroke" },
+            })
+            .collect();
+        d.inner.notes = notes;
+        Ok(d)
     }
 
     /// The number of strokes.

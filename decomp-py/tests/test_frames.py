@@ -93,3 +93,23 @@ def test_a_dmp_set_rolls_out_from_start_to_goal():
         dmps.rollout(5, [0, 0], [1, 0], 1.0)
     with pytest.raises(decomp.DecompError, match="start"):
         dmps.rollout(0, [0, 0, 0], [1, 0], 1.0)
+
+
+def test_the_walkthrough_runs_and_reads_as_it_says(tmp_path):
+    pytest.importorskip("pandas")
+    pytest.importorskip("matplotlib")
+    import importlib.util
+
+    path = FIXTURES.parents[1] / "decomp-py" / "examples" / "walkthrough.py"
+    spec = importlib.util.spec_from_file_location("walkthrough", path)
+    assert spec is not None and spec.loader is not None
+    walkthrough = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(walkthrough)
+    figures = walkthrough.main(tmp_path)
+    for name in ["a_01.png", "a_01.svg", "primitives.png", "learned.ron"]:
+        assert (tmp_path / name).stat().st_size > 0, name
+    assert decomp.Set.from_ron((tmp_path / "learned.ron").read_text()).names
+    # What it prints, measured: most held-out letters recognised, and the learned set reads
+    # them with fewer segments than minjerk-51.
+    assert figures["accuracy"] >= 0.9, figures
+    assert figures["segments_learned"] < figures["segments"], figures

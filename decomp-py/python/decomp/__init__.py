@@ -36,6 +36,11 @@ alone (the model ``decomp classify`` reads and writes):
 'hook'
 """
 
+from typing import Any, Optional, Union
+
+import numpy as np
+import numpy.typing as npt
+
 from ._decomp import (
     Classifier,
     DecompError,
@@ -59,7 +64,7 @@ from ._decomp import (
 )
 
 
-def plot_set(set, columns=None, samples=101):
+def plot_set(set: Union[Set, str], columns: Optional[int] = None, samples: int = 101) -> Any:
     """Draws a set's primitives as a gallery with matplotlib (an optional dependency), each in
     its chord frame from (0, 0) to (1, 0) and named; ``set`` is a ``Set`` or a name. Returns the
     figure."""
@@ -89,17 +94,17 @@ class PrimitiveSet:
     ['flat', 'bump']
     """
 
-    name = "python"
-    precision = 0.05
-    names = []
-    dim = 2
-    mirror = False
-    samples = 257
+    name: str = "python"
+    precision: float = 0.05
+    names: list[str] = []
+    dim: int = 2
+    mirror: bool = False
+    samples: int = 257
 
-    def eval(self, index, s):
+    def eval(self, index: int, s: npt.NDArray[np.float64]) -> npt.ArrayLike:
         raise NotImplementedError("a PrimitiveSet defines eval(index, s)")
 
-    def tabulated(self):
+    def tabulated(self) -> Set:
         """The set tabulated once, as a ``decomp.Set``."""
         return tabulate(self)
 

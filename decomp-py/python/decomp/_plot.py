@@ -1,11 +1,16 @@
 """Results drawn with matplotlib in the colours and marks of the command line's SVG."""
 
+from typing import TYPE_CHECKING, Any, Optional, Sequence
+
 from ._decomp import _STYLE
+
+if TYPE_CHECKING:
+    from ._decomp import Result, Set
 
 _PX = 72.0 / 100.0  # matplotlib's points per pixel at 100 dpi
 
 
-def _axes(ax):
+def _axes(ax: Any) -> Any:
     if ax is not None:
         return ax
     try:
@@ -16,7 +21,7 @@ def _axes(ax):
     return ax
 
 
-def plot(results, ax=None, names=True, title=""):
+def plot(results: "Sequence[Result]", ax: Any = None, names: bool = True, title: str = "") -> Any:
     """Draws `results` (one `Result` per stroke) on `ax`: the demonstration in grey, each
     movement in the palette's next colour, a ring at each rest, a dot for a stroke of one
     sample, white dots at the decomposition points; the first two coordinates of 3D and
@@ -62,7 +67,7 @@ def plot(results, ax=None, names=True, title=""):
     return ax
 
 
-def plot_set(set, columns=None, samples=101):
+def plot_set(set: "Set", columns: Optional[int] = None, samples: int = 101) -> Any:
     """A gallery of a set's primitives with matplotlib: each in its chord frame, from (0, 0) to
     (1, 0), in the palette's colours, named. Returns the figure."""
     import math
