@@ -49,18 +49,47 @@ pub(crate) fn error(e: impl std::fmt::Display) -> PyErr {
 
 /// Decomposes one demonstration into a sequence of the set's primitives.
 ///
-/// `points` is an `(n, D)` array-like of samples (2 <= D <= 64: pen positions, 3D points,
-/// joint angles), giving a `Result`, or a `Demonstration` (`decomp.read(path)`, or one made from
-/// a list of strokes), giving a `Drawing` whose `to_json()` is what `decomp decompose PATH
-/// --json` writes: every stroke with the brush and noise of the whole drawing, dots in their
-/// places. Every solver option of `decomp decompose` is a keyword argument (`align`,
-/// `stop_rule`, `tolerance`, `precision`, `drawing_area`, `brush`, `area_floor`, `noise`,
-/// `anchors`, `min_rest`, `timeout`, `angle_tolerance`, `max_iterations`). For an array:
-/// `times`, one time stamp per sample in seconds (rests and the JSON's times then use them);
-/// `label` names the demonstration in the result's drawing (the command line puts the input's
-/// path there); `orientations`, an `(n, 4)` array of quaternions `[x, y, z, w]`, makes it a pose
-/// demonstration: each segment also reproduces the orientation, and is split where the
-/// orientation leaves it by more than `angle_tolerance` degrees.
+/// Parameters
+/// ----------
+/// points : array_like of shape (n, D), or Demonstration
+///     The samples, one row each (2 <= D <= 64: pen positions, 3D points, joint angles),
+///     or a whole demonstration read by `decomp.read` (or made from a list of strokes).
+/// set : Set, PrimitiveSet, str or path, optional
+///     The primitive set: a `Set`, a set written in Python, a built-in name or a RON set
+///     file (default ``"minjerk-51"``).
+/// strategy : {"paper", "refined", "optimal"}, optional
+///     The strategy (default: the command line's, ``decomp.solver_options()`` says which).
+/// allow_plugins : bool, default False
+///     Whether a set file may load a plugin library (code of its own).
+/// label : str, optional
+///     The demonstration's name in drawings (the command line puts the input's path there).
+/// times : array_like of shape (n,), optional
+///     One time stamp per sample, seconds: rests and the result's times use them. Only with
+///     an array (a Demonstration carries its own).
+/// orientations : array_like of shape (n, 4), optional
+///     Quaternions ``[x, y, z, w]``, one per sample: a pose demonstration, whose segments also
+///     reproduce the orientation and split where it leaves them by more than
+///     ``angle_tolerance`` degrees. Only with an array.
+/// **options
+///     Every solver option of ``decomp decompose``, named as its flag with ``_`` for ``-``
+///     (``align``, ``stop_rule``, ``tolerance``, ``precision``, ``drawing_area``, ``brush``,
+///     ``area_floor``, ``noise``, ``anchors``, ``min_rest``, ``timeout``,
+///     ``angle_tolerance``, ``max_iterations``): the flag's text or its Python value
+///     (``min_rest=50``, ``min_rest="0.25s"``, ``min_rest=False``, ``timeout=2.5``, None for
+///     the default).
+///
+/// Returns
+/// -------
+/// Result
+///     For an array: the decomposition points, the segments and the reproduction.
+/// Drawing
+///     For a Demonstration: one Result per stroke, every stroke read with the brush and noise
+///     of the whole drawing; its ``to_json()`` is what ``decomp decompose PATH --json`` writes.
+///
+/// Raises
+/// ------
+/// DecompError
+///     For samples, a set or an option decomp cannot use; the message says which and why.
 #[pyfunction]
 #[pyo3(signature = (points, set = None, strategy = None, *, allow_plugins = false, label = None, times = None, orientations = None, **options))]
 #[allow(clippy::too_many_arguments)]
@@ -107,12 +136,27 @@ fn decompose(
     Ok(Py::new(py, DecompResult::new(r, t).with_label(label))?.into_any())
 }
 
-/// Decomposes every demonstration of a list with one set and one set of options, `jobs`
-/// threads at a time (default: one per core), with the GIL released; the results are in the
-/// order of the inputs and the same whatever `jobs` is. Each item is an `(n, D)` array-like
-/// (giving a `Result`) or a `Demonstration` (giving a `Drawing`), as `decompose` takes them.
-/// `errors="raise"` (the default) raises the first failure, naming the item;
-/// `errors="return"` puts the `DecompError` in the failed item's place and goes on.
+/// Decomposes every demonstration of a list with one set and one set of options, in parallel.
+///
+/// The GIL is released while the work runs; the results are in the order of the inputs and
+/// the same whatever ``jobs`` is.
+///
+/// Parameters
+/// ----------
+/// demonstrations : iterable of array_like or Demonstration
+///     Each an ``(n, D)`` array-like (giving a Result) or a Demonstration (giving a Drawing),
+///     as ``decompose`` takes them.
+/// set, strategy, allow_plugins, **options
+///     As for ``decompose``.
+/// jobs : int, optional
+///     Worker threads (default: one per core).
+/// errors : {"raise", "return"}, default "raise"
+///     ``"raise"`` raises the first failure, naming the item; ``"return"`` puts the
+///     ``DecompError`` in the failed item's place and goes on.
+///
+/// Returns
+/// -------
+/// list of Result, Drawing or DecompError
 #[pyfunction]
 #[pyo3(signature = (demonstrations, set = None, strategy = None, *, jobs = None, allow_plugins = false, errors = "raise", **options))]
 #[allow(clippy::too_many_arguments)]

@@ -9,8 +9,21 @@ use crate::{DecompError, error};
 
 /// The trajectory of an array-like of samples, one row each: float64 arrays are read in place
 /// (any layout), integer arrays and nested lists converted; NaN, infinity, too few samples and
-/// other shapes are refused with the solver's message.
+/// other shapes are refused with the solver's message. A `Demonstration` of one stroke is that
+/// stroke (with its times and orientations).
 pub(crate) fn trajectory(points: &Bound<'_, PyAny>) -> PyResult<Trajectory> {
+    // A demonstration read from a file (`decomp.read`) of one stroke is that stroke, with its
+    // times and orientations.
+    if let Ok(d) = points.cast::<crate::read::Demonstration>() {
+        return match d.get().inner.strokes.as_slice() {
+            [t] => Ok(t.clone()),
+            more => Err(error(format!(
+                "{}: a demonstration of {} strokes where one stroke is read (give one of its `strokes`, or decompose it whole)",
+                d.get().inner.label,
+                more.len()
+            ))),
+        };
+    }
     let array: PyArrayLike2<'_, f64, AllowTypeChange> = points.extract().map_err(|e| {
         error(format!(
             "points must be an (n, D) array of numbers, 2 <= D <= {MAX_DIM}: {e}"

@@ -233,13 +233,43 @@ impl Demonstration {
     }
 }
 
-/// Reads a demonstration from a CSV or JSON file as `decomp decompose FILE` does, with the
-/// same input options: `columns` (`"x=COL,y=COL[,z=COL][,t=COL][,stroke=COL]"`), `format`
-/// (`"csv"` or `"json"`; default from the extension and the text), `delimiter` (`","`, `";"`,
-/// `"tab"`, `"space"`), `decimal_comma`, `pen` (a pen column, by name or 1-based position)
-/// with `pen_threshold`, and `time_unit` (`"s"`, `"ms"`, `"us"`, `"ns"` or `"auto"`). Byte-order
-/// marks and CRLF are read and other encodings than UTF-8 refused as on the command line; an
-/// error (`DecompError`) names the file, the line and the problem.
+/// Reads a demonstration from a CSV or JSON file as ``decomp decompose FILE`` does.
+///
+/// Byte-order marks and CRLF are read, other encodings than UTF-8 refused, as on the command
+/// line; a note says what reading decided (the columns chosen, the time stamps' unit).
+///
+/// Parameters
+/// ----------
+/// path : str or path
+///     A CSV file (a header naming x, y, z, t, stroke, pen or robot-export columns, or 2-64
+///     unnamed columns), a JSON file of points or strokes, or a Quick, Draw! ``.ndjson``
+///     file (its first drawing).
+/// columns : str, optional
+///     ``"x=COL,y=COL[,z=COL][,t=COL][,stroke=COL]"``, COL a header name or a 1-based
+///     position (``--columns``).
+/// format : {"csv", "json"}, optional
+///     Default: from the extension, else JSON if the text starts with ``[`` or ``{``.
+/// delimiter : {",", ";", "tab", "space"}, optional
+///     Default: from the first line.
+/// decimal_comma : bool, optional
+///     Read ``0,5`` as 0.5 (default: with ``;`` and tab delimiters only).
+/// pen : str or int, optional
+///     A pen column (0/1 or pressure): only pen-down samples are read, a stroke ends where
+///     the pen lifts.
+/// pen_threshold : float, default 0.0
+///     The pen is down above this value.
+/// time_unit : {"s", "ms", "us", "ns", "auto"}, optional
+///     The time stamps' unit (default ``auto``: from the column's name, dates, or the rate).
+///
+/// Returns
+/// -------
+/// Demonstration
+///     Its strokes as float64 arrays, their times in seconds, orientations, dots and notes.
+///
+/// Raises
+/// ------
+/// DecompError
+///     Naming the file, the line and the problem.
 #[pyfunction]
 #[pyo3(signature = (path, *, columns = None, format = None, delimiter = None, decimal_comma = None, pen = None, pen_threshold = 0.0, time_unit = None))]
 #[allow(clippy::too_many_arguments)]

@@ -217,11 +217,31 @@ impl Set {
         Ok(array)
     }
 
-    /// Runs DMP `index` of a DMP set (`decomp.dmp_learn`, or a set file `decomp dmp learn`
-    /// wrote) as the dynamical system it is: from `start` towards `goal` (points of the set's
-    /// dimension), over a movement of `duration` seconds (tau), sampled every `dt` for
-    /// `run_for` seconds (default `duration`; longer lets it settle at the goal). Returns
-    /// `(times, positions, velocities)`: a float64 array of n times and two `(n, dim)` arrays.
+    /// Runs one DMP of a DMP set as the dynamical system it is, from a start to a goal.
+    ///
+    /// Parameters
+    /// ----------
+    /// index : int
+    ///     The DMP (its place in ``names``).
+    /// start, goal : sequence of float
+    ///     Points of the set's dimension; they must differ.
+    /// duration : float
+    ///     The movement's duration tau, seconds.
+    /// dt : float, default 0.01
+    ///     The sampling step, seconds.
+    /// run_for : float, optional
+    ///     How long to run (default ``duration``; longer lets it settle at the goal).
+    ///
+    /// Returns
+    /// -------
+    /// times : ndarray of shape (n,)
+    /// positions, velocities : ndarray of shape (n, dim)
+    ///
+    /// Raises
+    /// ------
+    /// DecompError
+    ///     For a set that is not a DMP set given by its weights (``decomp.dmp_learn``, or a
+    ///     file ``decomp dmp learn`` wrote), an index beyond it, or a bad point or time.
     #[pyo3(signature = (index, start, goal, duration, dt = 0.01, *, run_for = None))]
     #[allow(clippy::too_many_arguments, clippy::type_complexity)]
     fn rollout<'py>(

@@ -142,3 +142,36 @@ def test_bad_files_and_options_are_refused_naming_the_file(tmp_path):
         decomp.Demonstration([np.zeros((5, 2)), np.zeros((5, 3))])
     with pytest.raises(decomp.DecompError, match="own times"):
         decomp.decompose(decomp.read(str(FIXTURES / "uci/a_01.csv")), times=[0.0])
+
+
+SHARED = FIXTURES.parents[2] / "shared" / "data"
+
+
+@pytest.mark.skipif(not SHARED.is_dir(), reason="../shared/data is not on this machine")
+@pytest.mark.parametrize("folder", ["uci_chartraj", "pbdlib_2dletters", "unipen_nici"])
+def test_the_shared_data_reads_to_the_command_lines_json(folder):
+    files = sorted(p for p in (SHARED / folder).glob("*.csv") if not p.name.startswith("_"))
+    assert files
+    for path in files[::25]:
+        flags = ["--set", "minjerk-7", "--strategy", "optimal"]
+        assert read_and_decompose(path, flags).to_json() == cli_json(path, *flags), path
+
+
+def test_the_main_entry_points_document_their_parameters():
+    for f in [decomp.decompose, decomp.decompose_many, decomp.read, decomp.Set.rollout]:
+        doc = f.__doc__ or ""
+        assert "Parameters\n----------" in doc and "Returns\n-------" in doc, f
+
+
+def test_every_call_that_reads_one_stroke_takes_a_demonstration_of_one(tmp_path):
+    files = sorted((FIXTURES / "uci").glob("[abc]_0*.csv"))
+    demos = [decomp.read(str(p)) for p in files]
+    labels = [p.name[0] for p in files]
+    model = decomp.Classifier.train(demos, labels)
+    arrays = decomp.Classifier.train([d.strokes[0] for d in demos], labels)
+    assert model.to_json() == arrays.to_json()
+    assert model.predict(demos[0]).label == labels[0]
+    assert len(decomp.learn(demos * 2, 3, rounds=1).set) == 3
+    two = decomp.read(str(tablet(tmp_path)), pen="pressure", columns="x=pen_x,y=pen_y,t=timestamp_ms")
+    with pytest.raises(decomp.DecompError, match="2 strokes where one stroke is read"):
+        model.predict(two)
