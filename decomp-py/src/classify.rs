@@ -102,10 +102,25 @@ impl Classifier {
 
 #[pymethods]
 impl Classifier {
-    /// Trains on `demonstrations` (a list of `(n, 2)` or `(n, 3)` arrays) and their `labels`
-    /// (strings, one per demonstration), decomposed with `set` and the solver options (the
-    /// keyword arguments of `decompose`), `jobs` threads at a time with the GIL released. The
-    /// model is the same whatever `jobs` is.
+    /// Trains a classifier on labelled demonstrations, as ``decomp classify train`` does.
+    ///
+    /// Each demonstration is decomposed with ``set`` and the solver options; the model keeps the
+    /// shape its symbols draw. The model is the same whatever ``jobs`` is.
+    ///
+    /// Parameters
+    /// ----------
+    /// demonstrations : sequence of array_like or Demonstration
+    ///     ``(n, D)`` arrays (or one-stroke demonstrations), one per labelled example.
+    /// labels : sequence of str
+    ///     One non-empty label per demonstration.
+    /// set, strategy, allow_plugins, **options
+    ///     As for ``decompose``.
+    /// jobs : int, optional
+    ///     Worker threads (default: one per core), with the GIL released.
+    ///
+    /// Returns
+    /// -------
+    /// Classifier
     #[staticmethod]
     #[pyo3(signature = (demonstrations, labels, set = None, strategy = None, *, jobs = None, allow_plugins = false, **options))]
     #[allow(clippy::too_many_arguments)]
@@ -150,9 +165,21 @@ impl Classifier {
         })
     }
 
-    /// Reads a model written by `to_json` or `decomp classify train`. Its set is found by the
-    /// name the model holds, or given as `set` (a `Set`, a name or a RON file) when it is a set
-    /// file; a set of another name is refused.
+    /// Reads a model written by ``to_json`` or ``decomp classify train``.
+    ///
+    /// Parameters
+    /// ----------
+    /// text : str
+    ///     The model's JSON.
+    /// set : Set, str or path, optional
+    ///     The model's set when it is a set file (default: found by the name the model holds); a set
+    ///     of another name is refused.
+    /// allow_plugins : bool, default False
+    ///     Whether the set file may load a plugin library.
+    ///
+    /// Returns
+    /// -------
+    /// Classifier
     #[staticmethod]
     #[pyo3(signature = (text, set = None, allow_plugins = false))]
     fn from_json(
@@ -184,8 +211,16 @@ impl Classifier {
         })
     }
 
-    /// The label of one demonstration (an `(n, 2)` or `(n, 3)` array), its distance and the
-    /// nearest other class.
+    /// Labels one demonstration.
+    ///
+    /// Parameters
+    /// ----------
+    /// points : array_like of shape (n, D), or Demonstration of one stroke
+    ///
+    /// Returns
+    /// -------
+    /// Prediction
+    ///     The nearest reference's label and distance, and the nearest other class's.
     fn predict(&self, py: Python<'_>, points: &Bound<'_, PyAny>) -> PyResult<Prediction> {
         let t = trajectory(points)?;
         let decomposer = self.set.decomposer()?;
@@ -195,8 +230,18 @@ impl Classifier {
         Ok(p.into())
     }
 
-    /// The labels of a list of demonstrations, `jobs` threads at a time with the GIL released,
-    /// in the order of the inputs and the same whatever `jobs` is.
+    /// Labels a list of demonstrations in parallel, with the GIL released.
+    ///
+    /// Parameters
+    /// ----------
+    /// demonstrations : sequence of array_like or Demonstration
+    /// jobs : int, optional
+    ///     Worker threads (default: one per core); the labels are the same whatever it is.
+    ///
+    /// Returns
+    /// -------
+    /// list of Prediction
+    ///     In the order of the inputs.
     #[pyo3(signature = (demonstrations, *, jobs = None))]
     fn predict_many(
         &self,

@@ -7,16 +7,40 @@ use crate::points::{trajectory, with_orientations};
 use crate::set::Set;
 use crate::{DecompError, error};
 
-/// Learns one DMP per demonstration, as `decomp dmp learn` does (`docs/algorithm.md`, Sections
-/// 13 and 18), and returns the set (its RON text in `Set.ron`: write it to a file and the
-/// command line reads it). `demonstrations` is a list of `(n, 2)` or `(n, 3)` arrays;
-/// `orientations`, a list of the same length of `(n, 4)` quaternion arrays `[x, y, z, w]` (or
-/// `None` entries), makes each of those a Cartesian DMP with an orientation channel; `times`,
-/// a list of time stamps (seconds) per demonstration. `names` (default `dmp-0`, `dmp-1`, ...)
-/// name the DMPs; `basis` Gaussian basis functions per dimension; `method` `"positions"`,
-/// `"ridge"` or `"lwr"`; `regularization` lambda (default per method); `from_rest` starts every
-/// DMP at rest; `precision` is the set's; `name` the set's name. The same samples and options
-/// give the same set, bit for bit, as the command line.
+/// Learns one DMP per demonstration, as ``decomp dmp learn`` does.
+///
+/// (``docs/algorithm.md``, Sections 13 and 18.) The same samples and options give the same set,
+/// bit for bit, as the command line.
+///
+/// Parameters
+/// ----------
+/// demonstrations : sequence of array_like or Demonstration
+///     ``(n, 2)`` or ``(n, 3)`` arrays (or one-stroke demonstrations).
+/// names : sequence of str, optional
+///     The DMPs' names (default ``dmp-0``, ``dmp-1``, ...).
+/// orientations : sequence of array_like or None, optional
+///     Per demonstration, ``(n, 4)`` quaternions ``[x, y, z, w]`` (or None): a Cartesian DMP with
+///     an orientation channel.
+/// times : sequence of sequence of float, optional
+///     Per demonstration, time stamps in seconds.
+/// basis : int
+///     Gaussian basis functions per dimension.
+/// method : {"positions", "ridge", "lwr"}, default "positions"
+///     How the weights are fitted.
+/// regularization : float, optional
+///     Lambda (default per method).
+/// from_rest : bool, default False
+///     Start every DMP at rest.
+/// precision : float
+///     The set's precision (the brush as a fraction of the drawing area).
+/// name : str, default "dmp"
+///     The set's name.
+///
+/// Returns
+/// -------
+/// Set
+///     Its RON text in ``Set.ron``: write it to a file and the command line reads it;
+///     ``Set.rollout`` runs its DMPs.
 #[pyfunction]
 #[pyo3(signature = (demonstrations, *, names = None, orientations = None, times = None, basis = primitives_dmp::DEFAULT_BASIS, method = "positions", regularization = None, from_rest = false, precision = decomp_core::DEFAULT_PRECISION, name = "dmp"))]
 #[allow(clippy::too_many_arguments)]

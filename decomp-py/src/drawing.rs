@@ -19,8 +19,17 @@ pub struct Drawing {
 
 #[pymethods]
 impl Drawing {
-    /// Reads any result file the command line writes (`decompose --json`, `batch`): one
-    /// stroke's record or several strokes'.
+    /// Reads any result file the command line writes (``decompose --json``, ``batch``): one
+    /// stroke's record or several strokes', ``--compact`` too.
+    ///
+    /// Parameters
+    /// ----------
+    /// text : str
+    ///     The JSON.
+    ///
+    /// Returns
+    /// -------
+    /// Drawing
     #[staticmethod]
     fn from_json(text: &str) -> PyResult<Self> {
         let file = ResultFile::from_json(text).map_err(error)?;
@@ -70,8 +79,18 @@ impl Drawing {
         crate::result::dataframe(py, self.to_csv())
     }
 
-    /// Draws every stroke with matplotlib on `ax` (default: a new figure's axes), as
-    /// `Result.plot` does. Returns the axes.
+    /// Draws every stroke with matplotlib, as ``Result.plot`` does.
+    ///
+    /// Parameters
+    /// ----------
+    /// ax : matplotlib Axes, optional
+    ///     Where to draw (default: a new figure's axes).
+    /// names : bool, default True
+    ///     Write each movement's primitive name beside it.
+    ///
+    /// Returns
+    /// -------
+    /// matplotlib Axes
     #[pyo3(signature = (ax = None, *, names = true))]
     fn plot<'py>(
         &self,
@@ -94,8 +113,28 @@ impl Drawing {
         self.file.to_json().map_err(error)
     }
 
-    /// The drawing as SVG, as `decomp decompose PATH --svg` draws it; the keywords are
-    /// `Result.svg`'s.
+    /// Draws the decomposition as SVG with the command line's renderer.
+    ///
+    /// ``svg()`` is the text ``decomp decompose FILE --svg`` writes when ``label`` is FILE.
+    ///
+    /// Parameters
+    /// ----------
+    /// label : str, optional
+    ///     The title's name (default: the result's label).
+    /// names : bool, default True
+    ///     Write the primitives' names (``--no-names`` is False).
+    /// brush : bool, default False
+    ///     Shade the brush band (``--draw-brush``).
+    /// size : (int, int), default (640, 480)
+    ///     Width and height, pixels (``--size``).
+    /// view : str, default "all"
+    ///     The view of 3D and joint-space data (``--view``).
+    /// flip_y : bool, default False
+    ///     Draw y downwards (``--flip-y``).
+    ///
+    /// Returns
+    /// -------
+    /// str
     #[pyo3(signature = (*, label = None, names = true, brush = false, size = (640, 480), view = "all", flip_y = false))]
     fn svg(
         &self,

@@ -125,16 +125,45 @@ impl Repertoire {
     }
 }
 
-/// Learns a repertoire of `size` primitives (the straight line included when `straight`) from
-/// `demonstrations` (a list of `(n, 2)` or `(n, 3)` arrays), as `decomp learn` does
-/// (`docs/algorithm.md`, Section 14): first readings with the paper's 51-set at each of
-/// `first_readings` times `precision`, chord-frame shapes resampled by each of `pairings`
-/// (`"time"`, `"arclength"`), k-means++ from `seed`, `rounds` rounds of refinement, joining;
-/// of the candidates, the one that reads the corpus with fewest segments. `mirror` lets every
-/// primitive read its reflection about the chord too (default: for 2D demonstrations, as
-/// `decomp learn`); `dmp` writes the primitives as
-/// DMPs. `jobs` threads at a time (default: one per core) with the GIL released; the set is
-/// the same whatever `jobs` is.
+/// Learns a repertoire of primitives from demonstrations, as ``decomp learn`` does.
+///
+/// (``docs/algorithm.md``, Section 14.) First readings with the paper's 51-set at each of
+/// ``first_readings`` times ``precision``, chord-frame shapes resampled by each of ``pairings``,
+/// k-means++ from ``seed``, ``rounds`` rounds of refinement, joining; of the candidates, the one
+/// that reads the corpus with the fewest segments. The set is the same whatever ``jobs`` is.
+///
+/// Parameters
+/// ----------
+/// demonstrations : sequence of array_like or Demonstration
+///     ``(n, 2)`` or ``(n, 3)`` arrays (or one-stroke demonstrations).
+/// size : int
+///     Primitives in the repertoire (the straight line included when ``straight``).
+/// precision : float, default 0.05
+///     The repertoire's precision.
+/// seed : int, default 1
+///     The k-means++ seed.
+/// mirror : bool, optional
+///     Let every primitive read its reflection about the chord too (default: for 2D
+///     demonstrations).
+/// straight : bool, default True
+///     Keep the straight line among the primitives.
+/// dmp : bool, default False
+///     Write the primitives as DMPs.
+/// rounds : int, default 16
+///     Rounds of refinement.
+/// pairings : sequence of {"time", "arclength"}, optional
+///     How shapes are resampled (default: both).
+/// first_readings : sequence of float, optional
+///     Multiples of ``precision`` for the first readings.
+/// name : str, default "learned"
+///     The set's name.
+/// jobs : int, optional
+///     Worker threads (default: one per core), with the GIL released.
+///
+/// Returns
+/// -------
+/// Repertoire
+///     Its ``set``, its RON text ``ron`` (a set file) and how it was learned.
 #[pyfunction]
 #[pyo3(signature = (demonstrations, size, *, precision = 0.05, seed = 1, mirror = None, straight = true, dmp = false, rounds = 16, pairings = None, first_readings = None, name = "learned", jobs = None))]
 #[allow(clippy::too_many_arguments)]

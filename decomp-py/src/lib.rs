@@ -250,16 +250,36 @@ enum Solved {
     Drawing(decomp_io::ResultFile, String),
 }
 
-/// A primitive set by built-in name (`minjerk-51`, `minjerk-7`) or RON file. A set file that
-/// names a plugin library loads it only with `allow_plugins=True`: a plugin runs code of its own.
+/// A primitive set by built-in name or RON set file.
+///
+/// Parameters
+/// ----------
+/// name : str or path
+///     A built-in name (``"minjerk-51"``, ``"minjerk-7"``) or a set file.
+/// allow_plugins : bool, default False
+///     Whether a set file that names a plugin library may load it (a plugin runs code of its
+///     own).
+///
+/// Returns
+/// -------
+/// Set
 #[pyfunction]
 #[pyo3(signature = (name, allow_plugins = false))]
 fn load_set(name: &str, allow_plugins: bool) -> PyResult<Set> {
     Set::load(name, allow_plugins)
 }
 
-/// Tabulates a primitive set written in Python (a `decomp.PrimitiveSet`) into a `Set` that
-/// can be reused without calling back into Python.
+/// Tabulates a primitive set written in Python into a ``Set``.
+///
+/// Parameters
+/// ----------
+/// set : PrimitiveSet
+///     A ``decomp.PrimitiveSet`` subclass instance; its ``eval`` runs once per primitive.
+///
+/// Returns
+/// -------
+/// Set
+///     Reusable without calling back into Python.
 #[pyfunction]
 fn tabulate(set: &Bound<'_, PyAny>) -> PyResult<Set> {
     Set::tabulate(set)

@@ -61,7 +61,17 @@ fn array<'py>(py: Python<'py>, rows: &[Vec<f64>]) -> PyResult<Bound<'py, PyArray
 
 #[pymethods]
 impl DecompResult {
-    /// Reads a result from the JSON that `to_json` and `decomp decompose --json` write.
+    /// Reads one stroke's result from the JSON that ``to_json`` and ``decomp decompose --json``
+    /// write (``Drawing.from_json`` reads every result file, several strokes too).
+    ///
+    /// Parameters
+    /// ----------
+    /// text : str
+    ///     The JSON.
+    ///
+    /// Returns
+    /// -------
+    /// Result
     #[staticmethod]
     fn from_json(text: &str) -> PyResult<Self> {
         match ResultFile::from_json(text).map_err(error)? {
@@ -234,10 +244,21 @@ impl DecompResult {
         dataframe(py, self.to_csv())
     }
 
-    /// Draws the result with matplotlib (an optional dependency) on `ax` (default: a new
-    /// figure's axes), in the colours and marks of the SVG: the demonstration in grey, each
-    /// movement in its colour, rests as rings, the decomposition points as white dots, the
-    /// primitives' names with `names=True`. Returns the axes.
+    /// Draws the result with matplotlib, in the colours and marks of the SVG.
+    ///
+    /// The demonstration in grey, each movement in its colour, rests as rings, the decomposition
+    /// points as white dots.
+    ///
+    /// Parameters
+    /// ----------
+    /// ax : matplotlib Axes, optional
+    ///     Where to draw (default: a new figure's axes).
+    /// names : bool, default True
+    ///     Write each movement's primitive name beside it.
+    ///
+    /// Returns
+    /// -------
+    /// matplotlib Axes
     #[pyo3(signature = (ax = None, *, names = true))]
     fn plot<'py>(
         slf: &Bound<'py, Self>,
@@ -270,10 +291,28 @@ impl DecompResult {
         self.label.clone()
     }
 
-    /// The decomposition drawn as SVG by the command line's renderer: `svg()` is the text
-    /// `decomp decompose FILE --svg` writes when `label` is FILE (the result's label by default),
-    /// and each keyword is the flag of the same name (`names=False` is `--no-names`, `brush=True`
-    /// `--draw-brush`, `size=(w, h)` `--size WxH`, `view` and `flip_y` as `--view`, `--flip-y`).
+    /// Draws the decomposition as SVG with the command line's renderer.
+    ///
+    /// ``svg()`` is the text ``decomp decompose FILE --svg`` writes when ``label`` is FILE.
+    ///
+    /// Parameters
+    /// ----------
+    /// label : str, optional
+    ///     The title's name (default: the result's label).
+    /// names : bool, default True
+    ///     Write the primitives' names (``--no-names`` is False).
+    /// brush : bool, default False
+    ///     Shade the brush band (``--draw-brush``).
+    /// size : (int, int), default (640, 480)
+    ///     Width and height, pixels (``--size``).
+    /// view : str, default "all"
+    ///     The view of 3D and joint-space data (``--view``).
+    /// flip_y : bool, default False
+    ///     Draw y downwards (``--flip-y``).
+    ///
+    /// Returns
+    /// -------
+    /// str
     #[pyo3(signature = (*, label = None, names = true, brush = false, size = (640, 480), view = "all", flip_y = false))]
     fn svg(
         &self,

@@ -132,9 +132,18 @@ impl Set {
 
 #[pymethods]
 impl Set {
-    /// The set a RON text describes, in the format of set files (`docs/sets.md`; what
-    /// `Repertoire.ron` holds). A text that names a plugin library loads it only with
-    /// `allow_plugins=True`.
+    /// The set a RON text describes, in the format of set files.
+    ///
+    /// Parameters
+    /// ----------
+    /// text : str
+    ///     A set file's text (``docs/sets.md``; what ``Repertoire.ron`` and ``Set.ron`` hold).
+    /// allow_plugins : bool, default False
+    ///     Whether a text that names a plugin library may load it.
+    ///
+    /// Returns
+    /// -------
+    /// Set
     #[staticmethod]
     #[pyo3(name = "from_ron", signature = (text, allow_plugins = false))]
     fn py_from_ron(text: &str, allow_plugins: bool) -> PyResult<Set> {
@@ -188,7 +197,19 @@ impl Set {
         self.inner.len()
     }
 
-    /// `n` points of primitive `index` at uniform normalised time, as an `(n, dim)` array.
+    /// Samples one primitive in its chord frame.
+    ///
+    /// Parameters
+    /// ----------
+    /// index : int
+    ///     The primitive (its place in ``names``).
+    /// n : int, default 101
+    ///     Points, at uniform normalised time from 0 to 1.
+    ///
+    /// Returns
+    /// -------
+    /// ndarray of shape (n, dim)
+    ///     From (0, 0) to (1, 0); read-only.
     #[pyo3(signature = (index, n = 101))]
     fn sample<'py>(
         &self,

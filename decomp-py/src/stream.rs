@@ -155,9 +155,21 @@ impl Stream {
         })
     }
 
-    /// Adds samples, an `(n, D)` array-like (a single sample may be a 1-D array of its D
-    /// coordinates), with `times` (n seconds) and `orientations` (an `(n, 4)` array) when the
-    /// stream has them; returns the segments that became final.
+    /// Adds samples as they arrive.
+    ///
+    /// Parameters
+    /// ----------
+    /// points : array_like of shape (n, D) or (D,)
+    ///     One sample or many.
+    /// times : array_like of shape (n,), optional
+    ///     Their time stamps, seconds, when the stream has them.
+    /// orientations : array_like of shape (n, 4), optional
+    ///     Their quaternions ``[x, y, z, w]``, for a pose stream.
+    ///
+    /// Returns
+    /// -------
+    /// list of dict
+    ///     The segments that became final (and label dicts with ``model=``).
     #[pyo3(signature = (points, *, times = None, orientations = None))]
     fn push<'py>(
         &mut self,

@@ -175,3 +175,24 @@ def test_every_call_that_reads_one_stroke_takes_a_demonstration_of_one(tmp_path)
     two = decomp.read(str(tablet(tmp_path)), pen="pressure", columns="x=pen_x,y=pen_y,t=timestamp_ms")
     with pytest.raises(decomp.DecompError, match="2 strokes where one stroke is read"):
         model.predict(two)
+
+
+def test_every_public_call_with_parameters_documents_them():
+    import inspect
+
+    missing = []
+    for name in decomp.__all__:
+        obj = getattr(decomp, name)
+        calls = [(name, obj)] if callable(obj) and not inspect.isclass(obj) else []
+        if inspect.isclass(obj) and obj.__module__ == "decomp":
+            calls += [(f"{name}.{k}", v) for k, v in vars(obj).items()
+                      if not k.startswith("_") and callable(getattr(obj, k))]
+        for label, f in calls:
+            f = getattr(f, "__func__", f)
+            try:
+                params = [p for p in inspect.signature(f).parameters if p not in ("self", "$self")]
+            except (TypeError, ValueError):
+                params = ["?"]  # no signature to read: the docstring must say
+            if params and "Parameters\n----------" not in (inspect.getdoc(f) or ""):
+                missing.append(label)
+    assert not missing, missing

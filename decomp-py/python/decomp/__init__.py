@@ -66,8 +66,21 @@ from ._decomp import (
 
 def plot_set(set: Union[Set, str], columns: Optional[int] = None, samples: int = 101) -> Any:
     """Draws a set's primitives as a gallery with matplotlib (an optional dependency), each in
-    its chord frame from (0, 0) to (1, 0) and named; ``set`` is a ``Set`` or a name. Returns the
-    figure."""
+    its chord frame from (0, 0) to (1, 0) and named.
+
+    Parameters
+    ----------
+    set : Set or str
+        The set, or a built-in name or set file.
+    columns : int, optional
+        Primitives a row (default: up to 8).
+    samples : int, default 101
+        Points drawn of each primitive.
+
+    Returns
+    -------
+    matplotlib Figure
+    """
     from ._plot import plot_set as draw
 
     return draw(load_set(set) if isinstance(set, str) else set, columns, samples)
@@ -102,6 +115,20 @@ class PrimitiveSet:
     samples: int = 257
 
     def eval(self, index: int, s: npt.NDArray[np.float64]) -> npt.ArrayLike:
+        """Primitive ``index`` at the normalised times ``s``.
+
+        Parameters
+        ----------
+        index : int
+            The primitive (its place in ``names``).
+        s : ndarray of shape (m,)
+            Normalised times in [0, 1].
+
+        Returns
+        -------
+        array_like of shape (m, dim)
+            In the chord frame: (0, 0) at s = 0, (1, 0) at s = 1.
+        """
         raise NotImplementedError("a PrimitiveSet defines eval(index, s)")
 
     def tabulated(self) -> Set:
