@@ -51,9 +51,10 @@ pub(crate) fn error(e: impl std::fmt::Display) -> PyErr {
 ///
 /// Parameters
 /// ----------
-/// points : array_like of shape (n, D), or Demonstration
-///     The samples, one row each (2 <= D <= 64: pen positions, 3D points, joint angles),
-///     or a whole demonstration read by `decomp.read` (or made from a list of strokes).
+/// points : array_like of shape (n, D), list of such arrays, or Demonstration
+///     The samples, one row each (2 <= D <= 64: pen positions, 3D points, joint angles); a
+///     list of strokes (each an ``(n, D)`` array); or a whole demonstration read by
+///     ``decomp.read`` (or made by ``decomp.Demonstration``).
 /// set : Set, PrimitiveSet, str or path, optional
 ///     The primitive set: a `Set`, a set written in Python, a built-in name or a RON set
 ///     file (default ``"minjerk-51"``).
@@ -65,7 +66,8 @@ pub(crate) fn error(e: impl std::fmt::Display) -> PyErr {
 ///     The demonstration's name in drawings (the command line puts the input's path there).
 /// times : array_like of shape (n,), optional
 ///     One time stamp per sample, seconds: rests and the result's times use them. Only with
-///     an array (a Demonstration carries its own).
+///     an array (a Demonstration carries its own; give a list of strokes' times to
+///     ``decomp.Demonstration``).
 /// orientations : array_like of shape (n, 4), optional
 ///     Quaternions ``[x, y, z, w]``, one per sample: a pose demonstration, whose segments also
 ///     reproduce the orientation and split where it leaves them by more than
@@ -83,7 +85,7 @@ pub(crate) fn error(e: impl std::fmt::Display) -> PyErr {
 /// Result
 ///     For an array: the decomposition points, the segments and the reproduction.
 /// Drawing
-///     For a Demonstration: one Result per stroke, every stroke read with the brush and noise
+///     For a Demonstration or a list of strokes: one Result per stroke, every stroke read with the brush and noise
 ///     of the whole drawing; its ``to_json()`` is what ``decomp decompose PATH --json`` writes.
 ///
 /// Raises
@@ -107,23 +109,35 @@ fn decompose(
     let set = set_of(set, allow_plugins)?;
     let o = solver_options(strategy, options)?;
     let decomposer = set.decomposer()?;
-    if let Ok(demo) = points.cast::<read::Demonstration>() {
-        if times.is_some() || orientations.is_some() {
-            return Err(error(
-                "a Demonstration carries its own times and orientations; give them to its constructor",
-            ));
+    // A whole demonstration, a list of strokes made one, or one stroke's samples.
+    let read = match points.cast::<read::Demonstration>() {
+        Ok(demo) => Err(demo.get().inner.clone()),
+        Err(_) => match trajectory(points) {
+            Ok(t) => Ok(t),
+            Err(e) => match strokes_of(points) {
+                Some(strokes) => Err(read::Demonstration::from_strokes(&strokes, None)?.inner),
+                None => return Err(e),
+            },
+        },
+    };
+    let mut t = match read {
+        Ok(t) => t,
+        Err(demo) => {
+            if times.is_some() || orientations.is_some() {
+                return Err(error(
+                    "a Demonstration carries its own times and orientations; give them to its constructor",
+                ));
+            }
+            let results = py
+                .detach(|| decomposer.decompose_drawing(&demo.strokes, &o))
+                .map_err(|e| error(format!("{}: {e}", demo.label)))?;
+            let drawing = drawing::Drawing {
+                file: decomp_io::ResultFile::new(&demo, &results),
+                label: label.unwrap_or_else(|| demo.label.clone()),
+            };
+            return Ok(Py::new(py, drawing)?.into_any());
         }
-        let demo = &demo.get().inner;
-        let results = py
-            .detach(|| decomposer.decompose_drawing(&demo.strokes, &o))
-            .map_err(|e| error(format!("{}: {e}", demo.label)))?;
-        let drawing = drawing::Drawing {
-            file: decomp_io::ResultFile::new(demo, &results),
-            label: label.unwrap_or_else(|| demo.label.clone()),
-        };
-        return Ok(Py::new(py, drawing)?.into_any());
-    }
-    let mut t = trajectory(points)?;
+    };
     if let Some(stamps) = times {
         t = t.with_times(stamps).map_err(error)?;
     }
@@ -134,6 +148,22 @@ fn decompose(
         .detach(|| decomposer.decompose_with(&t, &o))
         .map_err(error)?;
     Ok(Py::new(py, DecompResult::new(r, t).with_label(label))?.into_any())
+}
+
+/// `points` as a list of strokes, when it is a list or tuple of two or more array-likes that
+/// are each two-dimensional (numpy arrays, or lists of rows).
+fn strokes_of<'py>(points: &Bound<'py, PyAny>) -> Option<Vec<Bound<'py, PyAny>>> {
+    if !(points.is_instance_of::<pyo3::types::PyList>()
+        || points.is_instance_of::<pyo3::types::PyTuple>())
+    {
+        return None;
+    }
+    let items: Vec<Bound<'py, PyAny>> = points.try_iter().ok()?.collect::<PyResult<_>>().ok()?;
+    let two_d = |item: &Bound<'py, PyAny>| {
+        item.extract::<numpy::PyArrayLike2<'py, f64, numpy::AllowTypeChange>>()
+            .is_ok()
+    };
+    (items.len() >= 2 && items.iter().all(two_d)).then_some(items)
 }
 
 /// Decomposes every demonstration of a list with one set and one set of options, in parallel.

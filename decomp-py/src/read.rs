@@ -26,6 +26,17 @@ fn rows(t: &Trajectory) -> Vec<Vec<f64>> {
     (0..t.len()).map(|k| t.coords(k)).collect()
 }
 
+impl Demonstration {
+    /// A demonstration of `strokes` (array-likes), as the constructor makes it.
+    pub(crate) fn from_strokes(
+        strokes: &[Bound<'_, PyAny>],
+        times: Option<Vec<Option<Vec<f64>>>>,
+    ) -> PyResult<Self> {
+        let list = pyo3::types::PyList::new(strokes[0].py(), strokes)?;
+        Demonstration::py_new(list.as_any(), times, None, String::new())
+    }
+}
+
 #[pymethods]
 impl Demonstration {
     /// Strokes from arrays: each an `(n, D)` array-like, 2 <= D <= 64, of at least two

@@ -196,3 +196,19 @@ def test_every_public_call_with_parameters_documents_them():
             if params and "Parameters\n----------" not in (inspect.getdoc(f) or ""):
                 missing.append(label)
     assert not missing, missing
+
+
+def test_a_list_of_strokes_is_a_drawing_and_a_list_of_rows_one_stroke():
+    t = np.linspace(0.0, 1.0, 40)
+    first = np.column_stack([t, np.sin(3 * t)])
+    second = np.column_stack([t + 2.0, np.cos(3 * t)])
+    drawing = decomp.decompose([first, second[:30]], set="minjerk-7")
+    assert isinstance(drawing, decomp.Drawing) and len(drawing) == 2
+    made = decomp.decompose(decomp.Demonstration([first, second[:30]]), set="minjerk-7")
+    assert drawing.to_json() == made.to_json()
+    # Rows given as a list (of pairs, or of 1-D arrays) are one stroke's samples.
+    rows = decomp.decompose([list(p) for p in first], set="minjerk-7")
+    assert isinstance(rows, decomp.Result)
+    assert rows.to_json() == decomp.decompose(first, set="minjerk-7").to_json()
+    with pytest.raises(decomp.DecompError, match="own times"):
+        decomp.decompose([first, second], times=t)

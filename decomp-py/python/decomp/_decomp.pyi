@@ -334,6 +334,18 @@ def decompose(
 ) -> Drawing: ...
 @overload
 def decompose(
+    points: list[_FloatArray] | tuple[_FloatArray, ...],
+    set: _SetLike | None = None,
+    strategy: str | None = None,
+    *,
+    allow_plugins: bool = False,
+    label: str | None = None,
+    times: None = None,
+    orientations: None = None,
+    **options: _OptionValue,
+) -> Drawing | Result: ...
+@overload
+def decompose(
     points: npt.ArrayLike,
     set: _SetLike | None = None,
     strategy: str | None = None,
