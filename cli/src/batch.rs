@@ -25,6 +25,8 @@ use decomp_render::{Panel, title};
 
 /// Name of the summary table in the output folder.
 pub const SUMMARY_FILE: &str = "summary.csv";
+/// The page `--report` writes in the output folder.
+pub const REPORT_FILE: &str = "report.html";
 
 /// `decomp batch` arguments.
 #[derive(Debug, Clone, Args)]
@@ -65,6 +67,10 @@ pub struct BatchArgs {
     /// segments, errors and history only (cannot be drawn by `plot`).
     #[arg(long)]
     pub compact: bool,
+    /// Also writes `report.html` in the output folder: the page `decomp report DIR` makes of
+    /// the results, failures included, to browse in a web browser.
+    #[arg(long)]
+    pub report: bool,
     #[command(flatten)]
     pub view: crate::picture::ViewArgs,
     #[command(flatten)]
@@ -451,6 +457,11 @@ pub fn run(registry: &primitives_learned::Registry, args: &BatchArgs) -> CliResu
         started.elapsed().as_secs_f64(),
         display(&summary)
     );
+    if args.report {
+        let page = args.out.join(REPORT_FILE);
+        crate::report::write(std::slice::from_ref(&args.out), &page, None)?;
+        eprintln!("report: {}", display(&page));
+    }
     if failed.is_empty() {
         return Ok(());
     }

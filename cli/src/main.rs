@@ -15,6 +15,7 @@ mod io;
 mod learn;
 mod picture;
 mod plot;
+mod report;
 mod result;
 mod sets;
 mod solve_args;
@@ -67,6 +68,8 @@ enum Command {
     Plot(plot::PlotArgs),
     /// Animates the decomposition step by step (SVG or GIF).
     Animate(animate::AnimateArgs),
+    /// Writes one self-contained HTML page to browse many results and evaluations.
+    Report(report::ReportArgs),
     /// Lists, samples and shows primitive sets.
     #[command(subcommand)]
     Sets(SetsCommand),
@@ -167,6 +170,7 @@ fn run(cli: Cli) -> CliResult {
         Command::Batch(args) => batch::run(registry, &args),
         Command::Stream(args) => stream::run(registry, &args),
         Command::Plot(args) => plot::run(&args),
+        Command::Report(args) => report::run(&args),
         Command::Animate(args) => animate::run(registry, &args),
         Command::Sets(SetsCommand::Show { set, picture }) => {
             let s = sets::resolve(registry, &set)?;

@@ -215,7 +215,7 @@ fn an_animation_keeps_the_rests_and_ends_at_the_result() {
     let frames: Vec<&str> = svg.split("<g class=\"frame\"").skip(1).collect();
     assert!(frames.len() > 1);
     // Every frame draws the two rests (a ring each, r = 7) in each of the three views of 3D
-    // input; the last draws the result's movements (a named line per movement in each view).
+    // input; the last draws the result's movements too (a line per movement in each view).
     for f in &frames {
         assert_eq!(
             f.matches(" r=\"7\"").count(),
@@ -223,8 +223,18 @@ fn an_animation_keeps_the_rests_and_ends_at_the_result() {
             "a frame without the rests"
         );
     }
+    // Every segment's shape (a line per movement, a ring per rest) tells what it is.
     let last = frames.last().unwrap();
-    assert_eq!(last.matches("<title>").count(), movements * 3, "{last}");
+    assert_eq!(
+        last.matches("<title>").count(),
+        (movements + 2) * 3,
+        "{last}"
+    );
+    assert_eq!(
+        last.matches("<title>rest: samples").count(),
+        2 * 3,
+        "{last}"
+    );
 }
 
 /// The robot log with its stamps rewritten: `column` names the time column, and each stamp t

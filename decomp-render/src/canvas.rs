@@ -57,12 +57,40 @@ pub trait Canvas {
     /// `text` in the shipped font, `size` pixels (em), its line's top-left corner at `top_left`.
     fn text(&mut self, top_left: (f64, f64), size: f64, colour: Colour, text: &str);
 
-    /// A [`Canvas::polyline`] that stands for something called `name`: an SVG shows the name
-    /// when the pointer rests on the line (a `<title>`); pixels cannot.
-    fn named_polyline(&mut self, points: &[(f64, f64)], stroke: Stroke, name: &str) {
-        let _ = name;
+    /// A [`Canvas::polyline`] that draws what `mark` names (a segment): an SVG shows the
+    /// mark's title when the pointer rests on the line (a `<title>`), and with hooks
+    /// ([`crate::SvgCanvas::with_hooks`]) carries its segment number and primitive; pixels
+    /// cannot.
+    fn marked_polyline(&mut self, points: &[(f64, f64)], stroke: Stroke, mark: &Mark<'_>) {
+        let _ = mark;
         self.polyline(points, stroke);
     }
+
+    /// A [`Canvas::circle`] that draws what `mark` names (a rest, a dot), as
+    /// [`Canvas::marked_polyline`] marks a line.
+    fn marked_circle(
+        &mut self,
+        centre: (f64, f64),
+        radius: f64,
+        fill: Option<Colour>,
+        outline: Option<Stroke>,
+        mark: &Mark<'_>,
+    ) {
+        let _ = mark;
+        self.circle(centre, radius, fill, outline);
+    }
+}
+
+/// What a marked shape draws: a segment of a result, or a primitive of a gallery.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Mark<'a> {
+    /// The segment's number in the picture, from 0 in the order of the strokes' segments (a
+    /// gallery's primitive's index).
+    pub segment: usize,
+    /// The primitive's name (`rest` for a rest).
+    pub primitive: &'a str,
+    /// What the pointer shows: the name, or a line of what the segment is.
+    pub title: &'a str,
 }
 
 /// The part of a canvas one panel of a picture owns: drawing calls in the panel's own pixels
@@ -132,11 +160,24 @@ impl<'c> Region<'c> {
             .polyline(&simplified(&moved, simplify::TOLERANCE), stroke);
     }
 
-    /// See [`Canvas::named_polyline`]; simplified as [`Region::polyline`] is.
-    pub fn named_polyline(&mut self, points: &[(f64, f64)], stroke: Stroke, name: &str) {
+    /// See [`Canvas::marked_polyline`]; simplified as [`Region::polyline`] is.
+    pub fn marked_polyline(&mut self, points: &[(f64, f64)], stroke: Stroke, mark: &Mark<'_>) {
         let moved: Vec<(f64, f64)> = points.iter().map(|&p| self.at(p)).collect();
         self.canvas
-            .named_polyline(&simplified(&moved, simplify::TOLERANCE), stroke, name);
+            .marked_polyline(&simplified(&moved, simplify::TOLERANCE), stroke, mark);
+    }
+
+    /// See [`Canvas::marked_circle`].
+    pub fn marked_circle(
+        &mut self,
+        centre: (f64, f64),
+        radius: f64,
+        fill: Option<Colour>,
+        outline: Option<Stroke>,
+        mark: &Mark<'_>,
+    ) {
+        let c = self.at(centre);
+        self.canvas.marked_circle(c, radius, fill, outline, mark);
     }
 
     /// See [`Canvas::circle`].

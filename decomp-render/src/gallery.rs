@@ -78,7 +78,12 @@ impl Picture for Gallery {
             Stroke::new(Colour::rgb(210, 210, 210), 1.0),
         );
         let curve: Vec<(f64, f64)> = pts.iter().map(|p| view.exact(p)).collect();
-        area.named_polyline(&curve, Stroke::new(PALETTE[0], crate::SEGMENT_WIDTH), name);
+        let mark = crate::Mark {
+            segment: k,
+            primitive: name,
+            title: name,
+        };
+        area.marked_polyline(&curve, Stroke::new(PALETTE[0], crate::SEGMENT_WIDTH), &mark);
         for end in [[0.0, 0.0], [1.0, 0.0]] {
             area.circle(view.px(&end), 2.0, Some(BLACK), None);
         }

@@ -34,19 +34,25 @@ mod labels;
 mod panel;
 mod picture;
 mod raster;
+mod report;
 mod simplify;
 mod svg;
 mod view;
 
 pub use animation::{animated_svg, encode_gif, encode_png};
-pub use canvas::{Canvas, Region, Stroke};
+pub use canvas::{Canvas, Mark, Region, Stroke};
 pub use chart::{Axis, LineChart, Series};
 pub use colour::{BLACK, Colour, PALETTE, WHITE};
 pub use error::RenderError;
 pub use font::{FONT, ascent, line_height, text_width};
 pub use gallery::Gallery;
-pub use panel::{DEMONSTRATION, DEMONSTRATION_WIDTH, Panel, REST, SEGMENT_WIDTH, Style, title};
-pub use picture::{MAX_SIDE, Picture, png, rgb, svg};
+pub use panel::{
+    DEMONSTRATION, DEMONSTRATION_WIDTH, Panel, REST, SEGMENT_WIDTH, Style, segment_title, title,
+};
+pub use picture::{MAX_SIDE, Picture, png, rgb, svg, svg_with_hooks};
 pub use raster::RasterCanvas;
+pub use report::{
+    DETAIL_SIZE, PAGE_ROWS, Reading, ReportInput, ReportTable, THUMBNAIL_SIZE, report,
+};
 pub use svg::SvgCanvas;
 pub use view::{Cell, View, View3};

@@ -3,9 +3,9 @@
 //! path, the decomposition points as white dots,
 //! optionally the primitives' names and the brush band, and a title.
 
-use decomp_core::{DecompositionRecord, KindLabel};
+use decomp_core::{DecompositionRecord, KindLabel, SegmentRecord};
 
-use crate::canvas::{Region, Stroke};
+use crate::canvas::{Mark, Region, Stroke};
 use crate::font::{line_height, text_width};
 use crate::labels::{self, LabelBox, Lines};
 use crate::picture::Picture;
@@ -192,30 +192,37 @@ fn draw_panel(
         }
     }
     let mut colour = 0;
+    let mut number = 0;
     for r in strokes {
         for s in &r.segments {
+            let title = segment_title(s, r.brush);
+            let mark = Mark {
+                segment: number,
+                primitive: &s.primitive,
+                title: &title,
+            };
+            number += 1;
             match s.kind() {
                 KindLabel::Dot => {
                     // A stroke of one sample: a dot of the segment's colour.
                     if let Some(p) = r.reproduction.first() {
-                        area.circle(view.px(p), 4.0, Some(PALETTE[colour % PALETTE.len()]), None);
+                        let fill = Some(PALETTE[colour % PALETTE.len()]);
+                        area.marked_circle(view.px(p), 4.0, fill, None, &mark);
                     }
                     colour += 1;
                 }
                 KindLabel::Rest => {
                     // A rest: a grey ring where the trajectory stays still.
                     if let Some(p) = r.reproduction.get(s.start) {
-                        area.circle(view.px(p), 7.0, None, Some(Stroke::new(REST, 2.0)));
+                        let ring = Some(Stroke::new(REST, 2.0));
+                        area.marked_circle(view.px(p), 7.0, None, ring, &mark);
                     }
                 }
                 _ => {
                     let end = s.end.min(r.reproduction.len().saturating_sub(1));
                     let pts = line(&r.reproduction[s.start.min(end)..=end]);
-                    area.named_polyline(
-                        &pts,
-                        Stroke::new(PALETTE[colour % PALETTE.len()], SEGMENT_WIDTH),
-                        &s.primitive,
-                    );
+                    let stroke = Stroke::new(PALETTE[colour % PALETTE.len()], SEGMENT_WIDTH);
+                    area.marked_polyline(&pts, stroke, &mark);
                     colour += 1;
                 }
             }
@@ -241,6 +248,41 @@ fn draw_panel(
     }
     let title = fitted(title, TITLE_SIZE, f64::from(size.0.saturating_sub(20)));
     area.text((10.0, 8.0), TITLE_SIZE, BLACK, &title);
+}
+
+/// What the pointer shows on a segment: its primitive, samples, transform, error (in brushes
+/// of `brush`) and times, for example `via(0.50,+0.10): samples 40-77, scale 17.9, turned
+/// -158.2 deg, max error 0.26 (0.61 brush), 0.20-0.39 s`.
+pub fn segment_title(s: &SegmentRecord, brush: f64) -> String {
+    let times = match (s.t_start, s.t_end) {
+        (Some(a), Some(b)) => format!(", {a:.2}-{b:.2} s"),
+        _ => String::new(),
+    };
+    match s.kind() {
+        KindLabel::Dot => format!("dot: sample {}", s.start),
+        KindLabel::Rest => format!("rest: samples {}-{}{times}", s.start, s.end),
+        _ => {
+            let ratio = if brush > 0.0 {
+                format!(" ({:.2} brush)", s.max_error / brush)
+            } else {
+                String::new()
+            };
+            format!(
+                "{}: samples {}-{}, scale {:.3}, turned {:.1} deg{}, max error {:.3}{ratio}{times}",
+                s.primitive,
+                s.start,
+                s.end,
+                s.transform.scale,
+                s.transform.angle.to_degrees(),
+                if s.transform.mirrored {
+                    ", mirrored"
+                } else {
+                    ""
+                },
+                s.max_error,
+            )
+        }
+    }
 }
 
 /// `text` shortened from the left (a path's folders go first), with `...` in front, until it is

@@ -80,6 +80,19 @@ pub fn svg<P: Picture + ?Sized>(
     Ok(canvas.finish())
 }
 
+/// `picture` drawn like [`svg`], with the hooks of [`SvgCanvas::with_hooks`] on every marked
+/// shape (each segment's `data-segment` and `data-primitive`): what a report's detail view shows.
+pub fn svg_with_hooks<P: Picture + ?Sized>(
+    picture: &P,
+    cols: usize,
+    panel_size: (u32, u32),
+) -> Result<String, RenderError> {
+    let (rows, cols, size) = grid(picture.panels(), cols, panel_size)?;
+    let mut canvas = SvgCanvas::with_hooks(size);
+    draw_all(&mut canvas, (rows, cols), picture);
+    Ok(canvas.finish())
+}
+
 /// `picture` drawn like [`svg`] into RGB pixels (row by row from the top), with their size.
 pub fn rgb<P: Picture + ?Sized>(
     picture: &P,

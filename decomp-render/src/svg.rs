@@ -3,7 +3,7 @@
 
 use std::fmt::Write;
 
-use crate::canvas::{Canvas, Stroke};
+use crate::canvas::{Canvas, Mark, Stroke};
 use crate::font::{FAMILY, ascent};
 use crate::{Colour, WHITE};
 
@@ -11,6 +11,9 @@ use crate::{Colour, WHITE};
 pub struct SvgCanvas {
     out: String,
     size: (u32, u32),
+    /// Whether marked shapes carry `data-segment`, `data-primitive` and `tabindex` (the hooks
+    /// of a report's detail view).
+    hooks: bool,
 }
 
 /// A number with at most two decimals and no trailing zeros (`-0` written `0`).
@@ -72,10 +75,52 @@ impl SvgCanvas {
             "<rect width=\"{w}\" height=\"{h}\"{}/>",
             paint("fill", WHITE)
         );
-        SvgCanvas { out, size }
+        SvgCanvas {
+            out,
+            size,
+            hooks: false,
+        }
     }
 
-    fn line(&mut self, points: &[(f64, f64)], stroke: Stroke, name: Option<&str>) {
+    /// A canvas like [`SvgCanvas::new`] whose marked shapes carry hooks for scripts and tests:
+    /// `data-segment="K"` (K from 0, in the picture's order of segments), `data-primitive` and
+    /// `tabindex="0"` (so that a keyboard can focus each segment).
+    ///
+    /// ```
+    /// use decomp_render::{BLACK, Canvas, Mark, SvgCanvas, Stroke};
+    /// let mut c = SvgCanvas::with_hooks((100, 50));
+    /// let mark = Mark { segment: 0, primitive: "arc", title: "arc: samples 0-9" };
+    /// c.marked_polyline(&[(10.0, 10.0), (90.0, 40.0)], Stroke::new(BLACK, 2.0), &mark);
+    /// let svg = c.finish();
+    /// assert!(svg.contains(r#"data-segment="0" data-primitive="arc""#));
+    /// assert!(svg.contains("<title>arc: samples 0-9</title>"));
+    /// ```
+    pub fn with_hooks(size: (u32, u32)) -> Self {
+        SvgCanvas {
+            hooks: true,
+            ..SvgCanvas::new(size)
+        }
+    }
+
+    /// The attributes and the closing of a marked shape `tag` (its `<title>` inside).
+    fn close_marked(&mut self, tag: &str, mark: Option<&Mark<'_>>) {
+        match mark {
+            Some(m) => {
+                if self.hooks {
+                    let _ = write!(
+                        self.out,
+                        " data-segment=\"{}\" data-primitive=\"{}\" tabindex=\"0\"",
+                        m.segment,
+                        escape(m.primitive)
+                    );
+                }
+                let _ = writeln!(self.out, "><title>{}</title></{tag}>", escape(m.title));
+            }
+            None => self.out.push_str("/>\n"),
+        }
+    }
+
+    fn line(&mut self, points: &[(f64, f64)], stroke: Stroke, mark: Option<&Mark<'_>>) {
         if points.len() < 2 {
             return;
         }
@@ -94,12 +139,26 @@ impl SvgCanvas {
             paint("stroke", stroke.colour),
             decimal(stroke.width)
         );
-        match name {
-            Some(n) => {
-                let _ = writeln!(self.out, "><title>{}</title></polyline>", escape(n));
-            }
-            None => self.out.push_str("/>\n"),
-        }
+        self.close_marked("polyline", mark);
+    }
+
+    fn round(
+        &mut self,
+        (x, y): (f64, f64),
+        radius: f64,
+        fill: Option<Colour>,
+        outline: Option<Stroke>,
+        mark: Option<&Mark<'_>>,
+    ) {
+        let _ = write!(
+            self.out,
+            "<circle cx=\"{}\" cy=\"{}\" r=\"{}\"{}",
+            decimal(x),
+            decimal(y),
+            decimal(radius),
+            fill_and_outline(fill, outline)
+        );
+        self.close_marked("circle", mark);
     }
 
     /// The document.
@@ -118,25 +177,29 @@ impl Canvas for SvgCanvas {
         self.line(points, stroke, None);
     }
 
-    fn named_polyline(&mut self, points: &[(f64, f64)], stroke: Stroke, name: &str) {
-        self.line(points, stroke, Some(name));
+    fn marked_polyline(&mut self, points: &[(f64, f64)], stroke: Stroke, mark: &Mark<'_>) {
+        self.line(points, stroke, Some(mark));
     }
 
     fn circle(
         &mut self,
-        (x, y): (f64, f64),
+        centre: (f64, f64),
         radius: f64,
         fill: Option<Colour>,
         outline: Option<Stroke>,
     ) {
-        let _ = writeln!(
-            self.out,
-            "<circle cx=\"{}\" cy=\"{}\" r=\"{}\"{}/>",
-            decimal(x),
-            decimal(y),
-            decimal(radius),
-            fill_and_outline(fill, outline)
-        );
+        self.round(centre, radius, fill, outline, None);
+    }
+
+    fn marked_circle(
+        &mut self,
+        centre: (f64, f64),
+        radius: f64,
+        fill: Option<Colour>,
+        outline: Option<Stroke>,
+        mark: &Mark<'_>,
+    ) {
+        self.round(centre, radius, fill, outline, Some(mark));
     }
 
     fn rect(
