@@ -54,6 +54,10 @@ pub struct EvalArgs {
     /// Writes the markdown table to a file as well.
     #[arg(long, value_name = "PATH")]
     pub markdown: Option<PathBuf>,
+    /// Writes the page `decomp report` makes of the evaluation: the table, a bar chart per main
+    /// figure, and the chart of `--plot` (one HTML file, offline).
+    #[arg(long, value_name = "PATH.html")]
+    pub report: Option<PathBuf>,
     /// Draws mean segments and retention against each set's number of primitives (SVG), a line
     /// per dataset, strategy and family of sets (names that differ only in a trailing `-N`).
     #[arg(long, value_name = "PATH.svg")]
@@ -203,7 +207,7 @@ pub fn load(spec: &str, read: &ReadOptions) -> CliResult<Dataset> {
 
 /// Runs `decomp eval`.
 pub fn run(registry: &primitives_learned::Registry, args: &EvalArgs) -> CliResult {
-    for p in [&args.json, &args.markdown, &args.plot]
+    for p in [&args.json, &args.markdown, &args.plot, &args.report]
         .into_iter()
         .flatten()
     {
@@ -280,7 +284,7 @@ pub fn run(registry: &primitives_learned::Registry, args: &EvalArgs) -> CliResul
     if let Some(path) = &args.markdown {
         write_atomic(path, table.as_bytes())?;
     }
-    if let Some(path) = &args.plot {
+    let sizes = if args.plot.is_some() || args.report.is_some() {
         let points: Vec<SizePoint> = report
             .rows
             .iter()
@@ -306,12 +310,30 @@ pub fn run(registry: &primitives_learned::Registry, args: &EvalArgs) -> CliResul
                 }
             })
             .collect();
-        write_atomic(path, sizes_chart(&points)?.as_bytes())?;
+        Some(sizes_chart(&points)?)
+    } else {
+        None
+    };
+    if let (Some(path), Some(chart)) = (&args.plot, &sizes) {
+        write_atomic(path, chart.as_bytes())?;
     }
     if let Some(path) = &args.json {
         let json =
             serde_json::to_string_pretty(&report).map_err(|e| CliError::runtime(e.to_string()))?;
-        write_atomic(path, (json + "\n").as_bytes())?;
+        write_atomic(
+            path,
+            (json
+                + "
+")
+            .as_bytes(),
+        )?;
+    }
+    if let Some(path) = &args.report {
+        let value = serde_json::to_value(&report).map_err(|e| CliError::runtime(e.to_string()))?;
+        let rows = value["rows"].as_array().cloned().unwrap_or_default();
+        let shown: Vec<&str> = args.datasets.iter().map(String::as_str).collect();
+        let title = format!("evaluation of {}", shown.join(", "));
+        crate::report::write_table(&title, &rows, sizes.into_iter().collect(), path)?;
     }
     if !unreadable.is_empty() {
         return Err(CliError::input(format!(

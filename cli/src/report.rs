@@ -110,13 +110,37 @@ fn failures(summary: &Path, out: &mut Vec<Loaded>) -> CliResult {
     Ok(())
 }
 
-/// An `eval --json` file's rows as a table, charted by its main figures.
-fn eval_table(path: &Path, rows: &[serde_json::Value]) -> Option<ReportTable> {
+/// An evaluation's rows (`eval --json`'s `rows`) as a table titled `title`, charted by its
+/// main figures.
+fn eval_table(title: String, rows: &[serde_json::Value]) -> Option<ReportTable> {
     let first = rows.first()?.as_object()?;
-    let columns: Vec<String> = first.keys().cloned().collect();
+    // What names a row first (dataset, set, strategy, ...), then the figures.
+    const NAMING: [&str; 6] = [
+        "dataset",
+        "set",
+        "strategy",
+        "classifier",
+        "stop_rule",
+        "alignment",
+    ];
+    let mut columns: Vec<String> = NAMING
+        .iter()
+        .filter(|k| first.contains_key(**k))
+        .map(|k| k.to_string())
+        .collect();
+    columns.extend(
+        first
+            .keys()
+            .filter(|k| !NAMING.contains(&k.as_str()))
+            .cloned(),
+    );
     let cell = |v: &serde_json::Value| match v {
         serde_json::Value::Null => String::new(),
         serde_json::Value::String(s) => s.clone(),
+        // Figures to four decimals (whole numbers as they are).
+        serde_json::Value::Number(n) if n.is_f64() => n
+            .as_f64()
+            .map_or_else(|| n.to_string(), |v| format!("{v:.4}")),
         other => other.to_string(),
     };
     let rows: Vec<Vec<String>> = rows
@@ -143,10 +167,11 @@ fn eval_table(path: &Path, rows: &[serde_json::Value]) -> Option<ReportTable> {
     .map(|c| c.to_string())
     .collect();
     Some(ReportTable {
-        title: format!("evaluation: {}", display(path)),
+        title,
         columns,
         rows,
         charts,
+        figures: Vec::new(),
     })
 }
 
@@ -168,7 +193,7 @@ fn load(path: &Path) -> Loaded {
         Err(e) => {
             let value: Option<serde_json::Value> = serde_json::from_str(&text).ok();
             match value.as_ref().and_then(|v| v.get("rows")?.as_array()) {
-                Some(rows) => match eval_table(path, rows) {
+                Some(rows) => match eval_table(format!("evaluation: {}", display(path)), rows) {
                     Some(t) => Loaded::Table(t),
                     None => Loaded::Failure(name, "an evaluation without rows".into()),
                 },
@@ -265,6 +290,22 @@ pub fn write(results: &[PathBuf], out: &Path, heading: Option<&str>) -> CliResul
     write_atomic(out, page.as_bytes())?;
     let readings = inputs.iter().map(|i| i.readings.len()).sum();
     Ok((inputs.len(), readings))
+}
+
+/// Writes the report page of one evaluation (`eval --report`): its rows as a table with bar
+/// charts, and `figures` (inline SVG charts) under it.
+pub fn write_table(
+    title: &str,
+    rows: &[serde_json::Value],
+    figures: Vec<String>,
+    out: &Path,
+) -> CliResult {
+    let mut table = eval_table(title.to_string(), rows)
+        .ok_or_else(|| CliError::input("the evaluation has no rows to report"))?;
+    table.figures = figures;
+    let page = decomp_render::report(title, &[], &[table])
+        .map_err(|e| CliError::runtime(format!("report: {e}")))?;
+    write_atomic(out, page.as_bytes())
 }
 
 /// Runs `decomp report`.

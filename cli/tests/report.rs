@@ -134,6 +134,25 @@ fn a_report_holds_a_row_per_input_and_a_detail_per_input_with_its_segments() {
     assert_eq!(a.matches("<figure class=\"reading\">").count(), 2);
     assert!(a.contains("minjerk-7 | refined") && a.contains("minjerk-51 | refined"));
     assert!(text.contains("evaluation: ") && text.contains("mean_segments"));
+    // An evaluation's own page: its table, a bar chart per main figure and the chart of
+    // segments against set size.
+    let page = dir.join("eval.html");
+    let o = decomp(&[
+        "eval",
+        &fixture("uci"),
+        "--sets",
+        "minjerk-7,minjerk-51",
+        "--report",
+        page.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = std::fs::read_to_string(&page).unwrap();
+    assert!(
+        text.contains("<figcaption>mean_segments</figcaption>"),
+        "a bar chart"
+    );
+    assert_eq!(text.matches("<tr><td>").count(), 2, "a row per set");
+    assert!(text.matches("<svg").count() >= 3, "the charts");
     // A failed input of a batch is a row that says why; a file that is no result is refused.
     let bad = dir.join("bad");
     std::fs::create_dir_all(&bad).unwrap();

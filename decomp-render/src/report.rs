@@ -52,6 +52,8 @@ pub struct ReportTable {
     pub rows: Vec<Vec<String>>,
     /// Columns drawn as bar charts, one bar per row.
     pub charts: Vec<String>,
+    /// Pictures shown after the charts: SVG documents (a chart of figures against set size).
+    pub figures: Vec<String>,
 }
 
 /// Size of the detail view's pictures, pixels.
@@ -227,7 +229,9 @@ pub fn report(
         escape(heading)
     );
     let _ = write!(out, "<header><h1>{}</h1>", escape(heading));
-    summary(&mut out, inputs);
+    if !inputs.is_empty() {
+        summary(&mut out, inputs);
+    }
     out.push_str("</header><main>");
     for t in tables {
         table(&mut out, t)?;
@@ -399,16 +403,22 @@ fn table(out: &mut String, t: &ReportTable) -> Result<(), RenderError> {
             .collect();
         out.push_str(&bar_chart(name, &bars));
     }
+    for f in &t.figures {
+        // An SVG document's own text, inline (its XML declaration, if any, left out).
+        let start = f.find("<svg").unwrap_or(0);
+        let _ = write!(out, "<figure class=\"chart\">{}</figure>", &f[start..]);
+    }
     out.push_str("</div></section>");
     Ok(())
 }
 
-/// The name of a table's row in a chart: its text cells before the first number.
+/// The name of a table's row in a chart: its leading text cells (before the first number),
+/// without those every row shares.
 fn label_of(t: &ReportTable, row: &[String]) -> String {
-    let _ = t;
-    row.iter()
-        .take_while(|c| c.parse::<f64>().is_err())
-        .cloned()
+    let leading = row.iter().take_while(|c| c.parse::<f64>().is_err()).count();
+    (0..leading)
+        .filter(|&k| t.rows.iter().any(|r| r.get(k) != row.get(k)))
+        .map(|k| row[k].clone())
         .collect::<Vec<_>>()
         .join(" / ")
 }
