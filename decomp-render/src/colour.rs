@@ -43,16 +43,15 @@ pub const BLACK: Colour = Colour::rgb(0, 0, 0);
 /// White.
 pub const WHITE: Colour = Colour::rgb(255, 255, 255);
 
-/// Segment colours, one per segment in turn (Tableau 10).
-pub const PALETTE: [Colour; 10] = [
-    Colour::rgb(31, 119, 180),
-    Colour::rgb(255, 127, 14),
-    Colour::rgb(44, 160, 44),
-    Colour::rgb(214, 39, 40),
-    Colour::rgb(148, 103, 189),
-    Colour::rgb(140, 86, 75),
-    Colour::rgb(227, 119, 194),
-    Colour::rgb(127, 127, 127),
-    Colour::rgb(188, 189, 34),
-    Colour::rgb(23, 190, 207),
+/// Segment colours, one per segment in turn: the palette of Okabe and Ito (2008), chosen to stay
+/// distinguishable for readers with any common colour-vision deficiency (its yellow, too pale
+/// for a thin line on white, left out; its black last).
+pub const PALETTE: [Colour; 7] = [
+    Colour::rgb(0, 114, 178),
+    Colour::rgb(230, 159, 0),
+    Colour::rgb(0, 158, 115),
+    Colour::rgb(213, 94, 0),
+    Colour::rgb(86, 180, 233),
+    Colour::rgb(204, 121, 167),
+    Colour::rgb(0, 0, 0),
 ];

@@ -251,7 +251,7 @@ fn draw_panel(
 }
 
 /// What the pointer shows on a segment: its primitive, samples, transform, error (in brushes
-/// of `brush`) and times, for example `via(0.50,+0.10): samples 40-77, scale 17.9, turned
+/// of `brush`), times and, for a pose, the orientation's turn, for example `via(0.50,+0.10): samples 40-77, scale 17.9, turned
 /// -158.2 deg, max error 0.26 (0.61 brush), 0.20-0.39 s`.
 pub fn segment_title(s: &SegmentRecord, brush: f64) -> String {
     let times = match (s.t_start, s.t_end) {
@@ -267,8 +267,15 @@ pub fn segment_title(s: &SegmentRecord, brush: f64) -> String {
             } else {
                 String::new()
             };
+            let orientation = s.orientation.map_or(String::new(), |o| {
+                format!(
+                    ", orientation turns {:.1} deg (off by {:.1} deg at most)",
+                    o.angle.to_degrees(),
+                    o.max_error.to_degrees()
+                )
+            });
             format!(
-                "{}: samples {}-{}, scale {:.3}, turned {:.1} deg{}, max error {:.3}{ratio}{times}",
+                "{}: samples {}-{}, scale {:.3}, turned {:.1} deg{}, max error {:.3}{ratio}{times}{orientation}",
                 s.primitive,
                 s.start,
                 s.end,
