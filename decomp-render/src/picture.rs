@@ -74,8 +74,18 @@ pub fn svg<P: Picture + ?Sized>(
     cols: usize,
     panel_size: (u32, u32),
 ) -> Result<String, RenderError> {
+    svg_on(SvgCanvas::new, picture, cols, panel_size)
+}
+
+/// `picture` on the SVG canvas `make` gives for the picture's size.
+fn svg_on<P: Picture + ?Sized>(
+    make: fn((u32, u32)) -> SvgCanvas,
+    picture: &P,
+    cols: usize,
+    panel_size: (u32, u32),
+) -> Result<String, RenderError> {
     let (rows, cols, size) = grid(picture.panels(), cols, panel_size)?;
-    let mut canvas = SvgCanvas::new(size);
+    let mut canvas = make(size);
     draw_all(&mut canvas, (rows, cols), picture);
     Ok(canvas.finish())
 }
@@ -87,10 +97,7 @@ pub fn svg_with_hooks<P: Picture + ?Sized>(
     cols: usize,
     panel_size: (u32, u32),
 ) -> Result<String, RenderError> {
-    let (rows, cols, size) = grid(picture.panels(), cols, panel_size)?;
-    let mut canvas = SvgCanvas::with_hooks(size);
-    draw_all(&mut canvas, (rows, cols), picture);
-    Ok(canvas.finish())
+    svg_on(SvgCanvas::with_hooks, picture, cols, panel_size)
 }
 
 /// `picture` drawn like [`svg`] into RGB pixels (row by row from the top), with their size.
