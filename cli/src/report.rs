@@ -115,11 +115,12 @@ fn failures(summary: &Path, out: &mut Vec<Loaded>) -> CliResult {
 fn eval_table(title: String, rows: &[serde_json::Value]) -> Option<ReportTable> {
     let first = rows.first()?.as_object()?;
     // What names a row first (dataset, set, strategy, ...), then the figures.
-    const NAMING: [&str; 6] = [
+    const NAMING: [&str; 7] = [
         "dataset",
+        "method",
         "set",
         "strategy",
-        "classifier",
+        "protocol",
         "stop_rule",
         "alignment",
     ];
@@ -128,21 +129,37 @@ fn eval_table(title: String, rows: &[serde_json::Value]) -> Option<ReportTable> 
         .filter(|k| first.contains_key(**k))
         .map(|k| k.to_string())
         .collect();
+    // Then the figures, and the lists (confusions) last.
+    let is_list = |k: &str| first[k].as_array().is_some_and(|a| a.len() > 2);
     columns.extend(
         first
             .keys()
-            .filter(|k| !NAMING.contains(&k.as_str()))
+            .filter(|k| !NAMING.contains(&k.as_str()) && !is_list(k))
             .cloned(),
     );
-    let cell = |v: &serde_json::Value| match v {
-        serde_json::Value::Null => String::new(),
-        serde_json::Value::String(s) => s.clone(),
-        // Figures to four decimals (whole numbers as they are).
-        serde_json::Value::Number(n) if n.is_f64() => n
-            .as_f64()
-            .map_or_else(|| n.to_string(), |v| format!("{v:.4}")),
-        other => other.to_string(),
-    };
+    columns.extend(first.keys().filter(|k| is_list(k)).cloned());
+    fn cell(v: &serde_json::Value) -> String {
+        match v {
+            serde_json::Value::Null => String::new(),
+            serde_json::Value::String(s) => s.clone(),
+            // Figures to four decimals (whole numbers as they are).
+            serde_json::Value::Number(n) if n.is_f64() => n
+                .as_f64()
+                .map_or_else(|| n.to_string(), |v| format!("{v:.4}")),
+            // An interval as [low, high]; confusions (true, given, count) as true->given xN.
+            serde_json::Value::Array(items) => {
+                let parts: Vec<String> = items
+                    .iter()
+                    .map(|item| match item.as_array().map(Vec::as_slice) {
+                        Some([t, g, n]) => format!("{}->{} x{}", cell(t), cell(g), cell(n)),
+                        _ => cell(item),
+                    })
+                    .collect();
+                format!("[{}]", parts.join(", "))
+            }
+            other => other.to_string(),
+        }
+    }
     let rows: Vec<Vec<String>> = rows
         .iter()
         .filter_map(|r| r.as_object())

@@ -153,6 +153,36 @@ fn a_report_holds_a_row_per_input_and_a_detail_per_input_with_its_segments() {
     );
     assert_eq!(text.matches("<tr><td>").count(), 2, "a row per set");
     assert!(text.matches("<svg").count() >= 3, "the charts");
+    // A recognition evaluation's accuracy is drawn with its interval.
+    let classify = dir.join("classify.json");
+    let o = decomp(&[
+        "eval",
+        &fixture("uci"),
+        "--classify",
+        "--json",
+        classify.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let page = dir.join("classify.html");
+    let o = decomp(&[
+        "report",
+        classify.to_str().unwrap(),
+        "--out",
+        page.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = std::fs::read_to_string(&page).unwrap();
+    assert!(text.contains("<figcaption>accuracy</figcaption>"));
+    let chart = text
+        .split("<figcaption>accuracy</figcaption>")
+        .nth(1)
+        .unwrap();
+    let chart = &chart[..chart.find("</figure>").unwrap()];
+    assert_eq!(
+        chart.matches("<rect").count(),
+        chart.matches("<path d=\"M").count(),
+        "a whisker a bar"
+    );
     // A failed input of a batch is a row that says why; a file that is no result is refused.
     let bad = dir.join("bad");
     std::fs::create_dir_all(&bad).unwrap();

@@ -392,14 +392,27 @@ fn table(out: &mut String, t: &ReportTable) -> Result<(), RenderError> {
         let Some(col) = t.columns.iter().position(|c| c == name) else {
             continue;
         };
-        let bars: Vec<(String, f64)> = t
+        // A column `NAME_interval` of `[low, high]` cells gives each bar its interval.
+        let interval = t
+            .columns
+            .iter()
+            .position(|c| *c == format!("{name}_interval"));
+        let bars: Vec<Bar> = t
             .rows
             .iter()
             .filter_map(|r| {
-                let v: f64 = r.get(col)?.parse().ok()?;
-                Some((label_of(t, r), v))
+                let value: f64 = r.get(col)?.parse().ok()?;
+                let range = interval.and_then(|k| {
+                    let (low, high) = r.get(k)?.trim_matches(['[', ']']).split_once(", ")?;
+                    Some((low.parse().ok()?, high.parse().ok()?))
+                });
+                Some(Bar {
+                    label: label_of(t, r),
+                    value,
+                    range,
+                })
             })
-            .filter(|(_, v)| v.is_finite())
+            .filter(|b| b.value.is_finite())
             .collect();
         out.push_str(&bar_chart(name, &bars));
     }
@@ -417,40 +430,76 @@ fn table(out: &mut String, t: &ReportTable) -> Result<(), RenderError> {
 fn label_of(t: &ReportTable, row: &[String]) -> String {
     let leading = row.iter().take_while(|c| c.parse::<f64>().is_err()).count();
     (0..leading)
-        .filter(|&k| t.rows.iter().any(|r| r.get(k) != row.get(k)))
+        .filter(|&k| !row[k].is_empty() && t.rows.iter().any(|r| r.get(k) != row.get(k)))
         .map(|k| row[k].clone())
         .collect::<Vec<_>>()
         .join(" / ")
 }
 
-/// A horizontal bar chart of `bars` (label, value) as inline SVG.
-fn bar_chart(name: &str, bars: &[(String, f64)]) -> String {
-    let max = bars.iter().map(|b| b.1.abs()).fold(0.0, f64::max);
-    let (w, row) = (520.0, 22.0);
+/// One bar of a chart: its label, its value and, when known, its interval.
+struct Bar {
+    label: String,
+    value: f64,
+    range: Option<(f64, f64)>,
+}
+
+/// A horizontal bar chart of `bars` as inline SVG, an interval drawn as a whisker across its bar.
+fn bar_chart(name: &str, bars: &[Bar]) -> String {
+    let max = bars
+        .iter()
+        .map(|b| b.value.abs().max(b.range.map_or(0.0, |r| r.1.abs())))
+        .fold(0.0, f64::max);
+    let (w, row) = (640.0, 22.0);
     let h = 30.0 + row * bars.len() as f64;
+    let x = |v: f64| {
+        if max > 0.0 {
+            190.0 + 260.0 * v.abs() / max
+        } else {
+            190.0
+        }
+    };
     let mut s = format!(
         "<figure class=\"chart\"><figcaption>{}</figcaption><svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 {w} {h}\" width=\"{w}\" height=\"{h}\" role=\"img\" aria-label=\"{}\">",
         escape(name),
         escape(name)
     );
-    for (k, (label, v)) in bars.iter().enumerate() {
+    for (k, b) in bars.iter().enumerate() {
         let y = 10.0 + row * k as f64;
-        let len = if max > 0.0 {
-            260.0 * v.abs() / max
-        } else {
-            0.0
-        };
         let colour = crate::PALETTE[k % crate::PALETTE.len()].hex();
+        let range = b.range.map_or(String::new(), |(lo, hi)| {
+            format!(" ({}-{})", num(lo), num(hi))
+        });
+        let end = b.range.map_or(x(b.value), |r| x(r.1).max(x(b.value)));
         let _ = write!(
             s,
-            "<text x=\"0\" y=\"{}\" font-size=\"11\">{}</text><rect x=\"190\" y=\"{y}\" width=\"{len:.1}\" height=\"14\" fill=\"{colour}\"><title>{}: {}</title></rect><text x=\"{:.1}\" y=\"{}\" font-size=\"11\">{}</text>",
+            "<text x=\"0\" y=\"{}\" font-size=\"11\">{}</text><rect x=\"190\" y=\"{y}\" width=\"{:.1}\" height=\"14\" fill=\"{colour}\"><title>{}: {}{range}</title></rect>",
             y + 11.0,
-            escape(&shorten(label, 30)),
-            escape(label),
-            num(*v),
-            196.0 + len,
+            escape(&shorten(&b.label, 30)),
+            x(b.value) - 190.0,
+            escape(&b.label),
+            num(b.value),
+        );
+        if let Some((lo, hi)) = b.range {
+            let _ = write!(
+                s,
+                "<path d=\"M{:.1} {:.1}H{:.1}M{:.1} {:.1}V{:.1}M{:.1} {:.1}V{:.1}\" stroke=\"#222\" stroke-width=\"1.5\" fill=\"none\"/>",
+                x(lo),
+                y + 7.0,
+                x(hi),
+                x(lo),
+                y + 3.0,
+                y + 11.0,
+                x(hi),
+                y + 3.0,
+                y + 11.0
+            );
+        }
+        let _ = write!(
+            s,
+            "<text x=\"{:.1}\" y=\"{}\" font-size=\"11\">{}{range}</text>",
+            end + 6.0,
             y + 11.0,
-            num(*v)
+            num(b.value)
         );
     }
     s.push_str("</svg></figure>");
