@@ -377,3 +377,51 @@ fn the_report_works_in_a_real_browser() {
     assert!(errors.is_empty(), "{errors:?}");
     eprintln!("screenshots of the report: {}", shots.display());
 }
+
+#[test]
+fn a_3d_reading_hooks_each_segment_once_across_its_three_views() {
+    let dir = scratch("report-3d");
+    let data = dir.join("syn3");
+    let o = decomp(&[
+        "generate",
+        "--out",
+        data.to_str().unwrap(),
+        "--count",
+        "2",
+        "--parts",
+        "3",
+        "--dim",
+        "3",
+        "--seed",
+        "4",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = dir.join("r");
+    let o = decomp(&[
+        "batch",
+        data.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+        "--report",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = std::fs::read_to_string(out.join("report.html")).unwrap();
+    let detail = text
+        .split("<template")
+        .find(|t| t.contains("<h2>synthetic-0000</h2>"))
+        .unwrap();
+    let expected = primitives(&out.join("synthetic-0000.json"));
+    let numbers: Vec<String> = attributes(detail, "data-segment")
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
+    assert_eq!(
+        numbers,
+        (0..expected.len())
+            .map(|k| k.to_string())
+            .collect::<Vec<_>>()
+    );
+    assert_eq!(attributes(detail, "data-primitive"), expected);
+    // The two other views draw each segment too, hooked to it by data-also.
+    assert_eq!(attributes(detail, "data-also").len(), 2 * expected.len());
+}

@@ -76,9 +76,9 @@
   function showSegment(shape) {
     const reading = shape.closest(".reading");
     if (!reading) return;
-    const k = shape.getAttribute("data-segment");
+    const k = shape.getAttribute("data-segment") || shape.getAttribute("data-also");
     reading.querySelectorAll(".lit").forEach(function (e) { e.classList.remove("lit"); });
-    reading.querySelectorAll('[data-segment="' + k + '"]').forEach(function (e) { e.classList.add("lit"); });
+    reading.querySelectorAll('[data-segment="' + k + '"], [data-also="' + k + '"]').forEach(function (e) { e.classList.add("lit"); });
     const row = reading.querySelector('tr[data-row="' + k + '"]');
     if (row) row.classList.add("lit");
     const info = reading.querySelector(".info");
@@ -118,7 +118,7 @@
     row.classList.add("open");
     view.textContent = "";
     view.appendChild(template.content.cloneNode(true));
-    view.querySelectorAll("[data-segment]").forEach(function (shape) {
+    view.querySelectorAll("[data-segment], [data-also]").forEach(function (shape) {
       shape.addEventListener("mouseenter", function () { showSegment(shape); });
       shape.addEventListener("focus", function () { showSegment(shape); });
     });

@@ -14,6 +14,9 @@ pub struct SvgCanvas {
     /// Whether marked shapes carry `data-segment`, `data-primitive` and `tabindex` (the hooks
     /// of a report's detail view).
     hooks: bool,
+    /// The segments whose first shape has been written: a segment drawn again (in another
+    /// view of 3D data) carries `data-also` instead, so that each segment has one hooked shape.
+    hooked: std::collections::HashSet<usize>,
 }
 
 /// A number with at most two decimals and no trailing zeros (`-0` written `0`).
@@ -79,12 +82,14 @@ impl SvgCanvas {
             out,
             size,
             hooks: false,
+            hooked: std::collections::HashSet::new(),
         }
     }
 
     /// A canvas like [`SvgCanvas::new`] whose marked shapes carry hooks for scripts and tests:
     /// `data-segment="K"` (K from 0, in the picture's order of segments), `data-primitive` and
-    /// `tabindex="0"` (so that a keyboard can focus each segment).
+    /// `tabindex="0"` (so that a keyboard can focus each segment). A segment is hooked once: its
+    /// shapes in the other views of a 3D picture carry `data-also="K"`.
     ///
     /// ```
     /// use decomp_render::{BLACK, Canvas, Mark, SvgCanvas, Stroke};
@@ -106,13 +111,15 @@ impl SvgCanvas {
     fn close_marked(&mut self, tag: &str, mark: Option<&Mark<'_>>) {
         match mark {
             Some(m) => {
-                if self.hooks {
+                if self.hooks && self.hooked.insert(m.segment) {
                     let _ = write!(
                         self.out,
                         " data-segment=\"{}\" data-primitive=\"{}\" tabindex=\"0\"",
                         m.segment,
                         escape(m.primitive)
                     );
+                } else if self.hooks {
+                    let _ = write!(self.out, " data-also=\"{}\"", m.segment);
                 }
                 let _ = writeln!(self.out, "><title>{}</title></{tag}>", escape(m.title));
             }
