@@ -325,9 +325,10 @@ def test_a_notebook_draws_the_result():
     svg = ET.fromstring(r._repr_svg_())
     ns = "{http://www.w3.org/2000/svg}"
     lines = svg.findall(f"{ns}polyline")
-    # The demonstration, then one line per segment named by its primitive.
+    # The demonstration, then one line per segment, its title naming its primitive first.
     assert len(lines) == 1 + len(r.segments)
-    assert [line.find(f"{ns}title").text for line in lines[1:]] == [s.primitive for s in r.segments]
+    titles = [line.find(f"{ns}title").text for line in lines[1:]]
+    assert all(t.startswith(s.primitive + ": samples ") for t, s in zip(titles, r.segments)), titles
     # The decomposition points between the two ends (a white dot each), title without a label.
     assert len(svg.findall(f"{ns}circle")) == len(r.decomposition_points)
     assert svg.findall(f"{ns}text")[-1].text.startswith("minjerk-51 | refined | ")
