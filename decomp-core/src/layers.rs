@@ -39,6 +39,19 @@ pub(crate) fn better(a: Cost, b: Cost) -> bool {
 ///    A segment whose floor already costs more than the best so far is not evaluated
 ///    ([`Fitter::passing_below`]).
 ///
+/// Before them, d'(j) ([`ToEnd`]): the fewest segments from c_j to the last candidate over the
+/// segments the corridor does not fail, breadth first back from the end. It prunes without
+/// changing the answer (docs/algorithm.md Section 8, rule 12):
+///
+/// - *Segments that surely fail.* A passing segment [c_i, c_j] is one the corridor does not
+///   fail, so d'(i) <= d'(j) + 1; a segment with d'(i) > d'(j) + 1 is not asked in any pass.
+/// - *Candidates on no decomposition of `upper` segments* ([`Layers::at_most`]: a decomposition
+///   over the candidates with that many passing segments is known, so K <= `upper`). A
+///   candidate reached with m segments at the fewest lies on a K-segment path only if
+///   m + d(j) = K, and d'(j) <= d(j); so only candidates with m + d'(j) <= `upper` join F_m.
+///   Every point of every K-segment path passes that test, with its path's prefix: the layers
+///   of those points, K, R_0, .., R_K and the third pass are as without the test.
+///
 /// An iteration is one candidate expanded in the first pass. After `cap` of them, or when the
 /// clock runs out, the answer is the first pass's: the farthest candidate reached, by the
 /// segments that first reached each, and one segment from there to the end (which may fail).
@@ -46,11 +59,66 @@ pub(crate) struct Layers<'c> {
     cand: &'c [usize],
     window: usize,
     cap: usize,
+    /// Segments the answer has at most (a decomposition over the candidates known to pass).
+    upper: Option<usize>,
+}
+
+/// Lower bounds on the segments from each candidate to the last ([`Layers::segments_to_end`]):
+/// d'(j), the fewest segments from candidate j to the last over the segments the corridor does
+/// not fail. Every segment that passes is one of those, so d'(j) <= d(j), the fewest over
+/// segments that pass; and a segment [c_i, c_j] that passes has d'(i) <= d'(j) + 1.
+struct ToEnd {
+    /// The distance to the last candidate over the segments that may pass, where it is at most
+    /// `beyond - 1`; `usize::MAX` where it is more.
+    exact: Vec<usize>,
+    /// What the candidates left at `usize::MAX` are at least.
+    beyond: usize,
+}
+
+impl ToEnd {
+    /// A lower bound on the segments of any decomposition from candidate `j` to the last whose
+    /// segments all pass.
+    fn at_least(&self, j: usize) -> usize {
+        match self.exact[j] {
+            usize::MAX => self.beyond,
+            d => d,
+        }
+    }
+
+    /// Whether the segment from candidate `i` to `j` may pass as far as the distances show:
+    /// `false` when d'(i) > d'(j) + 1 is known, and the segment then surely fails.
+    fn may_link(&self, i: usize, j: usize) -> bool {
+        self.exact[j] == usize::MAX || self.at_least(i) <= self.exact[j] + 1
+    }
+}
+
+/// What the first pass leaves: the layers F_0, F_1, .. (candidates ascending), for each
+/// candidate reached the candidate it was first reached from, whether the last candidate was
+/// reached, the iterations and the termination.
+struct FirstPass {
+    layers: Vec<Vec<usize>>,
+    reached: Vec<bool>,
+    first: Vec<usize>,
+    at_end: bool,
+    iterations: usize,
+    termination: Termination,
 }
 
 impl<'c> Layers<'c> {
     pub(crate) fn new(cand: &'c [usize], window: usize, cap: usize) -> Self {
-        Layers { cand, window, cap }
+        Layers {
+            cand,
+            window,
+            cap,
+            upper: None,
+        }
+    }
+
+    /// The programme knowing that some decomposition over the candidates has `segments`
+    /// segments that all pass, so that the answer has at most that many.
+    pub(crate) fn at_most(mut self, segments: usize) -> Self {
+        self.upper = Some(segments);
+        self
     }
 
     /// The solution's candidates (indices into `cand`, 0 first, the last candidate last), the
@@ -61,52 +129,23 @@ impl<'c> Layers<'c> {
     ) -> (Vec<usize>, usize, Termination) {
         let k = self.cand.len();
         let last = k - 1;
-        // First pass: the layers, and for each candidate the segment that first reached it.
-        let mut reached = vec![false; k];
-        let mut first = vec![0usize; k];
-        reached[0] = true;
-        let mut layers: Vec<Vec<usize>> = vec![vec![0]];
-        let mut iterations = 0;
-        let mut termination = Termination::Converged;
-        let mut at_end = false;
-        while !at_end {
-            let frontier = layers.last().map(Vec::as_slice).unwrap_or_default();
-            if iterations >= self.cap {
-                termination = Termination::IterationCap;
-                break;
-            }
-            if fitter.out_of_time() {
-                termination = Termination::Timeout;
-                break;
-            }
-            iterations += frontier.len();
-            if let Some(i) = self.nearest_passing(fitter, frontier, last) {
-                first[last] = i;
-                at_end = true;
-                continue;
-            }
-            let mut next = Vec::new();
-            let from = frontier[0] + 1;
-            let to = (frontier[frontier.len() - 1] + self.window).min(last - 1);
-            for j in from..=to {
-                if reached[j] {
-                    continue;
-                }
-                if fitter.out_of_time() {
-                    termination = Termination::Timeout;
-                    break;
-                }
-                if let Some(i) = self.nearest_passing(fitter, frontier, j) {
-                    reached[j] = true;
-                    first[j] = i;
-                    next.push(j);
-                }
-            }
-            if next.is_empty() || termination != Termination::Converged {
-                break;
-            }
-            layers.push(next);
-        }
+        // Lower bounds on the segments left from each candidate, as deep as they can prune.
+        let depth = self.upper.map_or(k, |upper| upper.saturating_sub(1));
+        let to_end = self.segments_to_end(fitter, depth);
+        let first_pass = match self.upper {
+            Some(upper) => self.first_pass(fitter, &to_end, |m, j| {
+                m.saturating_add(to_end.at_least(j)) <= upper
+            }),
+            None => self.first_pass(fitter, &to_end, |_, _| true),
+        };
+        let FirstPass {
+            layers,
+            reached,
+            first,
+            at_end,
+            iterations,
+            termination,
+        } = first_pass;
         let path_by = |prev: &[usize], end: usize| {
             let mut path = vec![end];
             while let Some(&j) = path.last()
@@ -132,10 +171,12 @@ impl<'c> Layers<'c> {
             let (lower, upper) = on.split_at_mut(m + 1);
             let ahead = &upper[0];
             for &i in &layers[m] {
-                if ahead
-                    .iter()
-                    .any(|&j| i < j && j <= i + self.window && self.passes(fitter, i, j))
-                {
+                if ahead.iter().any(|&j| {
+                    i < j
+                        && j <= i + self.window
+                        && to_end.may_link(i, j)
+                        && self.passes(fitter, i, j)
+                }) {
                     lower[m].push(i);
                 }
             }
@@ -162,6 +203,9 @@ impl<'c> Layers<'c> {
                 );
                 order.sort_unstable_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
                 for &(err, i) in &order {
+                    if !to_end.may_link(i, j) {
+                        continue;
+                    }
                     if best.0 == m + 1 {
                         // The path through c_i adds an error >= 0: with more error already it
                         // cannot win, with as much it can only tie, which an earlier candidate
@@ -206,6 +250,133 @@ impl<'c> Layers<'c> {
         (path_by(&prev, last), iterations, termination)
     }
 
+    /// The first pass: the layers breadth first, a candidate j joining layer m only when
+    /// `admit(m, j)`, until the last candidate is reached, nothing is, the cap or the clock.
+    fn first_pass<S: PrimitiveSource + ?Sized>(
+        &self,
+        fitter: &mut Fitter<'_, S>,
+        to_end: &ToEnd,
+        admit: impl Fn(usize, usize) -> bool,
+    ) -> FirstPass {
+        let k = self.cand.len();
+        let last = k - 1;
+        let mut pass = FirstPass {
+            layers: vec![vec![0]],
+            reached: vec![false; k],
+            first: vec![0usize; k],
+            at_end: false,
+            iterations: 0,
+            termination: Termination::Converged,
+        };
+        pass.reached[0] = true;
+        while !pass.at_end {
+            let m = pass.layers.len();
+            let frontier = pass.layers.last().map(Vec::as_slice).unwrap_or_default();
+            if pass.iterations >= self.cap {
+                pass.termination = Termination::IterationCap;
+                break;
+            }
+            if fitter.out_of_time() {
+                pass.termination = Termination::Timeout;
+                break;
+            }
+            pass.iterations += frontier.len();
+            if admit(m, last)
+                && let Some(i) = self.nearest_passing(fitter, to_end, frontier, last)
+            {
+                pass.first[last] = i;
+                pass.at_end = true;
+                continue;
+            }
+            let mut next = Vec::new();
+            let from = frontier[0] + 1;
+            let to = (frontier[frontier.len() - 1] + self.window).min(last - 1);
+            for j in from..=to {
+                if pass.reached[j] || !admit(m, j) {
+                    continue;
+                }
+                if fitter.out_of_time() {
+                    pass.termination = Termination::Timeout;
+                    break;
+                }
+                if let Some(i) = self.nearest_passing(fitter, to_end, frontier, j) {
+                    pass.reached[j] = true;
+                    pass.first[j] = i;
+                    next.push(j);
+                }
+            }
+            if next.is_empty() || pass.termination != Termination::Converged {
+                break;
+            }
+            pass.layers.push(next);
+        }
+        pass
+    }
+
+    /// For each candidate, a lower bound on the segments of any decomposition from it to the
+    /// last candidate whose segments all pass: its distance to the last candidate over the
+    /// segments the corridor does not fail ([`CorridorTest`](crate::fitter::CorridorTest), a relaxation of passing: every
+    /// segment that passes is among them), breadth first back from the end, up to `depth`.
+    fn segments_to_end<S: PrimitiveSource + ?Sized>(
+        &self,
+        fitter: &mut Fitter<'_, S>,
+        depth: usize,
+    ) -> ToEnd {
+        let k = self.cand.len();
+        let Some(test) = fitter.corridor_test() else {
+            // Nothing to screen with: every candidate at least one segment from the end.
+            return ToEnd {
+                exact: (0..k)
+                    .map(|j| if j == k - 1 { 0 } else { usize::MAX })
+                    .collect(),
+                beyond: 1,
+            };
+        };
+        let mut exact = vec![usize::MAX; k];
+        exact[k - 1] = 0;
+        let mut frontier = vec![k - 1];
+        // The depth up to which every candidate's distance is known.
+        let mut done = 0;
+        for d in 1..=depth {
+            let mut next = Vec::new();
+            let from = frontier[0].saturating_sub(self.window);
+            for i in from..frontier[frontier.len() - 1] {
+                if exact[i] != usize::MAX {
+                    continue;
+                }
+                if fitter.out_of_time() {
+                    return ToEnd {
+                        exact,
+                        beyond: done + 1,
+                    };
+                }
+                // Nearest first: the shortest segments are the likeliest to pass.
+                let (a, window) = (self.cand[i], self.window);
+                let reaches = frontier
+                    .iter()
+                    .filter(|&&j| i < j && j <= i + window)
+                    .any(|&j| !test.fails(a, self.cand[j]));
+                if reaches {
+                    exact[i] = d;
+                    next.push(i);
+                }
+            }
+            done = d;
+            if next.is_empty() {
+                // No candidate is any nearer: the others are beyond every depth.
+                return ToEnd {
+                    exact,
+                    beyond: usize::MAX,
+                };
+            }
+            frontier = next;
+        }
+        ToEnd {
+            exact,
+            beyond: done + 1,
+        }
+    }
+
     /// Whether the segment between candidates `i` < `j` passes (between neighbouring samples,
     /// always).
     fn passes<S: PrimitiveSource + ?Sized>(
@@ -223,6 +394,7 @@ impl<'c> Layers<'c> {
     fn nearest_passing<S: PrimitiveSource + ?Sized>(
         &self,
         fitter: &mut Fitter<'_, S>,
+        to_end: &ToEnd,
         frontier: &[usize],
         j: usize,
     ) -> Option<usize> {
@@ -232,6 +404,7 @@ impl<'c> Layers<'c> {
             .filter(|&&i| i < j)
             .take_while(|&&i| j <= i + self.window)
             .copied()
+            .filter(|&i| to_end.may_link(i, j))
             .find(|&i| self.passes(fitter, i, j))
     }
 }

@@ -60,6 +60,7 @@ impl Search for Optimum {
         let stride = (n - 1).div_ceil(CANDIDATES).max(1);
         let mut cand: Vec<usize> = (0..n - 1).step_by(stride).collect();
         cand.push(n - 1);
+        let mut upper = None;
         if stride > 1 {
             // The refined strategy's points join the candidates: when all its segments pass, the
             // programme can do no worse than it (its reading is one of the paths), whatever the
@@ -69,11 +70,16 @@ impl Search for Optimum {
                 cand.extend(seed.partition.points());
                 cand.sort_unstable();
                 cand.dedup();
+                upper = Some(seed.partition.segments());
             }
         }
         let k = cand.len();
         let window = if k > ALL_PAIRS { WINDOW } else { k };
-        let (points, iterations, termination) = Layers::new(&cand, window, self.cap).solve(fitter);
+        let mut layers = Layers::new(&cand, window, self.cap);
+        if let Some(segments) = upper {
+            layers = layers.at_most(segments);
+        }
+        let (points, iterations, termination) = layers.solve(fitter);
         let points: Vec<usize> = points.iter().map(|&j| cand[j]).collect();
         let mut run = Run {
             partition: Partition::at(fitter, &points),
@@ -185,6 +191,16 @@ mod tests {
                         let run = Optimum { cap: usize::MAX }.search(&mut fitter());
                         let (points, cost) = unpruned(&mut fitter());
                         assert_eq!(run.partition.points(), points, "{dim}D {rule:?} {mirror}");
+                        // Knowing a decomposition of the fewest segments or of more (as the
+                        // refined reading is known where candidates are strided) prunes the
+                        // candidates but not the answer.
+                        let cand: Vec<usize> = (0..n).collect();
+                        for upper in [cost.0, cost.0 + 1, cost.0 + 3] {
+                            let layers = Layers::new(&cand, n, usize::MAX).at_most(upper);
+                            let (at, _, termination) = layers.solve(&mut fitter());
+                            assert_eq!(termination, Termination::Converged);
+                            assert_eq!(at, points, "{dim}D {rule:?} {mirror} at most {upper}");
+                        }
                         let fits = run.partition.fits();
                         // The same sum, in the same order.
                         let total = fits.iter().fold(0.0, |e, f| e + f.cost());

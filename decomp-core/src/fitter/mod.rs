@@ -23,6 +23,7 @@ use crate::{
 use balls::{RUN, SampleBalls};
 use choose::Ranking;
 use fold::{Fold, Samples};
+pub(crate) use screen::CorridorTest;
 use screen::{Corridor, ScreenState, Screened};
 
 /// What fitting needs and never changes during a run: the set and its tables, the stop test,
@@ -272,6 +273,12 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
             &Answer::Chosen(_, floor) => Some((self.context.surely_rejected(a, b, floor), floor)),
             Answer::Fails => Some((1, 0.0)),
         }
+    }
+
+    /// The screen's failing test against boxes, to ask of many segments ([`CorridorTest`]): a
+    /// segment it fails surely fails the stop test. `None` where it cannot test.
+    pub(crate) fn corridor_test(&self) -> Option<CorridorTest<'_>> {
+        self.context.corridor_test()
     }
 
     /// The fit of [a, b] when it passes the stop test, `None` when it does not. Segments that

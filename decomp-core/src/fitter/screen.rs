@@ -3,9 +3,9 @@
 
 use super::choose::SCREEN;
 use super::{FitContext, Scratch};
-use crate::corridor::{Group, Leaf};
+use crate::corridor::{Bounds, Corridors, Group, Leaf};
 use crate::prepared::TablePos;
-use crate::{ChordFrame, Pairing, PrimitiveSource, Vec3};
+use crate::{ChordFrame, Pairing, PrimitiveSource, Trajectory, Vec3};
 
 /// Room each bound of the screen leaves for rounding: 1e-9 of it.
 const ROOM: f64 = 1.0 + 1e-9;
@@ -52,6 +52,101 @@ pub(super) struct ScreenState {
 #[inline]
 fn radius(p: Vec3) -> f64 {
     (p.y * p.y + p.z * p.z).sqrt()
+}
+
+/// The screen's failing test against boxes only, to ask of many segments: whether, under
+/// every pairing the alignment may choose, some screening sample of a segment lies farther than
+/// any passing fit can place it from the corridor's box at its table position, or from each
+/// group's box ([`Corridors`]). The same bound and table positions as
+/// [`FitContext::screen_corridor`] (Section 8, rule 5; every group box holds its leaves'
+/// tables, so a sample far from all of them is far from every placement), with the chord
+/// frame's map written out and no placement read: every fit of a segment it fails fails the
+/// stop test.
+pub(crate) struct CorridorTest<'f> {
+    traj: &'f Trajectory,
+    arc: &'f [f64],
+    times: &'f [f64],
+    /// Each pairing the alignment may choose (by arc length or not) and its corridor.
+    lanes: [Option<(bool, &'f Corridors)>; 2],
+    level: f64,
+    slack: f64,
+    tiny: f64,
+    radial: bool,
+}
+
+impl CorridorTest<'_> {
+    /// Whether every fit of [a, b] surely fails the stop test, by its screening samples and
+    /// the boxes; `false` for a segment the screen does not screen (2 `SCREEN` samples or
+    /// fewer, or a chord shorter than a dwell's).
+    pub(crate) fn fails(&self, a: usize, b: usize) -> bool {
+        let m = b - a + 1;
+        if m <= 2 * SCREEN {
+            return false;
+        }
+        let (pa, pb) = (self.traj.point(a), self.traj.point(b));
+        let d = pb - pa;
+        let chord2 = d.norm_squared();
+        let chord = chord2.sqrt();
+        if !(chord > self.tiny && chord.is_finite()) {
+            return false;
+        }
+        // As `FitContext::rounding`: a few ulps of the coordinates, in chord lengths.
+        let delta = self.slack + 1e-14 * (1.0 + pa.norm() / chord);
+        let far = (self.level * ROOM / chord + delta).powi(2) * ROOM;
+        // Screening sample j in chord lengths: along the chord, and across it (signed in the
+        // plane, the distance from the chord's line where primitives roll); each computed once.
+        let mut points = [(f64::NAN, 0.0); SCREEN + 1];
+        let mut point = |j: usize| {
+            if points[j].0.is_nan() {
+                let v = self.traj.point(a + j * (m - 1) / SCREEN) - pa;
+                let along = v.dot(&d) / chord2;
+                let across = if self.radial {
+                    (v - d * along).norm() / chord
+                } else {
+                    (d.x * v.y - d.y * v.x) / chord2
+                };
+                points[j] = (along, across);
+            }
+            points[j]
+        };
+        self.lanes.iter().flatten().all(|&(by_arc, corridor)| {
+            let t = if by_arc && self.arc[b] > self.arc[a] {
+                self.arc
+            } else {
+                self.times
+            };
+            let span = t[b] - t[a];
+            let mut entries = [usize::MAX; SCREEN + 1];
+            let mut entry = |j: usize| {
+                if entries[j] == usize::MAX {
+                    let k = a + j * (m - 1) / SCREEN;
+                    let u = if j == 0 {
+                        0.0
+                    } else if j == SCREEN {
+                        1.0
+                    } else if span > 0.0 {
+                        ((t[k] - t[a]) / span).clamp(0.0, 1.0)
+                    } else {
+                        (k - a) as f64 / (m - 1) as f64
+                    };
+                    entries[j] = TablePos::of(u).entry().0;
+                }
+                entries[j]
+            };
+            let mut far_from = |boxes: &[Bounds]| {
+                CORRIDOR_ORDER.iter().any(|&j| {
+                    let (along, across) = point(j);
+                    let [x_lo, x_hi, y_lo, y_hi] = boxes[entry(j)];
+                    let dx = (x_lo - along).max(along - x_hi).max(0.0);
+                    let dy = (y_lo - across).max(across - y_hi).max(0.0);
+                    dx * dx + dy * dy > far
+                })
+            };
+            // Far from the whole corridor, or from every group's boxes (each group's box holds
+            // its leaves' tables): every placement fails.
+            far_from(&corridor.all) || corridor.groups.iter().all(|g| far_from(&g.boxes))
+        })
+    }
 }
 
 /// The screening samples' indices (0..=SCREEN) in the order the corridor reads them: the
@@ -171,6 +266,32 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
         } else {
             Corridor::Open
         }
+    }
+
+    /// The screen's failing test against boxes, ready to ask of many segments
+    /// ([`CorridorTest`]); `None` where it has no level to test against, and for folded
+    /// segments (D >= 4), which it leaves to the screen.
+    pub(super) fn corridor_test(&self) -> Option<CorridorTest<'_>> {
+        let level = self.level?;
+        if self.wide {
+            return None;
+        }
+        let radial = self.traj.dim() == 3;
+        let lane = |by_arc: bool| (by_arc, self.prepared.corridors(by_arc, radial));
+        let lanes = match self.alignment.pairing() {
+            Some(p) => [Some(lane(p == Pairing::ArcLength)), None],
+            None => [Some(lane(true)), Some(lane(false))],
+        };
+        Some(CorridorTest {
+            traj: self.traj,
+            arc: &self.arc,
+            times: &self.times,
+            lanes,
+            level,
+            slack: self.prepared.slack(self.source),
+            tiny: self.tiny,
+            radial,
+        })
     }
 
     /// The screen's second step, after [`FitContext::screen_corridor`] answered `Open` for

@@ -481,3 +481,67 @@ fn the_screen_never_turns_away_a_fit_of_use() {
     // Folded segments are screened too (for failing only).
     assert!(wide > 0, "{wide}");
 }
+
+/// The corridor test the optimal strategy bounds its distances with ([`CorridorTest`]) never
+/// fails a segment whose fit passes, in 2D and 3D, with and without mirror images, many alike
+/// primitives or few, under every stop rule and alignment, with and without noise; and it does
+/// turn segments away, as the screen's corridor does and more.
+#[test]
+fn the_corridor_test_never_fails_a_passing_segment() {
+    let sets: [&dyn PrimitiveSource; 3] = [
+        &Bumps::PLAIN,
+        &Bumps {
+            height: 0.3,
+            mirror: true,
+        },
+        &Waves {
+            count: 30,
+            mirror: true,
+        },
+    ];
+    let (mut failed, mut total, mut by_screen) = (0, 0, 0);
+    for &set in &sets {
+        let prepared = PreparedSet::new(set).unwrap();
+        for dim in [2, 3] {
+            let traj = long_wandering(dim);
+            for rule in [StopRule::WITHIN, StopRule::Crossing, StopRule::Band] {
+                for alignment in [Alignment::Best, Alignment::Time, Alignment::ArcLength] {
+                    for noise in [0.0, 0.02] {
+                        let fitter =
+                            Fitter::new(set, &prepared, &traj, alignment, &rule, 0.3, noise);
+                        let c = &fitter.context;
+                        let Some(test) = c.corridor_test() else {
+                            assert!(c.level.is_none());
+                            continue;
+                        };
+                        let mut scratch = Scratch::default();
+                        for a in (0..560).step_by(23) {
+                            for b in (a + 2..600).step_by(29) {
+                                let fails = test.fails(a, b);
+                                total += 1;
+                                if !fails {
+                                    continue;
+                                }
+                                failed += 1;
+                                let fit = c.fit(&mut scratch, &mut Fold::default(), a, b);
+                                assert!(fit.needs_work, "[{a}, {b}] fails the test but passes");
+                                let frame = c.base_frame(a, b).unwrap();
+                                let screen = c.screen_corridor(
+                                    &mut scratch.screen,
+                                    a,
+                                    b,
+                                    &frame,
+                                    f64::INFINITY,
+                                );
+                                by_screen += usize::from(screen == Corridor::Fails);
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+    assert!(failed > total / 10, "{failed} of {total} failed");
+    // The groups' boxes turn away segments the corridor alone leaves open.
+    assert!(by_screen < failed, "{by_screen} of {failed}");
+}
