@@ -45,7 +45,7 @@ pub(crate) fn better(a: Cost, b: Cost) -> bool {
 ///
 /// - *Segments that surely fail.* A passing segment [c_i, c_j] is one the corridor does not
 ///   fail, so d'(i) <= d'(j) + 1; a segment with d'(i) > d'(j) + 1 is not asked in any pass.
-/// - *Candidates on no decomposition of `upper` segments* ([`Layers::at_most`]: a decomposition
+/// - *Candidates on no decomposition of `upper` segments* ([`Layers::knowing`]: a decomposition
 ///   over the candidates with that many passing segments is known, so K <= `upper`). A
 ///   candidate reached with m segments at the fewest lies on a K-segment path only if
 ///   m + d(j) = K, and d'(j) <= d(j); so only candidates with m + d'(j) <= `upper` join F_m.
@@ -61,6 +61,8 @@ pub(crate) struct Layers<'c> {
     cap: usize,
     /// Segments the answer has at most (a decomposition over the candidates known to pass).
     upper: Option<usize>,
+    /// That decomposition's points (samples), when known.
+    known: Option<&'c [usize]>,
 }
 
 /// Lower bounds on the segments from each candidate to the last ([`Layers::segments_to_end`]):
@@ -111,13 +113,16 @@ impl<'c> Layers<'c> {
             window,
             cap,
             upper: None,
+            known: None,
         }
     }
 
-    /// The programme knowing that some decomposition over the candidates has `segments`
-    /// segments that all pass, so that the answer has at most that many.
-    pub(crate) fn at_most(mut self, segments: usize) -> Self {
-        self.upper = Some(segments);
+    /// The programme knowing a decomposition over the candidates whose segments all pass, at
+    /// the samples `points` (0 first, the last sample last): the answer has at most its
+    /// segments, and where it has as many, at most its total error.
+    pub(crate) fn knowing(mut self, points: &'c [usize]) -> Self {
+        self.upper = Some(points.len() - 1);
+        self.known = Some(points);
         self
     }
 
@@ -184,7 +189,28 @@ impl<'c> Layers<'c> {
                 return (path_by(&first, last), iterations, Termination::Timeout);
             }
         }
-        // Third pass: the least total error over those candidates.
+        // Third pass: the least total error over those candidates. The first pass's path has
+        // the fewest segments, so the least total is at most its total (summed as this pass
+        // sums, from the start; a sum of costs >= 0 never falls along a path), and so is the
+        // known decomposition's when it has as many: a partial path already above that, or a
+        // segment whose floor takes it there, is on no better decomposition.
+        let total = |fitter: &mut Fitter<'_, S>, points: &mut dyn Iterator<Item = usize>| {
+            let mut points = points.peekable();
+            let mut total = 0.0;
+            while let (Some(a), Some(&b)) = (points.next(), points.peek()) {
+                total += fitter.fit(a, b).cost();
+            }
+            total
+        };
+        let mut ceiling = total(
+            fitter,
+            &mut path_by(&first, last).into_iter().map(|j| self.cand[j]),
+        );
+        if let Some(known) = self.known
+            && known.len() == segments + 1
+        {
+            ceiling = ceiling.min(total(fitter, &mut known.iter().copied()));
+        }
         let mut cost: Vec<Cost> = vec![(usize::MAX, f64::INFINITY); k];
         let mut prev = vec![0usize; k];
         let mut order: Vec<(f64, usize)> = Vec::new();
@@ -203,6 +229,9 @@ impl<'c> Layers<'c> {
                 );
                 order.sort_unstable_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
                 for &(err, i) in &order {
+                    if err > ceiling {
+                        break;
+                    }
                     if !to_end.may_link(i, j) {
                         continue;
                     }
@@ -218,6 +247,8 @@ impl<'c> Layers<'c> {
                         }
                     }
                     let (a, b) = (self.cand[i], self.cand[j]);
+                    // Of use up to the ceiling, with room for the sums' rounding.
+                    let below_ceiling = ceiling - err + 4.0 * f64::EPSILON * ceiling;
                     let accepted = if b == a + 1 {
                         Some(fitter.fit(a, b))
                     } else if best.0 == m + 1 {
@@ -229,9 +260,9 @@ impl<'c> Layers<'c> {
                         } else {
                             budget
                         };
-                        fitter.passing_below(a, b, budget)
+                        fitter.passing_below(a, b, budget.min(below_ceiling))
                     } else {
-                        fitter.passing_after_floor(a, b)
+                        fitter.passing_below(a, b, below_ceiling)
                     };
                     if let Some(f) = accepted {
                         let c = (m + 1, err + f.cost());

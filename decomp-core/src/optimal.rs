@@ -60,7 +60,7 @@ impl Search for Optimum {
         let stride = (n - 1).div_ceil(CANDIDATES).max(1);
         let mut cand: Vec<usize> = (0..n - 1).step_by(stride).collect();
         cand.push(n - 1);
-        let mut upper = None;
+        let mut known = None;
         if stride > 1 {
             // The refined strategy's points join the candidates: when all its segments pass, the
             // programme can do no worse than it (its reading is one of the paths), whatever the
@@ -70,14 +70,14 @@ impl Search for Optimum {
                 cand.extend(seed.partition.points());
                 cand.sort_unstable();
                 cand.dedup();
-                upper = Some(seed.partition.segments());
+                known = Some(seed.partition.points());
             }
         }
         let k = cand.len();
         let window = if k > ALL_PAIRS { WINDOW } else { k };
         let mut layers = Layers::new(&cand, window, self.cap);
-        if let Some(segments) = upper {
-            layers = layers.at_most(segments);
+        if let Some(points) = &known {
+            layers = layers.knowing(points);
         }
         let (points, iterations, termination) = layers.solve(fitter);
         let points: Vec<usize> = points.iter().map(|&j| cand[j]).collect();
@@ -191,15 +191,17 @@ mod tests {
                         let run = Optimum { cap: usize::MAX }.search(&mut fitter());
                         let (points, cost) = unpruned(&mut fitter());
                         assert_eq!(run.partition.points(), points, "{dim}D {rule:?} {mirror}");
-                        // Knowing a decomposition of the fewest segments or of more (as the
-                        // refined reading is known where candidates are strided) prunes the
-                        // candidates but not the answer.
+                        // Knowing a decomposition (as the refined reading is known where
+                        // candidates are strided) prunes the candidates and the third pass but
+                        // not the answer: the optimum itself (its total the ceiling, a tie),
+                        // and every sample (the most segments).
                         let cand: Vec<usize> = (0..n).collect();
-                        for upper in [cost.0, cost.0 + 1, cost.0 + 3] {
-                            let layers = Layers::new(&cand, n, usize::MAX).at_most(upper);
+                        for known in [points.clone(), cand.clone()] {
+                            let layers = Layers::new(&cand, n, usize::MAX).knowing(&known);
                             let (at, _, termination) = layers.solve(&mut fitter());
                             assert_eq!(termination, Termination::Converged);
-                            assert_eq!(at, points, "{dim}D {rule:?} {mirror} at most {upper}");
+                            let upper = known.len() - 1;
+                            assert_eq!(at, points, "{dim}D {rule:?} {mirror} knowing {upper}");
                         }
                         let fits = run.partition.fits();
                         // The same sum, in the same order.
