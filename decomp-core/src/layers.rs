@@ -176,6 +176,10 @@ impl<'c> Layers<'c> {
             let (lower, upper) = on.split_at_mut(m + 1);
             let ahead = &upper[0];
             for &i in &layers[m] {
+                // On a K-segment path, c_i has m + d(i) = K segments, and d'(i) <= d(i).
+                if m.saturating_add(to_end.at_least(i)) > segments {
+                    continue;
+                }
                 if ahead.iter().any(|&j| {
                     i < j
                         && j <= i + self.window
