@@ -115,21 +115,10 @@ impl CorridorTest<'_> {
             } else {
                 self.times
             };
-            let span = t[b] - t[a];
             let mut entries = [usize::MAX; SCREEN + 1];
             let mut entry = |j: usize| {
                 if entries[j] == usize::MAX {
-                    let k = a + j * (m - 1) / SCREEN;
-                    let u = if j == 0 {
-                        0.0
-                    } else if j == SCREEN {
-                        1.0
-                    } else if span > 0.0 {
-                        ((t[k] - t[a]) / span).clamp(0.0, 1.0)
-                    } else {
-                        (k - a) as f64 / (m - 1) as f64
-                    };
-                    entries[j] = TablePos::of(u).entry().0;
+                    entries[j] = TablePos::of(screening_u(t, a, b, j)).entry().0;
                 }
                 entries[j]
             };
@@ -146,6 +135,25 @@ impl CorridorTest<'_> {
             // its leaves' tables): every placement fails.
             far_from(&corridor.all) || corridor.groups.iter().all(|g| far_from(&g.boxes))
         })
+    }
+}
+
+/// The alignment parameter of screening sample j (0..=`SCREEN`) of [a, b] from the sample
+/// parameters `v` (arc length or time), as [`FitContext::align`] computes it
+/// ([`normalised`](crate::alignment)): 0 and 1 at the ends, evenly spread when `v` does not
+/// grow over the segment.
+fn screening_u(v: &[f64], a: usize, b: usize, j: usize) -> f64 {
+    let m = b - a + 1;
+    let k = a + j * (m - 1) / SCREEN;
+    let span = v[b] - v[a];
+    if j == 0 {
+        0.0
+    } else if j == SCREEN {
+        1.0
+    } else if span > 0.0 {
+        ((v[k] - v[a]) / span).clamp(0.0, 1.0)
+    } else {
+        (k - a) as f64 / (m - 1) as f64
     }
 }
 
@@ -495,26 +503,12 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
     /// samples) under arc-length (`by_arc`) or time pairing: the alignment parameter as
     /// [`FitContext::align`] computes it ([`normalised`](crate::alignment)), at the sample.
     fn screen_position(&self, a: usize, b: usize, by_arc: bool) -> impl Fn(usize) -> TablePos {
-        let m = b - a + 1;
         let v = if by_arc && self.arc[b] > self.arc[a] {
             &self.arc
         } else {
             &self.times
         };
-        let span = v[b] - v[a];
-        move |j| {
-            let k = a + j * (m - 1) / SCREEN;
-            let u = if j == 0 {
-                0.0
-            } else if j == SCREEN {
-                1.0
-            } else if span > 0.0 {
-                ((v[k] - v[a]) / span).clamp(0.0, 1.0)
-            } else {
-                (k - a) as f64 / (m - 1) as f64
-            };
-            TablePos::of(u)
-        }
+        move |j| TablePos::of(screening_u(v, a, b, j))
     }
 }
 
