@@ -59,9 +59,8 @@ pub(crate) struct Layers<'c> {
     cand: &'c [usize],
     window: usize,
     cap: usize,
-    /// Segments the answer has at most (a decomposition over the candidates known to pass).
-    upper: Option<usize>,
-    /// That decomposition's points (samples), when known.
+    /// A decomposition over the candidates whose segments all pass (its points, samples),
+    /// when known: the answer has at most its segments.
     known: Option<&'c [usize]>,
 }
 
@@ -112,7 +111,6 @@ impl<'c> Layers<'c> {
             cand,
             window,
             cap,
-            upper: None,
             known: None,
         }
     }
@@ -121,9 +119,13 @@ impl<'c> Layers<'c> {
     /// the samples `points` (0 first, the last sample last): the answer has at most its
     /// segments, and where it has as many, at most its total error.
     pub(crate) fn knowing(mut self, points: &'c [usize]) -> Self {
-        self.upper = Some(points.len() - 1);
         self.known = Some(points);
         self
+    }
+
+    /// The segments of the known decomposition: the answer has at most that many.
+    fn upper(&self) -> Option<usize> {
+        self.known.map(|points| points.len() - 1)
     }
 
     /// The solution's candidates (indices into `cand`, 0 first, the last candidate last), the
@@ -135,9 +137,9 @@ impl<'c> Layers<'c> {
         let k = self.cand.len();
         let last = k - 1;
         // Lower bounds on the segments left from each candidate, as deep as they can prune.
-        let depth = self.upper.map_or(k, |upper| upper.saturating_sub(1));
+        let depth = self.upper().map_or(k, |upper| upper.saturating_sub(1));
         let to_end = self.segments_to_end(fitter, depth);
-        let first_pass = match self.upper {
+        let first_pass = match self.upper() {
             Some(upper) => self.first_pass(fitter, &to_end, |m, j| {
                 m.saturating_add(to_end.at_least(j)) <= upper
             }),
@@ -198,22 +200,20 @@ impl<'c> Layers<'c> {
         // sums, from the start; a sum of costs >= 0 never falls along a path), and so is the
         // known decomposition's when it has as many: a partial path already above that, or a
         // segment whose floor takes it there, is on no better decomposition.
-        let total = |fitter: &mut Fitter<'_, S>, points: &mut dyn Iterator<Item = usize>| {
-            let mut points = points.peekable();
-            let mut total = 0.0;
-            while let (Some(a), Some(&b)) = (points.next(), points.peek()) {
-                total += fitter.fit(a, b).cost();
-            }
-            total
+        let total = |fitter: &mut Fitter<'_, S>, points: &[usize]| {
+            points
+                .windows(2)
+                .fold(0.0, |e, w| e + fitter.fit(w[0], w[1]).cost())
         };
-        let mut ceiling = total(
-            fitter,
-            &mut path_by(&first, last).into_iter().map(|j| self.cand[j]),
-        );
+        let first_points: Vec<usize> = path_by(&first, last)
+            .into_iter()
+            .map(|j| self.cand[j])
+            .collect();
+        let mut ceiling = total(fitter, &first_points);
         if let Some(known) = self.known
             && known.len() == segments + 1
         {
-            ceiling = ceiling.min(total(fitter, &mut known.iter().copied()));
+            ceiling = ceiling.min(total(fitter, known));
         }
         let mut cost: Vec<Cost> = vec![(usize::MAX, f64::INFINITY); k];
         let mut prev = vec![0usize; k];
@@ -350,8 +350,9 @@ impl<'c> Layers<'c> {
 
     /// For each candidate, a lower bound on the segments of any decomposition from it to the
     /// last candidate whose segments all pass: its distance to the last candidate over the
-    /// segments the corridor does not fail ([`CorridorTest`](crate::fitter::CorridorTest), a relaxation of passing: every
-    /// segment that passes is among them), breadth first back from the end, up to `depth`.
+    /// segments the corridor does not fail ([`CorridorTest`](crate::fitter::CorridorTest), a
+    /// relaxation of passing: every segment that passes is among them), breadth first back from
+    /// the end, up to `depth`.
     fn segments_to_end<S: PrimitiveSource + ?Sized>(
         &self,
         fitter: &mut Fitter<'_, S>,

@@ -48,9 +48,10 @@ const WINDOW: usize = 32;
 /// The programme is solved layer by layer ([`Layers`]: the fewest segments breadth first,
 /// then the least error over the candidates on a path of that many), with the same answer as
 /// the programme row by row; knowing the refined reading, it leaves out the candidates on no
-/// decomposition of as many segments and the partial decompositions costlier than it. An iteration is one candidate expanded in its first pass; after
-/// `cap` of them the programme stops, and the result reaches the last sample from the farthest
-/// candidate reached by one segment that may fail (termination `IterationCap`).
+/// decomposition of as many segments and the partial decompositions costlier than it. An
+/// iteration is one candidate expanded in its first pass; after `cap` of them the programme
+/// stops, and the result reaches the last sample from the farthest candidate reached by one
+/// segment that may fail (termination `IterationCap`).
 pub(crate) struct Optimum {
     pub(crate) cap: usize,
 }

@@ -447,10 +447,11 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
 
     /// Normalised alignment parameters u_k of [a, b] under `pairing`, into `u`.
     fn align(&self, pairing: Pairing, a: usize, b: usize, u: &mut Vec<f64>) {
-        match pairing {
-            Pairing::ArcLength if self.arc[b] > self.arc[a] => normalised(&self.arc[a..=b], u),
-            _ => normalised(&self.times[a..=b], u),
-        }
+        let by_arc = pairing == Pairing::ArcLength;
+        normalised(
+            &pairing_params(&self.arc, &self.times, a, b, by_arc)[a..=b],
+            u,
+        );
     }
 
     /// Primitive `choice.primitive` at the segment's alignment parameters `u`, into `c` (with
@@ -673,6 +674,23 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
         self.place(&fit.choice, u, s, c);
         out.push(self.traj.point(a));
         out.extend(c[1..b - a].iter().map(|&c| frame.to_world(c)));
+    }
+}
+
+/// The sample parameters segment [a, b] is paired by, in [`FitContext::align`] and the screen
+/// alike: the arc length under arc-length pairing (`by_arc`) when it grows over the segment,
+/// the times otherwise.
+pub(super) fn pairing_params<'v>(
+    arc: &'v [f64],
+    times: &'v [f64],
+    a: usize,
+    b: usize,
+    by_arc: bool,
+) -> &'v [f64] {
+    if by_arc && arc[b] > arc[a] {
+        arc
+    } else {
+        times
     }
 }
 

@@ -2,7 +2,7 @@
 //! of it can pass the stop test within a budget (docs/algorithm.md Section 8, rule 5).
 
 use super::choose::SCREEN;
-use super::{FitContext, Scratch};
+use super::{FitContext, Scratch, pairing_params};
 use crate::corridor::{Bounds, Corridors, Group, Leaf};
 use crate::prepared::TablePos;
 use crate::{ChordFrame, Pairing, PrimitiveSource, Trajectory, Vec3};
@@ -110,11 +110,7 @@ impl CorridorTest<'_> {
             points[j]
         };
         self.lanes.iter().flatten().all(|&(by_arc, corridor)| {
-            let t = if by_arc && self.arc[b] > self.arc[a] {
-                self.arc
-            } else {
-                self.times
-            };
+            let t = pairing_params(self.arc, self.times, a, b, by_arc);
             let mut entries = [usize::MAX; SCREEN + 1];
             let mut entry = |j: usize| {
                 if entries[j] == usize::MAX {
@@ -503,11 +499,7 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
     /// samples) under arc-length (`by_arc`) or time pairing: the alignment parameter as
     /// [`FitContext::align`] computes it ([`normalised`](crate::alignment)), at the sample.
     fn screen_position(&self, a: usize, b: usize, by_arc: bool) -> impl Fn(usize) -> TablePos {
-        let v = if by_arc && self.arc[b] > self.arc[a] {
-            &self.arc
-        } else {
-            &self.times
-        };
+        let v = pairing_params(&self.arc, &self.times, a, b, by_arc);
         move |j| TablePos::of(screening_u(v, a, b, j))
     }
 }
