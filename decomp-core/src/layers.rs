@@ -170,10 +170,32 @@ impl<'c> Layers<'c> {
             path.push(last);
             return (path, iterations, termination);
         }
-        // Second pass: back from the end, the candidates on a path of `layers.len()` segments.
+        // The candidates on a path of the fewest segments, then the least error over them.
+        let Some(on) = self.on_paths(fitter, &to_end, &layers) else {
+            return (path_by(&first, last), iterations, Termination::Timeout);
+        };
+        let first_points: Vec<usize> = path_by(&first, last)
+            .into_iter()
+            .map(|j| self.cand[j])
+            .collect();
+        let Some(prev) = self.least_error(fitter, &to_end, &on, &first_points) else {
+            return (path_by(&first, last), iterations, Termination::Timeout);
+        };
+        (path_by(&prev, last), iterations, termination)
+    }
+
+    /// The second pass: back from the end, R_K = {last} and R_m the candidates of F_m
+    /// (`layers[m]`) with a passing segment to one of R_m+1, the candidates on a path of
+    /// K = `layers.len()` segments. `None` when the clock runs out.
+    fn on_paths<S: PrimitiveSource + ?Sized>(
+        &self,
+        fitter: &mut Fitter<'_, S>,
+        to_end: &ToEnd,
+        layers: &[Vec<usize>],
+    ) -> Option<Vec<Vec<usize>>> {
         let segments = layers.len();
         let mut on: Vec<Vec<usize>> = vec![Vec::new(); segments + 1];
-        on[segments] = vec![last];
+        on[segments] = vec![self.cand.len() - 1];
         for m in (0..segments).rev() {
             let (lower, upper) = on.split_at_mut(m + 1);
             let ahead = &upper[0];
@@ -192,29 +214,41 @@ impl<'c> Layers<'c> {
                 }
             }
             if fitter.out_of_time() {
-                return (path_by(&first, last), iterations, Termination::Timeout);
+                return None;
             }
         }
-        // Third pass: the least total error over those candidates. The first pass's path has
-        // the fewest segments, so the least total is at most its total (summed as this pass
-        // sums, from the start; a sum of costs >= 0 never falls along a path), and so is the
-        // known decomposition's when it has as many: a partial path already above that, or a
-        // segment whose floor takes it there, is on no better decomposition.
+        Some(on)
+    }
+
+    /// The third pass: the least total error over the candidates on paths of the fewest
+    /// segments (`on`, from [`Layers::on_paths`]), each candidate's predecessor on its best
+    /// partial path (ties to the earliest). `first_points` is the first pass's path (samples).
+    /// `None` when the clock runs out.
+    ///
+    /// The first pass's path has the fewest segments, so the least total is at most its total
+    /// (summed as this pass sums, from the start; a sum of costs >= 0 never falls along a
+    /// path), and so is the known decomposition's when it has as many: a partial path already
+    /// above that, or a segment whose floor takes it there, is on no better decomposition.
+    fn least_error<S: PrimitiveSource + ?Sized>(
+        &self,
+        fitter: &mut Fitter<'_, S>,
+        to_end: &ToEnd,
+        on: &[Vec<usize>],
+        first_points: &[usize],
+    ) -> Option<Vec<usize>> {
+        let segments = on.len() - 1;
         let total = |fitter: &mut Fitter<'_, S>, points: &[usize]| {
             points
                 .windows(2)
                 .fold(0.0, |e, w| e + fitter.fit(w[0], w[1]).cost())
         };
-        let first_points: Vec<usize> = path_by(&first, last)
-            .into_iter()
-            .map(|j| self.cand[j])
-            .collect();
-        let mut ceiling = total(fitter, &first_points);
+        let mut ceiling = total(fitter, first_points);
         if let Some(known) = self.known
             && known.len() == segments + 1
         {
             ceiling = ceiling.min(total(fitter, known));
         }
+        let k = self.cand.len();
         let mut cost: Vec<Cost> = vec![(usize::MAX, f64::INFINITY); k];
         let mut prev = vec![0usize; k];
         let mut order: Vec<(f64, usize)> = Vec::new();
@@ -279,10 +313,10 @@ impl<'c> Layers<'c> {
                 cost[j] = best;
             }
             if fitter.out_of_time() {
-                return (path_by(&first, last), iterations, Termination::Timeout);
+                return None;
             }
         }
-        (path_by(&prev, last), iterations, termination)
+        Some(prev)
     }
 
     /// The first pass: the layers breadth first, a candidate j joining layer m only when

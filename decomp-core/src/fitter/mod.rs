@@ -310,7 +310,10 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
         // sample and the screen's placements: each only when the ones before leave the segment
         // open. The corridor never turns away a segment that passes, so it goes before the
         // cache; what it turns away is not cached: asked again, it answers about as fast as
-        // the cache would, and most such segments are never asked again.
+        // the cache would, and most such segments are never asked again. The box is asked only
+        // of segments the corridor did not screen: after the corridor left a segment open it
+        // turned none away in the measurements (docs/algorithm.md Section 8, rule 14), and
+        // skipping a test that only ever fails segments that fail changes no answer.
         let mut screened = Corridor::Unscreened;
         let frame = floor_below.and_then(|_| self.context.base_frame(a, b));
         if let (Some(budget), Some(frame)) = (floor_below, &frame) {
@@ -329,7 +332,7 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
             Some(Answer::Chosen(..)) => true,
             None => false,
         };
-        if self.context.surely_fails(a, b) {
+        if screened != Corridor::Open && self.context.surely_fails(a, b) {
             self.cache.insert((a, b), Answer::Fails);
             return None;
         }
