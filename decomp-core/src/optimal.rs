@@ -6,7 +6,7 @@ use crate::layers::Layers;
 #[cfg(test)]
 use crate::layers::{Cost, better};
 use crate::partition::Partition;
-use crate::refine::{shift_pairs, shift_points};
+use crate::refine::{shift_pairs, shift_points_near};
 use crate::refined::RefinedLoop;
 use crate::search::{Run, Search};
 use crate::{PrimitiveSource, Termination};
@@ -91,7 +91,7 @@ impl Search for Optimum {
         };
         run.record();
         if stride > 1 && termination == Termination::Converged {
-            shift_points(fitter, &mut run.partition, stride);
+            shift_points_near(fitter, &mut run.partition, stride);
             shift_pairs(fitter, &mut run.partition, 2);
             run.record();
         }

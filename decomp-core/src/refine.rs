@@ -110,6 +110,29 @@ pub(crate) fn shift_points<S: PrimitiveSource + ?Sized>(
     part: &mut Partition,
     window: usize,
 ) {
+    shift_points_by(fitter, part, window, true);
+}
+
+/// [`shift_points`] within +-`window` samples only, however long the segments: for the optimal
+/// strategy's answer, the best over candidates every `window` samples (docs/algorithm.md
+/// Section 8, rule 15). Moved onto another candidate, a point whose two segments still pass
+/// makes another decomposition over the candidates, with no less total error than the
+/// programme's; what is left to find lies between a point's neighbouring candidates.
+pub(crate) fn shift_points_near<S: PrimitiveSource + ?Sized>(
+    fitter: &mut Fitter<'_, S>,
+    part: &mut Partition,
+    window: usize,
+) {
+    shift_points_by(fitter, part, window, false);
+}
+
+/// [`shift_points`], the window widened to half the shorter segment when `widen`.
+fn shift_points_by<S: PrimitiveSource + ?Sized>(
+    fitter: &mut Fitter<'_, S>,
+    part: &mut Partition,
+    window: usize,
+    widen: bool,
+) {
     let count = part.segments() + 1;
     let mut dirty = vec![true; count];
     for _ in 0..8 {
@@ -124,7 +147,11 @@ pub(crate) fn shift_points<S: PrimitiveSource + ?Sized>(
             }
             let (lo, p, hi) = (part.point(j - 1), part.point(j), part.point(j + 1));
             // The window reaches at least half-way into the shorter neighbouring segment.
-            let window = window.max((p - lo).min(hi - p) / 2);
+            let window = if widen {
+                window.max((p - lo).min(hi - p) / 2)
+            } else {
+                window
+            };
             let from = p.saturating_sub(window).max(lo + 1);
             let to = (p + window).min(hi - 1);
             let start = (pair_key(part.fit(j - 1), part.fit(j)), p);
