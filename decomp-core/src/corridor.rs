@@ -31,6 +31,18 @@ pub(crate) struct Group {
 pub(crate) struct Corridors {
     pub(crate) all: Vec<Bounds>,
     pub(crate) groups: Vec<Group>,
+    /// The box holding all of `all`: a point far from it is far from the corridor at every
+    /// table position.
+    pub(crate) hull: Bounds,
+}
+
+/// The squared distance of (x, y) from the box `b` (0 inside it).
+#[inline]
+pub(crate) fn gap2(b: &Bounds, x: f64, y: f64) -> f64 {
+    let [x_lo, x_hi, y_lo, y_hi] = *b;
+    let dx = (x_lo - x).max(x - x_hi).max(0.0);
+    let dy = (y_lo - y).max(y - y_hi).max(0.0);
+    dx * dx + dy * dy
 }
 
 /// Interior table positions whose points place a leaf for grouping.
@@ -94,7 +106,23 @@ impl Corridors {
                 leaves: members,
             })
             .collect();
-        Corridors { all, groups }
+        let hull = all.iter().fold(
+            [
+                f64::INFINITY,
+                f64::NEG_INFINITY,
+                f64::INFINITY,
+                f64::NEG_INFINITY,
+            ],
+            |h, b| {
+                [
+                    h[0].min(b[0]),
+                    h[1].max(b[1]),
+                    h[2].min(b[2]),
+                    h[3].max(b[3]),
+                ]
+            },
+        );
+        Corridors { all, groups, hull }
     }
 }
 
@@ -220,8 +248,9 @@ mod tests {
     use crate::test_sets::{Bumps, Waves};
     use crate::{PreparedSet, PrimitiveSource};
 
-    /// Every leaf is in exactly one group, and each group's box holds its leaves' table points
-    /// at every position of the interval; a set of many alike primitives does form groups.
+    /// Every leaf is in exactly one group, and each group's box, the corridor's and its hull hold
+    /// its leaves' table points at every position of the interval; a set of many alike
+    /// primitives does form groups.
     #[test]
     fn every_group_box_holds_its_leaves() {
         let sets: [(&dyn PrimitiveSource, bool); 4] = [
@@ -276,7 +305,7 @@ mod tests {
                                 } else {
                                     p.y
                                 };
-                                for b in [&g.boxes[at.entry().0], &c.all[at.entry().0]] {
+                                for b in [&g.boxes[at.entry().0], &c.all[at.entry().0], &c.hull] {
                                     let e = 1e-12;
                                     assert!(p.x >= b[0] - e && p.x <= b[1] + e, "{p:?} {b:?}");
                                     assert!(y >= b[2] - e && y <= b[3] + e, "{p:?} {b:?}");

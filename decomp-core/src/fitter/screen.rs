@@ -3,7 +3,7 @@
 
 use super::choose::SCREEN;
 use super::{FitContext, Scratch, pairing_params};
-use crate::corridor::{Bounds, Corridors, Group, Leaf};
+use crate::corridor::{Bounds, Corridors, Group, Leaf, gap2};
 use crate::prepared::TablePos;
 use crate::{ChordFrame, Pairing, PrimitiveSource, Trajectory, Vec3};
 
@@ -109,6 +109,17 @@ impl CorridorTest<'_> {
             }
             points[j]
         };
+        // The middle sample against each pairing's hull first: far from the hull, it is far
+        // from the corridor at every table position, and no table position need be read.
+        let (along, across) = point(CORRIDOR_ORDER[0]);
+        if self
+            .lanes
+            .iter()
+            .flatten()
+            .all(|(_, corridor)| gap2(&corridor.hull, along, across) > far)
+        {
+            return true;
+        }
         self.lanes.iter().flatten().all(|&(by_arc, corridor)| {
             let t = pairing_params(self.arc, self.times, a, b, by_arc);
             let mut entries = [usize::MAX; SCREEN + 1];
@@ -121,10 +132,7 @@ impl CorridorTest<'_> {
             let mut far_from = |boxes: &[Bounds]| {
                 CORRIDOR_ORDER.iter().any(|&j| {
                     let (along, across) = point(j);
-                    let [x_lo, x_hi, y_lo, y_hi] = boxes[entry(j)];
-                    let dx = (x_lo - along).max(along - x_hi).max(0.0);
-                    let dy = (y_lo - across).max(across - y_hi).max(0.0);
-                    dx * dx + dy * dy > far
+                    gap2(&boxes[entry(j)], along, across) > far
                 })
             };
             // Far from the whole corridor, or from every group's boxes (each group's box holds
@@ -250,10 +258,7 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
                 let q = state.q[j];
                 lane.at[j] = position(j);
                 let y = if radial { radius(q) } else { q.y };
-                let [x_lo, x_hi, y_lo, y_hi] = corridor[lane.at[j].entry().0];
-                let dx = (x_lo - q.x).max(q.x - x_hi).max(0.0);
-                let dy = (y_lo - y).max(y - y_hi).max(0.0);
-                gap[j] = (dx * dx + dy * dy, j as u8);
+                gap[j] = (gap2(&corridor[lane.at[j].entry().0], q.x, y), j as u8);
                 if gap[j].0 > state.far {
                     within = false;
                     break;
@@ -514,10 +519,7 @@ fn screen_group(group: &Group, samples: &Screening<'_>, radial: bool) -> Screene
     for &k in &samples.order {
         let q = samples.q[k];
         let y = if radial { radius(q) } else { q.y };
-        let [x_lo, x_hi, y_lo, y_hi] = group.boxes[samples.at[k].entry().0];
-        let dx = (x_lo - q.x).max(q.x - x_hi).max(0.0);
-        let dy = (y_lo - y).max(y - y_hi).max(0.0);
-        let gap = dx * dx + dy * dy;
+        let gap = gap2(&group.boxes[samples.at[k].entry().0], q.x, y);
         if gap > samples.far {
             return Screened::Fails;
         }
