@@ -121,11 +121,11 @@ impl CorridorTest<'_> {
             return true;
         }
         self.lanes.iter().flatten().all(|&(by_arc, corridor)| {
-            let t = pairing_params(self.arc, self.times, a, b, by_arc);
+            let u = screening_u(pairing_params(self.arc, self.times, a, b, by_arc), a, b);
             let mut entries = [usize::MAX; SCREEN + 1];
             let mut entry = |j: usize| {
                 if entries[j] == usize::MAX {
-                    entries[j] = TablePos::of(screening_u(t, a, b, j)).entry().0;
+                    entries[j] = TablePos::of(u(j)).entry().0;
                 }
                 entries[j]
             };
@@ -142,22 +142,26 @@ impl CorridorTest<'_> {
     }
 }
 
-/// The alignment parameter of screening sample j (0..=`SCREEN`) of [a, b] from the sample
-/// parameters `v` (arc length or time), as [`FitContext::align`] computes it
+/// The alignment parameter of each screening sample j (0..=`SCREEN`) of [a, b] from the
+/// sample parameters `v` (arc length or time), as [`FitContext::align`] computes it
 /// ([`normalised`](crate::alignment)): 0 and 1 at the ends, evenly spread when `v` does not
-/// grow over the segment.
-fn screening_u(v: &[f64], a: usize, b: usize, j: usize) -> f64 {
+/// grow over the segment. What every sample shares is computed once.
+#[inline]
+fn screening_u(v: &[f64], a: usize, b: usize) -> impl Fn(usize) -> f64 + '_ {
     let m = b - a + 1;
-    let k = a + j * (m - 1) / SCREEN;
-    let span = v[b] - v[a];
-    if j == 0 {
-        0.0
-    } else if j == SCREEN {
-        1.0
-    } else if span > 0.0 {
-        ((v[k] - v[a]) / span).clamp(0.0, 1.0)
-    } else {
-        (k - a) as f64 / (m - 1) as f64
+    let (start, span) = (v[a], v[b] - v[a]);
+    let grows = span > 0.0;
+    move |j| {
+        let k = a + j * (m - 1) / SCREEN;
+        if j == 0 {
+            0.0
+        } else if j == SCREEN {
+            1.0
+        } else if grows {
+            ((v[k] - start) / span).clamp(0.0, 1.0)
+        } else {
+            (k - a) as f64 / (m - 1) as f64
+        }
     }
 }
 
@@ -504,8 +508,8 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
     /// samples) under arc-length (`by_arc`) or time pairing: the alignment parameter as
     /// [`FitContext::align`] computes it ([`normalised`](crate::alignment)), at the sample.
     fn screen_position(&self, a: usize, b: usize, by_arc: bool) -> impl Fn(usize) -> TablePos {
-        let v = pairing_params(&self.arc, &self.times, a, b, by_arc);
-        move |j| TablePos::of(screening_u(v, a, b, j))
+        let u = screening_u(pairing_params(&self.arc, &self.times, a, b, by_arc), a, b);
+        move |j| TablePos::of(u(j))
     }
 }
 
