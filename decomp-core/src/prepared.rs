@@ -132,12 +132,14 @@ impl PreparedSet {
     /// by arc length with `by_arc`, mirror images included when the set allows them, and with
     /// `radial` in (x, sqrt(y^2 + z^2)) about the chord (3D, where primitives roll). The exact
     /// curve of any primitive at such a u lies within its [`PreparedSet::deviation`] of the box.
+    #[inline]
     pub(crate) fn corridor(&self, by_arc: bool, radial: bool) -> &[[f64; 4]] {
         &self.corridors(by_arc, radial).all
     }
 
     /// The [`PreparedSet::corridor`] and the set's placements in groups, each with its own
     /// boxes ([`Corridors`]); built when first asked for.
+    #[inline]
     pub(crate) fn corridors(&self, by_arc: bool, radial: bool) -> &Corridors {
         let slot = usize::from(by_arc) + 2 * usize::from(radial);
         self.corridors[slot].get_or_init(|| {

@@ -246,7 +246,14 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
         if let Some(known) = self.known_floor(a, b) {
             return known;
         }
-        match self.context.base_frame(a, b) {
+        let frame = self.context.base_frame(a, b);
+        self.floor_in(a, b, frame)
+    }
+
+    /// [`Fitter::floor`] of a segment not in the cache, in its chord frame `frame`
+    /// ([`FitContext::base_frame`]).
+    fn floor_in(&mut self, a: usize, b: usize, frame: Option<ChordFrame>) -> (u8, f64) {
+        match frame {
             Some(frame) => {
                 let c = &self.context;
                 let (choice, floor) = if c.wide {
@@ -350,7 +357,11 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
                     Screened::Open => {}
                 }
             }
-            let (fails, floor) = self.floor(a, b);
+            // The frame is known already when the corridor was asked.
+            let (fails, floor) = match (chosen, frame) {
+                (false, Some(frame)) => self.floor_in(a, b, Some(frame)),
+                _ => self.floor(a, b),
+            };
             if fails == 1 || floor >= budget {
                 return None;
             }

@@ -249,7 +249,7 @@ impl<S: PrimitiveSource + ?Sized> FitContext<'_, S> {
             let corridor = self.prepared.corridor(by_arc, radial);
             let mut gap = [(0.0f64, 0u8); SCREEN + 1];
             let mut within = true;
-            for j in CORRIDOR_ORDER {
+            for &j in &CORRIDOR_ORDER {
                 if have_q & (1 << j) == 0 {
                     let k = a + j * (m - 1) / SCREEN;
                     state.q[j] = if self.wide {
