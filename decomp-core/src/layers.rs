@@ -37,7 +37,8 @@ pub(crate) fn better(a: Cost, b: Cost) -> bool {
 ///    predecessor the full programme could give c_j with m segments is in R_m (it reaches c_j,
 ///    which lies on a K-segment path), so the costs, and the path, are the full programme's.
 ///    A segment whose floor already costs more than the best so far is not evaluated
-///    ([`Fitter::passing_below`]).
+///    ([`Fitter::passing_below`]); the predecessors whose segment is a passing fit in the
+///    cache are read first, so that the best so far starts as low as the cache can make it.
 ///
 /// Before them, d'(j) ([`ToEnd`]): the fewest segments from c_j to the last candidate over the
 /// segments the corridor does not fail, breadth first back from the end. It prunes without
@@ -266,6 +267,20 @@ impl<'c> Layers<'c> {
                         .map(|&i| (cost[i].1, i)),
                 );
                 order.sort_unstable_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
+                // The segments fitted already first: they cost nothing, and the best of them
+                // tightens the budget of every other.
+                for &(err, i) in &order {
+                    if err > ceiling {
+                        break;
+                    }
+                    if let Some(e) = fitter.known_passing_cost(self.cand[i], self.cand[j]) {
+                        let c = (m + 1, err + e);
+                        if better(c, best) || (c == best && i < prev[j]) {
+                            best = c;
+                            prev[j] = i;
+                        }
+                    }
+                }
                 for &(err, i) in &order {
                     if err > ceiling {
                         break;

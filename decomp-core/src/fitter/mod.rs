@@ -282,6 +282,15 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
         }
     }
 
+    /// The cost ([`SegmentFit::cost`]) of [a, b] when it was fitted before and passed; `None`
+    /// otherwise (not fitted yet, or failing). Answers from the cache alone.
+    pub(crate) fn known_passing_cost(&self, a: usize, b: usize) -> Option<f64> {
+        match self.cache.get(&(a, b)) {
+            Some(Answer::Fitted(k)) if !k.needs_work => Some(k.sse + f64::from(k.turn)),
+            _ => None,
+        }
+    }
+
     /// The screen's failing test against boxes, to ask of many segments ([`CorridorTest`]): a
     /// segment it fails surely fails the stop test. `None` where it cannot test.
     pub(crate) fn corridor_test(&self) -> Option<CorridorTest<'_>> {
