@@ -36,6 +36,24 @@ pub(crate) struct Corridors {
     pub(crate) hull: Bounds,
 }
 
+/// The box that holds nothing: the start of a [`union`].
+const EMPTY: Bounds = [
+    f64::INFINITY,
+    f64::NEG_INFINITY,
+    f64::INFINITY,
+    f64::NEG_INFINITY,
+];
+
+/// The smallest box holding both `a` and `b`.
+fn union(a: Bounds, b: Bounds) -> Bounds {
+    [
+        a[0].min(b[0]),
+        a[1].max(b[1]),
+        a[2].min(b[2]),
+        a[3].max(b[3]),
+    ]
+}
+
 /// The squared distance of (x, y) from the box `b` (0 inside it).
 #[inline]
 pub(crate) fn gap2(b: &Bounds, x: f64, y: f64) -> f64 {
@@ -76,22 +94,10 @@ impl Corridors {
             }
         }
         let boxes_of = |members: &[Leaf]| -> Vec<Bounds> {
-            let mut boxes = vec![
-                [
-                    f64::INFINITY,
-                    f64::NEG_INFINITY,
-                    f64::INFINITY,
-                    f64::NEG_INFINITY
-                ];
-                DENSE - 1
-            ];
+            let mut boxes = vec![EMPTY; DENSE - 1];
             for leaf in members {
                 for (b, [p, step]) in boxes.iter_mut().zip(tables[leaf.primitive]) {
-                    let [x_lo, x_hi, y_lo, y_hi] = segment_box(*p, *step, leaf.mirrored, radial);
-                    b[0] = b[0].min(x_lo);
-                    b[1] = b[1].max(x_hi);
-                    b[2] = b[2].min(y_lo);
-                    b[3] = b[3].max(y_hi);
+                    *b = union(*b, segment_box(*p, *step, leaf.mirrored, radial));
                 }
             }
             boxes
@@ -106,22 +112,7 @@ impl Corridors {
                 leaves: members,
             })
             .collect();
-        let hull = all.iter().fold(
-            [
-                f64::INFINITY,
-                f64::NEG_INFINITY,
-                f64::INFINITY,
-                f64::NEG_INFINITY,
-            ],
-            |h, b| {
-                [
-                    h[0].min(b[0]),
-                    h[1].max(b[1]),
-                    h[2].min(b[2]),
-                    h[3].max(b[3]),
-                ]
-            },
-        );
+        let hull = all.iter().fold(EMPTY, |h, b| union(h, *b));
         Corridors { all, groups, hull }
     }
 }

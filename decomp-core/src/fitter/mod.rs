@@ -109,6 +109,11 @@ struct Kept {
 }
 
 impl Kept {
+    /// [`SegmentFit::cost`] of the fit kept.
+    fn cost(&self) -> f64 {
+        self.sse + f64::from(self.turn)
+    }
+
     fn of(f: &SegmentFit) -> Self {
         Kept {
             choice: f.choice,
@@ -276,7 +281,7 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
     /// or turned away before.
     pub(crate) fn known_floor(&self, a: usize, b: usize) -> Option<(u8, f64)> {
         match self.cache.get(&(a, b))? {
-            Answer::Fitted(k) => Some((u8::from(k.needs_work), k.sse + f64::from(k.turn))),
+            Answer::Fitted(k) => Some((u8::from(k.needs_work), k.cost())),
             &Answer::Chosen(_, floor) => Some((self.context.surely_rejected(a, b, floor), floor)),
             Answer::Fails => Some((1, 0.0)),
         }
@@ -286,7 +291,7 @@ impl<'a, S: PrimitiveSource + ?Sized> Fitter<'a, S> {
     /// otherwise (not fitted yet, or failing). Answers from the cache alone.
     pub(crate) fn known_passing_cost(&self, a: usize, b: usize) -> Option<f64> {
         match self.cache.get(&(a, b)) {
-            Some(Answer::Fitted(k)) if !k.needs_work => Some(k.sse + f64::from(k.turn)),
+            Some(Answer::Fitted(k)) if !k.needs_work => Some(k.cost()),
             _ => None,
         }
     }
